@@ -22,7 +22,7 @@ terramech::Vehicle six_wheel_rover() {
 terramech::Soil lunar_like() {
   terramech::Soil s;
   s.density = 1520.0;
-  s.bekker = {1.0, 1400.0, 820000.0};
+  s.bekker = {1.0, 1400.0, 820000.0, {}};
   s.shear = {170.0, 35.0 * std::numbers::pi / 180.0, 0.018};
   return s;
 }
@@ -31,6 +31,7 @@ void BM_VehicleOperatingPoint(benchmark::State& state) {
   const auto vehicle = six_wheel_rover();
   const auto soil = terramech::make_soil_model(lunar_like(), vehicle.gravity);
   terramech::PerformanceOptions o;
+  o.model = static_cast<terramech::WheelModel>(state.range(0));
   double slope_deg = 0.0;
   for (auto _ : state) {
     o.slope = slope_deg * std::numbers::pi / 180.0;
@@ -39,18 +40,20 @@ void BM_VehicleOperatingPoint(benchmark::State& state) {
     slope_deg = slope_deg < 10.0 ? slope_deg + 0.01 : 0.0;
   }
 }
-BENCHMARK(BM_VehicleOperatingPoint);
+// Argument 0: closed-form Bekker wheels; 1: Wong-Reece wheels.
+BENCHMARK(BM_VehicleOperatingPoint)->Arg(0)->Arg(1);
 
 void BM_MaxClimbableSlope(benchmark::State& state) {
   const auto vehicle = six_wheel_rover();
   const auto soil = terramech::make_soil_model(lunar_like(), vehicle.gravity);
   terramech::PerformanceOptions o;
+  o.model = static_cast<terramech::WheelModel>(state.range(0));
   for (auto _ : state) {
     auto m = terramech::max_climbable_slope(vehicle, soil, o);
     benchmark::DoNotOptimize(m);
   }
 }
-BENCHMARK(BM_MaxClimbableSlope);
+BENCHMARK(BM_MaxClimbableSlope)->Arg(0)->Arg(1);
 
 }  // namespace
 

@@ -12,7 +12,7 @@ namespace {
 terramech::Soil dry_sand() {
   terramech::Soil s;
   s.density = 1600.0;
-  s.bekker = {1.1, 990.0, 1528430.0};
+  s.bekker = {1.1, 990.0, 1528430.0, {}};
   s.shear = {1040.0, 28.0 * std::numbers::pi / 180.0, 0.01};
   return s;
 }

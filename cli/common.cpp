@@ -239,4 +239,40 @@ std::string sig(double v, int digits) {
   return format_number(v, digits);
 }
 
+void add_bulldozing_option(CLI::App& app, std::string& bulldozing) {
+  app.add_option("--bulldozing", bulldozing,
+                 "Bekker wheels' bulldozing: onset (ramp from 0.04 D to 0.08 D of sinkage, the "
+                 "default), threshold (above 0.06 D, RMPET), none, or full (Bekker at any "
+                 "sinkage); docs/models.md section 3")
+      ->check(CLI::IsMember({"onset", "threshold", "none", "full"}))
+      ->default_str("onset");
+}
+
+BulldozingOnset parse_bulldozing(const std::string& word) {
+  if (word == "threshold") return BulldozingOnset::threshold;
+  if (word == "none") return BulldozingOnset::none;
+  if (word == "full") return BulldozingOnset::full;
+  return BulldozingOnset::onset;
+}
+
+CLI::Option* add_model_option(CLI::App& app, std::string& model) {
+  return app
+      .add_option("--model", model,
+                  "Wheel model: wong-reece (stress integrals) or bekker (closed form); default " +
+                      model_word(kDefaultWheelModel) +
+                      ", the closer to measured wheels (docs/models.md)")
+      ->check(CLI::IsMember({"bekker", "wong-reece"}))
+      ->default_str(model_word(kDefaultWheelModel));
+}
+
+WheelModel parse_model(const std::string& word) {
+  if (word == "bekker") return WheelModel::bekker;
+  if (word == "wong-reece") return WheelModel::wong_reece;
+  return kDefaultWheelModel;
+}
+
+std::string model_word(WheelModel model) {
+  return model == WheelModel::wong_reece ? "wong-reece" : "bekker";
+}
+
 }  // namespace terramech::cli

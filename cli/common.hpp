@@ -9,6 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "terramech/models/bulldozing.hpp"
+#include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil.hpp"
 #include "terramech/units/quantity.hpp"
 #include "terramech/vehicle/vehicle.hpp"
@@ -81,6 +83,22 @@ void add_grouser_options(CLI::App& app, GrouserOptions& options);
 
 /// `--format text|json`.
 void add_format_option(CLI::App& app, Format& format);
+
+/// `--bulldozing onset|threshold|none|full` (docs/models.md section 3), default onset.
+void add_bulldozing_option(CLI::App& app, std::string& bulldozing);
+
+/// The onset named by `--bulldozing`.
+[[nodiscard]] BulldozingOnset parse_bulldozing(const std::string& word);
+
+/// `--model bekker|wong-reece`; the default is the project's default wheel model
+/// (kDefaultWheelModel, docs/models.md "The default wheel model").
+CLI::Option* add_model_option(CLI::App& app, std::string& model);
+
+/// The wheel model named by `--model`.
+[[nodiscard]] WheelModel parse_model(const std::string& word);
+
+/// The CLI word of a wheel model.
+[[nodiscard]] std::string model_word(WheelModel model);
 
 /// `v` with `digits` significant digits, for text output.
 [[nodiscard]] std::string sig(double v, int digits = 4);

@@ -33,8 +33,8 @@ CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
   cmd->add_option("--slip", o.slip, "Slip range start:stop:step (default 0:1:0.02)");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
-  cmd->add_option("--model", o.model, "wong-reece (default) or bekker")
-      ->check(CLI::IsMember({"bekker", "wong-reece"}));
+  add_model_option(*cmd, o.model);
+  add_bulldozing_option(*cmd, o.bulldozing);
   cmd->add_option("--format", o.format, "text, csv, json or html")
       ->check(CLI::IsMember({"text", "csv", "json", "html"}));
   cmd->add_option("-o,--output", o.output, "Write to this file");
@@ -47,7 +47,8 @@ int run_curve(const CurveOptions& o) {
   const double d = option_in_range("--diameter", o.diameter, QuantityKind::length, 0, 100);
   const double b = option_in_range("--width", o.width, QuantityKind::length, 0, 100);
   const Grousers grousers = parse_grousers(o.grousers);
-  const bool wong_reece = o.model == "wong-reece";
+  const bool wong_reece = parse_model(o.model) == WheelModel::wong_reece;
+  const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
   const SlipSpec slips = parse_slip(o.slip, wong_reece);
   std::vector<double> loads;
   for (const auto& l : o.loads) {
@@ -63,7 +64,7 @@ int run_curve(const CurveOptions& o) {
         const auto r = evaluate_wong_reece_wheel(wr, d, b, grousers, load, i);
         rows.push_back({i, r.forces.drawbar_pull, r.forces.torque, r.sinkage, !r.immobilised});
       } else {
-        const auto r = evaluate_bekker_wheel(bekker, {d, b, grousers}, load, i);
+        const auto r = evaluate_bekker_wheel(bekker, {d, b, grousers}, load, i, true, bulldozing);
         rows.push_back({i, r.drawbar_pull, r.soil_thrust * 0.5 * d, r.sinkage, !r.immobilised});
       }
     }

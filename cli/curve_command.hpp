@@ -18,7 +18,8 @@ struct CurveOptions {
   std::vector<std::string> loads;
   std::string slip = "0:1:0.02";
   GrouserOptions grousers;
-  std::string model = "wong-reece";
+  std::string model;       // empty: kDefaultWheelModel
+  std::string bulldozing;  // empty: onset
   std::string format = "text";
   std::string output;
 };

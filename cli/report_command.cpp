@@ -32,7 +32,9 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--slip", o.slip,
                   "Evaluate every driven element at this slip instead of the "
                   "operating point");
-  cmd->add_option("--slip-limit", o.slip_limit, "Slip at which the maximum slope is found")
+  cmd->add_option("--slip-limit", o.slip_limit,
+                  "Largest operating slip: an operating point needs a balance at or below it, "
+                  "and the maximum slope is where that stops")
       ->default_str("0.8");
   cmd->add_option("--efficiency", o.efficiency, "Drive efficiency, mechanical to electrical")
       ->default_str("1");
@@ -46,11 +48,11 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
                   "driven element balances the resistance on it, as in RPAT)")
       ->check(CLI::IsMember({"common", "local"}))
       ->default_str("common");
-  cmd->add_option("--model", o.model, "Wheel model: bekker (closed form) or wong-reece")
-      ->check(CLI::IsMember({"bekker", "wong-reece"}))
-      ->default_str("bekker");
-  cmd->add_option("--rocks", o.rocks, "Rock distribution for the mean free path (as in mfp)")
-      ->default_str("vl2");
+  add_model_option(*cmd, o.model);
+  add_bulldozing_option(*cmd, o.bulldozing);
+  cmd->add_option("--rocks", o.rocks,
+                  "Rock distribution for the mean free path (as in mfp); default vl2 for a "
+                  "vehicle on Mars, none elsewhere");
   cmd->add_option("--format", o.format,
                   "text, json, csv, markdown or html (default: text, or "
                   "from the -o file's extension)")
@@ -127,8 +129,14 @@ int run_report(const ReportOptions& o) {
   }
   p.multipass = !o.no_multipass;
   p.equilibrium = o.equilibrium == "local" ? Equilibrium::local : Equilibrium::common;
-  request.rocks = parse_rock_site(o.rocks);
-  p.model = o.model == "wong-reece" ? WheelModel::wong_reece : WheelModel::bekker;
+  if (!o.rocks.empty()) request.rocks = parse_rock_site(o.rocks);
+  p.model = parse_model(o.model);
+  if (!o.model.empty() && p.model == WheelModel::wong_reece &&
+      request.vehicle.locomotion != Locomotion::wheeled) {
+    throw InputError("--model wong-reece: a wheel model; vehicle \"" + request.vehicle.id +
+                     "\" is not wheeled");
+  }
+  p.bulldozing = parse_bulldozing(o.bulldozing);
   const std::string format = format_of(o);
   request.curves = format == "html";
   const Report report = build_report(request);

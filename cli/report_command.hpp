@@ -22,8 +22,9 @@ struct ReportOptions {
   std::string other_resistance;
   bool no_multipass = false;
   std::string equilibrium = "common";
-  std::string rocks = "vl2";
-  std::string model = "bekker";
+  std::string rocks;       // empty: the default of the vehicle's body
+  std::string model;       // empty: kDefaultWheelModel
+  std::string bulldozing;  // empty: onset
   std::string format;
   std::string output;
 };

@@ -1,5 +1,7 @@
 #include "track_command.hpp"
 
+#include <algorithm>
+
 #include <iostream>
 
 #include "calculator_output.hpp"
@@ -62,6 +64,16 @@ int run_track(const TrackOptions& o) {
       out.warnings.push_back("track width " + sig(track.width) + " m exceeds its length " +
                              sig(track.contact_length) +
                              " m; the plate size b in k_c/b is taken as the length");
+    }
+    if (out.points.empty() && moduli_width_mismatch(model.bekker, track.width)) {
+      out.warnings.push_back(moduli_width_warning(model.bekker, track.width));
+    }
+    if (out.points.empty() && r.large_sinkage) {
+      out.valid = false;
+      out.warnings.push_back("outside validity: sinkage " + sig(r.sinkage) +
+                             " m exceeds the plate size " +
+                             sig(std::min(track.width, track.contact_length)) +
+                             " m, beyond the plate tests the pressure-sinkage law is fitted to");
     }
     out.points.push_back(CalculatorPoint{
         i,

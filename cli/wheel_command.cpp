@@ -23,9 +23,8 @@ CLI::App* setup_wheel(CLI::App& app, WheelOptions& o) {
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
   add_format_option(*cmd, o.format);
-  cmd->add_option("--model", o.model, "bekker (closed form) or wong-reece (stress integrals)")
-      ->check(CLI::IsMember({"bekker", "wong-reece"}))
-      ->default_str("bekker");
+  add_model_option(*cmd, o.model);
+  add_bulldozing_option(*cmd, o.bulldozing);
   cmd->add_option("--n-slip", o.n_slip,
                   "Wong-Reece: slip-dependent exponent n = n0 + n1 |i|, "
                   "the n1")
@@ -42,7 +41,8 @@ int run_wheel(const WheelOptions& o) {
   wheel.grousers = parse_grousers(o.grousers);
   const double load = option_in_range("--load", o.load, QuantityKind::force, 0.0, 1e9);
   const bool slip_given = !o.slip.empty();
-  const bool wong_reece = o.model == "wong-reece";
+  const bool wong_reece = parse_model(o.model) == WheelModel::wong_reece;
+  const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
   const SlipSpec slip = slip_given ? parse_slip(o.slip, wong_reece) : SlipSpec{{0.0}};
   const SoilModel model = make_soil_model(soil, g);
   const double n1 = option_in_range("--n-slip", o.n_slip, QuantityKind::dimensionless, -1.0, 2.0);
@@ -83,6 +83,13 @@ int run_wheel(const WheelOptions& o) {
       const WongReeceResult r =
           evaluate_wong_reece_wheel(wr, wheel.diameter, wheel.width, wheel.grousers, load, i);
       out.immobilised = out.immobilised || r.immobilised;
+      if (r.large_sinkage && !r.immobilised && out.valid) {
+        out.valid = false;
+        out.warnings.insert(out.warnings.begin(),
+                            "outside validity: sinkage " + sig(r.sinkage) +
+                                " m exceeds D/4 (entry angle above 60 deg), where the soil "
+                                "pushed ahead of the rim is no longer small");
+      }
       const double radius = 0.5 * wheel.diameter + wheel.grousers.height;
       const double deg = 180.0 / std::numbers::pi;
       const auto& f = r.forces;
@@ -115,10 +122,15 @@ int run_wheel(const WheelOptions& o) {
     return 0;
   }
   for (const double i : slip.values) {
-    const BekkerWheelResult r = evaluate_bekker_wheel(model, wheel, load, i);
+    const BekkerWheelResult r = evaluate_bekker_wheel(model, wheel, load, i, true, bulldozing);
     out.valid = r.valid();
     out.immobilised = r.immobilised;
-    if (out.points.empty()) out.warnings = warnings(r, wheel);
+    if (out.points.empty()) {
+      out.warnings = warnings(r, wheel);
+      if (moduli_width_mismatch(model.bekker, wheel.width)) {
+        out.warnings.push_back(moduli_width_warning(model.bekker, wheel.width));
+      }
+    }
     out.points.push_back(CalculatorPoint{
         i,
         {{"sinkage", "sinkage", r.sinkage, "m"},

@@ -16,7 +16,8 @@ struct WheelOptions {
   std::string slip;
   GrouserOptions grousers;
   Format format = Format::text;
-  std::string model = "bekker";
+  std::string model;       // empty: kDefaultWheelModel
+  std::string bulldozing;  // empty: onset
   std::string n_slip = "0";
 };
 

@@ -11,6 +11,7 @@ add_library(terramech
   src/svg_region.cpp
   src/vehicle_performance.cpp
   src/vehicle_wong_reece.cpp
+  src/verdict.cpp
   src/quantity.cpp
   src/soil_database.cpp
   src/maneuverability.cpp

@@ -6,6 +6,7 @@ bekker:
   n: 0.47
   k_c: 51.70 lb/in^(n+1)
   k_phi: 6.462 lb/in^(n+2)
+  width: 6 in
 shear:
   cohesion: 0.1 psi
   friction_angle: 33.3 deg

@@ -6,6 +6,7 @@ bekker:
   n: 1.15
   k_c: 0 lb/in^(n+1)
   k_phi: 1.5286 lb/in^(n+2)
+  width: 6 in
 shear:
   cohesion: 0.12 psi
   friction_angle: 31.1 deg

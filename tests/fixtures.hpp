@@ -14,7 +14,7 @@ inline terramech::Soil dry_sand() {
   terramech::Soil s;
   s.id = "sand";
   s.density = 1600.0;
-  s.bekker = {1.1, 990.0, 1528430.0};
+  s.bekker = {1.1, 990.0, 1528430.0, {}};
   s.shear = {1040.0, 28.0 * std::numbers::pi / 180.0, 0.01};
   return s;
 }
@@ -26,7 +26,7 @@ inline terramech::Soil lunar_soil() {
   terramech::Soil s;
   s.id = "lunar";
   s.density = 2472.0 / 1.62;
-  s.bekker = {1.0, 1400.0, 820000.0};
+  s.bekker = {1.0, 1400.0, 820000.0, {}};
   s.shear = {170.0, 0.576, 0.0178};
   return s;
 }

@@ -27,7 +27,8 @@ TEST_CASE("wheel --format json gives Akin's LRV compaction resistance") {
   // Akin, ENAE 788X "Terramechanics 1", LRV example: R_c = 28.3 N per wheel for 259 N on a
   // 0.813 m x 0.229 m wheel (lunar soil n = 1, k_c = 1.4 kN/m^2, k_phi = 820 kN/m^3).
   const auto r = cli({"wheel", "--soil", "lunar-regolith", "--body", "moon", "--diameter", "32 in",
-                      "--width", "22.9 cm", "--load", "259 N", "--format", "json"});
+                      "--width", "22.9 cm", "--load", "259 N", "--model", "bekker", "--format",
+                      "json"});
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
   const auto j = parse_json(r.out);
@@ -51,7 +52,8 @@ TEST_CASE("wheel --format json gives Akin's LRV compaction resistance") {
 
 TEST_CASE("a slip range gives one point per slip with the slip-dependent keys") {
   const auto r = cli({"wheel", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2",
-                      "--load", "1000", "--slip", "0:1:0.05", "--format", "json"});
+                      "--load", "1000", "--slip", "0:1:0.05", "--model", "bekker", "--format",
+                      "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
   const auto& points = j["points"].arr();
@@ -144,7 +146,7 @@ TEST_CASE("wheel --model wong-reece gives the stress-integral keys, braked slips
   CHECK(points[0]["drawbar_pull"].num() < 0.0);
   // The Bekker closed form takes no braked slip.
   const auto bad = cli({"wheel", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2",
-                        "--load", "1000", "--slip", "-0.2"});
+                        "--load", "1000", "--model", "bekker", "--slip", "-0.2"});
   CHECK(bad.status == 2);
   CHECK_THAT(bad.err, Contains("braked wheels need --model wong-reece"));
 }

@@ -73,8 +73,8 @@ TEST_CASE("values out of range") {
   check_error(wheel({"--diameter", "-1"}), "--diameter: must be in (0, 100]");
   check_error(wheel({"--width", "0"}), "--width: must be in (0, 100]");
   check_error(wheel({"--load", "1e12"}), "--load: must be in (0, 1e+09]");
-  check_error(wheel({"--slip", "1.5"}), "--slip: slip must be in [0, 1]");
-  check_error(wheel({"--slip", "-10 %"}), "--slip: slip must be in [0, 1]");
+  check_error(wheel({"--slip", "1.5"}), "--slip: slip must be in [-1, 1] (negative: braked)");
+  check_error(wheel({"--model", "bekker", "--slip", "-10 %"}), "--slip: slip must be in [0, 1]");
 }
 
 TEST_CASE("malformed slip ranges") {

@@ -108,7 +108,7 @@ TEST_CASE("a slope range and several soils give an array of cases") {
 }
 
 TEST_CASE("a vehicle on a slope it cannot climb is reported as cannot climb") {
-  const auto r = report({"apollo-lrv", "--soil", "lunar-regolith", "--slope", "25"});
+  const auto r = report({"apollo-lrv", "--soil", "lunar-regolith", "--slope", "40"});
   REQUIRE(r.status == 0);
   CHECK_THAT(r.out, Contains("CANNOT CLIMB"));
   CHECK(r.out.find("nan") == std::string::npos);
@@ -128,7 +128,7 @@ TEST_CASE("CSV has one header and a consistent column count") {
   REQUIRE(columns.size() == 1 + 8);
   for (const auto c : columns)
     CHECK(c == columns.front());
-  CHECK(columns.front() == 21);
+  CHECK(columns.front() == 22);
 }
 
 TEST_CASE("Markdown and text reports carry tables with units") {

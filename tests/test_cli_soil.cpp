@@ -63,7 +63,7 @@ TEST_CASE("soil validate exits 1 with a line per problem") {
   dir.write("worse.yaml", "- not a mapping\n");
   const auto r = run(kCli, {"soil", "validate", dir.path().string()});
   CHECK(r.status == 1);
-  CHECK_THAT(r.out, Contains("bad.yaml") && Contains("worse.yaml") && Contains("2 of 32 soils"));
+  CHECK_THAT(r.out, Contains("bad.yaml") && Contains("worse.yaml") && Contains("2 of 33 soils"));
 }
 
 TEST_CASE("a bad edit through the CLI exits 2 and changes nothing") {
@@ -73,7 +73,7 @@ TEST_CASE("a bad edit through the CLI exits 2 and changes nothing") {
   const auto r = run(kCli, {"soil", "set", "dry-sand-lll", "shear.friction_angle=95 deg",
                             "--soil-dir", dir.path().string()});
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Contains("must be in [0, 90) deg, got 95 deg"));
+  CHECK_THAT(r.err, Contains("must be in [0, 50] deg, got 95 deg"));
   CHECK(slurp(dir.path() / "dry-sand-lll.yaml") == before);
   CHECK_FALSE(fs::exists(dir.path() / ".backup"));
 }

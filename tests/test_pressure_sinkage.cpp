@@ -8,7 +8,7 @@
 using namespace terramech;
 
 TEST_CASE("Bekker plate sinkage inverts the pressure-sinkage relation") {
-  const BekkerModuli sand{1.1, 990.0, 1528430.0};
+  const BekkerModuli sand{1.1, 990.0, 1528430.0, {}};
   for (double b = 0.05; b < 1.0; b *= 1.5) {
     for (double z = 0.001; z < 0.3; z *= 2) {
       CHECK(bekker_plate_sinkage(sand, b, bekker_pressure(sand, b, z)) == Approx(z).epsilon(1e-13));
@@ -17,7 +17,7 @@ TEST_CASE("Bekker plate sinkage inverts the pressure-sinkage relation") {
   // With k_c > 0 a wider plate sinks more under the same pressure (k_c/b falls); with k_c = 0
   // the width does not matter.
   CHECK(bekker_plate_sinkage(sand, 0.2, 5e4) > bekker_plate_sinkage(sand, 0.1, 5e4));
-  const BekkerModuli frictional{1.1, 0.0, 1528430.0};
+  const BekkerModuli frictional{1.1, 0.0, 1528430.0, {}};
   CHECK(bekker_plate_sinkage(frictional, 0.2, 5e4) == bekker_plate_sinkage(frictional, 0.1, 5e4));
 }
 
@@ -34,7 +34,7 @@ TEST_CASE("Reece's form equals Bekker's with equivalent moduli at one width, and
   CHECK(k.a == 20000.0);
   CHECK(k.b == 4.5e6);
   const double b = 0.25;
-  const BekkerModuli equivalent{0.8, k.a * std::pow(b, 1 - 0.8), k.b * std::pow(b, 1 - 0.8)};
+  const BekkerModuli equivalent{0.8, k.a * std::pow(b, 1 - 0.8), k.b * std::pow(b, 1 - 0.8), {}};
   for (double z = 0.001; z < 0.2; z *= 2) {
     CHECK(reece_pressure(r, k, b, z) == Approx(bekker_pressure(equivalent, b, z)).epsilon(1e-13));
     CHECK(reece_plate_sinkage(r, k, b, reece_pressure(r, k, b, z)) == Approx(z).epsilon(1e-13));

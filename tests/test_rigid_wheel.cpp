@@ -40,7 +40,7 @@ TEST_CASE("for n = 1 the compaction resistance is the white paper's closed form"
 
 TEST_CASE("the evaluated wheel agrees with the separate formulas") {
   const SoilModel soil = make_soil_model(lunar_soil(), 1.62);
-  const auto r = evaluate_bekker_wheel(soil, kLrvWheel, 400.0, 0.3);
+  const auto r = evaluate_bekker_wheel(soil, kLrvWheel, 400.0, 0.3, true, BulldozingOnset::full);
   const double z = rigid_wheel_sinkage(soil.bekker, 0.813, 0.229, 400.0);
   CHECK(r.sinkage == Approx(z).epsilon(1e-14));
   CHECK(r.compaction_resistance ==

@@ -154,7 +154,7 @@ TEST_CASE("every bad edit says why and changes nothing on disk") {
       [&] {
         db.set("sand", {{"shear.friction_angle", "95 deg"}});
       },
-      "shear.friction_angle: must be in [0, 90) deg, got 95 deg");
+      "shear.friction_angle: must be in [0, 50] deg, got 95 deg");
   check([&] { db.set("sand", {{"shear.friction_angle", "28"}}); }, "has no unit");
   check([&] { db.set("sand", {{"shear.friction_angle", "28 m"}}); }, "is a length");
   check([&] { db.set("sand", {{"bekker.n", "3.5"}}); }, "bekker.n: must be in (0, 3), got 3.5");

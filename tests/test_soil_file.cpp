@@ -107,7 +107,11 @@ TEST_CASE("bad soil files name the file, line and key") {
   }
   SECTION("a friction angle of 90 deg") {
     const auto e = error_of(replace(kValid, "28 deg", "90 deg"));
-    CHECK_THAT(e, Contains("shear.friction_angle: must be in [0, 90) deg, got 90 deg"));
+    CHECK_THAT(e, Contains("shear.friction_angle: must be in [0, 50] deg, got 90 deg"));
+  }
+  SECTION("a friction angle of 89.99 deg, where bulldozing would be 9e81 N (issue 11)") {
+    const auto e = error_of(replace(kValid, "28 deg", "89.99 deg"));
+    CHECK_THAT(e, Contains("shear.friction_angle: must be in [0, 50] deg, got 89.99 deg"));
   }
   SECTION("a non-finite value") {
     const auto e = error_of(replace(kValid, "1.04 kPa", ".nan kPa"));

@@ -108,6 +108,7 @@ TEST_CASE("a study that only its bounds stop is reported unbounded") {
   const auto file = dir.write("loose.yaml", R"(id: loose
 vehicle: apollo-lrv
 soils: [lunar-regolith]
+model: bekker
 variables:
   wheels.diameter: {min: 0.6 m, max: 1.2 m}
   wheels.width: {min: 0.2 m, max: 0.5 m}
@@ -164,8 +165,8 @@ TEST_CASE("the design file gives the same figures through the report") {
   REQUIRE(synth.status == 0);
   const auto j = test_support::parse_json(synth.out);
   const auto report = test_support::run(
-      cli, {"report", design.string(), "--soil", "lunar-regolith", "--slope", "10", "--format",
-            "json", "--soil-dir", (kSource / "soils").string()});
+      cli, {"report", design.string(), "--soil", "lunar-regolith", "--slope", "10", "--model",
+            "bekker", "--format", "json", "--soil-dir", (kSource / "soils").string()});
   REQUIRE(report.status == 0);
   const auto rj = test_support::parse_json(report.out);
   for (const auto& c : j["constraints"].arr()) {
@@ -187,6 +188,7 @@ TEST_CASE("an infeasible study says which requirement cannot be met") {
   const auto file = dir.write("hard.yaml", R"(id: hard
 vehicle: apollo-lrv
 soils: [lunar-regolith]
+model: bekker
 slopes: [0 deg, 25 deg]
 variables:
   wheels.diameter: {min: 0.3 m, max: 1.2 m}
@@ -352,6 +354,7 @@ legs:
   const auto file = dir.write("feet.yaml", R"(id: feet
 vehicle: walker.yaml
 soils: [dry-sand-lll]
+model: bekker
 variables:
   legs.foot.diameter: {min: 3 cm, max: 30 cm}
 constraints:

@@ -38,6 +38,13 @@ Vehicle akin_lrv() {
   return v;
 }
 
+// The closed-form model, which most checks here are about (the default is Wong-Reece).
+PerformanceOptions bekker_options() {
+  PerformanceOptions o;
+  o.model = WheelModel::bekker;
+  return o;
+}
+
 }  // namespace
 
 TEST_CASE("the Apollo LRV's resistances agree with Akin's mobility analysis") {
@@ -47,8 +54,10 @@ TEST_CASE("the Apollo LRV's resistances agree with Akin's mobility analysis") {
   // of 0.0181 m where the closed form gives 0.0173 m (see test_bulldozing, which reproduces its
   // 95 N per wheel from its own sinkage within 2 %); from the closed-form sinkage the bulldozing
   // is 5 % lower, hence the 6 % tolerance on that figure.
-  PerformanceOptions o;
+  // Akin applies Bekker's bulldozing at every sinkage, as BulldozingOnset::full does.
+  PerformanceOptions o = bekker_options();
   o.multipass = false;
+  o.bulldozing = BulldozingOnset::full;
   const auto p = evaluate_vehicle(akin_lrv(), make_soil_model(lunar_soil(), gravity::moon), o);
   CHECK(p.totals.compaction_resistance == Approx(113.0).margin(0.5));
   CHECK(p.totals.bulldozing_resistance == Approx(190.0).epsilon(0.06));
@@ -61,7 +70,7 @@ TEST_CASE("the Apollo LRV's resistances agree with Akin's mobility analysis") {
 TEST_CASE("totals are the sums over the elements") {
   const auto soil = make_soil_model(dry_sand(), gravity::mars);
   for (const double slope : {0.0, 10 * kDeg, 25 * kDeg}) {
-    PerformanceOptions o;
+    PerformanceOptions o = bekker_options();
     o.slope = slope;
     o.other_resistance_coefficient = 0.02;
     const auto p = evaluate_vehicle(rover(), soil, o);
@@ -89,7 +98,7 @@ TEST_CASE("drawbar pull falls as the slope rises") {
   double previous = 1e300;
   double previous_max = 1e300;
   for (double deg = 0; deg <= 40; deg += 2) {
-    PerformanceOptions o;
+    PerformanceOptions o = bekker_options();
     o.slope = deg * kDeg;
     o.slip = 0.3;
     const auto p = evaluate_vehicle(rover(), soil, o);
@@ -113,7 +122,7 @@ TEST_CASE("the operating-point slip reproduces the required thrust") {
        {Case{Equilibrium::local, akin_lrv(), 0.0}, Case{Equilibrium::common, akin_lrv(), 5.0},
         Case{Equilibrium::common, rover(6, 3), 3.0}}) {
     INFO("slope " << slope_deg << " deg, " << v.wheels->count << " wheels");
-    PerformanceOptions o;
+    PerformanceOptions o = bekker_options();
     o.slope = slope_deg * kDeg;
     o.equilibrium = eq;
     const auto p = evaluate_vehicle(v, soil, o);
@@ -145,7 +154,7 @@ TEST_CASE("the operating-point slip reproduces the required thrust") {
 
 TEST_CASE("the maximum slope is where the drawbar pull at the slip limit crosses zero") {
   const auto soil = make_soil_model(dry_sand(), gravity::mars);
-  PerformanceOptions o;
+  PerformanceOptions o = bekker_options();
   const auto m = max_climbable_slope(rover(), soil, o);
   REQUIRE(m.level_ok);
   REQUIRE(m.bounded);
@@ -160,34 +169,37 @@ TEST_CASE("the maximum slope is where the drawbar pull at the slip limit crosses
   CHECK(dp(m.slope - 0.5 * kDeg) > 0.0);
   CHECK(dp(m.slope + 0.5 * kDeg) < 0.0);
   // The report's max drawbar pull at that slope is the same zero.
-  PerformanceOptions at;
+  PerformanceOptions at = bekker_options();
   at.slope = m.slope;
   CHECK(std::abs(evaluate_vehicle(rover(), soil, at).totals.max_drawbar_pull) < 1e-9 * w);
 }
 
 TEST_CASE("a vehicle that cannot climb gets cannot climb and its shortfall, not numbers") {
   const auto soil = make_soil_model(dry_sand(), gravity::mars);
-  PerformanceOptions o;
+  PerformanceOptions o = bekker_options();
   o.slope = 45 * kDeg;
   o.equilibrium = Equilibrium::local;
   const auto p = evaluate_vehicle(rover(), soil, o);
   CHECK_FALSE(p.operating_point.feasible);
   CHECK(p.operating_point.reason.find("cannot climb") == 0);
+  // The shortfall is the pull missing at the slip limit, the same limit that decides
+  // feasibility and the maximum slope.
   double shortfall = 0;
   for (const auto& e : p.elements) {
-    const double at_one = e.max_soil_thrust * janosi_hanamoto_factor(1.0, e.thrust_length, 0.01);
-    shortfall += std::max(0.0, e.required_thrust - at_one);
+    const double at_limit =
+        e.max_soil_thrust * janosi_hanamoto_factor(o.slip_limit, e.thrust_length, 0.01);
+    shortfall += std::max(0.0, e.required_thrust - at_limit);
   }
   CHECK(p.operating_point.shortfall == Approx(shortfall).epsilon(1e-12));
   CHECK(p.operating_point.shortfall > 0.0);
   CHECK(p.operating_point.mechanical_power == 0.0);
-  // With a common slip the shortfall is the total resistance less the thrust at full slip.
+  // With a common slip the shortfall is the total resistance less the thrust at the limit.
   o.equilibrium = Equilibrium::common;
   const auto c = evaluate_vehicle(rover(), soil, o);
   CHECK_FALSE(c.operating_point.feasible);
   double capacity = 0;
   for (const auto& e : c.elements) {
-    capacity += e.max_soil_thrust * janosi_hanamoto_factor(1.0, e.thrust_length, 0.01);
+    capacity += e.max_soil_thrust * janosi_hanamoto_factor(o.slip_limit, e.thrust_length, 0.01);
   }
   const double resistance = c.totals.compaction_resistance + c.totals.bulldozing_resistance +
                             c.totals.gravitational_resistance;
@@ -199,7 +211,7 @@ TEST_CASE("a vehicle whose wheels sink to their radius is immobilised") {
   v.wheels->diameter = 0.08;
   v.wheels->width = 0.02;
   v.mass = 5000;
-  const auto p = evaluate_vehicle(v, make_soil_model(dry_sand(), gravity::mars), {});
+  const auto p = evaluate_vehicle(v, make_soil_model(dry_sand(), gravity::mars), bekker_options());
   CHECK(p.immobilised);
   CHECK_FALSE(p.valid);
   CHECK_FALSE(p.operating_point.feasible);
@@ -208,8 +220,10 @@ TEST_CASE("a vehicle whose wheels sink to their radius is immobilised") {
 
 TEST_CASE("following wheels only deepen the rut, and can be switched off") {
   const auto soil = make_soil_model(dry_sand(), gravity::mars);
-  const auto with = evaluate_vehicle(rover(), soil, {});
-  PerformanceOptions off;
+  PerformanceOptions on = bekker_options();
+  on.bulldozing = BulldozingOnset::full;  // so that the leading wheels' bulldozing shows
+  const auto with = evaluate_vehicle(rover(), soil, on);
+  PerformanceOptions off = on;
   off.multipass = false;
   const auto without = evaluate_vehicle(rover(), soil, off);
   // Equal loads: the wheels behind the leading one add no compaction (Bekker's rut model).
@@ -231,7 +245,7 @@ TEST_CASE("with wheelbase and CG height the axle loads follow the moment balance
   Vehicle v = rover(4, 2);
   v.geometry.wheelbase = 2.0;
   v.geometry.cg_height = 0.8;
-  PerformanceOptions o;
+  PerformanceOptions o = bekker_options();
   o.slope = 20 * kDeg;
   const auto p = evaluate_vehicle(v, make_soil_model(dry_sand(), gravity::mars), o);
   const double w = p.weight;
@@ -264,11 +278,11 @@ TEST_CASE("tracked and legged vehicles are evaluated") {
 }
 
 TEST_CASE("options out of range are errors naming the field") {
-  PerformanceOptions o;
+  PerformanceOptions o = bekker_options();
   o.efficiency = 1.5;
   CHECK_THROWS_WITH(evaluate_vehicle(rover(), dry_sand(), o),
-                    Catch::Matchers::Contains("efficiency must be in (0, 1], got 1.5"));
-  o = {};
+                    Catch::Matchers::Contains("efficiency must be in [0.001, 1], got 1.5"));
+  o = bekker_options();
   o.slip_limit = 1.0;
   CHECK_THROWS_WITH(evaluate_vehicle(rover(), dry_sand(), o),
                     Catch::Matchers::Contains("slip_limit must be in (0, 1)"));
@@ -278,7 +292,7 @@ TEST_CASE("with Wong-Reece wheels the operating point balances the stress-integr
   Vehicle v = rover();
   v.wheels->driven = 4;  // the front axle is towed
   const auto soil = make_soil_model(lunar_soil(), gravity::mars);
-  PerformanceOptions o;
+  PerformanceOptions o = bekker_options();
   o.model = WheelModel::wong_reece;
   o.slope = 2 * kDeg;
   const auto p = evaluate_vehicle(v, soil, o);
@@ -300,16 +314,24 @@ TEST_CASE("with Wong-Reece wheels the operating point balances the stress-integr
   // Equilibrium: the wheels' drawbar pulls carry the slope.
   CHECK(dp == Approx(p.totals.gravitational_resistance).epsilon(1e-8));
   CHECK(p.totals.drawbar_pull == Approx(0.0).margin(1e-8 * p.weight));
-  // Steeper is harder, and the maximum slope is where the pull at the slip limit vanishes.
+  // The maximum slope is where the best pull at or below the slip limit vanishes: no slip up to
+  // the limit gives a positive pull there.
   const auto m = max_climbable_slope(v, soil, o);
   REQUIRE(m.level_ok);
   PerformanceOptions at = o;
   at.slope = m.slope;
-  CHECK(std::abs(drawbar_pull_at_slip(v, soil, at, o.slip_limit)) < 1e-6 * p.weight);
-  // Not a wheel model for tracks.
+  CHECK(std::abs(operating_margin(v, soil, at)) < 1e-6 * p.weight);
+  for (double i = 0.0; i <= o.slip_limit; i += 0.05) {
+    CHECK(drawbar_pull_at_slip(v, soil, at, i) < 1e-6 * p.weight);
+  }
+  // A wheel model: tracks keep their Bekker model under it.
   Vehicle t;
   t.locomotion = Locomotion::tracked;
   t.mass = 1000;
   t.tracks = TrackSet{2, 2.0, 0.3, {}};
-  CHECK_THROWS_WITH(evaluate_vehicle(t, soil, o), Catch::Matchers::Contains("is not wheeled"));
+  PerformanceOptions closed = o;
+  closed.model = WheelModel::bekker;
+  CHECK(evaluate_vehicle(t, soil, o).totals.drawbar_pull ==
+        evaluate_vehicle(t, soil, closed).totals.drawbar_pull);
+  CHECK(effective_model(t, o) == WheelModel::bekker);
 }

@@ -23,7 +23,7 @@ Soil compact_sand() {
   // k2 = 2.5 lbf/in^3, n = 0.47, K = 1.5 in, c1 = 0.43, c2 = 0.32.
   Soil s;
   s.density = 1700;
-  s.bekker = {0.47, 1.0, 1.0};
+  s.bekker = {0.47, 1.0, 1.0, {}};
   s.shear = {0.1 * kPsi, 33.3 * kDeg, 1.5 * 0.0254};
   ReeceModuli r;
   r.n = 0.47;
@@ -48,7 +48,7 @@ Soil clay() {
   // Wong Table 2.3, heavy clay (WES, 40 %): n = 0.11, small exponent.
   Soil s;
   s.density = 1700;
-  s.bekker = {0.11, 1840.0, 103270.0};
+  s.bekker = {0.11, 1840.0, 103270.0, {}};
   s.shear = {20690.0, 6 * kDeg, 0.025};
   s.wong_reece = WongReeceCoefficients{0.4, 0.15, 0.1};
   return s;

@@ -3,6 +3,9 @@ id: mars-two-soils
 vehicle: curiosity
 soils: [marssim-sand, dry-sand-lll]
 slopes: [0 deg, 10 deg]
+# The closed form: this example is also the forward-sweep benchmark, whose millions of
+# designs need it (the default wheel model is Wong-Reece; docs/models.md compares them).
+model: bekker
 variables:
   wheels.diameter: {min: 0.3 m, max: 1.0 m}
   wheels.width: {min: 0.15 m, max: 0.6 m}

@@ -1,36 +1,116 @@
 #pragma once
-// The figures of a feasible operating point, from the elements once their slips are known.
-// Internal; shared by the closed-form and Wong-Reece vehicle evaluations.
+// The figures and warnings of an operating point, from the elements once their slips are known.
+// Internal; shared by the closed-form and Wong-Reece vehicle evaluations, so that both say the
+// same thing about the same numbers.
 
 #include <algorithm>
 #include <optional>
+#include <string>
 
 #include "terramech/io/format.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 
 namespace terramech::detail {
 
+/// An element that sinks to the vehicle's ground clearance puts the belly on the soil: it is
+/// immobilised (and outside validity) whatever its model says.
+inline void apply_clearance(const Vehicle& v, ElementResult& e) {
+  if (v.geometry.ground_clearance && e.on_ground && e.sinkage >= *v.geometry.ground_clearance) {
+    e.immobilised = true;
+    e.large_sinkage = true;
+  }
+}
+
 /// Sets slip (the largest over the driven elements), mechanical power (sum of their `power`),
-/// electrical power, energy per metre and torque per driven wheel; warns above the slip limit.
-/// An infeasible operating point only gets slip 1.
+/// electrical power, energy per metre and torque per driven wheel. A result that is neither
+/// feasible nor at a forced slip only gets slip 1; a driven wheel at slip 1 makes power and
+/// energy unbounded.
 inline void finish_operating_point(VehiclePerformance& p, const PerformanceOptions& o,
                                    std::optional<double> torque_per_driven_wheel) {
   OperatingPoint& op = p.operating_point;
-  if (!op.feasible) {
+  if (!op.feasible && !op.forced) {
     op.slip = 1.0;
     return;
   }
   for (const auto& e : p.elements) {
-    if (!e.driven) continue;
+    if (!e.driven || !e.on_ground) continue;
     op.slip = std::max(op.slip, e.slip);
     op.mechanical_power += e.power;
+    op.power_unbounded = op.power_unbounded || e.power_unbounded;
   }
   op.torque_per_driven_wheel = torque_per_driven_wheel;
   op.electrical_power = std::max(0.0, op.mechanical_power) / o.efficiency;
   op.energy_per_metre = op.electrical_power / o.speed;
-  if (op.slip > o.slip_limit) {
-    p.warnings.push_back("operating slip " + format_number(op.slip, 3) +
-                         " exceeds the slip limit " + format_number(o.slip_limit, 3));
+  if (op.power_unbounded) {
+    op.mechanical_power = 0.0;
+    op.electrical_power = 0.0;
+    op.energy_per_metre = 0.0;
+  }
+}
+
+/// The warnings both wheel models give, each once: tip-over, the load split, cannot climb with
+/// its shortfall, and a forced slip that does not balance.
+inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool transferred,
+                                const PerformanceOptions& o) {
+  const OperatingPoint& op = p.operating_point;
+  if (p.tipped) {
+    p.warnings.push_back(
+        "tips over backwards on this slope: the rear axle alone cannot carry the "
+        "moment of the weight (tan(slope) > (wheelbase/2)/cg_height)");
+  }
+  if (p.immobilised) {
+    for (const auto& e : p.elements) {
+      if (!e.immobilised) continue;
+      const bool belly = v.geometry.ground_clearance && e.sinkage >= *v.geometry.ground_clearance;
+      std::string what = e.kind == ElementKind::wheel   ? "a wheel on axle " +
+                                                            std::to_string(e.axle + 1)
+                         : e.kind == ElementKind::track ? std::string("a track")
+                                                        : std::string("a foot");
+      p.warnings.push_back(
+          "immobilised: " + what +
+          (belly ? " sinks " + format_number(e.sinkage, 3) + " m, to the ground clearance " +
+                       format_number(*v.geometry.ground_clearance, 3) + " m (belly on the soil)"
+                 : " sinks to its radius"));
+      break;
+    }
+  }
+  if (v.locomotion == Locomotion::wheeled && v.wheels->per_rut > 1 && !transferred) {
+    const bool no_base = !v.geometry.wheelbase;
+    const bool no_cg = !v.geometry.cg_height;
+    p.warnings.push_back(std::string("loads split equally between axles (the vehicle file gives "
+                                     "no ") +
+                         (no_base && no_cg ? "wheelbase and no cg_height"
+                          : no_base        ? "wheelbase"
+                                           : "cg_height") +
+                         " for load transfer)");
+  }
+  if (op.forced) {
+    p.warnings.push_back(
+        "forced slip " + format_number(*o.slip, 3) + ": not an operating point; the net force " +
+        format_number(op.net_force, 3) + " N " +
+        (op.net_force > 0.0 ? "would accelerate the vehicle" : "would decelerate the vehicle"));
+    if (op.power_unbounded) {
+      p.warnings.push_back("slip 1: the driven wheels spin in place, power and energy per metre "
+                           "are unbounded");
+    }
+    return;
+  }
+  if (!op.feasible && !p.immobilised && !p.tipped &&
+      std::any_of(p.elements.begin(), p.elements.end(),
+                  [](const ElementResult& e) { return e.driven && e.on_ground; })) {
+    std::string text = "cannot climb: " + format_number(op.shortfall, 3) +
+                       " N of drawbar pull missing at the slip limit " +
+                       format_number(o.slip_limit, 3);
+    text += op.slip_needed ? " (a balance needs slip " + format_number(*op.slip_needed, 3) + ")"
+                           : " (no balance below slip 1)";
+    p.warnings.push_back(text);
+    if (o.equilibrium == Equilibrium::local && op.common_slip_feasible) {
+      p.warnings.push_back(
+          "some driven elements cannot balance the resistance acting on them, "
+          "but with every driven element at a common slip of " +
+          format_number(op.common_slip, 3) +
+          " the vehicle as a whole balances (the default, common equilibrium)");
+    }
   }
 }
 

@@ -13,12 +13,23 @@ Report build_report(const ReportRequest& request) {
   Report report;
   report.vehicle = request.vehicle;
   report.options = request.options;
-  report.rocks = request.rocks;
   report.mfp_mode = request.mfp_mode;
+  const bool on_mars = request.vehicle.body == "mars";
+  if (request.rocks) {
+    report.rocks = *request.rocks;
+  } else if (on_mars) {
+    report.rocks = parse_rock_site("vl2");
+  }
   try {
-    report.mean_free_path =
-        vehicle_mean_free_path(request.vehicle, request.rocks, request.mfp_mode);
-    if (!report.mean_free_path) {
+    if (!request.rocks && !on_mars) {
+      report.mean_free_path_note = "no rock law is given for a vehicle on " +
+                                   request.vehicle.body +
+                                   " (the default Viking Lander 2 law is of Mars; give --rocks)";
+    } else {
+      report.mean_free_path =
+          vehicle_mean_free_path(request.vehicle, report.rocks, request.mfp_mode);
+    }
+    if (!report.mean_free_path && report.mean_free_path_note.empty()) {
       report.mean_free_path_note =
           "the vehicle file gives no geometry.length and "
           "geometry.width (or no negotiable rock height)";

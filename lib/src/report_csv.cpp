@@ -2,6 +2,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "terramech/performance/verdict.hpp"
 #include "terramech/report/report.hpp"
 
 namespace terramech {
@@ -23,28 +24,27 @@ std::string report_csv(const Report& r) {
        "gravitational_resistance_N,other_resistance_N,soil_thrust_N,drawbar_pull_N,"
        "drawbar_pull_to_weight,max_drawbar_pull_to_weight,feasible,slip,"
        "torque_per_driven_wheel_Nm,mechanical_power_W,electrical_power_W,energy_per_metre_J_m,"
-       "shortfall_N,max_slope_deg\n";
+       "shortfall_N,max_slope_deg,valid\n";
   for (const auto& c : r.cases) {
     const auto& p = c.performance;
     const auto& t = p.totals;
     const auto& op = p.operating_point;
     const bool ok = !p.immobilised;
-    const bool f = op.feasible;
-    const std::string status = p.immobilised ? "immobilised"
-                               : !f          ? "cannot_climb"
-                               : p.valid     ? "ok"
-                                             : "outside_validity";
+    const bool f = (op.feasible || op.forced) && !p.immobilised;
+    const bool power = f && !op.power_unbounded;
+    const std::string status(status_name(terramech::status(p)));
     o << r.vehicle.id << ',' << r.soils[c.soil].soil.id << ',' << cell(c.slope / kDeg) << ','
       << cell(p.weight) << ',' << status << ',' << cell(t.compaction_resistance, ok) << ','
       << cell(t.bulldozing_resistance, ok) << ',' << cell(t.gravitational_resistance) << ','
       << cell(t.other_resistance) << ',' << cell(t.soil_thrust, ok) << ','
       << cell(t.drawbar_pull, ok) << ',' << cell(t.drawbar_pull_to_weight, ok) << ','
-      << cell(t.max_drawbar_pull_to_weight, ok) << ',' << (f ? "true" : "false") << ','
-      << cell(op.slip, f) << ','
+      << cell(t.max_drawbar_pull_to_weight, ok) << ',' << (op.feasible ? "true" : "false")
+      << ',' << cell(op.slip, f) << ','
       << cell(op.torque_per_driven_wheel.value_or(0), f && op.torque_per_driven_wheel) << ','
-      << cell(op.mechanical_power, f) << ',' << cell(op.electrical_power, f) << ','
-      << cell(op.energy_per_metre, f) << ',' << cell(op.shortfall, ok) << ','
-      << cell(r.soils[c.soil].max_slope.slope / kDeg) << '\n';
+      << cell(op.mechanical_power, power) << ',' << cell(op.electrical_power, power) << ','
+      << cell(op.energy_per_metre, power) << ',' << cell(op.shortfall, ok && !op.forced) << ','
+      << cell(r.soils[c.soil].max_slope.slope / kDeg) << ',' << (p.valid ? "true" : "false")
+      << '\n';
   }
   return o.str();
 }

@@ -1,6 +1,7 @@
 #include "report_document.hpp"
 
 #include "terramech/io/format.hpp"
+#include "terramech/performance/verdict.hpp"
 
 #include <algorithm>
 #include <cstdio>
@@ -46,7 +47,7 @@ std::string options_line(const Report& r) {
                                    "element balances the resistance on it, as in RPAT)"
                                  : "at the operating point (every driven element at one slip, "
                                    "together balancing every resistance)"))
-    << "; multi-pass " << (o.multipass && o.model == WheelModel::bekker ? "on" : "off")
+    << "; multi-pass " << (o.multipass && effective_model(r.vehicle, o) == WheelModel::bekker ? "on" : "off")
     << "; slip limit " << sig4(o.slip_limit) << "; speed " << sig4(o.speed)
     << " m/s; drive efficiency " << sig4(o.efficiency);
   if (o.other_resistance_coefficient > 0) {
@@ -66,15 +67,18 @@ std::string soil_line(const Soil& soil) {
 
 std::string max_slope_line(const SoilSummary& s, const PerformanceOptions& o) {
   if (!s.max_slope.level_ok) {
-    return "Maximum climbable slope: none; no positive drawbar pull on level ground at the slip "
-           "limit " +
+    return "Maximum climbable slope: none; no operating point on level ground at or below the "
+           "slip limit " +
            sig4(o.slip_limit) + ".";
   }
   if (!s.max_slope.bounded) {
     return "Maximum climbable slope: above 80 deg (drawbar pull stays positive).";
   }
-  return "Maximum climbable slope: " + sig4(s.max_slope.slope / kDeg) +
-         " deg (drawbar pull zero at the slip limit " + sig4(o.slip_limit) + ").";
+  return "Maximum climbable slope: " + sig4(s.max_slope.slope / kDeg) + " deg (" +
+         (o.equilibrium == Equilibrium::local
+              ? "the first driven element to need more than the slip limit "
+              : "the best drawbar pull at or below the slip limit ") +
+         sig4(o.slip_limit) + " falls to zero there).";
 }
 
 // Skid steering on one soil, or nothing for a vehicle that does not skid-steer.
@@ -95,12 +99,46 @@ std::string skid_line(const Vehicle& v, const SoilSummary& s) {
   return text;
 }
 
+// Every status of the one verdict (verdict.hpp), worst first, as the text outputs print it.
 std::string status_text(const VehiclePerformance& p) {
-  if (p.immobilised) return "IMMOBILISED";
-  if (!p.operating_point.feasible) {
-    return "CANNOT CLIMB (" + sig4(p.operating_point.shortfall) + " N short)";
+  const auto& op = p.operating_point;
+  std::string out;
+  for (const Status s : statuses(p)) {
+    if (!out.empty()) out += "; ";
+    switch (s) {
+      case Status::immobilised:
+        out += "IMMOBILISED";
+        break;
+      case Status::tips_over:
+        out += "TIPS OVER";
+        break;
+      case Status::forced_slip:
+        out += "forced slip, net force " + sig4(op.net_force) + " N";
+        break;
+      case Status::cannot_climb:
+        out += "CANNOT CLIMB (" + sig4(op.shortfall) + " N short" +
+               (op.slip_needed ? ", needs slip " + sig4(*op.slip_needed) : std::string()) + ")";
+        break;
+      case Status::outside_validity:
+        out += "outside validity";
+        break;
+      case Status::ok:
+        out += "ok";
+        break;
+    }
   }
-  return p.valid ? "ok" : "outside validity";
+  return out;
+}
+
+// Operating figures are shown for a feasible operating point and for a forced slip.
+bool has_figures(const VehiclePerformance& p) {
+  return (p.operating_point.feasible || p.operating_point.forced) && !p.immobilised;
+}
+
+// Power and energy: a number, "unbounded" at slip 1, or a dash.
+std::string power_cell(double v, const VehiclePerformance& p) {
+  if (!has_figures(p)) return "-";
+  return p.operating_point.power_unbounded ? "unbounded" : sig4(v);
 }
 
 Table totals_table(const VehiclePerformance& p) {
@@ -118,7 +156,7 @@ Table totals_table(const VehiclePerformance& p) {
       {"soil thrust", or_dash(t.soil_thrust, ok), "N"},
       {"drawbar pull", or_dash(t.drawbar_pull, ok), "N"},
       {"drawbar pull / weight", or_dash(t.drawbar_pull_to_weight, ok), "-"},
-      {"drawbar pull at the slip limit", or_dash(t.max_drawbar_pull, ok), "N"},
+      {"best drawbar pull at or below the slip limit", or_dash(t.max_drawbar_pull, ok), "N"},
       {"  / weight", or_dash(t.max_drawbar_pull_to_weight, ok), "-"},
   };
   return tab;
@@ -126,9 +164,9 @@ Table totals_table(const VehiclePerformance& p) {
 
 Table operating_table(const VehiclePerformance& p) {
   const auto& op = p.operating_point;
-  const bool ok = op.feasible;
+  const bool ok = has_figures(p);
   Table tab;
-  tab.caption = "Operating point";
+  tab.caption = op.forced ? "At the forced slip (not an operating point)" : "Operating point";
   tab.header = {"figure", "value", "unit"};
   tab.numeric = {false, true, false};
   tab.rows = {
@@ -136,11 +174,16 @@ Table operating_table(const VehiclePerformance& p) {
       {"slip (largest)", or_dash(op.slip, ok), "-"},
       {"torque per driven wheel (largest)",
        or_dash(op.torque_per_driven_wheel.value_or(0.0), ok && op.torque_per_driven_wheel), "N m"},
-      {"mechanical power", or_dash(op.mechanical_power, ok), "W"},
-      {"electrical power", or_dash(op.electrical_power, ok), "W"},
-      {"energy per metre", or_dash(op.energy_per_metre, ok), "J/m"},
-      {"shortfall", or_dash(op.shortfall, !p.immobilised), "N"},
+      {"mechanical power", power_cell(op.mechanical_power, p), "W"},
+      {"electrical power", power_cell(op.electrical_power, p), "W"},
+      {"energy per metre", power_cell(op.energy_per_metre, p), "J/m"},
   };
+  if (op.forced) {
+    tab.rows.push_back({"net force (zero at an operating point)", sig4(op.net_force), "N"});
+  } else {
+    tab.rows.push_back({"shortfall at the slip limit",
+                        or_dash(op.shortfall, !p.immobilised && !p.tipped), "N"});
+  }
   return tab;
 }
 
@@ -175,19 +218,19 @@ Table elements_table(const VehiclePerformance& p) {
 Table slope_table(const Report& r, std::size_t soil) {
   Table tab;
   tab.caption = "By slope";
-  tab.header = {"slope [deg]", "DP/W at slip limit [-]", "slip [-]", "torque [N m]",
+  tab.header = {"slope [deg]", "best DP/W [-]", "slip [-]", "torque [N m]",
                 "power [W]",   "energy [J/m]",           "status"};
   tab.numeric = {true, true, true, true, true, true, false};
   for (const auto& c : r.cases) {
     if (c.soil != soil) continue;
     const auto& p = c.performance;
     const auto& op = p.operating_point;
-    const bool ok = op.feasible;
+    const bool ok = has_figures(p);
     tab.rows.push_back(
         {sig4(c.slope / kDeg), or_dash(p.totals.max_drawbar_pull_to_weight, !p.immobilised),
          or_dash(op.slip, ok),
          or_dash(op.torque_per_driven_wheel.value_or(0), ok && op.torque_per_driven_wheel),
-         or_dash(op.electrical_power, ok), or_dash(op.energy_per_metre, ok), status_text(p)});
+         power_cell(op.electrical_power, p), power_cell(op.energy_per_metre, p), status_text(p)});
   }
   return tab;
 }
@@ -204,7 +247,7 @@ Table comparison_table(const Report& r) {
   const char* names[] = {"compaction resistance [N]",
                          "bulldozing resistance [N]",
                          "gravitational resistance [N]",
-                         "DP/W at the slip limit [-]",
+                         "best DP/W at or below the slip limit [-]",
                          "operating slip [-]",
                          "torque per driven wheel [N m]",
                          "electrical power [W]",
@@ -217,7 +260,7 @@ Table comparison_table(const Report& r) {
       const auto& p = c.performance;
       const auto& op = p.operating_point;
       const bool ok = !p.immobilised;
-      const bool feasible = op.feasible;
+      const bool feasible = has_figures(p);
       switch (row) {
         case 0:
           cells.push_back(or_dash(p.totals.compaction_resistance, ok));
@@ -239,10 +282,10 @@ Table comparison_table(const Report& r) {
                                   feasible && op.torque_per_driven_wheel));
           break;
         case 6:
-          cells.push_back(or_dash(op.electrical_power, feasible));
+          cells.push_back(power_cell(op.electrical_power, p));
           break;
         case 7:
-          cells.push_back(or_dash(op.energy_per_metre, feasible));
+          cells.push_back(power_cell(op.energy_per_metre, p));
           break;
         case 8:
           cells.push_back(sig4(r.soils[c.soil].max_slope.slope / kDeg));
@@ -302,7 +345,7 @@ Document report_document(const Report& r, bool with_plots) {
   d.push_back(heading(1, "terramech report: " + r.vehicle.name));
   d.push_back(paragraph("Vehicle " + r.vehicle.id + ": " + vehicle_line(r.vehicle) + "."));
   d.push_back(paragraph("Evaluated " + options_line(r) + ". " +
-                        (r.options.model == WheelModel::wong_reece
+                        (effective_model(r.vehicle, r.options) == WheelModel::wong_reece
                              ? "Wong-Reece stress-integral wheels, each on virgin soil"
                              : "Closed-form Bekker model") +
                         "; see docs/models.md."));

@@ -1,5 +1,6 @@
 #include <ostream>
 
+#include "terramech/performance/verdict.hpp"
 #include "terramech/report/report.hpp"
 
 namespace terramech {
@@ -51,9 +52,14 @@ json::Value element_json(const ElementResult& e, bool immobilised) {
 }
 
 std::string status_of(const VehiclePerformance& p) {
-  if (p.immobilised) return "immobilised";
-  if (!p.operating_point.feasible) return "cannot_climb";
-  return p.valid ? "ok" : "outside_validity";
+  return std::string(status_name(status(p)));
+}
+
+json::Value statuses_of(const VehiclePerformance& p) {
+  json::Array out;
+  for (const Status s : statuses(p))
+    out.emplace_back(std::string(status_name(s)));
+  return json::Value(std::move(out));
 }
 
 // The vehicle's steering figures (level ground, per soil for skid steering), or null.
@@ -89,7 +95,7 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   o.reserve(16);
   o.emplace_back("vehicle", r.vehicle.id);
   o.emplace_back("soil", s.soil.id);
-  o.emplace_back("model", r.options.model == WheelModel::wong_reece ? "wong-reece" : "bekker");
+  o.emplace_back("model", effective_model(r.vehicle, r.options) == WheelModel::wong_reece ? "wong-reece" : "bekker");
   o.emplace_back("slope", c.slope);
   o.emplace_back("weight", p.weight);
   o.emplace_back("gravity", r.vehicle.gravity);
@@ -120,17 +126,24 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   totals.emplace_back("max_drawbar_pull_to_weight", figure(t.max_drawbar_pull_to_weight, imm));
   o.emplace_back("totals", std::move(totals));
   const OperatingPoint& op = p.operating_point;
-  const bool no_op = !op.feasible;
+  // Figures exist for a feasible operating point and at a forced slip; power is unbounded (null)
+  // with a driven wheel at slip 1.
+  const bool no_op = !(op.feasible || op.forced) || imm;
+  const bool no_power = no_op || op.power_unbounded;
   json::Value torque = nullptr;
-  if (op.feasible && op.torque_per_driven_wheel) torque = *op.torque_per_driven_wheel;
+  if (!no_op && op.torque_per_driven_wheel) torque = *op.torque_per_driven_wheel;
   json::Object point;
   point.emplace_back("feasible", op.feasible);
+  point.emplace_back("forced", op.forced);
   point.emplace_back("slip", figure(op.slip, no_op));
   point.emplace_back("torque_per_driven_wheel", std::move(torque));
-  point.emplace_back("mechanical_power", figure(op.mechanical_power, no_op));
-  point.emplace_back("electrical_power", figure(op.electrical_power, no_op));
-  point.emplace_back("energy_per_metre", figure(op.energy_per_metre, no_op));
-  point.emplace_back("shortfall", figure(op.shortfall, imm));
+  point.emplace_back("mechanical_power", figure(op.mechanical_power, no_power));
+  point.emplace_back("electrical_power", figure(op.electrical_power, no_power));
+  point.emplace_back("energy_per_metre", figure(op.energy_per_metre, no_power));
+  point.emplace_back("power_unbounded", op.power_unbounded);
+  point.emplace_back("net_force", figure(op.net_force, !op.forced || imm));
+  point.emplace_back("shortfall", figure(op.shortfall, imm || op.forced));
+  point.emplace_back("slip_needed", op.slip_needed ? json::Value(*op.slip_needed) : nullptr);
   point.emplace_back("reason", op.reason);
   point.emplace_back("common_slip", figure(op.common_slip, !op.common_slip_feasible));
   o.emplace_back("operating_point", std::move(point));
@@ -152,12 +165,13 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   }
   o.emplace_back("valid", p.valid && !imm);
   o.emplace_back("status", status_of(p));
+  o.emplace_back("statuses", statuses_of(p));
   json::Array warnings;
   for (const auto& w : p.warnings)
     warnings.emplace_back(w);
   if (!s.max_slope.level_ok) {
     warnings.emplace_back(
-        "no positive drawbar pull on level ground at the slip limit: "
+        "no operating point on level ground at or below the slip limit: "
         "max_slope is 0");
   } else if (!s.max_slope.bounded) {
     warnings.emplace_back("drawbar pull stays positive up to 80 deg: max_slope is a lower bound");

@@ -44,6 +44,10 @@ BekkerModuli read_bekker(Fields f) {
   b.k_c = non_negative(f, "k_c", QuantityKind::cohesive_modulus, b.n);
   b.k_phi = non_negative(f, "k_phi", QuantityKind::frictional_modulus, b.n);
   f.require(b.k_c > 0.0 || b.k_phi > 0.0, "k_phi", "positive when k_c is zero", "0");
+  if (const auto w = f.optional_quantity("width", QuantityKind::length)) {
+    f.require(*w > 0.0 && *w <= 100.0, "width", "in (0, 100] m", format_number(*w) + " m");
+    b.width = *w;
+  }
   f.finish();
   return b;
 }
@@ -52,8 +56,10 @@ ShearStrength read_shear(Fields f) {
   ShearStrength s;
   s.cohesion = non_negative(f, "cohesion", QuantityKind::pressure);
   s.friction_angle = f.quantity("friction_angle", QuantityKind::angle);
-  f.require(s.friction_angle >= 0.0 && s.friction_angle < std::numbers::pi / 2, "friction_angle",
-            "in [0, 90) deg", format_number(s.friction_angle / kDeg) + " deg");
+  // Terzaghi's bearing-capacity factors, which the bulldozing term needs, are tabulated to
+  // 50 deg; no published soil of the database comes near it (docs/soils.md).
+  f.require(s.friction_angle >= 0.0 && s.friction_angle <= 50.0 * kDeg, "friction_angle",
+            "in [0, 50] deg", format_number(s.friction_angle / kDeg) + " deg");
   s.shear_deformation_modulus = f.quantity("shear_deformation_modulus", QuantityKind::length);
   f.require(s.shear_deformation_modulus > 0.0, "shear_deformation_modulus", "positive",
             format_number(s.shear_deformation_modulus) + " m");
@@ -195,8 +201,8 @@ void validate(const Soil& s) {
   check(s.bekker.k_c > 0.0 || s.bekker.k_phi > 0.0, "bekker.k_phi [N/m^(n+2)]",
         "positive when k_c is zero", s.bekker.k_phi);
   check(s.shear.cohesion >= 0.0, "shear.cohesion [Pa]", "zero or positive", s.shear.cohesion);
-  check(s.shear.friction_angle >= 0.0 && s.shear.friction_angle < std::numbers::pi / 2,
-        "shear.friction_angle [rad]", "in [0, pi/2)", s.shear.friction_angle);
+  check(s.shear.friction_angle >= 0.0 && s.shear.friction_angle <= 50.0 * kDeg,
+        "shear.friction_angle [rad]", "in [0, 50 deg]", s.shear.friction_angle);
   check(s.shear.shear_deformation_modulus > 0.0, "shear.shear_deformation_modulus [m]", "positive",
         s.shear.shear_deformation_modulus);
 }

@@ -33,7 +33,7 @@ Source source_of(const std::string& metric, const Study& study) {
   for (const char* m : design) {
     if (metric == m) return Source::design;
   }
-  if (study.options.model != WheelModel::bekker) return Source::general;
+  if (effective_model(study.vehicle, study.options) != WheelModel::bekker) return Source::general;
   for (const char* m : closed) {
     if (metric == m) return Source::closed_form;
   }

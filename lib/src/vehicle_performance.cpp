@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 
 #include "operating_point.hpp"
@@ -26,7 +27,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 struct Build {
   std::vector<ElementResult> elements;
   bool transferred = false;
-  bool unloaded = false;
+  bool tipped = false;
 };
 
 void fill_from_wheel(ElementResult& e, const BekkerWheelResult& r) {
@@ -44,7 +45,7 @@ void fill_from_wheel(ElementResult& e, const BekkerWheelResult& r) {
 
 // Every builder below clears `b.elements` and fills it, reusing its capacity.
 void build_wheels(Build& b, const Vehicle& v, const SoilModel& soil, double normal_total,
-                  double along_slope, bool multipass) {
+                  double along_slope, const PerformanceOptions& o) {
   const WheelSet& w = *v.wheels;
   const RigidWheel wheel{w.diameter, w.width, w.grousers};
   double rut_depth = 0.0;
@@ -60,30 +61,37 @@ void build_wheels(Build& b, const Vehicle& v, const SoilModel& soil, double norm
   first.clear();
   b.elements.clear();
   b.elements.reserve(static_cast<std::size_t>(w.count));
-  detail::wheel_layout(v, normal_total, along_slope, b.transferred, b.unloaded, slots);
+  detail::wheel_layout(v, normal_total, along_slope, b.transferred, b.tipped, slots);
   bool matches = false;
   for (const WheelSlot& slot : slots) {
     ElementResult& e = b.elements.emplace_back();
     e.kind = ElementKind::wheel;
     e.axle = slot.axle;
     e.rut = slot.rut;
-    e.leading = slot.axle == 0;
+    e.leading = slot.leading;
+    e.on_ground = slot.on_ground;
     e.driven = slot.driven;
     e.normal_load = slot.normal_load;
     e.radius = 0.5 * w.diameter;
-    if (e.leading) {
+    if (slot.axle == 0) {
       rut_depth = 0.0;
       matches = slot.rut > 0;
     }
     const auto axle = static_cast<std::size_t>(slot.axle);
     matches = matches && axle < first.size() && first[axle].load == e.normal_load;
+    if (!e.on_ground) {
+      // Lifted off: no sinkage, no resistance, no thrust.
+      if (slot.rut == 0) first.push_back({0.0, BekkerWheelResult{}, 0.0});
+      continue;
+    }
     if (matches) {
       fill_from_wheel(e, first[axle].wheel);
       e.compaction_resistance = first[axle].compaction;
     } else {
-      const auto r = evaluate_bekker_wheel(soil, wheel, e.normal_load, 0.0, e.leading);
+      const auto r =
+          evaluate_bekker_wheel(soil, wheel, e.normal_load, 0.0, e.leading, o.bulldozing);
       fill_from_wheel(e, r);
-      if (multipass && !e.leading && !r.immobilised) {
+      if (o.multipass && !e.leading && !r.immobilised) {
         // A following wheel only deepens the rut left by the wheels ahead of it.
         e.compaction_resistance =
             r.sinkage > rut_depth
@@ -114,6 +122,7 @@ void build_tracks(Build& b, const Vehicle& v, const SoilModel& soil, double norm
     e.bulldozing_resistance = r.bulldozing_resistance;
     e.max_soil_thrust = r.max_soil_thrust;
     e.thrust_length = t.contact_length;
+    e.large_sinkage = r.large_sinkage;
     b.elements.push_back(e);
   }
 }
@@ -146,10 +155,10 @@ void build(Build& b, const Vehicle& v, const SoilModel& soil, const PerformanceO
   const double normal_total = normal_load(w, o.slope);
   const double along = gravitational_resistance(w, o.slope);
   b.transferred = false;
-  b.unloaded = false;
+  b.tipped = false;
   switch (v.locomotion) {
     case Locomotion::wheeled:
-      build_wheels(b, v, soil, normal_total, along, o.multipass);
+      build_wheels(b, v, soil, normal_total, along, o);
       break;
     case Locomotion::tracked:
       build_tracks(b, v, soil, normal_total);
@@ -165,6 +174,7 @@ void build(Build& b, const Vehicle& v, const SoilModel& soil, const PerformanceO
     const double share = sum_normal > 0.0 ? e.normal_load / sum_normal : 0.0;
     e.gravitational_resistance = along * share;
     e.other_resistance = o.other_resistance_coefficient * normal_total * share;
+    detail::apply_clearance(v, e);
   }
 }
 
@@ -211,15 +221,65 @@ double drawbar_pull_of(const Build& b, const SoilModel& soil, double slip) {
   return dp;
 }
 
+// The resistance each driven element must carry under local equilibrium: its own, and its
+// share by normal load of the elements that are not driven.
+struct LocalShares {
+  double undriven = 0.0;
+  double driven_normal = 0.0;
+  int driven_count = 0;
+};
+
+LocalShares local_shares(const Build& b) {
+  LocalShares s;
+  for (const auto& e : b.elements) {
+    if (e.driven && e.on_ground) {
+      s.driven_normal += e.normal_load;
+      ++s.driven_count;
+    } else {
+      s.undriven += own_resistance(e);
+    }
+  }
+  return s;
+}
+
+double local_need(const ElementResult& e, const LocalShares& s) {
+  const double share =
+      s.driven_normal > 0.0 ? e.normal_load / s.driven_normal : 1.0 / std::max(1, s.driven_count);
+  return own_resistance(e) + s.undriven * share;
+}
+
+bool any_immobilised(const Build& b) {
+  return std::any_of(b.elements.begin(), b.elements.end(),
+                     [](const ElementResult& e) { return e.immobilised; });
+}
+
+bool any_driven(const Build& b) {
+  return std::any_of(b.elements.begin(), b.elements.end(),
+                     [](const ElementResult& e) { return e.driven && e.on_ground; });
+}
+
+// The operating margin of a built vehicle (operating_margin's definition).
+double margin_of(const Build& b, const SoilModel& soil, const PerformanceOptions& o,
+                 double vehicle_weight) {
+  if (any_immobilised(b) || b.tipped || !any_driven(b)) return -vehicle_weight;
+  if (o.equilibrium == Equilibrium::common) return drawbar_pull_of(b, soil, o.slip_limit);
+  const double k = soil.shear.shear_deformation_modulus;
+  const LocalShares shares = local_shares(b);
+  double margin = std::numeric_limits<double>::infinity();
+  for (const auto& e : b.elements) {
+    if (!e.driven || !e.on_ground) continue;
+    margin = std::min(margin, thrust(e, o.slip_limit, k) - local_need(e, shares));
+  }
+  return margin;
+}
+
 }  // namespace
 
 namespace {
 
-void check_model(const Vehicle& v, const PerformanceOptions& o) {
-  if (o.model == WheelModel::wong_reece && v.locomotion != Locomotion::wheeled) {
-    throw InputError("the Wong-Reece model is a wheel model; vehicle \"" + v.id +
-                     "\" is not wheeled");
-  }
+// The wheel model applies to wheels; tracks and feet have their Bekker models only.
+bool uses_wong_reece(const Vehicle& v, const PerformanceOptions& o) {
+  return o.model == WheelModel::wong_reece && v.locomotion == Locomotion::wheeled;
 }
 
 }  // namespace
@@ -229,8 +289,8 @@ void validate(const PerformanceOptions& o) {
         o.slope / kDeg);
   if (o.slip) check(*o.slip >= 0.0 && *o.slip <= 1.0, "slip", "in [0, 1]", *o.slip);
   check(o.slip_limit > 0.0 && o.slip_limit < 1.0, "slip_limit", "in (0, 1)", o.slip_limit);
-  check(o.efficiency > 0.0 && o.efficiency <= 1.0, "efficiency", "in (0, 1]", o.efficiency);
-  check(o.speed > 0.0 && o.speed <= 100.0, "speed", "in (0, 100] m/s", o.speed);
+  check(o.efficiency >= 1e-3 && o.efficiency <= 1.0, "efficiency", "in [0.001, 1]", o.efficiency);
+  check(o.speed >= 1e-6 && o.speed <= 100.0, "speed", "in [1e-6, 100] m/s", o.speed);
   check(o.other_resistance_coefficient >= 0.0 && o.other_resistance_coefficient < 1.0,
         "other_resistance_coefficient", "in [0, 1)", o.other_resistance_coefficient);
 }
@@ -243,84 +303,103 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const Soil& soil,
 VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
                                     const PerformanceOptions& o) {
   validate(o);
-  check_model(v, o);
-  if (o.model == WheelModel::wong_reece) return detail::evaluate_vehicle_wong_reece(v, soil, o);
+  if (uses_wong_reece(v, o)) return detail::evaluate_vehicle_wong_reece(v, soil, o);
   VehiclePerformance p;
   p.weight = weight(v);
   p.slope = o.slope;
   Build b = build(v, soil, o);
   const double k = soil.shear.shear_deformation_modulus;
-
-  // Local force equilibrium: each driven element carries its own resistance and its share, by
-  // normal load, of the resistance of the elements that are not driven.
-  double undriven = 0.0;
-  double driven_normal = 0.0;
-  int driven_count = 0;
+  p.tipped = b.tipped;
   for (const auto& e : b.elements) {
-    if (e.driven) {
-      driven_normal += e.normal_load;
-      ++driven_count;
-    } else {
-      undriven += own_resistance(e);
-    }
     p.immobilised = p.immobilised || e.immobilised;
     p.valid = p.valid && !e.large_sinkage && !e.immobilised;
   }
+  p.valid = p.valid && !p.tipped;
+  const bool driven = any_driven(b);
+  const LocalShares shares = local_shares(b);
+
+  // One margin decides feasibility here and the maximum slope in max_climbable_slope.
+  const double margin = margin_of(b, soil, o, p.weight);
   OperatingPoint& op = p.operating_point;
-  op.feasible = true;
+  op.feasible = margin >= 0.0;
+  op.forced = o.slip.has_value();
+
   // The common slip at which the driven elements' thrusts together balance every resistance.
   double total_resistance = 0.0;
-  double capacity = 0.0;
-  for (const auto& e : b.elements) {
+  for (const auto& e : b.elements)
     total_resistance += own_resistance(e);
-    if (e.driven) capacity += thrust(e, 1.0, k);
-  }
-  op.common_slip_feasible = !p.immobilised && driven_count > 0 && total_resistance < capacity;
-  if (op.common_slip_feasible) {
-    const auto root = find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, 0.0, 1.0,
-                                -total_resistance, capacity - total_resistance);
-    op.common_slip = root.value;
-  }
+  const auto common_root = [&](double hi) {
+    return find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, 0.0, hi,
+                     -total_resistance, drawbar_pull_of(b, soil, hi))
+        .value;
+  };
+  const bool mobile = driven && !p.immobilised && !p.tipped;
+  const double at_limit = mobile ? drawbar_pull_of(b, soil, o.slip_limit) : -p.weight;
+  const double at_one = mobile ? drawbar_pull_of(b, soil, 1.0) : -p.weight;
+  op.common_slip_feasible = mobile && at_limit >= 0.0;
+  if (op.common_slip_feasible) op.common_slip = common_root(o.slip_limit);
+
+  double slip_needed = 0.0;  // the largest slip a short element would need below slip 1
+  bool beyond_one = false;   // some element has no balance below slip 1
   for (auto& e : b.elements) {
-    if (!e.driven) continue;
+    if (!e.driven || !e.on_ground) continue;
     if (o.equilibrium == Equilibrium::common) {
       e.slip = op.common_slip_feasible ? op.common_slip : 1.0;
-      e.required_thrust = thrust(e, e.slip, k);
+      e.required_thrust = op.common_slip_feasible ? thrust(e, e.slip, k) : 0.0;
       continue;
     }
-    const double share =
-        driven_normal > 0.0 ? e.normal_load / driven_normal : 1.0 / std::max(1, driven_count);
-    e.required_thrust = own_resistance(e) + undriven * share;
-    const double at_one = thrust(e, 1.0, k);
-    if (p.immobilised) continue;
-    if (!(e.required_thrust < at_one)) {
-      op.feasible = false;
-      op.shortfall += e.required_thrust - at_one;
-      e.slip = 1.0;
+    e.required_thrust = local_need(e, shares);
+    if (!mobile) continue;
+    const double need = e.required_thrust;
+    const double limit_thrust = thrust(e, o.slip_limit, k);
+    const auto root_to = [&](double hi, double at_hi) {
+      return find_root([&](double i) { return thrust(e, i, k) - need; }, 0.0, hi, -need,
+                       at_hi - need)
+          .value;
+    };
+    if (need <= limit_thrust) {
+      e.slip = root_to(o.slip_limit, limit_thrust);
       continue;
     }
-    const auto root = find_root([&](double i) { return thrust(e, i, k) - e.required_thrust; }, 0.0,
-                                1.0, -e.required_thrust, at_one - e.required_thrust);
-    e.slip = root.value;
+    op.shortfall += need - limit_thrust;
+    e.slip = 1.0;
+    const double full = thrust(e, 1.0, k);
+    if (need < full) {
+      slip_needed = std::max(slip_needed, root_to(1.0, full));
+    } else {
+      beyond_one = true;
+    }
   }
-  if (o.equilibrium == Equilibrium::common && !op.common_slip_feasible) {
-    op.feasible = false;
-    op.shortfall = std::max(0.0, total_resistance - capacity);
+  if (o.equilibrium == Equilibrium::common && !op.feasible && mobile) {
+    op.shortfall = -at_limit;
+    if (at_one > 0.0) {
+      slip_needed = find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, o.slip_limit,
+                              1.0, at_limit, at_one)
+                        .value;
+    } else {
+      beyond_one = true;
+    }
   }
-  if (driven_count == 0) {
-    op.feasible = false;
-    op.reason = "no driven element";
+  if (!op.feasible && mobile && !beyond_one && slip_needed > 0.0) op.slip_needed = slip_needed;
+  if (!driven) {
+    op.reason = "no driven element on the ground";
   } else if (p.immobilised) {
-    op.feasible = false;
     op.reason = "immobilised: an element sinks to its limit";
+  } else if (p.tipped) {
+    op.reason = "tips over backwards on this slope";
   } else if (!op.feasible) {
-    op.reason = "cannot climb: the soil cannot give the thrust this slope needs";
+    op.reason = "cannot climb: the soil cannot give the thrust this slope needs at or below the "
+                "slip limit";
+  }
+  if (op.forced) {
+    op.feasible = false;
+    if (op.reason.empty()) op.reason = "forced slip: not an operating point";
   }
 
   // Evaluate every element at its slip: the operating point's, or the one asked for.
   double max_torque = 0.0;
   for (auto& e : b.elements) {
-    if (o.slip) e.slip = e.driven ? *o.slip : 0.0;
+    if (o.slip) e.slip = e.driven && e.on_ground ? *o.slip : 0.0;
     e.soil_thrust = e.driven ? thrust(e, e.slip, k) : 0.0;
     e.drawbar_pull = e.soil_thrust - e.compaction_resistance - e.bulldozing_resistance;
     if (e.kind == ElementKind::wheel && e.driven) {
@@ -330,6 +409,7 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
       if (e.slip < 1.0) e.angular_speed = o.speed / (e.radius * (1.0 - e.slip));
     }
     if (e.driven && e.slip < 1.0) e.power = e.soil_thrust * o.speed / (1.0 - e.slip);
+    e.power_unbounded = e.driven && e.on_ground && e.slip >= 1.0 && e.soil_thrust > 0.0;
   }
 
   PerformanceTotals& t = p.totals;
@@ -345,28 +425,31 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   t.drawbar_pull_to_weight = t.drawbar_pull / p.weight;
   t.max_drawbar_pull = drawbar_pull_of(b, soil, o.slip_limit);
   t.max_drawbar_pull_to_weight = t.max_drawbar_pull / p.weight;
+  op.net_force = t.drawbar_pull;
 
   p.elements = b.elements;
   detail::finish_operating_point(
       p, o, v.locomotion == Locomotion::wheeled ? std::optional<double>(max_torque) : std::nullopt);
-
-  // Warnings, each once.
-  if (b.unloaded) {
-    p.valid = false;
-    p.warnings.push_back("an axle is unloaded on this slope: the vehicle tips over backwards");
+  detail::add_common_warnings(p, v, b.transferred, o);
+  const double element_width = v.wheels   ? v.wheels->width
+                               : v.tracks ? v.tracks->width
+                                          : 0.0;
+  if (element_width > 0.0 && moduli_width_mismatch(soil.bekker, element_width)) {
+    p.warnings.push_back(moduli_width_warning(soil.bekker, element_width));
   }
   bool large = false;
   bool sparse = false;
+  bool dozing = false;
   for (const auto& e : b.elements) {
-    if (e.immobilised) {
-      p.warnings.push_back("immobilised: a wheel on axle " + std::to_string(e.axle + 1) +
-                           " sinks to its radius");
-      break;
-    }
-    if (e.large_sinkage && !large) {
+    if (e.large_sinkage && !large && !e.immobilised) {
       large = true;
-      p.warnings.push_back("outside validity: wheel sinkage " + format_number(e.sinkage, 3) +
-                           " m exceeds D/6, beyond the small-sinkage closed form");
+      p.warnings.push_back(
+          e.kind == ElementKind::track
+              ? "outside validity: track sinkage " + format_number(e.sinkage, 3) +
+                    " m exceeds the plate size min(b, l), beyond the plate tests the "
+                    "pressure-sinkage law is fitted to"
+              : "outside validity: wheel sinkage " + format_number(e.sinkage, 3) +
+                    " m exceeds D/6, beyond the small-sinkage closed form");
     }
     if (e.grouser_spacing_exceeds_contact && !sparse) {
       sparse = true;
@@ -374,21 +457,11 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
           "grouser spacing exceeds the contact length: the grouser thrust gain "
           "is optimistic");
     }
-  }
-  if (v.locomotion == Locomotion::wheeled && v.wheels->per_rut > 1 && !b.transferred) {
-    p.warnings.push_back(
-        "loads split equally between axles (the vehicle file gives no "
-        "wheelbase and cg_height for load transfer)");
-  }
-  if (!op.feasible && !p.immobilised && driven_count > 0) {
-    p.warnings.push_back("cannot climb: " + format_number(op.shortfall, 3) +
-                         " N of thrust missing even at full slip");
-    if (o.equilibrium == Equilibrium::local && op.common_slip_feasible) {
-      p.warnings.push_back(
-          "some driven elements cannot balance the resistance acting on them, "
-          "but with every driven element at a common slip of " +
-          format_number(op.common_slip, 3) +
-          " the vehicle as a whole balances (the default, common equilibrium)");
+    if (e.bulldozing_resistance > e.normal_load && !dozing) {
+      dozing = true;
+      p.warnings.push_back("bulldozing resistance " + format_number(e.bulldozing_resistance, 3) +
+                           " N exceeds the element's load " + format_number(e.normal_load, 3) +
+                           " N: Bekker's bulldozing term is beyond its evidence here");
     }
   }
   return p;
@@ -412,15 +485,14 @@ double footprint_area(const Vehicle& v, const ElementResult& e) {
 ClosedFormFigures evaluate_closed_form(const Vehicle& v, const SoilModel& soil,
                                        const PerformanceOptions& o) {
   validate(o);
-  check_model(v, o);
-  if (o.model == WheelModel::wong_reece) {
+  if (uses_wong_reece(v, o)) {
     throw InputError("evaluate_closed_form: the Wong-Reece wheel has no closed form");
   }
   // One scratch build per thread: a sweep evaluates millions of designs without allocating.
   thread_local Build b;
   build(b, v, soil, o);
   ClosedFormFigures f;
-  f.valid = !b.unloaded;
+  f.valid = !b.tipped;
   for (const auto& e : b.elements) {
     f.max_sinkage = std::max(f.max_sinkage, e.sinkage);
     f.compaction_resistance += e.compaction_resistance;
@@ -440,42 +512,41 @@ ClosedFormFigures evaluate_closed_form(const Vehicle& v, const SoilModel& soil,
 
 double drawbar_pull_at_slip(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o,
                             double slip) {
-  check_model(v, o);
-  if (o.model == WheelModel::wong_reece) {
-    return detail::drawbar_pull_at_slip_wong_reece(v, soil, o, slip);
-  }
+  if (uses_wong_reece(v, o)) return detail::drawbar_pull_at_slip_wong_reece(v, soil, o, slip);
   return drawbar_pull_of(build(v, soil, o), soil, slip);
+}
+
+double operating_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
+  validate(o);
+  if (uses_wong_reece(v, o)) return detail::operating_margin_wong_reece(v, soil, o);
+  thread_local Build b;
+  build(b, v, soil, o);
+  return margin_of(b, soil, o, weight(v));
 }
 
 MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
                              const PerformanceOptions& options) {
   validate(options);
-  check_model(v, options);
   MaxSlope m;
   PerformanceOptions o = options;
-  auto dp = [&](double slope) {
+  o.slip.reset();
+  auto margin = [&](double slope) {
     o.slope = slope;
     ++m.evaluations;
-    if (o.model == WheelModel::wong_reece) {
-      return detail::drawbar_pull_at_slip_wong_reece(v, soil, o, o.slip_limit);
-    }
-    const Build b = build(v, soil, o);
-    for (const auto& e : b.elements) {
-      if (e.immobilised) return -weight(v);  // an immobilised element: no drawbar pull
-    }
-    return drawbar_pull_of(b, soil, o.slip_limit);
+    return operating_margin(v, soil, o);
   };
   double lo = 0.0;
-  double f_lo = dp(lo);
-  if (!(f_lo > 0.0)) return m;
+  double f_lo = margin(lo);
+  if (!(f_lo >= 0.0)) return m;
   m.level_ok = true;
   constexpr double kStep = 1.0 * kDeg;  // scanned in 1 deg steps up to 80 deg
   constexpr double kTop = 80.0 * kDeg;
   for (int degrees = 1; degrees <= 80; ++degrees) {
     const double hi = degrees * kStep;
-    const double f_hi = dp(hi);
-    if (!(f_hi > 0.0)) {
-      const auto root = find_root(dp, lo, hi, f_lo, f_hi);
+    const double f_hi = margin(hi);
+    if (f_hi < 0.0) {
+      // The largest slope with a non-negative margin, to 48 bits: the bracket's lower end.
+      const auto root = find_root(margin, lo, hi, f_lo, f_hi);
       m.slope = root.value;
       return m;
     }

@@ -10,6 +10,10 @@ namespace terramech::detail {
                                                              const SoilModel& soil,
                                                              const PerformanceOptions& o);
 
+/// The operating margin (operating_margin) with Wong-Reece wheels [N].
+[[nodiscard]] double operating_margin_wong_reece(const Vehicle& v, const SoilModel& soil,
+                                                 const PerformanceOptions& o);
+
 /// Net drawbar pull [N] with every driven wheel at `slip` and the others towed.
 [[nodiscard]] double drawbar_pull_at_slip_wong_reece(const Vehicle& v, const SoilModel& soil,
                                                      const PerformanceOptions& o, double slip);

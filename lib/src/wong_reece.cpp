@@ -245,6 +245,7 @@ WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diamete
   const double f_high = residual(kHigh);
   if (!(f_high > 0.0)) {
     r.immobilised = true;
+    r.large_sinkage = true;
     r.sinkage = radius;
     r.angles = wong_reece_angles(s, kHigh, slip);
     return r;
@@ -256,7 +257,8 @@ WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diamete
   r.forces = forces(theta_1);
   r.sinkage = radius * (1.0 - std::cos(theta_1));
   r.vertical_force_residual = std::abs(r.forces.vertical - load) / load;
-  if (slip >= 0.0 && r.forces.torque > 0.0) {
+  r.large_sinkage = wong_reece_large_sinkage(r.sinkage, 2.0 * radius);
+  if (slip >= 0.0 && r.forces.torque > 0.0 && r.forces.drawbar_pull >= 0.0) {
     r.tractive_efficiency = r.forces.drawbar_pull * (1.0 - slip) * radius / r.forces.torque;
   }
   return r;

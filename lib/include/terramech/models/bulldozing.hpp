@@ -3,6 +3,7 @@
 /// Bekker's bulldozing resistance of the soil pushed ahead of a wheel or track front,
 /// docs/models.md section 3.
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -16,6 +17,35 @@ enum class BulldozingTerms {
   full,        ///< all three terms (wheels)
   first_only,  ///< the front-face term only (tracks)
 };
+
+/// Where Bekker's bulldozing term applies to a wheel (docs/models.md section 3, "Bulldozing at
+/// shallow sinkage"). RMPET (seed 001) says bulldozing "becomes a problem when wheel sinkage
+/// exceeds around 0.06 times the wheel diameter"; measured wheels at about 0.03 D (Ding et al.
+/// 2011) show none of it.
+enum class BulldozingOnset {
+  onset,      ///< Bekker's R_b times a C1 ramp from 0 at z/D = 0.04 to 1 at z/D = 0.08 (default)
+  threshold,  ///< Bekker's R_b only where z/D > 0.06 (RMPET as written; a step)
+  none,       ///< no bulldozing
+  full,       ///< Bekker's R_b at every sinkage (the classical form)
+};
+
+/// The onset factor in [0, 1] that multiplies Bekker's bulldozing resistance of a wheel at
+/// relative sinkage `z_over_d` = z/D [-]: for `smooth`, `s = 3t^2 - 2t^3` with
+/// `t = (z/D - 0.04)/0.04` clamped to [0, 1].
+[[nodiscard]] inline double bulldozing_onset_factor(BulldozingOnset onset, double z_over_d) {
+  switch (onset) {
+    case BulldozingOnset::full:
+      return 1.0;
+    case BulldozingOnset::none:
+      return 0.0;
+    case BulldozingOnset::threshold:
+      return z_over_d > 0.06 ? 1.0 : 0.0;
+    case BulldozingOnset::onset:
+      break;
+  }
+  const double t = std::clamp((z_over_d - 0.04) / 0.04, 0.0, 1.0);
+  return t * t * (3.0 - 2.0 * t);
+}
 
 /// Bulldozing resistance [N] of a front face of width `width` [m] at sinkage `z` [m] meeting
 /// the soil at the angle `alpha` [rad] in (0, pi] (for a wheel the entry angle

@@ -3,6 +3,8 @@
 /// Pressure-sinkage relations of a plate (Bekker 1956; Reece 1965), docs/models.md section 1.
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "terramech/soil/soil.hpp"
 
@@ -52,6 +54,22 @@ struct ReeceCoefficients {
 [[nodiscard]] inline double reece_plate_sinkage(const ReeceModuli& r, const ReeceCoefficients& k,
                                                 double b, double p) {
   return b * std::pow(p / (k.a + k.b * b), 1.0 / r.n);
+}
+
+/// Whether Bekker moduli derived for one width (`BekkerModuli::width`) are used at another:
+/// true when `width` [m] differs from it by more than 1 %.
+[[nodiscard]] inline bool moduli_width_mismatch(const BekkerModuli& s, double width) {
+  return s.width && std::abs(width - *s.width) > 0.01 * *s.width;
+}
+
+/// The warning for moduli_width_mismatch, naming both widths [m].
+[[nodiscard]] inline std::string moduli_width_warning(const BekkerModuli& s, double width) {
+  char buf[200];
+  std::snprintf(buf, sizeof buf,
+                "the soil's Bekker moduli are an equivalent for a width of %.4g m only; this "
+                "element is %.4g m wide (use --model wong-reece, which reads the reece section)",
+                s.width.value_or(0.0), width);
+  return buf;
 }
 
 }  // namespace terramech

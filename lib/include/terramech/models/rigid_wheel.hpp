@@ -61,6 +61,7 @@ struct BekkerWheelResult {
   double max_soil_thrust = 0.0;        ///< H_max, the Mohr-Coulomb limit [N]
   double drawbar_pull = 0.0;           ///< H - R_c - R_b [N]
   double closed_form_sinkage = 0.0;    ///< z0 as the formula gives it, even when >= r [m]
+  double load = 0.0;                   ///< the normal load it was evaluated at [N]
   bool immobilised = false;            ///< z0 >= D/2: the wheel sinks to its axle
   bool large_sinkage = false;          ///< z0 > D/6: outside the small-sinkage closed form
   bool grouser_spacing_exceeds_contact = false;  ///< fewer than one grouser in contact
@@ -70,13 +71,14 @@ struct BekkerWheelResult {
 
 /// Evaluates the closed-form wheel of width `wheel.width` and diameter `wheel.diameter` under
 /// the normal load `load` [N] at slip `slip` [-] in [0, 1] on `soil`. A leading wheel: all
-/// three bulldozing terms are included; `include_bulldozing = false` leaves them out (a wheel
-/// in the rut of another). DP = H - R_c - R_b.
-[[nodiscard]] inline BekkerWheelResult evaluate_bekker_wheel(const SoilModel& soil,
-                                                             const RigidWheel& wheel, double load,
-                                                             double slip,
-                                                             bool include_bulldozing = true) {
+/// three bulldozing terms are included, times the onset factor of `onset` at z/D;
+/// `include_bulldozing = false` leaves them out (a wheel in the rut of another).
+/// DP = H - R_c - R_b.
+[[nodiscard]] inline BekkerWheelResult evaluate_bekker_wheel(
+    const SoilModel& soil, const RigidWheel& wheel, double load, double slip,
+    bool include_bulldozing = true, BulldozingOnset onset = BulldozingOnset::onset) {
   BekkerWheelResult r;
+  r.load = load;
   const double d = wheel.diameter;
   const double b = wheel.width;
   const double n = soil.bekker.n;
@@ -99,8 +101,10 @@ struct BekkerWheelResult {
   r.contact_length = l;
   // z^(n+1) from the logarithm already taken: z^(n+1) = exp((n+1) * 2/(2n+1) * log(base)).
   r.compaction_resistance = k * std::exp((n + 1.0) * 2.0 / (2.0 * n + 1.0) * log_base) / (n + 1.0);
-  if (include_bulldozing) {
+  const double onset_factor = include_bulldozing ? bulldozing_onset_factor(onset, z / d) : 0.0;
+  if (onset_factor > 0.0) {
     r.bulldozing_resistance =
+        onset_factor *
         bulldozing_resistance(soil.shear, soil.unit_weight, soil.bulldozing, b, z, sin_a, cos_a);
   }
   const double area = b * l;
@@ -137,6 +141,12 @@ struct BekkerWheelResult {
     w.push_back("outside validity: sinkage " + fmt(r.sinkage) +
                 " m exceeds D/6 = " + fmt(wheel.diameter / 6.0) +
                 " m, beyond the small-sinkage closed form (use the Wong-Reece model)");
+  }
+  if (r.bulldozing_resistance > r.load) {
+    w.push_back("bulldozing resistance " + fmt(r.bulldozing_resistance) +
+                " N exceeds the wheel's load " + fmt(r.load) +
+                " N: Bekker's bulldozing term is beyond its evidence here (docs/models.md "
+                "section 3)");
   }
   if (r.grouser_spacing_exceeds_contact) {
     w.push_back("grouser spacing " + fmt(std::numbers::pi * wheel.diameter / wheel.grousers.count) +

@@ -32,7 +32,10 @@ struct TrackResult {
   double max_soil_thrust = 0.0;        ///< H_max [N]
   double drawbar_pull = 0.0;           ///< H - R_c - R_b [N]
   bool width_exceeds_length = false;   ///< b > l: the plate size in k_c/b is l
-  [[nodiscard]] bool valid() const { return true; }
+  /// z > b' = min(b, l): deeper than the plate size, beyond the plate tests the pressure-sinkage
+  /// law is fitted to (the project's validity limit, docs/models.md section 6)
+  bool large_sinkage = false;
+  [[nodiscard]] bool valid() const { return !large_sinkage; }
 };
 
 /// Evaluates one track of contact length `l` and width `b` under the normal load `load` [N] at
@@ -51,6 +54,7 @@ struct TrackResult {
   r.ground_pressure = load / (b * l);
   const double k = bekker_modulus(soil.bekker, plate);
   r.sinkage = std::pow(r.ground_pressure / k, 1.0 / soil.bekker.n);
+  r.large_sinkage = r.sinkage > plate;
   const double n = soil.bekker.n;
   r.compaction_resistance = b * k * std::pow(r.sinkage, n + 1.0) / (n + 1.0);
   r.bulldozing_resistance = bulldozing_resistance(soil.shear, soil.unit_weight, soil.bulldozing, b,

@@ -76,10 +76,22 @@ struct WongReeceResult {
   WongReeceForces forces;
   double load = 0.0;                          ///< [N]
   double vertical_force_residual = 0.0;       ///< |W - load| / load [-]
-  std::optional<double> tractive_efficiency;  ///< DP (1 - i) r / T for a driven wheel [-]
+  std::optional<double> tractive_efficiency;  ///< DP (1 - i) r / T for a driven wheel that
+                                              ///< pulls (DP >= 0) [-]
   int iterations = 0;                         ///< evaluations of the integrals
   bool converged = false;
+  /// Sinkage beyond a quarter of the (effective) diameter, entry angle above 60 deg: the
+  /// project's validity limit for the stress integrals (docs/models.md section 9).
+  bool large_sinkage = false;
+  [[nodiscard]] bool valid() const { return !immobilised && !large_sinkage; }
 };
+
+/// The project's validity limit of the Wong-Reece wheel: sinkage above `D_eff/4` [m] for an
+/// effective diameter `effective_diameter` [m] (entry angle above 60 deg), where the soil pushed
+/// ahead of the rim, which the stress integrals leave out, is no longer small.
+[[nodiscard]] inline bool wong_reece_large_sinkage(double sinkage, double effective_diameter) {
+  return sinkage > 0.25 * effective_diameter;
+}
 
 /// Solves theta_1 from the vertical load `load` [N] by TOMS 748 on the proven bracket
 /// (0, pi/2] (W = 0 at theta_1 = 0; no root when W(pi/2) < load, which is the immobilised

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "terramech/models/bulldozing.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/soil/soil.hpp"
 #include "terramech/vehicle/vehicle.hpp"
@@ -31,22 +32,38 @@ enum class WheelModel {
   wong_reece,  ///< stress integrals; every wheel on virgin soil, no bulldozing term
 };
 
+/// The project's default wheel model, chosen by agreement with measured wheels (docs/models.md,
+/// "The default wheel model": on Ding et al. 2011's smooth wheel the stress integrals give the
+/// smaller drawbar-pull and torque errors). Tracks and feet always use their Bekker models.
+inline constexpr WheelModel kDefaultWheelModel = WheelModel::wong_reece;
+
 /// How a vehicle is evaluated. A plain aggregate; validate() says which field is wrong.
 struct PerformanceOptions {
   double slope = 0.0;          ///< uphill slope [rad], in [0, pi/2)
   std::optional<double> slip;  ///< evaluate every driven element at this slip [-] instead of
-                               ///< the operating point
-  double slip_limit = 0.8;     ///< slip at which the maximum slope is found [-], in (0, 1)
+                               ///< the operating point (the result is then not an operating
+                               ///< point: status forced_slip, with the net force)
+  double slip_limit = 0.8;     ///< largest operating slip [-], in (0, 1): an operating point
+                               ///< needs a balance at or below it; the maximum slope is where
+                               ///< that stops
+  BulldozingOnset bulldozing = BulldozingOnset::onset;  ///< Bekker wheels' bulldozing onset
   double efficiency = 1.0;     ///< drive efficiency, mechanical to electrical [-], in (0, 1]
   double speed = 0.1;          ///< vehicle speed [m/s], > 0
   bool multipass = true;       ///< following wheels run in the rut of the wheels ahead
   double other_resistance_coefficient = 0.0;  ///< R_other = f W cos(theta) [-], >= 0
   Equilibrium equilibrium = Equilibrium::common;
-  WheelModel model = WheelModel::bekker;
+  WheelModel model = kDefaultWheelModel;  ///< the wheel model; tracks and feet ignore it
 };
 
 /// @throws InputError naming the field, its allowed range and the value
 void validate(const PerformanceOptions& options);
+
+/// The model `vehicle`'s running gear is evaluated with: `options.model` for wheels, Bekker's
+/// for tracks and feet.
+[[nodiscard]] inline WheelModel effective_model(const Vehicle& vehicle,
+                                                const PerformanceOptions& options) {
+  return vehicle.locomotion == Locomotion::wheeled ? options.model : WheelModel::bekker;
+}
 
 /// The kind of a running-gear element.
 enum class ElementKind { wheel, track, foot };
@@ -75,8 +92,10 @@ struct ElementResult {
   double torque = 0.0;                    ///< H r [N m]
   double angular_speed = 0.0;             ///< v / (r (1 - i)) [rad/s], wheels only
   double power = 0.0;                     ///< H v / (1 - i) [W]
-  bool immobilised = false;
-  bool large_sinkage = false;
+  bool on_ground = true;           ///< carries load (an axle lifted off on a slope does not)
+  bool power_unbounded = false;     ///< driven at slip 1: the wheel spins, power has no bound
+  bool immobilised = false;         ///< sinks to its limit (wheel radius, or the belly)
+  bool large_sinkage = false;       ///< sinkage beyond the model's validity
   bool grouser_spacing_exceeds_contact = false;
   // Thrust-slip relation: H(i) = max_soil_thrust * janosi_hanamoto_factor(i, thrust_length, K).
   double thrust_length = 0.0;  ///< [m]
@@ -92,21 +111,31 @@ struct PerformanceTotals {
   double soil_thrust = 0.0;                 ///< [N]
   double drawbar_pull = 0.0;                ///< H - R_c - R_b - R_g - R_other [N]
   double drawbar_pull_to_weight = 0.0;      ///< DP / W [-]
-  double max_drawbar_pull = 0.0;            ///< DP with every driven element at the slip limit [N]
+  double max_drawbar_pull = 0.0;  ///< the best DP with every driven element at one slip at or
+                                  ///< below the slip limit [N] (at the limit for Bekker wheels)
   double max_drawbar_pull_to_weight = 0.0;  ///< [-]
 };
 
 /// The operating point: each driven element supplies the thrust that balances the resistance
 /// acting on it (RPAT's local force equilibrium).
 struct OperatingPoint {
+  /// The forces balance with every driven element at a slip at or below the slip limit, no
+  /// element immobilised and the vehicle not tipped over.
   bool feasible = false;
-  std::string reason;                             ///< why not, when not feasible
+  /// The slip was forced (PerformanceOptions::slip): the figures below are at that slip and
+  /// are not an operating point unless `net_force` is zero.
+  bool forced = false;
+  double net_force = 0.0;  ///< forced slip: total drawbar pull less every resistance [N]
+  std::string reason;      ///< why not, when not feasible
   double slip = 0.0;                              ///< the largest slip over the driven elements [-]
   std::optional<double> torque_per_driven_wheel;  ///< the largest [N m]; wheels only
   double mechanical_power = 0.0;                  ///< sum of T omega [W]
   double electrical_power = 0.0;                  ///< mechanical / efficiency [W]
   double energy_per_metre = 0.0;                  ///< electrical power / speed [J/m]
-  double shortfall = 0.0;                         ///< thrust missing at slip 1 [N]; 0 when feasible
+  bool power_unbounded = false;  ///< some driven wheel at slip 1: power and energy unbounded
+  double shortfall = 0.0;  ///< drawbar pull missing at the slip limit [N]; 0 when feasible
+  /// When no balance exists at or below the slip limit but one does below slip 1: that slip.
+  std::optional<double> slip_needed;
   /// With local equilibrium, whether a common slip would balance the vehicle, and at which.
   bool common_slip_feasible = false;
   double common_slip = 0.0;  ///< [-]
@@ -120,7 +149,8 @@ struct VehiclePerformance {
   PerformanceTotals totals;
   OperatingPoint operating_point;
   bool immobilised = false;  ///< some element sinks to its limit
-  bool valid = true;         ///< every element within its model's validity, no axle unloaded
+  bool tipped = false;       ///< the vehicle tips over backwards on this slope
+  bool valid = true;         ///< every element within its model's validity, not tipped over
   std::vector<std::string> warnings;
 };
 
@@ -156,7 +186,7 @@ struct ClosedFormFigures {
   double footprint_area = 0.0;  ///< contact length times width of each wheel and track, each
                                 ///< foot's area [m^2]
   bool immobilised = false;
-  bool valid = true;  ///< every element within its model's validity, no axle unloaded
+  bool valid = true;  ///< every element within its model's validity, not tipped over
 };
 
 /// The closed-form figures of `vehicle` (Bekker wheels, tracks or feet) on a soil whose model
@@ -166,11 +196,19 @@ struct ClosedFormFigures {
 [[nodiscard]] ClosedFormFigures evaluate_closed_form(const Vehicle& vehicle, const SoilModel& soil,
                                                      const PerformanceOptions& options);
 
-/// The maximum climbable slope: where the drawbar pull with every driven element at the slip
-/// limit falls to zero.
+/// The margin of the operating point on the slope of `options` [N]: >= 0 exactly when
+/// evaluate_vehicle finds it feasible. `common`: the best total drawbar pull at one slip at or
+/// below the slip limit; `local`: the smallest, over the driven elements, of the best pull at
+/// or below the limit less the resistance the element must carry; -weight when an element is
+/// immobilised or the vehicle tips over.
+[[nodiscard]] double operating_margin(const Vehicle& vehicle, const SoilModel& soil,
+                                      const PerformanceOptions& options);
+
+/// The maximum climbable slope: where the operating margin (the same that decides
+/// feasibility) falls to zero, so every slope below it is feasible and none above.
 struct MaxSlope {
   double slope = 0.0;     ///< [rad]; 0 when the vehicle cannot move on level ground
-  bool level_ok = false;  ///< positive drawbar pull on level ground at the slip limit
+  bool level_ok = false;  ///< a feasible operating point on level ground
   bool bounded = true;    ///< false when drawbar pull stays positive to 80 deg
   int evaluations = 0;
 };

@@ -4,6 +4,7 @@
 /// at its operating point; rendered as text, JSON (docs/json.md), CSV, Markdown or HTML.
 
 #include <ostream>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,7 +24,9 @@ struct ReportRequest {
   std::vector<double> slopes{0.0};          ///< [rad]
   PerformanceOptions options;               ///< `slope` is overridden by each of `slopes`
   bool curves = false;                      ///< compute the curves the HTML report plots
-  RockSite rocks = parse_rock_site("vl2");  ///< for the mean free path
+  /// For the mean free path; empty: Viking Lander 2's (Mars) for a vehicle on Mars, and no
+  /// mean free path elsewhere (the project has no rock law of another body yet).
+  std::optional<RockSite> rocks;
   MfpMode mfp_mode = MfpMode::physical;
 };
 

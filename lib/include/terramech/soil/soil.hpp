@@ -13,6 +13,9 @@ struct BekkerModuli {
   double n = 1.0;      ///< sinkage exponent [-], in (0, 3)
   double k_c = 0.0;    ///< cohesive modulus [N/m^(n+1)], >= 0
   double k_phi = 0.0;  ///< frictional modulus [N/m^(n+2)], >= 0
+  /// The one width [m] the moduli hold for, when they are an equivalent derived for a single
+  /// plate or wheel width (a Reece-form soil converted at one b); empty when they hold for any.
+  std::optional<double> width;
 };
 
 /// Shear strength (Mohr-Coulomb) and the Janosi-Hanamoto shear deformation modulus.
