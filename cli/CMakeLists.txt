@@ -7,6 +7,7 @@ add_executable(terramech_cli
   report_command.cpp
   mfp_command.cpp
   curve_command.cpp
+  compare_command.cpp
   synth_command.cpp
   sweep_output.cpp
   soil_command.cpp

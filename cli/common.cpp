@@ -275,4 +275,28 @@ std::string model_word(WheelModel model) {
   return model == WheelModel::wong_reece ? "wong-reece" : "bekker";
 }
 
+void write_output(const std::string& path, const std::string& text) {
+  if (path.empty()) {
+    std::cout << text;
+    return;
+  }
+  // Written beside the target and renamed over it, so a reader never sees half a report.
+  const std::filesystem::path target(path);
+  const std::filesystem::path temporary = target.string() + ".tmp";
+  {
+    std::ofstream out(temporary, std::ios::binary);
+    if (!out) throw InputError("-o: cannot write \"" + path + "\"");
+    out << text;
+    out.flush();
+    if (!out) throw InputError("-o: cannot write \"" + path + "\"");
+  }
+  std::error_code ec;
+  std::filesystem::rename(temporary, target, ec);
+  if (ec) {
+    std::filesystem::remove(temporary, ec);
+    throw InputError("-o: cannot write \"" + path + "\"");
+  }
+}
+
+
 }  // namespace terramech::cli

@@ -100,6 +100,11 @@ CLI::Option* add_model_option(CLI::App& app, std::string& model);
 /// The CLI word of a wheel model.
 [[nodiscard]] std::string model_word(WheelModel model);
 
+/// Writes `text` to standard output when `path` is empty, else to the file `path`, written
+/// beside it and renamed over it so a reader never sees half an output.
+/// @throws InputError when it cannot be written
+void write_output(const std::string& path, const std::string& text);
+
 /// `v` with `digits` significant digits, for text output.
 [[nodiscard]] std::string sig(double v, int digits = 4);
 

@@ -7,6 +7,7 @@
 #include <string>
 #include <utility>
 
+#include "compare_command.hpp"
 #include "curve_command.hpp"
 #include "mfp_command.hpp"
 #include "report_command.hpp"
@@ -30,6 +31,7 @@ int main(int argc, char** argv) {
   MfpOptions mfp;
   CurveOptions curve;
   SynthOptions synth;
+  CompareOptions compare;
   CLI::App* wheel_cmd = setup_wheel(app, wheel);
   CLI::App* track_cmd = setup_track(app, track);
   CLI::App* report_cmd = setup_report(app, report);
@@ -38,6 +40,7 @@ int main(int argc, char** argv) {
   CLI::App* mfp_cmd = setup_mfp(app, mfp);
   CLI::App* curve_cmd = setup_curve(app, curve);
   CLI::App* synth_cmd = setup_synth(app, synth);
+  CLI::App* compare_cmd = setup_compare(app, compare);
   try {
     if (argc > 1 && argv[1][0] != '-') {
       std::string allowed;
@@ -60,6 +63,7 @@ int main(int argc, char** argv) {
     if (mfp_cmd->parsed()) return run_mfp(mfp);
     if (curve_cmd->parsed()) return run_curve(curve);
     if (synth_cmd->parsed()) return run_synth(synth);
+    if (compare_cmd->parsed()) return run_compare(compare);
     return 2;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -12,6 +12,8 @@ add_library(terramech
   src/vehicle_performance.cpp
   src/vehicle_wong_reece.cpp
   src/verdict.cpp
+  src/compare.cpp
+  src/wheel_tests.cpp
   src/quantity.cpp
   src/soil_database.cpp
   src/maneuverability.cpp

@@ -20,6 +20,9 @@ set(TERRAMECH_TESTS
   test_rocks
   test_maneuverability
   test_wong_reece
+  test_verdicts
+  test_bulldozing_onset
+  test_wheel_tests
 )
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)

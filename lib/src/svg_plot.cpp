@@ -119,6 +119,12 @@ std::string svg_plot(const PlotSpec& spec) {
         flush();
         continue;
       }
+      if (s.markers) {
+        o << "<circle class=\"marker\" data-series=\"" << escape_html(s.name) << "\" cx=\""
+          << num(sx(p.x)) << "\" cy=\"" << num(sy(p.y)) << "\" r=\"4\" fill=\"" << colour
+          << "\"/>\n";
+        continue;
+      }
       points += num(sx(p.x)) + "," + num(sy(p.y)) + " ";
     }
     flush();

@@ -10,6 +10,8 @@ constexpr double kPower = 4.0;  // theta_1 - t = (theta_1 - theta_m) s^4
 
 struct Setup {
   double r, b, slip;
+  double cohesion;  // c g_c [Pa]
+  double tan_phi;   // tan(phi) g_phi [-]
   double n;      // effective exponent
   double k_rn;   // k r^n: sigma = k r^n (cos t - cos theta_1)^n
   double ratio;  // v / (r omega): driven 1 - i, braked 1/(1 + i); infinite when locked
@@ -19,8 +21,11 @@ struct Setup {
   double cos1;
 };
 
-Setup setup(const WongReeceSoil& s, double radius, double width, double slip, double theta_1) {
+Setup setup(const WongReeceSoil& s, double radius, double width, double slip, double theta_1,
+            GrouserGain gain) {
   Setup u;
+  u.cohesion = s.cohesion * gain.cohesion;
+  u.tan_phi = s.tan_phi * gain.friction;
   u.r = radius;
   u.b = width;
   u.slip = slip;
@@ -51,7 +56,7 @@ double sigma_at(const Setup& u, double d) {
 
 // Shear stress at angle t (with sin t given) under normal stress sigma.
 double tau_at(const WongReeceSoil& s, const Setup& u, double t, double sin_t, double sigma) {
-  const double strength = s.cohesion + sigma * s.tan_phi;
+  const double strength = u.cohesion + sigma * u.tan_phi;
   if (u.locked) {
     // A locked wheel slides: full shear, opposing motion, wherever it has slid at all.
     return t < u.a.theta_1 ? -strength : 0.0;
@@ -181,8 +186,8 @@ void add_region(const WongReeceSoil& s, const Setup& u, Sums& sum, double a, dou
 }  // namespace
 
 WongReeceForces wong_reece_forces(const WongReeceSoil& s, double radius, double width, double slip,
-                                  double theta_1) {
-  const Setup u = setup(s, radius, width, slip, theta_1);
+                                  double theta_1, GrouserGain gain) {
+  const Setup u = setup(s, radius, width, slip, theta_1, gain);
   Sums sum;
   add_region(s, u, sum, u.a.theta_m, u.a.theta_1, true);
   add_region(s, u, sum, u.a.theta_2, u.a.theta_m, false);
@@ -190,8 +195,9 @@ WongReeceForces wong_reece_forces(const WongReeceSoil& s, double radius, double 
 }
 
 WongReeceForces wong_reece_forces_reference(const WongReeceSoil& s, double radius, double width,
-                                            double slip, double theta_1, double tolerance) {
-  const Setup u = setup(s, radius, width, slip, theta_1);
+                                            double slip, double theta_1, double tolerance,
+                                            GrouserGain gain) {
+  const Setup u = setup(s, radius, width, slip, theta_1, gain);
   const double t1 = u.a.theta_1;
   const double tm = u.a.theta_m;
   const double t2 = u.a.theta_2;
@@ -233,10 +239,11 @@ WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diamete
   WongReeceResult r;
   r.load = load;
   const double radius = 0.5 * diameter + std::max(0.0, grousers.height);
+  const GrouserGain gain = grouser_gain(grousers.height, width);
   auto forces = [&](double theta_1) {
     ++r.iterations;
-    return reference ? wong_reece_forces_reference(s, radius, width, slip, theta_1)
-                     : wong_reece_forces(s, radius, width, slip, theta_1);
+    return reference ? wong_reece_forces_reference(s, radius, width, slip, theta_1, 1e-13, gain)
+                     : wong_reece_forces(s, radius, width, slip, theta_1, gain);
   };
   auto residual = [&](double theta_1) { return forces(theta_1).vertical - load; };
   constexpr double kLow = 1e-9;

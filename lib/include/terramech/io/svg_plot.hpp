@@ -13,6 +13,7 @@ namespace terramech::io {
 struct PlotSeries {
   std::string name;
   std::vector<CurvePoint> points;
+  bool markers = false;  ///< draw each valid point as a circle (measured data), not a line
 };
 
 struct PlotSpec {

@@ -17,6 +17,22 @@ namespace terramech {
   return area * s.cohesion + load * std::tan(s.friction_angle);
 }
 
+/// Bekker's grouser gains on the two parts of the shear strength (Bekker 1956, grousered
+/// track): the soil between grousers of height `h` [m] shears as a block on its base and its
+/// two sides, `c -> c (1 + 2h/b)`, and `sigma tan(phi) -> sigma tan(phi) (1 + 0.64 (h/b)
+/// arccot(h/b))` for a patch of width `b` [m]. Both 1 at `h = 0`.
+struct GrouserGain {
+  double cohesion = 1.0;  ///< 1 + 2h/b [-]
+  double friction = 1.0;  ///< 1 + 0.64 (h/b) arccot(h/b) [-]
+};
+
+/// The gains of grousers of height `h` [m] on a patch of width `b` [m].
+[[nodiscard]] inline GrouserGain grouser_gain(double h, double b) {
+  if (!(h > 0.0)) return {};
+  const double r = h / b;
+  return {1.0 + 2.0 * r, 1.0 + 0.64 * r * std::atan2(1.0, r)};  // atan2(1, r) = arccot(h/b)
+}
+
 /// The Mohr-Coulomb limit with grousers of height `h` [m] on a patch of width `b` [m]
 /// (Bekker 1956, grousered track):
 /// `H_max = A c (1 + 2h/b) + W tan(phi) (1 + 0.64 (h/b) arccot(h/b))` [N]. Equals
@@ -26,9 +42,8 @@ namespace terramech {
 [[nodiscard]] inline double max_soil_thrust(double cohesion, double tan_phi, double area,
                                             double load, double b, double h) {
   if (!(h > 0.0)) return area * cohesion + load * tan_phi;
-  const double r = h / b;
-  const double arccot = std::atan2(1.0, r);  // arccot(h/b) in (0, pi/2]
-  return area * cohesion * (1.0 + 2.0 * r) + load * tan_phi * (1.0 + 0.64 * r * arccot);
+  const GrouserGain g = grouser_gain(h, b);
+  return area * cohesion * g.cohesion + load * tan_phi * g.friction;
 }
 
 /// The same for a soil's shear strength `s`.

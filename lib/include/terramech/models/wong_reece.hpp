@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "terramech/models/pressure_sinkage.hpp"
+#include "terramech/models/thrust.hpp"
 #include "terramech/numerics/quadrature.hpp"
 #include "terramech/numerics/root.hpp"
 #include "terramech/soil/soil.hpp"
@@ -58,15 +59,18 @@ struct WongReeceAngles {
 /// The integrals at entry angle `theta_1` [rad] for a wheel of radius `radius` [m] and width
 /// `width` [m] at slip `slip` in [-1, 1] (driven `i = 1 - v/(r omega)`, braked
 /// `i = r omega/v - 1`), by Gauss-Legendre on each side of theta_m after the substitution
-/// `theta_1 - t ~ s^4` that removes the `(cos t - cos theta_1)^n` endpoint behaviour.
+/// `theta_1 - t ~ s^4` that removes the `(cos t - cos theta_1)^n` endpoint behaviour. The shear
+/// strength is `c g_c + sigma tan(phi) g_phi` with the grouser gains `gain` (1 and 1: smooth).
 [[nodiscard]] WongReeceForces wong_reece_forces(const WongReeceSoil& s, double radius, double width,
-                                                double slip, double theta_1);
+                                                double slip, double theta_1,
+                                                GrouserGain gain = {});
 
 /// The same integrals by adaptive tanh-sinh quadrature to `tolerance`, the reference the fast
 /// rule is tested against.
 [[nodiscard]] WongReeceForces wong_reece_forces_reference(const WongReeceSoil& s, double radius,
                                                           double width, double slip, double theta_1,
-                                                          double tolerance = 1e-13);
+                                                          double tolerance = 1e-13,
+                                                          GrouserGain gain = {});
 
 /// The result at one load and slip. Forces [N], torque [N m], angles [rad], lengths [m].
 struct WongReeceResult {
@@ -95,8 +99,10 @@ struct WongReeceResult {
 
 /// Solves theta_1 from the vertical load `load` [N] by TOMS 748 on the proven bracket
 /// (0, pi/2] (W = 0 at theta_1 = 0; no root when W(pi/2) < load, which is the immobilised
-/// result), then evaluates drawbar pull and torque. With grousers the effective radius is
-/// `r + h` (Ishigami et al. 2007).
+/// result), then evaluates drawbar pull and torque. With grousers the soil shears at the tip
+/// radius `r + h` (Ishigami et al. 2007; Iagnemma and Dubowsky 2004) and the soil between the
+/// grousers adds Bekker's grouser gains to the shear strength (grouser_gain, docs/models.md
+/// section 9).
 [[nodiscard]] WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diameter,
                                                         double width, const Grousers& grousers,
                                                         double load, double slip,

@@ -1,0 +1,28 @@
+#pragma once
+// `terramech compare`: the wheel models against measured single-wheel tests.
+
+#include <CLI/CLI.hpp>
+
+#include <string>
+
+#include "common.hpp"
+
+namespace terramech::cli {
+
+struct CompareOptions {
+  SoilOptions soil;
+  std::string data;
+  std::string model = "all";
+  std::string bulldozing;  // empty: onset
+  std::string format;      // empty: text, or from the -o file's extension
+  std::string output;
+};
+
+/// Declares the `compare` subcommand and its options on `app`; returns it.
+CLI::App* setup_compare(CLI::App& app, CompareOptions& options);
+
+/// Runs the comparison and prints or writes it; returns the exit status.
+/// @throws InputError for bad input
+int run_compare(const CompareOptions& options);
+
+}  // namespace terramech::cli

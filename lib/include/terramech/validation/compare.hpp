@@ -1,0 +1,55 @@
+#pragma once
+/// @file compare.hpp
+/// The wheel models against measured single-wheel tests: each model's prediction at every
+/// measured point, and per quantity the number of points, bias, rmse and largest error.
+
+#include <optional>
+#include <vector>
+
+#include "terramech/models/bulldozing.hpp"
+#include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/soil/soil.hpp"
+#include "terramech/validation/wheel_tests.hpp"
+
+namespace terramech {
+
+/// What a wheel model predicts at one test point. Forces [N], torque [N m], sinkage [m].
+struct WheelPrediction {
+  double drawbar_pull = 0.0;
+  double torque = 0.0;  ///< closed form: H r; Wong-Reece: r^2 b Int(tau)
+  double sinkage = 0.0;
+  bool immobilised = false;  ///< no figures: the wheel sinks to its axle
+  bool valid = true;         ///< within the model's validity
+};
+
+/// The prediction of `model` for the point `p` on `soil` under the point's gravity: the same
+/// library calls as `terramech wheel` (Bekker: leading wheel, bulldozing by `bulldozing`;
+/// Wong-Reece: no slip-dependent exponent). Braked slips (< 0) need the Wong-Reece model.
+/// @throws InputError for a braked slip with the Bekker model
+[[nodiscard]] WheelPrediction predict_wheel(const Soil& soil, WheelModel model,
+                                            BulldozingOnset bulldozing, const WheelTestPoint& p);
+
+/// Errors of predicted against measured values of one quantity, predicted minus measured.
+struct ErrorStats {
+  int n = 0;                   ///< points where it was measured and predicted
+  double bias = 0.0;           ///< mean error
+  double rmse = 0.0;           ///< root mean square error
+  double max_abs_error = 0.0;  ///< largest |error|
+};
+
+/// One model over every point.
+struct ModelComparison {
+  WheelModel model = WheelModel::bekker;
+  ErrorStats drawbar_pull;  ///< [N]
+  ErrorStats torque;        ///< [N m]
+  ErrorStats sinkage;       ///< [m]
+  std::vector<WheelPrediction> predictions;  ///< one per test point, in file order
+  int immobilised = 0;  ///< points left out of the statistics: no prediction
+};
+
+/// Every model of `models` on every point of `tests`.
+[[nodiscard]] std::vector<ModelComparison> compare_models(const Soil& soil, const WheelTests& tests,
+                                                          const std::vector<WheelModel>& models,
+                                                          BulldozingOnset bulldozing);
+
+}  // namespace terramech
