@@ -298,5 +298,4 @@ void write_output(const std::string& path, const std::string& text) {
   }
 }
 
-
 }  // namespace terramech::cli

@@ -42,10 +42,8 @@ double predicted(const WheelPrediction& w, int q) {
 
 json::Value stats_json(const ErrorStats& s) {
   if (s.n == 0) return nullptr;
-  return json::Object{{"n", s.n},
-                      {"bias", s.bias},
-                      {"rmse", s.rmse},
-                      {"max_abs_error", s.max_abs_error}};
+  return json::Object{
+      {"n", s.n}, {"bias", s.bias}, {"rmse", s.rmse}, {"max_abs_error", s.max_abs_error}};
 }
 
 std::string to_json(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs) {
@@ -70,8 +68,8 @@ std::string to_json(const Soil& soil, const WheelTests& t, const std::vector<Mod
       const auto& w = c.predictions[k];
       json::Object one;
       for (int q = 0; q < 3; ++q) {
-        one.emplace_back(kQuantities[q], w.immobilised ? json::Value(nullptr)
-                                                       : json::Value(predicted(w, q)));
+        one.emplace_back(kQuantities[q],
+                         w.immobilised ? json::Value(nullptr) : json::Value(predicted(w, q)));
       }
       one.emplace_back("valid", w.valid);
       pred.emplace_back(model_word(c.model), std::move(one));
@@ -152,10 +150,10 @@ std::string stats_table(const std::vector<ModelComparison>& cs) {
 
 std::string to_text(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs) {
   std::ostringstream o;
-  o << "terramech compare: " << t.points.size() << " measured points of " << t.origin
-    << " on " << soil.id << " (" << soil.name << ")\n";
+  o << "terramech compare: " << t.points.size() << " measured points of " << t.origin << " on "
+    << soil.id << " (" << soil.name << ")\n";
   for (const auto& c : t.comments)
-    o << "  source: " << c << "\n";
+    o << "  # " << c << "\n";
   o << "\nErrors, predicted minus measured\n" << stats_table(cs);
   o << "\nPoints\n  line  slip [-]  load [N]   quantity      measured";
   for (const auto& c : cs)
@@ -242,12 +240,12 @@ std::string to_html(const Soil& soil, const WheelTests& t, const std::vector<Mod
 }  // namespace
 
 CLI::App* setup_compare(CLI::App& app, CompareOptions& o) {
-  auto* cmd = app.add_subcommand(
-      "compare", "Wheel models against measured single-wheel tests: bias, rmse and largest "
-                 "error per model and quantity, and every point");
+  auto* cmd =
+      app.add_subcommand("compare",
+                         "Wheel models against measured single-wheel tests: bias, rmse and largest "
+                         "error per model and quantity, and every point");
   add_soil_options(*cmd, o.soil);
-  cmd->add_option("--data", o.data,
-                  "Path to the test data CSV (units in the header; docs/json.md)")
+  cmd->add_option("--data", o.data, "Path to the test data CSV (units in the header; docs/json.md)")
       ->required();
   cmd->add_option("--model", o.model, "bekker, wong-reece or all")
       ->check(CLI::IsMember({"bekker", "wong-reece", "all"}))

@@ -140,7 +140,8 @@ int run_wheel(const WheelOptions& o) {
          {"bulldozing_resistance", "bulldozing resistance", r.bulldozing_resistance, "N"},
          {"max_soil_thrust", "max soil thrust", r.max_soil_thrust, "N"},
          {"soil_thrust", "soil thrust", r.soil_thrust, "N", 1.0, true},
-         {"drawbar_pull", "drawbar pull", r.drawbar_pull, "N", 1.0, true}}});
+         {"drawbar_pull", "drawbar pull", r.drawbar_pull, "N", 1.0, true},
+         {"torque", "torque", r.soil_thrust * 0.5 * wheel.diameter, "N m", 1.0, true}}});
   }
   std::cout << (o.format == Format::json ? to_json(out).dump() : to_text(out));
   return 0;

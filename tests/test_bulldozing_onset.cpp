@@ -36,8 +36,8 @@ TEST_CASE("the onset ramp is 0 below 0.04 D, 1 above 0.08 D, monotone and C1") {
 }
 
 TEST_CASE("a wheel's bulldozing is Bekker's times the onset, and warns above the load") {
-  const Soil s = load_soil_file(std::filesystem::path(TERRAMECH_SOURCE_DIR) / "soils" /
-                                "lunar-regolith.yaml");
+  const Soil s =
+      load_soil_file(std::filesystem::path(TERRAMECH_SOURCE_DIR) / "soils" / "lunar-regolith.yaml");
   const SoilModel model = make_soil_model(s, 1.62);
   // Rashid-like: 0.2 m x 0.08 m wheel, 4 N; z/D about 0.017, where Bekker's shape factor is
   // large: the classical term exceeds the load, the onset gives none (issue 11).

@@ -26,9 +26,9 @@ test_support::RunResult cli(std::vector<std::string> args) {
 TEST_CASE("wheel --format json gives Akin's LRV compaction resistance") {
   // Akin, ENAE 788X "Terramechanics 1", LRV example: R_c = 28.3 N per wheel for 259 N on a
   // 0.813 m x 0.229 m wheel (lunar soil n = 1, k_c = 1.4 kN/m^2, k_phi = 820 kN/m^3).
-  const auto r = cli({"wheel", "--soil", "lunar-regolith", "--body", "moon", "--diameter", "32 in",
-                      "--width", "22.9 cm", "--load", "259 N", "--model", "bekker", "--format",
-                      "json"});
+  const auto r =
+      cli({"wheel", "--soil", "lunar-regolith", "--body", "moon", "--diameter", "32 in", "--width",
+           "22.9 cm", "--load", "259 N", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
   const auto j = parse_json(r.out);
@@ -51,9 +51,9 @@ TEST_CASE("wheel --format json gives Akin's LRV compaction resistance") {
 }
 
 TEST_CASE("a slip range gives one point per slip with the slip-dependent keys") {
-  const auto r = cli({"wheel", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2",
-                      "--load", "1000", "--slip", "0:1:0.05", "--model", "bekker", "--format",
-                      "json"});
+  const auto r =
+      cli({"wheel", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2", "--load",
+           "1000", "--slip", "0:1:0.05", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
   const auto& points = j["points"].arr();

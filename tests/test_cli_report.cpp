@@ -259,3 +259,42 @@ geometry: {wheelbase: 2.2 m, track_width: 2.0 m}
   const auto skid_text = report({skid.string(), "--soil", "marssim-sand"});
   CHECK_THAT(skid_text.out, Contains("Skid steering on level ground (mu_max 0.5): margin"));
 }
+
+TEST_CASE("a Moon vehicle gets no Mars rocks unless asked, and says so") {
+  const auto r = report({"apollo-lrv", "--soil", "lunar-regolith"});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("no rock law is given for a vehicle on moon"));
+  const auto mars = report({"curiosity", "--soil", "marssim-sand"});
+  REQUIRE(mars.status == 0);
+  CHECK_THAT(mars.out, Contains("Mean free path among rocks (vl2"));
+}
+
+TEST_CASE("a forced slip is reported as such, with unbounded power at slip 1") {
+  const auto r = report({"curiosity", "--soil", "marssim-sand", "--slip", "1", "--format", "json"});
+  REQUIRE(r.status == 0);
+  const auto j = parse_json(r.out);
+  CHECK(j["status"].str() == "forced_slip");
+  CHECK(j["operating_point"]["forced"].boolean());
+  CHECK_FALSE(j["operating_point"]["feasible"].boolean());
+  CHECK(j["operating_point"]["power_unbounded"].boolean());
+  CHECK(j["operating_point"]["mechanical_power"].is_null());
+  CHECK(j["operating_point"]["net_force"].num() > 0.0);
+  const auto text = report({"curiosity", "--soil", "marssim-sand", "--slip", "1"});
+  CHECK_THAT(text.out, Contains("unbounded") && Contains("not an operating point"));
+}
+
+TEST_CASE("the report at 20 deg agrees with the maximum slope in every format") {
+  // The case: 20 deg "ok" at slip 0.916 beside a maximum slope of 18.83 deg.
+  for (const std::string model : {"bekker", "wong-reece"}) {
+    const auto r = report({"curiosity", "--soil", "marssim-sand", "--slope", "0:30:5", "--model",
+                           model, "--bulldozing", "full", "--format", "json"});
+    REQUIRE(r.status == 0);
+    const auto cases = parse_json(r.out);
+    for (const auto& c : cases.arr()) {
+      INFO(model << " at " << c["slope"].num());
+      const bool below = c["slope"].num() < c["max_slope"].num();
+      CHECK(c["operating_point"]["feasible"].boolean() == below);
+      if (below) CHECK(c["operating_point"]["slip"].num() <= 0.8);
+    }
+  }
+}

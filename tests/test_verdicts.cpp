@@ -134,7 +134,8 @@ TEST_CASE("slip over the limit is cannot climb, with the slip a balance would ne
   const auto q = evaluate_vehicle(v, model, o);
   CHECK(q.operating_point.feasible);
   CHECK(q.operating_point.slip == Approx(*p.operating_point.slip_needed).epsilon(1e-9));
-  for (const auto& w : q.warnings) CHECK(w.find("exceeds the slip limit") == std::string::npos);
+  for (const auto& w : q.warnings)
+    CHECK(w.find("exceeds the slip limit") == std::string::npos);
 }
 
 TEST_CASE("a forced slip is not an operating point, and slip 1 has unbounded power") {
@@ -205,12 +206,13 @@ TEST_CASE("three axles lift off front first and tip over at atan((L/2)/h)") {
   o.model = WheelModel::bekker;
   o.bulldozing = BulldozingOnset::full;
   const double lift = std::atan(2.0 / (3.0 * 0.8));  // front axle lift-off, L/(3h)
-  const double tip = std::atan(1.0 / 0.8);            // tip-over, (L/2)/h
+  const double tip = std::atan(1.0 / 0.8);           // tip-over, (L/2)/h
   for (const double slope : {lift - 0.01, lift + 0.01, tip - 0.01}) {
     o.slope = slope;
     const auto p = evaluate_vehicle(v, model, o);
     double sum = 0.0;
-    for (const auto& e : p.elements) sum += e.normal_load;
+    for (const auto& e : p.elements)
+      sum += e.normal_load;
     // The loads always carry the weight's normal component, never more.
     CHECK(sum == Approx(v.mass * v.gravity * std::cos(slope)).epsilon(1e-12));
     CHECK_FALSE(p.tipped);
@@ -269,8 +271,7 @@ TEST_CASE("Bekker moduli derived for one width warn at another") {
   const Vehicle v = vehicle("curiosity");
   PerformanceOptions o;
   o.model = WheelModel::bekker;
-  const auto p =
-      evaluate_vehicle(v, make_soil_model(soil("loose-sand-wong-reece"), v.gravity), o);
+  const auto p = evaluate_vehicle(v, make_soil_model(soil("loose-sand-wong-reece"), v.gravity), o);
   CHECK(std::any_of(p.warnings.begin(), p.warnings.end(), [](const std::string& w) {
     return w.find("equivalent for a width of 0.1524 m only") != std::string::npos;
   }));

@@ -61,7 +61,8 @@ TEST_CASE("bad test data names the file, line and column") {
              Contains("t.csv:1: column 1: column \"diameter\" has no unit"));
   CHECK_THAT(error_of(head + "300,160,80,abc,1\n"), Contains("t.csv:2: slip:"));
   CHECK_THAT(error_of(head + "300,160,80,0.1\n"), Contains("t.csv:2: 4 cells, expected 5"));
-  CHECK_THAT(error_of(head + "300,160,-80,0.1,1\n"), Contains("t.csv:2: load: must be in (0, 1e9] N"));
+  CHECK_THAT(error_of(head + "300,160,-80,0.1,1\n"),
+             Contains("t.csv:2: load: must be in (0, 1e9] N"));
   CHECK_THAT(error_of(head + "300,160,80,1.5,1\n"), Contains("t.csv:2: slip: must be in [-1, 1]"));
   CHECK_THAT(error_of("diameter [mm],width [mm],load [N],slip [-]\n300,160,80,0\n"),
              Contains("no measured column"));
@@ -106,7 +107,8 @@ TEST_CASE("the default wheel model agrees with Ding et al. 2011's smooth wheel")
   CHECK(c[0].torque.rmse < c[1].torque.rmse);
   // Bekker's bulldozing at every sinkage, the classical form, misses by far more: about -50 N
   // where the wheel pulls +11 to +15 N.
-  const auto full = compare_models(ding_soil(), ding(), {WheelModel::bekker}, BulldozingOnset::full);
+  const auto full =
+      compare_models(ding_soil(), ding(), {WheelModel::bekker}, BulldozingOnset::full);
   CHECK(full[0].drawbar_pull.rmse > 40.0);
   CHECK(full[0].drawbar_pull.bias < -40.0);
 }

@@ -48,8 +48,8 @@ WheelPrediction predict_wheel(const Soil& soil, WheelModel model, BulldozingOnse
                      "--model wong-reece)");
   }
   const SoilModel s = make_soil_model(soil, p.gravity);
-  const auto r = evaluate_bekker_wheel(s, {p.diameter, p.width, grousers}, p.load, p.slip, true,
-                                       bulldozing);
+  const auto r =
+      evaluate_bekker_wheel(s, {p.diameter, p.width, grousers}, p.load, p.slip, true, bulldozing);
   out.immobilised = r.immobilised;
   out.valid = r.valid();
   out.drawbar_pull = r.drawbar_pull;

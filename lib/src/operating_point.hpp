@@ -62,8 +62,8 @@ inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool tr
     for (const auto& e : p.elements) {
       if (!e.immobilised) continue;
       const bool belly = v.geometry.ground_clearance && e.sinkage >= *v.geometry.ground_clearance;
-      std::string what = e.kind == ElementKind::wheel   ? "a wheel on axle " +
-                                                            std::to_string(e.axle + 1)
+      std::string what = e.kind == ElementKind::wheel
+                             ? "a wheel on axle " + std::to_string(e.axle + 1)
                          : e.kind == ElementKind::track ? std::string("a track")
                                                         : std::string("a foot");
       p.warnings.push_back(
@@ -90,8 +90,9 @@ inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool tr
         format_number(op.net_force, 3) + " N " +
         (op.net_force > 0.0 ? "would accelerate the vehicle" : "would decelerate the vehicle"));
     if (op.power_unbounded) {
-      p.warnings.push_back("slip 1: the driven wheels spin in place, power and energy per metre "
-                           "are unbounded");
+      p.warnings.push_back(
+          "slip 1: the driven wheels spin in place, power and energy per metre "
+          "are unbounded");
     }
     return;
   }

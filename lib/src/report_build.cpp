@@ -22,8 +22,7 @@ Report build_report(const ReportRequest& request) {
   }
   try {
     if (!request.rocks && !on_mars) {
-      report.mean_free_path_note = "no rock law is given for a vehicle on " +
-                                   request.vehicle.body +
+      report.mean_free_path_note = "no rock law is given for a vehicle on " + request.vehicle.body +
                                    " (the default Viking Lander 2 law is of Mars; give --rocks)";
     } else {
       report.mean_free_path =

@@ -38,8 +38,8 @@ std::string report_csv(const Report& r) {
       << cell(t.bulldozing_resistance, ok) << ',' << cell(t.gravitational_resistance) << ','
       << cell(t.other_resistance) << ',' << cell(t.soil_thrust, ok) << ','
       << cell(t.drawbar_pull, ok) << ',' << cell(t.drawbar_pull_to_weight, ok) << ','
-      << cell(t.max_drawbar_pull_to_weight, ok) << ',' << (op.feasible ? "true" : "false")
-      << ',' << cell(op.slip, f) << ','
+      << cell(t.max_drawbar_pull_to_weight, ok) << ',' << (op.feasible ? "true" : "false") << ','
+      << cell(op.slip, f) << ','
       << cell(op.torque_per_driven_wheel.value_or(0), f && op.torque_per_driven_wheel) << ','
       << cell(op.mechanical_power, power) << ',' << cell(op.electrical_power, power) << ','
       << cell(op.energy_per_metre, power) << ',' << cell(op.shortfall, ok && !op.forced) << ','

@@ -47,7 +47,8 @@ std::string options_line(const Report& r) {
                                    "element balances the resistance on it, as in RPAT)"
                                  : "at the operating point (every driven element at one slip, "
                                    "together balancing every resistance)"))
-    << "; multi-pass " << (o.multipass && effective_model(r.vehicle, o) == WheelModel::bekker ? "on" : "off")
+    << "; multi-pass "
+    << (o.multipass && effective_model(r.vehicle, o) == WheelModel::bekker ? "on" : "off")
     << "; slip limit " << sig4(o.slip_limit) << "; speed " << sig4(o.speed)
     << " m/s; drive efficiency " << sig4(o.efficiency);
   if (o.other_resistance_coefficient > 0) {
@@ -181,8 +182,8 @@ Table operating_table(const VehiclePerformance& p) {
   if (op.forced) {
     tab.rows.push_back({"net force (zero at an operating point)", sig4(op.net_force), "N"});
   } else {
-    tab.rows.push_back({"shortfall at the slip limit",
-                        or_dash(op.shortfall, !p.immobilised && !p.tipped), "N"});
+    tab.rows.push_back(
+        {"shortfall at the slip limit", or_dash(op.shortfall, !p.immobilised && !p.tipped), "N"});
   }
   return tab;
 }
@@ -219,7 +220,7 @@ Table slope_table(const Report& r, std::size_t soil) {
   Table tab;
   tab.caption = "By slope";
   tab.header = {"slope [deg]", "best DP/W [-]", "slip [-]", "torque [N m]",
-                "power [W]",   "energy [J/m]",           "status"};
+                "power [W]",   "energy [J/m]",  "status"};
   tab.numeric = {true, true, true, true, true, true, false};
   for (const auto& c : r.cases) {
     if (c.soil != soil) continue;

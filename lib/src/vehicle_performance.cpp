@@ -388,8 +388,9 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   } else if (p.tipped) {
     op.reason = "tips over backwards on this slope";
   } else if (!op.feasible) {
-    op.reason = "cannot climb: the soil cannot give the thrust this slope needs at or below the "
-                "slip limit";
+    op.reason =
+        "cannot climb: the soil cannot give the thrust this slope needs at or below the "
+        "slip limit";
   }
   if (op.forced) {
     op.feasible = false;
@@ -431,9 +432,7 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   detail::finish_operating_point(
       p, o, v.locomotion == Locomotion::wheeled ? std::optional<double>(max_torque) : std::nullopt);
   detail::add_common_warnings(p, v, b.transferred, o);
-  const double element_width = v.wheels   ? v.wheels->width
-                               : v.tracks ? v.tracks->width
-                                          : 0.0;
+  const double element_width = v.wheels ? v.wheels->width : v.tracks ? v.tracks->width : 0.0;
   if (element_width > 0.0 && moduli_width_mismatch(soil.bekker, element_width)) {
     p.warnings.push_back(moduli_width_warning(soil.bekker, element_width));
   }

@@ -244,9 +244,9 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
       slips[k] = 1.0;
       const Peak beyond = find_peak(g, o.slip_limit, 1.0);
       if (beyond.value >= 0.0) {
-        slip_needed = std::max(slip_needed, find_root(g, o.slip_limit, beyond.x, peak.value,
-                                                      beyond.value, 40, 80)
-                                                .value);
+        slip_needed =
+            std::max(slip_needed,
+                     find_root(g, o.slip_limit, beyond.x, peak.value, beyond.value, 40, 80).value);
       } else {
         beyond_one = true;
       }
@@ -314,8 +314,9 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   } else if (p.tipped) {
     op.reason = "tips over backwards on this slope";
   } else if (!op.feasible) {
-    op.reason = "cannot climb: the soil cannot give the thrust this slope needs at or below the "
-                "slip limit";
+    op.reason =
+        "cannot climb: the soil cannot give the thrust this slope needs at or below the "
+        "slip limit";
   }
   if (op.forced) {
     op.feasible = false;

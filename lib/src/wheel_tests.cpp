@@ -76,13 +76,13 @@ HeaderCell parse_header_cell(const std::string& cell, const std::string& where) 
     throw InputError(where + ": unknown column \"" + name + "\" (allowed: " + allowed + ")");
   }
   if (open == std::string::npos || close == std::string::npos || close < open) {
-    throw InputError(where + ": column \"" + name +
-                     "\" has no unit; write it as \"" + name + " [" +
-                     (it->kind == QuantityKind::dimensionless ? std::string("-")
-                                                              : unit_of_example(it->kind)) +
-                     "]\"");
+    throw InputError(
+        where + ": column \"" + name + "\" has no unit; write it as \"" + name + " [" +
+        (it->kind == QuantityKind::dimensionless ? std::string("-") : unit_of_example(it->kind)) +
+        "]\"");
   }
-  return {static_cast<std::size_t>(it - kColumns.begin()), trim(cell.substr(open + 1, close - open - 1))};
+  return {static_cast<std::size_t>(it - kColumns.begin()),
+          trim(cell.substr(open + 1, close - open - 1))};
 }
 
 // The value of `cell` in the unit `unit` of its column, in SI.

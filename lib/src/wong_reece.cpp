@@ -12,9 +12,9 @@ struct Setup {
   double r, b, slip;
   double cohesion;  // c g_c [Pa]
   double tan_phi;   // tan(phi) g_phi [-]
-  double n;      // effective exponent
-  double k_rn;   // k r^n: sigma = k r^n (cos t - cos theta_1)^n
-  double ratio;  // v / (r omega): driven 1 - i, braked 1/(1 + i); infinite when locked
+  double n;         // effective exponent
+  double k_rn;      // k r^n: sigma = k r^n (cos t - cos theta_1)^n
+  double ratio;     // v / (r omega): driven 1 - i, braked 1/(1 + i); infinite when locked
   bool locked;
   WongReeceAngles a;
   double sin1;

@@ -62,8 +62,7 @@ struct WongReeceAngles {
 /// `theta_1 - t ~ s^4` that removes the `(cos t - cos theta_1)^n` endpoint behaviour. The shear
 /// strength is `c g_c + sigma tan(phi) g_phi` with the grouser gains `gain` (1 and 1: smooth).
 [[nodiscard]] WongReeceForces wong_reece_forces(const WongReeceSoil& s, double radius, double width,
-                                                double slip, double theta_1,
-                                                GrouserGain gain = {});
+                                                double slip, double theta_1, GrouserGain gain = {});
 
 /// The same integrals by adaptive tanh-sinh quadrature to `tolerance`, the reference the fast
 /// rule is tested against.

@@ -37,8 +37,8 @@ template <class F>
   const double a = lo + step * std::max(0, best_k - 1);
   const double b = best_k + 1 >= grid ? hi : lo + step * (best_k + 1);
   std::uintmax_t iterations = 40;
-  const auto [x, neg] = boost::math::tools::brent_find_minima(
-      [&](double t) { return -f(t); }, a, b, 30, iterations);
+  const auto [x, neg] =
+      boost::math::tools::brent_find_minima([&](double t) { return -f(t); }, a, b, 30, iterations);
   if (-neg > best.value) best = {x, -neg};
   return best;
 }

@@ -47,9 +47,9 @@ struct PerformanceOptions {
                                ///< needs a balance at or below it; the maximum slope is where
                                ///< that stops
   BulldozingOnset bulldozing = BulldozingOnset::onset;  ///< Bekker wheels' bulldozing onset
-  double efficiency = 1.0;     ///< drive efficiency, mechanical to electrical [-], in (0, 1]
-  double speed = 0.1;          ///< vehicle speed [m/s], > 0
-  bool multipass = true;       ///< following wheels run in the rut of the wheels ahead
+  double efficiency = 1.0;  ///< drive efficiency, mechanical to electrical [-], in (0, 1]
+  double speed = 0.1;       ///< vehicle speed [m/s], > 0
+  bool multipass = true;    ///< following wheels run in the rut of the wheels ahead
   double other_resistance_coefficient = 0.0;  ///< R_other = f W cos(theta) [-], >= 0
   Equilibrium equilibrium = Equilibrium::common;
   WheelModel model = kDefaultWheelModel;  ///< the wheel model; tracks and feet ignore it
@@ -92,10 +92,10 @@ struct ElementResult {
   double torque = 0.0;                    ///< H r [N m]
   double angular_speed = 0.0;             ///< v / (r (1 - i)) [rad/s], wheels only
   double power = 0.0;                     ///< H v / (1 - i) [W]
-  bool on_ground = true;           ///< carries load (an axle lifted off on a slope does not)
-  bool power_unbounded = false;     ///< driven at slip 1: the wheel spins, power has no bound
-  bool immobilised = false;         ///< sinks to its limit (wheel radius, or the belly)
-  bool large_sinkage = false;       ///< sinkage beyond the model's validity
+  bool on_ground = true;                  ///< carries load (an axle lifted off on a slope does not)
+  bool power_unbounded = false;           ///< driven at slip 1: the wheel spins, power has no bound
+  bool immobilised = false;               ///< sinks to its limit (wheel radius, or the belly)
+  bool large_sinkage = false;             ///< sinkage beyond the model's validity
   bool grouser_spacing_exceeds_contact = false;
   // Thrust-slip relation: H(i) = max_soil_thrust * janosi_hanamoto_factor(i, thrust_length, K).
   double thrust_length = 0.0;  ///< [m]
@@ -104,13 +104,13 @@ struct ElementResult {
 
 /// Sums over the elements, and the vehicle's figures of merit.
 struct PerformanceTotals {
-  double compaction_resistance = 0.0;       ///< [N]
-  double bulldozing_resistance = 0.0;       ///< [N]
-  double gravitational_resistance = 0.0;    ///< W sin(theta) [N]
-  double other_resistance = 0.0;            ///< f W cos(theta) [N]
-  double soil_thrust = 0.0;                 ///< [N]
-  double drawbar_pull = 0.0;                ///< H - R_c - R_b - R_g - R_other [N]
-  double drawbar_pull_to_weight = 0.0;      ///< DP / W [-]
+  double compaction_resistance = 0.0;     ///< [N]
+  double bulldozing_resistance = 0.0;     ///< [N]
+  double gravitational_resistance = 0.0;  ///< W sin(theta) [N]
+  double other_resistance = 0.0;          ///< f W cos(theta) [N]
+  double soil_thrust = 0.0;               ///< [N]
+  double drawbar_pull = 0.0;              ///< H - R_c - R_b - R_g - R_other [N]
+  double drawbar_pull_to_weight = 0.0;    ///< DP / W [-]
   double max_drawbar_pull = 0.0;  ///< the best DP with every driven element at one slip at or
                                   ///< below the slip limit [N] (at the limit for Bekker wheels)
   double max_drawbar_pull_to_weight = 0.0;  ///< [-]
@@ -127,13 +127,13 @@ struct OperatingPoint {
   bool forced = false;
   double net_force = 0.0;  ///< forced slip: total drawbar pull less every resistance [N]
   std::string reason;      ///< why not, when not feasible
-  double slip = 0.0;                              ///< the largest slip over the driven elements [-]
+  double slip = 0.0;       ///< the largest slip over the driven elements [-]
   std::optional<double> torque_per_driven_wheel;  ///< the largest [N m]; wheels only
   double mechanical_power = 0.0;                  ///< sum of T omega [W]
   double electrical_power = 0.0;                  ///< mechanical / efficiency [W]
   double energy_per_metre = 0.0;                  ///< electrical power / speed [J/m]
   bool power_unbounded = false;  ///< some driven wheel at slip 1: power and energy unbounded
-  double shortfall = 0.0;  ///< drawbar pull missing at the slip limit [N]; 0 when feasible
+  double shortfall = 0.0;        ///< drawbar pull missing at the slip limit [N]; 0 when feasible
   /// When no balance exists at or below the slip limit but one does below slip 1: that slip.
   std::optional<double> slip_needed;
   /// With local equilibrium, whether a common slip would balance the vehicle, and at which.

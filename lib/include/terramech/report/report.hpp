@@ -3,8 +3,8 @@
 /// The one-shot performance report: a vehicle on one or more soils, on one or more slopes,
 /// at its operating point; rendered as text, JSON (docs/json.md), CSV, Markdown or HTML.
 
-#include <ostream>
 #include <optional>
+#include <ostream>
 #include <string>
 #include <vector>
 
@@ -20,10 +20,10 @@ namespace terramech {
 /// What to report.
 struct ReportRequest {
   Vehicle vehicle;
-  std::vector<Soil> soils;                  ///< compared side by side when more than one
-  std::vector<double> slopes{0.0};          ///< [rad]
-  PerformanceOptions options;               ///< `slope` is overridden by each of `slopes`
-  bool curves = false;                      ///< compute the curves the HTML report plots
+  std::vector<Soil> soils;          ///< compared side by side when more than one
+  std::vector<double> slopes{0.0};  ///< [rad]
+  PerformanceOptions options;       ///< `slope` is overridden by each of `slopes`
+  bool curves = false;              ///< compute the curves the HTML report plots
   /// For the mean free path; empty: Viking Lander 2's (Mars) for a vehicle on Mars, and no
   /// mean free path elsewhere (the project has no rock law of another body yet).
   std::optional<RockSite> rocks;

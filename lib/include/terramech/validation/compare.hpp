@@ -40,11 +40,11 @@ struct ErrorStats {
 /// One model over every point.
 struct ModelComparison {
   WheelModel model = WheelModel::bekker;
-  ErrorStats drawbar_pull;  ///< [N]
-  ErrorStats torque;        ///< [N m]
-  ErrorStats sinkage;       ///< [m]
+  ErrorStats drawbar_pull;                   ///< [N]
+  ErrorStats torque;                         ///< [N m]
+  ErrorStats sinkage;                        ///< [m]
   std::vector<WheelPrediction> predictions;  ///< one per test point, in file order
-  int immobilised = 0;  ///< points left out of the statistics: no prediction
+  int immobilised = 0;                       ///< points left out of the statistics: no prediction
 };
 
 /// Every model of `models` on every point of `tests`.

@@ -13,24 +13,24 @@ namespace terramech {
 
 /// One measured point of a single-wheel test. SI units.
 struct WheelTestPoint {
-  int line = 0;                          ///< line of the file it came from
-  double diameter = 0.0;                 ///< [m]
-  double width = 0.0;                    ///< [m]
-  double load = 0.0;                     ///< normal load [N]
-  double slip = 0.0;                     ///< [-], in [-1, 1]
-  int grouser_count = 0;                 ///< [-]
-  double grouser_height = 0.0;           ///< [m]
-  double gravity = 9.80665;              ///< of the test rig [m/s^2]; default Earth
-  int pass = 1;                          ///< pass number over the same soil [-]
-  std::optional<double> drawbar_pull;    ///< measured [N]
-  std::optional<double> torque;          ///< measured [N m]
-  std::optional<double> sinkage;         ///< measured [m]
+  int line = 0;                        ///< line of the file it came from
+  double diameter = 0.0;               ///< [m]
+  double width = 0.0;                  ///< [m]
+  double load = 0.0;                   ///< normal load [N]
+  double slip = 0.0;                   ///< [-], in [-1, 1]
+  int grouser_count = 0;               ///< [-]
+  double grouser_height = 0.0;         ///< [m]
+  double gravity = 9.80665;            ///< of the test rig [m/s^2]; default Earth
+  int pass = 1;                        ///< pass number over the same soil [-]
+  std::optional<double> drawbar_pull;  ///< measured [N]
+  std::optional<double> torque;        ///< measured [N m]
+  std::optional<double> sinkage;       ///< measured [m]
 };
 
 /// A test data file: its `#` comment lines (the source) and its points.
 struct WheelTests {
-  std::string origin;                ///< the file's path, for messages
-  std::vector<std::string> comments; ///< the `#` lines without the `#`
+  std::string origin;                 ///< the file's path, for messages
+  std::vector<std::string> comments;  ///< the `#` lines without the `#`
   std::vector<WheelTestPoint> points;
 };
 

@@ -1,0 +1,108 @@
+// terramech compare through the real executable: the JSON contract of docs/json.md, agreement
+// with terramech wheel, the formats, and bad input. Data: Ding et al. 2011 (tests/data).
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using test_support::parse_json;
+using test_support::run;
+
+namespace {
+
+const std::string kCli = TERRAMECH_CLI;
+const std::string kSource = TERRAMECH_SOURCE_DIR;
+const std::string kData = kSource + "/tests/data/ding2011-smooth.csv";
+
+test_support::RunResult cli(std::vector<std::string> args) {
+  args.push_back("--soil-dir");
+  args.push_back(kSource + "/soils");
+  return run(kCli, args);
+}
+
+}  // namespace
+
+TEST_CASE("compare --format json follows the contract and equals terramech wheel") {
+  const auto r =
+      cli({"compare", "--soil", "ding2011-simulant", "--data", kData, "--format", "json"});
+  REQUIRE(r.status == 0);
+  const auto j = parse_json(r.out);
+  CHECK(j["soil"].str() == "ding2011-simulant");
+  REQUIRE(j["models"].arr().size() == 2);
+  for (const auto& m : j["models"].arr()) {
+    for (const char* q : {"drawbar_pull", "torque", "sinkage"}) {
+      INFO(q);
+      CHECK(m[q]["n"].num() == 6);
+      CHECK(m[q]["rmse"].num() >= std::abs(m[q]["bias"].num()));
+      CHECK(m[q]["max_abs_error"].num() >= m[q]["rmse"].num());
+    }
+  }
+  const auto& points = j["points"].arr();
+  REQUIRE(points.size() == 6);
+  for (const auto& p : points) {
+    for (const std::string model : {"bekker", "wong-reece"}) {
+      const auto w = cli({"wheel", "--soil", "ding2011-simulant", "--diameter", "314.7 mm",
+                          "--width", "165 mm", "--load", "80 N", "--slip",
+                          std::to_string(p["slip"].num()), "--model", model, "--format", "json"});
+      REQUIRE(w.status == 0);
+      const auto wj = parse_json(w.out);
+      const auto& pred = p["predicted"][model];
+      INFO(model << " at slip " << p["slip"].num());
+      CHECK(pred["drawbar_pull"].num() == Approx(wj["drawbar_pull"].num()).epsilon(1e-12));
+      CHECK(pred["torque"].num() == Approx(wj["torque"].num()).epsilon(1e-12));
+      CHECK(pred["sinkage"].num() == Approx(wj["sinkage"].num()).epsilon(1e-12));
+    }
+    CHECK(p["measured"].has("drawbar_pull"));
+  }
+}
+
+TEST_CASE("compare prints text, CSV and an HTML page with the measured points over the curves") {
+  const auto text = cli({"compare", "--soil", "ding2011-simulant", "--data", kData});
+  REQUIRE(text.status == 0);
+  CHECK_THAT(text.out, Contains("rmse") && Contains("wong-reece") && Contains("Ding et al. 2011"));
+  const auto csv = cli({"compare", "--soil", "ding2011-simulant", "--data", kData, "--model",
+                        "bekker", "--format", "csv"});
+  REQUIRE(csv.status == 0);
+  CHECK_THAT(csv.out, Contains("bekker drawbar_pull [N]"));
+  CHECK(csv.out.find("wong-reece drawbar_pull") == std::string::npos);
+  test_support::TempDir dir;
+  const auto page = (dir.path() / "c.html").string();
+  const auto html = cli({"compare", "--soil", "ding2011-simulant", "--data", kData, "-o", page});
+  REQUIRE(html.status == 0);
+  CHECK(html.out.empty());
+  const std::string h = test_support::slurp(page);
+  CHECK(std::count_if(h.begin(), h.end(), [](char) { return true; }) > 1000);
+  std::size_t markers = 0;
+  for (auto at = h.find("class=\"marker\""); at != std::string::npos;
+       at = h.find("class=\"marker\"", at + 1)) {
+    ++markers;
+  }
+  CHECK(markers == 18);  // 6 points x drawbar pull, torque, sinkage
+  CHECK_THAT(h, Contains("data-series=\"wong-reece\"") && Contains("data-series=\"bekker\""));
+}
+
+TEST_CASE("bad input to compare exits 2 with one line") {
+  test_support::TempDir dir;
+  const auto bad =
+      dir.write("bad.csv", "diameter [mm],widht [mm],load [N],slip [-],torque [N m]\n");
+  const auto nounit =
+      dir.write("nounit.csv", "diameter,width [mm],load [N],slip [-],torque [N m]\n");
+  const auto yaml = dir.write("soil.csv", "id: x\nname: y\n");
+  for (const auto& args : std::vector<std::vector<std::string>>{
+           {"compare", "--soil", "ding2011-simulant", "--data", bad.string()},
+           {"compare", "--soil", "ding2011-simulant", "--data", nounit.string()},
+           {"compare", "--soil", "ding2011-simulant", "--data", yaml.string()},
+           {"compare", "--soil", "ding2011-simulant", "--data", kData + ".missing"},
+           {"compare", "--soil", "ding2011-simulant", "--data", kData, "-o", "x.xlsx"},
+           {"compare", "--soil", "no-such-soil", "--data", kData}}) {
+    const auto r = cli(args);
+    INFO(args[4]);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  }
+  const auto r = cli({"compare", "--soil", "ding2011-simulant", "--data", bad.string()});
+  CHECK_THAT(r.err, Contains("bad.csv:1: column 2: unknown column \"widht\""));
+}
