@@ -1,6 +1,8 @@
 add_executable(terramech_cli
   main.cpp
+  buffered_stdout.cpp
   common.cpp
+  output_file.cpp
   calculator_output.cpp
   wheel_command.cpp
   track_command.cpp

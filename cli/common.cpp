@@ -7,8 +7,12 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/id.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
@@ -86,7 +90,9 @@ std::vector<std::string> ids_in(const std::filesystem::path& dir) {
   std::vector<std::string> ids;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".yaml") ids.push_back(entry.path().stem().string());
+    if (entry.path().extension() == ".yaml" && is_regular_file_no_throw(entry.path())) {
+      ids.push_back(entry.path().stem().string());
+    }
   }
   std::sort(ids.begin(), ids.end());
   return ids;
@@ -100,17 +106,25 @@ std::filesystem::path resolve(const std::string& spec, const std::filesystem::pa
   const bool is_path = spec.find('/') != std::string::npos ||
                        (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
   if (is_path) {
-    if (!std::filesystem::is_regular_file(spec)) {
-      throw InputError(option + ": no " + what + " file \"" + spec + "\"");
+    if (!is_regular_file_no_throw(spec)) {
+      throw InputError(option + ": no " + what + " file \"" + one_line(spec) + "\"");
     }
+    note_input(spec);
     return spec;
   }
-  if (!std::filesystem::is_directory(dir)) {
-    throw InputError(dir_option + ": \"" + dir.string() + "\" is not a directory");
+  // Not a path, so a name: it must not lead out of the directory.
+  check_id(spec, option + ": " + what + " id");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError(dir_option + ": \"" + one_line(dir.string()) + "\" is not a directory");
   }
   const std::filesystem::path file = dir / (spec + ".yaml");
-  if (std::filesystem::is_regular_file(file)) return file;
-  std::string message = option + ": unknown " + what + " \"" + spec + "\" in " + dir.string();
+  if (is_regular_file_no_throw(file)) {
+    note_input(file);
+    return file;
+  }
+  std::string message =
+      option + ": unknown " + what + " \"" + spec + "\" in " + one_line(dir.string());
   const auto ids = ids_in(dir);
   std::string close;
   for (const auto& id : ids) {

@@ -5,6 +5,7 @@
 #include <iostream>
 #include <sstream>
 
+#include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
@@ -153,9 +154,7 @@ int run_curve(const CurveOptions& o) {
   if (o.output.empty()) {
     std::cout << out.str();
   } else {
-    std::ofstream file(o.output, std::ios::binary);
-    if (!file) throw InputError("-o: cannot write \"" + o.output + "\"");
-    file << out.str();
+    write_output_file("-o", o.output, out.str());
   }
   return 0;
 }

@@ -1,5 +1,5 @@
 // terramech: the command-line tool. main only wires the subcommands together and turns every
-// error into one line on standard error and exit status 2.
+// error into one line on standard error and exit status 2, with nothing on standard output.
 
 #include <CLI/CLI.hpp>
 
@@ -7,17 +7,54 @@
 #include <string>
 #include <utility>
 
+#include "buffered_stdout.hpp"
 #include "curve_command.hpp"
 #include "mfp_command.hpp"
 #include "report_command.hpp"
 #include "soil_command.hpp"
 #include "synth_command.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/message.hpp"
 #include "track_command.hpp"
 #include "vehicle_command.hpp"
 #include "wheel_command.hpp"
 
+namespace {
+
+int run(int argc, char** argv);
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  using terramech::one_line;
+  terramech::cli::BufferedStdout out;
+  int status = 3;
+  try {
+    status = run(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "terramech: " << one_line(e.what()) << " (see terramech --help)\n";
+    return 2;
+  } catch (const terramech::InputError& e) {
+    std::cerr << "terramech: " << one_line(e.what()) << "\n";
+    return 2;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "terramech: out of memory (the input asks for too much)\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "terramech: internal error: " << one_line(e.what()) << "\n";
+    return 3;
+  }
+  if (status == 2 || status == 3) return status;  // its message is on standard error
+  if (const std::string error = out.release(); !error.empty()) {
+    std::cerr << "terramech: cannot write standard output: " << one_line(error) << "\n";
+    return 2;
+  }
+  return status;
+}
+
+namespace {
+
+int run(int argc, char** argv) {
   using namespace terramech::cli;
   CLI::App app{"terramech: vehicle-terrain mechanics for rover and off-road vehicle design"};
   app.require_subcommand(1);
@@ -67,14 +104,7 @@ int main(int argc, char** argv) {
     return app.exit(e);
   } catch (const CLI::CallForVersion& e) {
     return app.exit(e);
-  } catch (const CLI::ParseError& e) {
-    std::cerr << "terramech: " << e.what() << " (see terramech --help)\n";
-    return 2;
-  } catch (const terramech::InputError& e) {
-    std::cerr << "terramech: " << e.what() << "\n";
-    return 2;
-  } catch (const std::exception& e) {
-    std::cerr << "terramech: internal error: " << e.what() << "\n";
-    return 3;
   }
 }
+
+}  // namespace

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "common.hpp"
+#include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/report/report.hpp"
 
@@ -55,7 +56,8 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
                   "text, json, csv, markdown or html (default: text, or "
                   "from the -o file's extension)")
       ->check(CLI::IsMember({"text", "json", "csv", "markdown", "html"}));
-  cmd->add_option("-o,--output", o.output, "Write to this file instead of standard output");
+  cmd->add_option("-o,--output", o.output,
+                  "Write to this path instead of standard output (never one of the inputs)");
   return cmd;
 }
 
@@ -76,22 +78,7 @@ void write_output(const std::string& path, const std::string& text) {
     std::cout << text;
     return;
   }
-  // Written beside the target and renamed over it, so a reader never sees half a report.
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary = target.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError("-o: cannot write \"" + path + "\"");
-    out << text;
-    out.flush();
-    if (!out) throw InputError("-o: cannot write \"" + path + "\"");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, target, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw InputError("-o: cannot write \"" + path + "\"");
-  }
+  write_output_file("-o", path, text);
 }
 
 }  // namespace
@@ -101,6 +88,7 @@ int run_report(const ReportOptions& o) {
   request.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
   for (const auto& s : o.soils)
     request.soils.push_back(find_soil(s, o.soil_dir));
+  if (!o.output.empty()) check_not_input("-o", o.output);
   constexpr double kDeg = std::numbers::pi / 180.0;
   request.slopes = parse_values("--slope", o.slope, QuantityKind::angle, 100000);
   for (const double s : request.slopes) {

@@ -1,13 +1,12 @@
 #include "soil_command.hpp"
 
 #include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <numbers>
-#include <sstream>
 
 #include "common.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/soil/soil_database.hpp"
 
@@ -15,14 +14,6 @@ namespace terramech::cli {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-std::string read_file(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 json::Value soil_json(const Soil& s) {
   auto o = json::object();
@@ -209,16 +200,17 @@ CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& o) {
   words(show, "ID");
   show->add_option("--format", o.format, "text, json or yaml")
       ->check(CLI::IsMember({"text", "json", "yaml"}));
-  words(soil->add_subcommand("add", "Add a soil from a file or from KEY=VALUE pairs"),
-        "FILE, or KEY=VALUE pairs");
+  words(soil->add_subcommand("add", "Add a soil from a file (a path) or from KEY=VALUE pairs"),
+        "FILE (a path to a soil file), or KEY=VALUE pairs");
   words(soil->add_subcommand("set", "Change values: set ID KEY=VALUE..."), "ID KEY=VALUE...");
   words(soil->add_subcommand("rename", "Rename a soil: rename OLD NEW"), "OLD NEW");
   words(soil->add_subcommand("remove", "Remove a soil (its last version stays in .backup/)"), "ID");
   auto* validate = soil->add_subcommand("validate", "Validate every soil file of a directory");
-  validate->add_option("DIR", o.directory, "Directory (default: the soil directory)");
+  validate->add_option("DIR", o.directory, "Directory path (default: the soil directory)");
   validate->add_option("--soil-dir", o.soil_dir, "Soil directory");
-  auto* import = soil->add_subcommand("import", "Import soils from a CSV written by export");
-  words(import, "FILE.csv");
+  auto* import =
+      soil->add_subcommand("import", "Import soils from a CSV file (a path) written by export");
+  words(import, "FILE.csv (a path)");
   import->add_flag("--replace", o.replace, "Replace soils that exist");
   auto* exp = soil->add_subcommand("export", "Export every soil");
   exp->add_option("--format", o.format, "csv, json or yaml")
@@ -267,7 +259,7 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
     need(w, 1, "add FILE | add KEY=VALUE...");
     std::string id;
     if (w.size() == 1 && w.front().find('=') == std::string::npos) {
-      id = db.add(read_file(w.front()), w.front());
+      id = db.add(read_input_file(w.front()), w.front());
     } else {
       Assignments pairs = parse_assignments(w);
       id = db.add(yaml_from_assignments(pairs), "soil add");
@@ -298,7 +290,7 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
   }
   if (name == "import") {
     const std::string file = need(w, 1, "import FILE.csv [--replace]");
-    const auto ids = db.import_csv(read_file(file), file, o.replace);
+    const auto ids = db.import_csv(read_input_file(file), file, o.replace);
     std::cout << "imported " << ids.size() << " soils\n";
     return 0;
   }

@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "common.hpp"
+#include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/synthesis/sweep.hpp"
@@ -43,27 +44,14 @@ int run_sweep(const Study& study, const SynthOptions& o) {
   SweepOptions options;
   options.threads = o.threads;
   if (isatty(STDERR_FILENO) != 0) options.progress = draw_progress;
-  std::ofstream rows;
-  std::filesystem::path temp;
+  // Written to a temporary file and renamed over the target, so a failed sweep leaves nothing.
+  std::unique_ptr<AtomicFile> rows;
   if (!o.sweep_output.empty()) {
-    // Written beside the target and renamed over it, so a failed sweep leaves no half file.
-    temp = std::filesystem::path(o.sweep_output).string() + ".partial";
-    rows.open(temp, std::ios::binary);
-    if (!rows) throw InputError("--sweep-output: cannot write \"" + o.sweep_output + "\"");
-    options.rows = &rows;
+    rows = open_output_file("--sweep-output", o.sweep_output);
+    options.rows = &rows->stream();
   }
-  SweepResult r;
-  try {
-    r = sweep_study(study, axes, options);
-  } catch (...) {
-    if (!temp.empty()) std::filesystem::remove(temp);
-    throw;
-  }
-  if (!temp.empty()) {
-    rows.close();
-    if (!rows) throw InputError("--sweep-output: writing \"" + o.sweep_output + "\" failed");
-    std::filesystem::rename(temp, o.sweep_output);
-  }
+  const SweepResult r = sweep_study(study, axes, options);
+  if (rows) rows->commit();
   const double rate = r.seconds > 0.0 ? static_cast<double>(r.evaluations) / r.seconds : 0.0;
   if (o.format == "json") {
     auto out = json::object(12);

@@ -7,9 +7,12 @@
 #include <numbers>
 
 #include "common.hpp"
+#include "output_file.hpp"
 #include "sweep_output.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/synthesis/synthesis.hpp"
 #include "terramech/synthesis/synthesis_report.hpp"
 
@@ -19,8 +22,10 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   auto* cmd = app.add_subcommand("synth",
                                  "Solve a design study: the running gear that meets "
                                  "the requirements at the least objective");
-  cmd->add_option("STUDY", o.study, "Study file (YAML, see docs/synthesis.md)")->required();
-  cmd->add_option("-o,--output", o.output, "Write the optimal design as a vehicle file");
+  cmd->add_option("STUDY", o.study, "Path to a study file (YAML, see docs/synthesis.md)")
+      ->required();
+  cmd->add_option("-o,--output", o.output,
+                  "Write the optimal design as a vehicle file (a path; never one of the inputs)");
   cmd->add_option("--format", o.format,
                   "text, json, csv, markdown or html (html plots the feasible region of the "
                   "first two variables and the Pareto front)")
@@ -34,7 +39,7 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
                   "Evaluate a grid instead of solving: FIELD=FROM:TO:COUNT, repeatable "
                   "(e.g. wheels.diameter=0.3m:1.2m:1000)");
   cmd->add_option("--sweep-output", o.sweep_output,
-                  "With --sweep: write every design as CSV to this file");
+                  "With --sweep: write every design as CSV to this path");
   cmd->add_option("--threads", o.threads, "With --sweep: threads (default: every core)")
       ->check(CLI::Range(0, 256));
   cmd->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
@@ -43,9 +48,10 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
 }
 
 int run_synth(const SynthOptions& o) {
-  if (!std::filesystem::is_regular_file(o.study)) {
-    throw InputError("STUDY: no study file \"" + o.study + "\"");
+  if (!is_regular_file_no_throw(o.study)) {
+    throw InputError("STUDY: no study file \"" + one_line(o.study) + "\"");
   }
+  note_input(o.study);
   const Study study = load_study_file(
       o.study,
       [&](const std::string& spec) {
@@ -58,6 +64,8 @@ int run_synth(const SynthOptions& o) {
         return std::make_pair(v, file);
       },
       [&](const std::string& spec) { return find_soil(spec, o.soil_dir); });
+  if (!o.output.empty()) check_not_input("-o", o.output);
+  if (!o.sweep_output.empty()) check_not_input("--sweep-output", o.sweep_output);
   if (!o.sweeps.empty()) {
     if (o.format != "text" && o.format != "json") {
       throw InputError("--format: with --sweep, text or json, got \"" + o.format + "\"");
@@ -85,9 +93,7 @@ int run_synth(const SynthOptions& o) {
   if (!o.output.empty()) {
     const std::string id = std::filesystem::path(o.output).stem().string();
     const std::string yaml = design_vehicle_yaml(study, r, id);
-    std::ofstream file(o.output, std::ios::binary);
-    if (!file) throw InputError("-o: cannot write \"" + o.output + "\"");
-    file << yaml;
+    write_output_file("-o", o.output, yaml);
   }
   return 0;
 }

@@ -7,17 +7,19 @@
 
 #include "common.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
 namespace terramech::cli {
 namespace {
 
 std::vector<std::filesystem::path> vehicle_files(const std::filesystem::path& dir) {
-  if (!std::filesystem::is_directory(dir)) {
-    throw InputError("vehicle directory \"" + dir.string() + "\" is not a directory");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError("vehicle directory \"" + one_line(dir.string()) + "\" is not a directory");
   }
   std::vector<std::filesystem::path> files;
-  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec)) {
     if (e.path().extension() == ".yaml" && e.path().filename().string().front() != '.') {
       files.push_back(e.path());
     }
@@ -49,10 +51,11 @@ CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
   auto* list = vehicle->add_subcommand("list", "List the vehicles");
   list->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   auto* show = vehicle->add_subcommand("show", "Show one vehicle file");
-  show->add_option("ID", o.id, "Vehicle id or path")->required();
+  show->add_option("ID", o.id, "Vehicle id (in the vehicle directory) or path to a vehicle file")
+      ->required();
   show->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   auto* validate = vehicle->add_subcommand("validate", "Validate every vehicle file");
-  validate->add_option("DIR", o.directory, "Directory (default: the vehicle directory)");
+  validate->add_option("DIR", o.directory, "Directory path (default: the vehicle directory)");
   validate->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   return vehicle;
 }

@@ -1,5 +1,9 @@
 add_library(terramech
+  src/atomic_file.cpp
+  src/id.cpp
+  src/input_file.cpp
   src/json.cpp
+  src/message.cpp
   src/report_build.cpp
   src/rock_site.cpp
   src/rocks.cpp

@@ -123,7 +123,7 @@ TEST_CASE("bad soil files name the file, line and key") {
   }
   SECTION("a binary file") {
     const auto e = error_of(std::string("id: sa\0nd\n", 10));
-    CHECK_THAT(e, Contains("sand.yaml:1: not a YAML file"));
+    CHECK_THAT(e, Contains("sand.yaml:1: not a text file"));
   }
   SECTION("a YAML list instead of a mapping") {
     const auto e = error_of("- 1\n- 2\n");

@@ -7,12 +7,13 @@
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <random>
 #include <set>
-#include <sstream>
 
 #include "terramech/error.hpp"
+#include "terramech/io/atomic_file.hpp"
+#include "terramech/io/id.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "yaml_edit.hpp"
 #include "yaml_fields.hpp"
@@ -45,29 +46,6 @@ class DirectoryLock {
  private:
   int fd_ = -1;
 };
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void check_id(const std::string& id) {
-  const bool ok =
-      !id.empty() && id.size() <= 100 &&
-      std::all_of(id.begin(), id.end(),
-                  [](char c) {
-                    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-                  }) &&
-      id.front() != '-' && id.front() != '_';
-  if (!ok) {
-    throw InputError("soil id \"" + id +
-                     "\" must be lower-case letters, digits, - and _, "
-                     "starting with a letter or digit");
-  }
-}
 
 std::string timestamp() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
@@ -113,16 +91,19 @@ std::string yaml_from_assignments(const Assignments& assignments) {
 }
 
 SoilDatabase::SoilDatabase(fs::path directory) : directory_(std::move(directory)) {
-  if (!fs::is_directory(directory_)) {
-    throw InputError("soil directory \"" + directory_.string() + "\" is not a directory");
+  std::error_code ec;
+  if (!fs::is_directory(directory_, ec)) {
+    throw InputError("soil directory \"" + one_line(directory_.string()) + "\" is not a directory");
   }
 }
 
 std::vector<std::string> SoilDatabase::ids() const {
   std::vector<std::string> ids;
-  for (const auto& entry : fs::directory_iterator(directory_)) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(directory_, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.front() == '.' || entry.path().extension() != ".yaml") continue;
+    if (!is_regular_file_no_throw(entry.path())) continue;
     ids.push_back(entry.path().stem().string());
   }
   std::sort(ids.begin(), ids.end());
@@ -130,10 +111,11 @@ std::vector<std::string> SoilDatabase::ids() const {
 }
 
 bool SoilDatabase::contains(const std::string& id) const {
-  return fs::is_regular_file(file_of(id));
+  return is_regular_file_no_throw(file_of(id));
 }
 
 fs::path SoilDatabase::file_of(const std::string& id) const {
+  check_id(id, "soil id");  // a name, never a path: every id-to-file step goes through here
   return directory_ / (id + ".yaml");
 }
 
@@ -144,7 +126,7 @@ std::string SoilDatabase::text(const std::string& id) const {
     if (!close.empty()) message += "; did you mean \"" + close + "\"?";
     throw InputError(message);
   }
-  return read_text(file_of(id));
+  return read_input_file(file_of(id));
 }
 
 Soil SoilDatabase::load(const std::string& id) const {
@@ -165,32 +147,8 @@ std::vector<std::string> SoilDatabase::validate_all() const {
 }
 
 void SoilDatabase::write(const std::string& id, const std::string& text) const {
-  const fs::path target = file_of(id);
-  std::mt19937_64 random(std::random_device{}());
-  const fs::path temporary = directory_ / ("." + id + ".yaml." + std::to_string(::getpid()) + "." +
-                                           std::to_string(random() % 1000000) + ".tmp");
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(directory_.string() + ": cannot write a temporary file");
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      throw InputError(temporary.string() + ": write failed");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(temporary.c_str());
-    throw InputError(temporary.string() + ": flush failed");
-  }
-  if (std::rename(temporary.c_str(), target.c_str()) != 0) {
-    ::unlink(temporary.c_str());
-    throw InputError(target.string() + ": cannot replace the file");
-  }
-  fsync_directory(directory_);
+  // Atomic, keeps the permissions, and writes through a symbolic link to the file it names.
+  write_file_atomically(file_of(id), text, "soil " + id);
 }
 
 void SoilDatabase::backup(const std::string& id) const {
@@ -199,7 +157,8 @@ void SoilDatabase::backup(const std::string& id) const {
   fs::create_directories(dir, ec);
   const fs::path copy = dir / (id + "." + timestamp() + ".yaml");
   // A hard link keeps the old version at no cost; the rename that follows leaves it intact.
-  if (::link(file_of(id).c_str(), copy.c_str()) != 0) {
+  // AT_SYMLINK_FOLLOW: a symlinked soil keeps its target's text, not the link.
+  if (::linkat(AT_FDCWD, file_of(id).c_str(), AT_FDCWD, copy.c_str(), AT_SYMLINK_FOLLOW) != 0) {
     fs::copy_file(file_of(id), copy, fs::copy_options::overwrite_existing, ec);
     if (ec) throw InputError(copy.string() + ": cannot keep the previous version");
   }
@@ -207,7 +166,7 @@ void SoilDatabase::backup(const std::string& id) const {
 
 std::string SoilDatabase::add(const std::string& yaml_text, const std::string& origin) {
   const Soil soil = parse_soil(yaml_text, origin);
-  check_id(soil.id);
+  check_id(soil.id, "soil id");
   DirectoryLock lock(directory_);
   if (contains(soil.id)) {
     throw InputError(origin + ": soil \"" + soil.id + "\" exists in " + directory_.string() +
@@ -218,6 +177,7 @@ std::string SoilDatabase::add(const std::string& yaml_text, const std::string& o
 }
 
 void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
+  check_id(id, "soil id");
   DirectoryLock lock(directory_);
   const std::string origin = file_of(id).string();
   const std::string old_text = text(id);
@@ -239,7 +199,8 @@ void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
 }
 
 void SoilDatabase::rename(const std::string& old_id, const std::string& new_id) {
-  check_id(new_id);
+  check_id(old_id, "soil id");
+  check_id(new_id, "soil id");
   DirectoryLock lock(directory_);
   const std::string old_text = text(old_id);
   if (contains(new_id)) {
@@ -261,6 +222,7 @@ void SoilDatabase::rename(const std::string& old_id, const std::string& new_id) 
 }
 
 void SoilDatabase::remove(const std::string& id) {
+  check_id(id, "soil id");
   DirectoryLock lock(directory_);
   (void)text(id);  // unknown id: error
   backup(id);
@@ -340,7 +302,7 @@ std::vector<std::string> SoilDatabase::import_csv(const std::string& csv_text,
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()));
     }
-    check_id(soil.id);
+    check_id(soil.id, "soil id");
     if (!seen.insert(soil.id).second) throw InputError(where + ": soil \"" + soil.id + "\" twice");
     soils.emplace_back(soil.id, text);
   }

@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 #include "yaml_edit.hpp"
 
@@ -526,11 +527,7 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
 
 std::string design_vehicle_yaml(const Study& study, const SynthesisResult& result,
                                 const std::string& id) {
-  std::ifstream in(study.vehicle_file, std::ios::binary);
-  if (!in) throw InputError(study.vehicle_file.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  std::string yaml = text.str();
+  std::string yaml = read_input_file(study.vehicle_file);
   const std::string origin = study.vehicle_file.string();
   auto length = [](double v) {
     char buf[48];

@@ -6,6 +6,8 @@
 #include <sstream>
 
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/message.hpp"
 
 namespace terramech::detail {
 namespace {
@@ -55,15 +57,7 @@ YAML::Node load_yaml_text(std::string_view text, const std::string& origin) {
 }
 
 YAML::Node load_yaml_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string contents = text.str();
-  if (contents.find('\0') != std::string::npos) {
-    throw InputError(path.string() + ":1: not a YAML file (it contains binary data)");
-  }
-  return load_yaml_text(contents, path.string());
+  return load_yaml_text(read_input_file(path), path.string());
 }
 
 std::string given(const YAML::Node& node) {
