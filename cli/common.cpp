@@ -39,13 +39,35 @@ double option_quantity(const std::string& name, const std::string& text, Quantit
   }
 }
 
+double physical_minimum(QuantityKind kind) {
+  switch (kind) {
+    case QuantityKind::length:
+      return 1e-4;  // 0.1 mm
+    case QuantityKind::force:
+      return 1e-3;
+    case QuantityKind::speed:
+      return 1e-6;
+    case QuantityKind::acceleration:
+      return 1e-3;
+    default:
+      return 1e-6;
+  }
+}
+
 double option_in_range(const std::string& name, const std::string& text, QuantityKind kind,
                        double min, double max, bool min_inclusive) {
   const double v = option_quantity(name, text, kind);
   const bool above = min_inclusive ? v >= min : v > min;
   if (!above || v > max) {
     throw InputError(name + ": must be in " + std::string(min_inclusive ? "[" : "(") + sig(min) +
-                     ", " + sig(max) + "] (SI: " + describe(kind) + "), got \"" + text + "\"");
+                     ", " + sig(max) + "] (SI: " + describe(kind) + "), got \"" + one_line(text) +
+                     "\"");
+  }
+  // Above an exclusive zero, a value smaller than anything physical (1e-308) would only make
+  // the results overflow.
+  if (!min_inclusive && min == 0.0 && v < physical_minimum(kind)) {
+    throw InputError(name + ": must be at least " + sig(physical_minimum(kind)) + " (SI: " +
+                     describe(kind) + ") to be physical, got \"" + one_line(text) + "\"");
   }
   return v;
 }

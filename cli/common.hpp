@@ -23,7 +23,12 @@ enum class Format { text, json };
 [[nodiscard]] double option_quantity(const std::string& name, const std::string& text,
                                      QuantityKind kind);
 
-/// As option_quantity, and requires `min < value <= max` (`min_inclusive` for `min <= value`).
+/// The smallest physical value of a quantity that must be positive (SI units: 0.1 mm for a
+/// length, 1 mN for a force, 1e-6 for a factor).
+[[nodiscard]] double physical_minimum(QuantityKind kind);
+
+/// As option_quantity, and requires `min < value <= max` (`min_inclusive` for `min <= value`);
+/// above an exclusive zero the value must also be at least physical_minimum(kind).
 [[nodiscard]] double option_in_range(const std::string& name, const std::string& text,
                                      QuantityKind kind, double min, double max,
                                      bool min_inclusive = false);

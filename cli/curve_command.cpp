@@ -7,6 +7,7 @@
 
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/models/rigid_wheel.hpp"
@@ -104,7 +105,8 @@ int run_curve(const CurveOptions& o) {
         char line[160];
         if (r.valid) {
           std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g\n", loads[k], r.slip,
-                        r.drawbar_pull, r.torque, r.sinkage);
+                        require_finite(r.drawbar_pull), require_finite(r.torque),
+                        require_finite(r.sinkage));
         } else {
           std::snprintf(line, sizeof line, "%.10g,%.10g,,,\n", loads[k], r.slip);
         }
@@ -142,8 +144,9 @@ int run_curve(const CurveOptions& o) {
       for (const auto& r : curves[k]) {
         char line[128];
         if (r.valid) {
-          std::snprintf(line, sizeof line, "  %8.3f %17.4g %13.4g %12.4g\n", r.slip, r.drawbar_pull,
-                        r.torque, r.sinkage);
+          std::snprintf(line, sizeof line, "  %8.3f %17.4g %13.4g %12.4g\n", r.slip,
+                        require_finite(r.drawbar_pull), require_finite(r.torque),
+                        require_finite(r.sinkage));
         } else {
           std::snprintf(line, sizeof line, "  %8.3f  immobilised\n", r.slip);
         }

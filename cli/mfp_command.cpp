@@ -1,5 +1,7 @@
 #include "mfp_command.hpp"
 
+#include <charconv>
+
 #include <chrono>
 #include <cstdio>
 #include <iostream>
@@ -8,6 +10,7 @@
 #include "common.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/performance/terrainability.hpp"
 #include "terramech/rocks/rock_site.hpp"
 
@@ -78,6 +81,16 @@ CLI::App* setup_mfp(CLI::App& app, MfpOptions& o) {
 }
 
 int run_mfp(const MfpOptions& o) {
+  long long monte_carlo = 0;
+  if (!o.monte_carlo.empty()) {
+    const char* end = o.monte_carlo.data() + o.monte_carlo.size();
+    const auto [ptr, ec] = std::from_chars(o.monte_carlo.data(), end, monte_carlo);
+    if (ec != std::errc{} || ptr != end || monte_carlo < 1000 || monte_carlo > 100'000'000) {
+      throw InputError(
+          "--monte-carlo: Monte Carlo rock count must be in [1000, 1e8] (a whole number), got \"" +
+          one_line(o.monte_carlo) + "\"");
+    }
+  }
   RockSite site = parse_rock_site(o.rocks);
   if (!o.heights.empty()) site.heights = viking_height_law(o.heights == "vl1" ? 1 : 2);
   const MfpMode mode = o.mode == "seed" ? MfpMode::seed : MfpMode::physical;
@@ -209,11 +222,11 @@ int run_mfp(const MfpOptions& o) {
       if (!o.table) csv += line;
     }
   }
-  if (o.monte_carlo > 0) {
+  if (monte_carlo > 0) {
     if (mode == MfpMode::seed) {
       throw InputError("--monte-carlo checks the physical mean free path; drop --mode seed");
     }
-    const auto mc = monte_carlo_mean_free_path(law, diagonal, d0, o.monte_carlo, o.seed);
+    const auto mc = monte_carlo_mean_free_path(law, diagonal, d0, monte_carlo, o.seed);
     out.emplace_back("monte_carlo_mean", mc.mean);
     out.emplace_back("monte_carlo_stderr", mc.stderr_);
     out.emplace_back("samples", static_cast<double>(mc.samples));

@@ -21,7 +21,7 @@ struct MfpOptions {
   bool table = false;
   std::string area = "25";
   bool scale_sweep = false;
-  long long monte_carlo = 0;
+  std::string monte_carlo;  ///< empty unless --monte-carlo was given
   unsigned long long seed = 1;
   std::string format = "text";
 };

@@ -27,6 +27,7 @@ add_library(terramech
   src/wong_reece.cpp
   src/yaml_edit.cpp
   src/vehicle_file.cpp
+  src/yaml_checks.cpp
   src/yaml_fields.cpp
 )
 add_library(terramech::terramech ALIAS terramech)

@@ -196,3 +196,30 @@ TEST_CASE("no run overwrites one of its inputs") {
       "is an input of this run");
   CHECK(slurp(study) == study_text);
 }
+
+TEST_CASE("a failed write to standard output (a full disk) is exit 2 with one line") {
+  const std::string soils = (kSource / "soils").string();
+  const std::string vehicles = (kSource / "vehicles").string();
+  const std::vector<std::vector<std::string>> calls = {
+      {"wheel", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2", "--load", "1000",
+       "--soil-dir", soils},
+      {"report", "apollo-lrv", "--soil", "lunar-regolith", "--soil-dir", soils, "--vehicle-dir",
+       vehicles},
+      {"synth", (kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml").string(),
+       "--vehicle-dir", vehicles, "--soil-dir", soils},
+      {"soil", "list", "--soil-dir", soils},
+      {"soil", "export", "--format", "csv", "--soil-dir", soils},
+      {"vehicle", "list", "--vehicle-dir", vehicles}};
+  for (const auto& args : calls) {
+    INFO(args[0] << " " << args[1]);
+    TempDir dir;
+    const auto err = dir.path() / "err";
+    const pid_t pid = fork();
+    REQUIRE(pid >= 0);
+    if (pid == 0) test_support::exec_child(kCli, args, "/dev/full", err.c_str(), {});
+    CHECK(test_support::wait_for(pid) == 2);
+    const std::string e = slurp(err);
+    CHECK(std::count(e.begin(), e.end(), '\n') == 1);
+    CHECK_THAT(e, Catch::Matchers::Contains("cannot write standard output"));
+  }
+}

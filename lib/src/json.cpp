@@ -1,5 +1,7 @@
 #include "terramech/io/json.hpp"
 
+#include "terramech/error.hpp"
+
 #include <charconv>
 #include <cmath>
 #include <stdexcept>
@@ -48,7 +50,11 @@ void newline(std::string& out, int indent) {
 }  // namespace
 
 std::string number(double x) {
-  if (!std::isfinite(x)) throw std::logic_error("terramech: non-finite number in JSON output");
+  if (!std::isfinite(x)) {
+    throw InputError(
+        "a result is not finite (infinite or NaN): the input is outside the range the models "
+        "handle");
+  }
   if (x == 0.0) return "0";  // also folds -0
   char buf[32];
   auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);

@@ -2,6 +2,7 @@
 #include <numbers>
 #include <sstream>
 
+#include "terramech/io/format.hpp"
 #include "terramech/report/report.hpp"
 
 namespace terramech {
@@ -10,7 +11,7 @@ namespace {
 std::string cell(double v, bool ok = true) {
   if (!ok) return "";
   char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", v);
+  std::snprintf(buf, sizeof buf, "%.10g", require_finite(v));
   return buf;
 }
 

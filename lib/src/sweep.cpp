@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/units/quantity.hpp"
 #include "yaml_fields.hpp"
@@ -159,6 +160,16 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
   if (!(a.from > 0.0 || (nonnegative && a.from >= 0.0)) || !(a.to >= a.from)) {
     throw InputError("--sweep " + a.field + ": need " + (nonnegative ? "0 <= " : "0 < ") +
                      "FROM <= TO, got " + range.substr(0, c2));
+  }
+  // Physical bounds, the same as a vehicle file's: at most 1000 wheels; lengths from 0.1 mm
+  // (a grouser height may be 0) to 100 m.
+  const bool wheels = a.field == "wheels.count";
+  const double low = wheels ? 1.0 : (nonnegative ? 0.0 : 1e-4);
+  const double high = wheels ? 1000.0 : 100.0;
+  if (a.from < low || a.to > high) {
+    throw InputError("--sweep " + a.field + ": FROM and TO must be in [" + format_number(low) +
+                     ", " + format_number(high) + "]" + (wheels ? "" : " m") + ", got " +
+                     range.substr(0, c2));
   }
   return a;
 }

@@ -29,7 +29,7 @@ std::string num(double v) {
 // Full precision for CSV.
 std::string exact(double v) {
   char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", v);
+  std::snprintf(buf, sizeof buf, "%.12g", require_finite(v));
   return buf;
 }
 
