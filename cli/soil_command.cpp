@@ -188,9 +188,13 @@ CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& o) {
   soil->require_subcommand(1);
   soil->add_option("--soil-dir", o.soil_dir,
                    "Soil directory (default: $TERRAMECH_SOIL_DIR, then the project's soils/)");
-  auto words = [&o](CLI::App* sub, const char* what) {
+  const std::string wait_help =
+      "Seconds an edit waits for another edit's lock (default: " + sig(kDefaultLockWait) + ")";
+  soil->add_option("--wait", o.wait, wait_help);
+  auto words = [&o, &wait_help](CLI::App* sub, const char* what) {
     sub->add_option("args", o.words, what);
     sub->add_option("--soil-dir", o.soil_dir, "Soil directory");
+    sub->add_option("--wait", o.wait, wait_help);
   };
   auto* list_cmd = soil->add_subcommand("list", "List the soils");
   list_cmd->add_option("--format", o.format, "text, json or csv")
@@ -240,7 +244,11 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
     std::cout << count << " soils in " << dir.string() << " are valid\n";
     return 0;
   }
-  SoilDatabase db(soil_directory(o.soil_dir));
+  const double wait =
+      o.wait.empty()
+          ? kDefaultLockWait
+          : option_in_range("--wait", o.wait, QuantityKind::dimensionless, 0.0, 3600.0, true);
+  SoilDatabase db(soil_directory(o.soil_dir), wait);
   const auto& w = o.words;
   if (name == "list") return list(db, o.format);
   if (name == "show") {

@@ -15,6 +15,7 @@ struct SoilCommandOptions {
   std::vector<std::string> words;  // ids, files, KEY=VALUE pairs, per subcommand
   std::string directory;           // validate [DIR]
   bool replace = false;            // import --replace
+  std::string wait;                // --wait SECONDS for the database lock; empty: the default
 };
 
 /// Declares `soil` and its subcommands on `app`; returns it.

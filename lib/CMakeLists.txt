@@ -2,6 +2,8 @@ add_library(terramech
   src/atomic_file.cpp
   src/id.cpp
   src/input_file.cpp
+  src/database_journal.cpp
+  src/directory_lock.cpp
   src/json.cpp
   src/message.cpp
   src/report_build.cpp

@@ -1,7 +1,6 @@
 #include "terramech/soil/soil_database.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -9,6 +8,8 @@
 #include <cstdio>
 #include <set>
 
+#include "database_journal.hpp"
+#include "directory_lock.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/atomic_file.hpp"
 #include "terramech/io/id.hpp"
@@ -22,29 +23,11 @@ namespace terramech {
 namespace fs = std::filesystem;
 namespace {
 
-// An exclusive advisory lock on the database directory for the life of the object.
-class DirectoryLock {
- public:
-  explicit DirectoryLock(const fs::path& dir) {
-    const std::string path = (dir / ".terramech.lock").string();
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError(dir.string() + ": cannot create the lock file " + path);
-    while (::flock(fd_, LOCK_EX) != 0) {
-      if (errno != EINTR) {
-        ::close(fd_);
-        throw InputError(dir.string() + ": cannot lock the soil database");
-      }
-    }
-  }
-  ~DirectoryLock() {
-    ::flock(fd_, LOCK_UN);
-    ::close(fd_);
-  }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-
- private:
-  int fd_ = -1;
+// An edit in progress: the lock, and a database made consistent (an interrupted commit
+// completed, stale temporary files removed).
+struct Edit {
+  detail::DirectoryLock lock;
+  Edit(const fs::path& dir, double wait) : lock(dir, wait) { detail::recover(dir); }
 };
 
 std::string timestamp() {
@@ -90,10 +73,20 @@ std::string yaml_from_assignments(const Assignments& assignments) {
   return detail::yaml_from_pairs(assignments);
 }
 
-SoilDatabase::SoilDatabase(fs::path directory) : directory_(std::move(directory)) {
+SoilDatabase::SoilDatabase(fs::path directory, double lock_wait_seconds)
+    : directory_(std::move(directory)), lock_wait_(lock_wait_seconds) {
   std::error_code ec;
   if (!fs::is_directory(directory_, ec)) {
     throw InputError("soil directory \"" + one_line(directory_.string()) + "\" is not a directory");
+  }
+  if (detail::has_journal(directory_)) {
+    Edit recovered(directory_, lock_wait_);  // an interrupted commit must be completed
+  } else if (detail::has_stale_files(directory_)) {
+    try {
+      Edit cleaned(directory_, 0.0);  // only when free: a running edit's files are not stale
+    } catch (const InputError&) {
+      // Locked, or a read-only directory: the next edit cleans up.
+    }
   }
 }
 
@@ -151,11 +144,14 @@ void SoilDatabase::write(const std::string& id, const std::string& text) const {
   write_file_atomically(file_of(id), text, "soil " + id);
 }
 
+fs::path SoilDatabase::backup_path(const std::string& id) const {
+  return directory_ / ".backup" / (id + "." + timestamp() + ".yaml");
+}
+
 void SoilDatabase::backup(const std::string& id) const {
-  const fs::path dir = directory_ / ".backup";
+  const fs::path copy = backup_path(id);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  const fs::path copy = dir / (id + "." + timestamp() + ".yaml");
+  fs::create_directories(copy.parent_path(), ec);
   // A hard link keeps the old version at no cost; the rename that follows leaves it intact.
   // AT_SYMLINK_FOLLOW: a symlinked soil keeps its target's text, not the link.
   if (::linkat(AT_FDCWD, file_of(id).c_str(), AT_FDCWD, copy.c_str(), AT_SYMLINK_FOLLOW) != 0) {
@@ -167,7 +163,7 @@ void SoilDatabase::backup(const std::string& id) const {
 std::string SoilDatabase::add(const std::string& yaml_text, const std::string& origin) {
   const Soil soil = parse_soil(yaml_text, origin);
   check_id(soil.id, "soil id");
-  DirectoryLock lock(directory_);
+  Edit edit(directory_, lock_wait_);
   if (contains(soil.id)) {
     throw InputError(origin + ": soil \"" + soil.id + "\" exists in " + directory_.string() +
                      "; change it with `soil set` or remove it first");
@@ -178,7 +174,7 @@ std::string SoilDatabase::add(const std::string& yaml_text, const std::string& o
 
 void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
   check_id(id, "soil id");
-  DirectoryLock lock(directory_);
+  Edit edit(directory_, lock_wait_);
   const std::string origin = file_of(id).string();
   const std::string old_text = text(id);
   std::set<std::string> unknown;
@@ -201,7 +197,7 @@ void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
 void SoilDatabase::rename(const std::string& old_id, const std::string& new_id) {
   check_id(old_id, "soil id");
   check_id(new_id, "soil id");
-  DirectoryLock lock(directory_);
+  Edit edit(directory_, lock_wait_);
   const std::string old_text = text(old_id);
   if (contains(new_id)) {
     throw InputError("soil \"" + new_id + "\" exists in " + directory_.string());
@@ -215,15 +211,17 @@ void SoilDatabase::rename(const std::string& old_id, const std::string& new_id) 
   }
   const std::string new_text = detail::set_yaml_value(old_text, "id", new_id, origin);
   (void)parse_soil(new_text, origin, new_id, unknown);
-  write(new_id, new_text);
-  backup(old_id);
-  fs::remove(file_of(old_id));
-  fsync_directory(directory_);
+  // Staged, then committed through the journal: a crash leaves the old soil or the new one.
+  using Step = detail::JournalStep;
+  const fs::path staged = detail::stage_file(file_of(new_id), new_text);
+  detail::commit_journal(directory_, {{Step::Kind::backup, file_of(old_id), backup_path(old_id)},
+                                      {Step::Kind::move, staged, file_of(new_id)},
+                                      {Step::Kind::remove, file_of(old_id), {}}});
 }
 
 void SoilDatabase::remove(const std::string& id) {
   check_id(id, "soil id");
-  DirectoryLock lock(directory_);
+  Edit edit(directory_, lock_wait_);
   (void)text(id);  // unknown id: error
   backup(id);
   fs::remove(file_of(id));
@@ -306,19 +304,38 @@ std::vector<std::string> SoilDatabase::import_csv(const std::string& csv_text,
     if (!seen.insert(soil.id).second) throw InputError(where + ": soil \"" + soil.id + "\" twice");
     soils.emplace_back(soil.id, text);
   }
-  DirectoryLock lock(directory_);
+  Edit edit(directory_, lock_wait_);
   for (const auto& [id, text] : soils) {
     if (contains(id) && !replace) {
       throw InputError(origin + ": soil \"" + id + "\" exists in " + directory_.string() +
                        " (use --replace to overwrite)");
     }
   }
+  // Every soil is staged first (a full disk stops here, with nothing changed), then all are
+  // committed through one journal.
+  using Step = detail::JournalStep;
+  std::vector<fs::path> staged;
+  std::vector<Step> steps;
   std::vector<std::string> imported;
-  for (const auto& [id, text] : soils) {
-    if (contains(id)) backup(id);
-    write(id, text);
-    imported.push_back(id);
+  try {
+    for (const auto& [id, text] : soils) {
+      fs::path target = file_of(id);
+      if (fs::is_symlink(target)) {
+        std::error_code ec;
+        const fs::path resolved = fs::canonical(target, ec);  // a link stays a link
+        if (!ec) target = resolved;
+      }
+      staged.push_back(detail::stage_file(target, text));
+      if (contains(id)) steps.push_back({Step::Kind::backup, file_of(id), backup_path(id)});
+      steps.push_back({Step::Kind::move, staged.back(), target});
+      imported.push_back(id);
+    }
+  } catch (...) {
+    for (const auto& p : staged)
+      ::unlink(p.c_str());
+    throw;
   }
+  detail::commit_journal(directory_, steps);
   return imported;
 }
 

@@ -3,8 +3,11 @@
 /// A directory of soil files, edited safely: every edit is validated before anything is
 /// written, writes are atomic (a temporary file in the same directory, flushed, then renamed
 /// over the old one), the previous version is kept under `.backup/`, and an advisory lock on
-/// `.terramech.lock` serialises concurrent edits. Edits change the YAML text in place, so the
-/// units values were written with, comments, and keys this version does not know survive.
+/// `.terramech.lock` serialises concurrent edits (waiting a bounded time). Rename and import are
+/// all-or-nothing: the new files are staged, then committed through a journal that the next
+/// open completes after a crash. Edits change the YAML text in place, so the units values were
+/// written with, comments, and keys this version does not know survive. Ids are names, never
+/// paths (terramech/io/id.hpp): no id reaches a file outside the directory. See docs/safety.md.
 
 #include <filesystem>
 #include <string>
@@ -25,10 +28,16 @@ using Assignments = std::vector<std::pair<std::string, std::string>>;
 /// A block-style soil YAML document from assignments (`bekker.n=1.1`), in the order given.
 [[nodiscard]] std::string yaml_from_assignments(const Assignments& assignments);
 
+/// How long an edit waits for another process's lock by default [s].
+inline constexpr double kDefaultLockWait = 5.0;
+
 class SoilDatabase {
  public:
-  /// @throws InputError when `directory` is not a directory
-  explicit SoilDatabase(std::filesystem::path directory);
+  /// Opens the database; completes an edit that a crash interrupted (under the lock).
+  /// `lock_wait_seconds` [s] bounds how long every edit waits for the lock.
+  /// @throws InputError when `directory` is not a directory, or the lock is held too long
+  explicit SoilDatabase(std::filesystem::path directory,
+                        double lock_wait_seconds = kDefaultLockWait);
 
   [[nodiscard]] const std::filesystem::path& directory() const { return directory_; }
   /// Ids of the soil files (`*.yaml`, not hidden), sorted.
@@ -48,7 +57,7 @@ class SoilDatabase {
   std::string add(const std::string& yaml_text, const std::string& origin);
   /// Sets values; the result must validate, else nothing changes.
   void set(const std::string& id, const Assignments& assignments);
-  /// Renames a soil (its file and its id).
+  /// Renames a soil (its file and its id), all or nothing.
   void rename(const std::string& old_id, const std::string& new_id);
   /// Removes a soil; its last version stays in `.backup/`.
   void remove(const std::string& id);
@@ -58,14 +67,17 @@ class SoilDatabase {
   /// Every soil file, as one multi-document YAML stream.
   [[nodiscard]] std::string export_yaml() const;
   /// Adds (or with `replace`, replaces) the soils of a CSV written by export_csv. All rows are
-  /// validated before any file is written. Returns the ids imported.
+  /// validated before any file is written, and the import is all or nothing. Returns the ids
+  /// imported.
   std::vector<std::string> import_csv(const std::string& csv_text, const std::string& origin,
                                       bool replace);
 
  private:
   void write(const std::string& id, const std::string& text) const;
   void backup(const std::string& id) const;
+  [[nodiscard]] std::filesystem::path backup_path(const std::string& id) const;
   std::filesystem::path directory_;
+  double lock_wait_ = kDefaultLockWait;
 };
 
 /// RFC 4180 CSV: parses rows of fields. @throws InputError for an unterminated quote
