@@ -39,7 +39,7 @@ CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
       ->check(CLI::IsMember({"bekker", "wong-reece"}));
   cmd->add_option("--format", o.format, "text, csv, json or html")
       ->check(CLI::IsMember({"text", "csv", "json", "html"}));
-  cmd->add_option("-o,--output", o.output, "Write to this file");
+  cmd->add_option("-o,--output", o.output, "Write to this path (never one of the inputs)");
   return cmd;
 }
 

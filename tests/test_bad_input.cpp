@@ -129,5 +129,5 @@ TEST_CASE("every reproducer of tests/bad-input gives exit 2, one line and no out
       CHECK_THAT(r.err, Catch::Matchers::Contains(expected));
     }
   }
-  CHECK(count > 30);
+  CHECK(count > 40);
 }

@@ -256,8 +256,8 @@ Unit parse_unit(std::string_view text) {
         while (k < text.size() && std::isdigit(static_cast<unsigned char>(text[k])) != 0)
           ++k;
         double value = 0.0;
-        auto [ptr, ec] =
-            std::from_chars(text.data() + i + (text[i] == '+' ? 1 : 0), text.data() + k, value);
+        auto [ptr, ec] = std::from_chars(
+            text.data() + i + (i < text.size() && text[i] == '+' ? 1 : 0), text.data() + k, value);
         if (k == i || ec != std::errc{} || ptr != text.data() + k) {
           throw InputError("bad power after \"^\" in unit " + quoted(text) +
                            " (write m^3 or m^(n+1))");

@@ -1,6 +1,7 @@
 #include "yaml_checks.hpp"
 
 #include <algorithm>
+#include <string_view>
 #include <vector>
 
 #include "terramech/error.hpp"
@@ -65,6 +66,41 @@ class Walker {
 };
 
 }  // namespace
+
+void check_single_document(const std::string& text, const std::string& origin) {
+  auto marker = [](std::string_view line, std::string_view m) {
+    return line.substr(0, 3) == m &&
+           (line.size() == 3 || line[3] == ' ' || line[3] == '\t' || line[3] == '\r');
+  };
+  bool content = false;  // a node of the first document was seen
+  bool ended = false;    // after a `...` line
+  int number = 0;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find('\n', start), text.size());
+    const std::string_view line(text.data() + start, end - start);
+    ++number;
+    const auto first = line.find_first_not_of(" \t\r");
+    const bool blank = first == std::string_view::npos || line[first] == '#';
+    const bool directive = !content && !line.empty() && line[0] == '%';
+    if (marker(line, "---")) {
+      if (content || ended) {
+        throw InputError(one_line(origin) + ":" + std::to_string(number) +
+                         ": a second YAML document; a file holds exactly one");
+      }
+      const auto rest = line.find_first_not_of(" \t\r", 3);
+      content = rest != std::string_view::npos && line[rest] != '#';
+    } else if (marker(line, "...")) {
+      ended = content || ended;
+    } else if (!blank && !directive) {
+      if (ended) {
+        throw InputError(one_line(origin) + ":" + std::to_string(number) +
+                         ": a second YAML document; a file holds exactly one");
+      }
+      content = true;
+    }
+    start = end + 1;
+  }
+}
 
 void check_yaml_tree(const YAML::Node& root, const std::string& origin) {
   Walker(origin).walk(root);

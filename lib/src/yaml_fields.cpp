@@ -48,24 +48,18 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
 }
 
 YAML::Node load_yaml_text(std::string_view text, const std::string& origin) {
-  const std::string shown = one_line(origin);
   const std::string contents(text);
   check_text(contents, origin);  // UTF-8 only, whatever the text came from
-  std::vector<YAML::Node> documents;
+  check_single_document(contents, origin);
+  YAML::Node root;
   try {
-    documents = YAML::LoadAll(contents);
+    root = YAML::Load(contents);
   } catch (const YAML::Exception& e) {
-    throw InputError(shown + ":" + std::to_string(e.mark.line + 1) +
+    throw InputError(one_line(origin) + ":" + std::to_string(e.mark.line + 1) +
                      ": not valid YAML: " + one_line(e.msg));
   }
-  if (documents.size() > 1) {
-    const auto mark = documents[1].Mark();
-    throw InputError(shown + ":" + std::to_string(mark.line >= 0 ? mark.line + 1 : 1) +
-                     ": a second YAML document; a file holds exactly one");
-  }
-  if (documents.empty()) return YAML::Node();
-  check_yaml_tree(documents.front(), origin);
-  return documents.front();
+  check_yaml_tree(root, origin);
+  return root;
 }
 
 YAML::Node load_yaml_file(const std::filesystem::path& path) {
