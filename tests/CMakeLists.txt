@@ -20,6 +20,7 @@ set(TERRAMECH_TESTS
   test_rocks
   test_maneuverability
   test_wong_reece
+  test_file_io
 )
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)
