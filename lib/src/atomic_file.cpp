@@ -67,7 +67,8 @@ void fsync_directory(const fs::path& dir) {
 }
 
 bool under_special_tree(const fs::path& path) {
-  const std::string s = fs::absolute(path).lexically_normal().string();
+  std::error_code ec;
+  const std::string s = fs::absolute(path, ec).lexically_normal().string();
   return s.rfind("/dev/", 0) == 0 || s.rfind("/proc/", 0) == 0;
 }
 

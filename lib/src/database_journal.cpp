@@ -89,7 +89,13 @@ std::string encode(const std::vector<JournalStep>& steps) {
   std::string out;
   for (const auto& s : steps) {
     const auto absolute = [](const fs::path& p) {
-      return p.empty() ? std::string() : fs::absolute(p).string();
+      if (p.empty()) return std::string();
+      std::error_code ec;
+      const fs::path a = fs::absolute(p, ec);
+      if (ec) {
+        throw InputError("cannot make \"" + one_line(p.string()) + "\" absolute: " + ec.message());
+      }
+      return a.string();
     };
     for (const std::string& field :
          {std::string(kind_name(s.kind)), absolute(s.from), absolute(s.to)}) {
