@@ -38,11 +38,24 @@ double non_negative(Fields& f, const std::string& key, QuantityKind kind,
   return v;
 }
 
+// Physical upper bounds (SI): far above any measured soil, low enough that no result
+// overflows.
+constexpr double kMaxModulus = 1e12;
+constexpr double kMaxCohesion = 1e8;
+
+double bounded(Fields& f, const std::string& key, double v, double max, const std::string& unit) {
+  f.require(v <= max, key, "at most " + format_number(max) + " " + unit,
+            format_number(v) + " " + unit);
+  return v;
+}
+
 BekkerModuli read_bekker(Fields f) {
   BekkerModuli b;
   b.n = exponent(f, "n");
-  b.k_c = non_negative(f, "k_c", QuantityKind::cohesive_modulus, b.n);
-  b.k_phi = non_negative(f, "k_phi", QuantityKind::frictional_modulus, b.n);
+  b.k_c = bounded(f, "k_c", non_negative(f, "k_c", QuantityKind::cohesive_modulus, b.n),
+                  kMaxModulus, "N/m^(n+1)");
+  b.k_phi = bounded(f, "k_phi", non_negative(f, "k_phi", QuantityKind::frictional_modulus, b.n),
+                    kMaxModulus, "N/m^(n+2)");
   f.require(b.k_c > 0.0 || b.k_phi > 0.0, "k_phi", "positive when k_c is zero", "0");
   f.finish();
   return b;
@@ -50,12 +63,16 @@ BekkerModuli read_bekker(Fields f) {
 
 ShearStrength read_shear(Fields f) {
   ShearStrength s;
-  s.cohesion = non_negative(f, "cohesion", QuantityKind::pressure);
+  s.cohesion = bounded(f, "cohesion", non_negative(f, "cohesion", QuantityKind::pressure),
+                       kMaxCohesion, "Pa");
   s.friction_angle = f.quantity("friction_angle", QuantityKind::angle);
   f.require(s.friction_angle >= 0.0 && s.friction_angle < std::numbers::pi / 2, "friction_angle",
             "in [0, 90) deg", format_number(s.friction_angle / kDeg) + " deg");
   s.shear_deformation_modulus = f.quantity("shear_deformation_modulus", QuantityKind::length);
   f.require(s.shear_deformation_modulus > 0.0, "shear_deformation_modulus", "positive",
+            format_number(s.shear_deformation_modulus) + " m");
+  f.require(s.shear_deformation_modulus >= 1e-6 && s.shear_deformation_modulus <= 10.0,
+            "shear_deformation_modulus", "from 1 um to 10 m",
             format_number(s.shear_deformation_modulus) + " m");
   f.finish();
   return s;

@@ -16,6 +16,9 @@ using detail::Fields;
 double positive_length(Fields& f, const std::string& key) {
   const double v = f.quantity(key, QuantityKind::length);
   f.require(v > 0.0, key, "a positive length", format_number(v) + " m");
+  // Physical bounds: smaller or larger values would only make the results overflow.
+  f.require(v >= 1e-4 && v <= 100.0, key, "a positive length from 0.1 mm to 100 m",
+            format_number(v) + " m");
   return v;
 }
 
@@ -140,6 +143,8 @@ Vehicle read_vehicle(const YAML::Node& root, const std::string& origin,
   }
   v.mass = f.quantity("mass", QuantityKind::mass);
   f.require(v.mass > 0.0, "mass", "positive", format_number(v.mass) + " kg");
+  f.require(v.mass >= 1e-3 && v.mass <= 1e7, "mass", "from 1 g to 10,000 t",
+            format_number(v.mass) + " kg");
   const std::string locomotion = f.string("locomotion");
   if (locomotion == "wheeled") {
     v.locomotion = Locomotion::wheeled;
