@@ -50,8 +50,15 @@ int run_sweep(const Study& study, const SynthOptions& o) {
     rows = open_output_file("--sweep-output", o.sweep_output);
     options.rows = &rows->stream();
   }
-  const SweepResult r = sweep_study(study, axes, options);
-  if (rows) rows->commit();
+  SweepResult r;
+  try {
+    r = sweep_study(study, axes, options);
+    if (rows) rows->commit();
+  } catch (...) {
+    // The error is the one line on standard error: erase a half-drawn progress bar first.
+    if (options.progress) std::fputs("\r\x1b[K", stderr);
+    throw;
+  }
   const double rate = r.seconds > 0.0 ? static_cast<double>(r.evaluations) / r.seconds : 0.0;
   if (o.format == "json") {
     auto out = json::object(12);
