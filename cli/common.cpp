@@ -5,10 +5,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <iostream>
 #include <numbers>
 
+#include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/id.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
@@ -35,13 +40,35 @@ double option_quantity(const std::string& name, const std::string& text, Quantit
   }
 }
 
+double physical_minimum(QuantityKind kind) {
+  switch (kind) {
+    case QuantityKind::length:
+      return 1e-4;  // 0.1 mm
+    case QuantityKind::force:
+      return 1e-3;
+    case QuantityKind::speed:
+      return 1e-6;
+    case QuantityKind::acceleration:
+      return 1e-3;
+    default:
+      return 1e-6;
+  }
+}
+
 double option_in_range(const std::string& name, const std::string& text, QuantityKind kind,
                        double min, double max, bool min_inclusive) {
   const double v = option_quantity(name, text, kind);
   const bool above = min_inclusive ? v >= min : v > min;
   if (!above || v > max) {
     throw InputError(name + ": must be in " + std::string(min_inclusive ? "[" : "(") + sig(min) +
-                     ", " + sig(max) + "] (SI: " + describe(kind) + "), got \"" + text + "\"");
+                     ", " + sig(max) + "] (SI: " + describe(kind) + "), got \"" + one_line(text) +
+                     "\"");
+  }
+  // Above an exclusive zero, a value smaller than anything physical (1e-308) would only make
+  // the results overflow.
+  if (!min_inclusive && min == 0.0 && v < physical_minimum(kind)) {
+    throw InputError(name + ": must be at least " + sig(physical_minimum(kind)) + " (SI: " +
+                     describe(kind) + ") to be physical, got \"" + one_line(text) + "\"");
   }
   return v;
 }
@@ -86,7 +113,9 @@ std::vector<std::string> ids_in(const std::filesystem::path& dir) {
   std::vector<std::string> ids;
   std::error_code ec;
   for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".yaml") ids.push_back(entry.path().stem().string());
+    if (entry.path().extension() == ".yaml" && is_regular_file_no_throw(entry.path())) {
+      ids.push_back(entry.path().stem().string());
+    }
   }
   std::sort(ids.begin(), ids.end());
   return ids;
@@ -100,17 +129,25 @@ std::filesystem::path resolve(const std::string& spec, const std::filesystem::pa
   const bool is_path = spec.find('/') != std::string::npos ||
                        (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
   if (is_path) {
-    if (!std::filesystem::is_regular_file(spec)) {
-      throw InputError(option + ": no " + what + " file \"" + spec + "\"");
+    if (!is_regular_file_no_throw(spec)) {
+      throw InputError(option + ": no " + what + " file \"" + one_line(spec) + "\"");
     }
+    note_input(spec);
     return spec;
   }
-  if (!std::filesystem::is_directory(dir)) {
-    throw InputError(dir_option + ": \"" + dir.string() + "\" is not a directory");
+  // Not a path, so a name: it must not lead out of the directory.
+  check_id(spec, option + ": " + what + " id");
+  std::error_code ec;
+  if (!std::filesystem::is_directory(dir, ec)) {
+    throw InputError(dir_option + ": \"" + one_line(dir.string()) + "\" is not a directory");
   }
   const std::filesystem::path file = dir / (spec + ".yaml");
-  if (std::filesystem::is_regular_file(file)) return file;
-  std::string message = option + ": unknown " + what + " \"" + spec + "\" in " + dir.string();
+  if (is_regular_file_no_throw(file)) {
+    note_input(file);
+    return file;
+  }
+  std::string message =
+      option + ": unknown " + what + " \"" + spec + "\" in " + one_line(dir.string());
   const auto ids = ids_in(dir);
   std::string close;
   for (const auto& id : ids) {
@@ -280,22 +317,7 @@ void write_output(const std::string& path, const std::string& text) {
     std::cout << text;
     return;
   }
-  // Written beside the target and renamed over it, so a reader never sees half a report.
-  const std::filesystem::path target(path);
-  const std::filesystem::path temporary = target.string() + ".tmp";
-  {
-    std::ofstream out(temporary, std::ios::binary);
-    if (!out) throw InputError("-o: cannot write \"" + path + "\"");
-    out << text;
-    out.flush();
-    if (!out) throw InputError("-o: cannot write \"" + path + "\"");
-  }
-  std::error_code ec;
-  std::filesystem::rename(temporary, target, ec);
-  if (ec) {
-    std::filesystem::remove(temporary, ec);
-    throw InputError("-o: cannot write \"" + path + "\"");
-  }
+  write_output_file("-o", path, text);
 }
 
 }  // namespace terramech::cli

@@ -5,6 +5,7 @@
 #include <map>
 #include <sstream>
 
+#include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
@@ -261,6 +262,8 @@ CLI::App* setup_compare(CLI::App& app, CompareOptions& o) {
 int run_compare(const CompareOptions& o) {
   const std::string format = format_of(o);
   const Soil soil = find_soil(o.soil);
+  note_input(o.data);
+  if (!o.output.empty()) check_not_input("-o", o.output);
   const WheelTests tests = load_wheel_tests(o.data);
   std::vector<WheelModel> models;
   if (o.model == "all" || o.model == "bekker") models.push_back(WheelModel::bekker);

@@ -5,7 +5,9 @@
 #include <iostream>
 #include <sstream>
 
+#include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/models/rigid_wheel.hpp"
@@ -37,7 +39,7 @@ CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
   add_bulldozing_option(*cmd, o.bulldozing);
   cmd->add_option("--format", o.format, "text, csv, json or html")
       ->check(CLI::IsMember({"text", "csv", "json", "html"}));
-  cmd->add_option("-o,--output", o.output, "Write to this file");
+  cmd->add_option("-o,--output", o.output, "Write to this path (never one of the inputs)");
   return cmd;
 }
 
@@ -104,7 +106,8 @@ int run_curve(const CurveOptions& o) {
         char line[160];
         if (r.valid) {
           std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g\n", loads[k], r.slip,
-                        r.drawbar_pull, r.torque, r.sinkage);
+                        require_finite(r.drawbar_pull), require_finite(r.torque),
+                        require_finite(r.sinkage));
         } else {
           std::snprintf(line, sizeof line, "%.10g,%.10g,,,\n", loads[k], r.slip);
         }
@@ -142,8 +145,9 @@ int run_curve(const CurveOptions& o) {
       for (const auto& r : curves[k]) {
         char line[128];
         if (r.valid) {
-          std::snprintf(line, sizeof line, "  %8.3f %17.4g %13.4g %12.4g\n", r.slip, r.drawbar_pull,
-                        r.torque, r.sinkage);
+          std::snprintf(line, sizeof line, "  %8.3f %17.4g %13.4g %12.4g\n", r.slip,
+                        require_finite(r.drawbar_pull), require_finite(r.torque),
+                        require_finite(r.sinkage));
         } else {
           std::snprintf(line, sizeof line, "  %8.3f  immobilised\n", r.slip);
         }
@@ -154,9 +158,7 @@ int run_curve(const CurveOptions& o) {
   if (o.output.empty()) {
     std::cout << out.str();
   } else {
-    std::ofstream file(o.output, std::ios::binary);
-    if (!file) throw InputError("-o: cannot write \"" + o.output + "\"");
-    file << out.str();
+    write_output_file("-o", o.output, out.str());
   }
   return 0;
 }

@@ -1,5 +1,11 @@
 add_library(terramech
+  src/atomic_file.cpp
+  src/id.cpp
+  src/input_file.cpp
+  src/database_journal.cpp
+  src/directory_lock.cpp
   src/json.cpp
+  src/message.cpp
   src/report_build.cpp
   src/rock_site.cpp
   src/rocks.cpp
@@ -26,6 +32,7 @@ add_library(terramech
   src/wong_reece.cpp
   src/yaml_edit.cpp
   src/vehicle_file.cpp
+  src/yaml_checks.cpp
   src/yaml_fields.cpp
 )
 add_library(terramech::terramech ALIAS terramech)

@@ -23,6 +23,7 @@ set(TERRAMECH_TESTS
   test_verdicts
   test_bulldozing_onset
   test_wheel_tests
+  test_file_io
 )
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -34,7 +35,7 @@ endforeach()
 
 if(TERRAMECH_BUILD_CLI)
   foreach(name IN ITEMS test_cli_calculators test_cli_errors test_cli_report test_cli_soil test_cli_mfp
-      test_cli_compare
+      test_cli_compare test_cli_file_safety test_bad_input test_cli_soil_atomicity
       test_synthesis test_sweep)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main

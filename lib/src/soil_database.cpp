@@ -1,18 +1,20 @@
 #include "terramech/soil/soil_database.hpp"
 
 #include <fcntl.h>
-#include <sys/file.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <fstream>
-#include <random>
 #include <set>
-#include <sstream>
 
+#include "database_journal.hpp"
+#include "directory_lock.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/atomic_file.hpp"
+#include "terramech/io/id.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "yaml_edit.hpp"
 #include "yaml_fields.hpp"
@@ -21,53 +23,12 @@ namespace terramech {
 namespace fs = std::filesystem;
 namespace {
 
-// An exclusive advisory lock on the database directory for the life of the object.
-class DirectoryLock {
- public:
-  explicit DirectoryLock(const fs::path& dir) {
-    const std::string path = (dir / ".terramech.lock").string();
-    fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
-    if (fd_ < 0) throw InputError(dir.string() + ": cannot create the lock file " + path);
-    while (::flock(fd_, LOCK_EX) != 0) {
-      if (errno != EINTR) {
-        ::close(fd_);
-        throw InputError(dir.string() + ": cannot lock the soil database");
-      }
-    }
-  }
-  ~DirectoryLock() {
-    ::flock(fd_, LOCK_UN);
-    ::close(fd_);
-  }
-  DirectoryLock(const DirectoryLock&) = delete;
-  DirectoryLock& operator=(const DirectoryLock&) = delete;
-
- private:
-  int fd_ = -1;
+// An edit in progress: the lock, and a database made consistent (an interrupted commit
+// completed, stale temporary files removed).
+struct Edit {
+  detail::DirectoryLock lock;
+  Edit(const fs::path& dir, double wait) : lock(dir, wait) { detail::recover(dir); }
 };
-
-std::string read_text(const fs::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void check_id(const std::string& id) {
-  const bool ok =
-      !id.empty() && id.size() <= 100 &&
-      std::all_of(id.begin(), id.end(),
-                  [](char c) {
-                    return (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '-' || c == '_';
-                  }) &&
-      id.front() != '-' && id.front() != '_';
-  if (!ok) {
-    throw InputError("soil id \"" + id +
-                     "\" must be lower-case letters, digits, - and _, "
-                     "starting with a letter or digit");
-  }
-}
 
 std::string timestamp() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
@@ -112,17 +73,30 @@ std::string yaml_from_assignments(const Assignments& assignments) {
   return detail::yaml_from_pairs(assignments);
 }
 
-SoilDatabase::SoilDatabase(fs::path directory) : directory_(std::move(directory)) {
-  if (!fs::is_directory(directory_)) {
-    throw InputError("soil directory \"" + directory_.string() + "\" is not a directory");
+SoilDatabase::SoilDatabase(fs::path directory, double lock_wait_seconds)
+    : directory_(std::move(directory)), lock_wait_(lock_wait_seconds) {
+  std::error_code ec;
+  if (!fs::is_directory(directory_, ec)) {
+    throw InputError("soil directory \"" + one_line(directory_.string()) + "\" is not a directory");
+  }
+  if (detail::has_journal(directory_)) {
+    Edit recovered(directory_, lock_wait_);  // an interrupted commit must be completed
+  } else if (detail::has_stale_files(directory_)) {
+    try {
+      Edit cleaned(directory_, 0.0);  // only when free: a running edit's files are not stale
+    } catch (const InputError&) {
+      // Locked, or a read-only directory: the next edit cleans up.
+    }
   }
 }
 
 std::vector<std::string> SoilDatabase::ids() const {
   std::vector<std::string> ids;
-  for (const auto& entry : fs::directory_iterator(directory_)) {
+  std::error_code ec;
+  for (const auto& entry : fs::directory_iterator(directory_, ec)) {
     const std::string name = entry.path().filename().string();
     if (name.front() == '.' || entry.path().extension() != ".yaml") continue;
+    if (!is_regular_file_no_throw(entry.path())) continue;
     ids.push_back(entry.path().stem().string());
   }
   std::sort(ids.begin(), ids.end());
@@ -130,10 +104,11 @@ std::vector<std::string> SoilDatabase::ids() const {
 }
 
 bool SoilDatabase::contains(const std::string& id) const {
-  return fs::is_regular_file(file_of(id));
+  return is_regular_file_no_throw(file_of(id));
 }
 
 fs::path SoilDatabase::file_of(const std::string& id) const {
+  check_id(id, "soil id");  // a name, never a path: every id-to-file step goes through here
   return directory_ / (id + ".yaml");
 }
 
@@ -144,7 +119,7 @@ std::string SoilDatabase::text(const std::string& id) const {
     if (!close.empty()) message += "; did you mean \"" + close + "\"?";
     throw InputError(message);
   }
-  return read_text(file_of(id));
+  return read_input_file(file_of(id));
 }
 
 Soil SoilDatabase::load(const std::string& id) const {
@@ -165,41 +140,21 @@ std::vector<std::string> SoilDatabase::validate_all() const {
 }
 
 void SoilDatabase::write(const std::string& id, const std::string& text) const {
-  const fs::path target = file_of(id);
-  std::mt19937_64 random(std::random_device{}());
-  const fs::path temporary = directory_ / ("." + id + ".yaml." + std::to_string(::getpid()) + "." +
-                                           std::to_string(random() % 1000000) + ".tmp");
-  const int fd = ::open(temporary.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC, 0644);
-  if (fd < 0) throw InputError(directory_.string() + ": cannot write a temporary file");
-  std::size_t written = 0;
-  while (written < text.size()) {
-    const ssize_t n = ::write(fd, text.data() + written, text.size() - written);
-    if (n < 0) {
-      if (errno == EINTR) continue;
-      ::close(fd);
-      ::unlink(temporary.c_str());
-      throw InputError(temporary.string() + ": write failed");
-    }
-    written += static_cast<std::size_t>(n);
-  }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
-    ::unlink(temporary.c_str());
-    throw InputError(temporary.string() + ": flush failed");
-  }
-  if (std::rename(temporary.c_str(), target.c_str()) != 0) {
-    ::unlink(temporary.c_str());
-    throw InputError(target.string() + ": cannot replace the file");
-  }
-  fsync_directory(directory_);
+  // Atomic, keeps the permissions, and writes through a symbolic link to the file it names.
+  write_file_atomically(file_of(id), text, "soil " + id);
+}
+
+fs::path SoilDatabase::backup_path(const std::string& id) const {
+  return directory_ / ".backup" / (id + "." + timestamp() + ".yaml");
 }
 
 void SoilDatabase::backup(const std::string& id) const {
-  const fs::path dir = directory_ / ".backup";
+  const fs::path copy = backup_path(id);
   std::error_code ec;
-  fs::create_directories(dir, ec);
-  const fs::path copy = dir / (id + "." + timestamp() + ".yaml");
+  fs::create_directories(copy.parent_path(), ec);
   // A hard link keeps the old version at no cost; the rename that follows leaves it intact.
-  if (::link(file_of(id).c_str(), copy.c_str()) != 0) {
+  // AT_SYMLINK_FOLLOW: a symlinked soil keeps its target's text, not the link.
+  if (::linkat(AT_FDCWD, file_of(id).c_str(), AT_FDCWD, copy.c_str(), AT_SYMLINK_FOLLOW) != 0) {
     fs::copy_file(file_of(id), copy, fs::copy_options::overwrite_existing, ec);
     if (ec) throw InputError(copy.string() + ": cannot keep the previous version");
   }
@@ -207,8 +162,8 @@ void SoilDatabase::backup(const std::string& id) const {
 
 std::string SoilDatabase::add(const std::string& yaml_text, const std::string& origin) {
   const Soil soil = parse_soil(yaml_text, origin);
-  check_id(soil.id);
-  DirectoryLock lock(directory_);
+  check_id(soil.id, "soil id");
+  Edit edit(directory_, lock_wait_);
   if (contains(soil.id)) {
     throw InputError(origin + ": soil \"" + soil.id + "\" exists in " + directory_.string() +
                      "; change it with `soil set` or remove it first");
@@ -218,7 +173,8 @@ std::string SoilDatabase::add(const std::string& yaml_text, const std::string& o
 }
 
 void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
-  DirectoryLock lock(directory_);
+  check_id(id, "soil id");
+  Edit edit(directory_, lock_wait_);
   const std::string origin = file_of(id).string();
   const std::string old_text = text(id);
   std::set<std::string> unknown;
@@ -239,8 +195,9 @@ void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
 }
 
 void SoilDatabase::rename(const std::string& old_id, const std::string& new_id) {
-  check_id(new_id);
-  DirectoryLock lock(directory_);
+  check_id(old_id, "soil id");
+  check_id(new_id, "soil id");
+  Edit edit(directory_, lock_wait_);
   const std::string old_text = text(old_id);
   if (contains(new_id)) {
     throw InputError("soil \"" + new_id + "\" exists in " + directory_.string());
@@ -254,14 +211,17 @@ void SoilDatabase::rename(const std::string& old_id, const std::string& new_id) 
   }
   const std::string new_text = detail::set_yaml_value(old_text, "id", new_id, origin);
   (void)parse_soil(new_text, origin, new_id, unknown);
-  write(new_id, new_text);
-  backup(old_id);
-  fs::remove(file_of(old_id));
-  fsync_directory(directory_);
+  // Staged, then committed through the journal: a crash leaves the old soil or the new one.
+  using Step = detail::JournalStep;
+  const fs::path staged = detail::stage_file(file_of(new_id), new_text);
+  detail::commit_journal(directory_, {{Step::Kind::backup, file_of(old_id), backup_path(old_id)},
+                                      {Step::Kind::move, staged, file_of(new_id)},
+                                      {Step::Kind::remove, file_of(old_id), {}}});
 }
 
 void SoilDatabase::remove(const std::string& id) {
-  DirectoryLock lock(directory_);
+  check_id(id, "soil id");
+  Edit edit(directory_, lock_wait_);
   (void)text(id);  // unknown id: error
   backup(id);
   fs::remove(file_of(id));
@@ -340,23 +300,42 @@ std::vector<std::string> SoilDatabase::import_csv(const std::string& csv_text,
     } catch (const InputError& e) {
       throw InputError(std::string(e.what()));
     }
-    check_id(soil.id);
+    check_id(soil.id, "soil id");
     if (!seen.insert(soil.id).second) throw InputError(where + ": soil \"" + soil.id + "\" twice");
     soils.emplace_back(soil.id, text);
   }
-  DirectoryLock lock(directory_);
+  Edit edit(directory_, lock_wait_);
   for (const auto& [id, text] : soils) {
     if (contains(id) && !replace) {
       throw InputError(origin + ": soil \"" + id + "\" exists in " + directory_.string() +
                        " (use --replace to overwrite)");
     }
   }
+  // Every soil is staged first (a full disk stops here, with nothing changed), then all are
+  // committed through one journal.
+  using Step = detail::JournalStep;
+  std::vector<fs::path> staged;
+  std::vector<Step> steps;
   std::vector<std::string> imported;
-  for (const auto& [id, text] : soils) {
-    if (contains(id)) backup(id);
-    write(id, text);
-    imported.push_back(id);
+  try {
+    for (const auto& [id, text] : soils) {
+      fs::path target = file_of(id);
+      if (fs::is_symlink(target)) {
+        std::error_code ec;
+        const fs::path resolved = fs::canonical(target, ec);  // a link stays a link
+        if (!ec) target = resolved;
+      }
+      staged.push_back(detail::stage_file(target, text));
+      if (contains(id)) steps.push_back({Step::Kind::backup, file_of(id), backup_path(id)});
+      steps.push_back({Step::Kind::move, staged.back(), target});
+      imported.push_back(id);
+    }
+  } catch (...) {
+    for (const auto& p : staged)
+      ::unlink(p.c_str());
+    throw;
   }
+  detail::commit_journal(directory_, steps);
   return imported;
 }
 

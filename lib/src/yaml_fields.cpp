@@ -2,10 +2,11 @@
 
 #include <algorithm>
 #include <charconv>
-#include <fstream>
-#include <sstream>
 
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/message.hpp"
+#include "yaml_checks.hpp"
 
 namespace terramech::detail {
 namespace {
@@ -47,23 +48,22 @@ std::string nearest(std::string_view word, const std::vector<std::string>& candi
 }
 
 YAML::Node load_yaml_text(std::string_view text, const std::string& origin) {
+  const std::string contents(text);
+  check_text(contents, origin);  // UTF-8 only, whatever the text came from
+  check_single_document(contents, origin);
+  YAML::Node root;
   try {
-    return YAML::Load(std::string(text));
+    root = YAML::Load(contents);
   } catch (const YAML::Exception& e) {
-    throw InputError(origin + ":" + std::to_string(e.mark.line + 1) + ": not valid YAML: " + e.msg);
+    throw InputError(one_line(origin) + ":" + std::to_string(e.mark.line + 1) +
+                     ": not valid YAML: " + one_line(e.msg));
   }
+  check_yaml_tree(root, origin);
+  return root;
 }
 
 YAML::Node load_yaml_file(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) throw InputError(path.string() + ": cannot open file");
-  std::ostringstream text;
-  text << in.rdbuf();
-  const std::string contents = text.str();
-  if (contents.find('\0') != std::string::npos) {
-    throw InputError(path.string() + ":1: not a YAML file (it contains binary data)");
-  }
-  return load_yaml_text(contents, path.string());
+  return load_yaml_text(read_input_file(path), path.string());
 }
 
 std::string given(const YAML::Node& node) {
