@@ -14,8 +14,9 @@ declare -A seeds=(
   [fuzz_vehicle]="vehicles"
   [fuzz_study]="examples/studies"
   [fuzz_csv]="fuzz/seeds/csv"
+  [fuzz_wheel_tests]="tests/data"
 )
-targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv)
+targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests)
 each=$((total / ${#targets[@]}))
 [ "$each" -ge 1 ] || each=1
 mkdir -p "$build/findings"

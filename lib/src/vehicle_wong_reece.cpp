@@ -100,9 +100,29 @@ Setting setting(const Vehicle& v, const SoilModel& soil, const PerformanceOption
 // immobilised.
 double net_pull(const Setting& st, double slip) {
   double dp = -(st.l.along + st.l.other);
+  // Driven wheels of equal load (the ruts of a symmetric vehicle) have equal forces: each load
+  // is solved once.
+  struct Solved {
+    double load;
+    WongReeceResult result;
+  };
+  std::vector<Solved> solved;
   std::size_t k = 0;
   for (const auto& w : st.l.wheels) {
-    const auto r = w.slot.driven ? at(st.v, st.s, w, slip) : st.towed[k];
+    WongReeceResult r;
+    if (!w.slot.driven) {
+      r = st.towed[k];
+    } else {
+      const auto it = std::find_if(solved.begin(), solved.end(), [&](const Solved& x) {
+        return x.load == w.slot.normal_load;
+      });
+      if (it != solved.end()) {
+        r = it->result;
+      } else {
+        r = at(st.v, st.s, w, slip);
+        solved.push_back({w.slot.normal_load, r});
+      }
+    }
     ++k;
     if (r.immobilised) return -st.weight;
     dp += r.forces.drawbar_pull;
