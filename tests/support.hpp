@@ -53,6 +53,15 @@ struct RunResult {
   std::string err;
 };
 
+#ifdef TERRAMECH_CLI
+/// The executable under test: TERRAMECH_TEST_CLI when set (to run the cases against another
+/// build, to see them fail before a fix), else this build's terramech.
+inline std::string cli_under_test() {
+  const char* other = std::getenv("TERRAMECH_TEST_CLI");
+  return other != nullptr ? other : TERRAMECH_CLI;
+}
+#endif
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream text;

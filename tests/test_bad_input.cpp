@@ -17,9 +17,7 @@ using test_support::TempDir;
 
 namespace {
 
-const std::string kCli = std::getenv("TERRAMECH_TEST_CLI") != nullptr
-                             ? std::getenv("TERRAMECH_TEST_CLI")
-                             : TERRAMECH_CLI;
+const std::string kCli = test_support::cli_under_test();
 const fs::path kSource = TERRAMECH_SOURCE_DIR;
 const fs::path kCorpus = kSource / "tests" / "bad-input";
 

@@ -18,10 +18,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// TERRAMECH_TEST_CLI runs the cases against another build (to see them fail before a fix).
-const std::string kCli = std::getenv("TERRAMECH_TEST_CLI") != nullptr
-                             ? std::getenv("TERRAMECH_TEST_CLI")
-                             : TERRAMECH_CLI;
+const std::string kCli = test_support::cli_under_test();
 const fs::path kSource = TERRAMECH_SOURCE_DIR;
 
 // Exit 2, one line on standard error, nothing on standard output.

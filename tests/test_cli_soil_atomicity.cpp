@@ -24,9 +24,7 @@ namespace fs = std::filesystem;
 
 namespace {
 
-const std::string kCli = std::getenv("TERRAMECH_TEST_CLI") != nullptr
-                             ? std::getenv("TERRAMECH_TEST_CLI")
-                             : TERRAMECH_CLI;
+const std::string kCli = test_support::cli_under_test();
 const fs::path kSoils = fs::path(TERRAMECH_SOURCE_DIR) / "soils";
 
 // The soil ids in `dir`, and the hidden files other than the lock and .backup.

@@ -21,6 +21,27 @@ inline void apply_clearance(const Vehicle& v, ElementResult& e) {
   }
 }
 
+/// The reason of an operating point that is not one, from the flags already set (`feasible`,
+/// `forced`, `immobilised`, `tipped`); a forced slip is never feasible.
+inline void set_reason(VehiclePerformance& p, bool any_driven) {
+  OperatingPoint& op = p.operating_point;
+  if (!any_driven) {
+    op.reason = "no driven element on the ground";
+  } else if (p.immobilised) {
+    op.reason = "immobilised: an element sinks to its limit";
+  } else if (p.tipped) {
+    op.reason = "tips over backwards on this slope";
+  } else if (!op.feasible) {
+    op.reason =
+        "cannot climb: the soil cannot give the thrust this slope needs at or below the slip "
+        "limit";
+  }
+  if (op.forced) {
+    op.feasible = false;
+    if (op.reason.empty()) op.reason = "forced slip: not an operating point";
+  }
+}
+
 /// Sets slip (the largest over the driven elements), mechanical power (sum of their `power`),
 /// electrical power, energy per metre and torque per driven wheel. A result that is neither
 /// feasible nor at a forced slip only gets slip 1; a driven wheel at slip 1 makes power and

@@ -381,21 +381,7 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
     }
   }
   if (!op.feasible && mobile && !beyond_one && slip_needed > 0.0) op.slip_needed = slip_needed;
-  if (!driven) {
-    op.reason = "no driven element on the ground";
-  } else if (p.immobilised) {
-    op.reason = "immobilised: an element sinks to its limit";
-  } else if (p.tipped) {
-    op.reason = "tips over backwards on this slope";
-  } else if (!op.feasible) {
-    op.reason =
-        "cannot climb: the soil cannot give the thrust this slope needs at or below the "
-        "slip limit";
-  }
-  if (op.forced) {
-    op.feasible = false;
-    if (op.reason.empty()) op.reason = "forced slip: not an operating point";
-  }
+  detail::set_reason(p, driven);
 
   // Evaluate every element at its slip: the operating point's, or the one asked for.
   double max_torque = 0.0;

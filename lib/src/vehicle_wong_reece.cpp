@@ -113,9 +113,8 @@ double net_pull(const Setting& st, double slip) {
     if (!w.slot.driven) {
       r = st.towed[k];
     } else {
-      const auto it = std::find_if(solved.begin(), solved.end(), [&](const Solved& x) {
-        return x.load == w.slot.normal_load;
-      });
+      const auto it = std::find_if(solved.begin(), solved.end(),
+                                   [&](const Solved& x) { return x.load == w.slot.normal_load; });
       if (it != solved.end()) {
         r = it->result;
       } else {
@@ -329,19 +328,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   t.max_drawbar_pull = common_peak.value;
   t.max_drawbar_pull_to_weight = t.max_drawbar_pull / p.weight;
   op.net_force = t.drawbar_pull;
-  if (p.immobilised) {
-    op.reason = "immobilised: a wheel sinks to its axle";
-  } else if (p.tipped) {
-    op.reason = "tips over backwards on this slope";
-  } else if (!op.feasible) {
-    op.reason =
-        "cannot climb: the soil cannot give the thrust this slope needs at or below the "
-        "slip limit";
-  }
-  if (op.forced) {
-    op.feasible = false;
-    if (op.reason.empty()) op.reason = "forced slip: not an operating point";
-  }
+  set_reason(p, std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground));
   finish_operating_point(p, o, max_torque);
   add_common_warnings(p, v, l.transferred, o);
   for (const auto& e : p.elements) {
