@@ -228,14 +228,18 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   const double radius = 0.5 * v.wheels->diameter + v.wheels->grousers.height;
   OperatingPoint& op = p.operating_point;
   op.forced = o.slip.has_value();
-  const double margin = margin_of(st, o);
-  op.feasible = margin >= 0.0;
 
   // Common slip: the driven wheels' drawbar pulls balance the slope, the other resistance and
   // the towed wheels, at the smallest slip up to the peak of the pull at or below the limit.
   // Driven wheels may brake (negative slip) on a descent-like balance.
   const std::function<double(double)> f = [&](double i) { return net_pull(st, i); };
   const Peak common_peak = find_peak(f, 0.0, o.slip_limit);
+  // The margin (margin_of), whose common-equilibrium form is this peak, computed once.
+  const bool any_driven = std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground);
+  const double margin = o.equilibrium == Equilibrium::local ? margin_of(st, o)
+                        : (l.tipped || !any_driven)         ? -st.weight
+                                                            : common_peak.value;
+  op.feasible = margin >= 0.0;
   op.common_slip_feasible = !l.tipped && common_peak.value >= 0.0;
   if (op.common_slip_feasible) op.common_slip = balance_slip(f, common_peak);
   std::vector<double> slips(l.wheels.size(), 0.0);
@@ -328,7 +332,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   t.max_drawbar_pull = common_peak.value;
   t.max_drawbar_pull_to_weight = t.max_drawbar_pull / p.weight;
   op.net_force = t.drawbar_pull;
-  set_reason(p, std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground));
+  set_reason(p, any_driven);
   finish_operating_point(p, o, max_torque);
   add_common_warnings(p, v, l.transferred, o);
   for (const auto& e : p.elements) {
