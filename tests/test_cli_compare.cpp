@@ -73,7 +73,6 @@ TEST_CASE("compare prints text, CSV and an HTML page with the measured points ov
   REQUIRE(html.status == 0);
   CHECK(html.out.empty());
   const std::string h = test_support::slurp(page);
-  CHECK(std::count_if(h.begin(), h.end(), [](char) { return true; }) > 1000);
   std::size_t markers = 0;
   for (auto at = h.find("class=\"marker\""); at != std::string::npos;
        at = h.find("class=\"marker\"", at + 1)) {

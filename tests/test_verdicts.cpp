@@ -165,10 +165,10 @@ TEST_CASE("a status that cannot climb still says when it is outside validity") {
   const Vehicle v = vehicle("curiosity");
   const auto p = evaluate_vehicle(v, make_soil_model(soil("snow-us"), v.gravity), o);
   REQUIRE_FALSE(p.valid);
-  const auto s = statuses(p);
-  CHECK(has(s, Status::outside_validity));
-  CHECK(s.size() >= 1);
-  if (!p.operating_point.feasible && !p.immobilised) CHECK(has(s, Status::cannot_climb));
+  REQUIRE_FALSE(p.immobilised);
+  CHECK_FALSE(p.operating_point.feasible);
+  // Both, worst first: before the fix the status said only cannot_climb.
+  CHECK(statuses(p) == std::vector<Status>{Status::cannot_climb, Status::outside_validity});
 }
 
 TEST_CASE("tracks have a sinkage limit, and a belly on the soil immobilises") {

@@ -310,7 +310,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
     apply_clearance(v, e);
     if (e.driven && e.on_ground) {
       e.max_soil_thrust = at(v, s, w, o.slip_limit).forces.thrust;
-      e.required_thrust = o.equilibrium == Equilibrium::local ? need[k] : e.drawbar_pull;
+      e.required_thrust = e.soil_thrust;
       max_torque = std::max(max_torque, e.torque);
     }
     p.immobilised = p.immobilised || e.immobilised;
