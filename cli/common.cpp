@@ -295,21 +295,31 @@ BulldozingOnset parse_bulldozing(const std::string& word) {
 CLI::Option* add_model_option(CLI::App& app, std::string& model) {
   return app
       .add_option("--model", model,
-                  "Wheel model: wong-reece (stress integrals) or bekker (closed form); default " +
+                  "Wheel model: wong-reece (stress integrals), bekker (closed form) or "
+                  "test-data:FILE.csv (measured wheel tests in the compare format); default " +
                       model_word(kDefaultWheelModel) +
                       ", the closer to measured wheels (docs/models.md)")
-      ->check(CLI::IsMember({"bekker", "wong-reece"}))
+      ->check(
+          [](const std::string& v) {
+            if (v == "bekker" || v == "wong-reece") return std::string();
+            if (v.starts_with("test-data:") && v.size() > 10) return std::string();
+            return "must be bekker, wong-reece or test-data:FILE.csv, got \"" + v + "\"";
+          },
+          "bekker|wong-reece|test-data:FILE")
       ->default_str(model_word(kDefaultWheelModel));
 }
 
-WheelModel parse_model(const std::string& word) {
-  if (word == "bekker") return WheelModel::bekker;
-  if (word == "wong-reece") return WheelModel::wong_reece;
-  return kDefaultWheelModel;
+ModelChoice parse_model(const std::string& word) {
+  if (word == "bekker") return {WheelModel::bekker, nullptr};
+  if (word == "wong-reece") return {WheelModel::wong_reece, nullptr};
+  if (word.starts_with("test-data:")) {
+    return {WheelModel::test_data, load_test_data_wheel(word.substr(10))};
+  }
+  return {kDefaultWheelModel, nullptr};
 }
 
 std::string model_word(WheelModel model) {
-  return model == WheelModel::wong_reece ? "wong-reece" : "bekker";
+  return wheel_model_name(model);
 }
 
 void add_wheel_model_options(CLI::App& app, WheelModelOptions& o) {
@@ -322,11 +332,19 @@ void add_wheel_model_options(CLI::App& app, WheelModelOptions& o) {
 
 void apply_wheel_model_options(const WheelModelOptions& o, const Vehicle& vehicle,
                                PerformanceOptions& p) {
-  p.model = parse_model(o.model);
-  if (!o.model.empty() && p.model == WheelModel::wong_reece &&
+  ModelChoice choice = parse_model(o.model);
+  if (o.model.empty() && vehicle.wheel_test_data) {
+    choice = {WheelModel::test_data, load_test_data_wheel(*vehicle.wheel_test_data)};
+  }
+  p.model = choice.model;
+  p.test_data = choice.test_data;
+  if (!o.model.empty() && p.model != WheelModel::bekker &&
       vehicle.locomotion != Locomotion::wheeled) {
-    throw InputError("--model wong-reece: a wheel model; vehicle \"" + vehicle.id +
+    throw InputError("--model " + o.model + ": a wheel model; vehicle \"" + vehicle.id +
                      "\" is not wheeled");
+  }
+  if (p.test_data && vehicle.wheels) {
+    check_test_data_geometry(*p.test_data, *vehicle.wheels, vehicle.id);
   }
   p.bulldozing = parse_bulldozing(o.bulldozing);
   if (!o.slip_limit.empty()) {

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "terramech/models/bulldozing.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil.hpp"
 #include "terramech/units/quantity.hpp"
@@ -95,12 +96,18 @@ void add_bulldozing_option(CLI::App& app, std::string& bulldozing);
 /// The onset named by `--bulldozing`.
 [[nodiscard]] BulldozingOnset parse_bulldozing(const std::string& word);
 
-/// `--model bekker|wong-reece`; the default is the project's default wheel model
-/// (kDefaultWheelModel, docs/models.md "The default wheel model").
+/// `--model bekker|wong-reece|test-data:FILE.csv`; the default is the project's default wheel
+/// model (kDefaultWheelModel, docs/models.md "The default wheel model").
 CLI::Option* add_model_option(CLI::App& app, std::string& model);
 
-/// The wheel model named by `--model`.
-[[nodiscard]] WheelModel parse_model(const std::string& word);
+/// The wheel model named by `--model` (empty: the default), with the tested wheel of
+/// `test-data:FILE`.
+struct ModelChoice {
+  WheelModel model = kDefaultWheelModel;
+  std::shared_ptr<const TestDataWheel> test_data;
+};
+/// @throws InputError for a test data file that cannot be read or built
+[[nodiscard]] ModelChoice parse_model(const std::string& word);
 
 /// The CLI word of a wheel model.
 [[nodiscard]] std::string model_word(WheelModel model);
@@ -115,8 +122,9 @@ struct WheelModelOptions {
 };
 void add_wheel_model_options(CLI::App& app, WheelModelOptions& options);
 /// Sets the model, bulldozing, slip limit and efficiency of `p` from the options given.
-/// @throws InputError for a value out of range, or Wong-Reece asked of a vehicle that is not
-///   wheeled
+/// Without `--model`, a vehicle whose file names wheel test data uses them.
+/// @throws InputError for a value out of range, a wheel model asked of a vehicle that is not
+///   wheeled, or test data of another wheel than the vehicle's
 void apply_wheel_model_options(const WheelModelOptions& options, const Vehicle& vehicle,
                                PerformanceOptions& p);
 

@@ -49,9 +49,12 @@ int run_curve(const CurveOptions& o) {
   const double d = option_in_range("--diameter", o.diameter, QuantityKind::length, 0, 100);
   const double b = option_in_range("--width", o.width, QuantityKind::length, 0, 100);
   const Grousers grousers = parse_grousers(o.grousers);
-  const bool wong_reece = parse_model(o.model) == WheelModel::wong_reece;
+  const ModelChoice choice = parse_model(o.model);
+  const bool wong_reece = choice.model == WheelModel::wong_reece;
+  const TestDataWheel* data = choice.test_data.get();
+  if (data) check_test_data_geometry(*data, WheelSet{0, d, b, 0, grousers, 1}, "of the options");
   const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
-  const SlipSpec slips = parse_slip(o.slip, wong_reece);
+  const SlipSpec slips = parse_slip(o.slip, choice.model != WheelModel::bekker);
   std::vector<double> loads;
   for (const auto& l : o.loads) {
     loads.push_back(option_in_range("--load", l, QuantityKind::force, 0.0, 1e9));
@@ -62,7 +65,11 @@ int run_curve(const CurveOptions& o) {
   for (const double load : loads) {
     std::vector<CurveRow> rows;
     for (const double i : slips.values) {
-      if (wong_reece) {
+      if (data) {
+        // Outside the tested slips the curve has no value (an empty cell, null in JSON).
+        const auto r = evaluate_test_data_wheel(*data, load, i);
+        rows.push_back({i, r.drawbar_pull, r.torque, r.sinkage, r.in_range});
+      } else if (wong_reece) {
         const auto r = evaluate_wong_reece_wheel(wr, d, b, grousers, load, i);
         rows.push_back({i, r.forces.drawbar_pull, r.forces.torque, r.sinkage, !r.immobilised});
       } else {
@@ -73,7 +80,9 @@ int run_curve(const CurveOptions& o) {
     curves.push_back(std::move(rows));
   }
   std::ostringstream out;
-  const std::string title = std::string(wong_reece ? "Wong-Reece" : "closed-form Bekker") +
+  const std::string title = std::string(data         ? "measured (" + data->origin + ")"
+                                        : wong_reece ? "Wong-Reece"
+                                                     : "closed-form Bekker") +
                             " wheel, D = " + sig(d) + " m, b = " + sig(b) + " m, on " + soil.id;
   if (o.format == "json") {
     json::Array all;
@@ -93,7 +102,7 @@ int run_curve(const CurveOptions& o) {
       all.emplace_back(std::move(c));
     }
     auto top = json::object();
-    top.emplace_back("model", wong_reece ? "wong-reece" : "bekker");
+    top.emplace_back("model", wheel_model_name(choice.model));
     top.emplace_back("soil", soil.id);
     top.emplace_back("diameter", d);
     top.emplace_back("width", b);

@@ -1,10 +1,13 @@
 #include "wheel_command.hpp"
 
+#include <cmath>
 #include <iostream>
 #include <numbers>
 
 #include "calculator_output.hpp"
+#include "terramech/error.hpp"
 #include "terramech/models/rigid_wheel.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/models/wong_reece.hpp"
 
 namespace terramech::cli {
@@ -32,6 +35,68 @@ CLI::App* setup_wheel(CLI::App& app, WheelOptions& o) {
   return cmd;
 }
 
+namespace {
+
+// `--model test-data:FILE`: the measured curves at the load, slip by slip.
+int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const RigidWheel& wheel,
+                        double load, const SlipSpec& slip, bool slip_given, const Soil& soil,
+                        double g) {
+  WheelSet ws;
+  ws.diameter = wheel.diameter;
+  ws.width = wheel.width;
+  ws.grousers = wheel.grousers;
+  check_test_data_geometry(data, ws, "given by --diameter, --width and the grouser options");
+  CalculatorOutput out;
+  out.model = "test-data";
+  out.title = "terramech wheel: measured tests " + data.origin + " on " + soil.id + " (" +
+              soil.name + ")";
+  out.slip = slip;
+  out.slip_given = slip_given;
+  out.inputs = json::Object{{"soil", soil.id},
+                            {"test_data", data.origin},
+                            {"diameter", wheel.diameter},
+                            {"width", wheel.width},
+                            {"load", load},
+                            {"slip", slip_json(slip, slip_given)},
+                            {"gravity", g}};
+  out.input_lines = {"wheel     D = " + sig(wheel.diameter) + " m, b = " + sig(wheel.width) + " m",
+                     "load      " + sig(load) + " N",
+                     "slip      " + slip_text(slip, slip_given),
+                     "tests     " + data.origin};
+  const auto range = test_data_slip_range(data, load);
+  for (const double i : slip.values) {
+    if (i < range[0] || i > range[1]) {
+      throw InputError("--slip: " + sig(i) + " is outside the tested slips [" + sig(range[0]) +
+                       ", " + sig(range[1]) + "] of " + data.origin + " at " + sig(load) + " N");
+    }
+    const TestDataPoint p = evaluate_test_data_wheel(data, load, i);
+    if (p.load_extrapolated && out.valid) {
+      out.valid = false;
+      out.warnings.push_back("outside validity: the load " + sig(load) +
+                             " N lies outside the tested loads " + sig(data.min_load) + " to " +
+                             sig(data.max_load) + " N (curves scaled from the nearest load)");
+    }
+    out.points.push_back(CalculatorPoint{
+        i,
+        {{"sinkage", "sinkage", p.sinkage, "m", 1.0, true, !p.sinkage_measured},
+         {"towed_resistance", "towed resistance", p.resistance, "N", 1.0, true},
+         {"drawbar_pull", "drawbar pull", p.drawbar_pull, "N", 1.0, true},
+         {"torque", "torque", p.torque, "N m", 1.0, true}}});
+    if (p.torque_estimated && out.points.size() == 1) {
+      out.warnings.push_back("torque not measured: estimated as (D/2 + h) (DP(i) - DP(0))");
+    }
+  }
+  if (!data.table.has(WheelQuantity::sinkage)) out.warnings.push_back("sinkage not measured");
+  if (std::abs(data.gravity - g) > 1e-3 * g) {
+    out.warnings.push_back("the tests were run at gravity " + sig(data.gravity) + " m/s^2, not " +
+                           sig(g) + " m/s^2");
+  }
+  std::cout << (o.format == Format::json ? to_json(out).dump() : to_text(out));
+  return 0;
+}
+
+}  // namespace
+
 int run_wheel(const WheelOptions& o) {
   const Soil soil = find_soil(o.soil);
   const double g = resolve_gravity(o.gravity);
@@ -41,12 +106,17 @@ int run_wheel(const WheelOptions& o) {
   wheel.grousers = parse_grousers(o.grousers);
   const double load = option_in_range("--load", o.load, QuantityKind::force, 0.0, 1e9);
   const bool slip_given = !o.slip.empty();
-  const bool wong_reece = parse_model(o.model) == WheelModel::wong_reece;
+  const ModelChoice choice = parse_model(o.model);
+  const bool wong_reece = choice.model == WheelModel::wong_reece;
   const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
-  const SlipSpec slip = slip_given ? parse_slip(o.slip, wong_reece) : SlipSpec{{0.0}};
+  const SlipSpec slip =
+      slip_given ? parse_slip(o.slip, choice.model != WheelModel::bekker) : SlipSpec{{0.0}};
   const SoilModel model = make_soil_model(soil, g);
   const double n1 = option_in_range("--n-slip", o.n_slip, QuantityKind::dimensionless, -1.0, 2.0);
 
+  if (choice.test_data) {
+    return run_test_data_wheel(o, *choice.test_data, wheel, load, slip, slip_given, soil, g);
+  }
   CalculatorOutput out;
   out.model = wong_reece ? "wong-reece" : "bekker";
   out.title = std::string("terramech wheel: ") +

@@ -26,6 +26,9 @@ add_library(terramech
   src/verdict.cpp
   src/compare.cpp
   src/wheel_tests.cpp
+  src/wheel_table.cpp
+  src/test_data_wheel.cpp
+  src/pchip.cpp
   src/quantity.cpp
   src/soil_database.cpp
   src/maneuverability.cpp

@@ -1,5 +1,6 @@
 #include "report_document.hpp"
 
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/performance/verdict.hpp"
 
@@ -48,7 +49,7 @@ std::string options_line(const Report& r) {
                                  : "at the operating point (every driven element at one slip, "
                                    "together balancing every resistance)"))
     << "; multi-pass "
-    << (o.multipass && effective_model(r.vehicle, o) == WheelModel::bekker ? "on" : "off")
+    << (o.multipass && effective_model(r.vehicle, o) != WheelModel::wong_reece ? "on" : "off")
     << "; slip limit " << sig4(o.slip_limit) << "; speed " << sig4(o.speed)
     << " m/s; drive efficiency " << sig4(o.efficiency);
   if (o.other_resistance_coefficient > 0) {
@@ -341,14 +342,25 @@ std::string sig4(double v) {
   return format_number(v, 4);
 }
 
+static std::string model_line(const Report& r) {
+  switch (effective_model(r.vehicle, r.options)) {
+    case WheelModel::wong_reece:
+      return "Wong-Reece stress-integral wheels, each on virgin soil";
+    case WheelModel::test_data:
+      return "Wheel forces from the measured tests in " + r.options.test_data->origin +
+             ", each wheel on the curve of its pass";
+    case WheelModel::bekker:
+      break;
+  }
+  return "Closed-form Bekker model";
+}
+
 Document report_document(const Report& r, bool with_plots) {
   Document d;
   d.push_back(heading(1, "terramech report: " + r.vehicle.name));
   d.push_back(paragraph("Vehicle " + r.vehicle.id + ": " + vehicle_line(r.vehicle) + "."));
   d.push_back(paragraph("Evaluated " + options_line(r) + ". " +
-                        (effective_model(r.vehicle, r.options) == WheelModel::wong_reece
-                             ? "Wong-Reece stress-integral wheels, each on virgin soil"
-                             : "Closed-form Bekker model") +
+                        model_line(r) +
                         "; see docs/models.md."));
   if (r.vehicle.steering && r.vehicle.steering->kind != SteeringKind::skid) {
     const bool four = r.vehicle.steering->kind == SteeringKind::four_wheel;

@@ -95,9 +95,7 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   o.reserve(16);
   o.emplace_back("vehicle", r.vehicle.id);
   o.emplace_back("soil", s.soil.id);
-  o.emplace_back("model", effective_model(r.vehicle, r.options) == WheelModel::wong_reece
-                              ? "wong-reece"
-                              : "bekker");
+  o.emplace_back("model", wheel_model_name(effective_model(r.vehicle, r.options)));
   o.emplace_back("slope", c.slope);
   o.emplace_back("weight", p.weight);
   o.emplace_back("gravity", r.vehicle.gravity);

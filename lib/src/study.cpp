@@ -8,6 +8,7 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/soil_model.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/maneuverability.hpp"
 #include "terramech/performance/terrainability.hpp"
 #include "terramech/rocks/rock_site.hpp"
@@ -340,10 +341,28 @@ Study load_study_file(
   } else {
     (void)f.node("slopes");
   }
+  std::optional<std::string> test_data;  // the file of a test-data model
   if (auto model = f.optional_string("model")) {
-    f.require(*model == "bekker" || *model == "wong-reece", "model", "bekker or wong-reece",
-              "\"" + *model + "\"");
-    s.options.model = *model == "wong-reece" ? WheelModel::wong_reece : WheelModel::bekker;
+    f.require(*model == "bekker" || *model == "wong-reece" ||
+                  (model->starts_with("test-data:") && model->size() > 10),
+              "model", "bekker, wong-reece or test-data:FILE.csv", "\"" + *model + "\"");
+    if (model->starts_with("test-data:")) {
+      const std::filesystem::path file(model->substr(10));
+      test_data = (file.is_absolute() ? file : path.parent_path() / file).string();
+    } else {
+      s.options.model = *model == "wong-reece" ? WheelModel::wong_reece : WheelModel::bekker;
+    }
+  } else if (s.vehicle.wheel_test_data) {
+    test_data = s.vehicle.wheel_test_data;
+  }
+  if (test_data) {
+    s.options.model = WheelModel::test_data;
+    try {
+      s.options.test_data = load_test_data_wheel(*test_data);
+      if (s.vehicle.wheels) check_test_data_geometry(*s.options.test_data, *s.vehicle.wheels, s.vehicle.id);
+    } catch (const InputError& e) {
+      f.fail("model", e.what());
+    }
   }
   if (auto mp = f.optional_string("multipass")) {
     f.require(*mp == "true" || *mp == "false", "multipass", "true or false", "\"" + *mp + "\"");
@@ -377,6 +396,13 @@ Study load_study_file(
     s.variables.push_back(v);
   }
   if (s.variables.empty()) f.fail("variables", "must name at least one variable");
+  for (const DesignVariable& v : s.variables) {
+    if (s.options.model == WheelModel::test_data && v.field != "wheels.count" &&
+        v.field.starts_with("wheels.")) {
+      vars.fail(v.field, "cannot vary with test-data wheels: the tested wheel is fixed (vary "
+                         "wheels.count, or use a soil model)");
+    }
+  }
   if (f.has("constraints")) {
     Fields cons = f.section("constraints");
     for (auto it = root["constraints"].begin(); it != root["constraints"].end(); ++it) {

@@ -1,5 +1,6 @@
 #include "terramech/vehicle/vehicle_file.hpp"
 
+#include <filesystem>
 #include <cmath>
 #include <numbers>
 #include <sstream>
@@ -52,8 +53,16 @@ Grousers read_grousers(Fields& parent) {
   return g;
 }
 
-WheelSet read_wheels(Fields f) {
+// `test_data: FILE.csv`, a path relative to the vehicle file's directory.
+WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::string>& test_data) {
   WheelSet w;
+  if (auto file = f.optional_string("test_data")) {
+    f.require(!file->empty(), "test_data", "the path of a wheel test data file (CSV)", "\"\"");
+    const std::filesystem::path path(*file);
+    test_data = (path.is_absolute() ? path : std::filesystem::path(origin).parent_path() / path)
+                    .lexically_normal()
+                    .string();
+  }
   w.count = count(f, "count", 1);
   w.diameter = positive_length(f, "diameter");
   w.width = positive_length(f, "width");
@@ -200,7 +209,7 @@ Vehicle read_vehicle(const YAML::Node& root, const std::string& origin,
   const std::string locomotion = f.string("locomotion");
   if (locomotion == "wheeled") {
     v.locomotion = Locomotion::wheeled;
-    v.wheels = read_wheels(f.section("wheels"));
+    v.wheels = read_wheels(f.section("wheels"), origin, v.wheel_test_data);
   } else if (locomotion == "tracked") {
     v.locomotion = Locomotion::tracked;
     v.tracks = read_tracks(f.section("tracks"));

@@ -275,14 +275,10 @@ double margin_of(const Build& b, const SoilModel& soil, const PerformanceOptions
 
 }  // namespace
 
-namespace {
-
 // The wheel model applies to wheels; tracks and feet have their Bekker models only.
-bool uses_wong_reece(const Vehicle& v, const PerformanceOptions& o) {
-  return o.model == WheelModel::wong_reece && v.locomotion == Locomotion::wheeled;
+bool slip_dependent_wheels(const Vehicle& v, const PerformanceOptions& o) {
+  return o.model != WheelModel::bekker && v.locomotion == Locomotion::wheeled;
 }
-
-}  // namespace
 
 void validate(const PerformanceOptions& o) {
   check(o.slope >= 0.0 && o.slope < 0.5 * std::numbers::pi, "slope", "in [0, 90) deg",
@@ -293,6 +289,9 @@ void validate(const PerformanceOptions& o) {
   check(o.speed >= 1e-6 && o.speed <= 100.0, "speed", "in [1e-6, 100] m/s", o.speed);
   check(o.other_resistance_coefficient >= 0.0 && o.other_resistance_coefficient < 1.0,
         "other_resistance_coefficient", "in [0, 1)", o.other_resistance_coefficient);
+  if (o.model == WheelModel::test_data && !o.test_data) {
+    throw InputError("the test-data wheel model needs its test data file");
+  }
 }
 
 VehiclePerformance evaluate_vehicle(const Vehicle& v, const Soil& soil,
@@ -303,7 +302,7 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const Soil& soil,
 VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
                                     const PerformanceOptions& o) {
   validate(o);
-  if (uses_wong_reece(v, o)) return detail::evaluate_vehicle_wong_reece(v, soil, o);
+  if (slip_dependent_wheels(v, o)) return detail::evaluate_vehicle_wong_reece(v, soil, o);
   VehiclePerformance p;
   p.weight = weight(v);
   p.slope = o.slope;
@@ -470,8 +469,8 @@ double footprint_area(const Vehicle& v, const ElementResult& e) {
 ClosedFormFigures evaluate_closed_form(const Vehicle& v, const SoilModel& soil,
                                        const PerformanceOptions& o) {
   validate(o);
-  if (uses_wong_reece(v, o)) {
-    throw InputError("evaluate_closed_form: the Wong-Reece wheel has no closed form");
+  if (slip_dependent_wheels(v, o)) {
+    throw InputError("evaluate_closed_form: the Wong-Reece and test-data wheels have no closed form");
   }
   // One scratch build per thread: a sweep evaluates millions of designs without allocating.
   thread_local Build b;
@@ -497,13 +496,13 @@ ClosedFormFigures evaluate_closed_form(const Vehicle& v, const SoilModel& soil,
 
 double drawbar_pull_at_slip(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o,
                             double slip) {
-  if (uses_wong_reece(v, o)) return detail::drawbar_pull_at_slip_wong_reece(v, soil, o, slip);
+  if (slip_dependent_wheels(v, o)) return detail::drawbar_pull_at_slip_wong_reece(v, soil, o, slip);
   return drawbar_pull_of(build(v, soil, o), soil, slip);
 }
 
 double operating_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
   validate(o);
-  if (uses_wong_reece(v, o)) return detail::operating_margin_wong_reece(v, soil, o);
+  if (slip_dependent_wheels(v, o)) return detail::operating_margin_wong_reece(v, soil, o);
   thread_local Build b;
   build(b, v, soil, o);
   return margin_of(b, soil, o, weight(v));

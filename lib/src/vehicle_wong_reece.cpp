@@ -6,13 +6,16 @@
 #include "operating_point.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <limits>
 #include <numbers>
 
+#include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/models/slope.hpp"
 #include "terramech/numerics/peak.hpp"
 #include "terramech/numerics/root.hpp"
@@ -55,45 +58,103 @@ WongReeceResult airborne() {
   return r;
 }
 
-WongReeceResult at(const Vehicle& v, const WongReeceSoil& s, const Wheel& w, double slip) {
+// Where a wheel's forces come from: the stress integrals, or the test data by pass number.
+struct Source {
+  const Vehicle& v;
+  const WongReeceSoil& s;
+  const TestDataWheel* data = nullptr;
+  bool multipass = true;
+};
+
+// A test-data point in the stress-integral result's terms: thrust DP + R, resistance R (the
+// towed wheel's), entry angle from the measured sinkage.
+WongReeceResult from_test_data(const TestDataWheel& d, double load, double slip, int pass) {
+  const auto range = test_data_slip_range(d, load, pass);
+  const TestDataPoint p =
+      evaluate_test_data_wheel(d, load, std::clamp(slip, range[0], range[1]), pass);
+  WongReeceResult r;
+  r.converged = p.in_range;
+  r.load = load;
+  r.sinkage = p.sinkage;
+  const double radius = 0.5 * d.diameter;
+  r.angles.theta_1 = std::acos(std::clamp(1.0 - p.sinkage / radius, -1.0, 1.0));
+  r.forces.vertical = load;
+  r.forces.drawbar_pull = p.drawbar_pull;
+  r.forces.torque = p.torque;
+  r.forces.resistance = p.resistance;
+  r.forces.thrust = p.drawbar_pull + p.resistance;
+  return r;
+}
+
+bool gravity_differs(double a, double b) {
+  return std::abs(a - b) > 1e-3 * std::max(a, b);
+}
+
+int pass_of(const Source& src, const Wheel& w) {
+  return src.multipass ? w.slot.axle + 1 : 1;
+}
+
+WongReeceResult at(const Source& src, const Wheel& w, double slip) {
   if (!w.slot.on_ground) return airborne();
-  return evaluate_wong_reece_wheel(s, v.wheels->diameter, v.wheels->width, v.wheels->grousers,
+  const Vehicle& v = src.v;
+  if (src.data) return from_test_data(*src.data, w.slot.normal_load, slip, pass_of(src, w));
+  return evaluate_wong_reece_wheel(src.s, v.wheels->diameter, v.wheels->width, v.wheels->grousers,
                                    w.slot.normal_load, slip);
 }
 
-// A wheel that is not driven is towed: its slip is where its torque vanishes (a skid, since the
-// rim shears the soil forwards at zero slip).
-WongReeceResult towed(const Vehicle& v, const WongReeceSoil& s, const Wheel& w) {
-  if (!w.slot.on_ground) return airborne();
-  const auto at_zero = at(v, s, w, 0.0);
-  if (at_zero.immobilised || !(at_zero.forces.torque > 0.0)) return at_zero;
-  const auto at_lock = at(v, s, w, -1.0);
-  if (at_lock.immobilised || at_lock.forces.torque >= 0.0) return at_lock;
-  const auto root = find_root([&](double i) { return at(v, s, w, i).forces.torque; }, -1.0, 0.0,
-                              at_lock.forces.torque, at_zero.forces.torque, 30, 60);
-  return at(v, s, w, root.value);
+// The slips at which every wheel on the ground is defined: [-1, 1] for the stress integrals,
+// the overlap of the tested slips at each wheel's load and pass for test data.
+std::array<double, 2> slip_bounds(const Source& src, const Layout& l) {
+  std::array<double, 2> b{-1.0, 1.0};
+  if (!src.data) return b;
+  for (const auto& w : l.wheels) {
+    if (!w.slot.on_ground) continue;
+    const auto r = test_data_slip_range(*src.data, w.slot.normal_load, pass_of(src, w));
+    b[0] = std::max(b[0], r[0]);
+    b[1] = std::min(b[1], r[1]);
+  }
+  return b;
 }
 
-std::vector<WongReeceResult> towed_all(const Vehicle& v, const WongReeceSoil& s, const Layout& l) {
-  std::vector<WongReeceResult> out;
-  for (const auto& w : l.wheels)
-    out.push_back(w.slot.driven ? WongReeceResult{} : towed(v, s, w));
-  return out;
+// A wheel that is not driven is towed: its slip is where its torque vanishes (a skid, since the
+// rim shears the soil forwards at zero slip), searched down to `lo`.
+WongReeceResult towed(const Source& src, const Wheel& w, double lo) {
+  if (!w.slot.on_ground) return airborne();
+  const auto at_zero = at(src, w, 0.0);
+  if (at_zero.immobilised || !(at_zero.forces.torque > 0.0) || lo >= 0.0) return at_zero;
+  const auto at_lock = at(src, w, lo);
+  if (at_lock.immobilised || at_lock.forces.torque >= 0.0) return at_lock;
+  const auto root = find_root([&](double i) { return at(src, w, i).forces.torque; }, lo, 0.0,
+                              at_lock.forces.torque, at_zero.forces.torque, 30, 60);
+  return at(src, w, root.value);
 }
 
 // The vehicle's wheels on one slope, with the towed wheels solved once.
 struct Setting {
-  const Vehicle& v;
-  const WongReeceSoil& s;
+  Source src;
   Layout l;
+  double weight = 0.0;
+  double lo = -1.0, hi = 1.0;  // slips at which the wheels are defined
+  double limit = 0.8;          // the slip limit, within hi
   std::vector<WongReeceResult> towed;
-  double weight;
 };
 
 Setting setting(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
-  Layout l = layout(v, o);
-  auto t = towed_all(v, soil.wong_reece, l);
-  return {v, soil.wong_reece, std::move(l), std::move(t), weight(v)};
+  const TestDataWheel* data = o.model == WheelModel::test_data ? o.test_data.get() : nullptr;
+  Setting st{{v, soil.wong_reece, data, o.multipass}, layout(v, o), weight(v), -1.0, 1.0, 0.8, {}};
+  const auto b = slip_bounds(st.src, st.l);
+  st.lo = b[0];
+  st.hi = b[1];
+  if (data && !(st.lo < st.hi)) {
+    throw InputError(data->origin +
+                     ": the tested slips at the wheels' loads do not overlap; no operating point "
+                     "can be read from the data");
+  }
+  st.limit = std::min(o.slip_limit, st.hi);
+  for (const auto& w : st.l.wheels) {
+    st.towed.push_back(w.slot.driven ? WongReeceResult{} : towed(st.src, w, std::min(st.lo, 0.0)));
+  }
+  return st;
 }
 
 // Net force along the slope with every driven wheel at `slip` [N]; -weight when a wheel is
@@ -118,7 +179,7 @@ double net_pull(const Setting& st, double slip) {
       if (it != solved.end()) {
         r = it->result;
       } else {
-        r = at(st.v, st.s, w, slip);
+        r = at(st.src, w, slip);
         solved.push_back({w.slot.normal_load, r});
       }
     }
@@ -157,10 +218,15 @@ bool driven_on_ground(const Wheel& w) {
 }
 
 // A balance of `f` (rising from slip -1 to its peak): the slip in [-1, peak] where it crosses 0.
-double balance_slip(const std::function<double(double)>& f, const Peak& peak) {
-  const double f_low = f(-1.0);
-  if (f_low >= 0.0) return -1.0;
-  return find_root(f, -1.0, peak.x, f_low, peak.value, 40, 80).value;
+double balance_slip(const std::function<double(double)>& f, const Peak& peak, double lo) {
+  const double f_low = f(lo);
+  if (f_low >= 0.0) return lo;
+  return find_root(f, lo, peak.x, f_low, peak.value, 40, 80).value;
+}
+
+// The lowest slip the peak of the pull is sought from: 0, or the lowest tested slip above it.
+double peak_from(const Setting& st) {
+  return std::max(0.0, st.lo);
 }
 
 // The operating margin on this setting (operating_margin's definition).
@@ -170,7 +236,7 @@ double margin_of(const Setting& st, const PerformanceOptions& o) {
     any = any || driven_on_ground(w);
   if (st.l.tipped || !any) return -st.weight;
   if (o.equilibrium == Equilibrium::common) {
-    return find_peak([&](double i) { return net_pull(st, i); }, 0.0, o.slip_limit).value;
+    return find_peak([&](double i) { return net_pull(st, i); }, peak_from(st), st.limit).value;
   }
   const auto need = local_needs(st);
   double margin = std::numeric_limits<double>::infinity();
@@ -179,10 +245,10 @@ double margin_of(const Setting& st, const PerformanceOptions& o) {
     if (!driven_on_ground(w)) continue;
     const double best = find_peak(
                             [&](double i) {
-                              const auto r = at(st.v, st.s, w, i);
+                              const auto r = at(st.src, w, i);
                               return r.immobilised ? -st.weight : r.forces.drawbar_pull;
                             },
-                            0.0, o.slip_limit)
+                            peak_from(st), st.limit)
                             .value;
     margin = std::min(margin, best - need[k]);
   }
@@ -209,6 +275,55 @@ void fill(ElementResult& e, const WongReeceResult& r, double slip, double radius
   e.power_unbounded = e.driven && e.on_ground && slip >= 1.0 && e.torque > 0.0;
 }
 
+// What a reader of a test-data result must know: where the figures come from, which tested
+// pass served each pass, what was estimated or extrapolated, and where the tested slips end.
+void add_test_data_warnings(VehiclePerformance& p, const Setting& st,
+                            const PerformanceOptions& o) {
+  const TestDataWheel& d = *st.src.data;
+  std::string passes;
+  int highest = 1;
+  for (const auto& w : st.l.wheels)
+    highest = std::max(highest, pass_of(st.src, w));
+  for (int pass = 1; pass <= highest; ++pass) {
+    const int used = d.table.pass_used(WheelQuantity::drawbar_pull, pass);
+    if (!passes.empty()) passes += ", ";
+    passes += "pass " + std::to_string(pass) + " from tested pass " + std::to_string(used);
+  }
+  p.warnings.push_back("test-data wheels from " + d.origin + " (" + passes +
+                       "); no bulldozing term beyond what the tests measured");
+  if (!d.table.has(WheelQuantity::torque)) {
+    p.warnings.push_back(
+        "torque not measured: estimated as (D/2 + h) (DP(i) - DP(0)), the thrust "
+        "above the towed wheel's resistance at the grouser-tip radius");
+  }
+  if (!d.table.has(WheelQuantity::sinkage)) {
+    p.warnings.push_back("sinkage not measured: reported as 0");
+  }
+  bool extrapolated = false;
+  for (const auto& w : st.l.wheels) {
+    extrapolated = extrapolated ||
+                   (w.slot.on_ground && (w.slot.normal_load < d.min_load * (1 - 1e-9) ||
+                                         w.slot.normal_load > d.max_load * (1 + 1e-9)));
+  }
+  if (extrapolated) {
+    p.warnings.push_back("outside validity: a wheel load lies outside the tested loads " +
+                         format_number(d.min_load) + " to " + format_number(d.max_load) +
+                         " N; its curves are the nearest load's scaled by the load "
+                         "(docs/models.md, \"Test data as a wheel model\")");
+    p.valid = false;
+  }
+  if (st.hi < o.slip_limit) {
+    p.warnings.push_back("the tested slips end at " + format_number(st.hi) +
+                         ", below the slip limit " + format_number(o.slip_limit) +
+                         ": the operating point is sought up to " + format_number(st.hi));
+  }
+  if (gravity_differs(d.gravity, st.src.v.gravity)) {
+    p.warnings.push_back("the tests were run at gravity " + format_number(d.gravity) +
+                         " m/s^2, the vehicle's is " + format_number(st.src.v.gravity) +
+                         " m/s^2: the soil's own weight under the wheel differs (RPAT)");
+  }
+}
+
 }  // namespace
 
 double operating_margin_wong_reece(const Vehicle& v, const SoilModel& soil,
@@ -219,21 +334,27 @@ double operating_margin_wong_reece(const Vehicle& v, const SoilModel& soil,
 VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel& soil,
                                                const PerformanceOptions& o) {
   const Setting st = setting(v, soil, o);
-  const WongReeceSoil& s = st.s;
   const Layout& l = st.l;
   VehiclePerformance p;
   p.weight = st.weight;
   p.slope = o.slope;
   p.tipped = l.tipped;
+  const TestDataWheel* data = st.src.data;
+  // The radius slip is defined on: the grouser tips, for the stress integrals and for test data
+  // alike (docs/models.md, "Test data as a wheel model").
   const double radius = 0.5 * v.wheels->diameter + v.wheels->grousers.height;
   OperatingPoint& op = p.operating_point;
   op.forced = o.slip.has_value();
+  if (data && o.slip && (*o.slip < st.lo || *o.slip > st.hi)) {
+    throw InputError("slip " + format_number(*o.slip) + " is outside the tested slips [" +
+                     format_number(st.lo) + ", " + format_number(st.hi) + "] of " + data->origin);
+  }
 
   // Common slip: the driven wheels' drawbar pulls balance the slope, the other resistance and
   // the towed wheels, at the smallest slip up to the peak of the pull at or below the limit.
   // Driven wheels may brake (negative slip) on a descent-like balance.
   const std::function<double(double)> f = [&](double i) { return net_pull(st, i); };
-  const Peak common_peak = find_peak(f, 0.0, o.slip_limit);
+  const Peak common_peak = find_peak(f, peak_from(st), st.limit);
   // The margin (margin_of), whose common-equilibrium form is this peak, computed once.
   const bool any_driven = std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground);
   const double margin = o.equilibrium == Equilibrium::local ? margin_of(st, o)
@@ -241,7 +362,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
                                                             : common_peak.value;
   op.feasible = margin >= 0.0;
   op.common_slip_feasible = !l.tipped && common_peak.value >= 0.0;
-  if (op.common_slip_feasible) op.common_slip = balance_slip(f, common_peak);
+  if (op.common_slip_feasible) op.common_slip = balance_slip(f, common_peak, st.lo);
   std::vector<double> slips(l.wheels.size(), 0.0);
   const auto need = local_needs(st);
   double slip_needed = 0.0;
@@ -255,21 +376,21 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
       slips[k] = op.common_slip_feasible ? op.common_slip : 1.0;
     } else {
       const std::function<double(double)> g = [&](double i) {
-        const auto r = at(v, s, w, i);
+        const auto r = at(st.src, w, i);
         return (r.immobilised ? -st.weight : r.forces.drawbar_pull) - need[k];
       };
-      const Peak peak = find_peak(g, 0.0, o.slip_limit);
+      const Peak peak = find_peak(g, peak_from(st), st.limit);
       if (peak.value >= 0.0) {
-        slips[k] = balance_slip(g, peak);
+        slips[k] = balance_slip(g, peak, st.lo);
         continue;
       }
       op.shortfall += -peak.value;
       slips[k] = 1.0;
-      const Peak beyond = find_peak(g, o.slip_limit, 1.0);
-      if (beyond.value >= 0.0) {
+      const Peak beyond = find_peak(g, st.limit, st.hi);
+      if (beyond.value >= 0.0 && st.limit < st.hi) {
         slip_needed =
             std::max(slip_needed,
-                     find_root(g, o.slip_limit, beyond.x, peak.value, beyond.value, 40, 80).value);
+                     find_root(g, st.limit, beyond.x, peak.value, beyond.value, 40, 80).value);
       } else {
         beyond_one = true;
       }
@@ -277,13 +398,13 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   }
   if (o.equilibrium == Equilibrium::common && !op.common_slip_feasible && !l.tipped) {
     op.shortfall = -common_peak.value;
-    const Peak beyond = find_peak(f, o.slip_limit, 1.0);
-    if (beyond.value >= 0.0) {
-      const double at_limit = f(o.slip_limit);
+    const Peak beyond = find_peak(f, st.limit, st.hi);
+    if (beyond.value >= 0.0 && st.limit < st.hi) {
+      const double at_limit = f(st.limit);
       slip_needed =
           at_limit >= 0.0
-              ? o.slip_limit
-              : find_root(f, o.slip_limit, beyond.x, at_limit, beyond.value, 40, 80).value;
+              ? st.limit
+              : find_root(f, st.limit, beyond.x, at_limit, beyond.value, 40, 80).value;
     } else {
       beyond_one = true;
     }
@@ -304,12 +425,12 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
     e.radius = radius;
     e.gravitational_resistance = w.r_g;
     e.other_resistance = w.r_o;
-    const auto r = w.slot.driven ? at(v, s, w, slips[k]) : st.towed[k];
+    const auto r = w.slot.driven ? at(st.src, w, slips[k]) : st.towed[k];
     fill(e, r, w.slot.driven ? slips[k] : 0.0, radius, o.speed);
     if (!e.on_ground) e.large_sinkage = false;
     apply_clearance(v, e);
     if (e.driven && e.on_ground) {
-      e.max_soil_thrust = at(v, s, w, o.slip_limit).forces.thrust;
+      e.max_soil_thrust = at(st.src, w, st.limit).forces.thrust;
       e.required_thrust = e.soil_thrust;
       max_torque = std::max(max_torque, e.torque);
     }
@@ -344,7 +465,11 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
       break;
     }
   }
-  if (s.coefficients_assumed) {
+  if (data) {
+    add_test_data_warnings(p, st, o);
+    return p;
+  }
+  if (st.src.s.coefficients_assumed) {
     p.warnings.push_back(
         "the soil has no wong_reece section: c1 = 0.4, c2 = 0.3 and no rebound "
         "are assumed (Wong and Reece 1967)");

@@ -4,6 +4,7 @@
 /// thrust, drawbar pull, the operating point by local force equilibrium (RPAT) and the maximum
 /// climbable slope. docs/models.md sections 4 and 8.
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -30,7 +31,23 @@ enum class Equilibrium {
 enum class WheelModel {
   bekker,      ///< closed form, with multi-pass and bulldozing
   wong_reece,  ///< stress integrals; every wheel on virgin soil, no bulldozing term
+  test_data,   ///< measured wheel tests (PerformanceOptions::test_data), pass by pass
 };
+
+/// The name of a wheel model as the CLI and the outputs spell it.
+[[nodiscard]] inline const char* wheel_model_name(WheelModel model) {
+  switch (model) {
+    case WheelModel::wong_reece:
+      return "wong-reece";
+    case WheelModel::test_data:
+      return "test-data";
+    case WheelModel::bekker:
+      break;
+  }
+  return "bekker";
+}
+
+struct TestDataWheel;
 
 /// The project's default wheel model, chosen by agreement with measured wheels (docs/models.md,
 /// "The default wheel model": on Ding et al. 2011's smooth wheel the stress integrals give the
@@ -53,10 +70,17 @@ struct PerformanceOptions {
   double other_resistance_coefficient = 0.0;  ///< R_other = f W cos(theta) [-], >= 0
   Equilibrium equilibrium = Equilibrium::common;
   WheelModel model = kDefaultWheelModel;  ///< the wheel model; tracks and feet ignore it
+  /// The tested wheel of WheelModel::test_data (models/test_data_wheel.hpp).
+  std::shared_ptr<const TestDataWheel> test_data = nullptr;
 };
 
-/// @throws InputError naming the field, its allowed range and the value
+/// @throws InputError naming the field, its allowed range and the value, or for the test-data
+///   model without its data
 void validate(const PerformanceOptions& options);
+
+/// Whether `vehicle`'s wheels are evaluated slip by slip (Wong-Reece or test data) rather than
+/// in closed form.
+[[nodiscard]] bool slip_dependent_wheels(const Vehicle& vehicle, const PerformanceOptions& options);
 
 /// The model `vehicle`'s running gear is evaluated with: `options.model` for wheels, Bekker's
 /// for tracks and feet.

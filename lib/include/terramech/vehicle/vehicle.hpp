@@ -113,6 +113,9 @@ struct Vehicle {
   VehicleGeometry geometry;
   std::optional<Steering> steering;
   std::optional<Chassis> chassis;  ///< wheeled vehicles only
+  /// Measured tests of the wheels (`wheels: test_data:` in the file, resolved against the
+  /// file's directory): the wheel model unless another is asked for.
+  std::optional<std::string> wheel_test_data;
   std::string notes;
 };
 

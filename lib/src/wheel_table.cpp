@@ -1,0 +1,164 @@
+#include "terramech/models/wheel_table.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+
+namespace terramech {
+
+const char* wheel_quantity_name(WheelQuantity q) {
+  switch (q) {
+    case WheelQuantity::drawbar_pull:
+      return "drawbar_pull";
+    case WheelQuantity::torque:
+      return "torque";
+    case WheelQuantity::sinkage:
+      return "sinkage";
+  }
+  return "drawbar_pull";
+}
+
+WheelTable::WheelTable(const std::vector<WheelTableSample>& samples, const std::string& origin) {
+  // quantity -> pass -> groups of (load, points); loads within 1e-6 relative are one load.
+  struct Group {
+    double load = 0.0;
+    std::vector<const WheelTableSample*> points;
+  };
+  std::array<std::map<int, std::vector<Group>>, kWheelQuantities> grouped;
+  for (const WheelTableSample& s : samples) {
+    auto& groups = grouped[index(s.quantity)][s.pass];
+    auto it = std::find_if(groups.begin(), groups.end(), [&](const Group& g) {
+      return std::abs(g.load - s.load) <= 1e-6 * std::max(std::abs(g.load), std::abs(s.load));
+    });
+    if (it == groups.end()) {
+      groups.push_back({s.load, {}});
+      it = groups.end() - 1;
+    }
+    it->points.push_back(&s);
+  }
+  for (std::size_t q = 0; q < kWheelQuantities; ++q) {
+    for (auto& [pass, groups] : grouped[q]) {
+      PassCurves pc;
+      pc.pass = pass;
+      std::sort(groups.begin(), groups.end(),
+                [](const Group& a, const Group& b) { return a.load < b.load; });
+      for (Group& g : groups) {
+        std::stable_sort(g.points.begin(), g.points.end(),
+                         [](const auto* a, const auto* b) { return a->slip < b->slip; });
+        const auto name = std::string(wheel_quantity_name(static_cast<WheelQuantity>(q)));
+        const std::string at = " at load " + format_number(g.load) + " N, pass " +
+                               std::to_string(pass);
+        for (std::size_t k = 1; k < g.points.size(); ++k) {
+          if (g.points[k]->slip == g.points[k - 1]->slip) {
+            throw InputError(origin + ": lines " + std::to_string(g.points[k - 1]->line) +
+                             " and " + std::to_string(g.points[k]->line) + ": two " + name +
+                             " values at slip " + format_number(g.points[k]->slip) + at +
+                             " (one value per point; average repeated runs)");
+          }
+        }
+        if (g.points.size() < 2) {
+          throw InputError(origin + ": line " + std::to_string(g.points.front()->line) + ": " +
+                           name + at + " is measured at one slip only; a curve needs two");
+        }
+        std::vector<double> x, y;
+        for (const auto* p : g.points) {
+          x.push_back(p->slip);
+          y.push_back(p->value);
+        }
+        pc.loads.push_back({g.load, PchipCurve(std::move(x), std::move(y))});
+      }
+      passes_[q].push_back(std::move(pc));
+    }
+  }
+}
+
+const WheelTable::PassCurves* WheelTable::curves(WheelQuantity q, int pass) const {
+  const auto& ps = passes_[index(q)];
+  if (ps.empty()) return nullptr;
+  const PassCurves* best = &ps.front();
+  for (const PassCurves& p : ps) {
+    if (p.pass <= pass) best = &p;
+  }
+  return best;
+}
+
+int WheelTable::pass_used(WheelQuantity q, int pass) const {
+  const PassCurves* p = curves(q, pass);
+  return p ? p->pass : 0;
+}
+
+std::vector<double> WheelTable::loads(WheelQuantity q, int pass) const {
+  std::vector<double> out;
+  if (const PassCurves* p = curves(q, pass)) {
+    for (const LoadCurve& c : p->loads)
+      out.push_back(c.load);
+  }
+  return out;
+}
+
+namespace {
+
+// The Fritsch-Butland derivative at the middle of three nodes (pchip_slopes' rule).
+double interior_slope(double h0, double h1, double d0, double d1) {
+  if (d0 == 0.0 || d1 == 0.0 || (d0 > 0.0) != (d1 > 0.0)) return 0.0;
+  const double w1 = 2 * h1 + h0, w2 = h1 + 2 * h0;
+  return (w1 + w2) / (w1 / d0 + w2 / d1);
+}
+
+}  // namespace
+
+WheelTableValue WheelTable::at(WheelQuantity q, double load, double slip, int pass) const {
+  WheelTableValue out;
+  const PassCurves* p = curves(q, pass);
+  if (!p) return out;
+  const auto& c = p->loads;
+  const std::size_t n = c.size();
+  if (load <= c.front().load || load >= c.back().load || n == 1) {
+    const LoadCurve& near = load <= c.front().load ? c.front() : c.back();
+    if (!near.curve.covers(slip)) return out;
+    const double ratio = load / near.load;
+    out.in_range = true;
+    out.load_extrapolated = std::abs(ratio - 1.0) > 1e-12;
+    out.value = near.curve(slip) * (q == WheelQuantity::sinkage ? std::cbrt(ratio * ratio) : ratio);
+    return out;
+  }
+  // c[j].load < load < c[j + 1].load
+  const auto it = std::upper_bound(c.begin(), c.end(), load,
+                                   [](double l, const LoadCurve& lc) { return l < lc.load; });
+  const auto j = static_cast<std::size_t>(std::distance(c.begin(), it)) - 1;
+  if (!c[j].curve.covers(slip) || !c[j + 1].curve.covers(slip)) return out;
+  const double x0 = c[j].load, x1 = c[j + 1].load;
+  const double y0 = c[j].curve(slip), y1 = c[j + 1].curve(slip);
+  const double d = (y1 - y0) / (x1 - x0);
+  double m0 = d, m1 = d;  // secants at the ends of the tabulated loads, and where a neighbour
+                          // does not reach this slip
+  if (j > 0 && c[j - 1].curve.covers(slip)) {
+    const double xl = c[j - 1].load;
+    m0 = interior_slope(x0 - xl, x1 - x0, (y0 - c[j - 1].curve(slip)) / (x0 - xl), d);
+  }
+  if (j + 2 < n && c[j + 2].curve.covers(slip)) {
+    const double xr = c[j + 2].load;
+    m1 = interior_slope(x1 - x0, xr - x1, d, (c[j + 2].curve(slip) - y1) / (xr - x1));
+  }
+  out.in_range = true;
+  out.value = hermite(load, x0, x1, y0, y1, m0, m1);
+  return out;
+}
+
+std::array<double, 2> WheelTable::slip_range(WheelQuantity q, double load, int pass) const {
+  const PassCurves* p = curves(q, pass);
+  if (!p) return {1.0, 0.0};
+  const auto& c = p->loads;
+  if (load <= c.front().load) return {c.front().curve.front(), c.front().curve.back()};
+  if (load >= c.back().load) return {c.back().curve.front(), c.back().curve.back()};
+  const auto it = std::upper_bound(c.begin(), c.end(), load,
+                                   [](double l, const LoadCurve& lc) { return l < lc.load; });
+  const auto j = static_cast<std::size_t>(std::distance(c.begin(), it)) - 1;
+  return {std::max(c[j].curve.front(), c[j + 1].curve.front()),
+          std::min(c[j].curve.back(), c[j + 1].curve.back())};
+}
+
+}  // namespace terramech
