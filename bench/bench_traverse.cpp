@@ -49,7 +49,7 @@ void BM_DriveBekker(benchmark::State& state) {
 BENCHMARK(BM_DriveBekker)->Unit(benchmark::kMillisecond)->UseRealTime();
 
 void BM_DriveWongReece(benchmark::State& state) {
-  drive(state, WheelModel::wong_reece, 0.5);  // 100 steps
+  drive(state, WheelModel::wong_reece, 10.0);  // 2000 steps, after the table is built
 }
 BENCHMARK(BM_DriveWongReece)->Unit(benchmark::kMillisecond)->UseRealTime();
 

@@ -1,14 +1,18 @@
 #include "drive_command.hpp"
 
+#include <algorithm>
+#include <cctype>
 #include <charconv>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 
 #include "drive_html.hpp"
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
@@ -71,6 +75,25 @@ std::vector<std::array<double, 2>> read_waypoints(const std::string& path) {
   return points;
 }
 
+// A pass map: whole counts 0..65535 on the DEM's grid.
+std::vector<std::uint16_t> read_passes(const std::string& path, const GridGeometry& dem) {
+  const HeightGrid g = read_dem(path);
+  if (!same_geometry(g.geometry, dem)) {
+    throw InputError("--passes-in: " + path + ": its grid differs from the DEM's");
+  }
+  std::vector<std::uint16_t> out;
+  out.reserve(g.heights.size());
+  for (std::size_t k = 0; k < g.heights.size(); ++k) {
+    const double v = g.heights[k];
+    if (!(v >= 0.0 && v <= 65535.0 && v == std::floor(v))) {
+      throw InputError("--passes-in: " + path + ": cell " + std::to_string(k) +
+                       " must be a whole number of passes 0..65535, got " + format_number(v));
+    }
+    out.push_back(static_cast<std::uint16_t>(v));
+  }
+  return out;
+}
+
 DriveOptions options_of(const DriveCommandOptions& o, const Vehicle& v) {
   DriveOptions d;
   if (o.start.empty()) throw InputError("drive: --start X,Y is required");
@@ -98,6 +121,8 @@ DriveOptions options_of(const DriveCommandOptions& o, const Vehicle& v) {
   d.equilibrium = o.equilibrium == "common" ? Equilibrium::common : Equilibrium::local;
   PerformanceOptions& p = d.performance;
   apply_wheel_model_options(o.wheel, v, p);
+  p.multipass = !o.no_multipass;
+  d.tabulate_wong_reece = !o.exact_wheels;
   p.speed = d.speed;
   p.equilibrium = d.equilibrium;
   return d;
@@ -249,6 +274,14 @@ CLI::App* setup_drive(CLI::App& app, DriveCommandOptions& o) {
                   "Skid steering: right minus left wheel ground speed (bare: m/s)");
   cmd->add_option("--dt", o.dt, "Time step (bare: s)")->capture_default_str();
   add_wheel_model_options(*cmd, o.wheel);
+  cmd->add_flag("--no-multipass", o.no_multipass,
+                "Every wheel on virgin soil (no pass map, no ruts)");
+  cmd->add_flag("--exact-wheels", o.exact_wheels,
+                "Wong-Reece: the stress integrals at every step instead of the table");
+  cmd->add_option("--passes-in", o.passes_in,
+                  "Pass map of earlier traverses (a raster of whole counts on the DEM's grid)");
+  cmd->add_option("--passes-out", o.passes_out,
+                  "Write the pass map after this traverse (GeoTIFF, UInt16 band \"passes\")");
   cmd->add_option("--equilibrium", o.equilibrium, "local (each wheel, RPAT eq. 3) or common")
       ->check(CLI::IsMember({"local", "common"}))
       ->capture_default_str();
@@ -266,10 +299,22 @@ int run_drive(const DriveCommandOptions& o) {
   note_input(o.terrain);
   if (!o.soil_map.empty()) note_input(o.soil_map);
   if (!o.waypoints.empty()) note_input(o.waypoints);
+  if (!o.passes_in.empty()) note_input(o.passes_in);
   if (!o.output.empty()) check_not_input("-o", o.output);
+  if (!o.passes_out.empty()) {
+    check_not_input("--passes-out", o.passes_out);
+    if (o.passes_out == o.output) throw InputError("--passes-out: the same file as -o");
+    std::string ext = std::filesystem::path(o.passes_out).extension().string();
+    std::transform(ext.begin(), ext.end(), ext.begin(),
+                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    if (ext != ".tif" && ext != ".tiff") {
+      throw InputError("--passes-out: " + o.passes_out + ": must end in .tif or .tiff (GeoTIFF)");
+    }
+  }
   const Vehicle vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
-  const DriveOptions options = options_of(o, vehicle);
+  DriveOptions options = options_of(o, vehicle);
   const HeightGrid dem = read_dem(o.terrain);
+  if (!o.passes_in.empty()) options.prior_passes = read_passes(o.passes_in, dem.geometry);
   SoilMap map;
   std::vector<Soil> soils;
   if (!o.soil_map.empty()) {
@@ -288,6 +333,12 @@ int run_drive(const DriveCommandOptions& o) {
                           : o.format == "html" ? drive_page(r, vehicle, dem, o.terrain,
                                                             model_word(options.performance.model))
                                                : to_text(r, vehicle, options, o.terrain);
+  if (!o.passes_out.empty()) {
+    RasterLayer layer{"passes", {}, true, std::nullopt};
+    for (const std::uint16_t n : pass_counts(r.passes))
+      layer.values.push_back(n);
+    write_geotiff_layers(o.passes_out, dem.geometry, {layer}, "--passes-out");
+  }
   write_output(o.output, out);
   return 0;
 }

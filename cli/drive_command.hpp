@@ -26,6 +26,10 @@ struct DriveCommandOptions {
   std::string dt = "0.1 s";
   std::string equilibrium = "local";
   WheelModelOptions wheel;
+  bool no_multipass = false;
+  bool exact_wheels = false;
+  std::string passes_in;   // pass map of earlier traverses
+  std::string passes_out;  // the pass map afterwards (GeoTIFF)
   std::string format = "text";
   std::string output;
 };

@@ -56,6 +56,8 @@ add_library(terramech
   src/traverse/absolute_orientation.cpp
   src/traverse/dimensioning.cpp
   src/traverse/drive.cpp
+  src/traverse/pass_map.cpp
+  src/traverse/slip_wheels.cpp
   src/traverse/wheel_placement.cpp
   src/terrain/spectral_field.cpp
 )

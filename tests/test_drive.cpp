@@ -75,7 +75,7 @@ TEST_CASE("on a uniform slope the drive is the report's local equilibrium") {
     DriveOptions o;
     o.start_x = 6.0;
     o.start_y = 5.0;
-    o.distance = 0.3;
+    o.distance = 2.5;  // the rear wheels reach the front wheels' ruts after the 2.2 m wheelbase
     o.speed = 0.05;
     o.performance.model = model;
     o.performance.speed = o.speed;
@@ -102,6 +102,21 @@ TEST_CASE("on a uniform slope the drive is the report's local equilibrium") {
       integral += st.power * o.dt;
     CHECK(r.energy == Approx(integral).epsilon(1e-12));
     CHECK(r.duration == Approx(o.dt * static_cast<double>(r.steps.size())).epsilon(1e-12));
+    // The pass map: in each rut the front wheel runs on virgin soil, the middle in its rut,
+    // the rear in both, from the start (the rover came along its heading).
+    for (std::size_t k = 0; k < last.wheels.size(); ++k) {
+      CHECK(last.wheels[k].pass == static_cast<int>(k % 3) + 1);
+      CHECK(r.steps.front().wheels[k].pass == static_cast<int>(k % 3) + 1);
+    }
+    // Starting on virgin soil, the following wheels reach the ruts only after the wheelbase.
+    DriveOptions fresh = o;
+    fresh.arrived_in_ruts = false;
+    const DriveResult f = simulate_drive(v, g, one_soil(g, s), {s}, fresh);
+    for (std::size_t k = 0; k < last.wheels.size(); ++k) {
+      CHECK(f.steps.front().wheels[k].pass == 1);
+      CHECK(f.steps.back().wheels[k].pass == static_cast<int>(k % 3) + 1);
+    }
+    if (model == WheelModel::bekker) CHECK(f.steps.front().power > 1.05 * last.power);
   }
 }
 
@@ -297,4 +312,104 @@ TEST_CASE("the chassis section is read strictly") {
              Catch::Contains("6 [x, y] pairs"));
   CHECK_THAT(bad("chassis: {suspension: rigid, bogie_pivot: 3}\n"), Catch::Contains("bogie_pivot"));
   CHECK_THAT(bad("chassis: {suspension: rigid, pivot: 3 m}\n"), Catch::Contains("rover.yaml:9"));
+}
+
+TEST_CASE("the Wong-Reece table reproduces the stress integrals on the drive") {
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const double theta = 15.0 * kDeg;
+  // A slope with a bump: loads and contact angles vary from wheel to wheel and step to step.
+  const HeightGrid g = dem(300, 200, 0.05, [&](double x, double) {
+    return std::tan(theta) * x + 0.08 * std::exp(-(x - 7.5) * (x - 7.5) / 0.1);
+  });
+  DriveOptions o;
+  o.start_x = 6.0;
+  o.start_y = 5.0;
+  o.distance = 1.5;
+  o.speed = 0.05;
+  o.dt = 1.0;
+  o.performance.model = WheelModel::wong_reece;
+  o.performance.speed = o.speed;
+  o.performance.equilibrium = Equilibrium::local;
+  DriveOptions exact = o;
+  exact.tabulate_wong_reece = false;
+  const DriveResult a = simulate_drive(v, g, one_soil(g, s), {s}, exact);
+  const DriveResult b = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE(a.steps.size() == b.steps.size());
+  for (std::size_t n = 0; n < a.steps.size(); ++n) {
+    for (std::size_t k = 0; k < a.steps[n].wheels.size(); ++k) {
+      const DriveWheel& x = a.steps[n].wheels[k];
+      const DriveWheel& y = b.steps[n].wheels[k];
+      // Slips every 0.01 and loads every 10 %: within 0.5 % (and 1e-3 of slip).
+      CHECK(y.slip == Approx(x.slip).epsilon(0.005).margin(1e-3));
+      CHECK(y.torque == Approx(x.torque).epsilon(0.005));
+      CHECK(y.sinkage == Approx(x.sinkage).epsilon(0.005));
+    }
+    CHECK(b.steps[n].power == Approx(a.steps[n].power).epsilon(0.005));
+  }
+}
+
+TEST_CASE("a later traverse sees the ruts of an earlier one") {
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const HeightGrid g = dem(300, 200, 0.05, [](double, double) { return 0.0; });
+  DriveOptions o;
+  o.start_x = 5.0;
+  o.start_y = 5.0;
+  o.distance = 3.0;
+  o.performance.model = WheelModel::bekker;
+  const DriveResult first = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE(first.status == DriveStatus::arrived);
+  DriveOptions again = o;
+  again.prior_passes = pass_counts(first.passes);
+  const DriveResult second = simulate_drive(v, g, one_soil(g, s), {s}, again);
+  // The first traverse's wheels all ran over the second's start: the front wheels now run at
+  // pass 4 (three wheels a rut before them), in a rut as deep as they sink, so with no
+  // compaction and no bulldozing they need less power.
+  for (std::size_t k = 0; k < 6; k += 3)
+    CHECK(second.steps.front().wheels[k].pass == 4);
+  CHECK(second.steps.back().power < first.steps.back().power);
+  // Without the multi-pass model every wheel is on virgin soil.
+  DriveOptions none = again;
+  none.performance.multipass = false;
+  for (const auto& w : simulate_drive(v, g, one_soil(g, s), {s}, none).steps.back().wheels)
+    CHECK(w.pass == 1);
+}
+
+TEST_CASE("steered wheels turn at the sharpest turn their steering angle allows") {
+  Vehicle v = curiosity();
+  v.chassis.reset();  // a rigid chassis: wheels placed from wheelbase and track
+  const Soil s = soil("marssim-sand");
+  const HeightGrid g = dem(400, 400, 0.05, [](double, double) { return 0.0; });
+  for (const SteeringKind kind : {SteeringKind::ackermann, SteeringKind::four_wheel}) {
+    INFO(static_cast<int>(kind));
+    v.steering = Steering{kind, 25.0 * kDeg, std::nullopt};
+    DriveOptions o;
+    o.start_x = 10.0;
+    o.start_y = 10.0;
+    o.heading = 0.0;
+    o.waypoints = {{0.0, 10.0}};  // straight behind: the sharpest left turn
+    o.duration = 1.5;
+    o.performance.model = WheelModel::bekker;
+    const DriveResult r = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    REQUIRE(r.steps.size() > 10);
+    // Curiosity: wheelbase 2.2 m, track 2.3 m (width less a wheel width). The inner front
+    // wheel points at the turn centre: R = a / tan(25 deg) + B / 2 with a the wheelbase
+    // (Ackermann, centre on the rear axle) or half of it (four-wheel, centre mid-wheelbase).
+    const double a = kind == SteeringKind::ackermann ? 2.2 : 1.1;
+    const double radius = a / std::tan(25.0 * kDeg) + 1.15;
+    const DriveStep& st = r.steps[10];
+    CHECK(st.yaw == Approx(10 * o.dt * o.speed / radius).epsilon(1e-9));
+    // The wheels roll without scrubbing: the outer ones faster, in proportion to their
+    // distance from the centre.
+    const auto& w = st.wheels;
+    CHECK(w[3].power > w[0].power);  // rut 1 is the right (outer) side
+  }
+  v.steering = Steering{SteeringKind::ackermann, std::nullopt, std::nullopt};
+  DriveOptions o;
+  o.start_x = 10.0;
+  o.start_y = 10.0;
+  o.waypoints = {{0.0, 10.0}};
+  CHECK_THROWS_WITH(simulate_drive(v, g, one_soil(g, s), {s}, o),
+                    Catch::Contains("no steering.max_steer_angle"));
 }

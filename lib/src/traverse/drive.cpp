@@ -8,24 +8,26 @@
 #include <optional>
 
 #include "../wheel_layout.hpp"
+#include "slip_wheels.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/slope.hpp"
 #include "terramech/models/soil_model.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/models/wong_reece.hpp"
 #include "terramech/numerics/peak.hpp"
 #include "terramech/numerics/root.hpp"
 #include "terramech/traverse/absolute_orientation.hpp"
+#include "terramech/traverse/pass_map.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
 
 namespace terramech {
 namespace {
 
-// The soils of the map as the wheel models use them.
+// The soils of the map as the closed-form wheel uses them.
 struct SoilModels {
   std::vector<SoilModel> bekker;
-  std::vector<WongReeceSoil> wong_reece;
 };
 
 // One wheel's forces at this step, before its slip is known.
@@ -38,7 +40,9 @@ struct Contact {
   BekkerWheelResult bekker;  // at zero slip (Bekker only)
   double own = 0.0;          // resistance it carries itself [N] (Bekker: R_c + R_b + R_g)
   double need = 0.0;         // local equilibrium: what it must pull [N]
-  int pass = 1;
+  int pass = 1;              // from the pass map
+  double rut = 0.0;          // rut depth under it [m] (closed form, pass > 1)
+  std::array<double, 2> range{-1.0, 1.0};  // slips its model is defined at
 };
 
 // Closed-form thrust of a contact at slip i.
@@ -55,13 +59,6 @@ struct Solved {
   bool stuck = false;
   std::string reason;
 };
-
-// The slip where `f` (rising from -1 to its peak) first reaches 0, or -1 when it already has.
-double balance(const std::function<double(double)>& f, const Peak& peak) {
-  const double low = f(-1.0);
-  if (low >= 0.0) return -1.0;
-  return find_root(f, -1.0, peak.x, low, peak.value, 40, 80).value;
-}
 
 Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOptions& o) {
   Solved s;
@@ -119,32 +116,46 @@ Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOp
   return s;
 }
 
-WongReeceResult wong_reece_at(const Vehicle& v, const SoilModels& m, const Contact& c, double i) {
-  return evaluate_wong_reece_wheel(m.wong_reece[static_cast<std::size_t>(c.soil)],
-                                   v.wheels->diameter, v.wheels->width, v.wheels->grousers, c.load,
-                                   i);
+// The slip in [lo, peak] where `f` (rising to its peak) first reaches 0, or lo when it
+// already has.
+double balance_from(const std::function<double(double)>& f, const Peak& peak, double lo) {
+  const double low = f(lo);
+  if (low >= 0.0) return lo;
+  return find_root(f, lo, peak.x, low, peak.value, 40, 80).value;
 }
 
-Solved solve_wong_reece(const Vehicle& v, std::vector<Contact>& cs, const SoilModels& m,
-                        const DriveOptions& o) {
+Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>& cs,
+                         const DriveOptions& o) {
   Solved s;
   s.slip.assign(cs.size(), 0.0);
-  const double limit = o.performance.slip_limit;
   bool local_ok = o.equilibrium == Equilibrium::local;
+  std::array<double, 2> common_range{-1.0, 1.0};
+  for (const Contact& c : cs) {
+    if (!c.slot.on_ground) continue;
+    common_range[0] = std::max(common_range[0], c.range[0]);
+    common_range[1] = std::min(common_range[1], c.range[1]);
+  }
+  const auto peak_range = [&](const std::array<double, 2>& r) {
+    return std::array<double, 2>{std::max(0.0, r[0]), std::min(o.performance.slip_limit, r[1])};
+  };
   for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
     Contact& c = cs[k];
     if (!c.slot.on_ground) continue;
     c.need = c.slope_need;
     const std::function<double(double)> f = [&](double i) {
-      const auto r = wong_reece_at(v, m, c, i);
-      return (r.immobilised ? -c.load : r.forces.drawbar_pull) - c.need;
+      return wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.need;
     };
-    const Peak peak = find_peak(f, 0.0, limit);
+    const auto pr = peak_range(c.range);
+    if (!(pr[0] < pr[1])) {
+      local_ok = false;
+      break;
+    }
+    const Peak peak = find_peak(f, pr[0], pr[1]);
     if (peak.value < 0.0) {
       local_ok = false;
       break;
     }
-    s.slip[k] = balance(f, peak);
+    s.slip[k] = balance_from(f, peak, c.range[0]);
   }
   if (local_ok) return s;
   s.common = true;
@@ -152,19 +163,19 @@ Solved solve_wong_reece(const Vehicle& v, std::vector<Contact>& cs, const SoilMo
     double dp = 0.0;
     for (const Contact& c : cs) {
       if (!c.slot.on_ground) continue;
-      const auto r = wong_reece_at(v, m, c, i);
-      dp += (r.immobilised ? -c.load : r.forces.drawbar_pull) - c.slope_need;
+      dp += wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.slope_need;
     }
     return dp;
   };
-  const Peak peak = find_peak(net, 0.0, limit);
+  const auto pr = peak_range(common_range);
+  const Peak peak = pr[0] < pr[1] ? find_peak(net, pr[0], pr[1]) : Peak{pr[0], -1.0};
   if (peak.value < 0.0) {
     s.stuck = true;
-    s.reason = "no slip up to the limit " + format_number(limit) + " balances the load (short of " +
+    s.reason = "no slip up to the limit " + format_number(pr[1]) + " balances the load (short of " +
                format_number(-peak.value) + " N)";
     return s;
   }
-  const double common = balance(net, peak);
+  const double common = balance_from(net, peak, common_range[0]);
   for (std::size_t k = 0; k < cs.size(); ++k) {
     if (cs[k].slot.on_ground) s.slip[k] = common;
   }
@@ -255,6 +266,40 @@ RockerBogie rocker_bogie(const Vehicle& v, const std::vector<std::array<double, 
   return rb;
 }
 
+// The turning geometry of a vehicle with steered wheels (docs/traverse.md, "Steering"):
+// Ackermann turns about a point on the rear axle's line, four-wheel steering (front and rear
+// axles steered oppositely) about one on the mid-wheelbase line; the sharpest turn is where
+// the inner steered wheel reaches the largest steering angle.
+struct SteeredTurn {
+  double centre_x = 0.0;       // body x of the line the turn centre lies on [m]
+  double max_curvature = 0.0;  // of the reference point's path [1/m]
+};
+
+std::optional<SteeredTurn> steered_turn(const Vehicle& v,
+                                        const std::vector<std::array<double, 2>>& body) {
+  if (!v.steering || v.steering->kind == SteeringKind::skid) return std::nullopt;
+  if (!v.steering->max_steer_angle) {
+    throw InputError("drive: vehicle \"" + v.id +
+                     "\" has steered wheels but no steering.max_steer_angle");
+  }
+  const auto [lo, hi] = std::minmax_element(
+      body.begin(), body.end(), [](const auto& a, const auto& b) { return a[0] < b[0]; });
+  const double front = (*hi)[0], rear = (*lo)[0];
+  double half_track = 0.0;
+  for (const auto& p : body)
+    half_track = std::max(half_track, std::abs(p[1]));
+  SteeredTurn t;
+  const bool four = v.steering->kind == SteeringKind::four_wheel;
+  t.centre_x = four ? 0.5 * (front + rear) : rear;
+  // The inner steered wheel at (front, half_track) points at the centre (centre_x, R):
+  // tan(delta) = (front - centre_x) / (R - half_track).
+  const double arm = front - t.centre_x;
+  if (!(arm > 0.0)) throw InputError("drive: steered wheels need a wheelbase");
+  const double radius = arm / std::tan(*v.steering->max_steer_angle) + half_track;
+  t.max_curvature = 1.0 / radius;
+  return t;
+}
+
 }  // namespace
 
 const char* drive_status_name(DriveStatus s) {
@@ -334,20 +379,60 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     result.warnings.push_back("track width assumed: the overall width less a wheel width, " +
                               format_number(result.track_width) + " m");
   }
-  const bool wong_reece = o.performance.model == WheelModel::wong_reece;
+  const bool slip_model = o.performance.model != WheelModel::bekker;
   const WheelSet& w = *v.wheels;
-  if (wong_reece && w.driven < w.count) {
-    throw InputError(
-        "drive: with Wong-Reece wheels every wheel must be driven (towed wheels "
-        "are not modelled in the traverse yet); use --model bekker");
+  if (slip_model && w.driven < w.count) {
+    throw InputError(std::string("drive: with ") + wheel_model_name(o.performance.model) +
+                     " wheels every wheel must be driven (towed wheels are not modelled in the "
+                     "traverse yet); use --model bekker");
+  }
+  const TestDataWheel* data =
+      o.performance.model == WheelModel::test_data ? o.performance.test_data.get() : nullptr;
+  if (o.performance.model == WheelModel::test_data) {
+    if (!data) throw InputError("drive: the test-data wheel model needs its test data file");
+    check_test_data_geometry(*data, w, v.id);
   }
   SoilModels models;
-  for (const Soil& s : soils) {
+  for (const Soil& s : soils)
     models.bekker.push_back(make_soil_model(s, v.gravity));
-    if (wong_reece) models.wong_reece.push_back(make_wong_reece_soil(s, v.gravity));
-  }
+  const std::optional<detail::SlipWheels> slip_wheels =
+      slip_model
+          ? std::optional<detail::SlipWheels>(std::in_place, v, soils, data, o.tabulate_wong_reece)
+          : std::nullopt;
   const double radius = 0.5 * w.diameter;
-  const double spin_radius = wong_reece ? radius + std::max(0.0, w.grousers.height) : radius;
+  const double spin_radius = slip_model ? radius + std::max(0.0, w.grousers.height) : radius;
+  PassMap passes = make_pass_map(dem.geometry, o.prior_passes);
+  const bool use_passes = o.performance.multipass;
+  struct Marked {
+    std::optional<std::size_t> cell;
+    double sinkage = 0.0;
+  };
+  std::vector<Marked> marked(body.size());
+  if (use_passes && o.arrived_in_ruts) {
+    // The rover came to its start along its heading: each wheel ahead of another in its line
+    // passed over that one's place on the way in.
+    const double c0 = std::cos(o.heading), s0 = std::sin(o.heading);
+    const auto world = [&](const std::array<double, 2>& b) {
+      return std::array<double, 2>{o.start_x + b[0] * c0 - b[1] * s0,
+                                   o.start_y + b[0] * s0 + b[1] * c0};
+    };
+    for (std::size_t j = 0; j < body.size(); ++j) {
+      for (std::size_t k = 0; k < body.size(); ++k) {
+        if (k == j || std::abs(body[k][1] - body[j][1]) > 0.5 * w.width ||
+            body[k][0] >= body[j][0]) {
+          continue;
+        }
+        const auto from = world(body[k]), to = world(body[j]);
+        mark_approach(passes, from[0], from[1], to[0], to[1], w.width,
+                      static_cast<std::uint32_t>(j));
+      }
+    }
+  }
+  if (slip_model && !data && use_passes) {
+    result.warnings.push_back(
+        "Wong-Reece wheels: every wheel on virgin soil (the pass map is kept, the stress "
+        "integrals have no rut memory)");
+  }
   const RigidWheel wheel{w.diameter, w.width, w.grousers};
   const bool rocker = v.chassis && v.chassis->suspension == Chassis::Suspension::rocker_bogie;
   if (v.chassis && !v.chassis->assumed.empty()) {
@@ -359,6 +444,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                               : 0.5 * std::numbers::pi;
   result.max_torque.assign(body.size(), 0.0);
 
+  const std::optional<SteeredTurn> steer = steered_turn(v, body);
   double x = o.start_x, y = o.start_y, yaw = o.heading;
   std::size_t target = 0;  // the waypoint being followed
   double t = 0.0, energy = 0.0, distance = 0.0, slip_sum = 0.0;
@@ -367,10 +453,11 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   std::vector<WheelContact> placed(body.size());
   for (std::size_t step = 0;; ++step) {
     const double c = std::cos(yaw), s = std::sin(yaw);
-    // Steering: pure pursuit of the current waypoint by skid steering (yaw rate
-    // 2 v sin(e) / d, e the heading error, d the distance), the speed difference limited to
-    // the commanded speed.
+    // Steering: pure pursuit of the current waypoint (curvature 2 sin(e) / d, e the heading
+    // error, d the distance): by skid steering (yaw rate v times it, the speed difference limited
+    // to the commanded speed), or by steered wheels (the curvature limited by the steering's).
     double skid = o.skid_difference;
+    double curvature = 0.0;  // steered wheels: 1 / turn radius of the reference [1/m]
     if (!o.waypoints.empty()) {
       while (target < o.waypoints.size() &&
              std::hypot(o.waypoints[target][0] - x, o.waypoints[target][1] - y) <=
@@ -390,10 +477,33 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       }
       const double dx = o.waypoints[target][0] - x, dy = o.waypoints[target][1] - y;
       const double e = std::remainder(std::atan2(dy, dx) - yaw, 2.0 * std::numbers::pi);
-      const double rate = 2.0 * o.speed * std::sin(e) / std::max(std::hypot(dx, dy), 1e-9);
-      const double limit = o.speed;
-      skid = std::clamp(rate * std::max(result.track_width, 1e-9), -limit, limit);
-      if (std::abs(e) > 0.5 * std::numbers::pi) skid = e > 0 ? limit : -limit;
+      const double pursuit = 2.0 * std::sin(e) / std::max(std::hypot(dx, dy), 1e-9);
+      if (steer) {
+        curvature = std::abs(e) > 0.5 * std::numbers::pi
+                        ? std::copysign(steer->max_curvature, e)
+                        : std::clamp(pursuit, -steer->max_curvature, steer->max_curvature);
+      } else {
+        const double rate = o.speed * pursuit;
+        const double limit = o.speed;
+        skid = std::clamp(rate * std::max(result.track_width, 1e-9), -limit, limit);
+        if (std::abs(e) > 0.5 * std::numbers::pi) skid = e > 0 ? limit : -limit;
+      }
+    }
+    // Each wheel's ground speed [m/s] and, steered, its velocity in the body frame: the body
+    // turns about the instantaneous centre (steer->centre_x, 1 / curvature) at the rate
+    // v * curvature, v the speed of the point (centre_x, 0); no wheel scrubs.
+    const double half_track = 0.5 * result.track_width;
+    std::vector<std::array<double, 2>> velocity(body.size());
+    std::vector<double> ground(body.size());
+    for (std::size_t k = 0; k < body.size(); ++k) {
+      if (steer && curvature != 0.0) {
+        velocity[k] = {o.speed * (1.0 - curvature * body[k][1]),
+                       o.speed * curvature * (body[k][0] - steer->centre_x)};
+      } else {
+        velocity[k] = {o.speed + (half_track > 0.0 ? -0.5 * skid * body[k][1] / half_track : 0.0),
+                       0.0};
+      }
+      ground[k] = std::hypot(velocity[k][0], velocity[k][1]);
     }
     // 1. Wheel placement.
     bool on_map = true;
@@ -462,8 +572,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         slots[k].normal_load = rb->vertical[k] * std::cos(pitch);
       }
     }
-    // 4. Each wheel on its own contact incline.
-    double rut_depth = 0.0;
+    // 4. Each wheel on its own contact incline, at the pass number of the cell under it.
     for (std::size_t k = 0; k < body.size(); ++k) {
       Contact& ct = contacts[k];
       ct.slot = slots[k];
@@ -479,21 +588,25 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       const double vertical = ct.slot.normal_load / std::cos(pitch);
       ct.load = vertical * std::cos(ct.gamma);
       ct.slope_need = vertical * std::sin(ct.gamma);
-      if (ct.slot.axle == 0) rut_depth = 0.0;
-      ct.pass = ct.slot.axle + 1;
+      const auto id = static_cast<std::uint32_t>(k);
+      ct.pass = use_passes ? pass_number(passes, placed[k].contact_x, placed[k].contact_y, id) : 1;
       if (!ct.slot.on_ground) continue;
-      if (!wong_reece) {
+      if (slip_model) {
+        ct.range = slip_wheels->slip_range(ct.load, ct.pass);
+      } else {
         const SoilModel& sm = models.bekker[static_cast<std::size_t>(ct.soil)];
-        ct.bekker = evaluate_bekker_wheel(sm, wheel, ct.load, 0.0, ct.slot.leading,
-                                          o.performance.bulldozing);
-        if (o.performance.multipass && !ct.slot.leading && !ct.bekker.immobilised) {
+        const bool leading = ct.pass == 1;
+        ct.bekker =
+            evaluate_bekker_wheel(sm, wheel, ct.load, 0.0, leading, o.performance.bulldozing);
+        if (!leading && !ct.bekker.immobilised) {
+          // In the rut of the wheels before it: only the soil below the rut is compacted.
+          ct.rut =
+              pass_rut_depth(passes, placed[k].contact_x, placed[k].contact_y, ct.bekker.sinkage);
           ct.bekker.compaction_resistance =
-              ct.bekker.sinkage > rut_depth
-                  ? ct.bekker.compaction_resistance -
-                        compaction_resistance(sm.bekker, w.width, rut_depth)
-                  : 0.0;
+              ct.bekker.sinkage > ct.rut ? ct.bekker.compaction_resistance -
+                                               compaction_resistance(sm.bekker, w.width, ct.rut)
+                                         : 0.0;
         }
-        rut_depth = std::max(rut_depth, ct.bekker.sinkage);
         if (ct.bekker.immobilised) {
           result.status = DriveStatus::stuck;
           result.reason = "a wheel sinks to its limit (immobilised)";
@@ -502,8 +615,8 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       }
     }
     if (result.status == DriveStatus::stuck) break;
-    const Solved solved =
-        wong_reece ? solve_wong_reece(v, contacts, models, o) : solve_bekker(contacts, models, o);
+    const Solved solved = slip_model ? solve_slip_wheels(*slip_wheels, contacts, o)
+                                     : solve_bekker(contacts, models, o);
     if (solved.stuck) {
       result.status = DriveStatus::stuck;
       result.reason = solved.reason;
@@ -532,21 +645,18 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       dw.pass = ct.pass;
       dw.driven = ct.slot.driven;
       dw.slip = solved.slip[k];
-      const double lateral = body[k][1];
-      const double half = 0.5 * result.track_width;
-      const double ground = o.speed + (half > 0.0 ? -0.5 * skid * lateral / half : 0.0);
-      if (ct.slot.on_ground && wong_reece) {
-        const auto r = wong_reece_at(v, models, ct, dw.slip);
+      if (ct.slot.on_ground && slip_model) {
+        const auto r = slip_wheels->forces(ct.soil, ct.load, dw.slip, ct.pass);
         dw.sinkage = r.sinkage;
-        dw.drawbar_pull = r.forces.drawbar_pull;
-        dw.torque = r.forces.torque;
-        dw.power = dw.slip < 1.0 ? dw.torque * ground / (spin_radius * (1.0 - dw.slip)) : 0.0;
+        dw.drawbar_pull = r.drawbar_pull;
+        dw.torque = r.torque;
+        dw.power = dw.slip < 1.0 ? dw.torque * ground[k] / (spin_radius * (1.0 - dw.slip)) : 0.0;
       } else if (ct.slot.on_ground) {
         const double h = ct.slot.driven ? bekker_thrust(ct, models, dw.slip) : 0.0;
         dw.sinkage = ct.bekker.sinkage;
         dw.drawbar_pull = h - ct.bekker.compaction_resistance - ct.bekker.bulldozing_resistance;
         dw.torque = h * radius;
-        dw.power = ct.slot.driven && dw.slip < 1.0 ? h * ground / (1.0 - dw.slip) : 0.0;
+        dw.power = ct.slot.driven && dw.slip < 1.0 ? h * ground[k] / (1.0 - dw.slip) : 0.0;
       }
       if (dw.driven) st.slip = std::max(st.slip, dw.slip);
       mechanical += dw.power;
@@ -554,23 +664,40 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       st.wheels.push_back(dw);
     }
     st.power = mechanical / o.performance.efficiency;
-    // Horn: each wheel's ground motion along the heading, fused at its lateral position (a
-    // wheel's fore-aft offset does not constrain the yaw: a skid-steered wheel scrubs sideways),
-    // as two points, on the ground and at the axle, that move together.
+    for (std::size_t k = 0; k < body.size(); ++k) {
+      if (!contacts[k].slot.on_ground) continue;
+      // A wheel moves a few millimetres a step: it marks again when it enters another cell or
+      // sinks deeper than it marked.
+      const auto cell = pass_cell(dem.geometry, placed[k].contact_x, placed[k].contact_y);
+      if (cell == marked[k].cell && st.wheels[k].sinkage <= marked[k].sinkage) continue;
+      marked[k] = {cell, st.wheels[k].sinkage};
+      mark_pass(passes, placed[k].contact_x, placed[k].contact_y, yaw, w.width,
+                st.wheels[k].sinkage, static_cast<std::uint32_t>(k));
+    }
+    // Horn: each wheel's ground motion, as two points, on the ground and at the axle, that move
+    // together. Skid-steered, a wheel moves along the heading and is fused at its lateral
+    // position (its fore-aft offset does not constrain the yaw: it scrubs sideways); steered,
+    // it moves along its arc about the instantaneous centre.
     std::vector<Vector3> from, to;
     for (std::size_t k = 0; k < body.size(); ++k) {
-      const double lateral = body[k][1];
-      const double half = 0.5 * result.track_width;
-      const double ground = o.speed + (half > 0.0 ? -0.5 * skid * lateral / half : 0.0);
-      const double px = x - lateral * s;
-      const double py = y + lateral * c;
+      const bool turning = steer && curvature != 0.0;
+      const double bx = turning ? body[k][0] : 0.0, by = body[k][1];
+      double mx = velocity[k][0] * o.dt, my = 0.0;  // body-frame displacement
+      if (turning) {
+        // The exact arc of the body point (bx, by) about (centre_x, 1 / curvature).
+        const double a = o.speed * curvature * o.dt;
+        const double rx = bx - steer->centre_x, ry = by - 1.0 / curvature;
+        mx = rx * std::cos(a) - ry * std::sin(a) - rx;
+        my = rx * std::sin(a) + ry * std::cos(a) - ry;
+      }
+      const double px = x + bx * c - by * s, py = y + bx * s + by * c;
       for (const double pz : {0.0, radius}) {
         from.push_back({px, py, pz});
-        to.push_back({px + ground * o.dt * c, py + ground * o.dt * s, pz});
+        to.push_back({px + mx * c - my * s, py + mx * s + my * c, pz});
       }
     }
     RigidTransform motion;
-    if (result.track_width > 0.0) {
+    if (result.track_width > 0.0 || (steer && curvature != 0.0)) {
       motion = absolute_orientation(from, to);
     } else {
       motion.translation = {o.speed * o.dt * c, o.speed * o.dt * s, 0.0};  // one line of wheels
@@ -600,6 +727,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   result.mean_power = t > 0.0 ? energy / t : 0.0;
   result.mean_slip =
       result.steps.empty() ? 0.0 : slip_sum / static_cast<double>(result.steps.size());
+  result.passes = std::move(passes);
   result.wall_time =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
   return result;

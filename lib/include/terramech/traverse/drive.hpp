@@ -7,7 +7,9 @@
 ///    pitch along the heading, roll across it;
 /// 3. the normal loads are the report's at that pitch (docs/models.md section 8: the axle loads
 ///    with load transfer and lift-off), each wheel's vertical share `W_k = N_k / cos(pitch)`;
-/// 4. each wheel, on its own contact incline gamma_k, carries `W_k cos(gamma_k)` and must pull
+/// 4. each wheel, at the pass number of the cell under it (the pass map: 1 + the wheels that
+///    ran over it before, this traverse or earlier ones), on its own contact incline gamma_k,
+///    carries `W_k cos(gamma_k)` and must pull
 ///    `W_k sin(gamma_k)` plus its own resistance and its share of what undriven wheels cost
 ///    (RPAT eq. 3, local equilibrium; on a uniform slope this is the report's local
 ///    equilibrium exactly). When a wheel alone cannot balance (a step edge), the driven wheels
@@ -17,6 +19,7 @@
 ///    orientation of the wheel positions before and after gives the body's translation and yaw.
 
 #include <array>
+#include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
@@ -24,6 +27,7 @@
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil.hpp"
 #include "terramech/terrain/grid.hpp"
+#include "terramech/traverse/pass_map.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech {
@@ -44,6 +48,15 @@ struct DriveOptions {
   Equilibrium equilibrium = Equilibrium::local;
   PerformanceOptions performance;  ///< model, slip limit, bulldozing, multipass, efficiency
   std::size_t max_steps = 2'000'000;
+  /// Wong-Reece wheels from a table per soil, built at the start over 0.2 to 3 times the
+  /// static wheel load and slips -1 to 1 (PCHIP; docs/traverse.md); false: the stress
+  /// integrals at every step. Loads outside the table always use the integrals.
+  bool tabulate_wong_reece = true;
+  /// Passes per DEM cell of earlier traverses (row-major, the DEM's grid; empty: none).
+  std::vector<std::uint16_t> prior_passes;
+  /// The rover drove to its start along its heading, so its following wheels start in the
+  /// ruts of the wheels ahead of them (false: every wheel starts on virgin soil).
+  bool arrived_in_ruts = true;
 };
 
 /// One wheel at one step. Forces [N], torque [N m], lengths [m], angles [rad].
@@ -92,6 +105,8 @@ struct DriveResult {
   double track_width = 0.0;          ///< [m]
   bool track_width_assumed = false;  ///< from the overall width less a wheel width
   std::vector<std::string> warnings;
+  /// The pass map at the end, earlier traverses included (pass_counts gives every cell).
+  PassMap passes;
 };
 
 /// The wheels' plan positions in the body frame [m] (x forward, y left), in the report's wheel
