@@ -82,3 +82,32 @@ void BM_MonteCarloMillionRocks(benchmark::State& state) {
 BENCHMARK(BM_MonteCarloMillionRocks)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+#include "terramech/report/report.hpp"
+
+namespace {
+
+// `report --uncertainty 1000` for one vehicle, soil and slope with the closed-form wheels
+// (issue 12 target: <= 50 ms on two cores), all cores, wall-clock time.
+void BM_ReportUncertainty1000(benchmark::State& state) {
+  terramech::ReportRequest r;
+  r.vehicle = six_wheel_rover();
+  r.vehicle.id = "rover";
+  terramech::Soil soil = lunar_like();
+  soil.id = "lunar";
+  soil.uncertainty["shear.friction_angle"] = {5.0 * std::numbers::pi / 180.0, false};
+  soil.uncertainty["density"] = {40.0, false};
+  soil.uncertainty["shear.shear_deformation_modulus"] = {0.005, true};
+  r.soils = {soil};
+  r.slopes = {10.0 * std::numbers::pi / 180.0};
+  r.options.model = terramech::WheelModel::bekker;
+  r.uncertainty = terramech::UncertaintyRequest{};
+  r.uncertainty->samples = 1000;
+  for (auto _ : state) {
+    auto report = terramech::build_report(r);
+    benchmark::DoNotOptimize(report);
+  }
+}
+BENCHMARK(BM_ReportUncertainty1000)->Unit(benchmark::kMillisecond)->UseRealTime();
+
+}  // namespace

@@ -245,6 +245,18 @@ void add_grouser_options(CLI::App& app, GrouserOptions& options) {
   app.add_option("--grouser-height", options.height, "Grouser height, e.g. 1 cm (bare number: m)");
 }
 
+unsigned long long whole_number_option(const std::string& name, const std::string& text,
+                                       unsigned long long lo, unsigned long long hi) {
+  unsigned long long n = 0;
+  const char* end = text.data() + text.size();
+  const auto [ptr, ec] = std::from_chars(text.data(), end, n);
+  if (ec != std::errc{} || ptr != end || n < lo || n > hi) {
+    throw InputError(name + ": must be a whole number from " + std::to_string(lo) + " to " +
+                     std::to_string(hi) + ", got \"" + one_line(text) + "\"");
+  }
+  return n;
+}
+
 Grousers parse_grousers(const GrouserOptions& options) {
   Grousers g;
   if (options.count.empty() && options.height.empty()) return g;

@@ -35,6 +35,12 @@ enum class Format { text, json };
                                      QuantityKind kind, double min, double max,
                                      bool min_inclusive = false);
 
+/// Reads the value of option `name` as a whole number in [lo, hi]; errors name the option, the
+/// range and the text given.
+[[nodiscard]] unsigned long long whole_number_option(const std::string& name,
+                                                     const std::string& text, unsigned long long lo,
+                                                     unsigned long long hi);
+
 /// Options choosing the gravity: `--body` or `--gravity`.
 struct GravityOptions {
   std::string body = "earth";

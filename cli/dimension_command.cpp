@@ -12,15 +12,10 @@
 namespace terramech::cli {
 namespace {
 
-const char* const kFigures[] = {"max_torque", "mean_torque", "mean_power", "specific_energy",
-                                "slip"};
+const auto& kFigures = kDimensioningFigures;
 
 std::array<double, 5> figures_of(const CaseFigures& c) {
   return {c.max_torque, c.mean_torque, c.mean_power, c.specific_energy, c.slip};
-}
-
-std::array<double, 5> factors_of(const DimensioningFactors& f) {
-  return {f.max_torque, f.mean_torque, f.mean_power, f.specific_energy, f.slip};
 }
 
 std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s, WheelModel model) {
@@ -35,7 +30,7 @@ std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
     cases.emplace_back(std::move(o));
   }
   json::Object worst, design, factors;
-  const auto f = factors_of(d.factors);
+  const auto f = factor_array(d.factors);
   for (std::size_t k = 0; k < 5; ++k) {
     worst.emplace_back(kFigures[k], json::Object{{"value", d.worst[k]},
                                                  {"case", d.cases[d.worst_case[k]].test.name}});
@@ -75,7 +70,7 @@ std::string to_text(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
   std::snprintf(line, sizeof line, "  %-30s %10.4g %10.4g %9.4g %11.4g %7.3f\n", "worst case",
                 d.worst[0], d.worst[1], d.worst[2], d.worst[3], d.worst[4]);
   t << line;
-  const auto f = factors_of(d.factors);
+  const auto f = factor_array(d.factors);
   std::snprintf(line, sizeof line, "  %-30s %9.0f%% %9.0f%% %8.0f%% %10.0f%% %6.0f%%\n",
                 "uncertainty factor", 100 * f[0], 100 * f[1], 100 * f[2], 100 * f[3], 100 * f[4]);
   t << line;

@@ -10,6 +10,7 @@
 #include "common.hpp"
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/report/report.hpp"
 
 namespace terramech::cli {
@@ -54,6 +55,20 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--rocks", o.rocks,
                   "Rock distribution for the mean free path (as in mfp); default vl2 for a "
                   "vehicle on Mars, none elsewhere");
+  cmd->add_option("--uncertainty", o.uncertainty,
+                  "Sample the soil's uncertainty entries N times (2 to 1000000) and report the "
+                  "P5, P50 and P95 of every figure; every soil needs uncertainty entries");
+  cmd->add_option("--seed", o.seed, "Seed of the uncertainty sampling (0 to 2^53)")
+      ->default_str("1");
+  cmd->add_option("--sampling", o.sampling, "Uncertainty sampling: latin-hypercube or monte-carlo")
+      ->check(CLI::IsMember({"latin-hypercube", "monte-carlo"}))
+      ->default_str("latin-hypercube");
+  cmd->add_flag("--dimensioning", o.dimensioning,
+                "Add RPAT's dimensioning: the worst case over the cases (the P95 with "
+                "--uncertainty) plus RPAT Table 2's uncertainty factors and a 15 % margin");
+  cmd->add_option("--factor", o.factors,
+                  "Override a dimensioning factor, KEY=VALUE with KEY max_torque, mean_torque, "
+                  "mean_power, specific_energy, slip or margin (e.g. max_torque=30%); repeat");
   cmd->add_option("--format", o.format,
                   "text, json, csv, markdown or html (default: text, or "
                   "from the -o file's extension)")
@@ -64,6 +79,30 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
 }
 
 namespace {
+
+DimensioningFactors parse_factors(const std::vector<std::string>& overrides) {
+  DimensioningFactors f;
+  for (const std::string& item : overrides) {
+    const auto eq = item.find('=');
+    const std::string key = item.substr(0, eq);
+    double* target = key == "max_torque"        ? &f.max_torque
+                     : key == "mean_torque"     ? &f.mean_torque
+                     : key == "mean_power"      ? &f.mean_power
+                     : key == "specific_energy" ? &f.specific_energy
+                     : key == "slip"            ? &f.slip
+                     : key == "margin"          ? &f.margin
+                                                : nullptr;
+    if (eq == std::string::npos || target == nullptr) {
+      throw InputError(
+          "--factor: must be KEY=VALUE with KEY max_torque, mean_torque, "
+          "mean_power, specific_energy, slip or margin, got \"" +
+          one_line(item) + "\"");
+    }
+    *target = option_in_range("--factor " + key, item.substr(eq + 1), QuantityKind::dimensionless,
+                              0.0, 10.0, true);
+  }
+  return f;
+}
 
 std::string format_of(const ReportOptions& o) {
   if (!o.format.empty()) return o.format;
@@ -104,6 +143,22 @@ int run_report(const ReportOptions& o) {
   if (!o.rocks.empty()) request.rocks = parse_rock_site(o.rocks);
   apply_wheel_model_options({o.model, o.bulldozing, o.slip_limit, o.efficiency}, request.vehicle,
                             p);
+  if (o.uncertainty.empty() && !(o.seed.empty() && o.sampling.empty())) {
+    throw InputError(std::string(o.seed.empty() ? "--sampling" : "--seed") +
+                     " goes with --uncertainty N");
+  }
+  if (!o.uncertainty.empty()) {
+    UncertaintyRequest u;
+    u.samples = whole_number_option("--uncertainty", o.uncertainty, 2, 1'000'000);
+    if (!o.seed.empty()) u.seed = whole_number_option("--seed", o.seed, 0, 1ULL << 53);
+    u.method =
+        o.sampling == "monte-carlo" ? SamplingMethod::monte_carlo : SamplingMethod::latin_hypercube;
+    request.uncertainty = u;
+  }
+  if (!o.factors.empty() && !o.dimensioning) {
+    throw InputError("--factor goes with --dimensioning");
+  }
+  if (o.dimensioning) request.dimensioning = parse_factors(o.factors);
   const std::string format = format_of(o);
   request.curves = format == "html";
   const Report report = build_report(request);

@@ -27,6 +27,11 @@ struct ReportOptions {
   std::string bulldozing;  // empty: onset
   std::string format;
   std::string output;
+  std::string uncertainty;  // empty: no sampling; else the number of samples
+  std::string seed;      // empty: 1
+  std::string sampling;  // empty: latin-hypercube
+  bool dimensioning = false;
+  std::vector<std::string> factors;  // KEY=VALUE overrides of the dimensioning factors
 };
 
 /// Declares the `report` subcommand and its options on `app`; returns it.

@@ -15,6 +15,9 @@ add_library(terramech
   src/report_document.cpp
   src/report_html.cpp
   src/report_json.cpp
+  src/report_uncertainty.cpp
+  src/report_dimensioning.cpp
+  src/sampling.cpp
   src/svg_plot.cpp
   src/svg_region.cpp
   src/terrain/raster_io.cpp

@@ -43,7 +43,6 @@ Report build_report(const ReportRequest& request) {
       report.steering_note = e.what();
     }
   }
-  constexpr double kDeg = std::numbers::pi / 180.0;
   for (std::size_t s = 0; s < request.soils.size(); ++s) {
     const Soil& soil = request.soils[s];
     const SoilModel model = make_soil_model(soil, request.vehicle.gravity);
@@ -71,35 +70,57 @@ Report build_report(const ReportRequest& request) {
       report.cases.push_back({s, slope, evaluate_vehicle(request.vehicle, model, o)});
     }
     if (request.curves) {
-      const double w = weight(request.vehicle);
-      PerformanceOptions o = request.options;
-      o.slope = request.slopes.front();
-      for (int k = 0; k <= 50; ++k) {
-        const double slip = 0.02 * k;
-        summary.drawbar_pull_vs_slip.push_back(
-            {slip, drawbar_pull_at_slip(request.vehicle, model, o, slip) / w, true});
-      }
-      double top_deg = 30.0;
-      for (const double slope : request.slopes)
-        top_deg = std::max(top_deg, slope / kDeg);
-      const int top = static_cast<int>(std::floor(top_deg + 1e-9));
-      for (int step = 0; step <= top; ++step) {
-        const double deg = step;
-        o.slope = deg * kDeg;
-        o.slip.reset();
-        summary.drawbar_pull_vs_slope.push_back(
-            {deg, drawbar_pull_at_slip(request.vehicle, model, o, o.slip_limit) / w, true});
-        const VehiclePerformance p = evaluate_vehicle(request.vehicle, model, o);
-        // Operating points beyond the slip limit are left out: their power runs away as the
-        // slip approaches 1 and would hide the rest of the curve.
-        summary.power_vs_slope.push_back(
-            {deg, p.operating_point.electrical_power,
-             p.operating_point.feasible && p.operating_point.slip <= o.slip_limit});
-      }
+      SoilCurves curves = soil_curves(request.vehicle, model, request.options, request.slopes);
+      summary.drawbar_pull_vs_slip = std::move(curves.drawbar_pull_vs_slip);
+      summary.drawbar_pull_vs_slope = std::move(curves.drawbar_pull_vs_slope);
+      summary.power_vs_slope = std::move(curves.power_vs_slope);
     }
     report.soils.push_back(std::move(summary));
   }
+  report.slopes = request.slopes.size();
+  if (request.uncertainty) {
+    ReportUncertainty u;
+    u.request = *request.uncertainty;
+    for (const Soil& soil : request.soils) {
+      u.soils.push_back(soil_bands(request.vehicle, soil, request.slopes, request.options,
+                                   *request.uncertainty, request.curves));
+    }
+    report.uncertainty = std::move(u);
+  }
+  if (request.dimensioning) report.dimensioning = dimension_report(report, *request.dimensioning);
   return report;
+}
+
+SoilCurves soil_curves(const Vehicle& vehicle, const SoilModel& model,
+                       const PerformanceOptions& options, const std::vector<double>& slopes) {
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  SoilCurves c;
+  const double w = weight(vehicle);
+  PerformanceOptions o = options;
+  o.slope = slopes.front();
+  for (int k = 0; k <= 50; ++k) {
+    const double slip = 0.02 * k;
+    c.drawbar_pull_vs_slip.push_back(
+        {slip, drawbar_pull_at_slip(vehicle, model, o, slip) / w, true});
+  }
+  double top_deg = 30.0;
+  for (const double slope : slopes)
+    top_deg = std::max(top_deg, slope / kDeg);
+  const int top = static_cast<int>(std::floor(top_deg + 1e-9));
+  for (int step = 0; step <= top; ++step) {
+    const double deg = step;
+    o.slope = deg * kDeg;
+    o.slip.reset();
+    c.drawbar_pull_vs_slope.push_back(
+        {deg, drawbar_pull_at_slip(vehicle, model, o, o.slip_limit) / w, true});
+    const VehiclePerformance p = evaluate_vehicle(vehicle, model, o);
+    // Operating points beyond the slip limit are left out: their power runs away as the
+    // slip approaches 1 and would hide the rest of the curve.
+    c.power_vs_slope.push_back(
+        {deg, p.operating_point.electrical_power,
+         p.operating_point.feasible && p.operating_point.slip <= o.slip_limit});
+  }
+  return c;
 }
 
 }  // namespace terramech

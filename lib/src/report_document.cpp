@@ -301,6 +301,108 @@ Table comparison_table(const Report& r) {
   return tab;
 }
 
+// A band as "P5 / P50 / P95", a dash for a quantile not reached; `scale` divides (deg).
+std::string band_cell(const Band& b, double scale = 1.0) {
+  std::string out;
+  for (std::size_t k = 0; k < b.q.size(); ++k) {
+    if (k > 0) out += " / ";
+    out += b.q[k] ? sig4(*b.q[k] / scale) : std::string("-");
+  }
+  return out;
+}
+
+// A parameter's value in the unit the text shows it in.
+std::string parameter_text(const std::string& key, double v) {
+  if (key == "shear.friction_angle") return sig4(v / kDeg) + " deg";
+  const char* unit = key == "density"                           ? " kg/m^3"
+                     : key == "bekker.k_c"                      ? " N/m^(n+1)"
+                     : key == "bekker.k_phi"                    ? " N/m^(n+2)"
+                     : key == "shear.cohesion"                  ? " Pa"
+                     : key == "shear.shear_deformation_modulus" ? " m"
+                                                                : "";
+  return sig4(v) + unit;
+}
+
+std::string sampling_text(const ReportUncertainty& u, const SoilBands& b) {
+  std::string text =
+      "Uncertainty: " + std::to_string(u.request.samples) + " samples (" +
+      (u.request.method == SamplingMethod::monte_carlo ? "Monte Carlo" : "Latin hypercube") +
+      ", seed " + std::to_string(u.request.seed) + ") of ";
+  for (std::size_t k = 0; k < b.parameters.size(); ++k) {
+    const SampledParameter& p = b.parameters[k];
+    if (k > 0) text += ", ";
+    text += p.key + (p.uncertainty.standard_deviation ? " (normal, sd " : " (uniform, +- ") +
+            parameter_text(p.key, p.uncertainty.value) + ", on [" + parameter_text(p.key, p.lower) +
+            ", " + parameter_text(p.key, p.upper) + "])";
+  }
+  text += ". Maximum climbable slope P5 / P50 / P95: " + band_cell(b.max_slope, kDeg) +
+          " deg. Quantiles by linear interpolation (Hyndman and Fan type 7); a sample without "
+          "a figure (no operating point) counts as its worst, and a dash is a quantile that "
+          "reaches such samples.";
+  return text;
+}
+
+Table uncertainty_table(const Report& r, std::size_t soil) {
+  const SoilBands& b = r.uncertainty->soils[soil];
+  Table tab;
+  tab.caption = "Uncertainty bands, P5 / P50 / P95";
+  tab.header = {"slope [deg]", "best DP/W [-]", "slip [-]",    "torque [N m]",
+                "power [W]",   "energy [J/m]",  "cannot climb"};
+  tab.numeric = {true, true, true, true, true, true, true};
+  for (std::size_t c = 0; c < b.cases.size(); ++c) {
+    const CaseBands& k = b.cases[c];
+    tab.rows.push_back({sig4(r.cases[soil * r.slopes + c].slope / kDeg),
+                        band_cell(k.drawbar_pull_to_weight), band_cell(k.slip), band_cell(k.torque),
+                        band_cell(k.electrical_power), band_cell(k.energy_per_metre),
+                        sig4(100.0 * k.cannot_climb()) + " %"});
+  }
+  return tab;
+}
+
+std::string case_name(const Report& r, std::size_t i) {
+  const ReportCase& c = r.cases[i];
+  return r.soils[c.soil].soil.id + " at " + sig4(c.slope / kDeg) + " deg";
+}
+
+void dimensioning_blocks(const Report& r, Document& d) {
+  const ReportDimensioning& dim = *r.dimensioning;
+  const auto factor = factor_array(dim.factors);
+  const char* names[] = {"T_max, largest torque per driven wheel",
+                         "T_avg, mean torque of the driven wheels", "P_avg, electrical power",
+                         "E_spec, energy per metre", "slip"};
+  const char* units[] = {"N m", "N m", "W", "J/m", "-"};
+  Table tab;
+  tab.caption = "Dimensioning";
+  tab.header = {"figure", "worst", "case", "factor", "design", "unit"};
+  tab.numeric = {false, true, false, true, true, false};
+  for (std::size_t k = 0; k < 5; ++k) {
+    const bool ok = dim.found[k];
+    tab.rows.push_back({names[k], or_dash(dim.worst[k], ok),
+                        ok ? case_name(r, dim.worst_case[k]) : std::string("-"),
+                        sig4(100.0 * factor[k]) + " %", or_dash(dim.design[k], ok), units[k]});
+  }
+  d.push_back(heading(2, "Dimensioning (RPAT Table 2)"));
+  std::string text = "The worst case over the report's cases of each figure";
+  text += dim.quantile ? " at its P" + sig4(100.0 * *dim.quantile) + " over the soil samples"
+                       : std::string(" (nominal soils)");
+  text += ", plus its uncertainty factor (T_max " + sig4(100.0 * factor[0]) + " %, T_avg " +
+          sig4(100.0 * factor[1]) + " %, P_avg " + sig4(100.0 * factor[2]) + " %, E_spec " +
+          sig4(100.0 * factor[3]) + " %, slip " + sig4(100.0 * factor[4]) + " %) and a " +
+          sig4(100.0 * dim.factors.margin) + " % margin: design = worst (1 + factor + margin).";
+  d.push_back(paragraph(text));
+  d.push_back(table(std::move(tab)));
+  if (!dim.left_out.empty()) {
+    std::string names_out;
+    for (const std::size_t i : dim.left_out) {
+      if (!names_out.empty()) names_out += ", ";
+      names_out += case_name(r, i);
+    }
+    d.push_back(
+        paragraph("Warning: the design does not cover " + names_out + " (no operating point" +
+                  (dim.quantile ? std::string(" at that quantile") : std::string()) + ")."));
+  }
+}
+
 std::string warnings_text(const Report& r, std::size_t soil) {
   // A warning given at every slope is said once; the others say at which slope.
   std::size_t cases = 0;
@@ -402,9 +504,14 @@ Document report_document(const Report& r, bool with_plots) {
     } else {
       d.push_back(table(slope_table(r, s)));
     }
+    if (r.uncertainty) {
+      d.push_back(paragraph(sampling_text(*r.uncertainty, r.uncertainty->soils[s])));
+      d.push_back(table(uncertainty_table(r, s)));
+    }
     const std::string warnings = warnings_text(r, s);
     if (!warnings.empty()) d.push_back(paragraph(warnings));
   }
+  if (r.dimensioning) dimensioning_blocks(r, d);
   return d;
 }
 

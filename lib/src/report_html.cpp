@@ -21,10 +21,25 @@ std::string plots_html(const Report& r) {
                      "slope [deg]",
                      "electrical power [W]",
                      {}};
-  for (const auto& s : r.soils) {
+  for (std::size_t k = 0; k < r.soils.size(); ++k) {
+    const auto& s = r.soils[k];
     vs_slip.series.push_back({s.soil.id, s.drawbar_pull_vs_slip});
     vs_slope.series.push_back({s.soil.id, s.drawbar_pull_vs_slope});
     power.series.push_back({s.soil.id, s.power_vs_slope});
+    if (r.uncertainty && r.uncertainty->soils[k].curves) {
+      // The P5 to P95 band of each curve, shaded.
+      const CurveBands& b = *r.uncertainty->soils[k].curves;
+      vs_slip.series.back().band_low = b.drawbar_pull_vs_slip_low;
+      vs_slip.series.back().band_high = b.drawbar_pull_vs_slip_high;
+      vs_slope.series.back().band_low = b.drawbar_pull_vs_slope_low;
+      vs_slope.series.back().band_high = b.drawbar_pull_vs_slope_high;
+      power.series.back().band_low = b.power_vs_slope_low;
+      power.series.back().band_high = b.power_vs_slope_high;
+    }
+  }
+  if (r.uncertainty) {
+    for (auto* spec : {&vs_slip, &vs_slope, &power})
+      spec->title += " (shaded: P5 to P95)";
   }
   return "<div class=\"plots\">\n" + io::svg_plot(vs_slip) + io::svg_plot(vs_slope) +
          io::svg_plot(power) + "</div>\n";

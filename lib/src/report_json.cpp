@@ -87,6 +87,76 @@ json::Value steering_json(const Report& r, const SoilSummary& s) {
   return o;
 }
 
+json::Value band_json(const Band& b) {
+  auto o = json::object(3);
+  const char* names[] = {"p5", "p50", "p95"};
+  for (std::size_t k = 0; k < b.q.size(); ++k)
+    o.emplace_back(names[k], b.q[k] ? json::Value(*b.q[k]) : nullptr);
+  return o;
+}
+
+// The bands of case `index` (within its soil) of soil `soil`.
+json::Value uncertainty_json(const ReportUncertainty& u, std::size_t soil, std::size_t index) {
+  const SoilBands& s = u.soils[soil];
+  const CaseBands& c = s.cases[index];
+  auto o = json::object(14);
+  o.emplace_back("samples", static_cast<double>(u.request.samples));
+  o.emplace_back("seed", static_cast<double>(u.request.seed));
+  o.emplace_back("method", sampling_method_name(u.request.method));
+  json::Array params;
+  for (const SampledParameter& p : s.parameters) {
+    auto e = json::object(6);
+    e.emplace_back("key", p.key);
+    e.emplace_back("distribution",
+                   p.uncertainty.standard_deviation ? "truncated-normal" : "uniform");
+    e.emplace_back("nominal", p.nominal);
+    e.emplace_back(p.uncertainty.standard_deviation ? "sd" : "plus_minus", p.uncertainty.value);
+    e.emplace_back("lower", p.lower);
+    e.emplace_back("upper", p.upper);
+    params.push_back(std::move(e));
+  }
+  o.emplace_back("parameters", std::move(params));
+  o.emplace_back("max_slope", band_json(s.max_slope));
+  o.emplace_back("max_drawbar_pull_to_weight", band_json(c.drawbar_pull_to_weight));
+  o.emplace_back("slip", band_json(c.slip));
+  o.emplace_back("torque_per_driven_wheel", band_json(c.torque));
+  o.emplace_back("electrical_power", band_json(c.electrical_power));
+  o.emplace_back("energy_per_metre", band_json(c.energy_per_metre));
+  o.emplace_back("cannot_climb", c.cannot_climb());
+  auto shares = json::object(c.status_share.size());
+  for (std::size_t k = 0; k < c.status_share.size(); ++k)
+    shares.emplace_back(std::string(status_name(static_cast<Status>(k))), c.status_share[k]);
+  o.emplace_back("status_shares", std::move(shares));
+  return o;
+}
+
+json::Value dimensioning_json(const Report& r) {
+  const ReportDimensioning& d = *r.dimensioning;
+  const auto f = factor_array(d.factors);
+  json::Object worst, design, factors;
+  for (std::size_t k = 0; k < 5; ++k) {
+    const ReportCase& c = r.cases[d.worst_case[k]];
+    worst.emplace_back(kDimensioningFigures[k],
+                       d.found[k] ? json::Value(json::Object{{"value", d.worst[k]},
+                                                             {"soil", r.soils[c.soil].soil.id},
+                                                             {"slope", c.slope}})
+                                  : nullptr);
+    design.emplace_back(kDimensioningFigures[k], d.found[k] ? json::Value(d.design[k]) : nullptr);
+    factors.emplace_back(kDimensioningFigures[k], f[k]);
+  }
+  factors.emplace_back("margin", d.factors.margin);
+  json::Array left_out;
+  for (const std::size_t i : d.left_out) {
+    left_out.emplace_back(
+        json::Object{{"soil", r.soils[r.cases[i].soil].soil.id}, {"slope", r.cases[i].slope}});
+  }
+  return json::Object{{"quantile", d.quantile ? json::Value(*d.quantile) : nullptr},
+                      {"worst", std::move(worst)},
+                      {"factors", std::move(factors)},
+                      {"design", std::move(design)},
+                      {"left_out", std::move(left_out)}};
+}
+
 json::Value case_json(const Report& r, const ReportCase& c) {
   const VehiclePerformance& p = c.performance;
   const SoilSummary& s = r.soils[c.soil];
@@ -179,6 +249,11 @@ json::Value case_json(const Report& r, const ReportCase& c) {
     warnings.emplace_back("drawbar pull stays positive up to 80 deg: max_slope is a lower bound");
   }
   o.emplace_back("warnings", std::move(warnings));
+  if (r.uncertainty) {
+    const auto index = static_cast<std::size_t>(&c - r.cases.data()) % r.slopes;
+    o.emplace_back("uncertainty", uncertainty_json(*r.uncertainty, c.soil, index));
+  }
+  if (r.dimensioning) o.emplace_back("dimensioning", dimensioning_json(r));
   return json::Value(std::move(o));
 }
 

@@ -224,6 +224,27 @@ void validate(const Soil& s) {
         s.shear.shear_deformation_modulus);
 }
 
+ParameterRange parameter_range(const std::string& key) {
+  if (key == "density") return {0.0, 2e4, true, true};
+  if (key == "bekker.n") return {0.0, 3.0, true, true};
+  if (key == "bekker.k_c" || key == "bekker.k_phi") return {0.0, kMaxModulus, false, false};
+  if (key == "shear.cohesion") return {0.0, kMaxCohesion, false, false};
+  if (key == "shear.friction_angle") return {0.0, 50.0 * kDeg, false, false};
+  if (key == "shear.shear_deformation_modulus") return {1e-6, 10.0, false, false};
+  throw InputError("\"" + key + "\" is not a soil parameter that can carry an uncertainty");
+}
+
+double& parameter_value(Soil& soil, const std::string& key) {
+  if (key == "density") return soil.density;
+  if (key == "bekker.n") return soil.bekker.n;
+  if (key == "bekker.k_c") return soil.bekker.k_c;
+  if (key == "bekker.k_phi") return soil.bekker.k_phi;
+  if (key == "shear.cohesion") return soil.shear.cohesion;
+  if (key == "shear.friction_angle") return soil.shear.friction_angle;
+  if (key == "shear.shear_deformation_modulus") return soil.shear.shear_deformation_modulus;
+  throw InputError("\"" + key + "\" is not a soil parameter that can carry an uncertainty");
+}
+
 Soil parse_soil(std::string_view yaml_text, const std::string& origin,
                 const std::string& expected_id) {
   Soil soil = read_soil(detail::load_yaml_text(yaml_text, origin), origin, expected_id);

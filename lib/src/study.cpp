@@ -8,8 +8,10 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/soil_model.hpp"
+#include "terramech/numerics/sampling.hpp"
 #include "terramech/performance/maneuverability.hpp"
 #include "terramech/performance/terrainability.hpp"
+#include "terramech/report/uncertainty.hpp"
 #include "terramech/rocks/rock_site.hpp"
 #include "vehicle_sections.hpp"
 #include "yaml_fields.hpp"
@@ -230,7 +232,17 @@ MetricValue evaluate_metric(const Study& study, const Vehicle& v, const std::str
     return {steered_turning_radius(v), "", 0.0};
   }
   const double penalty = worst_is_max ? kDesignPenalty : -kDesignPenalty;
-  for (const Soil& soil : study.soils) {
+  // The worst value over the slopes on one soil.
+  const auto on_soil = [&](const Soil& soil) {
+    MetricValue w;
+    w.value = worst_is_max ? -1e300 : 1e300;
+    w.soil = soil.id;
+    auto take_here = [&](double value, double slope) {
+      if (worst_is_max ? value > w.value : value < w.value) {
+        w.value = value;
+        w.slope = slope;
+      }
+    };
     const SoilModel model = make_soil_model(soil, v.gravity);
     if (metric == "skid_steering_margin" || metric == "turning_radius") {
       // Steering on level ground, every driven element at the slip limit.
@@ -238,20 +250,20 @@ MetricValue evaluate_metric(const Study& study, const Vehicle& v, const std::str
       o.slope = 0.0;
       const VehiclePerformance level = evaluate_vehicle(v, model, o);
       if (level.immobilised) {
-        take(penalty, soil.id, 0.0);
-        continue;
+        take_here(penalty, 0.0);
+        return w;
       }
       const SkidSteering s = skid_steering(v, level);
       if (metric == "skid_steering_margin") {
-        take(s.margin, soil.id, 0.0);
+        take_here(s.margin, 0.0);
       } else {
-        take(s.turning_radius ? *s.turning_radius : penalty, soil.id, 0.0);
+        take_here(s.turning_radius ? *s.turning_radius : penalty, 0.0);
       }
-      continue;
+      return w;
     }
     if (metric == "max_slope") {
-      take(max_climbable_slope(v, model, study.options).slope, soil.id, 0.0);
-      continue;
+      take_here(max_climbable_slope(v, model, study.options).slope, 0.0);
+      return w;
     }
     for (const double slope : study.slopes) {
       PerformanceOptions o = study.options;
@@ -290,8 +302,32 @@ MetricValue evaluate_metric(const Study& study, const Vehicle& v, const std::str
       } else {
         throw InputError("unknown metric \"" + metric + "\"");
       }
-      take(value, soil.id, slope);
+      take_here(value, slope);
     }
+    return w;
+  };
+  for (std::size_t i = 0; i < study.soils.size(); ++i) {
+    MetricValue m;
+    if (study.uncertainty) {
+      // The value at the quantile on the bad side over the soil's samples (type 7).
+      std::vector<MetricValue> samples;
+      for (const Soil& sample : study.uncertainty->soils[i])
+        samples.push_back(on_soil(sample));
+      std::sort(samples.begin(), samples.end(),
+                [](const MetricValue& a, const MetricValue& b) { return a.value < b.value; });
+      std::vector<double> sorted;
+      for (const auto& x : samples)
+        sorted.push_back(x.value);
+      const double q =
+          worst_is_max ? study.uncertainty->quantile : 1.0 - study.uncertainty->quantile;
+      m.value = quantile_type7(sorted, q);
+      m.soil = study.soils[i].id;
+      m.slope =
+          samples[static_cast<std::size_t>(q * static_cast<double>(samples.size() - 1))].slope;
+    } else {
+      m = on_soil(study.soils[i]);
+    }
+    take(m.value, m.soil, m.slope);
   }
   return worst;
 }
@@ -435,8 +471,39 @@ Study load_study_file(
               "\"" + *alg + "\"");
     s.algorithm = *alg;
   }
+  if (auto u = f.optional_section("uncertainty")) {
+    StudyUncertainty su;
+    const int n = u->integer("samples");
+    u->require(n >= 2 && n <= 100000, "samples", "a whole number from 2 to 100000",
+               std::to_string(n));
+    su.samples = static_cast<std::size_t>(n);
+    if (auto q = u->optional_quantity("quantile", QuantityKind::dimensionless)) {
+      u->require(*q >= 0.5 && *q <= 1.0, "quantile", "in [0.5, 1]", format_number(*q));
+      su.quantile = *q;
+    }
+    if (auto seed = u->optional_integer("seed")) {
+      u->require(*seed >= 0, "seed", "a whole number from 0", std::to_string(*seed));
+      su.seed = static_cast<std::uint64_t>(*seed);
+    }
+    u->finish({"samples", "quantile", "seed"});
+    try {
+      set_study_uncertainty(s, std::move(su));
+    } catch (const InputError& e) {
+      f.fail("uncertainty", e.what());
+    }
+  }
   f.finish();
   return s;
+}
+
+void set_study_uncertainty(Study& study, StudyUncertainty uncertainty) {
+  UncertaintyRequest r;
+  r.samples = uncertainty.samples;
+  r.seed = uncertainty.seed;
+  uncertainty.soils.clear();
+  for (const Soil& soil : study.soils)
+    uncertainty.soils.push_back(sample_soils(soil, r));
+  study.uncertainty = std::move(uncertainty);
 }
 
 }  // namespace terramech

@@ -118,6 +118,15 @@ std::string svg_plot(const PlotSpec& spec) {
       y_max = std::max(y_max, ty(p.y));
       if (bars) y_min = std::min(y_min, 0.0);
     }
+    for (const auto* band : {&s.band_low, &s.band_high}) {
+      for (const auto& p : *band) {
+        if (!valid(p)) continue;
+        x_min = std::min(x_min, tx(p.x));
+        x_max = std::max(x_max, tx(p.x));
+        y_min = std::min(y_min, ty(p.y));
+        y_max = std::max(y_max, ty(p.y));
+      }
+    }
   }
   const bool empty = !(x_max >= x_min);
   if (empty) {
@@ -180,6 +189,23 @@ std::string svg_plot(const PlotSpec& spec) {
     const auto& s = spec.series[k];
     const char* colour = kColours[k % std::size(kColours)];
     const bool bars = s.bar_width > 0.0 && !spec.log_x && !spec.log_y;
+    // The band: one polygon per run of points where both edges are valid.
+    const std::size_t band = std::min(s.band_low.size(), s.band_high.size());
+    for (std::size_t i = 0; i < band;) {
+      std::size_t j = i;
+      while (j < band && valid(s.band_low[j]) && valid(s.band_high[j]))
+        ++j;
+      if (j > i) {
+        std::string edge;
+        for (std::size_t m = i; m < j; ++m)
+          edge += num(sx(tx(s.band_high[m].x))) + "," + num(sy(ty(s.band_high[m].y))) + " ";
+        for (std::size_t m = j; m-- > i;)
+          edge += num(sx(tx(s.band_low[m].x))) + "," + num(sy(ty(s.band_low[m].y))) + " ";
+        o << "<polygon class=\"band\" data-series=\"" << escape_html(s.name) << "\" fill=\""
+          << colour << "\" fill-opacity=\"0.2\" stroke=\"none\" points=\"" << edge << "\"/>\n";
+      }
+      i = std::max(j, i + 1);
+    }
     std::string points;
     auto flush = [&] {
       if (!points.empty()) {

@@ -45,6 +45,14 @@ std::string with_unit(double v, const std::string& unit) {
   return num(v) + (unit == "-" ? "" : " " + unit);
 }
 
+// A robust design names its quantile and samples.
+std::string robust_text(const Study& s) {
+  if (!s.uncertainty) return "";
+  return "; robust: each at its P" + num(100.0 * s.uncertainty->quantile) + " (P" +
+         num(100.0 * (1.0 - s.uncertainty->quantile)) + " for a minimum) over " +
+         std::to_string(s.uncertainty->samples) + " Latin hypercube samples of each soil";
+}
+
 std::string requirement_label(const DesignConstraint& c) {
   return c.metric + (c.is_max ? " <= " : " >= ") + with_unit(c.limit, metric_unit(c.metric));
 }
@@ -91,6 +99,17 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
       (s.options.model == WheelModel::wong_reece && s.vehicle.wheels ? "Wong-Reece wheels"
                                                                      : "closed-form Bekker model") +
       "; " + std::to_string(res.evaluations) + " evaluations, " + res.algorithm + "."));
+  if (s.uncertainty) {
+    d.push_back(detail::paragraph(
+        "Robust design at the quantile " + num(s.uncertainty->quantile) +
+        ": every requirement and the objective hold at their P" +
+        num(100.0 * s.uncertainty->quantile) + " (on the low side, P" +
+        num(100.0 * (1.0 - s.uncertainty->quantile)) +
+        ", for a minimum or a maximised "
+        "objective) over " +
+        std::to_string(s.uncertainty->samples) + " Latin hypercube samples (seed " +
+        std::to_string(s.uncertainty->seed) + ") of each soil's uncertainty entries."));
+  }
   d.push_back(detail::paragraph("Status: " + res.status +
                                 (res.message.empty() ? "." : ": " + res.message)));
   d.push_back(detail::paragraph(drivers(r)));
@@ -109,7 +128,7 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
                            bound == res.at_bound.end() ? "" : "at its " + bound->second});
   }
   d.push_back(detail::table(design));
-  Table req{"Requirements (worst case over soils and slopes)",
+  Table req{"Requirements (worst case over soils and slopes" + robust_text(s) + ")",
             {"requirement", "value", "slack", "binds", "met", "worst case"},
             {},
             {false, true, true, false, false, false}};
@@ -205,6 +224,14 @@ void write_json(std::ostream& out, const SynthesisReport& r) {
   o.emplace_back("study", s.id);
   o.emplace_back("status", res.status);
   o.emplace_back("message", res.message);
+  if (s.uncertainty) {
+    o.emplace_back("uncertainty",
+                   json::Object{{"samples", static_cast<double>(s.uncertainty->samples)},
+                                {"quantile", s.uncertainty->quantile},
+                                {"seed", static_cast<double>(s.uncertainty->seed)}});
+  } else {
+    o.emplace_back("uncertainty", nullptr);
+  }
   auto design = json::object(res.design.size());
   for (const auto& [k, v] : res.design)
     design.emplace_back(k, v);

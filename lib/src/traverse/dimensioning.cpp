@@ -171,8 +171,6 @@ Dimensioning dimension(const Vehicle& v, const Soil& soil,
   if (cases.empty()) throw InputError("dimension: no test cases");
   Dimensioning d;
   d.factors = factors;
-  const std::array<double, 5> f{factors.max_torque, factors.mean_torque, factors.mean_power,
-                                factors.specific_energy, factors.slip};
   for (std::size_t i = 0; i < cases.size(); ++i) {
     CaseFigures c = run_case(v, soil, cases[i], options);
     const bool arrived = c.status == DriveStatus::arrived;
@@ -189,9 +187,21 @@ Dimensioning dimension(const Vehicle& v, const Soil& soil,
     }
     d.cases.push_back(std::move(c));
   }
-  for (std::size_t k = 0; k < 5; ++k)
-    d.design[k] = d.worst[k] * (1.0 + f[k] + factors.margin);
+  d.design = design_values(d.worst, factors);
   return d;
+}
+
+std::array<double, 5> factor_array(const DimensioningFactors& f) {
+  return {f.max_torque, f.mean_torque, f.mean_power, f.specific_energy, f.slip};
+}
+
+std::array<double, 5> design_values(const std::array<double, 5>& worst,
+                                    const DimensioningFactors& f) {
+  const std::array<double, 5> factor = factor_array(f);
+  std::array<double, 5> out{};
+  for (std::size_t k = 0; k < 5; ++k)
+    out[k] = worst[k] * (1.0 + factor[k] + f.margin);
+  return out;
 }
 
 }  // namespace terramech

@@ -18,6 +18,10 @@ struct PlotSeries {
   /// > 0: draw each valid point as a bar from 0 to y, `bar_width` wide (in x units) and
   /// centred on x (a histogram: x the bin centre, y its count); linear y axis only.
   double bar_width = 0.0;
+  /// When not empty: a band shaded in the series' colour between `band_low` and `band_high`
+  /// (points at the same x as each other), broken where either is not valid.
+  std::vector<CurvePoint> band_low{};
+  std::vector<CurvePoint> band_high{};
 };
 
 struct PlotSpec {

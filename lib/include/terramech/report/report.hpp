@@ -11,6 +11,9 @@
 #include "terramech/io/json.hpp"
 #include "terramech/performance/maneuverability.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/report/curve.hpp"
+#include "terramech/report/report_dimensioning.hpp"
+#include "terramech/report/uncertainty.hpp"
 #include "terramech/rocks/rock_site.hpp"
 #include "terramech/soil/soil.hpp"
 #include "terramech/vehicle/vehicle.hpp"
@@ -28,13 +31,11 @@ struct ReportRequest {
   /// mean free path elsewhere (the project has no rock law of another body yet).
   std::optional<RockSite> rocks;
   MfpMode mfp_mode = MfpMode::physical;
-};
-
-/// A point of a curve; `valid` is false where the figure does not exist (no equilibrium).
-struct CurvePoint {
-  double x = 0.0;
-  double y = 0.0;
-  bool valid = true;
+  /// Sample the soils' uncertain parameters (`report --uncertainty N`); every soil must have
+  /// uncertainty entries.
+  std::optional<UncertaintyRequest> uncertainty;
+  /// RPAT-style dimensioning with these factors (`report --dimensioning`).
+  std::optional<DimensioningFactors> dimensioning;
 };
 
 /// Figures of one soil that do not depend on the slope.
@@ -72,6 +73,9 @@ struct Report {
   std::string steering_note;  ///< why it is missing for a vehicle with steered wheels
   std::vector<SoilSummary> soils;
   std::vector<ReportCase> cases;  ///< soil-major: every slope of soil 0, then of soil 1, ...
+  std::size_t slopes = 1;         ///< slopes per soil
+  std::optional<ReportUncertainty> uncertainty;    ///< the bands, when requested
+  std::optional<ReportDimensioning> dimensioning;  ///< when requested
 };
 
 /// Evaluates every case of the request.

@@ -35,6 +35,24 @@ namespace terramech {
 [[nodiscard]] std::vector<std::string> unknown_soil_keys(std::string_view yaml_text,
                                                          const std::string& origin);
 
+/// The physical range of a parameter that can carry an uncertainty (the loader's ranges, SI
+/// units); an open end is one the value may approach but not reach.
+struct ParameterRange {
+  double lo = 0.0;
+  double hi = 0.0;
+  bool lo_open = false;
+  bool hi_open = false;
+};
+
+/// The range of the dotted parameter `key` (`shear.friction_angle`; the keys of a soil file's
+/// `uncertainty` section).
+/// @throws InputError for a key that is not such a parameter
+[[nodiscard]] ParameterRange parameter_range(const std::string& key);
+
+/// The SI value of the dotted parameter `key` of `soil`, to read or set.
+/// @throws InputError for a key that is not such a parameter
+[[nodiscard]] double& parameter_value(Soil& soil, const std::string& key);
+
 /// Checks the ranges of a soil built in code (the loaders call it too).
 /// @throws InputError naming the parameter, its allowed range and the value
 void validate(const Soil& soil);

@@ -4,6 +4,7 @@
 /// requirements on the report's figures over every soil and slope listed, and an objective.
 /// docs/synthesis.md.
 
+#include <cstdint>
 #include <filesystem>
 #include <functional>
 #include <map>
@@ -37,6 +38,19 @@ struct DesignObjective {
   bool minimize = true;
 };
 
+/// A robust design (`uncertainty: {samples: N, quantile: q}`): each soil's uncertainty entries
+/// are sampled as `report --uncertainty` samples them, and every requirement and the objective
+/// hold at the quantile q of their values over the samples (1 - q for a `min` requirement or a
+/// maximised objective, whose bad side is low).
+struct StudyUncertainty {
+  std::size_t samples = 100;
+  double quantile = 0.95;  ///< in [0.5, 1]
+  std::uint64_t seed = 1;
+  /// The sampled soils, per soil of Study::soils (filled by load_study_file, or by
+  /// set_study_uncertainty for a study built in code).
+  std::vector<std::vector<Soil>> soils;
+};
+
 struct Study {
   std::string id;
   Vehicle vehicle;                     ///< the template the variables override
@@ -48,7 +62,12 @@ struct Study {
   std::vector<DesignConstraint> constraints;
   DesignObjective objective;
   std::string algorithm = "auto";
+  std::optional<StudyUncertainty> uncertainty;  ///< a robust design when set
 };
+
+/// Samples the soils of `study` for `uncertainty` and sets it on the study.
+/// @throws InputError for a soil without uncertainty entries
+void set_study_uncertainty(Study& study, StudyUncertainty uncertainty);
 
 /// The metrics a study may constrain or optimise, with their SI units.
 [[nodiscard]] const std::map<std::string, std::string>& design_metrics();

@@ -37,6 +37,18 @@ struct DimensioningFactors {
   double margin = 0.15;
 };
 
+/// The figures' names (JSON keys), in the order of Dimensioning::worst.
+inline constexpr std::array<const char*, 5> kDimensioningFigures{
+    "max_torque", "mean_torque", "mean_power", "specific_energy", "slip"};
+
+/// The factors of `f` in the order of the figures: max_torque, mean_torque, mean_power,
+/// specific_energy, slip.
+[[nodiscard]] std::array<double, 5> factor_array(const DimensioningFactors& f);
+
+/// The values to design for: worst * (1 + factor + margin), figure by figure.
+[[nodiscard]] std::array<double, 5> design_values(const std::array<double, 5>& worst,
+                                                  const DimensioningFactors& f);
+
 /// RPAT's cases for `vehicle`: level soil, slopes of 15 and 21 deg, and two-side and
 /// one-side steps of 0.3 wheel diameters (the project's choice: RPAT does not give the
 /// height); 3 m on the slopes.

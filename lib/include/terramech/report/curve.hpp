@@ -1,0 +1,35 @@
+#pragma once
+/// @file curve.hpp
+/// The curves the HTML report plots for one soil, and how they are computed.
+
+#include <vector>
+
+#include "terramech/models/soil_model.hpp"
+#include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/vehicle/vehicle.hpp"
+
+namespace terramech {
+
+/// A point of a curve; `valid` is false where the figure does not exist (no equilibrium).
+struct CurvePoint {
+  double x = 0.0;
+  double y = 0.0;
+  bool valid = true;
+};
+
+/// The report's curves of one soil.
+struct SoilCurves {
+  std::vector<CurvePoint> drawbar_pull_vs_slip;   ///< DP/W [-] against slip [-], first slope
+  std::vector<CurvePoint> drawbar_pull_vs_slope;  ///< DP/W at the slip limit against slope [deg]
+  /// Operating-point electrical power [W] against slope [deg]; invalid where there is no
+  /// operating point or its slip exceeds the slip limit.
+  std::vector<CurvePoint> power_vs_slope;
+};
+
+/// The curves of `vehicle` on `soil` with `options`: slips 0 to 1 by 0.02 on the first of
+/// `slopes` [rad], and whole degrees from 0 to the larger of 30 deg and the largest slope.
+[[nodiscard]] SoilCurves soil_curves(const Vehicle& vehicle, const SoilModel& soil,
+                                     const PerformanceOptions& options,
+                                     const std::vector<double>& slopes);
+
+}  // namespace terramech
