@@ -32,6 +32,7 @@ set(TERRAMECH_TESTS
   test_dimensioning
   test_raster_io
   test_hillshade
+  test_uncertainty
 )
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)

@@ -1,9 +1,10 @@
 #pragma once
-// Soils the model tests share, in SI, with their sources.
+// Soils and vehicles the model tests share, in SI, with their sources.
 
 #include <numbers>
 
 #include "terramech/soil/soil.hpp"
+#include "terramech/vehicle/vehicle.hpp"
 
 namespace test_fixtures {
 
@@ -29,6 +30,16 @@ inline terramech::Soil lunar_soil() {
   s.bekker = {1.0, 1400.0, 820000.0, {}};
   s.shear = {170.0, 0.576, 0.0178};
   return s;
+}
+
+/// Akin's LRV case: four 0.813 m x 0.229 m wheels, 259 N on each, on the Moon.
+inline terramech::Vehicle akin_lrv() {
+  terramech::Vehicle v;
+  v.id = "lrv";
+  v.gravity = terramech::gravity::moon;
+  v.mass = 4 * 259.0 / terramech::gravity::moon;
+  v.wheels = terramech::WheelSet{4, 0.813, 0.229, 4, {}, 2};
+  return v;
 }
 
 }  // namespace test_fixtures

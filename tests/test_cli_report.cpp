@@ -193,6 +193,25 @@ TEST_CASE("bad report input gets the one-line error") {
         "-o: cannot write");
   check({"curiosity", "--soil", "marssim-sand", "--equilibrium", "global"}, "--equilibrium");
   check({"curiosity"}, "--soil is required");
+  const std::vector<std::string> lrv_args{"apollo-lrv", "--soil", "lunar-regolith"};
+  const auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = lrv_args;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  check(with({"--uncertainty", "0"}), "--uncertainty: must be a whole number from 2 to 1000000");
+  check(with({"--uncertainty", "-5"}), "--uncertainty: must be a whole number");
+  check(with({"--uncertainty", "1"}), "got \"1\"");
+  check(with({"--uncertainty", "ten"}), "got \"ten\"");
+  check(with({"--uncertainty", "10", "--seed", "-1"}), "--seed");
+  check(with({"--dimensioning", "--factor", "torque=1"}), "--factor: must be KEY=VALUE");
+  check(with({"--dimensioning", "--factor", "slip=-1"}), "--factor slip");
+  check(with({"--factor", "slip=0.1"}), "--factor goes with --dimensioning");
+  check(with({"--seed", "3"}), "--seed goes with --uncertainty N");
+  check(with({"--sampling", "monte-carlo"}), "--sampling goes with --uncertainty N");
+  // A soil without uncertainty entries is an error: its bands would silently be the nominal.
+  check({"apollo-lrv", "--soil", "dry-sand-lll", "--uncertainty", "10"},
+        "soil \"dry-sand-lll\": no uncertainty entries");
 }
 
 TEST_CASE("report --model wong-reece works for every wheeled vehicle and refuses tracks") {
@@ -297,4 +316,133 @@ TEST_CASE("the report at 20 deg agrees with the maximum slope in every format") 
       if (below) CHECK(c["operating_point"]["slip"].num() <= 0.8);
     }
   }
+}
+
+namespace {
+
+// The Apollo LRV on the shipped lunar regolith, whose file gives the friction angle as
+// 30-40 deg (plus_minus 5 deg) and the density plus or minus 40 kg/m^3.
+test_support::RunResult lrv(std::vector<std::string> args) {
+  args.insert(args.begin(), {"apollo-lrv", "--soil", "lunar-regolith", "--model", "bekker"});
+  return report(std::move(args));
+}
+
+void check_band(const Json& b) {
+  for (const char* q : {"p5", "p50", "p95"})
+    REQUIRE(std::holds_alternative<double>(b[q].v));
+  CHECK(b["p5"].num() <= b["p50"].num());
+  CHECK(b["p50"].num() <= b["p95"].num());
+}
+
+}  // namespace
+
+TEST_CASE("report --uncertainty: the JSON bands, the same for the same seed") {
+  const auto a = lrv({"--slope", "5", "--uncertainty", "200", "--format", "json"});
+  REQUIRE(a.status == 0);
+  const Json j = parse_json(a.out);
+  const Json& u = j["uncertainty"];
+  CHECK(u["samples"].num() == 200);
+  CHECK(u["seed"].num() == 1);
+  CHECK(u["method"].str() == "latin-hypercube");
+  REQUIRE(u["parameters"].arr().size() == 2);
+  for (const char* key : {"max_slope", "max_drawbar_pull_to_weight", "slip",
+                          "torque_per_driven_wheel", "electrical_power", "energy_per_metre"}) {
+    INFO(key);
+    check_band(u[key]);
+  }
+  // The nominal figures lie inside their bands (the parameters are symmetric about them and
+  // the figures monotone in the friction angle).
+  CHECK(u["max_slope"]["p5"].num() < j["max_slope"].num());
+  CHECK(u["max_slope"]["p95"].num() > j["max_slope"].num());
+  CHECK(u["cannot_climb"].num() == u["status_shares"]["cannot_climb"].num());
+  double total = 0.0;
+  for (const char* s :
+       {"ok", "outside_validity", "cannot_climb", "forced_slip", "tips_over", "immobilised"})
+    total += u["status_shares"][s].num();
+  CHECK(total == Approx(1.0).epsilon(1e-12));
+  const auto b = lrv({"--slope", "5", "--uncertainty", "200", "--format", "json"});
+  CHECK(b.out == a.out);
+  const auto c = lrv({"--slope", "5", "--uncertainty", "200", "--seed", "2", "--format", "json"});
+  CHECK(c.out != a.out);
+  const auto mc = lrv(
+      {"--slope", "5", "--uncertainty", "200", "--sampling", "monte-carlo", "--format", "json"});
+  const Json mj = parse_json(mc.out);
+  const Json& m = mj["uncertainty"];
+  CHECK(m["method"].str() == "monte-carlo");
+  check_band(m["max_slope"]);
+}
+
+TEST_CASE("report --uncertainty: the share that cannot climb on a steep slope") {
+  // Above the P95 of the maximum slope nearly every sample cannot climb; below the P5 none.
+  const auto probe = lrv({"--uncertainty", "100", "--format", "json"});
+  REQUIRE(probe.status == 0);
+  const Json pj = parse_json(probe.out);
+  const Json& band = pj["uncertainty"]["max_slope"];
+  const double deg = 180.0 / 3.141592653589793;
+  const double high = band["p95"].num() * deg + 1.0;
+  const double low = band["p5"].num() * deg - 1.0;
+  const auto steep =
+      lrv({"--slope", std::to_string(high), "--uncertainty", "100", "--format", "json"});
+  CHECK(parse_json(steep.out)["uncertainty"]["cannot_climb"].num() >= 0.95);
+  const auto gentle = lrv(
+      {"--slope", std::to_string(std::max(0.0, low)), "--uncertainty", "100", "--format", "json"});
+  CHECK(parse_json(gentle.out)["uncertainty"]["cannot_climb"].num() == 0.0);
+}
+
+TEST_CASE("report --uncertainty: text, Markdown and HTML show the bands") {
+  const auto text = lrv({"--uncertainty", "50"});
+  REQUIRE(text.status == 0);
+  CHECK_THAT(text.out, Contains("Uncertainty bands, P5 / P50 / P95"));
+  CHECK_THAT(text.out, Contains("50 samples (Latin hypercube, seed 1)"));
+  CHECK_THAT(text.out, Contains("shear.friction_angle (uniform, +- 5 deg, on [30 deg, 40 deg])"));
+  const auto md = lrv({"--uncertainty", "50", "--format", "markdown"});
+  CHECK_THAT(md.out, Contains("**Uncertainty bands, P5 / P50 / P95**"));
+  const auto html = lrv({"--uncertainty", "50", "--format", "html"});
+  REQUIRE(html.status == 0);
+  CHECK(std::count(html.out.begin(), html.out.end(), '\n') > 10);
+  CHECK_THAT(html.out, Contains("<polygon class=\"band\""));
+  CHECK_THAT(html.out, Contains("(shaded: P5 to P95)"));
+  const auto plain = lrv({"--format", "html"});
+  CHECK(plain.out.find("class=\"band\"") == std::string::npos);
+}
+
+TEST_CASE("report --dimensioning: RPAT's factors and margin on the worst case") {
+  const auto r = lrv({"--slope", "0:10:5", "--dimensioning", "--format", "json"});
+  REQUIRE(r.status == 0);
+  const Json j = parse_json(r.out);
+  REQUIRE(j.arr().size() == 3);
+  const Json& d = j.arr()[0]["dimensioning"];
+  // RPAT Table 2: T_max 25 %, T_avg 2 %, P_avg 5 %, E_spec 2 %, slip 2 %; 15 % margin.
+  CHECK(d["factors"]["max_torque"].num() == 0.25);
+  CHECK(d["factors"]["mean_torque"].num() == 0.02);
+  CHECK(d["factors"]["mean_power"].num() == 0.05);
+  CHECK(d["factors"]["specific_energy"].num() == 0.02);
+  CHECK(d["factors"]["slip"].num() == 0.02);
+  CHECK(d["factors"]["margin"].num() == 0.15);
+  CHECK(d["quantile"].is_null());
+  // The worst case is the steepest slope's, and the design adds factor and margin.
+  const Json& steepest = j.arr()[2]["operating_point"];
+  CHECK(d["worst"]["max_torque"]["value"].num() == steepest["torque_per_driven_wheel"].num());
+  CHECK(d["worst"]["mean_power"]["value"].num() == steepest["electrical_power"].num());
+  CHECK(d["worst"]["slip"]["value"].num() == steepest["slip"].num());
+  CHECK(d["design"]["max_torque"].num() ==
+        Approx(1.40 * steepest["torque_per_driven_wheel"].num()).epsilon(1e-14));
+  CHECK(d["design"]["specific_energy"].num() ==
+        Approx(1.17 * steepest["energy_per_metre"].num()).epsilon(1e-14));
+  const auto o = lrv({"--slope", "10", "--dimensioning", "--factor", "max_torque=30%", "--factor",
+                      "margin=0.2", "--format", "json"});
+  const Json k = parse_json(o.out);
+  CHECK(k["dimensioning"]["factors"]["max_torque"].num() == Approx(0.30));
+  CHECK(k["dimensioning"]["design"]["max_torque"].num() ==
+        Approx(1.50 * k["operating_point"]["torque_per_driven_wheel"].num()).epsilon(1e-14));
+  const auto text = lrv({"--slope", "10", "--dimensioning", "--uncertainty", "50"});
+  CHECK_THAT(text.out, Contains("Dimensioning (RPAT Table 2)"));
+  CHECK_THAT(text.out, Contains("at its P95 over the soil samples"));
+  CHECK_THAT(text.out, Contains("T_max 25 %, T_avg 2 %, P_avg 5 %, E_spec 2 %, slip 2 %"));
+  const auto robust =
+      lrv({"--slope", "10", "--dimensioning", "--uncertainty", "50", "--format", "json"});
+  const Json rj = parse_json(robust.out);
+  CHECK(rj["dimensioning"]["quantile"].num() == 0.95);
+  CHECK(rj["dimensioning"]["worst"]["max_torque"]["value"].num() ==
+        rj["uncertainty"]["torque_per_driven_wheel"]["p95"].num());
 }

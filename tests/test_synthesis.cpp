@@ -416,3 +416,65 @@ TEST_CASE("a Wong-Reece study's optimum is what the Wong-Reece report says") {
     }
   }
 }
+
+TEST_CASE("a robust study holds its requirements at the quantile over the soil samples") {
+  // lunar-regolith gives the friction angle as 30-40 deg and the density +- 40 kg/m^3.
+  const Study nominal = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
+  const auto r0 = solve_study(nominal, false);
+  REQUIRE(r0.status == "optimal");
+  StudyUncertainty u;
+  u.samples = 10;
+  u.quantile = 0.95;
+  // With zero uncertainty the robust study is the nominal one.
+  Study zero = nominal;
+  for (auto& [key, entry] : zero.soils.front().uncertainty)
+    entry.value = 0.0;
+  set_study_uncertainty(zero, u);
+  CHECK(solve_study(zero, false).objective == Approx(r0.objective).epsilon(1e-12));
+  Study robust = nominal;
+  set_study_uncertainty(robust, u);
+  REQUIRE(robust.uncertainty->soils.front().size() == 10);
+  const auto r1 = solve_study(robust, false);
+  REQUIRE(r1.status == "optimal");
+  // Looser soils among the samples need larger wheels for the same drawbar pull.
+  CHECK(r1.objective > r0.objective);
+  // The P5 of drawbar pull / weight (a `min` requirement) lies between the two smallest of the
+  // ten samples' values: at least nine samples meet 0.15 at the robust design.
+  int meeting = 0;
+  for (const Soil& sample : robust.uncertainty->soils.front()) {
+    Study one = nominal;
+    one.soils = {sample};
+    if (evaluate_metric(one, r1.vehicle, "drawbar_pull_to_weight", false).value >=
+        0.15 * (1.0 - 1e-6))
+      ++meeting;
+  }
+  CHECK(meeting >= 9);
+  SynthesisReport report;
+  report.study = &robust;
+  report.result = r1;
+  std::ostringstream text;
+  write_synthesis_report(text, report, "text");
+  CHECK_THAT(text.str(), Contains("Robust design at the quantile 0.95"));
+  CHECK_THAT(text.str(), Contains("robust: each at its P95"));
+}
+
+TEST_CASE("a study's uncertainty section is checked") {
+  test_support::TempDir dir;
+  const std::string head =
+      "id: s\nvehicle: apollo-lrv\nsoils: [lunar-regolith]\nmodel: bekker\n"
+      "variables:\n  wheels.diameter: {min: 0.3 m, max: 1.2 m}\n"
+      "objective: {minimize: wheel_volume}\n";
+  const auto ok = load(dir.write("ok.yaml", head + "uncertainty: {samples: 5, quantile: 0.9}\n"));
+  REQUIRE(ok.uncertainty);
+  CHECK(ok.uncertainty->quantile == 0.9);
+  CHECK(ok.uncertainty->soils.front().size() == 5);
+  CHECK_THROWS_WITH(load(dir.write("q.yaml", head + "uncertainty: {samples: 5, quantile: 0.2}\n")),
+                    Contains("q.yaml:8: uncertainty.quantile"));
+  CHECK_THROWS_WITH(load(dir.write("n.yaml", head + "uncertainty: {samples: 1}\n")),
+                    Contains("uncertainty.samples"));
+  const std::string no_entries =
+      "id: s\nvehicle: apollo-lrv\nsoils: [dry-sand-lll]\nmodel: bekker\n"
+      "variables:\n  wheels.diameter: {min: 0.3 m, max: 1.2 m}\n"
+      "objective: {minimize: wheel_volume}\nuncertainty: {samples: 5}\n";
+  CHECK_THROWS_WITH(load(dir.write("e.yaml", no_entries)), Contains("no uncertainty entries"));
+}

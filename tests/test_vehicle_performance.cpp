@@ -10,6 +10,7 @@
 #include "terramech/performance/vehicle_performance.hpp"
 
 using namespace terramech;
+using test_fixtures::akin_lrv;
 using test_fixtures::dry_sand;
 using test_fixtures::lunar_soil;
 
@@ -25,16 +26,6 @@ Vehicle rover(int count = 6, int per_rut = 3, double mass = 900.0) {
   v.mass = mass;
   v.locomotion = Locomotion::wheeled;
   v.wheels = WheelSet{count, 0.5, 0.4, count, {24, 0.0075}, per_rut};
-  return v;
-}
-
-// Akin's LRV case: four 0.813 m x 0.229 m wheels, 259 N on each, on the Moon.
-Vehicle akin_lrv() {
-  Vehicle v;
-  v.id = "lrv";
-  v.gravity = gravity::moon;
-  v.mass = 4 * 259.0 / gravity::moon;
-  v.wheels = WheelSet{4, 0.813, 0.229, 4, {}, 2};
   return v;
 }
 

@@ -16,11 +16,10 @@
 #include "terramech/numerics/sampling.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/performance/verdict.hpp"
+#include "terramech/report/curve.hpp"
 #include "terramech/soil/soil.hpp"
 
 namespace terramech {
-
-struct CurvePoint;
 
 /// How to sample.
 struct UncertaintyRequest {
