@@ -28,8 +28,8 @@ struct ReportOptions {
   std::string format;
   std::string output;
   std::string uncertainty;  // empty: no sampling; else the number of samples
-  std::string seed;      // empty: 1
-  std::string sampling;  // empty: latin-hypercube
+  std::string seed;         // empty: 1
+  std::string sampling;     // empty: latin-hypercube
   bool dimensioning = false;
   std::vector<std::string> factors;  // KEY=VALUE overrides of the dimensioning factors
 };

@@ -29,10 +29,10 @@ set(TERRAMECH_TESTS
   test_absolute_orientation
   test_lateral_force
   test_drive
+  test_uncertainty
   test_dimensioning
   test_raster_io
   test_hillshade
-  test_uncertainty
 )
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)

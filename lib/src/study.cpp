@@ -8,7 +8,6 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/soil_model.hpp"
-#include "terramech/numerics/sampling.hpp"
 #include "terramech/performance/maneuverability.hpp"
 #include "terramech/performance/terrainability.hpp"
 #include "terramech/report/uncertainty.hpp"
