@@ -10,6 +10,7 @@ add_executable(terramech_cli
   mfp_command.cpp
   curve_command.cpp
   compare_command.cpp
+  fit_command.cpp
   synth_command.cpp
   sweep_output.cpp
   soil_command.cpp

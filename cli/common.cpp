@@ -164,9 +164,12 @@ std::filesystem::path resolve(const std::string& spec, const std::filesystem::pa
 
 }  // namespace
 
+std::filesystem::path find_soil_path(const SoilOptions& options) {
+  return resolve(options.soil, soil_directory(options.soil_dir), "soil", "--soil", "--soil-dir");
+}
+
 Soil find_soil(const std::string& spec, const std::string& soil_dir_option) {
-  return load_soil_file(
-      resolve(spec, soil_directory(soil_dir_option), "soil", "--soil", "--soil-dir"));
+  return load_soil_file(find_soil_path({spec, soil_dir_option}));
 }
 
 Soil find_soil(const SoilOptions& options) {

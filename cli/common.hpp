@@ -53,6 +53,11 @@ void add_soil_options(CLI::App& app, SoilOptions& options);
 /// The soil directory: `--soil-dir`, then `TERRAMECH_SOIL_DIR`, then the project's `soils/`.
 [[nodiscard]] std::filesystem::path soil_directory(const std::string& soil_dir_option);
 
+/// The file of the soil named by an id (looked up in the soil directory) or a path, noted as
+/// an input of the run.
+/// @throws InputError for an unknown id or a missing file
+[[nodiscard]] std::filesystem::path find_soil_path(const SoilOptions& options);
+
 /// Loads the soil named by an id (looked up in the soil directory) or a path to a file.
 [[nodiscard]] Soil find_soil(const SoilOptions& options);
 [[nodiscard]] Soil find_soil(const std::string& spec, const std::string& soil_dir_option);

@@ -12,6 +12,7 @@
 #include "curve_command.hpp"
 #include "dimension_command.hpp"
 #include "drive_command.hpp"
+#include "fit_command.hpp"
 #include "mfp_command.hpp"
 #include "report_command.hpp"
 #include "soil_command.hpp"
@@ -75,6 +76,7 @@ int run(int argc, char** argv) {
   TerrainOptions terrain;
   DriveCommandOptions drive;
   DimensionOptions dimension;
+  FitCommandOptions fit;
   CLI::App* wheel_cmd = setup_wheel(app, wheel);
   CLI::App* track_cmd = setup_track(app, track);
   CLI::App* report_cmd = setup_report(app, report);
@@ -87,6 +89,7 @@ int run(int argc, char** argv) {
   CLI::App* terrain_cmd = setup_terrain(app, terrain);
   CLI::App* drive_cmd = setup_drive(app, drive);
   CLI::App* dimension_cmd = setup_dimension(app, dimension);
+  CLI::App* fit_cmd = setup_fit(app, fit);
   try {
     if (argc > 1 && argv[1][0] != '-') {
       std::string allowed;
@@ -113,6 +116,7 @@ int run(int argc, char** argv) {
     if (terrain_cmd->parsed()) return run_terrain(*terrain_cmd, terrain);
     if (drive_cmd->parsed()) return run_drive(drive);
     if (dimension_cmd->parsed()) return run_dimension(dimension);
+    if (fit_cmd->parsed()) return run_fit(fit);
     return 2;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);

@@ -25,6 +25,9 @@ add_library(terramech
   src/vehicle_wong_reece.cpp
   src/verdict.cpp
   src/compare.cpp
+  src/fit.cpp
+  src/fit_soil_file.cpp
+  src/soil_parameters.cpp
   src/wheel_tests.cpp
   src/quantity.cpp
   src/soil_database.cpp

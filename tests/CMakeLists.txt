@@ -32,6 +32,7 @@ set(TERRAMECH_TESTS
   test_dimensioning
   test_raster_io
   test_hillshade
+  test_fit
 )
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)
@@ -46,7 +47,7 @@ target_link_libraries(test_raster_io PRIVATE GDAL::GDAL)
 if(TERRAMECH_BUILD_CLI)
   foreach(name IN ITEMS test_cli_calculators test_cli_errors test_cli_report test_cli_soil test_cli_mfp
       test_cli_compare test_cli_terrain test_cli_file_safety test_bad_input test_cli_soil_atomicity
-      test_synthesis test_sweep test_cli_terrain_generate test_cli_drive)
+      test_synthesis test_sweep test_cli_terrain_generate test_cli_drive test_cli_fit)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main
       terramech_warnings)

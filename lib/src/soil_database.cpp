@@ -69,6 +69,16 @@ Assignments parse_assignments(const std::vector<std::string>& words) {
   return out;
 }
 
+std::string with_assignments(const std::string& text, const Assignments& assignments,
+                             const std::string& origin) {
+  std::string out = text;
+  for (const auto& [key, value] : assignments) {
+    if (key == "id") throw InputError("id: change a soil's id with `soil rename`");
+    out = detail::set_yaml_value(out, key, value, origin);
+  }
+  return out;
+}
+
 std::string yaml_from_assignments(const Assignments& assignments) {
   return detail::yaml_from_pairs(assignments);
 }
@@ -184,11 +194,7 @@ void SoilDatabase::set(const std::string& id, const Assignments& assignments) {
   } catch (const InputError&) {
     // The file is invalid as it is; the edit must make it valid, with no keys tolerated.
   }
-  std::string new_text = old_text;
-  for (const auto& [key, value] : assignments) {
-    if (key == "id") throw InputError("id: change a soil's id with `soil rename`");
-    new_text = detail::set_yaml_value(new_text, key, value, origin);
-  }
+  const std::string new_text = with_assignments(old_text, assignments, origin);
   (void)parse_soil(new_text, origin, id, unknown);  // throws: nothing is written
   backup(id);
   write(id, new_text);

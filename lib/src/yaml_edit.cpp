@@ -203,6 +203,31 @@ std::string set_yaml_value(const std::string& text, const std::string& dotted_ke
   throw InputError(origin + ": " + dotted_key + " has no value to edit; write it in the file");
 }
 
+std::string rename_yaml_key(const std::string& text, const std::string& dotted_key,
+                            const std::string& new_name, const std::string& origin) {
+  const YAML::Node root = load_yaml_text(text, origin);
+  const std::vector<std::string> path = split_key(dotted_key);
+  YAML::Node parent = root;
+  for (std::size_t k = 0; k < path.size(); ++k) {
+    if (!parent.IsMap()) break;
+    YAML::Node next;
+    for (auto it = parent.begin(); it != parent.end(); ++it) {
+      if (it->first.Scalar() != path[k]) continue;
+      if (k + 1 == path.size()) {
+        const auto pos = static_cast<std::size_t>(it->first.Mark().pos);
+        if (text.compare(pos, path[k].size(), path[k]) != 0) {
+          throw InputError(origin + ": " + dotted_key + ": write its key without quotes");
+        }
+        return text.substr(0, pos) + yaml_scalar(new_name) + text.substr(pos + path[k].size());
+      }
+      next = it->second;
+    }
+    if (!next) break;
+    parent = next;
+  }
+  throw InputError(origin + ": no " + dotted_key + " to rename");
+}
+
 std::vector<std::pair<std::string, std::string>> flatten_yaml(const std::string& text,
                                                               const std::string& origin) {
   const YAML::Node root = load_yaml_text(text, origin);

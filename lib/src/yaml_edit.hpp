@@ -17,6 +17,13 @@ namespace terramech::detail {
 [[nodiscard]] std::string set_yaml_value(const std::string& text, const std::string& dotted_key,
                                          const std::string& value, const std::string& origin);
 
+/// `text` with the last key of `dotted_key` (which must exist, as a plain scalar) renamed to
+/// `new_name`, its value and everything else as they were (`uncertainty.<param>.plus_minus` to
+/// `sd`).
+/// @throws InputError when the key is missing or not written as a plain scalar
+[[nodiscard]] std::string rename_yaml_key(const std::string& text, const std::string& dotted_key,
+                                          const std::string& new_name, const std::string& origin);
+
 /// Every scalar of a YAML document as (dotted key, text as written), in document order, with
 /// the same key convention as set_yaml_value.
 [[nodiscard]] std::vector<std::pair<std::string, std::string>> flatten_yaml(

@@ -25,6 +25,13 @@ using Assignments = std::vector<std::pair<std::string, std::string>>;
 /// @throws InputError for a word without `=` or with an empty key
 [[nodiscard]] Assignments parse_assignments(const std::vector<std::string>& words);
 
+/// Soil YAML `text` (read from `origin`) with the values of `assignments` set in place, as
+/// `soil set` sets them: the units as written, comments and other keys kept. Not validated.
+/// @throws InputError when a key names a section or cannot be edited in place
+[[nodiscard]] std::string with_assignments(const std::string& text,
+                                           const Assignments& assignments,
+                                           const std::string& origin);
+
 /// A block-style soil YAML document from assignments (`bekker.n=1.1`), in the order given.
 [[nodiscard]] std::string yaml_from_assignments(const Assignments& assignments);
 

@@ -1,0 +1,83 @@
+#pragma once
+/// @file fit.hpp
+/// Soil parameters fitted to measured single-wheel tests (docs/models.md section 13,
+/// docs/fit.md): weighted least squares over every measured drawbar pull, torque and sinkage,
+/// each residual divided by its quantity's measurement error; bounded derivative-free local
+/// searches (NLopt BOBYQA) from several deterministic starts; standard errors and correlations
+/// from the Gauss-Newton covariance `s^2 (J^T J)^-1` of the scaled residuals.
+
+#include <array>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "terramech/models/bulldozing.hpp"
+#include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/soil/soil.hpp"
+#include "terramech/validation/wheel_tests.hpp"
+
+namespace terramech {
+
+/// The measured quantities of a test file, in the order of every per-quantity array below.
+inline constexpr std::array<std::string_view, 3> kFitQuantities = {"drawbar_pull", "torque",
+                                                                   "sinkage"};
+
+/// What to fit and how.
+struct FitOptions {
+  WheelModel model = kDefaultWheelModel;
+  BulldozingOnset bulldozing = BulldozingOnset::onset;  ///< the Bekker wheel's bulldozing
+  std::vector<std::string> keys;                        ///< dotted soil keys to fit
+  /// The measurement error of drawbar pull [N], torque [N m] and sinkage [m]; an empty one is
+  /// default_measurement_errors().
+  std::array<std::optional<double>, 3> errors;
+  int starts = 8;             ///< local searches: the start soil, then Halton points in the bounds
+  int max_evaluations = 400;  ///< per local search
+};
+
+/// One fitted parameter, SI.
+struct FittedParameter {
+  std::string key;
+  double value = 0.0;                    ///< the optimum [SI]
+  double start = 0.0;                    ///< the start soil's value [SI]
+  std::optional<double> standard_error;  ///< [SI]; empty when the data cannot identify it
+  double lower = 0.0;                    ///< its physical bounds [SI]
+  double upper = 0.0;
+  bool at_bound = false;  ///< the optimum is on a bound
+};
+
+/// The result of fit_soil.
+struct SoilFit {
+  Soil soil;  ///< the start soil with the fitted values
+  std::vector<FittedParameter> parameters;
+  /// Correlations of the parameters, in their order; empty when not identifiable.
+  std::vector<std::vector<double>> correlation;
+  std::array<double, 3> errors{};      ///< the measurement error used per quantity [N, N m, m]
+  std::array<bool, 3> errors_given{};  ///< given (true) or the default (false)
+  int residuals = 0;                   ///< measured values predicted at the optimum
+  int immobilised = 0;                 ///< points immobilised at the optimum (left out)
+  double chi_square = 0.0;             ///< sum of squared scaled residuals [-]
+  double residual_variance = 0.0;      ///< s^2 = chi_square / (residuals - parameters) [-]
+  bool identifiable = true;            ///< J^T J is well conditioned (docs/fit.md)
+  std::vector<std::string> warnings;   ///< one line each: unidentifiable or bounded parameters
+  int evaluations = 0;                 ///< wheel-model evaluations of the whole file
+  int starts = 0;                      ///< local searches run
+  int starts_at_optimum = 0;           ///< of them, those that ended at the optimum
+};
+
+/// Empty when `key` (a key of soil_parameters()) can be fitted with `model` on `soil`; else why
+/// not (the model does not use it for this soil, or the soil has no such value).
+[[nodiscard]] std::string fit_restriction(const Soil& soil, WheelModel model, std::string_view key);
+
+/// The default measurement error of each quantity the file measures: the sample standard
+/// deviation of its measured values (docs/fit.md); 0 for a quantity not measured.
+/// @throws InputError naming the quantity when it is measured but its values do not spread
+[[nodiscard]] std::array<double, 3> default_measurement_errors(const WheelTests& tests);
+
+/// Fits the parameters `options.keys` of `start` to `tests`.
+/// @throws InputError for a key that cannot be fitted (fit_restriction), a repeated key, no
+///   key, a braked slip with the Bekker model, or a quantity whose spread is zero
+[[nodiscard]] SoilFit fit_soil(const Soil& start, const WheelTests& tests,
+                               const FitOptions& options);
+
+}  // namespace terramech

@@ -1,0 +1,173 @@
+// terramech fit through the real executable (issue 12 part 2): the JSON contract of
+// docs/json.md, the fitted soil file that `compare` reads back to the same rmse, and bad input.
+// Data: Ding et al. 2011, J. Terramechanics 48(1):27-45, Fig. 9 (tests/data), digitised to about
+// +/- 1 N, +/- 0.2 N m, +/- 0.5 mm.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using test_support::parse_json;
+using test_support::run;
+
+namespace {
+
+const std::string kCli = TERRAMECH_CLI;
+const std::string kSource = TERRAMECH_SOURCE_DIR;
+const std::string kData = kSource + "/tests/data/ding2011-smooth.csv";
+const std::string kParams = "shear.friction_angle,shear.shear_deformation_modulus,wong_reece.c1";
+
+test_support::RunResult cli(std::vector<std::string> args) {
+  args.push_back("--soil-dir");
+  args.push_back(kSource + "/soils");
+  return run(kCli, args);
+}
+
+std::vector<std::string> fit_args(std::vector<std::string> more = {}) {
+  std::vector<std::string> a = {"fit",
+                                "--soil",
+                                "ding2011-simulant",
+                                "--data",
+                                kData,
+                                "--params",
+                                kParams,
+                                "--error",
+                                "drawbar_pull=1 N",
+                                "--error",
+                                "torque=0.2 N m",
+                                "--error",
+                                "sinkage=0.5 mm"};
+  a.insert(a.end(), more.begin(), more.end());
+  return a;
+}
+
+}  // namespace
+
+TEST_CASE("fit --format json follows the contract, and compare on its file gives rmse_after") {
+  test_support::TempDir dir;
+  const std::string out = (dir.path() / "ding-fitted.yaml").string();
+  const auto r = cli(fit_args({"--format", "json", "-o", out}));
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = parse_json(r.out);
+  CHECK(j["model"].str() == "wong-reece");  // the project's default wheel model
+  CHECK(j["identifiable"].boolean());
+  CHECK(j["output"].str() == out);
+  const auto& params = j["parameters"];
+  for (const std::string key :
+       {"shear.friction_angle", "shear.shear_deformation_modulus", "wong_reece.c1"}) {
+    INFO(key);
+    CHECK(params[key]["standard_error"].num() > 0.0);
+    CHECK(params[key]["value"].num() >= params[key]["lower"].num());
+    CHECK(params[key]["value"].num() <= params[key]["upper"].num());
+  }
+  REQUIRE(j["correlation"].arr().size() == 3);
+  CHECK(j["correlation"].arr()[1].arr()[1].num() == 1.0);
+  // The fit lowers the weighted sum of squares it minimises.
+  double before = 0.0, after = 0.0;
+  const double error[] = {1.0, 0.2, 0.0005};
+  int q = 0;
+  for (const char* name : {"drawbar_pull", "torque", "sinkage"}) {
+    before += 6 * std::pow(j["rmse_before"][name].num() / error[q], 2);
+    after += 6 * std::pow(j["rmse_after"][name].num() / error[q], 2);
+    ++q;
+  }
+  CHECK(after < before);
+  CHECK(after == Approx(j["chi_square"].num()).epsilon(1e-6));
+
+  const std::string text = test_support::slurp(out);
+  CHECK_THAT(text, Contains("id: ding-fitted") && Contains("terramech fit (wong-reece)") &&
+                       Contains("ding2011-smooth.csv"));
+  CHECK_THAT(text, Contains(" deg") && Contains(" mm") && Contains("kN/m^(n+2)"));
+  CHECK_THAT(text, Contains("uncertainty:") && Contains("sd:"));
+  const auto c =
+      cli({"compare", "--soil", out, "--data", kData, "--model", "wong-reece", "--format", "json"});
+  REQUIRE(c.status == 0);
+  const auto m = parse_json(c.out)["models"].arr().front();
+  for (const char* name : {"drawbar_pull", "torque", "sinkage"}) {
+    INFO(name);
+    CHECK(m[name]["rmse"].num() == Approx(j["rmse_after"][name].num()).epsilon(1e-12));
+  }
+  const auto show = cli({"fit", "--soil", out, "--data", kData, "--params", "shear.cohesion"});
+  CHECK(show.status == 0);  // the written file is a valid start soil
+}
+
+TEST_CASE("fit text output names the parameters, errors and identifiability") {
+  const auto r = cli(fit_args());
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("shear.friction_angle") && Contains("standard error") &&
+                        Contains("Correlations") && Contains("identifiable: yes") &&
+                        Contains("(given)"));
+}
+
+TEST_CASE("fit says when the data cannot identify the parameters, and writes no file") {
+  test_support::TempDir dir;
+  const std::string out = (dir.path() / "x.yaml").string();
+  // One wheel width: the Wong-Reece wheel sees only k_c/b + k_phi.
+  const auto r = cli({"fit", "--soil", "ding2011-simulant", "--data", kData, "--params",
+                      "bekker.k_c,bekker.k_phi", "--format", "json", "-o", out});
+  CHECK(r.status == 1);
+  CHECK_FALSE(std::filesystem::exists(out));
+  const auto j = parse_json(r.out);
+  CHECK_FALSE(j["identifiable"].boolean());
+  CHECK(j["parameters"]["bekker.k_c"]["standard_error"].is_null());
+  CHECK(j["correlation"].is_null());
+  CHECK_THAT(r.err, Contains("not written"));
+  bool named = false;
+  for (const auto& w : j["warnings"].arr())
+    named = named || (w.str().find("bekker.k_c") != std::string::npos &&
+                      w.str().find("bekker.k_phi") != std::string::npos);
+  CHECK(named);
+}
+
+TEST_CASE("bad input to fit exits 2 with one line") {
+  test_support::TempDir dir;
+  const auto bad = dir.write("bad.csv", "diameter [mm],widht [mm],load [N],slip [-]\n");
+  struct Case {
+    std::vector<std::string> args;
+    std::string says;
+  };
+  const std::string soil = "ding2011-simulant";
+  const std::vector<Case> cases = {
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.friction"},
+       "--params: \"shear.friction\" is not a soil parameter (allowed: density, bekker.n"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "wong_reece.c1", "--model", "bekker"},
+       "wong_reece.c1: cannot be fitted: a coefficient of the Wong-Reece"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "density"},
+       "density: cannot be fitted"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--fix",
+        "shear.cohesion=0.3 kPa"},
+       "--fix shear.cohesion: also in --params"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--fix",
+        "shear.friction_angle=30"},
+       "friction_angle"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--fix",
+        "bekker.k_x=3"},
+       "k_x"},
+      {{"fit", "--soil", soil, "--data", bad.string(), "--params", "shear.cohesion"},
+       "bad.csv:1: column 2: unknown column \"widht\""},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--error", "slip=1"},
+       "--error: unknown quantity \"slip\""},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--error",
+        "torque=-1 N m"},
+       "--error torque"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--starts", "0"},
+       "--starts"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "-o",
+        (dir.path() / "Bad Name.yaml").string()},
+       "-o"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "-o", kData}, "-o"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", ","}, "--params: an empty key"},
+  };
+  for (const auto& c : cases) {
+    const auto r = cli(c.args);
+    INFO(c.args[6] << " " << (c.args.size() > 8 ? c.args[8] : ""));
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_THAT(r.err, Contains(c.says));
+  }
+}
