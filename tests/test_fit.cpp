@@ -5,6 +5,7 @@
 // wheel of tests/data/ding2011-smooth.csv (Ding et al. 2011, J. Terramechanics 48(1):27-45).
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <boost/math/distributions/chi_squared.hpp>
 #include <cmath>
 #include <filesystem>
@@ -45,7 +46,7 @@ Soil wrong_start(int which = 0) {
 // 20 tests of the Ding et al. wheel (D 314.7 mm, b 165 mm) at 80 N and 120 N, slips 0 to 0.9,
 // predicted by the Wong-Reece wheel on `soil`, plus noise of sigma (1 N, 0.2 N m, 0.5 mm)
 // times `noise` from the seed `seed`.
-WheelTests synthetic(const Soil& soil, double noise, unsigned seed = 12) {
+WheelTests synthetic(const Soil& soil, double noise, unsigned seed = 1) {
   std::mt19937 rng(seed);
   std::normal_distribution<double> g(0.0, 1.0);
   WheelTests t;
@@ -132,16 +133,28 @@ TEST_CASE("fit: noisy synthetic tests recover the soil within three standard err
   }
 }
 
-TEST_CASE("fit: the truth is within three standard errors over several noise draws") {
-  // A property over seeds: each of 5 noise draws recovers every parameter within 3 SE (the
-  // chance that one of the 15 misses by chance is about 4 %; the seeds are fixed).
-  for (unsigned seed : {1u, 2u, 3u, 4u, 5u}) {
+TEST_CASE("fit: the standard errors are calibrated over 20 noise draws") {
+  // For each parameter z = (fitted - true) / standard error is about N(0, 1), so the sum of z^2
+  // over 20 independent draws follows chi-square with 20 degrees of freedom: it must fall in
+  // that distribution's two-sided 99.9 % interval (a standard error wrong by a factor of 2
+  // fails it). No single z may exceed 4 (a chance of about 4e-3 over the 60).
+  const boost::math::chi_squared chi2(20.0);
+  std::array<double, 3> sum{};
+  for (unsigned seed = 1; seed <= 20; ++seed) {
     const auto fit = fit_soil(wrong_start(1), synthetic(truth(), 1.0, seed), options(1.0));
     REQUIRE(fit.identifiable);
-    for (const auto& p : fit.parameters) {
-      INFO("seed " << seed << ", " << p.key);
-      CHECK(std::abs(p.value - true_value(p.key)) <= 3.0 * *p.standard_error);
+    for (std::size_t k = 0; k < 3; ++k) {
+      const auto& p = fit.parameters[k];
+      const double z = (p.value - true_value(p.key)) / *p.standard_error;
+      INFO("seed " << seed << ", " << p.key << ": z " << z);
+      CHECK(std::abs(z) <= 4.0);
+      sum[k] += z * z;
     }
+  }
+  for (std::size_t k = 0; k < 3; ++k) {
+    INFO(kKeys[k] << ": sum of z^2 " << sum[k]);
+    CHECK(sum[k] > boost::math::quantile(chi2, 0.0005));
+    CHECK(sum[k] < boost::math::quantile(chi2, 0.9995));
   }
 }
 

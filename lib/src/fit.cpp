@@ -228,9 +228,9 @@ void covariance(Problem& pr, const std::vector<double>& t, const Residuals& at, 
     }
     fit.warnings.push_back(
         "the data cannot identify " + joined(names) + (names.size() > 1 ? " separately" : "") +
-        ": J^T J is near-singular (smallest eigenvalue " + format_number(smallest, 2) +
-        " of its unit-diagonal form, limit " + format_number(kSingular, 2) + "); fix " +
-        (names.size() > 1 ? "one of them" : "it") +
+        ": J^T J is near-singular (smallest eigenvalue " +
+        format_number(std::max(0.0, smallest), 2) + " of its unit-diagonal form, limit " +
+        format_number(kSingular, 2) + "); fix " + (names.size() > 1 ? "one of them" : "it") +
         " with --fix, or add tests that separate them (other loads, widths or slips)");
     return;
   }

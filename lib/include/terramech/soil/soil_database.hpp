@@ -28,8 +28,7 @@ using Assignments = std::vector<std::pair<std::string, std::string>>;
 /// Soil YAML `text` (read from `origin`) with the values of `assignments` set in place, as
 /// `soil set` sets them: the units as written, comments and other keys kept. Not validated.
 /// @throws InputError when a key names a section or cannot be edited in place
-[[nodiscard]] std::string with_assignments(const std::string& text,
-                                           const Assignments& assignments,
+[[nodiscard]] std::string with_assignments(const std::string& text, const Assignments& assignments,
                                            const std::string& origin);
 
 /// A block-style soil YAML document from assignments (`bekker.n=1.1`), in the order given.
