@@ -102,31 +102,18 @@ std::string fitted_id(const FitCommandOptions& o, const Soil& start) {
   return id;
 }
 
+// The SI unit of `kind` after a space, as describe() names it; nothing for a pure number.
 std::string unit_of(QuantityKind kind) {
-  switch (kind) {
-    case QuantityKind::density:
-      return " kg/m^3";
-    case QuantityKind::cohesive_modulus:
-      return " N/m^(n+1)";
-    case QuantityKind::frictional_modulus:
-      return " N/m^(n+2)";
-    case QuantityKind::pressure:
-      return " Pa";
-    case QuantityKind::length:
-      return " m";
-    case QuantityKind::force_per_volume:
-      return " N/m^3";
-    case QuantityKind::angle:
-      return " deg";
-    default:
-      return "";
-  }
+  const std::string d = describe(kind);
+  const std::string unit = d.substr(d.rfind('[') + 1, d.size() - d.rfind('[') - 2);
+  return unit == "-" ? "" : " " + unit;
 }
 
 // A value for the text output: angles in degrees, everything else SI.
 std::string shown(const std::string& key, double v) {
   const QuantityKind kind = find_soil_parameter(key)->kind;
-  return sig(kind == QuantityKind::angle ? v * 180.0 / std::numbers::pi : v) + unit_of(kind);
+  if (kind == QuantityKind::angle) return sig(v * 180.0 / std::numbers::pi) + " deg";
+  return sig(v) + unit_of(kind);
 }
 
 const ErrorStats& stats_of(const ModelComparison& c, std::size_t q) {

@@ -272,8 +272,7 @@ TEST_CASE("fit: the measured wheel of Ding et al. 2011 fits better than the publ
   CHECK(chi2(fit.soil) == Approx(fit.chi_square).epsilon(1e-9));
 }
 
-TEST_CASE("fit: the fitted soil file keeps the start's units and carries the standard errors") {
-  const std::string start_text = R"(id: ding2011-simulant
+const std::string kStartText = R"(id: ding2011-simulant
 name: Planetary soil simulant
 source: Ding et al. 2011, Table 2
 density: 1605 kg/m^3
@@ -288,6 +287,9 @@ shear:
 uncertainty:
   shear.shear_deformation_modulus: {plus_minus: 1.7 mm}
 )";
+
+TEST_CASE("fit: the fitted soil file keeps the start's units and carries the standard errors") {
+  const std::string& start_text = kStartText;
   const Soil start = parse_soil(start_text, "start.yaml");
   const auto fit = fit_soil(start, synthetic(truth(), 1.0), options(1.0));
   REQUIRE(fit.identifiable);
@@ -308,25 +310,15 @@ uncertainty:
 
 TEST_CASE("fit: a fitted sinkage exponent rewrites the moduli so they keep their SI values") {
   // lb/in^(n+2) converts to SI through n: the file's k_phi must follow a new n.
-  const std::string start_text = R"(id: s
-name: s
-source: s
-density: 1605 kg/m^3
-bekker:
-  n: 1.1
-  k_c: 15.6 kN/m^(n+1)
-  k_phi: 8.7 lb/in^(n+2)
-shear:
-  cohesion: 0.25 kPa
-  friction_angle: 31.9 deg
-  shear_deformation_modulus: 11 mm
-)";
+  std::string start_text = kStartText;
+  start_text.replace(start_text.find("2407.4 kN/m^(n+2)"), 17, "8.7 lb/in^(n+2)");
   const Soil start = parse_soil(start_text, "s.yaml");
   FitOptions o = options(1.0);
   o.keys = {"bekker.n"};
   const auto fit = fit_soil(start, synthetic(truth(), 1.0), o);
   REQUIRE(fit.parameters.front().value != Approx(1.1).epsilon(1e-3));
-  const Soil back = parse_soil(fitted_soil_text(start_text, "s.yaml", fit, "s", "fit"), "s.yaml");
+  const Soil back =
+      parse_soil(fitted_soil_text(start_text, "s.yaml", fit, "s", "fit"), "s.yaml", "s");
   CHECK(back.bekker.n == Approx(fit.parameters.front().value).epsilon(1e-6));
   CHECK(back.bekker.k_phi == Approx(start.bekker.k_phi).epsilon(1e-6));
 }
