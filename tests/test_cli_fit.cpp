@@ -95,6 +95,20 @@ TEST_CASE("fit --format json follows the contract, and compare on its file gives
   CHECK(show.status == 0);  // the written file is a valid start soil
 }
 
+TEST_CASE("fit --fix sets a value on the start soil as soil set does, and the file keeps it") {
+  test_support::TempDir dir;
+  const std::string out = (dir.path() / "fixed.yaml").string();
+  const auto r = cli(fit_args(
+      {"--fix", "shear.cohesion=0.5 kPa", "--fix", "bekker.n=1.0", "-o", out, "--format", "json"}));
+  REQUIRE(r.status == 0);
+  const std::string text = test_support::slurp(out);
+  CHECK_THAT(text, Contains("cohesion: 0.5 kPa") && Contains("n: 1.0"));
+  // The fixed values change the fit: its rmse differs from the fit without them.
+  const auto plain = parse_json(cli(fit_args({"--format", "json"})).out);
+  CHECK(parse_json(r.out)["rmse_after"]["sinkage"].num() !=
+        Approx(plain["rmse_after"]["sinkage"].num()).epsilon(1e-3));
+}
+
 TEST_CASE("fit text output names the parameters, errors and identifiability") {
   const auto r = cli(fit_args());
   REQUIRE(r.status == 0);
