@@ -280,7 +280,12 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
 int run_fit(const FitCommandOptions& o) {
   FitRun r;
   FitOptions opts;
-  r.model = parse_model(o.model);
+  if (o.model.starts_with("test-data:")) {
+    throw InputError("--model " + one_line(o.model) +
+                     ": measured curves have no soil parameters to fit; use --model wong-reece "
+                     "or bekker");
+  }
+  r.model = parse_model(o.model).model;
   opts.model = r.model;
   opts.bulldozing = parse_bulldozing(o.bulldozing);
   opts.keys = parse_keys(o.params);

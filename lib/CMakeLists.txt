@@ -29,6 +29,9 @@ add_library(terramech
   src/fit_soil_file.cpp
   src/soil_parameters.cpp
   src/wheel_tests.cpp
+  src/wheel_table.cpp
+  src/test_data_wheel.cpp
+  src/pchip.cpp
   src/quantity.cpp
   src/soil_database.cpp
   src/maneuverability.cpp

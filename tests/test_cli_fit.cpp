@@ -175,6 +175,9 @@ TEST_CASE("bad input to fit exits 2 with one line") {
        "-o"},
       {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "-o", kData}, "-o"},
       {{"fit", "--soil", soil, "--data", kData, "--params", ","}, "--params: an empty key"},
+      {{"fit", "--soil", soil, "--data", kData, "--params", "shear.cohesion", "--model",
+        "test-data:" + kData},
+       "no soil parameters to fit"},
   };
   for (const auto& c : cases) {
     const auto r = cli(c.args);

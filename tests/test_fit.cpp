@@ -238,6 +238,7 @@ TEST_CASE("fit: keys the model cannot fit, repeated keys and braked Bekker point
   CHECK_THAT(fit_error(truth(), braked, o), Contains("synthetic.csv") && Contains("braked"));
   CHECK(fit_restriction(truth(), WheelModel::bekker, "shear.friction_angle").empty());
   CHECK(fit_restriction(truth(), WheelModel::bekker, "density").empty());
+  CHECK_FALSE(fit_restriction(truth(), WheelModel::test_data, "shear.cohesion").empty());
 }
 
 TEST_CASE("fit: the default measurement error is the spread of the measured values") {

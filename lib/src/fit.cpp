@@ -258,6 +258,7 @@ void covariance(Problem& pr, const std::vector<double>& t, const Residuals& at, 
 }  // namespace
 
 std::string fit_restriction(const Soil& soil, WheelModel model, std::string_view key) {
+  if (model == WheelModel::test_data) return "the test-data model has no soil parameters";
   const bool wong = model == WheelModel::wong_reece;
   const std::string k(key);
   if (key.starts_with("shear.")) return "";
