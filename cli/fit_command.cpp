@@ -330,6 +330,14 @@ int run_fit(const FitCommandOptions& o) {
   r.before = compare_models(r.start, r.tests, {r.model}, opts.bulldozing).front();
   r.after = compare_models(fitted, r.tests, {r.model}, opts.bulldozing).front();
   int status = 0;
+  if (!o.output.empty() && r.fit.identifiable) {
+    for (const auto& p : r.fit.parameters) {
+      if (find_soil_parameter(p.key)->carries_uncertainty) continue;
+      r.fit.warnings.push_back(p.key + ": its standard error is not written to " + o.output +
+                               " (a soil file carries the uncertainty of density, bekker.* and "
+                               "shear.* only)");
+    }
+  }
   if (!o.output.empty()) {
     if (r.fit.identifiable) {
       write_output_file("-o", o.output, text);

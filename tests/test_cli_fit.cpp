@@ -83,6 +83,12 @@ TEST_CASE("fit --format json follows the contract, and compare on its file gives
                        Contains("ding2011-smooth.csv"));
   CHECK_THAT(text, Contains(" deg") && Contains(" mm") && Contains("kN/m^(n+2)"));
   CHECK_THAT(text, Contains("uncertainty:") && Contains("sd:"));
+  // c1 is fitted, but a soil file carries no uncertainty of it: said, not written.
+  CHECK(text.find("wong_reece.c1:") == std::string::npos);
+  bool said = false;
+  for (const auto& w : j["warnings"].arr())
+    said = said || w.str().find("wong_reece.c1: its standard error is not written") == 0;
+  CHECK(said);
   const auto c =
       cli({"compare", "--soil", out, "--data", kData, "--model", "wong-reece", "--format", "json"});
   REQUIRE(c.status == 0);

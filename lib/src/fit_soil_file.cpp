@@ -67,7 +67,7 @@ std::string fitted_soil_text(const std::string& start_text, const std::string& o
         }
       }
     }
-    if (!p.standard_error) continue;
+    if (!p.standard_error || !par.carries_uncertainty) continue;
     const std::string entry = "uncertainty." + p.key;
     if (!as_written(entry + ".plus_minus").empty()) {
       text = detail::rename_yaml_key(text, entry + ".plus_minus", "sd", origin);

@@ -7,7 +7,6 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/soil/soil_parameters.hpp"
 #include "yaml_fields.hpp"
 
 namespace terramech {
@@ -17,16 +16,14 @@ using detail::Fields;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-// The parameters that can be marked as assumed or given an uncertainty: every numeric one.
-const std::vector<std::string>& parameter_keys() {
-  static const std::vector<std::string> keys = [] {
-    std::vector<std::string> out;
-    for (const auto& p : soil_parameters())
-      out.emplace_back(p.key);
-    return out;
-  }();
-  return keys;
-}
+// The parameters that can be marked as assumed or given an uncertainty.
+const std::vector<std::string> kParameterKeys = {"density",
+                                                 "bekker.n",
+                                                 "bekker.k_c",
+                                                 "bekker.k_phi",
+                                                 "shear.cohesion",
+                                                 "shear.friction_angle",
+                                                 "shear.shear_deformation_modulus"};
 
 double exponent(Fields& f, const std::string& key) {
   const double n = f.quantity(key, QuantityKind::dimensionless);
@@ -124,7 +121,7 @@ WongReeceCoefficients read_wong_reece(Fields f) {
 }
 
 std::map<std::string, std::string> read_assumed(Fields f, const YAML::Node& node) {
-  const std::vector<std::string>& kAssumable = parameter_keys();
+  const std::vector<std::string>& kAssumable = kParameterKeys;
   std::map<std::string, std::string> out;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
@@ -140,7 +137,13 @@ std::map<std::string, std::string> read_assumed(Fields f, const YAML::Node& node
 }
 
 QuantityKind kind_of(const std::string& key) {
-  return find_soil_parameter(key)->kind;  // read_uncertainty has checked the key
+  if (key == "density") return QuantityKind::density;
+  if (key == "bekker.k_c") return QuantityKind::cohesive_modulus;
+  if (key == "bekker.k_phi") return QuantityKind::frictional_modulus;
+  if (key == "shear.cohesion") return QuantityKind::pressure;
+  if (key == "shear.friction_angle") return QuantityKind::angle;
+  if (key == "shear.shear_deformation_modulus") return QuantityKind::length;
+  return QuantityKind::dimensionless;
 }
 
 std::map<std::string, ParameterUncertainty> read_uncertainty(Fields f, const YAML::Node& node,
@@ -148,9 +151,8 @@ std::map<std::string, ParameterUncertainty> read_uncertainty(Fields f, const YAM
   std::map<std::string, ParameterUncertainty> out;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
-    const std::vector<std::string>& keys = parameter_keys();
-    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
-      const std::string suggestion = detail::nearest(key, keys);
+    if (std::find(kParameterKeys.begin(), kParameterKeys.end(), key) == kParameterKeys.end()) {
+      const std::string suggestion = detail::nearest(key, kParameterKeys);
       f.fail(key, "not a soil parameter" + (suggestion.empty()
                                                 ? std::string(" (allowed: density, bekker.n, ...)")
                                                 : "; did you mean \"" + suggestion + "\"?"));

@@ -17,21 +17,21 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 // literature it cites, narrow enough that a wheel model stays finite.
 const std::vector<SoilParameter>& soil_parameters() {
   static const std::vector<SoilParameter> kParameters = {
-      {"density", QuantityKind::density, 500.0, 3000.0, 0.0, false},
-      {"bekker.n", QuantityKind::dimensionless, 0.1, 2.5, 0.0, false},
-      {"bekker.k_c", QuantityKind::cohesive_modulus, 0.0, 1e7, 100.0, true},
-      {"bekker.k_phi", QuantityKind::frictional_modulus, 1e2, 1e10, 0.0, true},
-      {"shear.cohesion", QuantityKind::pressure, 0.0, 1e5, 10.0, true},
-      {"shear.friction_angle", QuantityKind::angle, 0.0, 50.0 * kDeg, 0.0, false},
-      {"shear.shear_deformation_modulus", QuantityKind::length, 1e-4, 0.2, 0.0, true},
-      {"reece.n", QuantityKind::dimensionless, 0.1, 2.5, 0.0, false},
-      {"reece.k_1", QuantityKind::pressure, 0.0, 1e7, 100.0, true},
-      {"reece.k_2", QuantityKind::force_per_volume, 0.0, 1e9, 1e3, true},
-      {"reece.k_c_prime", QuantityKind::dimensionless, 0.0, 1e4, 1.0, true},
-      {"reece.k_phi_prime", QuantityKind::dimensionless, 0.0, 1e5, 1.0, true},
-      {"wong_reece.c1", QuantityKind::dimensionless, 0.0, 1.0, 0.0, false},
-      {"wong_reece.c2", QuantityKind::dimensionless, 0.0, 1.0, 0.0, false},
-      {"wong_reece.rebound", QuantityKind::dimensionless, 0.0, 0.9, 0.0, false},
+      {"density", QuantityKind::density, 500.0, 3000.0, 0.0, false, true},
+      {"bekker.n", QuantityKind::dimensionless, 0.1, 2.5, 0.0, false, true},
+      {"bekker.k_c", QuantityKind::cohesive_modulus, 0.0, 1e7, 100.0, true, true},
+      {"bekker.k_phi", QuantityKind::frictional_modulus, 1e2, 1e10, 0.0, true, true},
+      {"shear.cohesion", QuantityKind::pressure, 0.0, 1e5, 10.0, true, true},
+      {"shear.friction_angle", QuantityKind::angle, 0.0, 50.0 * kDeg, 0.0, false, true},
+      {"shear.shear_deformation_modulus", QuantityKind::length, 1e-4, 0.2, 0.0, true, true},
+      {"reece.n", QuantityKind::dimensionless, 0.1, 2.5, 0.0, false, false},
+      {"reece.k_1", QuantityKind::pressure, 0.0, 1e7, 100.0, true, false},
+      {"reece.k_2", QuantityKind::force_per_volume, 0.0, 1e9, 1e3, true, false},
+      {"reece.k_c_prime", QuantityKind::dimensionless, 0.0, 1e4, 1.0, true, false},
+      {"reece.k_phi_prime", QuantityKind::dimensionless, 0.0, 1e5, 1.0, true, false},
+      {"wong_reece.c1", QuantityKind::dimensionless, 0.0, 1.0, 0.0, false, false},
+      {"wong_reece.c2", QuantityKind::dimensionless, 0.0, 1.0, 0.0, false, false},
+      {"wong_reece.rebound", QuantityKind::dimensionless, 0.0, 0.9, 0.0, false, false},
   };
   return kParameters;
 }

@@ -24,6 +24,9 @@ struct SoilParameter {
   /// a linear scale [SI].
   double log_offset;
   bool logarithmic;
+  /// The soil file can carry its uncertainty (`uncertainty.<key>`, docs/soils.md): density,
+  /// bekker.* and shear.*.
+  bool carries_uncertainty;
 };
 
 /// Every numeric parameter of a soil file, in the order of the file (docs/soils.md).

@@ -13,8 +13,9 @@ namespace terramech {
 /// `start_text` (the start soil file, read from `origin`) with `id` set to `id`, `source` to
 /// `source`, every fitted value of `fit` in the unit the start file wrote it in (bare numbers
 /// where it had none; a missing `wong_reece` section is added with c1 and c2), and, when the fit
-/// is identifiable, every fitted parameter's standard error as `uncertainty.<key>.sd` in the
-/// same unit (a `plus_minus` entry of the start becomes `sd`). Comments, layout and every other
+/// is identifiable, the standard error of every fitted parameter that can carry one
+/// (SoilParameter::carries_uncertainty) as `uncertainty.<key>.sd` in the same unit (a
+/// `plus_minus` entry of the start becomes `sd`). Comments, layout and every other
 /// value stay as written.
 /// @throws InputError when the start file cannot be edited in place (a one-line
 ///   `uncertainty: {...}` section that needs a new entry)
