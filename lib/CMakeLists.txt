@@ -64,6 +64,7 @@ add_library(terramech
   src/traverse/drive.cpp
   src/traverse/pass_map.cpp
   src/traverse/slip_wheels.cpp
+  src/traverse/side_slip.cpp
   src/traverse/wheel_placement.cpp
   src/terrain/spectral_field.cpp
 )

@@ -8,6 +8,8 @@
 #include <numbers>
 
 #include "terramech/error.hpp"
+#include "terramech/models/lateral_force.hpp"
+#include "terramech/models/slope.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil_file.hpp"
@@ -372,7 +374,9 @@ TEST_CASE("a later traverse sees the ruts of an earlier one") {
   // Without the multi-pass model every wheel is on virgin soil.
   DriveOptions none = again;
   none.performance.multipass = false;
-  for (const auto& w : simulate_drive(v, g, one_soil(g, s), {s}, none).steps.back().wheels)
+  const DriveResult virgin = simulate_drive(v, g, one_soil(g, s), {s}, none);
+  REQUIRE_FALSE(virgin.steps.empty());
+  for (const auto& w : virgin.steps.back().wheels)
     CHECK(w.pass == 1);
 }
 
@@ -412,4 +416,69 @@ TEST_CASE("steered wheels turn at the sharpest turn their steering angle allows"
   o.waypoints = {{0.0, 10.0}};
   CHECK_THROWS_WITH(simulate_drive(v, g, one_soil(g, s), {s}, o),
                     Catch::Contains("no steering.max_steer_angle"));
+}
+
+TEST_CASE("across a side slope the rover slides down at the slip angle that holds it") {
+  // Ishigami et al. 2007's slip-angle wheel (models/lateral_force.hpp) holds the weight's
+  // lateral component W sin(roll); the rover then moves v tan(beta) towards the low side.
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  // The slip-angle soil of docs/traverse.md ("Side slopes"), built here from the soil file.
+  LateralForceSoil ls;
+  ls.k_c = s.bekker.k_c;
+  ls.k_phi = s.bekker.k_phi;
+  ls.n = s.bekker.n;
+  ls.cohesion = s.shear.cohesion;
+  ls.phi = s.shear.friction_angle;
+  ls.density = s.density;
+  ls.gravity = v.gravity;
+  ls.destructive_angle = 0.25 * std::numbers::pi - 0.5 * s.shear.friction_angle;
+  if (s.wong_reece) {
+    ls.a0 = s.wong_reece->c1;
+    ls.a1 = s.wong_reece->c2;
+  }
+  ls.k_x0 = ls.k_y0 = s.shear.shear_deformation_modulus;
+  ls.k_x1 = ls.k_y1 = 0.0;
+  double last_drift = 0.0;
+  for (const double phi_deg : {5.0, 10.0, 15.0}) {
+    INFO(phi_deg);
+    const double phi = phi_deg * kDeg;
+    const HeightGrid g = dem(300, 300, 0.05, [&](double, double y) { return std::tan(phi) * y; });
+    DriveOptions o;
+    o.start_x = 5.0;
+    o.start_y = 7.0;
+    o.distance = 1.0;
+    o.dt = 1.0;
+    o.performance.model = WheelModel::bekker;
+    const DriveResult r = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    REQUIRE(r.status == DriveStatus::arrived);
+    const DriveStep& st = r.steps.back();
+    CHECK(st.roll == Approx(phi).epsilon(1e-6));
+    REQUIRE(st.drift > 0.0);
+    // The lateral forces at that slip angle, straight from the model at each wheel's own load
+    // and slip, carry W sin(phi) (the table interpolates over slip angle and slip and scales the
+    // static load's force with the load: 3 %).
+    double held = 0.0;
+    for (const DriveWheel& w : st.wheels)
+      held += -lateral_forces(ls, 0.25, 0.4, w.normal_load, w.slip, st.drift).lateral;
+    CHECK(held == Approx(weight(v) * std::sin(phi)).epsilon(0.03));
+    // It moved downhill (towards -y) by tan(beta) per metre driven.
+    CHECK(r.steps.back().y - r.steps.front().y ==
+          Approx(-std::tan(st.drift) * (st.x - r.steps.front().x)).epsilon(1e-6));
+    CHECK(st.drift > last_drift);
+    last_drift = st.drift;
+  }
+  // Too steep across: the wheels cannot hold it.
+  const HeightGrid steep =
+      dem(300, 300, 0.05, [&](double, double y) { return std::tan(40.0 * kDeg) * y; });
+  DriveOptions o;
+  o.start_x = 5.0;
+  o.start_y = 7.0;
+  o.distance = 1.0;
+  o.performance.model = WheelModel::bekker;
+  Vehicle wide = v;
+  wide.geometry.cg_height = 0.1;  // a low CG, so that it slides before it tips
+  const DriveResult r = simulate_drive(wide, steep, one_soil(steep, s), {s}, o);
+  CHECK(r.status == DriveStatus::stuck);
+  CHECK_THAT(r.reason, Catch::Contains("slides down the side slope"));
 }

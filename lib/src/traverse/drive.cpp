@@ -8,6 +8,7 @@
 #include <optional>
 
 #include "../wheel_layout.hpp"
+#include "side_slip.hpp"
 #include "slip_wheels.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
@@ -401,6 +402,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
           : std::nullopt;
   const double radius = 0.5 * w.diameter;
   const double spin_radius = slip_model ? radius + std::max(0.0, w.grousers.height) : radius;
+  detail::SideSlip side_slip(v, soils);
   PassMap passes = make_pass_map(dem.geometry, o.prior_passes);
   const bool use_passes = o.performance.multipass;
   struct Marked {
@@ -622,6 +624,29 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       result.reason = solved.reason;
       break;
     }
+    // Across the slope: the weight's component along the body's lateral axis, held by the
+    // wheels' lateral forces at a common slip angle (docs/traverse.md, "Side slopes").
+    double drift = 0.0;
+    if (std::abs(std::sin(roll)) > 1e-3) {
+      std::vector<detail::SideWheel> side;
+      double lateral = 0.0;
+      for (std::size_t k = 0; k < body.size(); ++k) {
+        const Contact& ct = contacts[k];
+        if (!ct.slot.on_ground) continue;
+        side.push_back({ct.soil, ct.load, std::max(0.0, solved.slip[k])});
+        lateral += ct.slot.normal_load / std::cos(pitch) * std::sin(roll);
+      }
+      const detail::Drift d = side_slip.drift(side, lateral);
+      if (!d.holds) {
+        result.status = DriveStatus::stuck;
+        result.reason = "slides down the side slope: at a slip angle of " +
+                        format_number(d.angle * 180.0 / std::numbers::pi) +
+                        " deg the wheels' lateral force falls short by " +
+                        format_number(d.shortfall) + " N";
+        break;
+      }
+      drift = std::copysign(d.angle, roll);
+    }
     // 5. Record the step, then move.
     DriveStep st;
     st.t = t;
@@ -632,6 +657,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     st.pitch = pitch;
     st.yaw = yaw;
     st.common = solved.common;
+    st.drift = drift;
     result.common_steps += solved.common ? 1 : 0;
     double mechanical = 0.0;
     for (std::size_t k = 0; k < body.size(); ++k) {
@@ -682,13 +708,15 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     for (std::size_t k = 0; k < body.size(); ++k) {
       const bool turning = steer && curvature != 0.0;
       const double bx = turning ? body[k][0] : 0.0, by = body[k][1];
-      double mx = velocity[k][0] * o.dt, my = 0.0;  // body-frame displacement
+      // Body-frame displacement; a slide down a side slope (roll > 0: towards -y) adds
+      // v tan(drift) across.
+      double mx = velocity[k][0] * o.dt, my = -o.speed * std::tan(drift) * o.dt;
       if (turning) {
         // The exact arc of the body point (bx, by) about (centre_x, 1 / curvature).
         const double a = o.speed * curvature * o.dt;
         const double rx = bx - steer->centre_x, ry = by - 1.0 / curvature;
         mx = rx * std::cos(a) - ry * std::sin(a) - rx;
-        my = rx * std::sin(a) + ry * std::cos(a) - ry;
+        my += rx * std::sin(a) + ry * std::cos(a) - ry;
       }
       const double px = x + bx * c - by * s, py = y + bx * s + by * c;
       for (const double pz : {0.0, radius}) {
@@ -700,7 +728,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     if (result.track_width > 0.0 || (steer && curvature != 0.0)) {
       motion = absolute_orientation(from, to);
     } else {
-      motion.translation = {o.speed * o.dt * c, o.speed * o.dt * s, 0.0};  // one line of wheels
+      // One line of wheels: along the heading, and down a side slope.
+      const double across = -o.speed * std::tan(drift) * o.dt;
+      motion.translation = {o.speed * o.dt * c - across * s, o.speed * o.dt * s + across * c, 0.0};
     }
     const Vector3 next = motion.apply({x, y, 0.0});
     const double moved = std::hypot(next[0] - x, next[1] - y);

@@ -14,6 +14,8 @@
 ///    (RPAT eq. 3, local equilibrium; on a uniform slope this is the report's local
 ///    equilibrium exactly). When a wheel alone cannot balance (a step edge), the driven wheels
 ///    push together at one common slip, and the step says so; with neither the rover is stuck;
+/// 4b. across a side slope the wheels' lateral forces (Ishigami et al. 2007) hold the weight's
+///    lateral component at a common slip angle, and the rover slides down at that angle;
 /// 5. every wheel moves over the ground at the commanded speed (plus or minus half the skid
 ///    difference on the right and left), spinning at `v / (r (1 - i))`; Horn's absolute
 ///    orientation of the wheel positions before and after gives the body's translation and yaw.
@@ -83,6 +85,9 @@ struct DriveStep {
   double power = 0.0;                         ///< electrical [W]
   double energy = 0.0;                        ///< since the start [J]
   bool common = false;                        ///< the wheels pushed together (no local balance)
+  /// The slip angle at which the rover slides down a side slope [rad], with the sign of the
+  /// roll (it moves towards the low side); 0 on level ground across.
+  double drift = 0.0;
   std::vector<DriveWheel> wheels;
 };
 

@@ -1,0 +1,115 @@
+#include "side_slip.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "terramech/models/slope.hpp"
+
+namespace terramech::detail {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// The cell [k, k + 1] of `nodes` holding x, and the fraction of the way across it (clamped).
+std::pair<std::size_t, double> locate(const std::vector<double>& nodes, double x) {
+  if (x <= nodes.front()) return {0, 0.0};
+  if (x >= nodes.back()) return {nodes.size() - 2, 1.0};
+  const auto it = std::upper_bound(nodes.begin(), nodes.end(), x);
+  const auto k = static_cast<std::size_t>(it - nodes.begin()) - 1;
+  return {k, (x - nodes[k]) / (nodes[k + 1] - nodes[k])};
+}
+
+}  // namespace
+
+LateralForceSoil lateral_force_soil(const Soil& s, double gravity) {
+  LateralForceSoil l;
+  l.k_c = s.bekker.k_c;
+  l.k_phi = s.bekker.k_phi;
+  l.n = s.bekker.n;
+  l.cohesion = s.shear.cohesion;
+  l.phi = s.shear.friction_angle;
+  l.density = s.density;
+  l.gravity = gravity;
+  l.destructive_angle = 0.25 * std::numbers::pi - 0.5 * s.shear.friction_angle;
+  if (s.wong_reece) {
+    l.a0 = s.wong_reece->c1;
+    l.a1 = s.wong_reece->c2;
+  }
+  l.k_x0 = l.k_y0 = s.shear.shear_deformation_modulus;
+  l.k_x1 = l.k_y1 = 0.0;
+  return l;
+}
+
+const std::vector<double>& SideSlip::angles() {
+  static const std::vector<double> a = [] {
+    std::vector<double> out;
+    for (const double d : {0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 14.0, 18.0, 23.0, 30.0, 40.0})
+      out.push_back(d * kDeg);
+    return out;
+  }();
+  return a;
+}
+
+const std::vector<double>& SideSlip::slips() {
+  static const std::vector<double> s{0.0, 0.05, 0.1, 0.2, 0.35, 0.5, 0.7, 0.9};
+  return s;
+}
+
+SideSlip::SideSlip(const Vehicle& v, const std::vector<Soil>& soils) : v_(v) {
+  for (const Soil& s : soils)
+    soils_.push_back(lateral_force_soil(s, v.gravity));
+  tables_.resize(soils.size());
+}
+
+double SideSlip::coefficient(int soil, double slip, double beta) {
+  auto& t = tables_[static_cast<std::size_t>(soil)];
+  const auto& a = angles();
+  const auto& s = slips();
+  if (t.empty()) {
+    const WheelSet& w = *v_.wheels;
+    const double load = weight(v_) / w.count;
+    for (const double i : s) {
+      for (const double b : a) {
+        const LateralForces f = lateral_forces(soils_[static_cast<std::size_t>(soil)],
+                                               0.5 * w.diameter, w.width, load, i, b);
+        t.push_back(f.immobilised ? 0.0 : std::max(0.0, -f.lateral) / load);
+      }
+    }
+  }
+  const auto [si, sf] = locate(s, std::clamp(slip, 0.0, s.back()));
+  const auto [ai, af] = locate(a, std::abs(beta));
+  const auto at = [&](std::size_t i, std::size_t j) { return t[i * a.size() + j]; };
+  const double low = at(si, ai) + af * (at(si, ai + 1) - at(si, ai));
+  const double high = at(si + 1, ai) + af * (at(si + 1, ai + 1) - at(si + 1, ai));
+  return low + sf * (high - low);
+}
+
+Drift SideSlip::drift(const std::vector<SideWheel>& wheels, double lateral) {
+  Drift d;
+  const double need = std::abs(lateral);
+  const auto capacity = [&](double beta) {
+    double c = 0.0;
+    for (const SideWheel& w : wheels)
+      c += coefficient(w.soil, w.slip, beta) * w.load;
+    return c - need;
+  };
+  const auto& a = angles();
+  double prev = capacity(a.front());
+  if (prev >= 0.0) return d;
+  for (std::size_t k = 1; k < a.size(); ++k) {
+    const double now = capacity(a[k]);
+    if (now >= 0.0) {
+      // The capacity is linear between the tabulated angles: the crossing is exact.
+      d.angle = a[k - 1] + (a[k] - a[k - 1]) * (-prev) / (now - prev);
+      return d;
+    }
+    prev = now;
+  }
+  d.holds = false;
+  d.angle = a.back();
+  d.shortfall = -prev;
+  return d;
+}
+
+}  // namespace terramech::detail
