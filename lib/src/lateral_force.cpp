@@ -36,7 +36,7 @@ LateralForceSoil ishigami_2007_soil() {
 }
 
 LateralForces lateral_forces_at(const LateralForceSoil& s, double radius, double width, double slip,
-                                double beta, double theta_f) {
+                                double beta, double theta_f, double tolerance) {
   const double theta_m = (s.a0 + s.a1 * slip) * theta_f;
   const double k_bekker = s.k_c / width + s.k_phi;
   const double cos_f = std::cos(theta_f);
@@ -80,13 +80,13 @@ LateralForces lateral_forces_at(const LateralForceSoil& s, double radius, double
   LateralForces f;
   for (const auto& [a, b] : {std::pair{0.0, theta_m}, std::pair{theta_m, theta_f}}) {
     if (!(b > a)) continue;
-    f.longitudinal += Rule::integrate([&](double t) { return at(t).x; }, a, b, 8, 1e-11);
-    f.vertical += Rule::integrate([&](double t) { return at(t).z; }, a, b, 8, 1e-11);
-    f.lateral += Rule::integrate([&](double t) { return at(t).y; }, a, b, 8, 1e-11);
-    f.torque += Rule::integrate([&](double t) { return at(t).torque; }, a, b, 8, 1e-11);
+    f.longitudinal += Rule::integrate([&](double t) { return at(t).x; }, a, b, 8, tolerance);
+    f.vertical += Rule::integrate([&](double t) { return at(t).z; }, a, b, 8, tolerance);
+    f.lateral += Rule::integrate([&](double t) { return at(t).y; }, a, b, 8, tolerance);
+    f.torque += Rule::integrate([&](double t) { return at(t).torque; }, a, b, 8, tolerance);
     if (side != 0.0) {
       f.side_bulldozing +=
-          Rule::integrate([&](double t) { return at(t).bulldozing; }, a, b, 8, 1e-11);
+          Rule::integrate([&](double t) { return at(t).bulldozing; }, a, b, 8, tolerance);
     }
   }
   f.entry_angle = theta_f;
@@ -95,7 +95,7 @@ LateralForces lateral_forces_at(const LateralForceSoil& s, double radius, double
 }
 
 LateralForces lateral_forces(const LateralForceSoil& s, double radius, double width, double load,
-                             double slip, double beta) {
+                             double slip, double beta, double tolerance) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   if (!positive(radius) || !positive(width) || !positive(load)) {
     throw InputError("slip-angle wheel: radius, width and load must be positive, got " +
@@ -110,18 +110,18 @@ LateralForces lateral_forces(const LateralForceSoil& s, double radius, double wi
                      format_number(beta / kDeg) + " deg");
   }
   const auto residual = [&](double t) {
-    return lateral_forces_at(s, radius, width, slip, beta, t).vertical - load;
+    return lateral_forces_at(s, radius, width, slip, beta, t, tolerance).vertical - load;
   };
   constexpr double kLow = 1e-9;
   constexpr double kHigh = 0.5 * std::numbers::pi;
   const double high = residual(kHigh);
   if (!(high > 0.0)) {
-    LateralForces f = lateral_forces_at(s, radius, width, slip, beta, kHigh);
+    LateralForces f = lateral_forces_at(s, radius, width, slip, beta, kHigh, tolerance);
     f.immobilised = true;
     return f;
   }
   const auto root = find_root(residual, kLow, kHigh, -load, high, 40, 200);
-  return lateral_forces_at(s, radius, width, slip, beta, root.value);
+  return lateral_forces_at(s, radius, width, slip, beta, root.value, tolerance);
 }
 
 }  // namespace terramech

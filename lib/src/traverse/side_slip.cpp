@@ -69,11 +69,21 @@ double SideSlip::coefficient(int soil, double slip, double beta) {
   if (t.empty()) {
     const WheelSet& w = *v_.wheels;
     const double load = weight(v_) / w.count;
+    const LateralForceSoil& ls = soils_[static_cast<std::size_t>(soil)];
+    constexpr double kTolerance = 1e-4;  // the table's interpolation error is far larger
     for (const double i : s) {
+      // With k_x independent of the slip angle the vertical force is too (j_x and tau_x do not
+      // depend on it): the entry angle is solved once per slip.
+      const LateralForces level =
+          lateral_forces(ls, 0.5 * w.diameter, w.width, load, i, 0.0, kTolerance);
       for (const double b : a) {
-        const LateralForces f = lateral_forces(soils_[static_cast<std::size_t>(soil)],
-                                               0.5 * w.diameter, w.width, load, i, b);
-        t.push_back(f.immobilised ? 0.0 : std::max(0.0, -f.lateral) / load);
+        if (level.immobilised) {
+          t.push_back(0.0);
+          continue;
+        }
+        const LateralForces f =
+            lateral_forces_at(ls, 0.5 * w.diameter, w.width, i, b, level.entry_angle, kTolerance);
+        t.push_back(std::max(0.0, -f.lateral) / load);
       }
     }
   }

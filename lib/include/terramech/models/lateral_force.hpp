@@ -57,16 +57,18 @@ struct LateralForces {
 };
 
 /// The integrals at a given entry angle `theta_f` [rad], slip `slip` in [0, 1) (driven) and slip
-/// angle `beta` in (-90, 90) deg [rad], for a wheel of radius `radius` and width `width` [m].
+/// angle `beta` in (-90, 90) deg [rad], for a wheel of radius `radius` and width `width` [m],
+/// each integral by adaptive Gauss-Kronrod (31 points) to the relative `tolerance`.
 [[nodiscard]] LateralForces lateral_forces_at(const LateralForceSoil& soil, double radius,
                                               double width, double slip, double beta,
-                                              double theta_f);
+                                              double theta_f, double tolerance = 1e-11);
 
 /// The forces with the entry angle solved from the vertical load `load` [N] (TOMS 748 on
 /// (0, 90 deg]; immobilised when even 90 deg does not carry it).
 /// @throws InputError for a radius, width or load that is not positive, a slip outside [0, 1) or
 ///   a slip angle outside (-90, 90) deg
 [[nodiscard]] LateralForces lateral_forces(const LateralForceSoil& soil, double radius,
-                                           double width, double load, double slip, double beta);
+                                           double width, double load, double slip, double beta,
+                                           double tolerance = 1e-11);
 
 }  // namespace terramech
