@@ -48,8 +48,8 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
   check_test_data_geometry(data, ws, "given by --diameter, --width and the grouser options");
   CalculatorOutput out;
   out.model = "test-data";
-  out.title = "terramech wheel: measured tests " + data.origin + " on " + soil.id + " (" +
-              soil.name + ")";
+  out.title =
+      "terramech wheel: measured tests " + data.origin + " on " + soil.id + " (" + soil.name + ")";
   out.slip = slip;
   out.slip_given = slip_given;
   out.inputs = json::Object{{"soil", soil.id},
@@ -60,8 +60,7 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
                             {"slip", slip_json(slip, slip_given)},
                             {"gravity", g}};
   out.input_lines = {"wheel     D = " + sig(wheel.diameter) + " m, b = " + sig(wheel.width) + " m",
-                     "load      " + sig(load) + " N",
-                     "slip      " + slip_text(slip, slip_given),
+                     "load      " + sig(load) + " N", "slip      " + slip_text(slip, slip_given),
                      "tests     " + data.origin};
   const auto range = test_data_slip_range(data, load);
   for (const double i : slip.values) {
@@ -76,12 +75,12 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
                              " N lies outside the tested loads " + sig(data.min_load) + " to " +
                              sig(data.max_load) + " N (curves scaled from the nearest load)");
     }
-    out.points.push_back(CalculatorPoint{
-        i,
-        {{"sinkage", "sinkage", p.sinkage, "m", 1.0, true, !p.sinkage_measured},
-         {"towed_resistance", "towed resistance", p.resistance, "N", 1.0, true},
-         {"drawbar_pull", "drawbar pull", p.drawbar_pull, "N", 1.0, true},
-         {"torque", "torque", p.torque, "N m", 1.0, true}}});
+    out.points.push_back(
+        CalculatorPoint{i,
+                        {{"sinkage", "sinkage", p.sinkage, "m", 1.0, true, !p.sinkage_measured},
+                         {"towed_resistance", "towed resistance", p.resistance, "N", 1.0, true},
+                         {"drawbar_pull", "drawbar pull", p.drawbar_pull, "N", 1.0, true},
+                         {"torque", "torque", p.torque, "N m", 1.0, true}}});
     if (p.torque_estimated && out.points.size() == 1) {
       out.warnings.push_back("torque not measured: estimated as (D/2 + h) (DP(i) - DP(0))");
     }

@@ -139,9 +139,9 @@ TEST_CASE("test data: across loads PCHIP follows a smooth truth and is exact at 
   const auto above = evaluate_test_data_wheel(wheel, 1000.0, 0.35);
   CHECK(above.load_extrapolated);
   CHECK(above.drawbar_pull == Approx(2.0 * dp(500.0, 0.35)).epsilon(1e-12));
-  CHECK(above.sinkage == Approx(evaluate_test_data_wheel(wheel, 500.0, 0.35).sinkage *
-                                std::cbrt(4.0))
-                             .epsilon(1e-12));
+  CHECK(
+      above.sinkage ==
+      Approx(evaluate_test_data_wheel(wheel, 500.0, 0.35).sinkage * std::cbrt(4.0)).epsilon(1e-12));
   // Without a measured torque: T = (D/2) (DP(i) - DP(0)).
   const auto r = evaluate_test_data_wheel(wheel, 350.0, 0.4);
   CHECK(r.torque_estimated);

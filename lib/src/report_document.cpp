@@ -1,7 +1,7 @@
 #include "report_document.hpp"
 
-#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/verdict.hpp"
 
 #include <algorithm>
@@ -461,9 +461,8 @@ Document report_document(const Report& r, bool with_plots) {
   Document d;
   d.push_back(heading(1, "terramech report: " + r.vehicle.name));
   d.push_back(paragraph("Vehicle " + r.vehicle.id + ": " + vehicle_line(r.vehicle) + "."));
-  d.push_back(paragraph("Evaluated " + options_line(r) + ". " +
-                        model_line(r) +
-                        "; see docs/models.md."));
+  d.push_back(
+      paragraph("Evaluated " + options_line(r) + ". " + model_line(r) + "; see docs/models.md."));
   if (r.vehicle.steering && r.vehicle.steering->kind != SteeringKind::skid) {
     const bool four = r.vehicle.steering->kind == SteeringKind::four_wheel;
     d.push_back(paragraph(

@@ -394,7 +394,8 @@ Study load_study_file(
     s.options.model = WheelModel::test_data;
     try {
       s.options.test_data = load_test_data_wheel(*test_data);
-      if (s.vehicle.wheels) check_test_data_geometry(*s.options.test_data, *s.vehicle.wheels, s.vehicle.id);
+      if (s.vehicle.wheels)
+        check_test_data_geometry(*s.options.test_data, *s.vehicle.wheels, s.vehicle.id);
     } catch (const InputError& e) {
       f.fail("model", e.what());
     }
@@ -434,8 +435,9 @@ Study load_study_file(
   for (const DesignVariable& v : s.variables) {
     if (s.options.model == WheelModel::test_data && v.field != "wheels.count" &&
         v.field.starts_with("wheels.")) {
-      vars.fail(v.field, "cannot vary with test-data wheels: the tested wheel is fixed (vary "
-                         "wheels.count, or use a soil model)");
+      vars.fail(v.field,
+                "cannot vary with test-data wheels: the tested wheel is fixed (vary "
+                "wheels.count, or use a soil model)");
     }
   }
   if (f.has("constraints")) {

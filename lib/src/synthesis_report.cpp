@@ -96,7 +96,7 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
     slopes += (slopes.empty() ? "" : ", ") + format_number(a / kDeg, 4) + " deg";
   d.push_back(detail::paragraph(
       "Template vehicle " + s.vehicle.id + "; soils " + soils + "; slopes " + slopes + "; " +
-      (!s.vehicle.wheels                            ? "closed-form Bekker model"
+      (!s.vehicle.wheels                           ? "closed-form Bekker model"
        : s.options.model == WheelModel::wong_reece ? "Wong-Reece wheels"
        : s.options.model == WheelModel::test_data  ? "test-data wheels"
                                                    : "closed-form Bekker model") +

@@ -44,10 +44,11 @@ TestDataWheel make_test_data_wheel(const WheelTests& tests) {
     w.min_load = std::min(w.min_load, p.load);
     w.max_load = std::max(w.max_load, p.load);
     if (p.drawbar_pull) {
-      samples.push_back({WheelQuantity::drawbar_pull, p.pass, p.load, p.slip, *p.drawbar_pull,
-                         p.line});
+      samples.push_back(
+          {WheelQuantity::drawbar_pull, p.pass, p.load, p.slip, *p.drawbar_pull, p.line});
     }
-    if (p.torque) samples.push_back({WheelQuantity::torque, p.pass, p.load, p.slip, *p.torque, p.line});
+    if (p.torque)
+      samples.push_back({WheelQuantity::torque, p.pass, p.load, p.slip, *p.torque, p.line});
     if (p.sinkage) {
       samples.push_back({WheelQuantity::sinkage, p.pass, p.load, p.slip, *p.sinkage, p.line});
     }
@@ -65,8 +66,7 @@ std::shared_ptr<const TestDataWheel> load_test_data_wheel(const std::filesystem:
   return std::make_shared<const TestDataWheel>(make_test_data_wheel(load_wheel_tests(path)));
 }
 
-TestDataPoint evaluate_test_data_wheel(const TestDataWheel& w, double load, double slip,
-                                       int pass) {
+TestDataPoint evaluate_test_data_wheel(const TestDataWheel& w, double load, double slip, int pass) {
   TestDataPoint out;
   const WheelTable& t = w.table;
   const WheelTableValue dp = t.at(WheelQuantity::drawbar_pull, load, slip, pass);

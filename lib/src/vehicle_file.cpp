@@ -1,7 +1,7 @@
 #include "terramech/vehicle/vehicle_file.hpp"
 
-#include <filesystem>
 #include <cmath>
+#include <filesystem>
 #include <numbers>
 #include <sstream>
 

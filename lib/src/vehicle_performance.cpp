@@ -470,7 +470,8 @@ ClosedFormFigures evaluate_closed_form(const Vehicle& v, const SoilModel& soil,
                                        const PerformanceOptions& o) {
   validate(o);
   if (slip_dependent_wheels(v, o)) {
-    throw InputError("evaluate_closed_form: the Wong-Reece and test-data wheels have no closed form");
+    throw InputError(
+        "evaluate_closed_form: the Wong-Reece and test-data wheels have no closed form");
   }
   // One scratch build per thread: a sweep evaluates millions of designs without allocating.
   thread_local Build b;

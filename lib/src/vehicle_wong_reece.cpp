@@ -15,8 +15,8 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/models/slope.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/numerics/peak.hpp"
 #include "terramech/numerics/root.hpp"
 #include "wheel_layout.hpp"
@@ -277,8 +277,7 @@ void fill(ElementResult& e, const WongReeceResult& r, double slip, double radius
 
 // What a reader of a test-data result must know: where the figures come from, which tested
 // pass served each pass, what was estimated or extrapolated, and where the tested slips end.
-void add_test_data_warnings(VehiclePerformance& p, const Setting& st,
-                            const PerformanceOptions& o) {
+void add_test_data_warnings(VehiclePerformance& p, const Setting& st, const PerformanceOptions& o) {
   const TestDataWheel& d = *st.src.data;
   std::string passes;
   int highest = 1;
@@ -301,9 +300,9 @@ void add_test_data_warnings(VehiclePerformance& p, const Setting& st,
   }
   bool extrapolated = false;
   for (const auto& w : st.l.wheels) {
-    extrapolated = extrapolated ||
-                   (w.slot.on_ground && (w.slot.normal_load < d.min_load * (1 - 1e-9) ||
-                                         w.slot.normal_load > d.max_load * (1 + 1e-9)));
+    extrapolated =
+        extrapolated || (w.slot.on_ground && (w.slot.normal_load < d.min_load * (1 - 1e-9) ||
+                                              w.slot.normal_load > d.max_load * (1 + 1e-9)));
   }
   if (extrapolated) {
     p.warnings.push_back("outside validity: a wheel load lies outside the tested loads " +
@@ -388,9 +387,8 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
       slips[k] = 1.0;
       const Peak beyond = find_peak(g, st.limit, st.hi);
       if (beyond.value >= 0.0 && st.limit < st.hi) {
-        slip_needed =
-            std::max(slip_needed,
-                     find_root(g, st.limit, beyond.x, peak.value, beyond.value, 40, 80).value);
+        slip_needed = std::max(
+            slip_needed, find_root(g, st.limit, beyond.x, peak.value, beyond.value, 40, 80).value);
       } else {
         beyond_one = true;
       }
@@ -401,10 +399,9 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
     const Peak beyond = find_peak(f, st.limit, st.hi);
     if (beyond.value >= 0.0 && st.limit < st.hi) {
       const double at_limit = f(st.limit);
-      slip_needed =
-          at_limit >= 0.0
-              ? st.limit
-              : find_root(f, st.limit, beyond.x, at_limit, beyond.value, 40, 80).value;
+      slip_needed = at_limit >= 0.0
+                        ? st.limit
+                        : find_root(f, st.limit, beyond.x, at_limit, beyond.value, 40, 80).value;
     } else {
       beyond_one = true;
     }

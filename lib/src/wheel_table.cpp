@@ -49,12 +49,12 @@ WheelTable::WheelTable(const std::vector<WheelTableSample>& samples, const std::
         std::stable_sort(g.points.begin(), g.points.end(),
                          [](const auto* a, const auto* b) { return a->slip < b->slip; });
         const auto name = std::string(wheel_quantity_name(static_cast<WheelQuantity>(q)));
-        const std::string at = " at load " + format_number(g.load) + " N, pass " +
-                               std::to_string(pass);
+        const std::string at =
+            " at load " + format_number(g.load) + " N, pass " + std::to_string(pass);
         for (std::size_t k = 1; k < g.points.size(); ++k) {
           if (g.points[k]->slip == g.points[k - 1]->slip) {
-            throw InputError(origin + ": lines " + std::to_string(g.points[k - 1]->line) +
-                             " and " + std::to_string(g.points[k]->line) + ": two " + name +
+            throw InputError(origin + ": lines " + std::to_string(g.points[k - 1]->line) + " and " +
+                             std::to_string(g.points[k]->line) + ": two " + name +
                              " values at slip " + format_number(g.points[k]->slip) + at +
                              " (one value per point; average repeated runs)");
           }

@@ -33,8 +33,8 @@ const std::vector<double>& SlipWheels::table_load_ratios() {
   return ratios;
 }
 
-SlipWheels::SlipWheels(const Vehicle& v, const std::vector<Soil>& soils,
-                       const TestDataWheel* data, bool tabulate)
+SlipWheels::SlipWheels(const Vehicle& v, const std::vector<Soil>& soils, const TestDataWheel* data,
+                       bool tabulate)
     : v_(v), data_(data) {
   if (data_) return;
   const WheelSet& w = *v.wheels;
@@ -105,8 +105,8 @@ SlipWheelForces SlipWheels::forces(int soil, double load, double slip, int pass)
     return out;
   }
   const WheelSet& w = *v_.wheels;
-  const auto r = evaluate_wong_reece_wheel(wong_reece_[static_cast<std::size_t>(soil)],
-                                           w.diameter, w.width, w.grousers, load, slip);
+  const auto r = evaluate_wong_reece_wheel(wong_reece_[static_cast<std::size_t>(soil)], w.diameter,
+                                           w.width, w.grousers, load, slip);
   out.drawbar_pull = r.forces.drawbar_pull;
   out.torque = r.forces.torque;
   out.sinkage = r.sinkage;

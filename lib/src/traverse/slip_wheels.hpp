@@ -28,8 +28,8 @@ class SlipWheels {
  public:
   /// Wong-Reece wheels of `vehicle` on `soils` (tabulated when `tabulate`), or the tested wheel
   /// `data` when it is given.
-  SlipWheels(const Vehicle& vehicle, const std::vector<Soil>& soils,
-             const TestDataWheel* data, bool tabulate);
+  SlipWheels(const Vehicle& vehicle, const std::vector<Soil>& soils, const TestDataWheel* data,
+             bool tabulate);
 
   /// The drawbar pull [N] of a wheel on soil `soil` under `load` [N] at `slip`, pass `pass`.
   [[nodiscard]] double drawbar_pull(int soil, double load, double slip, int pass) const;

@@ -62,8 +62,7 @@ class WheelTable {
 
   /// The slips [-] at which `q` is defined at `load` for `pass`: the overlap of the slip
   /// ranges of the curves it interpolates between. lo > hi when there is none.
-  [[nodiscard]] std::array<double, 2> slip_range(WheelQuantity q, double load,
-                                                 int pass = 1) const;
+  [[nodiscard]] std::array<double, 2> slip_range(WheelQuantity q, double load, int pass = 1) const;
 
   /// The tabulated loads [N] of `q` for the pass serving `pass`.
   [[nodiscard]] std::vector<double> loads(WheelQuantity q, int pass = 1) const;

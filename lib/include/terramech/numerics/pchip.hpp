@@ -22,8 +22,8 @@ namespace terramech {
 
 /// The cubic Hermite interpolant at `t` in [x0, x1] with values y0, y1 and derivatives m0, m1
 /// at the ends.
-[[nodiscard]] inline double hermite(double t, double x0, double x1, double y0, double y1,
-                                    double m0, double m1) {
+[[nodiscard]] inline double hermite(double t, double x0, double x1, double y0, double y1, double m0,
+                                    double m1) {
   const double h = x1 - x0;
   const double s = (t - x0) / h;
   const double s2 = s * s, s3 = s2 * s;
