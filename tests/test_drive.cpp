@@ -423,22 +423,7 @@ TEST_CASE("across a side slope the rover slides down at the slip angle that hold
   // lateral component W sin(roll); the rover then moves v tan(beta) towards the low side.
   const Vehicle v = curiosity();
   const Soil s = soil("marssim-sand");
-  // The slip-angle soil of docs/traverse.md ("Side slopes"), built here from the soil file.
-  LateralForceSoil ls;
-  ls.k_c = s.bekker.k_c;
-  ls.k_phi = s.bekker.k_phi;
-  ls.n = s.bekker.n;
-  ls.cohesion = s.shear.cohesion;
-  ls.phi = s.shear.friction_angle;
-  ls.density = s.density;
-  ls.gravity = v.gravity;
-  ls.destructive_angle = 0.25 * std::numbers::pi - 0.5 * s.shear.friction_angle;
-  if (s.wong_reece) {
-    ls.a0 = s.wong_reece->c1;
-    ls.a1 = s.wong_reece->c2;
-  }
-  ls.k_x0 = ls.k_y0 = s.shear.shear_deformation_modulus;
-  ls.k_x1 = ls.k_y1 = 0.0;
+  const LateralForceSoil ls = make_lateral_force_soil(s, v.gravity);
   double last_drift = 0.0;
   for (const double phi_deg : {5.0, 10.0, 15.0}) {
     INFO(phi_deg);

@@ -124,4 +124,23 @@ LateralForces lateral_forces(const LateralForceSoil& s, double radius, double wi
   return lateral_forces_at(s, radius, width, slip, beta, root.value, tolerance);
 }
 
+LateralForceSoil make_lateral_force_soil(const Soil& s, double gravity) {
+  LateralForceSoil l;
+  l.k_c = s.bekker.k_c;
+  l.k_phi = s.bekker.k_phi;
+  l.n = s.bekker.n;
+  l.cohesion = s.shear.cohesion;
+  l.phi = s.shear.friction_angle;
+  l.density = s.density;
+  l.gravity = gravity;
+  l.destructive_angle = 0.25 * std::numbers::pi - 0.5 * s.shear.friction_angle;
+  if (s.wong_reece) {
+    l.a0 = s.wong_reece->c1;
+    l.a1 = s.wong_reece->c2;
+  }
+  l.k_x0 = l.k_y0 = s.shear.shear_deformation_modulus;
+  l.k_x1 = l.k_y1 = 0.0;
+  return l;
+}
+
 }  // namespace terramech

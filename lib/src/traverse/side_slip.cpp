@@ -22,25 +22,6 @@ std::pair<std::size_t, double> locate(const std::vector<double>& nodes, double x
 
 }  // namespace
 
-LateralForceSoil lateral_force_soil(const Soil& s, double gravity) {
-  LateralForceSoil l;
-  l.k_c = s.bekker.k_c;
-  l.k_phi = s.bekker.k_phi;
-  l.n = s.bekker.n;
-  l.cohesion = s.shear.cohesion;
-  l.phi = s.shear.friction_angle;
-  l.density = s.density;
-  l.gravity = gravity;
-  l.destructive_angle = 0.25 * std::numbers::pi - 0.5 * s.shear.friction_angle;
-  if (s.wong_reece) {
-    l.a0 = s.wong_reece->c1;
-    l.a1 = s.wong_reece->c2;
-  }
-  l.k_x0 = l.k_y0 = s.shear.shear_deformation_modulus;
-  l.k_x1 = l.k_y1 = 0.0;
-  return l;
-}
-
 const std::vector<double>& SideSlip::angles() {
   static const std::vector<double> a = [] {
     std::vector<double> out;
@@ -58,7 +39,7 @@ const std::vector<double>& SideSlip::slips() {
 
 SideSlip::SideSlip(const Vehicle& v, const std::vector<Soil>& soils) : v_(v) {
   for (const Soil& s : soils)
-    soils_.push_back(lateral_force_soil(s, v.gravity));
+    soils_.push_back(make_lateral_force_soil(s, v.gravity));
   tables_.resize(soils.size());
 }
 

@@ -14,13 +14,6 @@
 
 namespace terramech::detail {
 
-/// The slip-angle wheel's soil for a soil file: Bekker moduli and exponent, cohesion, friction
-/// angle and density as given; `theta_m = (c1 + c2 s) theta_f` from the soil's wong_reece
-/// section (else Ishigami's a0 = 0.4, a1 = 0.15); the shear moduli `k_x = k_y = K` (the file's
-/// K, with no slip-angle dependence: Ishigami's k(beta) is measured for Toyoura sand only);
-/// the destructive angle `X_c = 45 deg - phi/2`.
-[[nodiscard]] LateralForceSoil lateral_force_soil(const Soil& soil, double gravity);
-
 /// One wheel holding the rover across the slope.
 struct SideWheel {
   int soil = 0;

@@ -21,6 +21,8 @@
 
 #include <cmath>
 
+#include "terramech/soil/soil.hpp"
+
 namespace terramech {
 
 /// The soil and wheel-soil parameters of the model. SI units.
@@ -39,6 +41,14 @@ struct LateralForceSoil {
   double k_x0 = 0.036, k_x1 = 0.043;
   double k_y0 = 0.013, k_y1 = 0.020;
 };
+
+/// The slip-angle wheel's soil for a soil file under `gravity` [m/s^2] (docs/traverse.md, "Side
+/// slopes"): Bekker moduli and exponent, cohesion, friction
+/// angle and density as given; `theta_m = (c1 + c2 s) theta_f` from the soil's wong_reece
+/// section (else Ishigami's a0 = 0.4, a1 = 0.15); the shear moduli `k_x = k_y = K` (the file's
+/// K, with no slip-angle dependence: Ishigami's k(beta) is measured for Toyoura sand only);
+/// the destructive angle `X_c = 45 deg - phi/2`.
+[[nodiscard]] LateralForceSoil make_lateral_force_soil(const Soil& soil, double gravity);
 
 /// Ishigami et al. (2007) Table I as quoted in models.md (reference): Toyoura sand, r = 0.09 m,
 /// b = 0.11 m, W = 64.68 N with k_x = 0.043 beta + 0.036, k_y = 0.020 beta + 0.013.
