@@ -180,6 +180,7 @@ std::string to_json(const DriveResult& r, const Vehicle& v, const DriveOptions& 
                                  {"power", s.power},
                                  {"energy", s.energy},
                                  {"common", s.common},
+                                 {"drift", s.drift},
                                  {"wheels", std::move(wheels)}});
   }
   return json::Value(json::Object{{"summary", summary_json(r, v, d)}, {"steps", std::move(steps)}})
