@@ -73,6 +73,17 @@ WheelTable::WheelTable(const std::vector<WheelTableSample>& samples, const std::
       passes_[q].push_back(std::move(pc));
     }
   }
+  bool first = true, shared = true;
+  for (const auto& quantity : passes_) {
+    for (const PassCurves& pc : quantity) {
+      for (const LoadCurve& lc : pc.loads) {
+        if (first) shared_slips_ = lc.curve.nodes();
+        shared = shared && lc.curve.nodes() == shared_slips_;
+        first = false;
+      }
+    }
+  }
+  if (!shared) shared_slips_.clear();
 }
 
 const WheelTable::PassCurves* WheelTable::curves(WheelQuantity q, int pass) const {
@@ -116,13 +127,26 @@ WheelTableValue WheelTable::at(WheelQuantity q, double load, double slip, int pa
   if (!p) return out;
   const auto& c = p->loads;
   const std::size_t n = c.size();
+  // With shared slips, the interval is found once for every curve below.
+  std::size_t k = 0;
+  const bool shared = !shared_slips_.empty();
+  if (shared) {
+    if (!(slip >= shared_slips_.front() && slip <= shared_slips_.back())) return out;
+    k = static_cast<std::size_t>(
+            std::upper_bound(shared_slips_.begin(), shared_slips_.end() - 1, slip) -
+            shared_slips_.begin()) -
+        1;
+  }
+  const auto value = [&](const LoadCurve& lc) {
+    return shared ? lc.curve.on_interval(k, slip) : lc.curve(slip);
+  };
   if (load <= c.front().load || load >= c.back().load || n == 1) {
     const LoadCurve& near = load <= c.front().load ? c.front() : c.back();
     if (!near.curve.covers(slip)) return out;
     const double ratio = load / near.load;
     out.in_range = true;
     out.load_extrapolated = std::abs(ratio - 1.0) > 1e-12;
-    out.value = near.curve(slip) * (q == WheelQuantity::sinkage ? std::cbrt(ratio * ratio) : ratio);
+    out.value = value(near) * (q == WheelQuantity::sinkage ? std::cbrt(ratio * ratio) : ratio);
     return out;
   }
   // c[j].load < load < c[j + 1].load
@@ -131,17 +155,17 @@ WheelTableValue WheelTable::at(WheelQuantity q, double load, double slip, int pa
   const auto j = static_cast<std::size_t>(std::distance(c.begin(), it)) - 1;
   if (!c[j].curve.covers(slip) || !c[j + 1].curve.covers(slip)) return out;
   const double x0 = c[j].load, x1 = c[j + 1].load;
-  const double y0 = c[j].curve(slip), y1 = c[j + 1].curve(slip);
+  const double y0 = value(c[j]), y1 = value(c[j + 1]);
   const double d = (y1 - y0) / (x1 - x0);
   double m0 = d, m1 = d;  // secants at the ends of the tabulated loads, and where a neighbour
                           // does not reach this slip
   if (j > 0 && c[j - 1].curve.covers(slip)) {
     const double xl = c[j - 1].load;
-    m0 = interior_slope(x0 - xl, x1 - x0, (y0 - c[j - 1].curve(slip)) / (x0 - xl), d);
+    m0 = interior_slope(x0 - xl, x1 - x0, (y0 - value(c[j - 1])) / (x0 - xl), d);
   }
   if (j + 2 < n && c[j + 2].curve.covers(slip)) {
     const double xr = c[j + 2].load;
-    m1 = interior_slope(x1 - x0, xr - x1, d, (c[j + 2].curve(slip) - y1) / (xr - x1));
+    m1 = interior_slope(x1 - x0, xr - x1, d, (value(c[j + 2]) - y1) / (xr - x1));
   }
   out.in_range = true;
   out.value = hermite(load, x0, x1, y0, y1, m0, m1);

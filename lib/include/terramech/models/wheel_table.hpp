@@ -80,6 +80,9 @@ class WheelTable {
   [[nodiscard]] const PassCurves* curves(WheelQuantity q, int pass) const;
 
   std::array<std::vector<PassCurves>, kWheelQuantities> passes_;  // by increasing pass
+  // The slips when every curve has the same ones (a test matrix, a computed table): one search
+  // of the slip interval serves every curve of a look-up. Empty otherwise.
+  std::vector<double> shared_slips_;
 };
 
 }  // namespace terramech

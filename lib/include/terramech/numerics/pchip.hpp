@@ -43,6 +43,13 @@ class PchipCurve {
   /// node.
   [[nodiscard]] double operator()(double t) const;
 
+  /// The interpolant at `t` on the interval [x_k, x_{k+1}] the caller found (for curves that
+  /// share their nodes); `k` < nodes - 1.
+  [[nodiscard]] double on_interval(std::size_t k, double t) const {
+    if (t == x_[k]) return y_[k];
+    return hermite(t, x_[k], x_[k + 1], y_[k], y_[k + 1], m_[k], m_[k + 1]);
+  }
+
   [[nodiscard]] double front() const { return x_.front(); }
   [[nodiscard]] double back() const { return x_.back(); }
   [[nodiscard]] bool covers(double t) const { return t >= x_.front() && t <= x_.back(); }
