@@ -70,9 +70,13 @@ struct Source {
 // towed wheel's), entry angle from the measured sinkage.
 WongReeceResult from_test_data(const TestDataWheel& d, double load, double slip, int pass) {
   const auto range = test_data_slip_range(d, load, pass);
+  WongReeceResult r;
+  if (!(range[0] <= range[1])) {  // no tested slip at this load (setting() refuses this)
+    r.immobilised = true;
+    return r;
+  }
   const TestDataPoint p =
       evaluate_test_data_wheel(d, load, std::clamp(slip, range[0], range[1]), pass);
-  WongReeceResult r;
   r.converged = p.in_range;
   r.load = load;
   r.sinkage = p.sinkage;

@@ -90,6 +90,10 @@ SlipWheelForces SlipWheels::forces(int soil, double load, double slip, int pass)
   SlipWheelForces out;
   if (data_) {
     const auto r = test_data_slip_range(*data_, load, pass);
+    if (!(r[0] <= r[1])) {  // no tested slip at this load: it cannot pull
+      out.drawbar_pull = -load;
+      return out;
+    }
     const TestDataPoint p =
         evaluate_test_data_wheel(*data_, load, std::clamp(slip, r[0], r[1]), pass);
     out.drawbar_pull = p.drawbar_pull;
