@@ -5,33 +5,72 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 
 namespace terramech {
+namespace {
+
+// Bilinear heights between cell centres, with the grid's scales inverted once: the placement
+// samples the terrain some 250 times a step.
+class Sampler {
+ public:
+  explicit Sampler(const HeightGrid& dem)
+      : dem_(dem),
+        g_(dem.geometry),
+        inv_x_(1.0 / g_.cell_x),
+        inv_y_(1.0 / g_.cell_y),
+        x_max_(g_.x_min + g_.width()),
+        y_min_(g_.y_min()),
+        last_c_(static_cast<double>(g_.columns - 1)),
+        last_r_(static_cast<double>(g_.rows - 1)),
+        top_c_(std::max(0.0, last_c_ - 1)),
+        top_r_(std::max(0.0, last_r_ - 1)) {}
+
+  double operator()(double x, double y, bool& inside) const {
+    inside = x >= g_.x_min && x <= x_max_ && y >= y_min_ && y <= g_.y_max;
+    const double fc = std::clamp((x - g_.x_min) * inv_x_ - 0.5, 0.0, last_c_);
+    const double fr = std::clamp((g_.y_max - y) * inv_y_ - 0.5, 0.0, last_r_);
+    const double c0f = std::min(std::floor(fc), top_c_);
+    const double r0f = std::min(std::floor(fr), top_r_);
+    const auto c0 = static_cast<std::size_t>(c0f);
+    const auto r0 = static_cast<std::size_t>(r0f);
+    const std::size_t c1 = std::min(c0 + 1, g_.columns - 1);
+    const std::size_t r1 = std::min(r0 + 1, g_.rows - 1);
+    const double tc = fc - c0f;
+    const double tr = fr - r0f;
+    const double* row0 = dem_.heights.data() + r0 * g_.columns;
+    const double* row1 = dem_.heights.data() + r1 * g_.columns;
+    const double top = row0[c0] + (row0[c1] - row0[c0]) * tc;
+    const double bottom = row1[c0] + (row1[c1] - row1[c0]) * tc;
+    return top + (bottom - top) * tr;
+  }
+
+ private:
+  const HeightGrid& dem_;
+  const GridGeometry& g_;
+  double inv_x_, inv_y_, x_max_, y_min_, last_c_, last_r_, top_c_, top_r_;
+};
+
+}  // namespace
 
 double terrain_height(const HeightGrid& dem, double x, double y, bool& inside) {
-  const GridGeometry& g = dem.geometry;
-  inside = x >= g.x_min && x <= g.x_min + g.width() && y >= g.y_min() && y <= g.y_max;
-  const double last_c = static_cast<double>(g.columns - 1);
-  const double last_r = static_cast<double>(g.rows - 1);
-  const double fc = std::clamp((x - g.x_min) / g.cell_x - 0.5, 0.0, last_c);
-  const double fr = std::clamp((g.y_max - y) / g.cell_y - 0.5, 0.0, last_r);
-  const auto c0 = static_cast<std::size_t>(std::min(std::floor(fc), std::max(0.0, last_c - 1)));
-  const auto r0 = static_cast<std::size_t>(std::min(std::floor(fr), std::max(0.0, last_r - 1)));
-  const std::size_t c1 = std::min(c0 + 1, g.columns - 1);
-  const std::size_t r1 = std::min(r0 + 1, g.rows - 1);
-  const double tc = fc - static_cast<double>(c0);
-  const double tr = fr - static_cast<double>(r0);
-  const double top = dem.at(c0, r0) * (1 - tc) + dem.at(c1, r0) * tc;
-  const double bottom = dem.at(c0, r1) * (1 - tc) + dem.at(c1, r1) * tc;
-  return top * (1 - tr) + bottom * tr;
+  return Sampler(dem)(x, y, inside);
 }
 
 WheelContact place_wheel(const HeightGrid& dem, double x, double y, double heading, double radius,
                          double width) {
   constexpr int kSamples = 13;
+  const Sampler height(dem);
   const double hx = std::cos(heading);
   const double hy = std::sin(heading);
+  const double step = 2.0 * radius / (kSamples - 1);
+  // The wheel's profile above its lowest point at each sample, the same on every line.
+  std::array<double, kSamples> rim{};
+  for (int j = 0; j < kSamples; ++j) {
+    const double u = -radius + step * j;
+    rim[static_cast<std::size_t>(j)] = std::sqrt(std::max(0.0, radius * radius - u * u));
+  }
   WheelContact w;
   w.axle_height = -std::numeric_limits<double>::infinity();
   int best_line = 0;
@@ -39,39 +78,38 @@ WheelContact place_wheel(const HeightGrid& dem, double x, double y, double headi
   std::array<std::array<double, kSamples>, 3> f{};
   for (int line = 0; line < 3; ++line) {
     const double v = 0.5 * width * (line - 1);  // left rim, middle, right rim
+    auto& fl = f[static_cast<std::size_t>(line)];
     for (int j = 0; j < kSamples; ++j) {
-      const double u = radius * (-1.0 + 2.0 * j / (kSamples - 1));
+      const double u = -radius + step * j;
       bool inside = true;
-      const double z = terrain_height(dem, x + u * hx - v * hy, y + u * hy + v * hx, inside);
+      fl[static_cast<std::size_t>(j)] = height(x + u * hx - v * hy, y + u * hy + v * hx, inside) +
+                                        rim[static_cast<std::size_t>(j)];
       w.on_map = w.on_map && inside;
-      f[static_cast<std::size_t>(line)][static_cast<std::size_t>(j)] =
-          z + std::sqrt(std::max(0.0, radius * radius - u * u));
-      if (f[static_cast<std::size_t>(line)][static_cast<std::size_t>(j)] > w.axle_height) {
-        w.axle_height = f[static_cast<std::size_t>(line)][static_cast<std::size_t>(j)];
+      if (fl[static_cast<std::size_t>(j)] > w.axle_height) {
+        w.axle_height = fl[static_cast<std::size_t>(j)];
         best_line = line;
         best_j = j;
       }
     }
   }
-  // Refine the contact along the best line by Brent's method between the neighbours.
-  const double step = 2.0 * radius / (kSamples - 1);
-  const double v_best = 0.5 * width * (best_line - 1);
+  // Refine the contact along the best line by Brent's method between the best sample's
+  // neighbours, to about a micrometre (the profile has kinks where the wheel rests on an edge,
+  // which a parabola would miss).
+  const double v = 0.5 * width * (best_line - 1);
   const auto profile = [&](double u) {
     bool inside = true;
-    const double z =
-        terrain_height(dem, x + u * hx - v_best * hy, y + u * hy + v_best * hx, inside);
-    return -(z + std::sqrt(std::max(0.0, radius * radius - u * u)));
+    return -(height(x + u * hx - v * hy, y + u * hy + v * hx, inside) +
+             std::sqrt(std::max(0.0, radius * radius - u * u)));
   };
-  double u = radius * (-1.0 + 2.0 * best_j / (kSamples - 1));
-  const auto best = boost::math::tools::brent_find_minima(profile, std::max(-radius, u - step),
-                                                          std::min(radius, u + step), 24);
-  if (-best.second >= w.axle_height) {
+  double u = -radius + step * best_j;
+  std::uintmax_t iterations = 30;
+  const auto best = boost::math::tools::brent_find_minima(
+      profile, std::max(-radius, u - step), std::min(radius, u + step), 17, iterations);
+  if (-best.second > w.axle_height) {
     u = best.first;
     w.axle_height = -best.second;
   }
-  u = std::clamp(u, -radius, radius);
-  w.contact_angle = std::asin(u / radius);
-  const double v = 0.5 * width * (best_line - 1);
+  w.contact_angle = std::asin(std::clamp(u / radius, -1.0, 1.0));
   w.contact_x = x + u * hx - v * hy;
   w.contact_y = y + u * hy + v * hx;
   return w;

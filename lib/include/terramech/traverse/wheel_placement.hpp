@@ -25,8 +25,9 @@ struct WheelContact {
 /// Places a wheel of radius `radius` and width `width` [m] centred (in plan) at (x, y) [m],
 /// rolling along `heading` [rad, counter-clockwise from +x]: the terrain is sampled on 13
 /// points along the wheel and on three lines across it (both rims and the middle), the axle
-/// height is `max(z(u) + sqrt(r^2 - u^2))`, refined by Brent's method between the best sample's
-/// neighbours, `contact_angle = asin(u / r)`. On a uniform
+/// height is `max(z(u) + sqrt(r^2 - u^2))`, refined twice along the best sample's line by the
+/// vertex of a parabola (through its neighbours, then through points an eighth of a sample
+/// apart), `contact_angle = asin(u / r)`. On a uniform
 /// slope of inclination theta along the heading the contact angle is theta.
 [[nodiscard]] WheelContact place_wheel(const HeightGrid& dem, double x, double y, double heading,
                                        double radius, double width);
