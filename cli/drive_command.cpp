@@ -181,6 +181,7 @@ std::string to_json(const DriveResult& r, const Vehicle& v, const DriveOptions& 
                                  {"energy", s.energy},
                                  {"common", s.common},
                                  {"drift", s.drift},
+                                 {"scrub_moment", s.scrub_moment},
                                  {"wheels", std::move(wheels)}});
   }
   return json::Value(json::Object{{"summary", summary_json(r, v, d)}, {"steps", std::move(steps)}})

@@ -467,3 +467,63 @@ TEST_CASE("across a side slope the rover slides down at the slip angle that hold
   CHECK(r.status == DriveStatus::stuck);
   CHECK_THAT(r.reason, Catch::Contains("slides down the side slope"));
 }
+
+TEST_CASE("a skid turn's scrub is carried by a couple of the wheels' pulls, at its power") {
+  // The turning resistance of skid steering (Wong, Theory of Ground Vehicles: outer thrust
+  // f_r W/2 + M_r/B, inner f_r W/2 - M_r/B), with M_r from the wheels' lateral forces at their
+  // slip angles (Ishigami et al. 2007, models/lateral_force.hpp): docs/traverse.md, "Skid turns".
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const HeightGrid g = dem(300, 300, 0.05, [](double, double) { return 0.0; });
+  const LateralForceSoil ls = make_lateral_force_soil(s, v.gravity);
+  for (const WheelModel model : {WheelModel::wong_reece, WheelModel::bekker}) {
+    INFO(static_cast<int>(model));
+    DriveOptions o;
+    o.start_x = 7.5;
+    o.start_y = 7.5;
+    o.duration = 4.0;
+    o.performance.model = model;
+    o.performance.equilibrium = Equilibrium::local;
+    const DriveResult straight = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    o.skid_difference = 0.02;
+    const DriveResult turn = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    REQUIRE(turn.status == DriveStatus::arrived);
+    const DriveStep& st = turn.steps[turn.steps.size() / 2];
+    const double yaw_rate = o.skid_difference / turn.track_width;
+    // The moment of the model's own lateral forces at each wheel's load, slip and slip angle.
+    double moment = 0.0, couple = 0.0;
+    for (const DriveWheel& w : st.wheels) {
+      const double bx = (w.x - st.x) * std::cos(st.yaw) + (w.y - st.y) * std::sin(st.yaw);
+      const double by = -(w.x - st.x) * std::sin(st.yaw) + (w.y - st.y) * std::cos(st.yaw);
+      const double vx = o.speed - 0.5 * o.skid_difference * by / (0.5 * turn.track_width);
+      const double beta = std::atan(std::abs(yaw_rate * bx) / vx);
+      const LateralForces f = lateral_forces(ls, 0.5 * v.wheels->diameter, v.wheels->width,
+                                             w.normal_load, std::max(0.0, w.slip), beta, 1e-6);
+      moment += std::abs(f.lateral) * std::abs(bx);
+      couple += w.drawbar_pull * -by;
+      // The outer (right, faster) wheels slip more than the inner.
+      if (by < 0.0) CHECK(w.slip > straight.steps[straight.steps.size() / 2].wheels[0].slip);
+    }
+    CHECK(st.scrub_moment == Approx(moment).epsilon(0.05));
+    if (model == WheelModel::wong_reece) {
+      // On level ground each wheel's pull is its share of the couple: their moment is M.
+      CHECK_FALSE(turn.turn_shortfall);
+      CHECK(couple == Approx(st.scrub_moment).epsilon(1e-3));
+      // The turn costs at least the couple's power M * omega beyond driving straight (the outer
+      // wheels' extra slip costs more than the inner wheels' braking saves).
+      const double extra = st.power - straight.steps[straight.steps.size() / 2].power;
+      CHECK(extra > st.scrub_moment * yaw_rate / o.performance.efficiency);
+      // A gentler turn scrubs at smaller slip angles: less moment and less power.
+      DriveOptions gentle = o;
+      gentle.skid_difference = 0.01;
+      const DriveResult g2 = simulate_drive(v, g, one_soil(g, s), {s}, gentle);
+      const DriveStep& st2 = g2.steps[g2.steps.size() / 2];
+      CHECK(st2.scrub_moment < st.scrub_moment);
+      CHECK(st2.power < st.power);
+      CHECK(st2.power > straight.steps[straight.steps.size() / 2].power);
+    } else {
+      // The closed-form wheel has no braking thrust: the inner side's braking is missing, said.
+      REQUIRE(turn.turn_shortfall == (couple < 0.99 * st.scrub_moment));
+    }
+  }
+}

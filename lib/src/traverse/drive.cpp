@@ -41,6 +41,7 @@ struct Contact {
   BekkerWheelResult bekker;  // at zero slip (Bekker only)
   double own = 0.0;          // resistance it carries itself [N] (Bekker: R_c + R_b + R_g)
   double need = 0.0;         // local equilibrium: what it must pull [N]
+  double turn = 0.0;         // its share of a skid turn's couple, > 0 on the outer side [N]
   int pass = 1;              // from the pass map
   double rut = 0.0;          // rut depth under it [m] (closed form, pass > 1)
   std::array<double, 2> range{-1.0, 1.0};  // slips its model is defined at
@@ -79,7 +80,7 @@ Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOp
   for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
     Contact& c = cs[k];
     if (!c.slot.driven || !c.slot.on_ground) continue;
-    c.need = c.own + undriven * c.load / driven_load;
+    c.need = c.own + undriven * c.load / driven_load + c.turn;
     const double at_limit = bekker_thrust(c, m, limit);
     if (c.need > at_limit) {
       local_ok = false;
@@ -142,7 +143,7 @@ Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>&
   for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
     Contact& c = cs[k];
     if (!c.slot.on_ground) continue;
-    c.need = c.slope_need;
+    c.need = c.slope_need + c.turn;
     const std::function<double(double)> f = [&](double i) {
       return wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.need;
     };
@@ -181,6 +182,37 @@ Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>&
     if (cs[k].slot.on_ground) s.slip[k] = common;
   }
   return s;
+}
+
+// A skid turn at yaw rate `yaw_rate` [rad/s] about the body's mid-wheelbase line (docs/traverse.md,
+// "Skid turns"): each wheel scrubs sideways at `yaw_rate * x_k`, so it runs at the slip angle
+// atan(yaw_rate x_k / v_k), and its lateral force (the Ishigami wheel of the side slopes, at its
+// slip) resists the turn with the moment |F_y| |x_k|. The driven wheels carry the couple of the
+// sum, M / B a side, the outer (faster) side pulling more and the inner less, shared by load
+// within a side. Sets each contact's `turn`; returns M [N m].
+double skid_couple(std::vector<Contact>& cs, const std::vector<std::array<double, 2>>& body,
+                   const std::vector<std::array<double, 2>>& velocity, double yaw_rate,
+                   const std::vector<double>& slip, double track_width, detail::SideSlip& side) {
+  double moment = 0.0;
+  std::array<double, 2> side_load{};  // driven wheels on the ground: left (y > 0), right
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    Contact& c = cs[k];
+    c.turn = 0.0;
+    if (!c.slot.on_ground) continue;
+    const double beta = std::atan2(std::abs(yaw_rate * body[k][0]), std::abs(velocity[k][0]));
+    moment +=
+        side.coefficient(c.soil, std::max(0.0, slip[k]), beta) * c.load * std::abs(body[k][0]);
+    if (c.slot.driven && body[k][1] != 0.0) side_load[body[k][1] > 0.0 ? 0 : 1] += c.load;
+  }
+  if (!(side_load[0] > 0.0 && side_load[1] > 0.0)) return moment;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    Contact& c = cs[k];
+    if (!c.slot.on_ground || !c.slot.driven || body[k][1] == 0.0) continue;
+    const bool left = body[k][1] > 0.0;
+    const bool outer = left == (yaw_rate < 0.0);
+    c.turn = (outer ? 1.0 : -1.0) * moment / track_width * c.load / side_load[left ? 0 : 1];
+  }
+  return moment;
 }
 
 void check_options(const DriveOptions& o) {
@@ -617,8 +649,19 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       }
     }
     if (result.status == DriveStatus::stuck) break;
-    const Solved solved = slip_model ? solve_slip_wheels(*slip_wheels, contacts, o)
-                                     : solve_bekker(contacts, models, o);
+    const auto solve = [&] {
+      return slip_model ? solve_slip_wheels(*slip_wheels, contacts, o)
+                        : solve_bekker(contacts, models, o);
+    };
+    Solved solved = solve();
+    // A skid turn: the scrub's couple at the straight slips, then the slips that carry it.
+    double scrub = 0.0;
+    const bool skid_turn = !(steer && curvature != 0.0) && skid != 0.0 && result.track_width > 0.0;
+    if (skid_turn && !solved.stuck) {
+      scrub = skid_couple(contacts, body, velocity, skid / result.track_width, solved.slip,
+                          result.track_width, side_slip);
+      solved = solve();
+    }
     if (solved.stuck) {
       result.status = DriveStatus::stuck;
       result.reason = solved.reason;
@@ -658,6 +701,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     st.yaw = yaw;
     st.common = solved.common;
     st.drift = drift;
+    st.scrub_moment = scrub;
     result.common_steps += solved.common ? 1 : 0;
     double mechanical = 0.0;
     for (std::size_t k = 0; k < body.size(); ++k) {
@@ -676,7 +720,10 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         dw.sinkage = r.sinkage;
         dw.drawbar_pull = r.drawbar_pull;
         dw.torque = r.torque;
-        dw.power = dw.slip < 1.0 ? dw.torque * ground[k] / (spin_radius * (1.0 - dw.slip)) : 0.0;
+        // The wheel's spin: driven r omega = v / (1 - i), braked r omega = v (1 + i).
+        const double spin = dw.slip >= 0.0 ? ground[k] / (spin_radius * (1.0 - dw.slip))
+                                           : ground[k] * (1.0 + dw.slip) / spin_radius;
+        dw.power = dw.slip < 1.0 ? dw.torque * spin : 0.0;
       } else if (ct.slot.on_ground) {
         const double h = ct.slot.driven ? bekker_thrust(ct, models, dw.slip) : 0.0;
         dw.sinkage = ct.bekker.sinkage;
@@ -690,6 +737,31 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       st.wheels.push_back(dw);
     }
     st.power = mechanical / o.performance.efficiency;
+    if (scrub > 0.0) {
+      // The couple the wheels' pulls carry: each driven wheel's share plus what it pulls beyond
+      // its need (a closed-form wheel cannot brake, a test-data wheel not below its slips).
+      double couple = 0.0;
+      for (std::size_t k = 0; k < body.size(); ++k) {
+        const Contact& ct = contacts[k];
+        if (!ct.slot.on_ground || !ct.slot.driven) continue;
+        const DriveWheel& dw = st.wheels[k];
+        const double pulled = slip_model ? dw.drawbar_pull : bekker_thrust(ct, models, dw.slip);
+        const double excess = solved.common ? 0.0 : pulled - ct.need;
+        couple += (ct.turn + excess) * -body[k][1];
+      }
+      const double carried = solved.common ? 0.0 : std::abs(couple);
+      if (carried < 0.99 * scrub && !result.turn_shortfall) {
+        result.turn_shortfall = true;
+        result.warnings.push_back(
+            "skid turn: from t = " + format_number(t) + " s the wheels carry " +
+            format_number(carried) + " N m of the " + format_number(scrub) +
+            " N m turning couple (" +
+            (solved.common ? std::string("they push together at one slip")
+             : slip_model  ? std::string("the inner wheels would need slips below the model's")
+                           : std::string("the closed-form wheel cannot brake the inner side")) +
+            ")");
+      }
+    }
     for (std::size_t k = 0; k < body.size(); ++k) {
       if (!contacts[k].slot.on_ground) continue;
       // A wheel moves a few millimetres a step: it marks again when it enters another cell or

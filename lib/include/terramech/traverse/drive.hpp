@@ -88,6 +88,9 @@ struct DriveStep {
   /// The slip angle at which the rover slides down a side slope [rad], with the sign of the
   /// roll (it moves towards the low side); 0 on level ground across.
   double drift = 0.0;
+  /// A skid turn's scrub: the moment of the wheels' lateral forces against the yaw [N m], which
+  /// the driven wheels' drawbar pulls carry as a couple (0 driving straight or steered).
+  double scrub_moment = 0.0;
   std::vector<DriveWheel> wheels;
 };
 
@@ -106,6 +109,7 @@ struct DriveResult {
   double mean_slip = 0.0;            ///< [-]
   std::vector<double> max_torque;    ///< per wheel [N m]
   std::size_t common_steps = 0;      ///< steps at which the wheels pushed together
+  bool turn_shortfall = false;       ///< some skid turn's couple was not carried (a warning)
   double wall_time = 0.0;            ///< [s] the simulation took
   double track_width = 0.0;          ///< [m]
   bool track_width_assumed = false;  ///< from the overall width less a wheel width
