@@ -527,3 +527,78 @@ TEST_CASE("a skid turn's scrub is carried by a couple of the wheels' pulls, at i
     }
   }
 }
+
+TEST_CASE("a rocker-bogie with a known CG height transfers load uphill by its own statics") {
+  // The rocker's and the bogie's moment balances (docs/traverse.md, "Rocker-bogie loads"). The
+  // CG height of 1 m is a test value, not Curiosity's (its sources do not give it).
+  Vehicle v = curiosity();
+  v.geometry.cg_height = 1.0;
+  const Soil s = soil("marssim-sand");
+  const double w = weight(v);
+  PerformanceOptions p;
+  p.model = WheelModel::bekker;
+  p.equilibrium = Equilibrium::local;
+  // Level: the lever-arm shares, a third of a side each (bogie pivot midway, rocker pivot where
+  // the front wheel carries a third).
+  const VehiclePerformance level = evaluate_vehicle(v, s, p);
+  for (const auto& e : level.elements)
+    CHECK(e.normal_load == Approx(w / 6.0).epsilon(1e-12));
+  for (const double deg : {5.0, 10.0, 15.0}) {
+    INFO(deg);
+    p.slope = deg * kDeg;
+    const VehiclePerformance r = evaluate_vehicle(v, s, p);
+    REQUIRE(r.elements.size() == 6);
+    // The whole rover's balance about the rocker pivot (x = 0): the normal loads carry the
+    // weight's normal component and its moment W h sin(theta) (the wheels' tangential forces act
+    // at the ground, the weight's along-slope component at the CG).
+    double normal = 0.0, moment = 0.0;
+    const double x[3] = {1.1, 0.0, -1.1};  // wheel centres, 2.2 m wheelbase
+    for (std::size_t k = 0; k < 6; ++k) {
+      normal += r.elements[k].normal_load;
+      moment += r.elements[k].normal_load * x[k % 3];
+    }
+    CHECK(normal == Approx(w * std::cos(p.slope)).epsilon(1e-12));
+    CHECK(moment == Approx(-w * 1.0 * std::sin(p.slope)).epsilon(1e-9));
+    // Uphill the front wheels unload and the rear ones load.
+    CHECK(r.elements[0].normal_load < w * std::cos(p.slope) / 6.0);
+    CHECK(r.elements[2].normal_load > w * std::cos(p.slope) / 6.0);
+  }
+  // The front wheel lifts when tan(theta) > L_b / (h - r) = 0.55 / 0.75: the rover tips over.
+  p.slope = std::atan(0.55 / 0.75) + 0.5 * kDeg;
+  CHECK(evaluate_vehicle(v, s, p).tipped);
+  p.slope = std::atan(0.55 / 0.75) - 0.5 * kDeg;
+  CHECK_FALSE(evaluate_vehicle(v, s, p).tipped);
+
+  // The drive on a uniform slope has the report's loads.
+  const double theta = 10.0 * kDeg;
+  const HeightGrid g = dem(300, 200, 0.05, [&](double x, double) { return std::tan(theta) * x; });
+  DriveOptions o;
+  o.start_x = 6.0;
+  o.start_y = 5.0;
+  o.distance = 0.5;
+  o.performance = p;
+  o.performance.slope = 0.0;
+  const DriveResult d = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE(d.status == DriveStatus::arrived);
+  p.slope = theta;
+  const VehiclePerformance r = evaluate_vehicle(v, s, p);
+  for (std::size_t k = 0; k < 6; ++k)
+    CHECK(d.steps.back().wheels[k].normal_load == Approx(r.elements[k].normal_load).epsilon(0.01));
+
+  // Across a slope the low side carries more, by the roll's moment W h tan(roll) over the track.
+  const double phi = 10.0 * kDeg;
+  const HeightGrid across =
+      dem(300, 300, 0.05, [&](double, double y) { return std::tan(phi) * y; });
+  o.start_y = 7.5;
+  const DriveResult side = simulate_drive(v, across, one_soil(across, s), {s}, o);
+  REQUIRE(side.status == DriveStatus::arrived);
+  const DriveStep& st = side.steps.back();
+  double high = 0.0, low = 0.0;
+  for (const DriveWheel& wh : st.wheels)
+    (wh.y > st.y ? high : low) += wh.normal_load;
+  CHECK(st.roll == Approx(phi).epsilon(1e-3));
+  CHECK((low - high) / (low + high) ==
+        Approx(2.0 * 1.0 * std::tan(st.roll) / d.track_width).epsilon(1e-6));
+  // Normal to the slope: the weight's component W cos(roll).
+  CHECK(low + high == Approx(w * std::cos(st.roll)).epsilon(1e-6));
+}

@@ -1,8 +1,34 @@
 #include "wheel_layout.hpp"
 
+#include <algorithm>
 #include <cstddef>
 
 namespace terramech::detail {
+
+RockerSide rocker_side(const Chassis& c, double front, double middle, double rear) {
+  RockerSide s{front, middle, rear, 0.0, 0.0};
+  s.bogie = c.bogie_pivot ? *c.bogie_pivot : 0.5 * (middle + rear);
+  s.rocker = c.rocker_pivot ? *c.rocker_pivot : s.bogie + (front - s.bogie) / 3.0;
+  return s;
+}
+
+std::array<double, 3> rocker_bogie_loads(const RockerSide& side, double normal, double tan_theta,
+                                         double radius, std::optional<double> cg_height,
+                                         bool& lifts) {
+  const double r = cg_height ? radius : 0.0;
+  const double above_pivots = cg_height ? *cg_height - radius : 0.0;
+  const double l_f = side.front - side.rocker, l_b = side.rocker - side.bogie;
+  const double l_m = side.middle - side.bogie, l_r = side.bogie - side.rear;
+  double front = normal * (l_b - above_pivots * tan_theta) / (l_f + l_b + r * tan_theta);
+  lifts = !(front >= 0.0 && front <= normal);
+  front = std::clamp(front, 0.0, normal);
+  const double bogie = normal - front;
+  double middle = bogie * (l_r - r * tan_theta) / (l_m + l_r);
+  lifts = lifts || !(middle >= 0.0 && middle <= bogie);
+  middle = std::clamp(middle, 0.0, bogie);
+  return {front, middle, bogie - middle};
+}
+
 namespace {
 
 // Normal loads per axle [N]: equal, or (with wheelbase and CG height) the linear distribution
@@ -19,6 +45,18 @@ void axle_loads(const Vehicle& v, int axles, double normal_total, double along_s
   tipped = false;
   if (axles < 2 || !v.geometry.wheelbase || !v.geometry.cg_height) return;
   transferred = true;
+  if (v.chassis && v.chassis->suspension == Chassis::Suspension::rocker_bogie && axles == 3) {
+    // The rocker-bogie's own statics, per side alike.
+    const auto& p = v.chassis->wheel_positions;
+    const double l = *v.geometry.wheelbase;
+    const RockerSide side = p.size() >= 3 ? rocker_side(*v.chassis, p[0][0], p[1][0], p[2][0])
+                                          : rocker_side(*v.chassis, 0.5 * l, 0.0, -0.5 * l);
+    const double tan_theta = normal_total > 0.0 ? along_slope / normal_total : 0.0;
+    const auto n = rocker_bogie_loads(side, normal_total, tan_theta, 0.5 * v.wheels->diameter,
+                                      v.geometry.cg_height, tipped);
+    loads.assign(n.begin(), n.end());
+    return;
+  }
   const double l = *v.geometry.wheelbase;
   const double moment = -along_slope * *v.geometry.cg_height;  // sum N_k x_k must equal this
   // Axle positions x_k = L/2 - L k/(n - 1), forward (uphill) positive.

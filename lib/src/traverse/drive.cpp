@@ -259,10 +259,14 @@ void check_options(const DriveOptions& o) {
 // The attitude of a rocker-bogie and the vertical loads of its wheels (docs/traverse.md): per
 // side the bogie pivot lies on the line of the middle and rear axles, the rocker pivot on the
 // line of the front axle and the bogie pivot; the differential sets the body's pitch to the mean
-// of the two rockers' and its roll from the rocker pivots' heights. Loads split by lever arms.
+// of the two rockers' and its roll from the rocker pivots' heights. The loads are the rocker's
+// and bogie's moment balances at that pitch (detail::rocker_bogie_loads), each side carrying
+// half the weight less the roll's moment `W h tan(roll)` over the pivots' spacing when the CG
+// height is known.
 struct RockerBogie {
   double pitch = 0.0, roll = 0.0, z = 0.0;
   std::vector<double> vertical;
+  bool lifts = false;  // a wheel's share would be negative: the rover tips over
 };
 
 RockerBogie rocker_bogie(const Vehicle& v, const std::vector<std::array<double, 2>>& body,
@@ -272,30 +276,36 @@ RockerBogie rocker_bogie(const Vehicle& v, const std::vector<std::array<double, 
   rb.vertical.assign(body.size(), 0.0);
   double tan_sum = 0.0;
   std::array<double, 2> pivot_z{}, pivot_y{};
-  const double weight_n = weight(v);
+  std::array<detail::RockerSide, 2> sides{};
   for (std::size_t side = 0; side < 2; ++side) {
     const std::size_t f = 3 * side, m = f + 1, r = f + 2;
-    const double xf = body[f][0], xm = body[m][0], xr = body[r][0];
-    const double xb = c.bogie_pivot ? *c.bogie_pivot : 0.5 * (xm + xr);
-    const double xp = c.rocker_pivot ? *c.rocker_pivot : xb + (xf - xb) / 3.0;
+    const detail::RockerSide& g = sides[side] =
+        detail::rocker_side(c, body[f][0], body[m][0], body[r][0]);
     const double zf = placed[f].axle_height, zm = placed[m].axle_height, zr = placed[r].axle_height;
-    const double zb = zm + (zr - zm) * (xm - xb) / (xm - xr);
-    pivot_z[side] = zf + (zb - zf) * (xf - xp) / (xf - xb);
+    const double zb = zm + (zr - zm) * (g.middle - g.bogie) / (g.middle - g.rear);
+    pivot_z[side] = zf + (zb - zf) * (g.front - g.rocker) / (g.front - g.bogie);
     pivot_y[side] = (body[f][1] + body[m][1] + body[r][1]) / 3.0;
-    tan_sum += (zf - zb) / (xf - xb);
-    // Vertical loads: half the weight a side, the rocker pivot's share to the front wheel and
-    // the bogie pivot, the bogie's to the middle and rear wheels.
-    const double side_load = 0.5 * weight_n;
-    const double front = side_load * (xp - xb) / (xf - xb);
-    const double bogie = side_load - front;
-    rb.vertical[f] = front;
-    rb.vertical[m] = bogie * (xb - xr) / (xm - xr);
-    rb.vertical[r] = bogie - rb.vertical[m];
+    tan_sum += (zf - zb) / (g.front - g.bogie);
   }
   rb.pitch = std::atan(0.5 * tan_sum);
   const double dy = pivot_y[0] - pivot_y[1];
   rb.roll = std::abs(dy) > 1e-12 ? std::atan((pivot_z[0] - pivot_z[1]) / dy) : 0.0;
   rb.z = 0.5 * (pivot_z[0] + pivot_z[1]);
+  const double weight_n = weight(v);
+  const std::optional<double> h = v.geometry.cg_height;
+  const double across = h && std::abs(dy) > 1e-12 ? weight_n * *h * std::tan(rb.roll) / dy : 0.0;
+  const double cos_pitch = std::cos(rb.pitch);
+  for (std::size_t side = 0; side < 2; ++side) {
+    // Side 0 high (roll > 0 with dy > 0) carries less.
+    const double vertical =
+        std::clamp(0.5 * weight_n + (side == 0 ? -across : across), 0.0, weight_n);
+    bool lifts = false;
+    const auto n = detail::rocker_bogie_loads(sides[side], vertical * cos_pitch, std::tan(rb.pitch),
+                                              0.5 * v.wheels->diameter, h, lifts);
+    rb.lifts = rb.lifts || lifts;
+    for (std::size_t j = 0; j < 3; ++j)
+      rb.vertical[3 * side + j] = n[j] / cos_pitch;
+  }
   return rb;
 }
 
@@ -592,10 +602,12 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     bool transferred = false, tipped = false;
     detail::wheel_layout(v, normal_load(weight_n, pitch), gravitational_resistance(weight_n, pitch),
                          transferred, tipped, slots);
+    if (rb && rb->lifts) tipped = true;
     if (tipped || std::abs(roll) > tip_roll) {
       result.status = DriveStatus::tipped_over;
       result.reason = tipped ? "the pitch " + format_number(pitch * 180 / std::numbers::pi) +
-                                   " deg tips the rover over backwards"
+                                   " deg tips the rover over " +
+                                   (pitch > 0.0 ? "backwards" : "forwards")
                              : "the roll exceeds the static lateral tip-over angle";
       break;
     }
@@ -620,7 +632,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
           static_cast<std::size_t>(std::clamp(fr, 0.0, static_cast<double>(g.rows - 1)));
       ct.soil = soil_map.cells[g.index(col, row)];
       const double vertical = ct.slot.normal_load / std::cos(pitch);
-      ct.load = vertical * std::cos(ct.gamma);
+      // Normal to the contact: its incline along the heading, and the terrain's across it (the
+      // weight's component across is the side-slope balance's).
+      ct.load = vertical * std::cos(ct.gamma) * std::cos(placed[k].cross_angle);
       ct.slope_need = vertical * std::sin(ct.gamma);
       const auto id = static_cast<std::uint32_t>(k);
       ct.pass = use_passes ? pass_number(passes, placed[k].contact_x, placed[k].contact_y, id) : 1;

@@ -17,6 +17,8 @@ struct WheelContact {
   double axle_height = 0.0;    ///< [m]
   double contact_angle = 0.0;  ///< from the axle's vertical to the contact point, in the plane
                                ///< of the heading; > 0 ahead (climbing) [rad]
+  double cross_angle = 0.0;    ///< the terrain's incline across the wheel, rim to rim at the
+                               ///< contact's offset along it; > 0 left side up [rad]
   double contact_x = 0.0;      ///< [m]
   double contact_y = 0.0;      ///< [m]
   bool on_map = true;          ///< the whole footprint lies on the raster
@@ -25,10 +27,10 @@ struct WheelContact {
 /// Places a wheel of radius `radius` and width `width` [m] centred (in plan) at (x, y) [m],
 /// rolling along `heading` [rad, counter-clockwise from +x]: the terrain is sampled on 13
 /// points along the wheel and on three lines across it (both rims and the middle), the axle
-/// height is `max(z(u) + sqrt(r^2 - u^2))`, refined twice along the best sample's line by the
-/// vertex of a parabola (through its neighbours, then through points an eighth of a sample
-/// apart), `contact_angle = asin(u / r)`. On a uniform
-/// slope of inclination theta along the heading the contact angle is theta.
+/// height is `max(z(u) + sqrt(r^2 - u^2))`, refined along the best sample's line by Brent's
+/// method between its neighbours (to about a micrometre), `contact_angle = asin(u / r)`, and
+/// `cross_angle` from the terrain at both rims at that offset. On a uniform slope of
+/// inclination theta along the heading the contact angle is theta.
 [[nodiscard]] WheelContact place_wheel(const HeightGrid& dem, double x, double y, double heading,
                                        double radius, double width);
 
