@@ -73,3 +73,32 @@ TEST_CASE("slip-angle wheel inputs are checked") {
   CHECK_THROWS_AS(lateral_forces(s, kRadius, kWidth, kLoad, 0.2, 2.0), InputError);
   CHECK(lateral_forces(s, kRadius, kWidth, 1e6, 0.2, 0.1).immobilised);
 }
+
+TEST_CASE("the slip angle moves drawbar pull and sinkage only through k_x(beta)") {
+  // In the model's form (models.md reference section 13) the longitudinal shear displacement
+  // j_x and the normal stress do not depend on beta: with k_x constant (the traverse's soils,
+  // make_lateral_force_soil) F_x, F_z and the sinkage are those at beta = 0; with Ishigami's
+  // Toyoura k_x = 0.036 + 0.043 beta the drawbar pull falls as beta grows.
+  LateralForceSoil constant_k = ishigami_2007_soil();
+  constant_k.k_x1 = 0.0;
+  constant_k.k_y1 = 0.0;
+  for (const double slip : {0.1, 0.3}) {
+    const LateralForces straight =
+        lateral_forces(constant_k, kRadius, kWidth, kLoad, slip, 0.0, 1e-9);
+    for (const double beta : {5.0, 15.0, 30.0}) {
+      const LateralForces f =
+          lateral_forces(constant_k, kRadius, kWidth, kLoad, slip, beta * kDeg, 1e-9);
+      CHECK(f.longitudinal == Approx(straight.longitudinal).epsilon(1e-9));
+      CHECK(f.sinkage == Approx(straight.sinkage).epsilon(1e-9));
+      CHECK(std::abs(f.lateral) > 0.0);
+    }
+  }
+  const LateralForceSoil toyoura = ishigami_2007_soil();
+  double previous = lateral_forces(toyoura, kRadius, kWidth, kLoad, 0.3, 0.0, 1e-9).longitudinal;
+  for (const double beta : {10.0, 20.0, 30.0}) {
+    const double dp =
+        lateral_forces(toyoura, kRadius, kWidth, kLoad, 0.3, beta * kDeg, 1e-9).longitudinal;
+    CHECK(dp < previous);
+    previous = dp;
+  }
+}
