@@ -3,6 +3,7 @@ add_executable(terramech_cli
   buffered_stdout.cpp
   common.cpp
   output_file.cpp
+  output_options.cpp
   calculator_output.cpp
   wheel_command.cpp
   track_command.cpp

@@ -1,8 +1,11 @@
 #include "calculator_output.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <numbers>
 #include <sstream>
+
+#include "terramech/io/format.hpp"
 
 namespace terramech::cli {
 namespace {
@@ -15,6 +18,35 @@ json::Value figure_value(const Figure& f, bool immobilised) {
 std::string status(const CalculatorOutput& out) {
   if (out.immobilised) return "immobilised";
   return out.valid ? "ok" : "outside_validity";
+}
+
+// A figure's value for the text output: round-off (below 1e-9 of the largest figure of the same
+// unit at that point) shows as 0.
+std::string text_value(const Figure& f, const CalculatorPoint& p) {
+  if (f.absent) return "-";
+  double scale = 0.0;
+  for (const Figure& g : p.figures) {
+    if (!g.absent && g.unit == f.unit) scale = std::max(scale, std::abs(g.value));
+  }
+  const double v = std::abs(f.value) < 1e-9 * scale ? 0.0 : f.value;
+  return sig(v * f.text_scale, 4);
+}
+
+// The SI unit of a figure as a CSV header suffix ("_N_m", "_rad"; none when dimensionless).
+std::string csv_suffix(const Figure& f) {
+  if (f.text_scale != 1.0) return "_rad";
+  if (f.unit.empty() || f.unit == "-") return "";
+  std::string u = "_";
+  for (const char c : f.unit) {
+    if (c == ' ') {
+      u.push_back('_');
+    } else if (c == '/') {
+      u.append("_per_");
+    } else {
+      u.push_back(c);
+    }
+  }
+  return u;
 }
 
 }  // namespace
@@ -85,7 +117,7 @@ std::string to_text(const CalculatorOutput& out) {
     for (const Figure& f : out.points.front().figures) {
       if (out.slip.is_range && f.per_slip) continue;
       s << "  " << f.label << std::string(width - f.label.size() + 2, ' ')
-        << (f.absent ? std::string("-") : sig(f.value * f.text_scale, 4)) << " " << f.unit << "\n";
+        << text_value(f, out.points.front()) << " " << f.unit << "\n";
     }
     if (out.slip.is_range) {
       // A table with one row per slip and a column per slip-dependent figure.
@@ -100,7 +132,7 @@ std::string to_text(const CalculatorOutput& out) {
       for (const CalculatorPoint& p : out.points) {
         std::vector<std::string> cells{sig(p.slip, 4)};
         for (const Figure& f : p.figures) {
-          if (f.per_slip) cells.push_back(f.absent ? "-" : sig(f.value * f.text_scale, 4));
+          if (f.per_slip) cells.push_back(text_value(f, p));
         }
         s << " ";
         for (std::size_t c = 0; c < cells.size(); ++c) {
@@ -117,6 +149,43 @@ std::string to_text(const CalculatorOutput& out) {
       s << "  warning: " << w << "\n";
   }
   return s.str();
+}
+
+std::string to_csv(const CalculatorOutput& out) {
+  std::string csv = "# " + out.title + "\n";
+  for (const auto& line : out.input_lines)
+    csv += "# " + line + "\n";
+  csv += "# status: " + status(out) + "\n";
+  for (const auto& w : out.warnings)
+    csv += "# warning: " + w + "\n";
+  csv.append("slip");
+  for (const Figure& f : out.points.front().figures) {
+    csv.push_back(',');
+    csv.append(f.key);
+    csv.append(csv_suffix(f));
+  }
+  csv.push_back('\n');
+  for (const CalculatorPoint& p : out.points) {
+    // Without --slip the one row is at slip 0 (towed); its slip cell is empty.
+    if (out.slip_given) csv.append(round_trip_number(p.slip));
+    for (const Figure& f : p.figures) {
+      csv.push_back(',');
+      if (!f.absent && !out.immobilised) csv.append(round_trip_number(f.value));
+    }
+    csv.push_back('\n');
+  }
+  return csv;
+}
+
+const std::vector<std::string>& calculator_formats() {
+  static const std::vector<std::string> formats{"text", "json", "csv"};
+  return formats;
+}
+
+std::string render(const CalculatorOutput& out, const std::string& format) {
+  if (format == "json") return to_json(out).dump();
+  if (format == "csv") return to_csv(out);
+  return to_text(out);
 }
 
 }  // namespace terramech::cli

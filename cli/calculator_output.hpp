@@ -1,5 +1,5 @@
 #pragma once
-// Rendering of the wheel and track calculators' results as text and JSON (docs/json.md). The
+// Rendering of the wheel and track calculators' results as text, JSON and CSV (docs/json.md). The
 // results are computed by the library; this only lays them out.
 
 #include <string>
@@ -55,5 +55,16 @@ struct CalculatorOutput {
 
 /// The readable text table.
 [[nodiscard]] std::string to_text(const CalculatorOutput& out);
+
+/// The calculators' formats: text (the default), json, csv.
+[[nodiscard]] const std::vector<std::string>& calculator_formats();
+
+/// `out` in `format` (one of calculator_formats()).
+[[nodiscard]] std::string render(const CalculatorOutput& out, const std::string& format);
+
+/// One rectangular CSV table: `#` lines with the title, inputs, status and warnings, a header
+/// with each figure's key and SI unit, and a row per slip; every number round-trips (the shortest
+/// decimal that reads back exactly); empty cells for figures the model does not give.
+[[nodiscard]] std::string to_csv(const CalculatorOutput& out);
 
 }  // namespace terramech::cli

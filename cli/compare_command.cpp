@@ -1,4 +1,5 @@
 #include "compare_command.hpp"
+#include "output_options.hpp"
 
 #include <filesystem>
 #include <iostream>
@@ -14,16 +15,10 @@
 namespace terramech::cli {
 namespace {
 
+const std::vector<std::string> kCompareFormats{"text", "json", "csv", "html"};
+
 std::string format_of(const CompareOptions& o) {
-  if (!o.format.empty()) return o.format;
-  if (o.output.empty()) return "text";
-  const std::string ext = std::filesystem::path(o.output).extension().string();
-  if (ext == ".json") return "json";
-  if (ext == ".csv") return "csv";
-  if (ext == ".html" || ext == ".htm") return "html";
-  if (ext == ".txt" || ext.empty()) return "text";
-  throw InputError("-o: unknown extension \"" + ext +
-                   "\" (allowed: .txt, .json, .csv, .html, or give --format)");
+  return output_format({o.format, o.output}, kCompareFormats);
 }
 
 const char* kQuantities[] = {"drawbar_pull", "torque", "sinkage"};
@@ -252,10 +247,7 @@ CLI::App* setup_compare(CLI::App& app, CompareOptions& o) {
       ->check(CLI::IsMember({"bekker", "wong-reece", "all"}))
       ->default_str("all");
   add_bulldozing_option(*cmd, o.bulldozing);
-  cmd->add_option("--format", o.format,
-                  "text, json, csv or html (default: text, or from the -o file's extension)")
-      ->check(CLI::IsMember({"text", "json", "csv", "html"}));
-  cmd->add_option("-o,--output", o.output, "Write to this file instead of standard output");
+  add_output_options(*cmd, o.format, o.output, kCompareFormats);
   return cmd;
 }
 

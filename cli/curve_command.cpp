@@ -1,4 +1,5 @@
 #include "curve_command.hpp"
+#include "output_options.hpp"
 
 #include <cstdio>
 #include <fstream>
@@ -37,13 +38,12 @@ CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
   add_grouser_options(*cmd, o.grousers);
   add_model_option(*cmd, o.model);
   add_bulldozing_option(*cmd, o.bulldozing);
-  cmd->add_option("--format", o.format, "text, csv, json or html")
-      ->check(CLI::IsMember({"text", "csv", "json", "html"}));
-  cmd->add_option("-o,--output", o.output, "Write to this path (never one of the inputs)");
+  add_output_options(*cmd, o.format, o.output, {"text", "json", "csv", "html"});
   return cmd;
 }
 
 int run_curve(const CurveOptions& o) {
+  const std::string format = output_format({o.format, o.output}, {"text", "json", "csv", "html"});
   const Soil soil = find_soil(o.soil);
   const double g = resolve_gravity(o.gravity);
   const double d = option_in_range("--diameter", o.diameter, QuantityKind::length, 0, 100);
@@ -84,7 +84,7 @@ int run_curve(const CurveOptions& o) {
                                         : wong_reece ? "Wong-Reece"
                                                      : "closed-form Bekker") +
                             " wheel, D = " + sig(d) + " m, b = " + sig(b) + " m, on " + soil.id;
-  if (o.format == "json") {
+  if (format == "json") {
     json::Array all;
     for (std::size_t k = 0; k < loads.size(); ++k) {
       json::Array points;
@@ -108,22 +108,20 @@ int run_curve(const CurveOptions& o) {
     top.emplace_back("width", b);
     top.emplace_back("curves", std::move(all));
     out << json::Value(std::move(top)).dump();
-  } else if (o.format == "csv") {
+  } else if (format == "csv") {
     out << "load_N,slip,drawbar_pull_N,torque_Nm,sinkage_m\n";
     for (std::size_t k = 0; k < loads.size(); ++k) {
       for (const auto& r : curves[k]) {
-        char line[160];
+        out << round_trip_number(loads[k]) << ',' << round_trip_number(r.slip);
         if (r.valid) {
-          std::snprintf(line, sizeof line, "%.10g,%.10g,%.10g,%.10g,%.10g\n", loads[k], r.slip,
-                        require_finite(r.drawbar_pull), require_finite(r.torque),
-                        require_finite(r.sinkage));
+          out << ',' << round_trip_number(r.drawbar_pull) << ',' << round_trip_number(r.torque)
+              << ',' << round_trip_number(r.sinkage) << '\n';
         } else {
-          std::snprintf(line, sizeof line, "%.10g,%.10g,,,\n", loads[k], r.slip);
+          out << ",,,\n";
         }
-        out << line;
       }
     }
-  } else if (o.format == "html") {
+  } else if (format == "html") {
     io::PlotSpec dp{"Drawbar pull against slip", "slip [-]", "drawbar pull [N]", {}};
     io::PlotSpec torque{"Torque against slip", "slip [-]", "torque [N m]", {}};
     io::PlotSpec sinkage{"Sinkage against slip", "slip [-]", "sinkage [m]", {}};

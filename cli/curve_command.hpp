@@ -20,7 +20,7 @@ struct CurveOptions {
   GrouserOptions grousers;
   std::string model;       // empty: kDefaultWheelModel
   std::string bulldozing;  // empty: onset
-  std::string format = "text";
+  std::string format;      // empty: from -o's extension, else text
   std::string output;
 };
 

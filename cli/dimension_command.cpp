@@ -1,4 +1,5 @@
 #include "dimension_command.hpp"
+#include "output_options.hpp"
 
 #include <cstdio>
 #include <numbers>
@@ -107,14 +108,12 @@ CLI::App* setup_dimension(CLI::App& app, DimensionOptions& o) {
   cmd->add_option("--speed", o.speed, "Commanded ground speed (bare: m/s)")->capture_default_str();
   cmd->add_option("--dt", o.dt, "Time step (bare: s)")->capture_default_str();
   add_wheel_model_options(*cmd, o.wheel);
-  cmd->add_option("--format", o.format, "text or json")
-      ->check(CLI::IsMember({"text", "json"}))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o.output, "Write to this file instead of standard output");
+  add_output_options(*cmd, o.format, o.output, {"text", "json"});
   return cmd;
 }
 
 int run_dimension(const DimensionOptions& o) {
+  const std::string format = output_format({o.format, o.output}, {"text", "json"});
   if (o.cases != "rpat") note_input(o.cases);
   if (!o.output.empty()) check_not_input("-o", o.output);
   const Vehicle vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
@@ -134,8 +133,8 @@ int run_dimension(const DimensionOptions& o) {
   apply_wheel_model_options(o.wheel, vehicle, p);
   p.speed = d.speed;
   const Dimensioning result = dimension(vehicle, soil, cases, factors, d);
-  write_output(o.output, o.format == "json" ? to_json(result, vehicle, soil, p.model)
-                                            : to_text(result, vehicle, soil, p.model));
+  write_output(o.output, format == "json" ? to_json(result, vehicle, soil, p.model)
+                                          : to_text(result, vehicle, soil, p.model));
   return 0;
 }
 

@@ -19,7 +19,7 @@ struct DimensionOptions {
   std::string speed = "5 cm/s";
   std::string dt = "0.1 s";
   WheelModelOptions wheel;
-  std::string format = "text";
+  std::string format;  // empty: from -o's extension, else text
   std::string output;
 };
 

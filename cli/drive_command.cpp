@@ -1,4 +1,5 @@
 #include "drive_command.hpp"
+#include "output_options.hpp"
 
 #include <algorithm>
 #include <cctype>
@@ -287,14 +288,12 @@ CLI::App* setup_drive(CLI::App& app, DriveCommandOptions& o) {
   cmd->add_option("--equilibrium", o.equilibrium, "local (each wheel, RPAT eq. 3) or common")
       ->check(CLI::IsMember({"local", "common"}))
       ->capture_default_str();
-  cmd->add_option("--format", o.format, "text, json, csv or html")
-      ->check(CLI::IsMember({"text", "json", "csv", "html"}))
-      ->capture_default_str();
-  cmd->add_option("-o,--output", o.output, "Write to this file instead of standard output");
+  add_output_options(*cmd, o.format, o.output, {"text", "json", "csv", "html"});
   return cmd;
 }
 
 int run_drive(const DriveCommandOptions& o) {
+  const std::string format = output_format({o.format, o.output}, {"text", "json", "csv", "html"});
   if (o.soil.empty() == o.soil_map.empty()) {
     throw InputError("drive: give --soil S or --soil-map MAP");
   }
@@ -330,11 +329,11 @@ int run_drive(const DriveCommandOptions& o) {
     map.soils = {soils.front().id};
   }
   const DriveResult r = simulate_drive(vehicle, dem, map, soils, options);
-  const std::string out = o.format == "json"   ? to_json(r, vehicle, options, map)
-                          : o.format == "csv"  ? to_csv(r)
-                          : o.format == "html" ? drive_page(r, vehicle, dem, o.terrain,
-                                                            model_word(options.performance.model))
-                                               : to_text(r, vehicle, options, o.terrain);
+  const std::string out = format == "json"   ? to_json(r, vehicle, options, map)
+                          : format == "csv"  ? to_csv(r)
+                          : format == "html" ? drive_page(r, vehicle, dem, o.terrain,
+                                                          model_word(options.performance.model))
+                                             : to_text(r, vehicle, options, o.terrain);
   if (!o.passes_out.empty()) {
     RasterLayer layer{"passes", {}, true, std::nullopt};
     for (const std::uint16_t n : pass_counts(r.passes))

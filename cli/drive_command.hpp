@@ -30,7 +30,7 @@ struct DriveCommandOptions {
   bool exact_wheels = false;
   std::string passes_in;   // pass map of earlier traverses
   std::string passes_out;  // the pass map afterwards (GeoTIFF)
-  std::string format = "text";
+  std::string format;      // empty: from -o's extension, else text
   std::string output;
 };
 

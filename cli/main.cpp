@@ -28,6 +28,23 @@ namespace {
 
 int run(int argc, char** argv);
 
+// The command whose help a parse error points at: `terramech`, `terramech wheel` or
+// `terramech soil list`, from the leading words of the command line that name commands.
+std::string help_command = "terramech";
+
+void set_help_command(const CLI::App& app, int argc, char** argv) {
+  const CLI::App* at = &app;
+  for (int k = 1; k < argc; ++k) {
+    const CLI::App* next = nullptr;
+    for (const CLI::App* sub : at->get_subcommands({})) {
+      if (sub->get_name() == argv[k]) next = sub;
+    }
+    if (!next) break;
+    help_command += " " + next->get_name();
+    at = next;
+  }
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -37,7 +54,7 @@ int main(int argc, char** argv) {
   try {
     status = run(argc, argv);
   } catch (const CLI::ParseError& e) {
-    std::cerr << "terramech: " << one_line(e.what()) << " (see terramech --help)\n";
+    std::cerr << "terramech: " << one_line(e.what()) << " (see " << help_command << " --help)\n";
     return 2;
   } catch (const terramech::InputError& e) {
     std::cerr << "terramech: " << one_line(e.what()) << "\n";
@@ -103,6 +120,7 @@ int run(int argc, char** argv) {
                                     "\" (allowed: " + allowed + ")");
       }
     }
+    set_help_command(app, argc, argv);
     app.parse(argc, argv);
     if (wheel_cmd->parsed()) return run_wheel(wheel);
     if (track_cmd->parsed()) return run_track(track);

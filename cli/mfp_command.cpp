@@ -1,4 +1,5 @@
 #include "mfp_command.hpp"
+#include "output_options.hpp"
 
 #include <charconv>
 
@@ -9,6 +10,7 @@
 
 #include "common.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/performance/terrainability.hpp"
@@ -83,13 +85,12 @@ CLI::App* setup_mfp(CLI::App& app, MfpOptions& o) {
   cmd->add_flag("--scale-sweep", o.scale_sweep, "MFP in vehicle lengths against vehicle scale");
   cmd->add_option("--monte-carlo", o.monte_carlo, "Check by Monte Carlo with N rocks");
   cmd->add_option("--seed", o.seed, "Seed of the Monte Carlo generator")->default_str("1");
-  cmd->add_option("--format", o.format, "text, json or csv")
-      ->check(CLI::IsMember({"text", "json", "csv"}))
-      ->default_str("text");
+  add_output_options(*cmd, o.format, o.output, {"text", "json", "csv"});
   return cmd;
 }
 
 int run_mfp(const MfpOptions& o) {
+  const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
   long long monte_carlo = 0;
   if (!o.monte_carlo.empty()) {
     const char* end = o.monte_carlo.data() + o.monte_carlo.size();
@@ -195,8 +196,8 @@ int run_mfp(const MfpOptions& o) {
       char line[128];
       std::snprintf(line, sizeof line, "  %6.3f %17.0f %11.5f %8.4f\n", d, n, h, x);
       text << line;
-      std::snprintf(line, sizeof line, "%.6g,%.0f,%.6g,%.10g\n", d, n, h, x);
-      csv += line;
+      csv += round_trip_number(d) + "," + round_trip_number(n) + "," + round_trip_number(h) + "," +
+             round_trip_number(x) + "\n";
     }
     out.emplace_back("rows", std::move(rows));
   }
@@ -225,10 +226,11 @@ int run_mfp(const MfpOptions& o) {
     if (csv.empty())
       csv = "scale,diagonal_m,min_diameter_m,mean_free_path_m,mean_free_path_in_lengths\n";
     for (const auto& p : sweep.points) {
-      char line[160];
-      std::snprintf(line, sizeof line, "%.6g,%.6g,%.6g,%.10g,%.10g\n", p.scale, p.diagonal,
-                    p.min_diameter, p.mean_free_path, p.in_lengths);
-      if (!o.table) csv += line;
+      if (!o.table) {
+        csv += round_trip_number(p.scale) + "," + round_trip_number(p.diagonal) + "," +
+               round_trip_number(p.min_diameter) + "," + round_trip_number(p.mean_free_path) + "," +
+               round_trip_number(p.in_lengths) + "\n";
+      }
     }
   }
   if (monte_carlo > 0) {
@@ -243,17 +245,18 @@ int run_mfp(const MfpOptions& o) {
     text << "\n  Monte Carlo      " << sig(mc.mean) << " +- " << sig(mc.stderr_) << " m over "
          << mc.samples << " traverses among " << mc.rocks << " rocks\n";
   }
-  if (o.format == "json") {
-    std::cout << json::Value(std::move(out)).dump();
-  } else if (o.format == "csv") {
+  if (format == "json") {
+    emit({format, o.output}, json::Value(std::move(out)).dump());
+  } else if (format == "csv") {
     if (csv.empty()) {
       csv = "min_diameter_m,rock_height_m,diagonal_m,mean_free_path_m,mean_free_path_in_lengths\n" +
-            sig(d0, 10) + "," + sig(*max_height, 10) + "," + sig(diagonal, 10) + "," +
-            sig(mfp.mean_free_path, 10) + "," + sig(mfp.mean_free_path / length, 10) + "\n";
+            round_trip_number(d0) + "," + round_trip_number(*max_height) + "," +
+            round_trip_number(diagonal) + "," + round_trip_number(mfp.mean_free_path) + "," +
+            round_trip_number(mfp.mean_free_path / length) + "\n";
     }
-    std::cout << csv;
+    emit({format, o.output}, csv);
   } else {
-    std::cout << text.str();
+    emit({format, o.output}, text.str());
   }
   return 0;
 }

@@ -23,7 +23,8 @@ struct MfpOptions {
   bool scale_sweep = false;
   std::string monte_carlo;  ///< empty unless --monte-carlo was given
   unsigned long long seed = 1;
-  std::string format = "text";
+  std::string format;  // empty: from -o's extension, else text
+  std::string output;  // -o; empty: standard output
 };
 
 /// Declares `mfp` on `app`; returns it.

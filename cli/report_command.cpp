@@ -1,4 +1,5 @@
 #include "report_command.hpp"
+#include "output_options.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -14,6 +15,9 @@
 #include "terramech/report/report.hpp"
 
 namespace terramech::cli {
+namespace {
+const std::vector<std::string> kReportFormats{"text", "json", "csv", "markdown", "html"};
+}  // namespace
 
 CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
   auto* cmd = app.add_subcommand("report",
@@ -69,12 +73,7 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--factor", o.factors,
                   "Override a dimensioning factor, KEY=VALUE with KEY max_torque, mean_torque, "
                   "mean_power, specific_energy, slip or margin (e.g. max_torque=30%); repeat");
-  cmd->add_option("--format", o.format,
-                  "text, json, csv, markdown or html (default: text, or "
-                  "from the -o file's extension)")
-      ->check(CLI::IsMember({"text", "json", "csv", "markdown", "html"}));
-  cmd->add_option("-o,--output", o.output,
-                  "Write to this path instead of standard output (never one of the inputs)");
+  add_output_options(*cmd, o.format, o.output, kReportFormats);
   return cmd;
 }
 
@@ -105,13 +104,7 @@ DimensioningFactors parse_factors(const std::vector<std::string>& overrides) {
 }
 
 std::string format_of(const ReportOptions& o) {
-  if (!o.format.empty()) return o.format;
-  const std::string ext = std::filesystem::path(o.output).extension().string();
-  if (ext == ".json") return "json";
-  if (ext == ".csv") return "csv";
-  if (ext == ".md") return "markdown";
-  if (ext == ".html" || ext == ".htm") return "html";
-  return "text";
+  return output_format({o.format, o.output}, kReportFormats);
 }
 
 }  // namespace

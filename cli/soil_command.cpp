@@ -6,6 +6,7 @@
 
 #include "common.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/soil/soil_database.hpp"
@@ -120,11 +121,12 @@ int list(const SoilDatabase& db, const std::string& format) {
     std::cout << "id,name,n,k_c_N_per_m^(n+1),k_phi_N_per_m^(n+2),cohesion_Pa,friction_angle_deg,"
                  "shear_deformation_modulus_m,density_kg_per_m3,source\n";
     for (const auto& s : soils) {
-      std::cout << s.id << ',' << csv_field(s.name) << ',' << sig(s.bekker.n, 10) << ','
-                << sig(s.bekker.k_c, 10) << ',' << sig(s.bekker.k_phi, 10) << ','
-                << sig(s.shear.cohesion, 10) << ',' << sig(s.shear.friction_angle / kDeg, 10) << ','
-                << sig(s.shear.shear_deformation_modulus, 10) << ',' << sig(s.density, 10) << ','
-                << csv_field(s.source) << "\n";
+      std::cout << s.id << ',' << csv_field(s.name) << ',' << round_trip_number(s.bekker.n) << ','
+                << round_trip_number(s.bekker.k_c) << ',' << round_trip_number(s.bekker.k_phi)
+                << ',' << round_trip_number(s.shear.cohesion) << ','
+                << round_trip_number(s.shear.friction_angle / kDeg) << ','
+                << round_trip_number(s.shear.shear_deformation_modulus) << ','
+                << round_trip_number(s.density) << ',' << csv_field(s.source) << "\n";
     }
     return 0;
   }

@@ -1,4 +1,5 @@
 #include "terrain_command.hpp"
+#include "output_options.hpp"
 
 namespace terramech::cli {
 
@@ -54,10 +55,7 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
   stats->add_option("--rocks-csv", s.rocks_csv, "Rock list to count against its law");
   stats->add_option("--baseline", s.baseline,
                     "Slope baseline (default 1 m, or two cells when they are larger)");
-  stats->add_option("--format", s.format, "text, json or csv")
-      ->check(CLI::IsMember({"text", "json", "csv"}))
-      ->capture_default_str();
-  stats->add_option("-o,--output", s.output, "Write to this file instead of standard output");
+  add_output_options(*stats, s.format, s.output, {"text", "json", "csv"});
 
   auto& t = o.traversability;
   auto* trav = terrain->add_subcommand("traversability",

@@ -37,7 +37,7 @@ struct TerrainStatsOptions {
   std::string craters_csv;
   std::string rocks_csv;
   std::string baseline;  // empty: the default baseline
-  std::string format = "text";
+  std::string format;    // empty: from -o's extension, else text
   std::string output;
 };
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "output_file.hpp"
+#include "output_options.hpp"
 #include "terrain_command.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
@@ -183,6 +184,7 @@ std::string csv_report(const TerrainStatistics& s, const std::vector<Counted>& c
 }  // namespace
 
 int run_terrain_stats(const TerrainStatsOptions& o) {
+  const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
   note_input(o.dem);
   const HeightGrid dem = read_dem(o.dem);
   const double baseline = o.baseline.empty() ? 0.0
@@ -192,9 +194,9 @@ int run_terrain_stats(const TerrainStatsOptions& o) {
   std::vector<Counted> counted;
   if (!o.craters_csv.empty()) counted.push_back(count_craters(o.craters_csv));
   if (!o.rocks_csv.empty()) counted.push_back(count_rocks(o.rocks_csv));
-  const std::string out = o.format == "json"  ? json_report(o.dem, s, counted)
-                          : o.format == "csv" ? csv_report(s, counted)
-                                              : text_report(o.dem, s, counted);
+  const std::string out = format == "json"  ? json_report(o.dem, s, counted)
+                          : format == "csv" ? csv_report(s, counted)
+                                            : text_report(o.dem, s, counted);
   write_output(o.output, out);
   return 0;
 }

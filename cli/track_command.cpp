@@ -5,6 +5,8 @@
 #include <iostream>
 
 #include "calculator_output.hpp"
+#include "output_file.hpp"
+#include "output_options.hpp"
 #include "terramech/models/track.hpp"
 
 namespace terramech::cli {
@@ -22,11 +24,12 @@ CLI::App* setup_track(CLI::App& app, TrackOptions& o) {
   cmd->add_option("--slip", o.slip, "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
-  add_format_option(*cmd, o.format);
+  add_output_options(*cmd, o.out, calculator_formats());
   return cmd;
 }
 
 int run_track(const TrackOptions& o) {
+  (void)output_format(o.out, calculator_formats());  // a bad -o fails before any work
   const Soil soil = find_soil(o.soil);
   const double g = resolve_gravity(o.gravity);
   Track track;
@@ -86,7 +89,7 @@ int run_track(const TrackOptions& o) {
          {"soil_thrust", "soil thrust", r.soil_thrust, "N", 1.0, true},
          {"drawbar_pull", "drawbar pull", r.drawbar_pull, "N", 1.0, true}}});
   }
-  std::cout << (o.format == Format::json ? to_json(out).dump() : to_text(out));
+  emit(o.out, render(out, output_format(o.out, calculator_formats())));
   return 0;
 }
 

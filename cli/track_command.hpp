@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common.hpp"
+#include "output_options.hpp"
 
 namespace terramech::cli {
 
@@ -15,7 +16,7 @@ struct TrackOptions {
   std::string load;
   std::string slip;
   GrouserOptions grousers;
-  Format format = Format::text;
+  OutputOptions out;
 };
 
 /// Declares the `track` subcommand and its options on `app`; returns it.

@@ -5,6 +5,8 @@
 #include <numbers>
 
 #include "calculator_output.hpp"
+#include "output_file.hpp"
+#include "output_options.hpp"
 #include "terramech/error.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/test_data_wheel.hpp"
@@ -25,7 +27,7 @@ CLI::App* setup_wheel(CLI::App& app, WheelOptions& o) {
   cmd->add_option("--slip", o.slip, "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
-  add_format_option(*cmd, o.format);
+  add_output_options(*cmd, o.out, calculator_formats());
   add_model_option(*cmd, o.model);
   add_bulldozing_option(*cmd, o.bulldozing);
   cmd->add_option("--n-slip", o.n_slip,
@@ -90,13 +92,14 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
     out.warnings.push_back("the tests were run at gravity " + sig(data.gravity) + " m/s^2, not " +
                            sig(g) + " m/s^2");
   }
-  std::cout << (o.format == Format::json ? to_json(out).dump() : to_text(out));
+  emit(o.out, render(out, output_format(o.out, calculator_formats())));
   return 0;
 }
 
 }  // namespace
 
 int run_wheel(const WheelOptions& o) {
+  (void)output_format(o.out, calculator_formats());  // a bad -o fails before any work
   const Soil soil = find_soil(o.soil);
   const double g = resolve_gravity(o.gravity);
   RigidWheel wheel;
@@ -187,7 +190,7 @@ int run_wheel(const WheelOptions& o) {
                           "immobilised: the soil cannot carry the load before the wheel sinks to "
                           "its axle");
     }
-    std::cout << (o.format == Format::json ? to_json(out).dump() : to_text(out));
+    emit(o.out, render(out, output_format(o.out, calculator_formats())));
     return 0;
   }
   for (const double i : slip.values) {
@@ -212,7 +215,7 @@ int run_wheel(const WheelOptions& o) {
          {"drawbar_pull", "drawbar pull", r.drawbar_pull, "N", 1.0, true},
          {"torque", "torque", r.soil_thrust * 0.5 * wheel.diameter, "N m", 1.0, true}}});
   }
-  std::cout << (o.format == Format::json ? to_json(out).dump() : to_text(out));
+  emit(o.out, render(out, output_format(o.out, calculator_formats())));
   return 0;
 }
 

@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include "common.hpp"
+#include "output_options.hpp"
 
 namespace terramech::cli {
 
@@ -15,7 +16,7 @@ struct WheelOptions {
   std::string load;
   std::string slip;
   GrouserOptions grousers;
-  Format format = Format::text;
+  OutputOptions out;
   std::string model;       // empty: kDefaultWheelModel
   std::string bulldozing;  // empty: onset
   std::string n_slip = "0";

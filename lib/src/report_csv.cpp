@@ -11,9 +11,7 @@ namespace {
 
 std::string cell(double v, bool ok = true) {
   if (!ok) return "";
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.10g", require_finite(v));
-  return buf;
+  return round_trip_number(v);
 }
 
 }  // namespace

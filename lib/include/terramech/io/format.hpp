@@ -3,6 +3,7 @@
 /// Numbers for people: `digits` significant digits, "0" for zero (messages, text reports).
 /// No output ever shows `inf` or `nan`: a non-finite result is an error (exit 2), not a number.
 
+#include <charconv>
 #include <cmath>
 #include <cstdio>
 #include <string>
@@ -30,6 +31,16 @@ inline double require_finite(double v) {
   char buf[64];
   std::snprintf(buf, sizeof buf, "%.*g", digits, v);
   return buf;
+}
+
+/// The shortest decimal text that reads back as exactly `v` (`std::to_chars`): for CSV and
+/// other files read by programs.
+/// @throws InputError for an infinite or NaN `v`
+[[nodiscard]] inline std::string round_trip_number(double v) {
+  require_finite(v);
+  char buf[32];
+  const auto r = std::to_chars(buf, buf + sizeof buf, v);
+  return std::string(buf, r.ptr);
 }
 
 }  // namespace terramech

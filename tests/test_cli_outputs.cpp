@@ -1,0 +1,184 @@
+// One CLI (issue 16): every result command takes --format and -o alike; -o's extension picks
+// the format, an unknown extension or one that contradicts --format is refused with exit 2 and
+// nothing written; the calculators' CSV is one rectangular table whose numbers read back
+// exactly as the JSON's; text shows round-off as 0; a parse error points at its command's help.
+#include <catch2/catch.hpp>
+
+#include <charconv>
+#include <filesystem>
+#include <sstream>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using test_support::parse_json;
+using test_support::run;
+using test_support::slurp;
+using test_support::TempDir;
+
+namespace {
+
+const std::string kCli = TERRAMECH_CLI;
+const std::string kSource = TERRAMECH_SOURCE_DIR;
+const std::string kSoils = kSource + "/soils";
+
+test_support::RunResult cli(std::vector<std::string> args) {
+  args.push_back("--soil-dir");
+  args.push_back(kSoils);
+  return run(kCli, args);
+}
+
+const std::vector<std::string> kWheel{"wheel",   "--soil",  "marssim-sand", "--diameter", "0.5 m",
+                                      "--width", "0.4 m",   "--load",       "500 N",      "--body",
+                                      "mars",    "--model", "bekker"};
+
+std::vector<std::string> with(std::vector<std::string> a, const std::vector<std::string>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+// The rows of a CSV without its # lines, split at commas.
+std::vector<std::vector<std::string>> csv_rows(const std::string& text) {
+  std::vector<std::vector<std::string>> rows;
+  std::istringstream in(text);
+  std::string line;
+  while (std::getline(in, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream l(line);
+    while (std::getline(l, cell, ','))
+      cells.push_back(cell);
+    if (!line.empty() && line.back() == ',') cells.emplace_back();
+    rows.push_back(cells);
+  }
+  return rows;
+}
+
+double number(const std::string& s) {
+  double v = 0;
+  const auto r = std::from_chars(s.data(), s.data() + s.size(), v);
+  REQUIRE(r.ptr == s.data() + s.size());
+  return v;
+}
+
+}  // namespace
+
+TEST_CASE("wheel and track write CSV: one rectangular table that reads back as the JSON") {
+  for (const auto& base :
+       {with(kWheel, {"--slip", "0:0.4:0.1"}),
+        std::vector<std::string>{"track", "--soil", "marssim-sand", "--length", "1 m", "--width",
+                                 "0.3 m", "--load", "2 kN", "--slip", "0:0.4:0.1"}}) {
+    INFO(base.front());
+    const auto csv = cli(with(base, {"--format", "csv"}));
+    REQUIRE(csv.status == 0);
+    CHECK(csv.err.empty());
+    CHECK_THAT(csv.out, StartsWith("# terramech " + base.front()));
+    const auto rows = csv_rows(csv.out);
+    REQUIRE(rows.size() == 6);  // header and 5 slips
+    for (const auto& r : rows)
+      CHECK(r.size() == rows.front().size());
+    CHECK(rows[0][0] == "slip");
+    const auto json = parse_json(cli(with(base, {"--format", "json"})).out);
+    const auto& points = json["points"];
+    for (std::size_t k = 1; k < rows.size(); ++k) {
+      CHECK(number(rows[k][0]) == points[k - 1]["slip"].num());
+      for (std::size_t c = 1; c < rows[0].size(); ++c) {
+        // The header is key_unit; the JSON key is the part before the SI unit.
+        const std::string& h = rows[0][c];
+        std::string key = h;
+        for (const char* unit : {"_N_m", "_rad", "_m", "_N", "_Pa"}) {
+          const std::string u = unit;
+          if (key.size() > u.size() && key.ends_with(u)) {
+            key.resize(key.size() - u.size());
+            break;
+          }
+        }
+        INFO(h);
+        const auto& v = points[k - 1].has(key) ? points[k - 1][key] : json[key];
+        if (v.is_null()) {
+          CHECK(rows[k][c].empty());
+        } else {
+          CHECK(number(rows[k][c]) == v.num());  // exactly: the CSV round-trips
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("-o picks the format from its extension and writes nothing else to stdout") {
+  TempDir dir;
+  const auto json = dir.path() / "w.json";
+  auto r = cli(with(kWheel, {"-o", json.string()}));
+  REQUIRE(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK(parse_json(slurp(json))["model"].str() == "bekker");
+  const auto csv = dir.path() / "c.csv";
+  r = cli({"curve", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load",
+           "500", "--model", "bekker", "--body", "mars", "-o", csv.string()});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(slurp(csv), StartsWith("load_N,slip,drawbar_pull_N,"));
+  const auto mfp = dir.path() / "m.json";
+  r = run(kCli, {"mfp", "--vehicle", "curiosity", "--vehicle-dir", kSource + "/vehicles", "-o",
+                 mfp.string()});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.empty());
+  CHECK(parse_json(slurp(mfp)).has("mean_free_path"));
+}
+
+TEST_CASE("an unknown -o extension, or one that contradicts --format, is exit 2 and no file") {
+  TempDir dir;
+  const std::vector<std::vector<std::string>> commands{
+      kWheel,
+      {"report", "curiosity", "--soil", "marssim-sand", "--vehicle-dir", kSource + "/vehicles"},
+      {"curve", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load", "500"},
+      {"mfp", "--vehicle", "curiosity", "--vehicle-dir", kSource + "/vehicles"},
+  };
+  for (const auto& c : commands) {
+    INFO(c.front());
+    const auto xlsx = dir.path() / "x.xlsx";
+    const auto call = [&](std::vector<std::string> args) {
+      return c.front() == "mfp" ? run(kCli, args) : cli(args);
+    };
+    auto r = call(with(c, {"-o", xlsx.string()}));
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK_THAT(r.err, Contains("unknown extension \".xlsx\""));
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK_FALSE(std::filesystem::exists(xlsx));
+    const auto csv = dir.path() / "x.csv";
+    r = call(with(c, {"--format", "json", "-o", csv.string()}));
+    CHECK(r.status == 2);
+    CHECK_THAT(r.err, Contains("but --format is json"));
+    CHECK_FALSE(std::filesystem::exists(csv));
+  }
+  const auto r = cli(with(kWheel, {"--format", "xml"}));
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("must be text, json or csv, got \"xml\""));
+  CHECK_THAT(r.err, Contains("see terramech wheel --help"));
+}
+
+TEST_CASE("text shows round-off as 0") {
+  // A towed wheel on hard-packed soil at slip 0 has zero thrust: drawbar pull is exactly minus
+  // the resistances, and no 1e-13 is printed for a figure that is zero.
+  const auto r = cli(with(kWheel, {"--slip", "0"}));
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, !Contains("e-1"));
+  const auto wr = cli({"wheel", "--soil", "marssim-sand", "--diameter", "0.5 m", "--width", "0.4 m",
+                       "--load", "500 N", "--body", "mars", "--slip", "0.2"});
+  REQUIRE(wr.status == 0);
+  CHECK_THAT(wr.out, Contains("vertical force residual  0 -"));
+}
+
+TEST_CASE("a parse error points at the help of its own command") {
+  auto r = cli({"soil", "list", "--format", "xx"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("(see terramech soil list --help)"));
+  r = cli({"drive", "curiosity"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("(see terramech drive --help)"));
+  r = run(kCli, {"--bogus"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("(see terramech --help)"));
+}
