@@ -3,8 +3,10 @@
 #include <filesystem>
 #include <iostream>
 #include <numbers>
+#include <sstream>
 
 #include "common.hpp"
+#include "output_options.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
@@ -98,55 +100,60 @@ std::vector<std::pair<std::string, std::string>> soil_rows(const Soil& s) {
   return rows;
 }
 
-void print_rows(const std::vector<std::pair<std::string, std::string>>& rows) {
+std::string rows_text(const std::vector<std::pair<std::string, std::string>>& rows) {
   std::size_t width = 0;
   for (const auto& r : rows)
     width = std::max(width, r.first.size());
+  std::string out;
   for (const auto& [k, v] : rows)
-    std::cout << k << std::string(width - k.size() + 2, ' ') << v << "\n";
+    out += k + std::string(width - k.size() + 2, ' ') + v + "\n";
+  return out;
 }
 
-int list(const SoilDatabase& db, const std::string& format) {
+std::string list(const SoilDatabase& db, const std::string& format) {
   std::vector<Soil> soils;
   for (const auto& id : db.ids())
     soils.push_back(db.load(id));
+  std::ostringstream out;
   if (format == "json") {
     json::Array all;
     for (const auto& s : soils)
       all.push_back(soil_json(s));
-    std::cout << json::Value(std::move(all)).dump();
-    return 0;
+    return json::Value(std::move(all)).dump();
   }
   if (format == "csv") {
-    std::cout << "id,name,n,k_c_N_per_m^(n+1),k_phi_N_per_m^(n+2),cohesion_Pa,friction_angle_deg,"
-                 "shear_deformation_modulus_m,density_kg_per_m3,source\n";
+    out << "id,name,n,k_c_N_per_m^(n+1),k_phi_N_per_m^(n+2),cohesion_Pa,friction_angle_deg,"
+           "shear_deformation_modulus_m,density_kg_per_m3,source\n";
     for (const auto& s : soils) {
-      std::cout << s.id << ',' << csv_field(s.name) << ',' << round_trip_number(s.bekker.n) << ','
-                << round_trip_number(s.bekker.k_c) << ',' << round_trip_number(s.bekker.k_phi)
-                << ',' << round_trip_number(s.shear.cohesion) << ','
-                << round_trip_number(s.shear.friction_angle / kDeg) << ','
-                << round_trip_number(s.shear.shear_deformation_modulus) << ','
-                << round_trip_number(s.density) << ',' << csv_field(s.source) << "\n";
+      out << s.id << ',' << csv_field(s.name) << ',' << round_trip_number(s.bekker.n) << ','
+          << round_trip_number(s.bekker.k_c) << ',' << round_trip_number(s.bekker.k_phi) << ','
+          << round_trip_number(s.shear.cohesion) << ','
+          << round_trip_number(s.shear.friction_angle / kDeg) << ','
+          << round_trip_number(s.shear.shear_deformation_modulus) << ','
+          << round_trip_number(s.density) << ',' << csv_field(s.source) << "\n";
     }
-    return 0;
+    return out.str();
   }
   std::size_t w = 2;
   for (const auto& s : soils)
     w = std::max(w, s.id.size());
-  std::printf("%-*s %5s %10s %10s %8s %6s %7s %7s  %s\n", static_cast<int>(w), "id", "n", "k_c",
-              "k_phi", "c [Pa]", "phi", "K [m]", "rho", "name");
-  std::printf("%-*s %5s %10s %10s %8s %6s %7s %7s\n", static_cast<int>(w), "", "", "[N/m^(n+1)]",
-              "[N/m^(n+2)]", "", "[deg]", "", "[kg/m3]");
+  char line[512];
+  std::snprintf(line, sizeof line, "%-*s %5s %10s %10s %8s %6s %7s %7s  %s\n", static_cast<int>(w),
+                "id", "n", "k_c", "k_phi", "c [Pa]", "phi", "K [m]", "rho", "name");
+  out << line;
+  std::snprintf(line, sizeof line, "%-*s %5s %10s %10s %8s %6s %7s %7s\n", static_cast<int>(w), "",
+                "", "[N/m^(n+1)]", "[N/m^(n+2)]", "", "[deg]", "", "[kg/m3]");
+  out << line;
   for (const auto& s : soils) {
-    std::printf("%-*s %5s %10s %10s %8s %6s %7s %7s  %s\n", static_cast<int>(w), s.id.c_str(),
-                sig(s.bekker.n, 3).c_str(), sig(s.bekker.k_c, 4).c_str(),
-                sig(s.bekker.k_phi, 4).c_str(), sig(s.shear.cohesion, 4).c_str(),
-                sig(s.shear.friction_angle / kDeg, 3).c_str(),
-                sig(s.shear.shear_deformation_modulus, 3).c_str(), sig(s.density, 4).c_str(),
-                s.name.c_str());
+    std::snprintf(line, sizeof line, "%-*s %5s %10s %10s %8s %6s %7s %7s  ", static_cast<int>(w),
+                  s.id.c_str(), sig(s.bekker.n, 3).c_str(), sig(s.bekker.k_c, 4).c_str(),
+                  sig(s.bekker.k_phi, 4).c_str(), sig(s.shear.cohesion, 4).c_str(),
+                  sig(s.shear.friction_angle / kDeg, 3).c_str(),
+                  sig(s.shear.shear_deformation_modulus, 3).c_str(), sig(s.density, 4).c_str());
+    out << line << s.name << "\n";
   }
-  std::printf("%zu soils in %s\n", soils.size(), db.directory().c_str());
-  return 0;
+  out << soils.size() << " soils in " << db.directory().string() << "\n";
+  return out.str();
 }
 
 int diff(const SoilDatabase& db, const std::string& a, const std::string& b) {
@@ -193,37 +200,43 @@ CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& o) {
   const std::string wait_help =
       "Seconds an edit waits for another edit's lock (default: " + sig(kDefaultLockWait) + ")";
   soil->add_option("--wait", o.wait, wait_help);
-  auto words = [&o, &wait_help](CLI::App* sub, const char* what) {
-    sub->add_option("args", o.words, what);
+  // The subcommand's words as one positional named for what it takes (`count` of them, or any
+  // number from 1 with -1), so that `show A B` is refused rather than B ignored.
+  auto words = [&o, &wait_help](CLI::App* sub, const char* name, const char* what, int count) {
+    sub->add_option(name, o.words, what)
+        ->type_name("")
+        ->required()
+        ->expected(count < 0 ? 1 : count,
+                   count < 0 ? CLI::detail::expected_max_vector_size : count);
     sub->add_option("--soil-dir", o.soil_dir, "Soil directory");
     sub->add_option("--wait", o.wait, wait_help);
   };
   auto* list_cmd = soil->add_subcommand("list", "List the soils");
-  list_cmd->add_option("--format", o.format, "text, json or csv")
-      ->check(CLI::IsMember({"text", "json", "csv"}));
+  add_output_options(*list_cmd, o.format, o.output, {"text", "json", "csv"});
   list_cmd->add_option("--soil-dir", o.soil_dir, "Soil directory");
   auto* show = soil->add_subcommand("show", "Show one soil");
-  words(show, "ID");
-  show->add_option("--format", o.format, "text, json or yaml")
-      ->check(CLI::IsMember({"text", "json", "yaml"}));
+  words(show, "ID", "The soil's id", 1);
+  add_output_options(*show, o.format, o.output, {"text", "json", "yaml"});
   words(soil->add_subcommand("add", "Add a soil from a file (a path) or from KEY=VALUE pairs"),
-        "FILE (a path to a soil file), or KEY=VALUE pairs");
-  words(soil->add_subcommand("set", "Change values: set ID KEY=VALUE..."), "ID KEY=VALUE...");
-  words(soil->add_subcommand("rename", "Rename a soil: rename OLD NEW"), "OLD NEW");
-  words(soil->add_subcommand("remove", "Remove a soil (its last version stays in .backup/)"), "ID");
+        "FILE|KEY=VALUE", "A path to a soil file, or KEY=VALUE pairs", -1);
+  words(soil->add_subcommand("set", "Change values: set ID KEY=VALUE..."), "ID_KEY=VALUE",
+        "The soil's id, then KEY=VALUE pairs", -1);
+  words(soil->add_subcommand("rename", "Rename a soil: rename OLD NEW"), "OLD_NEW",
+        "The soil's id and its new id", 2);
+  words(soil->add_subcommand("remove", "Remove a soil (its last version stays in .backup/)"), "ID",
+        "The soil's id", 1);
   auto* validate = soil->add_subcommand("validate", "Validate every soil file of a directory");
   validate->add_option("DIR", o.directory, "Directory path (default: the soil directory)");
   validate->add_option("--soil-dir", o.soil_dir, "Soil directory");
   auto* import =
       soil->add_subcommand("import", "Import soils from a CSV file (a path) written by export");
-  words(import, "FILE.csv (a path)");
+  words(import, "FILE.csv", "A CSV file written by soil export (a path)", 1);
   import->add_flag("--replace", o.replace, "Replace soils that exist");
   auto* exp = soil->add_subcommand("export", "Export every soil");
-  exp->add_option("--format", o.format, "csv, json or yaml")
-      ->check(CLI::IsMember({"csv", "json", "yaml"}))
-      ->required();
+  add_output_options(*exp, o.format, o.output, {"csv", "json", "yaml"});
   exp->add_option("--soil-dir", o.soil_dir, "Soil directory");
-  words(soil->add_subcommand("diff", "Compare two soils: diff A B"), "A B");
+  words(soil->add_subcommand("diff", "Compare two soils: diff A B"), "A_B", "The two soils' ids",
+        2);
   return soil;
 }
 
@@ -252,16 +265,21 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
           : option_in_range("--wait", o.wait, QuantityKind::dimensionless, 0.0, 3600.0, true);
   SoilDatabase db(soil_directory(o.soil_dir), wait);
   const auto& w = o.words;
-  if (name == "list") return list(db, o.format);
+  if (name == "list") {
+    emit({o.format, o.output},
+         list(db, output_format({o.format, o.output}, {"text", "json", "csv"})));
+    return 0;
+  }
   if (name == "show") {
-    const std::string id = need(w, 1, "show ID");
-    if (o.format == "yaml") {
-      std::cout << db.text(id);
-    } else if (o.format == "json") {
-      std::cout << soil_json(db.load(id)).dump();
+    const std::string format = output_format({o.format, o.output}, {"text", "json", "yaml"});
+    const std::string id = w.front();
+    if (format == "yaml") {
+      emit({format, o.output}, db.text(id));
+    } else if (format == "json") {
+      emit({format, o.output}, soil_json(db.load(id)).dump());
     } else {
-      std::cout << id << " (" << db.file_of(id).string() << ")\n";
-      print_rows(soil_rows(db.load(id)));
+      emit({format, o.output},
+           id + " (" + db.file_of(id).string() + ")\n" + rows_text(soil_rows(db.load(id))));
     }
     return 0;
   }
@@ -305,15 +323,16 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
     return 0;
   }
   if (name == "export") {
-    if (o.format == "csv") {
-      std::cout << db.export_csv();
-    } else if (o.format == "yaml") {
-      std::cout << db.export_yaml();
+    const std::string format = output_format({o.format, o.output}, {"csv", "json", "yaml"});
+    if (format == "csv") {
+      emit({format, o.output}, db.export_csv());
+    } else if (format == "yaml") {
+      emit({format, o.output}, db.export_yaml());
     } else {
       json::Array all;
       for (const auto& id : db.ids())
         all.push_back(soil_json(db.load(id)));
-      std::cout << json::Value(std::move(all)).dump();
+      emit({format, o.output}, json::Value(std::move(all)).dump());
     }
     return 0;
   }

@@ -11,7 +11,8 @@ namespace terramech::cli {
 
 struct SoilCommandOptions {
   std::string soil_dir;
-  std::string format;
+  std::string format;              // empty: from -o's extension, else the first format
+  std::string output;              // -o of list, show and export; empty: standard output
   std::vector<std::string> words;  // ids, files, KEY=VALUE pairs, per subcommand
   std::string directory;           // validate [DIR]
   bool replace = false;            // import --replace

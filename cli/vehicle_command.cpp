@@ -6,8 +6,12 @@
 #include <iostream>
 
 #include "common.hpp"
+#include "output_options.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/soil/soil_database.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
 namespace terramech::cli {
@@ -50,6 +54,7 @@ CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
                       "vehicles/)");
   auto* list = vehicle->add_subcommand("list", "List the vehicles");
   list->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
+  add_output_options(*list, o.format, o.output, {"text", "json", "csv"});
   auto* show = vehicle->add_subcommand("show", "Show one vehicle file");
   show->add_option("ID", o.id, "Vehicle id (in the vehicle directory) or path to a vehicle file")
       ->required();
@@ -102,12 +107,38 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
     std::cout << files.size() << " vehicles in " << dir.string() << " are valid\n";
     return 0;
   }
-  for (const auto& f : files) {
-    const Vehicle v = load_vehicle_file(f);
-    std::printf("%-20s %8s kg  %-5s  %-34s %s\n", v.id.c_str(), sig(v.mass).c_str(), v.body.c_str(),
-                running_gear(v).c_str(), v.name.c_str());
+  const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
+  std::vector<Vehicle> vehicles;
+  for (const auto& f : files)
+    vehicles.push_back(load_vehicle_file(f));
+  std::string out;
+  if (format == "json") {
+    json::Array all;
+    for (const Vehicle& v : vehicles) {
+      all.push_back(json::Object{{"id", v.id},
+                                 {"name", v.name},
+                                 {"mass", v.mass},
+                                 {"body", v.body},
+                                 {"gravity", v.gravity},
+                                 {"running_gear", running_gear(v)}});
+    }
+    out = json::Value(std::move(all)).dump();
+  } else if (format == "csv") {
+    out = "id,name,mass_kg,body,gravity_m_per_s2,running_gear\n";
+    for (const Vehicle& v : vehicles) {
+      out += v.id + "," + csv_field(v.name) + "," + round_trip_number(v.mass) + "," + v.body + "," +
+             round_trip_number(v.gravity) + "," + csv_field(running_gear(v)) + "\n";
+    }
+  } else {
+    char line[512];
+    for (const Vehicle& v : vehicles) {
+      std::snprintf(line, sizeof line, "%-20s %8s kg  %-5s  %-34s ", v.id.c_str(),
+                    sig(v.mass).c_str(), v.body.c_str(), running_gear(v).c_str());
+      out += line + v.name + "\n";
+    }
+    out += std::to_string(files.size()) + " vehicles in " + dir.string() + "\n";
   }
-  std::printf("%zu vehicles in %s\n", files.size(), dir.c_str());
+  emit({format, o.output}, out);
   return 0;
 }
 

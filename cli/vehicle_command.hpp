@@ -11,7 +11,8 @@ struct VehicleCommandOptions {
   std::string vehicle_dir;
   std::string id;
   std::string directory;
-  std::string format;
+  std::string format;  // list: empty from -o's extension, else text
+  std::string output;  // list -o; empty: standard output
 };
 
 /// Declares `vehicle` and its subcommands on `app`; returns it.

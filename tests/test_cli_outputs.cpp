@@ -182,3 +182,40 @@ TEST_CASE("a parse error points at the help of its own command") {
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("(see terramech --help)"));
 }
+
+TEST_CASE("soil and vehicle lists take --format and -o like the rest") {
+  TempDir dir;
+  const auto soils = dir.path() / "soils.json";
+  auto r = cli({"soil", "list", "-o", soils.string()});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.empty());
+  const auto all = parse_json(slurp(soils));
+  CHECK(all.arr().size() > 10);
+  const std::string vehicles = kSource + "/vehicles";
+  r = run(kCli, {"vehicle", "list", "--vehicle-dir", vehicles, "--format", "csv"});
+  REQUIRE(r.status == 0);
+  const auto rows = csv_rows(r.out);
+  REQUIRE(rows.size() > 3);
+  CHECK(rows[0][0] == "id");
+  r = run(kCli, {"vehicle", "list", "--vehicle-dir", vehicles, "--format", "json"});
+  REQUIRE(r.status == 0);
+  const auto list = parse_json(r.out);
+  CHECK(list.arr().size() + 1 == rows.size());
+  bool curiosity = false;
+  for (const auto& v : list.arr())
+    curiosity = curiosity || (v["id"].str() == "curiosity" && v["mass"].num() == 899.0);
+  CHECK(curiosity);
+}
+
+TEST_CASE("soil subcommands take exactly their words") {
+  // `soil show A B` used to show A and ignore B.
+  auto r = cli({"soil", "show", "marssim-sand", "lunar-regolith"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Contains("see terramech soil show --help"));
+  r = cli({"soil", "rename", "marssim-sand"});
+  CHECK(r.status == 2);
+  r = run(kCli, {"soil", "show", "--help"});
+  CHECK_THAT(r.out, Contains("  ID "));
+  CHECK_THAT(r.out, !Contains("args"));
+}
