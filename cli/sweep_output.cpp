@@ -30,9 +30,11 @@ void draw_progress(std::size_t done, std::size_t total) {
   std::fflush(stderr);
 }
 
-std::string with_unit(double value, const std::string& metric) {
-  const std::string& unit = design_metrics().at(metric);
-  return sig(value, 5) + (unit == "-" ? "" : " " + unit);
+// As the study states it: angles in degrees.
+std::string with_unit(double value, const std::string& name) {
+  const Metric& m = terramech::metric(name);
+  const std::string unit(display_unit(m));
+  return sig(to_display(m, value), 5) + (unit == "-" ? "" : " " + unit);
 }
 
 }  // namespace

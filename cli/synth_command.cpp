@@ -1,6 +1,7 @@
 #include "synth_command.hpp"
 
 #include <chrono>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
@@ -25,7 +26,10 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   cmd->add_option("STUDY", o.study, "Path to a study file (YAML, see docs/synthesis.md)")
       ->required();
   cmd->add_option("-o,--output", o.output,
-                  "Write the optimal design as a vehicle file (a path; never one of the inputs)");
+                  "Write the optimal design as a vehicle file (a .yaml path; never one of the "
+                  "inputs). The report goes to standard output in --format");
+  cmd->add_flag("--force", o.force,
+                "With -o: write the design even when the study is infeasible or unbounded");
   cmd->add_option("--format", o.format,
                   "text, json, csv, markdown or html (html plots the feasible region of the "
                   "first two variables and the Pareto front)")
@@ -64,7 +68,18 @@ int run_synth(const SynthOptions& o) {
         return std::make_pair(v, file);
       },
       [&](const std::string& spec) { return find_soil(spec, o.soil_dir); });
-  if (!o.output.empty()) check_not_input("-o", o.output);
+  if (!o.output.empty()) {
+    check_not_input("-o", o.output);
+    // -o is the design's vehicle file, never the report: refuse a name that says otherwise.
+    const std::string ext = std::filesystem::path(o.output).extension().string();
+    if (ext == ".html" || ext == ".htm" || ext == ".json" || ext == ".csv" || ext == ".md" ||
+        ext == ".txt" || ext == ".svg") {
+      throw InputError("-o: writes the design as a vehicle file (.yaml), not the report; got \"" +
+                       one_line(o.output) + "\" (for the " + o.format +
+                       " report, redirect standard output: > FILE)");
+    }
+  }
+  if (o.force && o.output.empty()) throw InputError("--force: needs -o");
   if (!o.sweep_output.empty()) check_not_input("--sweep-output", o.sweep_output);
   if (!o.sweeps.empty()) {
     if (o.format != "text" && o.format != "json") {
@@ -84,16 +99,31 @@ int run_synth(const SynthOptions& o) {
     second.minimize = o.pareto.rfind("maximize:", 0) != 0;
     second.metric =
         o.pareto.substr(o.pareto.find(':') == std::string::npos ? 0 : o.pareto.find(':') + 1);
-    report.front = pareto_front(study, second, o.points);
+    try {
+      report.front = pareto_front(study, second, o.points);
+    } catch (const InputError& e) {
+      throw InputError(std::string("--pareto: ") + e.what());
+    }
     report.second = second;
   }
   if (o.format == "html") report.region = feasible_region(study, report.result);
   write_synthesis_report(std::cout, report, o.format);
   const SynthesisResult& r = report.result;
-  if (!o.output.empty()) {
+  const bool no_design =
+      r.status == SynthesisStatus::infeasible || r.status == SynthesisStatus::unbounded;
+  if (!o.output.empty() && (!no_design || o.force)) {
     const std::string id = std::filesystem::path(o.output).stem().string();
     const std::string yaml = design_vehicle_yaml(study, r, id);
     write_output_file("-o", o.output, yaml);
+  }
+  if (no_design) {
+    std::cout.flush();
+    std::fprintf(
+        stderr, "terramech synth: the study is %s: %s\n", status_name(r.status),
+        (!o.output.empty() && !o.force)
+            ? ("no design written to " + one_line(o.output) + " (--force writes it)").c_str()
+            : (o.force ? "design written (--force)" : "no design"));
+    return kNoDesignStatus;
   }
   return 0;
 }

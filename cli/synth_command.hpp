@@ -19,7 +19,12 @@ struct SynthOptions {
   std::vector<std::string> sweeps;  ///< FIELD=FROM:TO:COUNT
   std::string sweep_output;         ///< CSV of every design of the sweep
   int threads = 0;                  ///< 0: every hardware thread
+  bool force = false;               ///< write the design of an infeasible or unbounded study
 };
+
+/// The exit status of a solved study with no design to stand behind (infeasible or
+/// unbounded): the input was valid, so not 2. docs/synthesis.md, "Exit status".
+inline constexpr int kNoDesignStatus = 1;
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& options);
 int run_synth(const SynthOptions& options);

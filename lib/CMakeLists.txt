@@ -38,6 +38,7 @@ add_library(terramech
   src/quantity.cpp
   src/soil_database.cpp
   src/maneuverability.cpp
+  src/design_metrics.cpp
   src/study.cpp
   src/synthesis.cpp
   src/synthesis_report.cpp

@@ -4,11 +4,13 @@
 
 #include <filesystem>
 #include <limits>
+#include <numbers>
 #include <sstream>
 
 #include "studies.hpp"
 #include "support.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "terramech/synthesis/synthesis.hpp"
 #include "terramech/synthesis/synthesis_report.hpp"
@@ -76,7 +78,7 @@ TEST_CASE("the optimum agrees with brute-force search and meets every requiremen
     INFO(name);
     const Study s = load(kSource / "examples" / "studies" / name);
     const auto r = solve_study(s, false);
-    REQUIRE(r.status == "optimal");
+    REQUIRE(r.status == SynthesisStatus::optimal);
     for (const auto& c : r.constraints) {
       INFO(c.constraint.metric);
       CHECK(c.satisfied);
@@ -96,7 +98,7 @@ TEST_CASE("every algorithm reaches the brute-force optimum") {
     INFO(name);
     s.algorithm = name;
     const auto r = solve_study(s, false);
-    REQUIRE(r.status == "optimal");
+    REQUIRE(r.status == SynthesisStatus::optimal);
     CHECK(r.objective == Approx(grid).epsilon(0.005));
     CHECK(std::all_of(r.constraints.begin(), r.constraints.end(),
                       [](const auto& c) { return c.satisfied; }));
@@ -117,7 +119,7 @@ constraints:
 objective: {minimize: wheel_volume}
 )");
   const auto r = solve_study(load(file), false);
-  CHECK(r.status == "unbounded");
+  CHECK(r.status == SynthesisStatus::unbounded);
   CHECK(r.at_bound.at("wheels.diameter") == "min");
   CHECK(r.at_bound.at("wheels.width") == "min");
   CHECK_THAT(r.message, Contains("limited only by the variable bounds"));
@@ -127,7 +129,7 @@ TEST_CASE("a tracked study with a skid-steering requirement and the footprint ob
   const Study s = load(kSource / "examples" / "studies" / "tracked-snow.yaml");
   REQUIRE(s.vehicle.steering);
   const auto r = solve_study(s, false);
-  REQUIRE(r.status == "optimal");
+  REQUIRE(r.status == SynthesisStatus::optimal);
   const double grid = brute_force(s);
   CHECK(r.objective == Approx(grid).epsilon(0.005));
   // The footprint of two tracks at the sinkage: their contact length times their width.
@@ -146,7 +148,7 @@ TEST_CASE("Bekker-wheel studies keep their designs within the closed form's vali
   REQUIRE(it != s.constraints.end());
   CHECK(it->limit == Approx(1.0 / 6.0));
   const auto r = solve_study(s, false);
-  REQUIRE(r.status == "optimal");
+  REQUIRE(r.status == SynthesisStatus::optimal);
   CHECK(r.design.at("wheels.count") == 8);
   for (const auto& c : r.constraints) {
     INFO(c.constraint.metric);
@@ -198,7 +200,7 @@ constraints:
 objective: {minimize: wheel_volume}
 )");
   const auto r = solve_study(load(file), false);
-  CHECK(r.status == "infeasible");
+  CHECK(r.status == SynthesisStatus::infeasible);
   CHECK_THAT(r.message, Contains("drawbar_pull_to_weight"));
   CHECK_FALSE(r.constraints.front().satisfied);
 }
@@ -365,7 +367,7 @@ objective: {minimize: footprint_area}
       file, [&](const std::string&) { return std::make_pair(load_vehicle_file(walker), walker); },
       [](const std::string& id) { return load_soil_file(kSource / "soils" / (id + ".yaml")); });
   const auto r = solve_study(s, false);
-  REQUIRE(r.status == "optimal");
+  REQUIRE(r.status == SynthesisStatus::optimal);
   REQUIRE(r.constraints.front().active);
   CHECK(r.constraints.front().value == Approx(0.04).epsilon(1e-6));
   const double d = r.design.at("legs.foot.diameter");
@@ -382,7 +384,7 @@ TEST_CASE("a requirement with a zero limit binds, is met and has a sensitivity")
   s.objective = {"footprint_area", false};
   s.variables[0].max = 8.0;
   const auto r = solve_study(s);
-  REQUIRE(r.status == "optimal");
+  REQUIRE(r.status == SynthesisStatus::optimal);
   const auto& margin = r.constraints.back();
   REQUIRE(margin.constraint.metric == "skid_steering_margin");
   CHECK(margin.active);
@@ -398,7 +400,7 @@ TEST_CASE("a Wong-Reece study's optimum is what the Wong-Reece report says") {
   // The closed form's validity requirement does not apply to the stress integrals.
   std::erase_if(s.constraints, [](const auto& c) { return c.metric == "sinkage_to_diameter"; });
   const auto r = solve_study(s, false);
-  REQUIRE(r.status == "optimal");
+  REQUIRE(r.status == SynthesisStatus::optimal);
   for (const auto& c : r.constraints) {
     INFO(c.constraint.metric);
     CHECK(c.satisfied);
@@ -421,7 +423,7 @@ TEST_CASE("a robust study holds its requirements at the quantile over the soil s
   // lunar-regolith gives the friction angle as 30-40 deg and the density +- 40 kg/m^3.
   const Study nominal = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
   const auto r0 = solve_study(nominal, false);
-  REQUIRE(r0.status == "optimal");
+  REQUIRE(r0.status == SynthesisStatus::optimal);
   StudyUncertainty u;
   u.samples = 10;
   u.quantile = 0.95;
@@ -435,7 +437,7 @@ TEST_CASE("a robust study holds its requirements at the quantile over the soil s
   set_study_uncertainty(robust, u);
   REQUIRE(robust.uncertainty->soils.front().size() == 10);
   const auto r1 = solve_study(robust, false);
-  REQUIRE(r1.status == "optimal");
+  REQUIRE(r1.status == SynthesisStatus::optimal);
   // Looser soils among the samples need larger wheels for the same drawbar pull.
   CHECK(r1.objective > r0.objective);
   // The P5 of drawbar pull / weight (a `min` requirement) lies between the two smallest of the
@@ -477,4 +479,206 @@ TEST_CASE("a study's uncertainty section is checked") {
       "variables:\n  wheels.diameter: {min: 0.3 m, max: 1.2 m}\n"
       "objective: {minimize: wheel_volume}\nuncertainty: {samples: 5}\n";
   CHECK_THROWS_WITH(load(dir.write("e.yaml", no_entries)), Contains("no uncertainty entries"));
+}
+
+TEST_CASE("each objective evaluation evaluates the vehicle once per soil and slope") {
+  // The lunar study has four requirements (three and the closed form's validity) on one soil
+  // and two slopes: evaluating each requirement on its own would take 4 x 2 vehicle
+  // evaluations per design, one evaluation of the design takes 2.
+  const Study s = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
+  REQUIRE(s.constraints.size() == 4);
+  const long cases = static_cast<long>(s.soils.size() * s.slopes.size());
+  REQUIRE(cases == 2);
+  const DesignEvaluation e = evaluate_design(s, s.vehicle);
+  CHECK(e.vehicle_evaluations == cases);
+  const auto r = solve_study(s, false);
+  REQUIRE(r.status == SynthesisStatus::optimal);
+  REQUIRE(r.evaluations > 100);
+  // Every objective evaluation, plus the re-evaluation of the result.
+  CHECK(r.vehicle_evaluations <= (r.evaluations + 1) * cases);
+  CHECK(r.vehicle_evaluations >= r.evaluations * cases);
+  // A requirement read from the shared evaluation equals the one evaluated alone.
+  const auto& torque = metric("torque_per_driven_wheel");
+  const DesignPlan plan = plan_design(s);
+  CHECK(metric_value(plan, e, torque, true).value ==
+        evaluate_metric(s, s.vehicle, "torque_per_driven_wheel", true).value);
+}
+
+namespace {
+
+const char* const kHardStudy = R"(id: hard
+vehicle: apollo-lrv
+soils: [lunar-regolith]
+model: bekker
+slopes: [0 deg, 25 deg]
+variables:
+  wheels.diameter: {min: 0.3 m, max: 1.2 m}
+  wheels.width: {min: 0.1 m, max: 0.5 m}
+constraints:
+  drawbar_pull_to_weight: {min: 0.3}
+objective: {minimize: wheel_volume}
+)";
+
+std::string text_of(const Study& s, const SynthesisResult& r) {
+  SynthesisReport report;
+  report.study = &s;
+  report.result = r;
+  std::ostringstream out;
+  write_synthesis_report(out, report, "text");
+  return out.str();
+}
+
+std::size_t occurrences(const std::string& text, const std::string& word) {
+  std::size_t n = 0;
+  for (auto at = text.find(word); at != std::string::npos; at = text.find(word, at + 1))
+    ++n;
+  return n;
+}
+
+}  // namespace
+
+TEST_CASE("at most 20 % slip is a requirement, met on every slope") {
+  test_support::TempDir dir;
+  for (const char* limit : {"0.2", "20 %"}) {
+    INFO(limit);
+    const auto file = dir.write("slip.yaml", std::string(R"(id: slip
+vehicle: apollo-lrv
+soils: [lunar-regolith]
+slopes: [0 deg, 10 deg]
+model: bekker
+variables:
+  wheels.diameter: {min: 0.3 m, max: 1.2 m}
+  wheels.width: {min: 0.1 m, max: 0.5 m}
+constraints:
+  slip: {max: )") + limit + R"(}
+objective: {minimize: wheel_volume}
+)");
+    const Study s = load(file);
+    REQUIRE(s.constraints.front().metric == "slip");
+    CHECK(s.constraints.front().limit == Approx(0.2).epsilon(1e-15));
+    if (std::string(limit) != "0.2") continue;
+    const auto r = solve_study(s, false);
+    REQUIRE(r.status == SynthesisStatus::optimal);
+    // The smallest wheels are those whose slip on the steeper slope is the limit: checked on
+    // the vehicle evaluation directly, slope by slope.
+    const Soil soil = load_soil_file(kSource / "soils" / "lunar-regolith.yaml");
+    double worst = 0.0;
+    for (const double slope : s.slopes) {
+      PerformanceOptions o = s.options;
+      o.slope = slope;
+      const VehiclePerformance p = evaluate_vehicle(r.vehicle, soil, o);
+      REQUIRE(p.operating_point.feasible);
+      worst = std::max(worst, p.operating_point.slip);
+    }
+    CHECK(worst <= 0.2 * (1 + 1e-6));
+    CHECK(r.constraints.front().active);
+    CHECK(worst == Approx(0.2).epsilon(1e-3));
+  }
+}
+
+TEST_CASE("an unknown metric is answered with the nearest valid name") {
+  test_support::TempDir dir;
+  const std::string head =
+      "id: s\nvehicle: apollo-lrv\nsoils: [lunar-regolith]\nmodel: bekker\n"
+      "variables:\n  wheels.diameter: {min: 0.3 m, max: 1.2 m}\n";
+  const auto error_of = [&](const std::string& tail) -> std::string {
+    try {
+      (void)load(dir.write("s.yaml", head + tail));
+    } catch (const InputError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  CHECK_THAT(error_of("constraints:\n  slipp: {max: 0.2}\nobjective: {minimize: wheel_volume}\n"),
+             Contains("constraints.slipp: unknown metric; did you mean \"slip\"?"));
+  CHECK_THAT(error_of("constraints:\n  power: {max: 100 W}\nobjective: {minimize: wheel_volume}\n"),
+             Contains("constraints.power: unknown metric; did you mean \"mechanical_power\"?"));
+  CHECK_THAT(error_of("objective: {minimize: volume}\n"),
+             Contains("objective.minimize: unknown metric \"volume\"; did you mean "
+                      "\"wheel_volume\"?"));
+  CHECK_THAT(error_of("objective: {maximize: slope}\n"), Contains("did you mean \"max_slope\"?"));
+  const Study s = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
+  CHECK_THROWS_WITH(pareto_front(s, {"energy", true}, 5),
+                    Contains("did you mean \"energy_per_metre\"?"));
+}
+
+TEST_CASE("slope requirements are printed in degrees, as the study states them") {
+  Study s = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
+  s.constraints.push_back({"max_slope", false, 12.0 * std::numbers::pi / 180.0});
+  const auto r = solve_study(s, false);
+  REQUIRE(r.status == SynthesisStatus::optimal);
+  const std::string text = text_of(s, r);
+  CHECK_THAT(text, Contains("max_slope >= 12 deg"));
+  CHECK_THAT(text, !Contains("0.20944"));  // 12 deg in radians
+  // The value printed is the maximum slope of the design on the soil, in degrees.
+  const Soil soil = load_soil_file(kSource / "soils" / "lunar-regolith.yaml");
+  const double slope =
+      max_climbable_slope(r.vehicle, make_soil_model(soil, r.vehicle.gravity), s.options).slope;
+  CHECK_THAT(text, Contains(format_number(slope * 180.0 / std::numbers::pi, 5) + " deg"));
+}
+
+TEST_CASE("an infeasible study says so once, with values rounded") {
+  test_support::TempDir dir;
+  const Study s = load(dir.write("hard.yaml", kHardStudy));
+  const auto r = solve_study(s, false);
+  REQUIRE(r.status == SynthesisStatus::infeasible);
+  const std::string text = text_of(s, r);
+  CHECK(occurrences(text, "o design meets every requirement") == 1);
+  CHECK_THAT(text, Contains("against the limit 0.3"));
+  CHECK_THAT(text, !Contains("0.300000"));
+}
+
+TEST_CASE("a design variable at its bound is the bound, in the design and in the text") {
+  test_support::TempDir dir;
+  const auto file = dir.write("loose.yaml", R"(id: loose
+vehicle: apollo-lrv
+soils: [lunar-regolith]
+model: bekker
+variables:
+  wheels.diameter: {min: 0.6 m, max: 1.2 m}
+  wheels.width: {min: 0.05 m, max: 0.5 m}
+constraints:
+  sinkage: {max: 30 cm}
+objective: {minimize: wheel_volume}
+)");
+  const Study s = load(file);
+  const auto r = solve_study(s, false);
+  CHECK(r.design.at("wheels.width") == 0.05);
+  CHECK(r.vehicle.wheels->width == 0.05);
+  const std::string yaml = design_vehicle_yaml(s, r, "loose-design");
+  CHECK_THAT(yaml, Contains("0.05 m"));
+  CHECK_THAT(yaml + text_of(s, r), !Contains("0.0500000"));
+}
+
+TEST_CASE("terramech synth -o writes only a design, and only of a solved study") {
+  test_support::TempDir dir;
+  const std::string cli = TERRAMECH_CLI;
+  const std::vector<std::string> dirs = {"--vehicle-dir", (kSource / "vehicles").string(),
+                                         "--soil-dir", (kSource / "soils").string()};
+  auto synth = [&](const std::string& study, std::vector<std::string> args) {
+    args.insert(args.begin(), {"synth", study});
+    args.insert(args.end(), dirs.begin(), dirs.end());
+    return test_support::run(cli, args);
+  };
+  const std::string lunar = (kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml").string();
+  // A report format's name on -o: refused (exit 2, one line), nothing written.
+  const auto html = synth(lunar, {"--format", "html", "-o", (dir.path() / "x.html").string()});
+  CHECK(html.status == 2);
+  CHECK_THAT(html.err, Contains("-o: writes the design as a vehicle file (.yaml), not the report"));
+  CHECK(std::count(html.err.begin(), html.err.end(), '\n') == 1);
+  CHECK(html.out.empty());
+  CHECK_FALSE(fs::exists(dir.path() / "x.html"));
+  // An infeasible study: the report, no design, exit status 1; --force writes it.
+  const std::string hard = dir.write("hard.yaml", kHardStudy).string();
+  const auto design = dir.path() / "d.yaml";
+  const auto refused = synth(hard, {"-o", design.string()});
+  CHECK(refused.status == 1);
+  CHECK_THAT(refused.out, Contains("Status: infeasible"));
+  CHECK_THAT(refused.err, Contains("no design written"));
+  CHECK_FALSE(fs::exists(design));
+  const auto forced = synth(hard, {"-o", design.string(), "--force"});
+  CHECK(forced.status == 1);
+  CHECK(fs::exists(design));
+  // A solved study exits 0.
+  CHECK(synth(lunar, {"-o", (dir.path() / "ok.yaml").string()}).status == 0);
 }

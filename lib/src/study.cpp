@@ -7,12 +7,8 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/models/soil_model.hpp"
 #include "terramech/models/test_data_wheel.hpp"
-#include "terramech/performance/maneuverability.hpp"
-#include "terramech/performance/terrainability.hpp"
 #include "terramech/report/uncertainty.hpp"
-#include "terramech/rocks/rock_site.hpp"
 #include "vehicle_sections.hpp"
 #include "yaml_fields.hpp"
 
@@ -26,52 +22,7 @@ QuantityKind field_kind(const std::string& field) {
   return QuantityKind::length;
 }
 
-QuantityKind metric_kind(const std::string& metric) {
-  if (metric == "lateral_tip_over_angle" || metric == "longitudinal_tip_over_angle") {
-    return QuantityKind::angle;
-  }
-  if (metric == "sinkage" || metric == "mean_free_path" || metric == "step_climbing_height" ||
-      metric == "ground_clearance" || metric == "turning_radius") {
-    return QuantityKind::length;
-  }
-  if (metric == "torque_per_driven_wheel") return QuantityKind::torque;
-  if (metric == "mechanical_power") return QuantityKind::power;
-  if (metric == "energy_per_metre") return QuantityKind::energy_per_length;
-  if (metric == "max_slope") return QuantityKind::angle;
-  if (metric == "drawbar_pull_to_weight" || metric == "skid_steering_margin" ||
-      metric == "sinkage_to_diameter") {
-    return QuantityKind::dimensionless;
-  }
-  if (metric == "footprint_area") return QuantityKind::area;
-  if (metric == "wheel_volume") return QuantityKind::volume;
-  return QuantityKind::force;
-}
-
 }  // namespace
-
-const std::map<std::string, std::string>& design_metrics() {
-  static const std::map<std::string, std::string> metrics = {
-      {"sinkage", "m"},
-      {"compaction_resistance", "N"},
-      {"bulldozing_resistance", "N"},
-      {"drawbar_pull", "N"},
-      {"drawbar_pull_to_weight", "-"},
-      {"torque_per_driven_wheel", "N m"},
-      {"mechanical_power", "W"},
-      {"energy_per_metre", "J/m"},
-      {"max_slope", "rad"},
-      {"mean_free_path", "m"},
-      {"wheel_volume", "m^3"},
-      {"footprint_area", "m^2"},
-      {"sinkage_to_diameter", "-"},
-      {"skid_steering_margin", "-"},
-      {"turning_radius", "m"},
-      {"step_climbing_height", "m"},
-      {"ground_clearance", "m"},
-      {"lateral_tip_over_angle", "rad"},
-      {"longitudinal_tip_over_angle", "rad"}};
-  return metrics;
-}
 
 namespace {
 
@@ -187,149 +138,10 @@ double design_field(const Vehicle& v, const std::string& field) {
   return f.present(v) ? f.get(v) : 0.0;
 }
 
-MetricValue evaluate_metric(const Study& study, const Vehicle& v, const std::string& metric,
+MetricValue evaluate_metric(const Study& study, const Vehicle& v, const std::string& name,
                             bool worst_is_max) {
-  MetricValue worst;
-  worst.value = worst_is_max ? -1e300 : 1e300;
-  auto take = [&](double value, const std::string& soil, double slope) {
-    if (worst_is_max ? value > worst.value : value < worst.value) worst = {value, soil, slope};
-  };
-  if (metric == "wheel_volume") {
-    if (!v.wheels) throw InputError("wheel_volume needs a wheeled vehicle");
-    const double vol = v.wheels->count * std::numbers::pi * v.wheels->diameter *
-                       v.wheels->diameter * v.wheels->width / 4.0;
-    return {vol, "", 0.0};
-  }
-  if (metric == "step_climbing_height") {
-    if (!v.wheels) throw InputError("step_climbing_height needs a wheeled vehicle");
-    return {step_climbing_height(0.5 * v.wheels->diameter, 0.7, 0.7 * (v.wheels->per_rut - 1)), "",
-            0.0};
-  }
-  if (metric == "ground_clearance" || metric == "lateral_tip_over_angle" ||
-      metric == "longitudinal_tip_over_angle") {
-    const std::optional<double> value = metric == "ground_clearance" ? v.geometry.ground_clearance
-                                        : metric == "lateral_tip_over_angle"
-                                            ? lateral_tip_over_angle(v)
-                                            : longitudinal_tip_over_angle(v);
-    if (!value) {
-      throw InputError(metric +
-                       " needs the vehicle's geometry (ground_clearance, or track_width "
-                       "or wheelbase with cg_height)");
-    }
-    return {*value, "", 0.0};
-  }
-  if (metric == "mean_free_path") {
-    const auto m = vehicle_mean_free_path(v, parse_rock_site("vl2"), MfpMode::physical);
-    if (!m) throw InputError("mean_free_path needs geometry.length and geometry.width");
-    return {m->mfp.mean_free_path, "", 0.0};
-  }
-  if ((metric == "turning_radius" || metric == "skid_steering_margin") && !v.steering) {
-    throw InputError(metric +
-                     " needs a steering section in the vehicle file or the study (type "
-                     "skid, ackermann or four-wheel)");
-  }
-  if (metric == "turning_radius" && v.steering && v.steering->kind != SteeringKind::skid) {
-    return {steered_turning_radius(v), "", 0.0};
-  }
-  const double penalty = worst_is_max ? kDesignPenalty : -kDesignPenalty;
-  // The worst value over the slopes on one soil.
-  const auto on_soil = [&](const Soil& soil) {
-    MetricValue w;
-    w.value = worst_is_max ? -1e300 : 1e300;
-    w.soil = soil.id;
-    auto take_here = [&](double value, double slope) {
-      if (worst_is_max ? value > w.value : value < w.value) {
-        w.value = value;
-        w.slope = slope;
-      }
-    };
-    const SoilModel model = make_soil_model(soil, v.gravity);
-    if (metric == "skid_steering_margin" || metric == "turning_radius") {
-      // Steering on level ground, every driven element at the slip limit.
-      PerformanceOptions o = study.options;
-      o.slope = 0.0;
-      const VehiclePerformance level = evaluate_vehicle(v, model, o);
-      if (level.immobilised) {
-        take_here(penalty, 0.0);
-        return w;
-      }
-      const SkidSteering s = skid_steering(v, level);
-      if (metric == "skid_steering_margin") {
-        take_here(s.margin, 0.0);
-      } else {
-        take_here(s.turning_radius ? *s.turning_radius : penalty, 0.0);
-      }
-      return w;
-    }
-    if (metric == "max_slope") {
-      take_here(max_climbable_slope(v, model, study.options).slope, 0.0);
-      return w;
-    }
-    for (const double slope : study.slopes) {
-      PerformanceOptions o = study.options;
-      o.slope = slope;
-      const VehiclePerformance p = evaluate_vehicle(v, model, o);
-      const auto& op = p.operating_point;
-      double value = 0.0;
-      if (p.immobilised) {
-        value = penalty;
-      } else if (metric == "sinkage_to_diameter") {
-        for (const auto& e : p.elements) {
-          if (e.kind == ElementKind::wheel) value = std::max(value, e.sinkage / v.wheels->diameter);
-        }
-      } else if (metric == "footprint_area") {
-        for (const auto& e : p.elements)
-          value += footprint_area(v, e);
-      } else if (metric == "sinkage") {
-        for (const auto& e : p.elements)
-          value = std::max(value, e.sinkage);
-      } else if (metric == "compaction_resistance") {
-        value = p.totals.compaction_resistance;
-      } else if (metric == "bulldozing_resistance") {
-        value = p.totals.bulldozing_resistance;
-      } else if (metric == "drawbar_pull") {
-        value = p.totals.max_drawbar_pull;
-      } else if (metric == "drawbar_pull_to_weight") {
-        value = p.totals.max_drawbar_pull_to_weight;
-      } else if (!op.feasible) {
-        value = penalty + (worst_is_max ? op.shortfall : -op.shortfall);
-      } else if (metric == "torque_per_driven_wheel") {
-        value = op.torque_per_driven_wheel.value_or(0.0);
-      } else if (metric == "mechanical_power") {
-        value = op.mechanical_power;
-      } else if (metric == "energy_per_metre") {
-        value = op.energy_per_metre;
-      } else {
-        throw InputError("unknown metric \"" + metric + "\"");
-      }
-      take_here(value, slope);
-    }
-    return w;
-  };
-  for (std::size_t i = 0; i < study.soils.size(); ++i) {
-    MetricValue m;
-    if (study.uncertainty) {
-      // The value at the quantile on the bad side over the soil's samples (type 7).
-      std::vector<MetricValue> samples;
-      for (const Soil& sample : study.uncertainty->soils[i])
-        samples.push_back(on_soil(sample));
-      std::sort(samples.begin(), samples.end(),
-                [](const MetricValue& a, const MetricValue& b) { return a.value < b.value; });
-      std::vector<double> sorted;
-      for (const auto& x : samples)
-        sorted.push_back(x.value);
-      const double q =
-          worst_is_max ? study.uncertainty->quantile : 1.0 - study.uncertainty->quantile;
-      m.value = quantile_type7(sorted, q);
-      m.soil = study.soils[i].id;
-      m.slope =
-          samples[static_cast<std::size_t>(q * static_cast<double>(samples.size() - 1))].slope;
-    } else {
-      m = on_soil(study.soils[i]);
-    }
-    take(m.value, m.soil, m.slope);
-  }
-  return worst;
+  const DesignPlan plan = plan_design(study, {name});
+  return metric_value(plan, evaluate_design(plan, v), *plan.metrics.front(), worst_is_max);
 }
 
 Study load_study_file(
@@ -444,11 +256,9 @@ Study load_study_file(
     Fields cons = f.section("constraints");
     for (auto it = root["constraints"].begin(); it != root["constraints"].end(); ++it) {
       const std::string metric = it->first.Scalar();
-      if (design_metrics().count(metric) == 0) {
-        std::vector<std::string> names;
-        for (const auto& [k, u] : design_metrics())
-          names.push_back(k);
-        const std::string close = detail::nearest(metric, names);
+      const Metric* known = find_metric(metric);
+      if (known == nullptr) {
+        const std::string close = nearest_metric(metric);
         cons.fail(metric,
                   "unknown metric" + (close.empty() ? std::string(" (see docs/synthesis.md)")
                                                     : "; did you mean \"" + close + "\"?"));
@@ -460,7 +270,7 @@ Study load_study_file(
       DesignConstraint dc;
       dc.metric = metric;
       dc.is_max = has_max;
-      dc.limit = c.quantity(has_max ? "max" : "min", metric_kind(metric));
+      dc.limit = c.quantity(has_max ? "max" : "min", known->kind);
       c.finish({"min", "max"});
       s.constraints.push_back(dc);
     }
@@ -473,8 +283,12 @@ Study load_study_file(
     obj.fail("minimize", "give exactly one of minimize and maximize");
   s.objective.minimize = minimize;
   s.objective.metric = obj.string(minimize ? "minimize" : "maximize");
-  if (design_metrics().count(s.objective.metric) == 0) {
-    obj.fail(minimize ? "minimize" : "maximize", "unknown metric \"" + s.objective.metric + "\"");
+  if (find_metric(s.objective.metric) == nullptr) {
+    const std::string close = nearest_metric(s.objective.metric);
+    obj.fail(minimize ? "minimize" : "maximize",
+             "unknown metric \"" + s.objective.metric + "\"" +
+                 (close.empty() ? std::string(" (see docs/synthesis.md)")
+                                : "; did you mean \"" + close + "\"?"));
   }
   obj.finish({"minimize", "maximize"});
   // The closed-form wheel holds for z <= D/6 (docs/models.md section 2): a study of Bekker

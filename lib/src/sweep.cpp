@@ -11,72 +11,17 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/models/soil_model.hpp"
 #include "terramech/units/quantity.hpp"
 #include "yaml_fields.hpp"
 
 namespace terramech {
 namespace {
 
-// How a metric is evaluated in a sweep.
-enum class Source {
-  closed_form,  // from evaluate_closed_form on every soil and slope
-  design,       // from the vehicle alone (evaluate_metric does no soil evaluation)
-  general,      // evaluate_metric: operating points, slopes, mean free path
-};
-
-Source source_of(const std::string& metric, const Study& study) {
-  static const char* const closed[] = {
-      "sinkage",      "sinkage_to_diameter",    "compaction_resistance", "bulldozing_resistance",
-      "drawbar_pull", "drawbar_pull_to_weight", "footprint_area"};
-  static const char* const design[] = {"wheel_volume", "step_climbing_height", "ground_clearance",
-                                       "lateral_tip_over_angle", "longitudinal_tip_over_angle"};
-  for (const char* m : design) {
-    if (metric == m) return Source::design;
-  }
-  if (effective_model(study.vehicle, study.options) != WheelModel::bekker) return Source::general;
-  for (const char* m : closed) {
-    if (metric == m) return Source::closed_form;
-  }
-  return Source::general;
-}
-
-// A requirement or the objective: the metric, which extreme is its worst, how it is found.
+// A requirement or the objective: its metric and which extreme is its worst.
 struct Slot {
-  std::string metric;
+  const Metric* metric = nullptr;
   bool worst_is_max = true;
-  Source source = Source::general;
-  int closed_index = -1;  // which ClosedFormFigures field, for the fast path
 };
-
-int closed_index(const std::string& metric) {
-  static const char* const order[] = {
-      "sinkage",      "sinkage_to_diameter",    "compaction_resistance", "bulldozing_resistance",
-      "drawbar_pull", "drawbar_pull_to_weight", "footprint_area"};
-  for (int k = 0; k < 7; ++k) {
-    if (metric == order[k]) return k;
-  }
-  return -1;
-}
-
-double field_of(const ClosedFormFigures& f, int index) {
-  switch (index) {
-    case 0:
-      return f.max_sinkage;
-    case 1:
-      return f.max_sinkage_to_diameter;
-    case 2:
-      return f.compaction_resistance;
-    case 3:
-      return f.bulldozing_resistance;
-    case 4:
-      return f.max_drawbar_pull;
-    case 5:
-      return f.max_drawbar_pull_to_weight;
-    default:
-      return f.footprint_area;
-  }
-}
 
 double axis_value(const SweepAxis& a, long k) {
   return a.count == 1
@@ -201,24 +146,14 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
   std::vector<DesignField> fields;
   for (const auto& a : axes)
     fields.push_back(design_field_ref(a.field));
+  const DesignPlan plan = plan_design(study);
   std::vector<Slot> slots;
   for (const auto& c : study.constraints)
-    slots.push_back({c.metric, c.is_max, source_of(c.metric, study), closed_index(c.metric)});
-  slots.push_back({study.objective.metric, study.objective.minimize,
-                   source_of(study.objective.metric, study), closed_index(study.objective.metric)});
-  const bool any_closed = std::any_of(
-      slots.begin(), slots.end(), [](const Slot& s) { return s.source == Source::closed_form; });
-  result.closed_form = std::none_of(slots.begin(), slots.end(),
-                                    [](const Slot& s) { return s.source == Source::general; });
-  std::vector<SoilModel> models;
-  for (const auto& soil : study.soils)
-    models.push_back(make_soil_model(soil, study.vehicle.gravity));
-  std::vector<PerformanceOptions> cases;
-  for (const double slope : study.slopes) {
-    PerformanceOptions o = study.options;
-    o.slope = slope;
-    cases.push_back(o);
-  }
+    slots.push_back({&metric(c.metric), c.is_max});
+  slots.push_back({&metric(study.objective.metric), study.objective.minimize});
+  // The closed form (no operating point, no slope search, no rock field) is the fast case.
+  result.closed_form =
+      !plan.operating_point && !plan.max_slope && !plan.steering && !plan.mean_free_path;
   const std::size_t m = study.constraints.size();
   const int threads = options.threads > 0
                           ? options.threads
@@ -255,6 +190,7 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
     try {
       Vehicle v = study.vehicle;
       std::vector<double> values(slots.size());
+      DesignEvaluation e;
       std::vector<double> coords(axes.size());
       std::vector<std::size_t> my_failing(m, 0);
       std::size_t my_feasible = 0;
@@ -276,27 +212,11 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
           v.geometry = study.vehicle.geometry;
           for (std::size_t k = 0; k < axes.size(); ++k)
             set_design_field(v, fields[k], coords[k]);
+          // One evaluation of the design on every soil and slope, read by every slot (in the
+          // storage of the last one).
+          e = evaluate_design(plan, v, std::move(e));
           for (std::size_t j = 0; j < slots.size(); ++j)
-            values[j] = slots[j].worst_is_max ? -1e300 : 1e300;
-          if (any_closed) {
-            for (const auto& model : models) {
-              for (const auto& o : cases) {
-                const ClosedFormFigures f = evaluate_closed_form(v, model, o);
-                for (std::size_t j = 0; j < slots.size(); ++j) {
-                  const Slot& s = slots[j];
-                  if (s.source != Source::closed_form) continue;
-                  const double x = f.immobilised
-                                       ? (s.worst_is_max ? kDesignPenalty : -kDesignPenalty)
-                                       : field_of(f, s.closed_index);
-                  values[j] = s.worst_is_max ? std::max(values[j], x) : std::min(values[j], x);
-                }
-              }
-            }
-          }
-          for (std::size_t j = 0; j < slots.size(); ++j) {
-            if (slots[j].source == Source::closed_form) continue;
-            values[j] = evaluate_metric(study, v, slots[j].metric, slots[j].worst_is_max).value;
-          }
+            values[j] = metric_value(plan, e, *slots[j].metric, slots[j].worst_is_max).value;
           bool ok = true;
           for (std::size_t j = 0; j < m; ++j) {
             const auto& c = study.constraints[j];
@@ -392,7 +312,7 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
   if (options.progress) options.progress(designs, designs);
 
   result.designs = designs;
-  result.evaluations = designs * models.size() * cases.size();
+  result.evaluations = designs * study.soils.size() * study.slopes.size();
   result.feasible = feasible;
   result.failing = failing;
   result.threads = spawned;

@@ -6,8 +6,10 @@
 #include <cmath>
 #include <exception>
 #include <limits>
+#include <optional>
 
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 #include "yaml_edit.hpp"
@@ -19,12 +21,14 @@ namespace terramech {
 namespace {
 
 struct Problem {
-  Problem(const Study& s, std::vector<const DesignVariable*> c, Vehicle b)
-      : study(s), continuous(std::move(c)), base(std::move(b)) {}
+  Problem(const Study& s, const DesignPlan& d, std::vector<const DesignVariable*> c, Vehicle b)
+      : study(s), plan(d), continuous(std::move(c)), base(std::move(b)) {}
   const Study& study;
+  const DesignPlan& plan;
   std::vector<const DesignVariable*> continuous;
   Vehicle base;  // with the integer variables applied
   int evaluations = 0;
+  long vehicle_evaluations = 0;
   // The last evaluated point, so that the objective and each constraint share one evaluation.
   std::vector<double> last_x;
   double last_objective = 0.0;
@@ -66,15 +70,18 @@ Vehicle design_of(const Problem& p, const std::vector<double>& u) {
 void evaluate(Problem& p, const std::vector<double>& u) {
   if (u == p.last_x && !p.last_g.empty()) return;
   ++p.evaluations;
-  const Vehicle v = design_of(p, u);
+  // One evaluation of the design on every soil and slope, read by every requirement and the
+  // objective.
+  const DesignEvaluation e = evaluate_design(p.plan, design_of(p, u));
+  p.vehicle_evaluations += e.vehicle_evaluations;
   const auto& obj = p.study.objective;
-  const double value = evaluate_metric(p.study, v, obj.metric, obj.minimize).value;
+  const double value = metric_value(p.plan, e, metric(obj.metric), obj.minimize).value;
   p.last_objective = (obj.minimize ? value : -value) / p.objective_scale;
   p.last_g.clear();
   double violation = 0.0;
   for (std::size_t j = 0; j < p.study.constraints.size(); ++j) {
     const auto& c = p.study.constraints[j];
-    const double m = evaluate_metric(p.study, v, c.metric, c.is_max).value;
+    const double m = metric_value(p.plan, e, metric(c.metric), c.is_max).value;
     const double g = (c.is_max ? m - c.limit : c.limit - m) / p.scale[j];
     p.last_g.push_back(g);
     violation += std::max(0.0, g);
@@ -301,8 +308,23 @@ const std::vector<std::string>& synthesis_algorithms() {
   return names;
 }
 
+const char* status_name(SynthesisStatus status) {
+  switch (status) {
+    case SynthesisStatus::optimal:
+      return "optimal";
+    case SynthesisStatus::unbounded:
+      return "unbounded";
+    case SynthesisStatus::stopped:
+      return "stopped";
+    case SynthesisStatus::infeasible:
+      break;
+  }
+  return "infeasible";
+}
+
 SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
   SynthesisResult result;
+  const DesignPlan plan = plan_design(study);
   const AlgorithmChoice choice = choose_algorithm(study.algorithm);
   const bool is_auto = study.algorithm == "auto";
   bool went_global = false;
@@ -337,22 +359,26 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
   const std::vector<double> centre(continuous.size(), 0.5);
   std::vector<double> scales;
   {
-    Problem first(study, continuous, study.vehicle);
+    Problem first(study, plan, continuous, study.vehicle);
     for (std::size_t k = 0; k < integers.size(); ++k) {
       set_design_field(first.base, integers[k]->field, combinations.front()[k]);
     }
+    std::optional<DesignEvaluation> at_centre;  // evaluated once, when a limit is zero
     for (const auto& c : study.constraints) {
       double scale = std::abs(c.limit);
       if (scale < 1e-12) {
-        scale =
-            std::abs(evaluate_metric(study, design_of(first, centre), c.metric, c.is_max).value);
+        if (!at_centre) {
+          at_centre = evaluate_design(plan, design_of(first, centre));
+          result.vehicle_evaluations += at_centre->vehicle_evaluations;
+        }
+        scale = std::abs(metric_value(plan, *at_centre, metric(c.metric), c.is_max).value);
         if (!(scale > 1e-12 && scale < 1e6)) scale = 1.0;
       }
       scales.push_back(scale);
     }
   }
   for (const auto& combo : combinations) {
-    Problem p(study, continuous, study.vehicle);
+    Problem p(study, plan, continuous, study.vehicle);
     for (std::size_t k = 0; k < integers.size(); ++k) {
       set_design_field(p.base, integers[k]->field, combo[k]);
     }
@@ -401,6 +427,7 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
       }
     }
     result.evaluations += p.evaluations;
+    result.vehicle_evaluations += p.vehicle_evaluations;
     if (p.best_violation < least_violation && !p.least_violating_x.empty()) {
       least_violation = p.best_violation;
       least_violating = design_of(p, p.least_violating_x);
@@ -409,10 +436,18 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
   if (choice.polish) result.algorithm += ", polished by cobyla";
   if (went_global) result.algorithm += " + direct-l (the local starts disagreed)";
   result.vehicle = found ? best_vehicle : least_violating;
-  result.status = found ? "optimal" : "infeasible";
+  // A variable within round-off of a bound is put on it (0.05 m, not 0.0500000000115 m).
+  for (const auto& v : study.variables) {
+    if (v.integer) continue;
+    const double value = design_field(result.vehicle, v.field);
+    const double roundoff = 1e-9 * (v.max - v.min);
+    if (std::abs(value - v.min) <= roundoff) set_design_field(result.vehicle, v.field, v.min);
+    if (std::abs(value - v.max) <= roundoff) set_design_field(result.vehicle, v.field, v.max);
+  }
+  result.status = found ? SynthesisStatus::optimal : SynthesisStatus::infeasible;
   if (found && stopped) result.message = "some starts stopped at their evaluation budget";
   if (found && best_stopped) {
-    result.status = "stopped";
+    result.status = SynthesisStatus::stopped;
     result.message =
         "the best design was reached when its run ran out of evaluations; it meets "
         "every requirement but may not be the optimum";
@@ -426,11 +461,13 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
     if (value >= v.max - tol) result.at_bound[v.field] = "max";
   }
   const auto& obj = study.objective;
-  result.objective = evaluate_metric(study, result.vehicle, obj.metric, obj.minimize).value;
+  const DesignEvaluation final_evaluation = evaluate_design(plan, result.vehicle);
+  result.vehicle_evaluations += final_evaluation.vehicle_evaluations;
+  result.objective = metric_value(plan, final_evaluation, metric(obj.metric), obj.minimize).value;
   std::string unmet;
   for (std::size_t j = 0; j < study.constraints.size(); ++j) {
     const auto& c = study.constraints[j];
-    const MetricValue m = evaluate_metric(study, result.vehicle, c.metric, c.is_max);
+    const MetricValue m = metric_value(plan, final_evaluation, metric(c.metric), c.is_max);
     ConstraintResult r;
     r.constraint = c;
     r.value = m.value;
@@ -442,8 +479,13 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
     r.soil = m.soil;
     r.slope = m.slope;
     if (!r.satisfied) {
-      unmet += (unmet.empty() ? "" : "; ") + c.metric + " is " + std::to_string(m.value) +
-               " against the limit " + std::to_string(c.limit);
+      const Metric& info = metric(c.metric);
+      const std::string unit(display_unit(info));
+      auto shown = [&](double x) {
+        return format_number(to_display(info, x), 6) + (unit == "-" ? "" : " " + unit);
+      };
+      unmet += (unmet.empty() ? "" : "; ") + c.metric + " is " + shown(m.value) +
+               " against the limit " + shown(c.limit);
     }
     result.constraints.push_back(r);
   }
@@ -451,9 +493,9 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
     result.message = "no design meets every requirement; at the least violating: " + unmet;
   const bool none_binds = std::none_of(result.constraints.begin(), result.constraints.end(),
                                        [](const ConstraintResult& c) { return c.active; });
-  if (result.status == "optimal" && none_binds && !result.at_bound.empty()) {
+  if (result.status == SynthesisStatus::optimal && none_binds && !result.at_bound.empty()) {
     // Only the box stops the objective: the study is unbounded within its requirements.
-    result.status = "unbounded";
+    result.status = SynthesisStatus::unbounded;
     std::string limits;
     for (const auto& [field, side] : result.at_bound)
       limits += (limits.empty() ? "" : ", ") + field + " at its " + side;
@@ -470,7 +512,7 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
       c.limit += c.is_max ? delta : -delta;
       const SynthesisResult moved = solve_study(relaxed, false);
       result.evaluations += moved.evaluations;
-      if (moved.status != "infeasible") {
+      if (moved.status != SynthesisStatus::infeasible) {
         // Per unit of the limit moved in its relaxing direction.
         result.sensitivities[c.metric] =
             (moved.objective - result.objective) / (c.is_max ? delta : -delta);
@@ -482,14 +524,14 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
 
 std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective& second,
                                       int points) {
-  if (design_metrics().count(second.metric) == 0) {
-    throw InputError("--pareto: unknown metric \"" + second.metric + "\"");
-  }
+  (void)metric(second.metric);  // an unknown metric fails here, with the nearest name
   if (points < 2 || points > 200) {
     throw InputError("--points: must be from 2 to 200, got " + std::to_string(points));
   }
+  const DesignPlan plan = plan_design(study, {second.metric});
   auto second_value = [&](const Vehicle& v) {
-    return evaluate_metric(study, v, second.metric, second.minimize).value;
+    return metric_value(plan, evaluate_design(plan, v), *plan.metrics.front(), second.minimize)
+        .value;
   };
   // The two ends: the study's optimum, and the second objective's own optimum.
   const SynthesisResult first = solve_study(study, false);
@@ -497,7 +539,8 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
   alone.objective = second;
   const SynthesisResult other = solve_study(alone, false);
   std::vector<ParetoPoint> front;
-  if (first.status == "infeasible" || other.status == "infeasible") return front;
+  if (first.status == SynthesisStatus::infeasible || other.status == SynthesisStatus::infeasible)
+    return front;
   const double a = second_value(first.vehicle);
   const double b = second_value(other.vehicle);
   for (int k = 0; k < points; ++k) {
@@ -505,7 +548,7 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
     Study s = study;
     s.constraints.push_back({second.metric, second.minimize, level});
     const SynthesisResult r = solve_study(s, false);
-    if (r.status == "infeasible") continue;
+    if (r.status == SynthesisStatus::infeasible) continue;
     front.push_back({r.objective, second_value(r.vehicle), r.design});
   }
   // Keep the non-dominated designs (both objectives in their own sense).

@@ -37,8 +37,18 @@ std::string field_unit(const std::string& field) {
   return field == "wheels.count" ? "-" : "m";
 }
 
-const std::string& metric_unit(const std::string& metric) {
-  return design_metrics().at(metric);
+// Metrics as the study states them: angles in degrees (JSON stays SI).
+std::string metric_unit(const std::string& name) {
+  return std::string(display_unit(metric(name)));
+}
+
+double shown(const std::string& name, double v) {
+  return to_display(metric(name), v);
+}
+
+// A sensitivity d objective / d limit in the display units of both.
+double shown_sensitivity(const std::string& objective, const std::string& limit, double v) {
+  return v * shown(objective, 1.0) / shown(limit, 1.0);
 }
 
 std::string with_unit(double v, const std::string& unit) {
@@ -54,11 +64,16 @@ std::string robust_text(const Study& s) {
 }
 
 std::string requirement_label(const DesignConstraint& c) {
-  return c.metric + (c.is_max ? " <= " : " >= ") + with_unit(c.limit, metric_unit(c.metric));
+  return c.metric + (c.is_max ? " <= " : " >= ") +
+         with_unit(shown(c.metric, c.limit), metric_unit(c.metric));
 }
 
+// The soil and slope of the worst case; the soil alone for a metric of the soil (the maximum
+// slope, steering on level ground).
 std::string worst_case(const ConstraintResult& c) {
-  return c.soil.empty() ? "-" : c.soil + ", " + format_number(c.slope / kDeg, 4) + " deg";
+  if (c.soil.empty()) return "-";
+  if (metric(c.constraint.metric).scope != MetricScope::slope) return c.soil;
+  return c.soil + ", " + format_number(c.slope / kDeg, 4) + " deg";
 }
 
 // Which requirements drive the design, in words.
@@ -70,14 +85,17 @@ std::string drivers(const SynthesisReport& r) {
     binding += (binding.empty() ? "" : "; ") + requirement_label(c.constraint);
     const auto s = res.sensitivities.find(c.constraint.metric);
     if (s != res.sensitivities.end()) {
-      binding += " (d " + r.study->objective.metric + " / d limit = " + num(s->second) + ")";
+      binding += " (d " + r.study->objective.metric + " / d limit = " +
+                 num(shown_sensitivity(r.study->objective.metric, c.constraint.metric, s->second)) +
+                 ")";
     }
   }
   std::string bounds;
   for (const auto& [field, side] : res.at_bound)
     bounds += (bounds.empty() ? "" : ", ") + field + " at its " + side;
   std::string text;
-  if (res.status == "infeasible") return "No design meets every requirement: " + res.message;
+  // The status line already says why there is no design.
+  if (res.status == SynthesisStatus::infeasible) return "";
   text = binding.empty() ? "No requirement binds." : "The design is driven by: " + binding + ".";
   if (!bounds.empty()) text += " Variables at a bound: " + bounds + ".";
   return text;
@@ -112,14 +130,15 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
         std::to_string(s.uncertainty->samples) + " Latin hypercube samples (seed " +
         std::to_string(s.uncertainty->seed) + ") of each soil's uncertainty entries."));
   }
-  d.push_back(detail::paragraph("Status: " + res.status +
+  d.push_back(detail::paragraph("Status: " + std::string(status_name(res.status)) +
                                 (res.message.empty() ? "." : ": " + res.message)));
-  d.push_back(detail::paragraph(drivers(r)));
-  Table objective{"Objective",
-                  {"metric", "sense", "value", "unit"},
-                  {{s.objective.metric, s.objective.minimize ? "minimise" : "maximise",
-                    num(res.objective), metric_unit(s.objective.metric)}},
-                  {false, false, true, false}};
+  if (const std::string why = drivers(r); !why.empty()) d.push_back(detail::paragraph(why));
+  Table objective{
+      "Objective",
+      {"metric", "sense", "value", "unit"},
+      {{s.objective.metric, s.objective.minimize ? "minimise" : "maximise",
+        num(shown(s.objective.metric, res.objective)), metric_unit(s.objective.metric)}},
+      {false, false, true, false}};
   d.push_back(detail::table(objective));
   Table design{"Design", {"variable", "value", "unit", "bounds", "note"}, {}, {}};
   design.numeric = {false, true, false, false, false};
@@ -138,9 +157,10 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
     const std::string& unit = metric_unit(c.constraint.metric);
     // A slack within solver roundoff of zero is shown as zero.
     const double slack = std::abs(c.slack) <= 1e-8 * c.scale ? 0.0 : c.slack;
-    req.rows.push_back({requirement_label(c.constraint), with_unit(c.value, unit),
-                        with_unit(slack, unit), c.active ? "yes" : "", c.satisfied ? "yes" : "NO",
-                        worst_case(c)});
+    const std::string& m = c.constraint.metric;
+    req.rows.push_back({requirement_label(c.constraint), with_unit(shown(m, c.value), unit),
+                        with_unit(shown(m, slack), unit), c.active ? "yes" : "",
+                        c.satisfied ? "yes" : "NO", worst_case(c)});
   }
   d.push_back(detail::table(req));
   if (!res.sensitivities.empty()) {
@@ -151,7 +171,7 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
         {},
         {false, true}};
     for (const auto& [metric, v] : res.sensitivities)
-      sens.rows.push_back({metric, num(v)});
+      sens.rows.push_back({metric, num(shown_sensitivity(s.objective.metric, metric, v))});
     d.push_back(detail::table(sens));
   }
   if (with_plots && !r.region) {
@@ -176,7 +196,8 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
       std::string des;
       for (const auto& [k, v] : p.design)
         des += (des.empty() ? "" : ", ") + k + " = " + num(v);
-      front.rows.push_back({num(p.objective), num(p.second), des});
+      front.rows.push_back({num(shown(s.objective.metric, p.objective)),
+                            num(shown(r.second->metric, p.second)), des});
     }
     if (r.front.empty()) d.push_back(detail::paragraph("The Pareto front is empty."));
     d.push_back(detail::table(front));
@@ -199,9 +220,11 @@ std::string plots_html(const SynthesisReport& r) {
     for (std::size_t j = 0; j < s.constraints.size(); ++j)
       spec.slacks.push_back({requirement_label(s.constraints[j]), g.slacks[j]});
     spec.objective = {s.objective.metric + " contours", g.objective};
-    if (r.result.status != "infeasible") {
+    if (r.result.status != SynthesisStatus::infeasible) {
       spec.optimum = std::make_pair(r.result.design.at(g.x_field), r.result.design.at(g.y_field));
-      spec.optimum_label = s.objective.metric + " = " + num(r.result.objective);
+      spec.optimum_label = s.objective.metric + " = " +
+                           num(shown(s.objective.metric, r.result.objective)) + " " +
+                           metric_unit(s.objective.metric);
     }
     html += io::svg_region(spec);
   }
@@ -212,7 +235,8 @@ std::string plots_html(const SynthesisReport& r) {
                        {}};
     io::PlotSeries series{"non-dominated designs", {}};
     for (const auto& p : r.front)
-      series.points.push_back({p.objective, p.second, true});
+      series.points.push_back(
+          {shown(s.objective.metric, p.objective), shown(r.second->metric, p.second), true});
     front.series.push_back(series);
     html += io::svg_plot(front);
   }
@@ -224,7 +248,7 @@ void write_json(std::ostream& out, const SynthesisReport& r) {
   const SynthesisResult& res = r.result;
   auto o = json::object(13);
   o.emplace_back("study", s.id);
-  o.emplace_back("status", res.status);
+  o.emplace_back("status", status_name(res.status));
   o.emplace_back("message", res.message);
   if (s.uncertainty) {
     o.emplace_back("uncertainty",
@@ -290,27 +314,31 @@ void write_csv(std::ostream& out, const SynthesisReport& r) {
   const Study& s = *r.study;
   const SynthesisResult& res = r.result;
   out << "section,name,value,unit,limit,slack,active,satisfied,soil,slope_deg\n";
-  out << "status," << res.status << ",,,,,,,,\n";
-  out << "objective," << s.objective.metric << "," << exact(res.objective) << ","
-      << metric_unit(s.objective.metric) << ",,,,,,\n";
+  out << "status," << status_name(res.status) << ",,,,,,,,\n";
+  out << "objective," << s.objective.metric << ","
+      << exact(shown(s.objective.metric, res.objective)) << "," << metric_unit(s.objective.metric)
+      << ",,,,,,\n";
   for (const auto& [k, v] : res.design)
     out << "design," << k << "," << exact(v) << "," << field_unit(k) << ",,,,,,\n";
   for (const auto& c : res.constraints) {
-    out << "requirement," << c.constraint.metric << "," << exact(c.value) << ","
-        << metric_unit(c.constraint.metric) << "," << exact(c.constraint.limit) << ","
-        << exact(c.slack) << "," << (c.active ? "true" : "false") << ","
-        << (c.satisfied ? "true" : "false") << "," << c.soil << "," << exact(c.slope / kDeg)
-        << "\n";
+    const std::string& m = c.constraint.metric;
+    out << "requirement," << m << "," << exact(shown(m, c.value)) << "," << metric_unit(m) << ","
+        << exact(shown(m, c.constraint.limit)) << "," << exact(shown(m, c.slack)) << ","
+        << (c.active ? "true" : "false") << "," << (c.satisfied ? "true" : "false") << "," << c.soil
+        << "," << exact(c.slope / kDeg) << "\n";
   }
   for (const auto& [k, v] : res.sensitivities)
-    out << "sensitivity," << k << "," << exact(v) << ",,,,,,,\n";
+    out << "sensitivity," << k << "," << exact(shown_sensitivity(s.objective.metric, k, v))
+        << ",,,,,,,\n";
   for (std::size_t i = 0; i < r.front.size(); ++i) {
     const auto& p = r.front[i];
     const std::string tag = std::to_string(i + 1);
-    out << "front_" << tag << "," << s.objective.metric << "," << exact(p.objective) << ","
-        << metric_unit(s.objective.metric) << ",,,,,,\n";
-    out << "front_" << tag << "," << r.second->metric << "," << exact(p.second) << ","
-        << metric_unit(r.second->metric) << ",,,,,,\n";
+    out << "front_" << tag << "," << s.objective.metric << ","
+        << exact(shown(s.objective.metric, p.objective)) << "," << metric_unit(s.objective.metric)
+        << ",,,,,,\n";
+    out << "front_" << tag << "," << r.second->metric << ","
+        << exact(shown(r.second->metric, p.second)) << "," << metric_unit(r.second->metric)
+        << ",,,,,,\n";
     for (const auto& [k, v] : p.design)
       out << "front_" << tag << "," << k << "," << exact(v) << "," << field_unit(k) << ",,,,,,\n";
   }

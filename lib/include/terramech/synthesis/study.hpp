@@ -14,6 +14,7 @@
 
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil.hpp"
+#include "terramech/synthesis/design_metrics.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech {
@@ -69,8 +70,6 @@ struct Study {
 /// @throws InputError for a soil without uncertainty entries
 void set_study_uncertainty(Study& study, StudyUncertainty uncertainty);
 
-/// The metrics a study may constrain or optimise, with their SI units.
-[[nodiscard]] const std::map<std::string, std::string>& design_metrics();
 /// The algorithms a study may name (`algorithm:`), `auto` first.
 [[nodiscard]] const std::vector<std::string>& synthesis_algorithms();
 /// The vehicle fields a study may vary.
@@ -105,12 +104,9 @@ inline constexpr double kDesignPenalty = 1e9;
 /// @throws InputError for an unknown field
 [[nodiscard]] double design_field(const Vehicle& vehicle, const std::string& field);
 
-/// The worst value of every metric over the study's soils and slopes for `vehicle`.
-struct MetricValue {
-  double value = 0.0;
-  std::string soil;
-  double slope = 0.0;
-};
+/// The worst value of one metric over the study's soils and slopes for `vehicle`: a design
+/// evaluation for that metric alone (evaluate_design, metric_value).
+/// @throws InputError for an unknown metric or one the vehicle lacks the inputs for
 [[nodiscard]] MetricValue evaluate_metric(const Study& study, const Vehicle& vehicle,
                                           const std::string& metric, bool worst_is_max);
 

@@ -24,18 +24,30 @@ struct ConstraintResult {
   double slope = 0.0;  ///< of the worst case [rad]
 };
 
+/// How a solve ended.
+enum class SynthesisStatus {
+  optimal,     ///< a feasible design, the best found
+  infeasible,  ///< no design meets every requirement
+  unbounded,   ///< a feasible design, but no requirement binds and only variable bounds stop
+               ///< the objective
+  stopped,     ///< a feasible design from a run that ran out of evaluations
+};
+
+/// The status as the outputs spell it: "optimal", "infeasible", "unbounded", "stopped".
+[[nodiscard]] const char* status_name(SynthesisStatus status);
+
 struct SynthesisResult {
-  /// "optimal"; "infeasible" (no design meets every requirement); "unbounded" (a feasible
-  /// design, but no requirement binds and only variable bounds stop the objective); "stopped"
-  /// (a feasible design from a run that ran out of evaluations before converging).
-  std::string status;
+  SynthesisStatus status = SynthesisStatus::infeasible;
   std::string message;
   std::map<std::string, double> design;  ///< field to value, SI
   /// The variables at a bound of their range: field to "min" or "max".
   std::map<std::string, std::string> at_bound;
   double objective = 0.0;
   std::vector<ConstraintResult> constraints;
-  int evaluations = 0;
+  int evaluations = 0;  ///< design evaluations (each evaluates every soil and slope once)
+  /// Vehicle evaluations made by the solve (evaluate_design's count, summed over `evaluations`
+  /// and the scaling and re-evaluation of the result; the sensitivities' re-solves excluded).
+  long vehicle_evaluations = 0;
   std::string algorithm;
   /// d objective / d limit for each active constraint, by re-solving with the limit moved.
   std::map<std::string, double> sensitivities;
