@@ -114,11 +114,35 @@ std::string format_of(const ReportOptions& o) {
   return "text";
 }
 
+// The options a vehicle file's `evaluation:` section gives (a design written by `terramech
+// synth -o`), where the command line gives none.
+ReportOptions with_vehicle_evaluation(ReportOptions o, const Vehicle& v) {
+  if (!v.evaluation) return o;
+  const VehicleEvaluation& e = *v.evaluation;
+  auto number = [](double x) {
+    char buf[40];
+    std::snprintf(buf, sizeof buf, "%.17g", x);
+    return std::string(buf);
+  };
+  if (o.model.empty() && e.model) o.model = *e.model;
+  if (o.slip_limit.empty() && e.slip_limit) o.slip_limit = number(*e.slip_limit);
+  if (!o.no_multipass && e.multipass) o.no_multipass = !*e.multipass;
+  if (o.equilibrium.empty() && e.equilibrium) o.equilibrium = *e.equilibrium;
+  if (o.bulldozing.empty() && e.bulldozing) o.bulldozing = *e.bulldozing;
+  if (o.efficiency.empty() && e.efficiency) o.efficiency = number(*e.efficiency);
+  if (o.speed.empty() && e.speed) o.speed = number(*e.speed) + " m/s";
+  if (o.other_resistance.empty() && e.other_resistance) {
+    o.other_resistance = number(*e.other_resistance);
+  }
+  return o;
+}
+
 }  // namespace
 
-int run_report(const ReportOptions& o) {
+int run_report(const ReportOptions& given) {
   ReportRequest request;
-  request.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
+  request.vehicle = find_vehicle(given.vehicle, given.vehicle_dir);
+  const ReportOptions o = with_vehicle_evaluation(given, request.vehicle);
   for (const auto& s : o.soils)
     request.soils.push_back(find_soil(s, o.soil_dir));
   if (!o.output.empty()) check_not_input("-o", o.output);

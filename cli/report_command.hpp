@@ -21,10 +21,10 @@ struct ReportOptions {
   std::string efficiency;
   std::string other_resistance;
   bool no_multipass = false;
-  std::string equilibrium = "common";
-  std::string rocks;       // empty: the default of the vehicle's body
-  std::string model;       // empty: kDefaultWheelModel
-  std::string bulldozing;  // empty: onset
+  std::string equilibrium;  // empty: the vehicle file's evaluation section, else common
+  std::string rocks;        // empty: the default of the vehicle's body
+  std::string model;        // empty: kDefaultWheelModel
+  std::string bulldozing;   // empty: onset
   std::string format;
   std::string output;
   std::string uncertainty;  // empty: no sampling; else the number of samples

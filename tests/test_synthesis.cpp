@@ -682,3 +682,67 @@ TEST_CASE("terramech synth -o writes only a design, and only of a solved study")
   // A solved study exits 0.
   CHECK(synth(lunar, {"-o", (dir.path() / "ok.yaml").string()}).status == 0);
 }
+
+TEST_CASE("the design file records the study's evaluation, and the report alone reproduces it") {
+  // A study that differs from the report's defaults in model, slip limit and multipass: the
+  // report of its design, given only the soil and slope, must give the study's figures.
+  test_support::TempDir dir;
+  const auto study = dir.write("study.yaml", R"(id: lunar-strict
+vehicle: apollo-lrv
+soils: [lunar-regolith]
+slopes: [0 deg, 10 deg]
+model: bekker
+multipass: false
+slip_limit: 0.5
+variables:
+  wheels.diameter: {min: 0.3 m, max: 1.2 m}
+  wheels.width: {min: 0.1 m, max: 0.5 m}
+constraints:
+  sinkage: {max: 3 cm}
+  drawbar_pull_to_weight: {min: 0.15}
+  torque_per_driven_wheel: {max: 120 N m}
+objective: {minimize: wheel_volume}
+)");
+  const auto design = dir.path() / "lrv-strict.yaml";
+  const std::string cli = TERRAMECH_CLI;
+  const std::string soils = (kSource / "soils").string();
+  const auto synth = test_support::run(
+      cli, {"synth", study.string(), "-o", design.string(), "--format", "json", "--vehicle-dir",
+            (kSource / "vehicles").string(), "--soil-dir", soils});
+  REQUIRE(synth.status == 0);
+  const Vehicle v = load_vehicle_file(design);
+  REQUIRE(v.evaluation);
+  CHECK(v.evaluation->study == "lunar-strict");
+  CHECK(v.evaluation->model == "bekker");
+  CHECK(v.evaluation->slip_limit == 0.5);
+  CHECK(v.evaluation->multipass == false);
+  const auto j = test_support::parse_json(synth.out);
+  int compared = 0;
+  for (const auto& c : j["constraints"].arr()) {
+    const std::string m = c["metric"].str();
+    INFO(m);
+    const double slope_deg = c["slope"].num() * 180.0 / std::numbers::pi;
+    const auto report = test_support::run(
+        cli, {"report", design.string(), "--soil", "lunar-regolith", "--slope",
+              format_number(slope_deg, 17), "--format", "json", "--soil-dir", soils});
+    REQUIRE(report.status == 0);
+    const auto rj = test_support::parse_json(report.out);
+    if (m == "drawbar_pull_to_weight") {
+      CHECK(rj["totals"]["max_drawbar_pull_to_weight"].num() ==
+            Approx(c["value"].num()).epsilon(1e-9));
+      ++compared;
+    } else if (m == "torque_per_driven_wheel") {
+      CHECK(rj["operating_point"]["torque_per_driven_wheel"].num() ==
+            Approx(c["value"].num()).epsilon(1e-9));
+      ++compared;
+    }
+  }
+  CHECK(compared == 2);
+  // The command line still overrides the file: the default slip limit gives another torque.
+  const auto other = test_support::run(
+      cli, {"report", design.string(), "--soil", "lunar-regolith", "--slope", "10", "--format",
+            "json", "--soil-dir", soils, "--no-multipass", "--slip-limit", "0.8"});
+  REQUIRE(other.status == 0);
+  CHECK(test_support::parse_json(other.out)["totals"]["max_drawbar_pull_to_weight"].num() !=
+        Approx(j["constraints"].arr().at(1)["value"].num()));
+}

@@ -115,3 +115,29 @@ TEST_CASE("bad vehicle files name the file, line and key") {
   CHECK_THAT(error_of(replace(kRover, "26 cm", "-26 cm")),
              Contains("wheels.diameter: must be a positive length"));
 }
+
+TEST_CASE("an evaluation section gives the options the vehicle is evaluated with") {
+  TempDir dir;
+  const std::string text =
+      kRover +
+      "evaluation:\n  study: s\n  model: bekker\n  slip_limit: 0.5\n  multipass: false\n"
+      "  equilibrium: local\n  bulldozing: none\n  efficiency: 0.8\n  speed: 20 cm/s\n"
+      "  other_resistance: 0.05\n";
+  const terramech::Vehicle v = load_vehicle_file(dir.write("rover.yaml", text));
+  REQUIRE(v.evaluation);
+  CHECK(v.evaluation->study == "s");
+  CHECK(v.evaluation->model == "bekker");
+  CHECK(v.evaluation->slip_limit == 0.5);
+  CHECK(v.evaluation->multipass == false);
+  CHECK(v.evaluation->equilibrium == "local");
+  CHECK(v.evaluation->bulldozing == "none");
+  CHECK(v.evaluation->efficiency == 0.8);
+  CHECK(*v.evaluation->speed == Approx(0.2).epsilon(1e-15));
+  CHECK(v.evaluation->other_resistance == 0.05);
+  CHECK_FALSE(load_vehicle_file(dir.write("rover.yaml", kRover)).evaluation);
+  CHECK_THAT(error_of(kRover + "evaluation:\n  slip_limit: 1.5\n"),
+             Contains("rover.yaml:18: evaluation.slip_limit: must be in (0, 1), got 1.5"));
+  CHECK_THAT(error_of(kRover + "evaluation:\n  model: newton\n"),
+             Contains("evaluation.model: must be bekker, wong-reece or test-data:FILE.csv"));
+  CHECK_THAT(error_of(kRover + "evaluation:\n  sped: 1 m/s\n"), Contains("evaluation.sped"));
+}

@@ -5,12 +5,14 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <filesystem>
 #include <limits>
 #include <optional>
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
+#include "terramech/models/test_data_wheel.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 #include "yaml_edit.hpp"
 
@@ -592,6 +594,35 @@ std::string design_vehicle_yaml(const Study& study, const SynthesisResult& resul
       yaml = detail::set_yaml_value(yaml, field, length(value), origin);
     }
   }
+  // The study's evaluation options, which `terramech report` of the design reads, so that the
+  // report gives the study's figures without restating them.
+  const PerformanceOptions& o = study.options;
+  auto number = [](double x, const char* unit) {
+    char buf[48];
+    std::snprintf(buf, sizeof buf, "%.12g%s", x, unit);
+    return std::string(buf);
+  };
+  std::string model = wheel_model_name(o.model);
+  if (o.model == WheelModel::test_data && o.test_data) {
+    model =
+        "test-data:" + std::filesystem::absolute(o.test_data->origin).lexically_normal().string();
+  }
+  const char* bulldozing = o.bulldozing == BulldozingOnset::threshold ? "threshold"
+                           : o.bulldozing == BulldozingOnset::none    ? "none"
+                           : o.bulldozing == BulldozingOnset::full    ? "full"
+                                                                      : "onset";
+  const std::vector<std::pair<std::string, std::string>> evaluation = {
+      {"study", study.id},
+      {"model", model},
+      {"slip_limit", number(o.slip_limit, "")},
+      {"multipass", o.multipass ? "true" : "false"},
+      {"equilibrium", o.equilibrium == Equilibrium::local ? "local" : "common"},
+      {"bulldozing", bulldozing},
+      {"efficiency", number(o.efficiency, "")},
+      {"speed", number(o.speed, " m/s")},
+      {"other_resistance", number(o.other_resistance_coefficient, "")}};
+  for (const auto& [key, value] : evaluation)
+    yaml = detail::set_yaml_value(yaml, "evaluation." + key, value, origin);
   (void)parse_vehicle(yaml, id + ".yaml", id);
   return yaml;
 }

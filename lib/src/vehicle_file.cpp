@@ -176,6 +176,57 @@ Chassis read_chassis(Fields f, const WheelSet& wheels) {
   return c;
 }
 
+// The `evaluation:` section: the options the vehicle is to be evaluated with.
+VehicleEvaluation read_evaluation(Fields f, const std::string& origin) {
+  VehicleEvaluation e;
+  if (auto m = f.optional_string("model")) {
+    const bool test_data = m->starts_with("test-data:") && m->size() > 10;
+    f.require(*m == "bekker" || *m == "wong-reece" || test_data, "model",
+              "bekker, wong-reece or test-data:FILE.csv", "\"" + *m + "\"");
+    if (test_data) {
+      // Relative to the vehicle file, like wheels.test_data.
+      const std::filesystem::path file(m->substr(10));
+      *m =
+          "test-data:" +
+          (file.is_absolute() ? file : std::filesystem::path(origin).parent_path() / file).string();
+    }
+    e.model = *m;
+  }
+  if (auto x = f.optional_quantity("slip_limit", QuantityKind::dimensionless)) {
+    f.require(*x > 0.0 && *x < 1.0, "slip_limit", "in (0, 1)", format_number(*x));
+    e.slip_limit = *x;
+  }
+  if (auto mp = f.optional_string("multipass")) {
+    f.require(*mp == "true" || *mp == "false", "multipass", "true or false", "\"" + *mp + "\"");
+    e.multipass = *mp == "true";
+  }
+  if (auto eq = f.optional_string("equilibrium")) {
+    f.require(*eq == "common" || *eq == "local", "equilibrium", "common or local",
+              "\"" + *eq + "\"");
+    e.equilibrium = *eq;
+  }
+  if (auto b = f.optional_string("bulldozing")) {
+    f.require(*b == "onset" || *b == "threshold" || *b == "none" || *b == "full", "bulldozing",
+              "onset, threshold, none or full", "\"" + *b + "\"");
+    e.bulldozing = *b;
+  }
+  if (auto x = f.optional_quantity("efficiency", QuantityKind::dimensionless)) {
+    f.require(*x > 0.0 && *x <= 1.0, "efficiency", "in (0, 1]", format_number(*x));
+    e.efficiency = *x;
+  }
+  if (auto x = f.optional_quantity("speed", QuantityKind::speed)) {
+    f.require(*x > 0.0 && *x <= 100.0, "speed", "in (0, 100] m/s", format_number(*x) + " m/s");
+    e.speed = *x;
+  }
+  if (auto x = f.optional_quantity("other_resistance", QuantityKind::dimensionless)) {
+    f.require(*x >= 0.0 && *x < 1.0, "other_resistance", "in [0, 1)", format_number(*x));
+    e.other_resistance = *x;
+  }
+  if (auto id = f.optional_string("study")) e.study = *id;
+  f.finish();
+  return e;
+}
+
 Vehicle read_vehicle(const YAML::Node& root, const std::string& origin,
                      const std::string& expected_id) {
   Fields f(root, origin, "");
@@ -226,6 +277,7 @@ Vehicle read_vehicle(const YAML::Node& root, const std::string& origin,
   }
   if (auto st = f.optional_section("steering"))
     v.steering = detail::read_steering(*st, v.locomotion);
+  if (auto e = f.optional_section("evaluation")) v.evaluation = read_evaluation(*e, origin);
   if (auto notes = f.optional_string("notes")) v.notes = *notes;
   // The running gear of the other kinds of locomotion is not allowed beside the chosen one.
   for (const char* other : {"wheels", "tracks", "legs"}) {

@@ -98,6 +98,22 @@ struct Chassis {
   std::string assumed;  ///< which of these values are assumed, in words
 };
 
+/// How the vehicle is to be evaluated (the `evaluation:` section of its file, which
+/// `terramech synth -o` writes from the study's options so that `terramech report` of the
+/// design gives the study's figures): each value is the report's default, and a command-line
+/// option overrides it. Words as the CLI spells them; numbers in SI.
+struct VehicleEvaluation {
+  std::optional<std::string> model;        ///< bekker, wong-reece or test-data:FILE (resolved)
+  std::optional<double> slip_limit;        ///< [-], in (0, 1)
+  std::optional<bool> multipass;           ///< following wheels in the ruts ahead
+  std::optional<std::string> equilibrium;  ///< common or local
+  std::optional<std::string> bulldozing;   ///< onset, threshold, none or full
+  std::optional<double> efficiency;        ///< [-], in (0, 1]
+  std::optional<double> speed;             ///< [m/s]
+  std::optional<double> other_resistance;  ///< coefficient f [-], in [0, 1)
+  std::string study;                       ///< the id of the study that wrote it, if any
+};
+
 /// A vehicle of the library.
 struct Vehicle {
   std::string id;
@@ -116,6 +132,7 @@ struct Vehicle {
   /// Measured tests of the wheels (`wheels: test_data:` in the file, resolved against the
   /// file's directory): the wheel model unless another is asked for.
   std::optional<std::string> wheel_test_data;
+  std::optional<VehicleEvaluation> evaluation;  ///< `evaluation:`, when the file has one
   std::string notes;
 };
 
