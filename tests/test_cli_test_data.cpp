@@ -139,7 +139,10 @@ TEST_CASE("synth takes the test-data model and refuses to vary the tested wheel"
   const auto ok =
       run(kCli, with_data({"synth", study("wheels.count: {min: 4, max: 8}"), "--format", "json"}));
   INFO(ok.err);
-  REQUIRE(ok.status == 0);
+  // Only the wheel count's range stops the objective: the study is unbounded, which is exit
+  // status 1 with the report on standard output (docs/synthesis.md, the exit status).
+  REQUIRE(ok.status == 1);
+  CHECK(parse_json(ok.out)["status"].str() == "unbounded");
   expect_one_line_error(
       run(kCli, with_data({"synth", study("wheels.diameter: {min: 0.3 m, max: 0.6 m}")})),
       "cannot vary with test-data wheels");
