@@ -38,11 +38,11 @@ add_library(terramech
   src/quantity.cpp
   src/soil_database.cpp
   src/maneuverability.cpp
-  src/design_metrics.cpp
-  src/study.cpp
-  src/synthesis.cpp
-  src/synthesis_report.cpp
-  src/sweep.cpp
+  src/synthesis/design_metrics.cpp
+  src/synthesis/study.cpp
+  src/synthesis/synthesis.cpp
+  src/synthesis/synthesis_report.cpp
+  src/synthesis/sweep.cpp
   src/soil_file.cpp
   src/wheel_layout.cpp
   src/wong_reece.cpp

@@ -746,3 +746,16 @@ objective: {minimize: wheel_volume}
   CHECK(test_support::parse_json(other.out)["totals"]["max_drawbar_pull_to_weight"].num() !=
         Approx(j["constraints"].arr().at(1)["value"].num()));
 }
+
+TEST_CASE("a solve reports its progress once per design evaluation") {
+  const Study s = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
+  long ticks = 0;
+  const auto r = solve_study(s, false, [&] { ++ticks; });
+  REQUIRE(r.status == SynthesisStatus::optimal);
+  CHECK(ticks == r.evaluations);
+  // With the sensitivities' re-solves, whose evaluations the result counts too.
+  ticks = 0;
+  const auto with = solve_study(s, true, [&] { ++ticks; });
+  CHECK(ticks == with.evaluations);
+  CHECK(with.evaluations > r.evaluations);
+}

@@ -3,6 +3,7 @@
 /// Solving a design study with NLopt (one wrapper: algorithm choice, scaling, multi-start and
 /// the translation of NLopt's results live here).
 
+#include <functional>
 #include <map>
 #include <string>
 #include <vector>
@@ -54,9 +55,14 @@ struct SynthesisResult {
   Vehicle vehicle;  ///< the template with the design applied
 };
 
+/// Called once per design evaluation of a solve (the sensitivities' and a Pareto front's
+/// re-solves included), on the calling thread: for a progress display.
+using SynthesisProgress = std::function<void()>;
+
 /// Solves the study.
 /// @throws InputError for an unknown algorithm
-[[nodiscard]] SynthesisResult solve_study(const Study& study, bool with_sensitivities = true);
+[[nodiscard]] SynthesisResult solve_study(const Study& study, bool with_sensitivities = true,
+                                          const SynthesisProgress& progress = {});
 
 /// One design of a Pareto front: both objectives and the design.
 struct ParetoPoint {
@@ -70,7 +76,8 @@ struct ParetoPoint {
 /// objective optima, and each of `points` levels in between becomes a requirement on it.
 /// @throws InputError for an unknown metric or fewer than 2 points
 [[nodiscard]] std::vector<ParetoPoint> pareto_front(const Study& study,
-                                                    const DesignObjective& second, int points);
+                                                    const DesignObjective& second, int points,
+                                                    const SynthesisProgress& progress = {});
 
 /// The study's vehicle file with the design applied (values in SI with units), its id set to
 /// `id`, and an `evaluation:` section with the study's model, slip limit, multipass,

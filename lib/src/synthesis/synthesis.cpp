@@ -9,12 +9,12 @@
 #include <limits>
 #include <optional>
 
+#include "../yaml_edit.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
-#include "yaml_edit.hpp"
 
 #include <fstream>
 #include <sstream>
@@ -27,6 +27,7 @@ struct Problem {
       : study(s), plan(d), continuous(std::move(c)), base(std::move(b)) {}
   const Study& study;
   const DesignPlan& plan;
+  const SynthesisProgress* progress = nullptr;
   std::vector<const DesignVariable*> continuous;
   Vehicle base;  // with the integer variables applied
   int evaluations = 0;
@@ -72,6 +73,7 @@ Vehicle design_of(const Problem& p, const std::vector<double>& u) {
 void evaluate(Problem& p, const std::vector<double>& u) {
   if (u == p.last_x && !p.last_g.empty()) return;
   ++p.evaluations;
+  if (p.progress != nullptr && *p.progress) (*p.progress)();
   // One evaluation of the design on every soil and slope, read by every requirement and the
   // objective.
   const DesignEvaluation e = evaluate_design(p.plan, design_of(p, u));
@@ -324,7 +326,8 @@ const char* status_name(SynthesisStatus status) {
   return "infeasible";
 }
 
-SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
+SynthesisResult solve_study(const Study& study, bool with_sensitivities,
+                            const SynthesisProgress& progress) {
   SynthesisResult result;
   const DesignPlan plan = plan_design(study);
   const AlgorithmChoice choice = choose_algorithm(study.algorithm);
@@ -381,6 +384,7 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
   }
   for (const auto& combo : combinations) {
     Problem p(study, plan, continuous, study.vehicle);
+    p.progress = &progress;
     for (std::size_t k = 0; k < integers.size(); ++k) {
       set_design_field(p.base, integers[k]->field, combo[k]);
     }
@@ -512,7 +516,7 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
       auto& c = relaxed.constraints[j];
       const double delta = 0.01 * result.constraints[j].scale;  // 1 % of the limit
       c.limit += c.is_max ? delta : -delta;
-      const SynthesisResult moved = solve_study(relaxed, false);
+      const SynthesisResult moved = solve_study(relaxed, false, progress);
       result.evaluations += moved.evaluations;
       if (moved.status != SynthesisStatus::infeasible) {
         // Per unit of the limit moved in its relaxing direction.
@@ -524,8 +528,8 @@ SynthesisResult solve_study(const Study& study, bool with_sensitivities) {
   return result;
 }
 
-std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective& second,
-                                      int points) {
+std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective& second, int points,
+                                      const SynthesisProgress& progress) {
   (void)metric(second.metric);  // an unknown metric fails here, with the nearest name
   if (points < 2 || points > 200) {
     throw InputError("--points: must be from 2 to 200, got " + std::to_string(points));
@@ -536,10 +540,10 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
         .value;
   };
   // The two ends: the study's optimum, and the second objective's own optimum.
-  const SynthesisResult first = solve_study(study, false);
+  const SynthesisResult first = solve_study(study, false, progress);
   Study alone = study;
   alone.objective = second;
-  const SynthesisResult other = solve_study(alone, false);
+  const SynthesisResult other = solve_study(alone, false, progress);
   std::vector<ParetoPoint> front;
   if (first.status == SynthesisStatus::infeasible || other.status == SynthesisStatus::infeasible)
     return front;
@@ -549,7 +553,7 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
     const double level = a + (b - a) * k / (points - 1);
     Study s = study;
     s.constraints.push_back({second.metric, second.minimize, level});
-    const SynthesisResult r = solve_study(s, false);
+    const SynthesisResult r = solve_study(s, false, progress);
     if (r.status == SynthesisStatus::infeasible) continue;
     front.push_back({r.objective, second_value(r.vehicle), r.design});
   }

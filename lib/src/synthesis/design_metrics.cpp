@@ -4,13 +4,13 @@
 #include <cmath>
 #include <numbers>
 
+#include "../yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/numerics/sampling.hpp"
 #include "terramech/performance/maneuverability.hpp"
 #include "terramech/performance/terrainability.hpp"
 #include "terramech/rocks/rock_site.hpp"
 #include "terramech/synthesis/study.hpp"
-#include "yaml_fields.hpp"
 
 namespace terramech {
 namespace {

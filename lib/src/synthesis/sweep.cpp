@@ -9,10 +9,10 @@
 #include <sstream>
 #include <thread>
 
+#include "../yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/units/quantity.hpp"
-#include "yaml_fields.hpp"
 
 namespace terramech {
 namespace {
