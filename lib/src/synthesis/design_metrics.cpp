@@ -251,6 +251,11 @@ DesignPlan plan_design(const Study& study, const std::vector<std::string>& metri
       plan.terrainability = true;
     }
   }
+  for (const double slope : study.slopes) {
+    PerformanceOptions o = study.options;
+    o.slope = slope;
+    plan.cases.push_back(o);
+  }
   for (std::size_t i = 0; i < study.soils.size(); ++i) {
     std::vector<SoilModel> models;
     if (study.uncertainty) {
@@ -324,9 +329,8 @@ DesignEvaluation evaluate_design(const DesignPlan& plan, const Vehicle& v,
       const std::size_t first = at;
       std::optional<VehiclePerformance> level;
       if (plan.slope_cases) {
-        for (const double slope : study.slopes) {
-          PerformanceOptions o = study.options;
-          o.slope = slope;
+        for (const PerformanceOptions& o : plan.cases) {
+          const double slope = o.slope;
           if (plan.operating_point) {
             VehiclePerformance p = evaluate_vehicle(v, model, o);
             e.cases[at] = figures_of(v, p);
@@ -377,6 +381,24 @@ DesignEvaluation evaluate_design(const Study& study, const Vehicle& vehicle) {
   return evaluate_design(plan_design(study), vehicle);
 }
 
+double worst_value(const DesignPlan& plan, const DesignEvaluation& e, const Metric& m,
+                   bool worst_is_max) {
+  if (plan.study->uncertainty || m.scope == MetricScope::design || e.cases.empty()) {
+    return metric_value(plan, e, m, worst_is_max).value;
+  }
+  // The plain worst over every soil and slope: metric_value's value without its location.
+  const double penalty = worst_is_max ? kDesignPenalty : -kDesignPenalty;
+  const std::size_t slopes = m.scope == MetricScope::slope ? e.slopes : 1;
+  double worst = worst_is_max ? -1e300 : 1e300;
+  for (std::size_t i = 0; i < e.soil_count; ++i) {
+    for (std::size_t s = 0; s < slopes; ++s) {
+      const double x = m.read(e.design, e.cases[i * e.slopes + s], penalty);
+      if (worst_is_max ? x > worst : x < worst) worst = x;
+    }
+  }
+  return worst;
+}
+
 MetricValue metric_value(const DesignPlan& plan, const DesignEvaluation& e, const Metric& m,
                          bool worst_is_max) {
   const Study& study = *plan.study;
@@ -384,7 +406,8 @@ MetricValue metric_value(const DesignPlan& plan, const DesignEvaluation& e, cons
   auto worse = [&](double a, double b) { return worst_is_max ? a > b : a < b; };
   // A design metric, or a steered vehicle's turning radius (no soil evaluated).
   if (m.scope == MetricScope::design || e.cases.empty()) {
-    return {m.read(e.design, DesignCase{}, penalty), "", 0.0};
+    static const DesignCase none;  // a design metric reads no case
+    return {m.read(e.design, none, penalty), "", 0.0};
   }
   const std::size_t slopes = m.scope == MetricScope::slope ? e.slopes : 1;
   // One sample's worst over the slopes: value and slope.

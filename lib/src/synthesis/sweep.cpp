@@ -216,7 +216,7 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
           // storage of the last one).
           e = evaluate_design(plan, v, std::move(e));
           for (std::size_t j = 0; j < slots.size(); ++j)
-            values[j] = metric_value(plan, e, *slots[j].metric, slots[j].worst_is_max).value;
+            values[j] = worst_value(plan, e, *slots[j].metric, slots[j].worst_is_max);
           bool ok = true;
           for (std::size_t j = 0; j < m; ++j) {
             const auto& c = study.constraints[j];

@@ -79,13 +79,13 @@ void evaluate(Problem& p, const std::vector<double>& u) {
   const DesignEvaluation e = evaluate_design(p.plan, design_of(p, u));
   p.vehicle_evaluations += e.vehicle_evaluations;
   const auto& obj = p.study.objective;
-  const double value = metric_value(p.plan, e, metric(obj.metric), obj.minimize).value;
+  const double value = worst_value(p.plan, e, metric(obj.metric), obj.minimize);
   p.last_objective = (obj.minimize ? value : -value) / p.objective_scale;
   p.last_g.clear();
   double violation = 0.0;
   for (std::size_t j = 0; j < p.study.constraints.size(); ++j) {
     const auto& c = p.study.constraints[j];
-    const double m = metric_value(p.plan, e, metric(c.metric), c.is_max).value;
+    const double m = worst_value(p.plan, e, metric(c.metric), c.is_max);
     const double g = (c.is_max ? m - c.limit : c.limit - m) / p.scale[j];
     p.last_g.push_back(g);
     violation += std::max(0.0, g);

@@ -112,8 +112,9 @@ struct DesignPlan {
   std::vector<const Metric*> metrics;
   /// Per soil of the study: its model, or with `uncertainty` each sample's.
   std::vector<std::vector<SoilModel>> soils;
-  bool slope_cases = false;      ///< some metric needs each soil and slope
-  bool operating_point = false;  ///< full vehicle evaluations (else the closed form)
+  std::vector<PerformanceOptions> cases;  ///< the study's options on each of its slopes
+  bool slope_cases = false;               ///< some metric needs each soil and slope
+  bool operating_point = false;           ///< full vehicle evaluations (else the closed form)
   bool max_slope = false;
   bool steering = false;  ///< skid_steering_margin or turning_radius
   bool skid_steering_margin = false;
@@ -169,5 +170,10 @@ struct MetricValue {
 /// @throws InputError when the vehicle lacks what the metric needs
 [[nodiscard]] MetricValue metric_value(const DesignPlan& plan, const DesignEvaluation& evaluation,
                                        const Metric& metric, bool worst_is_max);
+
+/// metric_value's value alone (no location kept: for the optimiser's and the sweep's loops).
+/// @throws InputError when the vehicle lacks what the metric needs
+[[nodiscard]] double worst_value(const DesignPlan& plan, const DesignEvaluation& evaluation,
+                                 const Metric& metric, bool worst_is_max);
 
 }  // namespace terramech
