@@ -141,3 +141,20 @@ TEST_CASE("an evaluation section gives the options the vehicle is evaluated with
              Contains("evaluation.model: must be bekker, wong-reece or test-data:FILE.csv"));
   CHECK_THAT(error_of(kRover + "evaluation:\n  sped: 1 m/s\n"), Contains("evaluation.sped"));
 }
+
+TEST_CASE("a vehicle file edited keeps what it does not set, and validates") {
+  TempDir dir;
+  const auto file = dir.write("rover.yaml", "# the template's comment\n" + kRover);
+  const std::string yaml = terramech::edit_vehicle_file(
+      file, "rover-2", {{"wheels.diameter", "30 cm"}, {"evaluation.model", "bekker"}});
+  CHECK_THAT(yaml, Contains("# the template's comment"));
+  CHECK_THAT(yaml, Contains("width: 16 cm"));
+  const terramech::Vehicle v = terramech::parse_vehicle(yaml, "rover-2.yaml", "rover-2");
+  CHECK(v.id == "rover-2");
+  CHECK(v.wheels->diameter == Approx(0.3).epsilon(1e-15));
+  CHECK(v.wheels->width == Approx(0.16).epsilon(1e-15));
+  REQUIRE(v.evaluation);
+  CHECK(v.evaluation->model == "bekker");
+  CHECK_THROWS_WITH(terramech::edit_vehicle_file(file, "rover-2", {{"wheels.diameter", "-1 m"}}),
+                    Contains("wheels.diameter"));
+}

@@ -7,8 +7,10 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/units/quantity.hpp"
 #include "vehicle_sections.hpp"
+#include "yaml_edit.hpp"
 #include "yaml_fields.hpp"
 
 namespace terramech {
@@ -345,6 +347,17 @@ Vehicle parse_vehicle(std::string_view yaml_text, const std::string& origin,
 
 Vehicle load_vehicle_file(const std::filesystem::path& path) {
   return read_vehicle(detail::load_yaml_file(path), path.string(), path.stem().string());
+}
+
+std::string edit_vehicle_file(const std::filesystem::path& template_file, const std::string& id,
+                              const std::vector<std::pair<std::string, std::string>>& values) {
+  std::string yaml = read_input_file(template_file);
+  const std::string origin = template_file.string();
+  yaml = detail::set_yaml_value(yaml, "id", id, origin);
+  for (const auto& [key, value] : values)
+    yaml = detail::set_yaml_value(yaml, key, value, origin);
+  (void)parse_vehicle(yaml, id + ".yaml", id);
+  return yaml;
 }
 
 }  // namespace terramech

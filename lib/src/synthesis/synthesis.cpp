@@ -4,20 +4,16 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <exception>
 #include <filesystem>
 #include <limits>
 #include <optional>
 
-#include "../yaml_edit.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/io/input_file.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
-
-#include <fstream>
-#include <sstream>
 
 namespace terramech {
 namespace {
@@ -576,36 +572,26 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
 
 std::string design_vehicle_yaml(const Study& study, const SynthesisResult& result,
                                 const std::string& id) {
-  std::string yaml = read_input_file(study.vehicle_file);
-  const std::string origin = study.vehicle_file.string();
-  auto length = [](double v) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.12g m", v);
-    return std::string(buf);
-  };
-  yaml = detail::set_yaml_value(yaml, "id", id, origin);
-  yaml = detail::set_yaml_value(yaml, "name",
-                                study.vehicle.name + " (design of study " + study.id + ")", origin);
-  const Vehicle& v = result.vehicle;
-  for (const auto& [field, value] : result.design) {
-    if (field == "wheels.count") {
-      yaml = detail::set_yaml_value(yaml, "wheels.count", std::to_string(v.wheels->count), origin);
-      yaml =
-          detail::set_yaml_value(yaml, "wheels.per_rut", std::to_string(v.wheels->per_rut), origin);
-      yaml =
-          detail::set_yaml_value(yaml, "wheels.driven", std::to_string(v.wheels->driven), origin);
-    } else {
-      yaml = detail::set_yaml_value(yaml, field, length(value), origin);
-    }
-  }
-  // The study's evaluation options, which `terramech report` of the design reads, so that the
-  // report gives the study's figures without restating them.
-  const PerformanceOptions& o = study.options;
   auto number = [](double x, const char* unit) {
     char buf[48];
     std::snprintf(buf, sizeof buf, "%.12g%s", x, unit);
     return std::string(buf);
   };
+  std::vector<std::pair<std::string, std::string>> values = {
+      {"name", study.vehicle.name + " (design of study " + study.id + ")"}};
+  const Vehicle& v = result.vehicle;
+  for (const auto& [field, value] : result.design) {
+    if (field == "wheels.count") {
+      values.emplace_back("wheels.count", std::to_string(v.wheels->count));
+      values.emplace_back("wheels.per_rut", std::to_string(v.wheels->per_rut));
+      values.emplace_back("wheels.driven", std::to_string(v.wheels->driven));
+    } else {
+      values.emplace_back(field, number(value, " m"));
+    }
+  }
+  // The study's evaluation options, which `terramech report` of the design reads, so that the
+  // report gives the study's figures without restating them.
+  const PerformanceOptions& o = study.options;
   std::string model = wheel_model_name(o.model);
   if (o.model == WheelModel::test_data && o.test_data) {
     model =
@@ -626,9 +612,8 @@ std::string design_vehicle_yaml(const Study& study, const SynthesisResult& resul
       {"speed", number(o.speed, " m/s")},
       {"other_resistance", number(o.other_resistance_coefficient, "")}};
   for (const auto& [key, value] : evaluation)
-    yaml = detail::set_yaml_value(yaml, "evaluation." + key, value, origin);
-  (void)parse_vehicle(yaml, id + ".yaml", id);
-  return yaml;
+    values.emplace_back("evaluation." + key, value);
+  return edit_vehicle_file(study.vehicle_file, id, values);
 }
 
 }  // namespace terramech

@@ -82,7 +82,8 @@ struct ParetoPoint {
 /// The study's vehicle file with the design applied (values in SI with units), its id set to
 /// `id`, and an `evaluation:` section with the study's model, slip limit, multipass,
 /// equilibrium, bulldozing, efficiency, speed and other resistance (which `terramech report`
-/// reads); validated before it is returned.
+/// reads); written by the vehicle-file module (edit_vehicle_file), validated before it is
+/// returned.
 /// @throws InputError when the template file cannot be read or the result does not validate
 [[nodiscard]] std::string design_vehicle_yaml(const Study& study, const SynthesisResult& result,
                                               const std::string& id);

@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 #include <string_view>
+#include <utility>
+#include <vector>
 
 #include "terramech/vehicle/vehicle.hpp"
 
@@ -19,6 +21,17 @@ namespace terramech {
 /// @throws InputError as load_vehicle_file
 [[nodiscard]] Vehicle parse_vehicle(std::string_view yaml_text, const std::string& origin,
                                     const std::string& expected_id = "");
+
+/// The vehicle file `template_file` with `id` and each dotted key of `values` set (values as
+/// YAML scalars, units included: `0.05 m`; a missing key is added, with its section) and all
+/// else of the file kept as written (comments, layout, units): how a derived vehicle, such as
+/// the design of a study, is written. Validated as a vehicle file of id `id` before it is
+/// returned.
+/// @throws InputError when the file cannot be read, a key names a section, or the result
+///   does not validate
+[[nodiscard]] std::string edit_vehicle_file(
+    const std::filesystem::path& template_file, const std::string& id,
+    const std::vector<std::pair<std::string, std::string>>& values);
 
 /// The gravity [m/s^2] of a named body (`earth`, `mars`, `moon`).
 /// @throws InputError for any other name
