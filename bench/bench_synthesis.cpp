@@ -83,4 +83,25 @@ void BM_ForwardSweepWheelCount(benchmark::State& state) {
 }
 BENCHMARK(BM_ForwardSweepWheelCount)->UseRealTime()->Unit(benchmark::kMillisecond);
 
+// The README's sweep example: the whole lunar study, whose torque requirement needs the
+// operating point on every design (issue 15's target: 3 million evaluations/s on two cores).
+void BM_ForwardSweepLunarTorque(benchmark::State& state) {
+  run_sweep(state, lunar_study(),
+            {{"wheels.diameter", 0.3, 1.2, 1000}, {"wheels.width", 0.1, 0.5, 1000}}, 2);
+}
+BENCHMARK(BM_ForwardSweepLunarTorque)->UseRealTime()->Unit(benchmark::kMillisecond);
+
+// The lunar study with Wong-Reece wheels (without the closed form's validity requirement),
+// no sensitivities (issue 15's target: 2 s).
+void BM_LunarWongReeceStudy(benchmark::State& state) {
+  auto study = lunar_study();
+  study.options.model = terramech::WheelModel::wong_reece;
+  std::erase_if(study.constraints, [](const auto& c) { return c.metric == "sinkage_to_diameter"; });
+  for (auto _ : state) {
+    auto r = terramech::solve_study(study, false);
+    benchmark::DoNotOptimize(r);
+  }
+}
+BENCHMARK(BM_LunarWongReeceStudy)->Unit(benchmark::kMillisecond);
+
 }  // namespace
