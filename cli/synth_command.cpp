@@ -136,21 +136,27 @@ int run_synth(const SynthOptions& o) {
   }
   if (!o.sweep_output.empty()) throw InputError("--sweep-output: needs --sweep");
   if (o.threads != 0) throw InputError("--threads: needs --sweep");
+  if (!o.pareto.empty() && (o.points < 2 || o.points > 200)) {
+    throw InputError("--points: must be from 2 to 200, got " + std::to_string(o.points));
+  }
+  DesignObjective second;
+  if (!o.pareto.empty()) {
+    second.minimize = o.pareto.rfind("maximize:", 0) != 0;
+    second.metric =
+        o.pareto.substr(o.pareto.find(':') == std::string::npos ? 0 : o.pareto.find(':') + 1);
+    try {
+      (void)metric(second.metric);  // before the solve: an unknown metric, with the nearest
+    } catch (const InputError& e) {
+      throw InputError(std::string("--pareto: ") + e.what());
+    }
+  }
   SynthesisReport report;
   report.study = &study;
   SolveProgress bar;
   const SynthesisProgress tick = [&bar] { bar.tick(); };
   report.result = solve_study(study, true, tick);
   if (!o.pareto.empty()) {
-    DesignObjective second;
-    second.minimize = o.pareto.rfind("maximize:", 0) != 0;
-    second.metric =
-        o.pareto.substr(o.pareto.find(':') == std::string::npos ? 0 : o.pareto.find(':') + 1);
-    try {
-      report.front = pareto_front(study, second, o.points, tick);
-    } catch (const InputError& e) {
-      throw InputError(std::string("--pareto: ") + e.what());
-    }
+    report.front = pareto_front(study, second, o.points, tick);
     report.second = second;
   }
   if (o.format == "html") report.region = feasible_region(study, report.result);

@@ -759,3 +759,27 @@ TEST_CASE("a solve reports its progress once per design evaluation") {
   CHECK(ticks == with.evaluations);
   CHECK(with.evaluations > r.evaluations);
 }
+
+TEST_CASE("terramech synth checks --pareto and --points before solving, naming the option") {
+  const std::string lunar = (kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml").string();
+  auto synth = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"synth", lunar});
+    for (const auto& a : {std::string("--vehicle-dir"), (kSource / "vehicles").string(),
+                          std::string("--soil-dir"), (kSource / "soils").string()})
+      args.push_back(a);
+    return test_support::run(TERRAMECH_CLI, args);
+  };
+  const auto metric = synth({"--pareto", "energy"});
+  CHECK(metric.status == 2);
+  CHECK_THAT(metric.err, Contains("--pareto: unknown metric \"energy\"; did you mean "
+                                  "\"energy_per_metre\"?"));
+  CHECK(metric.out.empty());
+  const auto points = synth({"--pareto", "energy_per_metre", "--points", "1"});
+  CHECK(points.status == 2);
+  CHECK_THAT(points.err, Contains("--points: must be from 2 to 200, got 1"));
+  // The library's own message names no option.
+  const Study s = load(kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml");
+  CHECK_THROWS_WITH(
+      pareto_front(s, {"energy_per_metre", true}, 1),
+      Contains("a Pareto front needs from 2 to 200 points, got 1") && !Contains("--"));
+}

@@ -121,7 +121,7 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
 
 SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
                         const SweepOptions& options) {
-  if (axes.empty()) throw InputError("--sweep: give at least one axis");
+  if (axes.empty()) throw InputError("a sweep needs at least one axis");
   SweepResult result;
   result.axes = axes;
   std::size_t designs = 1;

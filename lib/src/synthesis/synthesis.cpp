@@ -528,7 +528,7 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
                                       const SynthesisProgress& progress) {
   (void)metric(second.metric);  // an unknown metric fails here, with the nearest name
   if (points < 2 || points > 200) {
-    throw InputError("--points: must be from 2 to 200, got " + std::to_string(points));
+    throw InputError("a Pareto front needs from 2 to 200 points, got " + std::to_string(points));
   }
   const DesignPlan plan = plan_design(study, {second.metric});
   auto second_value = [&](const Vehicle& v) {

@@ -74,7 +74,8 @@ struct ParetoPoint {
 /// The non-dominated designs trading the study's objective against `second`, by the
 /// epsilon-constraint method: the second objective's range is bounded by the two single-
 /// objective optima, and each of `points` levels in between becomes a requirement on it.
-/// @throws InputError for an unknown metric or fewer than 2 points
+/// @throws InputError for an unknown metric (with the nearest name) or `points` outside
+///   [2, 200]
 [[nodiscard]] std::vector<ParetoPoint> pareto_front(const Study& study,
                                                     const DesignObjective& second, int points,
                                                     const SynthesisProgress& progress = {});
