@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "terramech/io/format.hpp"
+#include "terramech/io/text_table.hpp"
 
 namespace terramech::cli {
 namespace {
@@ -120,27 +121,22 @@ std::string to_text(const CalculatorOutput& out) {
         << text_value(f, out.points.front()) << " " << f.unit << "\n";
     }
     if (out.slip.is_range) {
-      // A table with one row per slip and a column per slip-dependent figure.
-      std::vector<std::string> header{"slip [-]"};
+      // A table with one row per slip and a column per slip-dependent figure, in sections
+      // that fit 100 columns.
+      TextTable table;
+      table.header.push_back("slip [-]");
       for (const Figure& f : out.points.front().figures) {
-        if (f.per_slip) header.push_back(f.label + " [" + f.unit + "]");
+        if (f.per_slip) table.header.push_back(f.label + " [" + f.unit + "]");
       }
-      s << "\n ";
-      for (const auto& h : header)
-        s << " " << std::string(h.size() < 12 ? 12 - h.size() : 0, ' ') << h;
-      s << "\n";
+      table.numeric.assign(table.header.size(), true);
       for (const CalculatorPoint& p : out.points) {
         std::vector<std::string> cells{sig(p.slip, 4)};
         for (const Figure& f : p.figures) {
           if (f.per_slip) cells.push_back(text_value(f, p));
         }
-        s << " ";
-        for (std::size_t c = 0; c < cells.size(); ++c) {
-          const std::size_t w = std::max<std::size_t>(12, header[c].size());
-          s << " " << std::string(w > cells[c].size() ? w - cells[c].size() : 0, ' ') << cells[c];
-        }
-        s << "\n";
+        table.rows.push_back(std::move(cells));
       }
+      s << "\n" << render_text_table(table);
     }
   }
   if (!out.warnings.empty()) {

@@ -1,5 +1,6 @@
 add_library(terramech
   src/atomic_file.cpp
+  src/text_table.cpp
   src/base64.cpp
   src/id.cpp
   src/input_file.cpp

@@ -219,3 +219,29 @@ TEST_CASE("soil subcommands take exactly their words") {
   CHECK_THAT(r.out, Contains("  ID "));
   CHECK_THAT(r.out, !Contains("args"));
 }
+
+TEST_CASE("text tables fit 100 columns; a slope range keeps the per-element tables") {
+  // The Wong-Reece wheel's slip table was 330 characters wide.
+  const auto wheel = cli({"wheel", "--soil", "marssim-sand", "--diameter", "0.5 m", "--width",
+                          "0.4 m", "--load", "500 N", "--body", "mars", "--slip", "0:0.4:0.2"});
+  REQUIRE(wheel.status == 0);
+  const auto report = cli({"report", "curiosity", "--soil", "marssim-sand", "--slope", "0:20:10",
+                           "--vehicle-dir", kSource + "/vehicles"});
+  REQUIRE(report.status == 0);
+  for (const std::string& text : {wheel.out, report.out}) {
+    std::istringstream in(text);
+    std::string line;
+    // Past the title and inputs (up to the first empty line), lines with two leading spaces
+    // are table lines; warnings and paragraphs may be longer.
+    bool past_inputs = false;
+    while (std::getline(in, line)) {
+      past_inputs = past_inputs || line.empty();
+      if (past_inputs && line.starts_with("  ") && !line.starts_with("  warning")) {
+        CHECK(line.size() <= 100);
+      }
+    }
+  }
+  for (const char* slope : {"0 deg", "10 deg", "20 deg"})
+    CHECK_THAT(report.out, Contains(std::string("Elements at ") + slope));
+  CHECK_THAT(report.out, !Contains("e-1"));  // round-off shows as 0
+}

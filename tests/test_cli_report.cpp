@@ -125,10 +125,41 @@ TEST_CASE("CSV has one header and a consistent column count") {
   while (std::getline(in, line)) {
     columns.push_back(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1);
   }
-  REQUIRE(columns.size() == 1 + 8);
+  // A row per case and one per wheel at each case (2 soils x 4 slopes x (1 + 6)).
+  REQUIRE(columns.size() == 1 + 8 * 7);
   for (const auto c : columns)
     CHECK(c == columns.front());
-  CHECK(columns.front() == 22);
+  CHECK(columns.front() == 32);
+  // The wheels' rows at each case carry the weight's normal component between them.
+  std::istringstream again(r.out);
+  std::getline(again, line);  // header
+  double weight = 0, slope = 0, sum = 0;
+  int wheels = 0;
+  const auto check_case = [&] {
+    if (wheels == 0) return;
+    CHECK(wheels == 6);
+    CHECK(sum == Approx(weight * std::cos(slope * 3.14159265358979323846 / 180)).epsilon(1e-12));
+  };
+  while (std::getline(again, line)) {
+    std::vector<std::string> cells;
+    std::string cell;
+    std::istringstream l(line);
+    while (std::getline(l, cell, ','))
+      cells.push_back(cell);
+    if (cells.size() > 22 && cells[22] == "vehicle") {
+      check_case();
+      weight = std::stod(cells[3]);
+      slope = std::stod(cells[2]);
+      sum = 0;
+      wheels = 0;
+    } else {
+      REQUIRE(cells.size() > 24);
+      CHECK_THAT(cells[22], Catch::Matchers::StartsWith("wheel axle"));
+      sum += std::stod(cells[24]);
+      ++wheels;
+    }
+  }
+  check_case();
 }
 
 TEST_CASE("Markdown and text reports carry tables with units") {

@@ -14,6 +14,21 @@ std::string cell(double v, bool ok = true) {
   return round_trip_number(v);
 }
 
+std::string element_name(const ElementResult& e) {
+  switch (e.kind) {
+    case ElementKind::track:
+      return "track " + std::to_string(e.rut + 1);
+    case ElementKind::foot:
+      return "foot " + std::to_string(e.rut + 1);
+    case ElementKind::wheel:
+      break;
+  }
+  return "wheel axle " + std::to_string(e.axle + 1) + " rut " + std::to_string(e.rut + 1);
+}
+
+// The vehicle's figure columns, all empty on an element's row.
+constexpr int kVehicleColumns = 17;
+
 }  // namespace
 
 std::string report_csv(const Report& r) {
@@ -23,7 +38,9 @@ std::string report_csv(const Report& r) {
        "gravitational_resistance_N,other_resistance_N,soil_thrust_N,drawbar_pull_N,"
        "drawbar_pull_to_weight,max_drawbar_pull_to_weight,feasible,slip,"
        "torque_per_driven_wheel_Nm,mechanical_power_W,electrical_power_W,energy_per_metre_J_m,"
-       "shortfall_N,max_slope_deg,valid\n";
+       "shortfall_N,max_slope_deg,valid,row,driven,normal_load_N,sinkage_m,"
+       "element_compaction_resistance_N,element_bulldozing_resistance_N,max_soil_thrust_N,"
+       "element_soil_thrust_N,element_slip,element_torque_Nm\n";
   for (const auto& c : r.cases) {
     const auto& p = c.performance;
     const auto& t = p.totals;
@@ -43,7 +60,17 @@ std::string report_csv(const Report& r) {
       << cell(op.mechanical_power, power) << ',' << cell(op.electrical_power, power) << ','
       << cell(op.energy_per_metre, power) << ',' << cell(op.shortfall, ok && !op.forced) << ','
       << cell(r.soils[c.soil].max_slope.slope / kDeg) << ',' << (p.valid ? "true" : "false")
-      << '\n';
+      << ",vehicle" << std::string(9, ',') << '\n';
+    // Each element's row at this case: the case's first five columns, then its own.
+    for (const auto& e : p.elements) {
+      o << r.vehicle.id << ',' << r.soils[c.soil].soil.id << ',' << cell(c.slope / kDeg) << ','
+        << cell(p.weight) << ',' << status << std::string(kVehicleColumns + 1, ',')
+        << element_name(e) << ',' << (e.driven ? "true" : "false") << ',' << cell(e.normal_load)
+        << ',' << cell(e.sinkage, ok) << ',' << cell(e.compaction_resistance, ok) << ','
+        << cell(e.bulldozing_resistance, ok) << ',' << cell(e.max_soil_thrust, ok) << ','
+        << cell(e.soil_thrust, ok) << ',' << cell(e.slip, ok) << ','
+        << cell(e.torque, ok && e.has_torque) << '\n';
+    }
   }
   return o.str();
 }

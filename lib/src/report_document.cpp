@@ -1,10 +1,12 @@
 #include "report_document.hpp"
 
 #include "terramech/io/format.hpp"
+#include "terramech/io/text_table.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/verdict.hpp"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <numbers>
 #include <sstream>
@@ -16,6 +18,12 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string or_dash(double v, bool ok) {
   return ok ? sig4(v) : "-";
+}
+
+// `v` for the text, round-off below 1e-9 of `scale` (the weight for a force, 1 for a ratio)
+// shown as 0.
+std::string scaled(double v, double scale, bool ok = true) {
+  return or_dash(std::abs(v) < 1e-9 * std::abs(scale) ? 0.0 : v, ok);
 }
 
 std::string vehicle_line(const Vehicle& v) {
@@ -150,16 +158,17 @@ Table totals_table(const VehiclePerformance& p) {
   tab.caption = "Totals";
   tab.header = {"figure", "value", "unit"};
   tab.numeric = {false, true, false};
+  const double w = p.weight;
   tab.rows = {
-      {"compaction resistance", or_dash(t.compaction_resistance, ok), "N"},
-      {"bulldozing resistance", or_dash(t.bulldozing_resistance, ok), "N"},
-      {"gravitational resistance", sig4(t.gravitational_resistance), "N"},
-      {"other resistance", sig4(t.other_resistance), "N"},
-      {"soil thrust", or_dash(t.soil_thrust, ok), "N"},
-      {"drawbar pull", or_dash(t.drawbar_pull, ok), "N"},
-      {"drawbar pull / weight", or_dash(t.drawbar_pull_to_weight, ok), "-"},
-      {"best drawbar pull at or below the slip limit", or_dash(t.max_drawbar_pull, ok), "N"},
-      {"  / weight", or_dash(t.max_drawbar_pull_to_weight, ok), "-"},
+      {"compaction resistance", scaled(t.compaction_resistance, w, ok), "N"},
+      {"bulldozing resistance", scaled(t.bulldozing_resistance, w, ok), "N"},
+      {"gravitational resistance", scaled(t.gravitational_resistance, w), "N"},
+      {"other resistance", scaled(t.other_resistance, w), "N"},
+      {"soil thrust", scaled(t.soil_thrust, w, ok), "N"},
+      {"drawbar pull", scaled(t.drawbar_pull, w, ok), "N"},
+      {"drawbar pull / weight", scaled(t.drawbar_pull_to_weight, 1.0, ok), "-"},
+      {"best drawbar pull at or below the slip limit", scaled(t.max_drawbar_pull, w, ok), "N"},
+      {"  / weight", scaled(t.max_drawbar_pull_to_weight, 1.0, ok), "-"},
   };
   return tab;
 }
@@ -189,9 +198,9 @@ Table operating_table(const VehiclePerformance& p) {
   return tab;
 }
 
-Table elements_table(const VehiclePerformance& p) {
+Table elements_table(const VehiclePerformance& p, std::string caption = "Elements") {
   Table tab;
-  tab.caption = "Elements";
+  tab.caption = std::move(caption);
   tab.header = {"element", "driven",    "load [N]", "sinkage [m]", "R_c [N]",
                 "R_b [N]", "H_max [N]", "H [N]",    "slip [-]",    "torque [N m]"};
   tab.numeric = {false, false, true, true, true, true, true, true, true, true};
@@ -209,10 +218,12 @@ Table elements_table(const VehiclePerformance& p) {
         name = "foot " + std::to_string(e.rut + 1);
         break;
     }
+    const double w = p.weight;
     tab.rows.push_back({name, e.driven ? "yes" : "no", sig4(e.normal_load), or_dash(e.sinkage, ok),
-                        or_dash(e.compaction_resistance, ok), or_dash(e.bulldozing_resistance, ok),
-                        or_dash(e.max_soil_thrust, ok), or_dash(e.soil_thrust, ok),
-                        or_dash(e.slip, ok), or_dash(e.torque, ok && e.has_torque)});
+                        scaled(e.compaction_resistance, w, ok),
+                        scaled(e.bulldozing_resistance, w, ok), scaled(e.max_soil_thrust, w, ok),
+                        scaled(e.soil_thrust, w, ok), scaled(e.slip, 1.0, ok),
+                        scaled(e.torque, w, ok && e.has_torque)});
   }
   return tab;
 }
@@ -514,6 +525,12 @@ Document report_document(const Report& r, bool with_plots) {
       d.push_back(table(elements_table(c->performance)));
     } else {
       d.push_back(table(slope_table(r, s)));
+      for (const auto& c : r.cases) {
+        if (c.soil == s) {
+          d.push_back(
+              table(elements_table(c.performance, "Elements at " + sig4(c.slope / kDeg) + " deg")));
+        }
+      }
     }
     if (r.uncertainty) {
       d.push_back(paragraph(sampling_text(*r.uncertainty, r.uncertainty->soils[s])));
@@ -541,29 +558,7 @@ std::string render_text(const Document& doc) {
         break;
       case Block::Kind::table: {
         const Table& t = b.table;
-        std::vector<std::size_t> width(t.header.size(), 0);
-        for (std::size_t c = 0; c < t.header.size(); ++c)
-          width[c] = t.header[c].size();
-        for (const auto& row : t.rows) {
-          for (std::size_t c = 0; c < row.size(); ++c)
-            width[c] = std::max(width[c], row[c].size());
-        }
-        s << "\n" << t.caption << "\n";
-        auto line = [&](const std::vector<std::string>& cells) {
-          s << " ";
-          for (std::size_t c = 0; c < cells.size(); ++c) {
-            const std::size_t pad = width[c] - cells[c].size();
-            s << " ";
-            if (t.numeric[c])
-              s << std::string(pad, ' ') << cells[c];
-            else
-              s << cells[c] << std::string(c + 1 < cells.size() ? pad : 0, ' ');
-          }
-          s << "\n";
-        };
-        line(t.header);
-        for (const auto& row : t.rows)
-          line(row);
+        s << "\n" << t.caption << "\n" << render_text_table({t.header, t.rows, t.numeric});
         break;
       }
     }
