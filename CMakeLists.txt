@@ -27,6 +27,7 @@ include(TerramechWarnings)
 find_package(yaml-cpp CONFIG REQUIRED)
 find_package(Boost 1.74 CONFIG REQUIRED COMPONENTS headers)
 find_package(Eigen3 CONFIG REQUIRED)
+find_package(fmt CONFIG REQUIRED)  # the number formatter (io/format.hpp), header-only
 find_package(Threads REQUIRED)  # design sweeps run on every core
 # FFTW3 (libfftw3-dev) has no CMake package on Debian: the double-precision library itself.
 find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)

@@ -11,6 +11,7 @@
 #include "common.hpp"
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/report/report.hpp"
 
@@ -112,11 +113,7 @@ std::string format_of(const ReportOptions& o) {
 ReportOptions with_vehicle_evaluation(ReportOptions o, const Vehicle& v) {
   if (!v.evaluation) return o;
   const VehicleEvaluation& e = *v.evaluation;
-  auto number = [](double x) {
-    char buf[40];
-    std::snprintf(buf, sizeof buf, "%.17g", x);
-    return std::string(buf);
-  };
+  auto number = [](double x) { return round_trip_number(x); };
   if (o.model.empty() && e.model) o.model = *e.model;
   if (o.slip_limit.empty() && e.slip_limit) o.slip_limit = number(*e.slip_limit);
   if (!o.no_multipass && e.multipass) o.no_multipass = !*e.multipass;

@@ -1,5 +1,6 @@
 add_library(terramech
   src/atomic_file.cpp
+  src/format.cpp
   src/text_table.cpp
   src/base64.cpp
   src/id.cpp
@@ -80,7 +81,7 @@ target_include_directories(terramech PUBLIC
 target_include_directories(terramech PRIVATE ${FFTW3_INCLUDE_DIR})
 target_link_libraries(terramech
   PUBLIC Boost::headers
-  PRIVATE yaml-cpp NLopt::nlopt_cxx Threads::Threads GDAL::GDAL $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> yaml-cpp NLopt::nlopt_cxx Threads::Threads GDAL::GDAL $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
     $<BUILD_INTERFACE:terramech_warnings>)
 
 if(TERRAMECH_INSTALL)

@@ -1,4 +1,5 @@
 #include "terramech/io/json.hpp"
+#include "terramech/io/format.hpp"
 
 #include "terramech/error.hpp"
 
@@ -55,11 +56,7 @@ std::string number(double x) {
         "a result is not finite (infinite or NaN): the input is outside the range the models "
         "handle");
   }
-  if (x == 0.0) return "0";  // also folds -0
-  char buf[32];
-  auto [ptr, ec] = std::to_chars(buf, buf + sizeof buf, x);
-  if (ec != std::errc{}) throw std::logic_error("terramech: cannot format number");
-  return std::string(buf, ptr);
+  return round_trip_number(x);  // "0" also for -0
 }
 
 std::string Value::dump() const {

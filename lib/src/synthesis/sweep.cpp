@@ -240,15 +240,16 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
                       options.values->begin() + static_cast<std::ptrdiff_t>(index * slots.size()));
           }
           if (options.rows) {
-            char buf[40];
+            std::string cells;
             for (const double x : coords) {
-              std::snprintf(buf, sizeof buf, "%.17g,", x);
-              row << buf;
+              append_round_trip_number(cells, x);
+              cells.push_back(',');
             }
             for (const double x : values) {
-              std::snprintf(buf, sizeof buf, "%.17g,", x);
-              row << buf;
+              append_round_trip_number(cells, x);
+              cells.push_back(',');
             }
+            row << cells;
             row << (ok ? "true" : "false") << '\n';
           }
         }

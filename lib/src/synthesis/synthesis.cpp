@@ -572,11 +572,7 @@ std::vector<ParetoPoint> pareto_front(const Study& study, const DesignObjective&
 
 std::string design_vehicle_yaml(const Study& study, const SynthesisResult& result,
                                 const std::string& id) {
-  auto number = [](double x, const char* unit) {
-    char buf[48];
-    std::snprintf(buf, sizeof buf, "%.12g%s", x, unit);
-    return std::string(buf);
-  };
+  auto number = [](double x, const char* unit) { return format_number(x, 12) + unit; };
   std::vector<std::pair<std::string, std::string>> values = {
       {"name", study.vehicle.name + " (design of study " + study.id + ")"}};
   const Vehicle& v = result.vehicle;

@@ -28,9 +28,7 @@ std::string num(double v) {
 
 // Full precision for CSV.
 std::string exact(double v) {
-  char buf[40];
-  std::snprintf(buf, sizeof buf, "%.12g", require_finite(v));
-  return buf;
+  return format_number(v, 12);
 }
 
 std::string field_unit(const std::string& field) {

@@ -1,6 +1,7 @@
 // Raster files of the terrain layer: the public entry points, their checks and the atomic
 // writes. The formats themselves are in gdal_raster.cpp, pgm.cpp and esri_ascii.cpp.
 #include "terramech/terrain/raster_io.hpp"
+#include "terramech/io/format.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -26,10 +27,7 @@ namespace terramech {
 namespace detail {
 
 std::string shortest(double v) {
-  if (v == 0.0) return "0";
-  char buf[64];
-  const auto result = std::to_chars(buf, buf + sizeof buf, v);
-  return {buf, result.ptr};
+  return round_trip_number(v);
 }
 
 std::string lower_extension(const std::filesystem::path& path) {

@@ -1,11 +1,11 @@
 #pragma once
 /// @file format.hpp
-/// Numbers for people: `digits` significant digits, "0" for zero (messages, text reports).
-/// No output ever shows `inf` or `nan`: a non-finite result is an error (exit 2), not a number.
+/// The project's one number formatter (on {fmt}): numbers for people with `digits` significant
+/// digits, "0" for zero (messages, text reports), and the shortest round-trip decimal for files
+/// read by programs (CSV, JSON, YAML written by the tool). No output ever shows `inf` or `nan`:
+/// a non-finite result is an error (exit 2), not a number.
 
-#include <charconv>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "terramech/error.hpp"
@@ -23,24 +23,16 @@ inline double require_finite(double v) {
   return v;
 }
 
-/// `v` with `digits` significant digits (printf `%g`).
+/// `v` with `digits` significant digits (the `g` presentation: `%g` of printf).
 /// @throws InputError for an infinite or NaN `v`
-[[nodiscard]] inline std::string format_number(double v, int digits = 4) {
-  require_finite(v);
-  if (v == 0.0) return "0";
-  char buf[64];
-  std::snprintf(buf, sizeof buf, "%.*g", digits, v);
-  return buf;
-}
+[[nodiscard]] std::string format_number(double v, int digits = 4);
 
-/// The shortest decimal text that reads back as exactly `v` (`std::to_chars`): for CSV and
-/// other files read by programs.
+/// The shortest decimal text that reads back as exactly `v`; "0" for both zeros.
 /// @throws InputError for an infinite or NaN `v`
-[[nodiscard]] inline std::string round_trip_number(double v) {
-  require_finite(v);
-  char buf[32];
-  const auto r = std::to_chars(buf, buf + sizeof buf, v);
-  return std::string(buf, r.ptr);
-}
+[[nodiscard]] std::string round_trip_number(double v);
+
+/// Appends round_trip_number(v) to `out` (no temporary string: for large tables).
+/// @throws InputError for an infinite or NaN `v`
+void append_round_trip_number(std::string& out, double v);
 
 }  // namespace terramech
