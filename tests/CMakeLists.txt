@@ -41,7 +41,7 @@ foreach(name IN LISTS TERRAMECH_TESTS)
   target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main terramech_warnings)
   target_compile_definitions(${name} PRIVATE
     TERRAMECH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
-  catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+  catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
 endforeach()
 # The raster tests write and inspect files with GDAL directly too.
 target_link_libraries(test_raster_io PRIVATE GDAL::GDAL)
@@ -58,7 +58,7 @@ if(TERRAMECH_BUILD_CLI)
       TERRAMECH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
       TERRAMECH_CLI="$<TARGET_FILE:terramech_cli>")
     add_dependencies(${name} terramech_cli)
-    catch_discover_tests(${name} TEST_PREFIX "${name}: ")
+    catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endforeach()
 endif()
 

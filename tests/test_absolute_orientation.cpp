@@ -59,7 +59,7 @@ TEST_CASE("a known rigid motion is recovered to rounding") {
   CHECK(absolute_orientation(kWheels, moved).yaw() == Approx(0.3).margin(1e-12));
 }
 
-TEST_CASE("the identity for unmoved points; the translation alone for a shift") {
+TEST_CASE("the identity for unmoved points, the translation alone for a shift") {
   const RigidTransform same = absolute_orientation(kWheels, kWheels);
   CHECK(same.quaternion[0] == Approx(1.0).margin(1e-15));
   CHECK(same.translation[0] == Approx(0.0).margin(1e-15));

@@ -24,7 +24,7 @@ std::vector<std::string> with_data(std::vector<std::string> args) {
 
 }  // namespace
 
-TEST_CASE("drive --format json follows the contract; csv has a row per step") {
+TEST_CASE("drive --format json follows the contract, csv has a row per step") {
   test_support::TempDir dir;
   const std::string dem = (dir.path() / "site.tif").string();
   REQUIRE(run(kCli, {"terrain", "generate", "--size", "12m", "--resolution", "5cm", "--rms", "2cm",

@@ -129,7 +129,7 @@ TEST_CASE("an output (-o) refuses a read-only file and leaves it as it was") {
 }
 
 TEST_CASE(
-    "an output (-o) through a symbolic link replaces the file it names; the link stays a link") {
+    "an output (-o) through a symbolic link replaces the file it names, the link stays a link") {
   TempDir dir;
   const fs::path real = dir.path() / "real.txt";
   const fs::path link = dir.path() / "link.txt";

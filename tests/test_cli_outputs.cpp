@@ -220,7 +220,7 @@ TEST_CASE("soil subcommands take exactly their words") {
   CHECK_THAT(r.out, !Contains("args"));
 }
 
-TEST_CASE("text tables fit 100 columns; a slope range keeps the per-element tables") {
+TEST_CASE("text tables fit 100 columns, a slope range keeps the per-element tables") {
   // The Wong-Reece wheel's slip table was 330 characters wide.
   const auto wheel = cli({"wheel", "--soil", "marssim-sand", "--diameter", "0.5 m", "--width",
                           "0.4 m", "--load", "500 N", "--body", "mars", "--slip", "0:0.4:0.2"});

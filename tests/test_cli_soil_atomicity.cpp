@@ -148,7 +148,7 @@ TEST_CASE("renames and imports killed at random moments are all or nothing") {
   CHECK(killed > 30);
 }
 
-TEST_CASE("temporary files of killed edits are removed under the lock; nothing else is") {
+TEST_CASE("temporary files of killed edits are removed under the lock, nothing else is") {
   TempDir dir;
   fs::copy_file(kSoils / "dry-sand-lll.yaml", dir.path() / "dry-sand-lll.yaml");
   for (const char* name : {".dry-sand-lll.yaml.Ab12Cd", ".moved.yaml.stage.Xy34Zw",
@@ -164,7 +164,7 @@ TEST_CASE("temporary files of killed edits are removed under the lock; nothing e
   CHECK(slurp(dir.path() / "notes.tmp") == "mine");
 }
 
-TEST_CASE("soil set on a symlinked soil edits the file it names; the link stays") {
+TEST_CASE("soil set on a symlinked soil edits the file it names, the link stays") {
   TempDir dir;
   fs::create_directory(dir.path() / "db");
   fs::create_directory(dir.path() / "elsewhere");

@@ -48,7 +48,7 @@ void check_bad(const std::vector<std::string>& args, const std::string& expected
 
 }  // namespace
 
-TEST_CASE("generate meets its RMS height; stats reads it back in every format") {
+TEST_CASE("generate meets its RMS height, stats reads it back in every format") {
   test_support::TempDir dir;
   for (const char* ext : {".tif", ".asc", ".pgm"}) {
     const std::string dem = (dir.path() / (std::string("site") + ext)).string();
@@ -71,7 +71,7 @@ TEST_CASE("generate meets its RMS height; stats reads it back in every format") 
   }
 }
 
-TEST_CASE("the same seed gives the same bytes; another seed another site") {
+TEST_CASE("the same seed gives the same bytes, another seed another site") {
   test_support::TempDir dir;
   const auto p = [&](const std::string& n) { return (dir.path() / n).string(); };
   const std::vector<std::string> base{"terrain", "generate",  "--size", "8m",      "--resolution",
@@ -150,7 +150,7 @@ TEST_CASE("crater and rock counts per size bin agree with their laws") {
   CHECK(expected == Approx(1e4 * std::pow(10.0, -1.1) * (1.0 - 1.0 / 400.0)).epsilon(1e-9));
 }
 
-TEST_CASE("a soil map from rules feeds traversability; its cells are all counted") {
+TEST_CASE("a soil map from rules feeds traversability, its cells are all counted") {
   test_support::TempDir dir;
   const auto p = [&](const std::string& n) { return (dir.path() / n).string(); };
   dir.write("rules.yaml",

@@ -72,7 +72,7 @@ TEST_CASE("RPAT's cases: each slope case is the report's operating point on that
   }
 }
 
-TEST_CASE("case files are read strictly; their factors replace RPAT's") {
+TEST_CASE("case files are read strictly, their factors replace RPAT's") {
   test_support::TempDir dir;
   const auto good = dir.write("cases.yaml",
                               "cases:\n"

@@ -162,7 +162,7 @@ TEST_CASE("a skid-steer speed difference turns the rover at (v_R - v_L) / B") {
   CHECK(last.yaw / last.t == Approx(yaw_rate).epsilon(1e-4));
 }
 
-TEST_CASE("a step of 0.3 wheel diameters is climbed; the torque peaks on it") {
+TEST_CASE("a step of 0.3 wheel diameters is climbed, the torque peaks on it") {
   const Vehicle v = curiosity();
   const Soil s = soil("marssim-sand");  // the MarsSim rover simulation's sand
   const double height = 0.3 * v.wheels->diameter;

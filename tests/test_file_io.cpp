@@ -78,7 +78,7 @@ TEST_CASE("read_input_file reads regular files only, at most 16 MiB, as UTF-8") 
                     Contains("UTF-16"));
 }
 
-TEST_CASE("an AtomicFile that is not committed leaves nothing; a committed one replaces") {
+TEST_CASE("an AtomicFile that is not committed leaves nothing, a committed one replaces") {
   TempDir dir;
   const fs::path target = dir.path() / "out.txt";
   {

@@ -70,7 +70,7 @@ TEST_CASE("a flat plane is lit as cos(zenith) everywhere, edges included") {
   CHECK(count_not(shade, want) == 0);
 }
 
-TEST_CASE("a plane facing the sun at 45 deg is fully lit; facing away, unlit") {
+TEST_CASE("a plane facing the sun at 45 deg is fully lit, facing away, unlit") {
   // Downslope toward the north-west (azimuth 315 deg): z falls along (-1, 1) / sqrt 2.
   const double t = std::tan(45.0 * kDeg);
   const auto towards =

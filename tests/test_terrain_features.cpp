@@ -102,7 +102,7 @@ TEST_CASE("drawn craters follow the law within Poisson error") {
   CHECK_THROWS_AS(draw_craters(law, 1e-4, 20.0, g.geometry, 5), InputError);  // > 1e7 craters
 }
 
-TEST_CASE("a crater on flat ground has its profile; a younger one sits on the older floor") {
+TEST_CASE("a crater on flat ground has its profile, a younger one sits on the older floor") {
   HeightGrid g = flat(201, 0.1);  // centre cell (100, 100) at (10.05, 10.05)
   const double x = 10.05;
   Crater big{x, x, 10.0, crater_depth(10.0), crater_rim_height(10.0)};
@@ -180,7 +180,7 @@ TEST_CASE("drawn rocks follow their law within Poisson error") {
   }
 }
 
-TEST_CASE("a rock on the DEM is a half-spheroid; overlapping rocks keep the taller") {
+TEST_CASE("a rock on the DEM is a half-spheroid, overlapping rocks keep the taller") {
   HeightGrid g = flat(41, 0.05);  // centre cell (20, 20) at (1.025, 1.025)
   const Rock a{1.025, 1.025, 0.5, 0.2};
   apply_rocks(g, {a});

@@ -37,7 +37,7 @@ TEST_CASE("track thrust tends to the Mohr-Coulomb limit over a long track at ful
         Approx(50.0 * 1040.0 + 50e3 * std::tan(28.0 * std::numbers::pi / 180)));
 }
 
-TEST_CASE("track sinkage grows with load and falls with width; drawbar pull rises with slip") {
+TEST_CASE("track sinkage grows with load and falls with width, drawbar pull rises with slip") {
   const SoilModel soil = make_soil_model(dry_sand(), gravity::earth);
   double previous = 0.0;
   for (double load = 1e3; load < 2e5; load *= 1.5) {

@@ -95,7 +95,7 @@ TEST_CASE("the fast quadrature agrees with the adaptive reference to 1e-6") {
   WARN("largest relative difference from the reference: " << worst);
 }
 
-TEST_CASE("a braked wheel has negative torque and drawbar pull; the model is continuous at 0") {
+TEST_CASE("a braked wheel has negative torque and drawbar pull, the model is continuous at 0") {
   const auto soil = make_wong_reece_soil(compact_sand(), gravity::earth);
   const double d = 2 * 24.7 * 0.0254;
   const double b = 6 * 0.0254;
