@@ -7,12 +7,16 @@
 #include <iostream>
 #include <numbers>
 #include <sstream>
+#include <stdexcept>
+#include <vector>
 
 #include "common.hpp"
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/report/report.hpp"
+#include "terramech/vehicle/vehicle_file.hpp"
 
 namespace terramech::cli {
 namespace {
@@ -29,6 +33,17 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
   cmd->add_option("--vehicle-dir", o.vehicle_dir,
                   "Vehicle directory (default: $TERRAMECH_VEHICLE_DIR, then the project's "
                   "vehicles/)");
+  auto* body = cmd->add_option("--body", o.body,
+                               "What-if: the vehicle on this body (its gravity) instead of the "
+                               "vehicle file's")
+                   ->check(CLI::IsMember({"earth", "mars", "moon"}));
+  auto* gravity = cmd->add_option("--gravity", o.gravity,
+                                  "What-if: this gravity instead of the vehicle file's, e.g. "
+                                  "3.71 m/s^2 (bare number: m/s^2)");
+  body->excludes(gravity);
+  gravity->excludes(body);
+  cmd->add_option("--mass", o.mass,
+                  "What-if: this mass instead of the vehicle file's, e.g. 950 kg (bare: kg)");
   cmd->add_option("--soil", o.soils, "Soil id or path; repeat to compare soils")->required();
   cmd->add_option("--soil-dir", o.soil_dir,
                   "Soil directory (default: $TERRAMECH_SOIL_DIR, then the project's soils/)");
@@ -130,11 +145,93 @@ ReportOptions with_vehicle_evaluation(ReportOptions o, const Vehicle& v) {
   return o;
 }
 
+// One value of the vehicle file replaced by a what-if option.
+struct Override {
+  std::string key;  // body, gravity or mass
+  json::Value file, used;
+  std::string text;  // "mass 950 kg (file: 899 kg)"
+};
+
+// Applies `report --body/--gravity/--mass` to `v` (SI: gravity [m/s^2], mass [kg]); returns
+// what was replaced, in that order.
+// @throws InputError for a value out of range
+std::vector<Override> apply_what_if(const ReportOptions& o, Vehicle& v) {
+  std::vector<Override> done;
+  auto gravity_changed = [&](double g, const std::string& body) {
+    if (body != v.body) {
+      done.push_back({"body", v.body, body, "body " + body + " (file: " + v.body + ")"});
+    }
+    done.push_back({"gravity", v.gravity, g,
+                    "g = " + sig(g, 6) + " m/s^2 (file: " + sig(v.gravity, 6) + " m/s^2)"});
+    v.gravity = g;
+    v.body = body;
+  };
+  if (!o.body.empty()) gravity_changed(body_gravity(o.body), o.body);
+  if (!o.gravity.empty()) {
+    gravity_changed(option_in_range("--gravity", o.gravity, QuantityKind::acceleration, 0.0, 100.0),
+                    "custom");
+  }
+  if (!o.mass.empty()) {
+    // The range of a vehicle file's mass: 1 g to 10,000 t.
+    const double m = option_in_range("--mass", o.mass, QuantityKind::mass, 1e-3, 1e7, true);
+    done.push_back(
+        {"mass", v.mass, m, "mass " + sig(m, 6) + " kg (file: " + sig(v.mass, 6) + " kg)"});
+    v.mass = m;
+  }
+  return done;
+}
+
+// The text of the JSON report `json` with a member `"what_if": {KEY: {"file": .., "used": ..}}`
+// after the `"gravity"` member of each of its `cases` case objects (the report's writer owns
+// the layout; the member is spliced into it so that a sweep is still written as it streams).
+// @throws std::logic_error when the JSON does not have one "gravity" member per case
+std::string with_what_if(const std::string& json, const std::vector<Override>& overrides,
+                         std::size_t cases) {
+  json::Object what_if = json::object(overrides.size());
+  for (const Override& x : overrides) {
+    what_if.emplace_back(x.key, json::Object{{"file", x.file}, {"used", x.used}});
+  }
+  const json::Value member(std::move(what_if));
+  const std::string key = "\"gravity\": ";
+  std::string out;
+  out.reserve(json.size() + cases * 128);
+  std::size_t pos = 0;
+  std::size_t found = 0;
+  for (auto k = json.find(key); k != std::string::npos; k = json.find(key, pos)) {
+    const std::size_t line = json.rfind('\n', k) + 1;  // npos + 1 == 0: the first line
+    const std::size_t eol = json.find('\n', k);
+    if (eol == std::string::npos || json.compare(line, k - line, std::string(k - line, ' ')) != 0) {
+      break;
+    }
+    out.append(json, pos, eol + 1 - pos);
+    out.append(k - line, ' ');
+    out += "\"what_if\": ";
+    member.dump_to(out, static_cast<int>((k - line) / 2));
+    out += ",\n";
+    pos = eol + 1;
+    ++found;
+  }
+  if (found != cases) {
+    throw std::logic_error("report --mass/--gravity/--body: the JSON has " + std::to_string(found) +
+                           " gravity members for " + std::to_string(cases) + " cases");
+  }
+  out.append(json, pos);
+  return out;
+}
+
 }  // namespace
 
 int run_report(const ReportOptions& given) {
   ReportRequest request;
   request.vehicle = find_vehicle(given.vehicle, given.vehicle_dir);
+  const std::vector<Override> overrides = apply_what_if(given, request.vehicle);
+  if (!overrides.empty()) {
+    // The report's heading names the vehicle: it says which figures are a what-if.
+    std::string changed;
+    for (const Override& x : overrides)
+      changed += (changed.empty() ? "" : ", ") + x.text;
+    request.vehicle.name += " - what-if: " + changed + "; every figure uses these values";
+  }
   const ReportOptions o = with_vehicle_evaluation(given, request.vehicle);
   for (const auto& s : o.soils)
     request.soils.push_back(find_soil(s, o.soil_dir));
@@ -181,13 +278,14 @@ int run_report(const ReportOptions& given) {
   const Report report = build_report(request);
   std::string text;
   if (format == "json") {
-    if (o.output.empty()) {
+    if (o.output.empty() && overrides.empty()) {
       write_report_json(report, std::cout);
       return 0;
     }
     std::ostringstream json;
     write_report_json(report, json);
-    text = json.str();
+    text =
+        overrides.empty() ? json.str() : with_what_if(json.str(), overrides, report.cases.size());
   } else if (format == "csv") {
     text = report_csv(report);
   } else if (format == "markdown") {

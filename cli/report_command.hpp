@@ -12,6 +12,10 @@ namespace terramech::cli {
 struct ReportOptions {
   std::string vehicle;
   std::string vehicle_dir;
+  // What-if overrides of the vehicle file; empty: the file's value.
+  std::string body;     // earth, mars or moon: its gravity (and rock law)
+  std::string gravity;  // an acceleration (the body becomes custom)
+  std::string mass;     // a mass
   std::vector<std::string> soils;
   std::string soil_dir;
   std::string slope = "0";

@@ -1,0 +1,130 @@
+// What-if runs of `terramech report` (issue 16): --mass, --gravity and --body replace the
+// vehicle file's values, every figure uses them and the output says so; bad values are exit 2
+// with one line on stderr and nothing on stdout.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using test_support::parse_json;
+using test_support::run;
+using test_support::TempDir;
+
+namespace {
+
+const std::string kCli = TERRAMECH_CLI;
+const std::string kSource = TERRAMECH_SOURCE_DIR;
+
+test_support::RunResult report(std::vector<std::string> extra) {
+  std::vector<std::string> args{"report",        "curiosity",
+                                "--vehicle-dir", kSource + "/vehicles",
+                                "--soil-dir",    kSource + "/soils",
+                                "--soil",        "marssim-sand",
+                                "--model",       "bekker"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return run(kCli, args);
+}
+
+// Curiosity's file (vehicles/curiosity.yaml): 899 kg on Mars, g = 3.71 m/s^2 (NASA Mars fact
+// sheet, docs/vehicles.md).
+constexpr double kFileMass = 899.0;
+constexpr double kMars = 3.71;
+
+}  // namespace
+
+TEST_CASE("report --mass replaces the vehicle file's mass: the weight is exactly m g") {
+  const auto base = report({"--format", "json"});
+  REQUIRE(base.status == 0);
+  CHECK(parse_json(base.out)["weight"].num() == kFileMass * kMars);
+  CHECK_FALSE(parse_json(base.out).has("what_if"));
+
+  for (const auto& [text, kg] : std::vector<std::pair<std::string, double>>{
+           {"1200 kg", 1200.0}, {"2 t", 2000.0}, {"1500", 1500.0}}) {
+    INFO(text);
+    const auto r = report({"--mass", text, "--format", "json"});
+    REQUIRE(r.status == 0);
+    CHECK(r.err.empty());
+    const auto j = parse_json(r.out);
+    CHECK(j["weight"].num() == kg * kMars);
+    CHECK(j["gravity"].num() == kMars);
+    CHECK(j["what_if"]["mass"]["file"].num() == kFileMass);
+    CHECK(j["what_if"]["mass"]["used"].num() == kg);
+  }
+}
+
+TEST_CASE("report --mass reaches the physics: the slope resistance is W sin(slope)") {
+  constexpr double kSlope = 10.0 * std::numbers::pi / 180.0;
+  const auto r = report({"--mass", "1200 kg", "--slope", "10", "--format", "json"});
+  REQUIRE(r.status == 0);
+  const auto j = parse_json(r.out);
+  CHECK(j["totals"]["gravitational_resistance"].num() ==
+        Approx(1200.0 * kMars * std::sin(kSlope)).epsilon(1e-12));
+}
+
+TEST_CASE("report --body and --gravity replace the vehicle file's gravity") {
+  auto r = report({"--body", "moon", "--mass", "1000 kg", "--format", "json"});
+  REQUIRE(r.status == 0);
+  auto j = parse_json(r.out);
+  CHECK(j["gravity"].num() == 1.62);  // NASA Moon fact sheet
+  CHECK(j["weight"].num() == 1000.0 * 1.62);
+  CHECK(j["what_if"]["body"]["file"].str() == "mars");
+  CHECK(j["what_if"]["body"]["used"].str() == "moon");
+  CHECK(j["what_if"]["gravity"]["file"].num() == kMars);
+
+  r = report({"--gravity", "9.80665 m/s^2", "--format", "json", "--slope", "0:10:5"});
+  REQUIRE(r.status == 0);
+  j = parse_json(r.out);
+  REQUIRE(j.arr().size() == 3);
+  for (const auto& c : j.arr()) {
+    CHECK(c["gravity"].num() == 9.80665);
+    CHECK(c["weight"].num() == kFileMass * 9.80665);
+    CHECK(c["what_if"]["gravity"]["used"].num() == 9.80665);
+    CHECK(c["what_if"]["body"]["used"].str() == "custom");
+  }
+}
+
+TEST_CASE("a what-if report says in its text and in its -o JSON file that it is one") {
+  auto r = report({"--mass", "1200 kg"});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("what-if: mass 1200 kg (file: 899 kg)"));
+  CHECK_THAT(r.out, Contains("1200 kg on mars"));
+  r = report({});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, !Contains("what-if"));
+
+  TempDir dir;
+  const auto out = dir.path() / "r.json";
+  r = report({"--body", "earth", "-o", out.string()});
+  REQUIRE(r.status == 0);
+  CHECK(r.out.empty());
+  const auto j = parse_json(test_support::slurp(out));
+  CHECK(j["what_if"]["gravity"]["used"].num() == 9.80665);
+  CHECK(j["weight"].num() == kFileMass * 9.80665);
+}
+
+TEST_CASE("a bad what-if value is exit 2 with one line naming the option") {
+  for (const auto& args :
+       std::vector<std::vector<std::string>>{{"--mass", "-5 kg"},
+                                             {"--mass", "0"},
+                                             {"--mass", "3 m"},
+                                             {"--mass", "heavy"},
+                                             {"--mass", "1e9 kg"},
+                                             {"--gravity", "0"},
+                                             {"--gravity", "3.71 m"},
+                                             {"--gravity", "200 m/s^2"},
+                                             {"--body", "pluto"},
+                                             {"--body", "moon", "--gravity", "1.62"}}) {
+    INFO(args[0] + " " + args[1]);
+    const auto r = report(args);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    REQUIRE_FALSE(r.err.empty());
+    CHECK(r.err.find('\n') == r.err.size() - 1);
+    CHECK_THAT(r.err, Contains(args.size() == 4 ? "--gravity" : args[0]));
+  }
+}
