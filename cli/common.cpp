@@ -187,8 +187,11 @@ std::filesystem::path vehicle_directory(const std::string& vehicle_dir_option) {
 }
 
 Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option) {
-  return load_vehicle_file(
+  LoadedVehicle loaded = read_vehicle_file(
       resolve(spec, vehicle_directory(vehicle_dir_option), "vehicle", "VEHICLE", "--vehicle-dir"));
+  for (const std::string& w : loaded.warnings)
+    std::cerr << "terramech: warning: " << one_line(w) << "\n";
+  return std::move(loaded.vehicle);
 }
 
 std::vector<double> parse_values(const std::string& option, const std::string& text,

@@ -73,7 +73,9 @@ void add_soil_options(CLI::App& app, SoilOptions& options);
 /// `vehicles/`.
 [[nodiscard]] std::filesystem::path vehicle_directory(const std::string& vehicle_dir_option);
 
-/// Loads the vehicle named by an id (looked up in the vehicle directory) or a path to a file.
+/// Loads the vehicle named by an id (looked up in the vehicle directory) or a path to a file;
+/// its id is the file name, and the loader's warnings (an `id` key that differs) go to
+/// standard error, one line each.
 [[nodiscard]] Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option);
 
 /// Values of a list option: one value, or an inclusive range `start:stop:step`, each a

@@ -93,7 +93,8 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
     int invalid = 0;
     for (const auto& f : files) {
       try {
-        (void)load_vehicle_file(f);
+        for (const std::string& w : read_vehicle_file(f).warnings)
+          std::cout << "warning: " << one_line(w) << "\n";
       } catch (const InputError& e) {
         std::cout << e.what() << "\n";
         ++invalid;
@@ -109,8 +110,12 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
   }
   const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
   std::vector<Vehicle> vehicles;
-  for (const auto& f : files)
-    vehicles.push_back(load_vehicle_file(f));
+  for (const auto& f : files) {
+    LoadedVehicle loaded = read_vehicle_file(f);
+    for (const std::string& w : loaded.warnings)
+      std::cerr << "terramech: warning: " << one_line(w) << "\n";
+    vehicles.push_back(std::move(loaded.vehicle));
+  }
   std::string out;
   if (format == "json") {
     json::Array all;

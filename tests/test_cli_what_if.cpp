@@ -1,6 +1,7 @@
 // What-if runs of `terramech report` (issue 16): --mass, --gravity and --body replace the
 // vehicle file's values, every figure uses them and the output says so; bad values are exit 2
-// with one line on stderr and nothing on stdout.
+// with one line on stderr and nothing on stdout. A copied vehicle file is the vehicle of its
+// file name (docs/vehicles.md), its old id a warning.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -127,4 +128,64 @@ TEST_CASE("a bad what-if value is exit 2 with one line naming the option") {
     CHECK(r.err.find('\n') == r.err.size() - 1);
     CHECK_THAT(r.err, Contains(args.size() == 4 ? "--gravity" : args[0]));
   }
+}
+
+TEST_CASE("a copied vehicle file is the vehicle of its file name, its old id a warning") {
+  TempDir dir;
+  const std::string curiosity = test_support::slurp(kSource + "/vehicles/curiosity.yaml");
+  REQUIRE(curiosity.rfind("id: curiosity\n", 0) == 0);
+  const auto copy = dir.write("heavy.yaml", curiosity);
+
+  // By path: the report is of "heavy", and stderr names the file, the line and the key.
+  auto r = run(kCli, {"report", copy.string(), "--soil-dir", kSource + "/soils", "--soil",
+                      "marssim-sand", "--model", "bekker", "--format", "json"});
+  REQUIRE(r.status == 0);
+  CHECK(parse_json(r.out)["vehicle"].str() == "heavy");
+  CHECK(parse_json(r.out)["weight"].num() == kFileMass * kMars);
+  CHECK(r.err ==
+        "terramech: warning: " + copy.string() +
+            ":1: id: \"curiosity\" differs from the file name; the vehicle is \"heavy\"\n");
+
+  // By id, in a vehicle directory: found under its file name.
+  r = run(kCli,
+          {"report", "heavy", "--vehicle-dir", dir.path().string(), "--soil-dir",
+           kSource + "/soils", "--soil", "marssim-sand", "--model", "bekker", "--format", "json"});
+  REQUIRE(r.status == 0);
+  CHECK(parse_json(r.out)["vehicle"].str() == "heavy");
+
+  // vehicle list names it by its file name; validate counts it valid and shows the warning.
+  r = run(kCli, {"vehicle", "list", "--vehicle-dir", dir.path().string(), "--format", "json"});
+  REQUIRE(r.status == 0);
+  CHECK(parse_json(r.out)[0]["id"].str() == "heavy");
+  CHECK_THAT(r.err, Contains("differs from the file name"));
+  r = run(kCli, {"vehicle", "validate", "--vehicle-dir", dir.path().string()});
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Contains("warning: " + copy.string() + ":1: id: \"curiosity\" differs"));
+  CHECK_THAT(r.out, Contains("1 vehicles in"));
+}
+
+TEST_CASE("a vehicle file may leave out its id; a file name that is not an id needs it") {
+  TempDir dir;
+  const std::string curiosity = test_support::slurp(kSource + "/vehicles/curiosity.yaml");
+  const std::string no_id = curiosity.substr(curiosity.find('\n') + 1);
+  const auto copy = dir.write("light.yaml", no_id);
+  auto r = run(kCli, {"report", copy.string(), "--soil-dir", kSource + "/soils", "--soil",
+                      "marssim-sand", "--model", "bekker", "--format", "json"});
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  CHECK(parse_json(r.out)["vehicle"].str() == "light");
+
+  // "Big Rover.yaml" is not an id: the file's id is used, and without one it is an error.
+  const auto named = dir.write("Big Rover.yaml", curiosity);
+  r = run(kCli, {"report", named.string(), "--soil-dir", kSource + "/soils", "--soil",
+                 "marssim-sand", "--model", "bekker", "--format", "json"});
+  REQUIRE(r.status == 0);
+  CHECK(parse_json(r.out)["vehicle"].str() == "curiosity");
+  const auto unnamed = dir.write("Big Rover 2.yaml", no_id);
+  r = run(kCli, {"report", unnamed.string(), "--soil-dir", kSource + "/soils", "--soil",
+                 "marssim-sand", "--model", "bekker"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK_THAT(r.err, Contains(unnamed.string() + ":1: id: missing"));
+  CHECK(r.err.find('\n') == r.err.size() - 1);
 }

@@ -7,6 +7,7 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/units/quantity.hpp"
 #include "vehicle_sections.hpp"
@@ -229,13 +230,41 @@ VehicleEvaluation read_evaluation(Fields f, const std::string& origin) {
   return e;
 }
 
-Vehicle read_vehicle(const YAML::Node& root, const std::string& origin,
-                     const std::string& expected_id) {
+// How the id of a vehicle is found.
+enum class IdRule {
+  strict,     // `id` is required and must equal the expected id (when one is given)
+  file_name,  // the file name is the id; `id` may be left out or differ (a warning)
+};
+
+LoadedVehicle read_vehicle(const YAML::Node& root, const std::string& origin,
+                           const std::string& expected_id, IdRule rule) {
   Fields f(root, origin, "");
-  Vehicle v;
-  v.id = f.string("id");
-  if (!expected_id.empty() && v.id != expected_id) {
-    f.fail("id", "must equal the file name \"" + expected_id + "\", got \"" + v.id + "\"");
+  LoadedVehicle loaded;
+  Vehicle& v = loaded.vehicle;
+  if (rule == IdRule::strict) {
+    v.id = f.string("id");
+    if (!expected_id.empty() && v.id != expected_id) {
+      f.fail("id", "must equal the file name \"" + expected_id + "\", got \"" + v.id + "\"");
+    }
+  } else {
+    // The file name is the id, so that a copied file is the vehicle of its new name, found
+    // under that name in a vehicle directory (docs/vehicles.md).
+    const std::optional<std::string> written = f.optional_string("id");
+    if (!is_valid_id(expected_id)) {
+      if (!written) {
+        f.fail("id", "missing, and the file name \"" + expected_id +
+                         "\" is not an id (lower-case letters, digits, '-', '_', '.')");
+      }
+      v.id = *written;
+      check_id(v.id, origin + ":" + std::to_string(f.line_of("id")) + ": id");
+    } else {
+      v.id = expected_id;
+      if (written && *written != expected_id) {
+        loaded.warnings.push_back(origin + ":" + std::to_string(f.line_of("id")) + ": id: \"" +
+                                  *written + "\" differs from the file name; the vehicle is \"" +
+                                  expected_id + "\"");
+      }
+    }
   }
   v.name = f.string("name");
   v.source = f.string("source");
@@ -291,7 +320,7 @@ Vehicle read_vehicle(const YAML::Node& root, const std::string& origin,
     }
   }
   f.finish({"wheels", "tracks", "legs"});
-  return v;
+  return loaded;
 }
 
 }  // namespace
@@ -342,11 +371,18 @@ double body_gravity(std::string_view body) {
 
 Vehicle parse_vehicle(std::string_view yaml_text, const std::string& origin,
                       const std::string& expected_id) {
-  return read_vehicle(detail::load_yaml_text(yaml_text, origin), origin, expected_id);
+  return read_vehicle(detail::load_yaml_text(yaml_text, origin), origin, expected_id,
+                      IdRule::strict)
+      .vehicle;
+}
+
+LoadedVehicle read_vehicle_file(const std::filesystem::path& path) {
+  return read_vehicle(detail::load_yaml_file(path), path.string(), path.stem().string(),
+                      IdRule::file_name);
 }
 
 Vehicle load_vehicle_file(const std::filesystem::path& path) {
-  return read_vehicle(detail::load_yaml_file(path), path.string(), path.stem().string());
+  return read_vehicle_file(path).vehicle;
 }
 
 std::string edit_vehicle_file(const std::filesystem::path& template_file, const std::string& id,

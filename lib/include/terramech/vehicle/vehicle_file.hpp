@@ -12,12 +12,26 @@
 
 namespace terramech {
 
-/// Loads and validates one vehicle file.
+/// A vehicle file as loaded: the vehicle, and what the loader accepted but a user should hear.
+struct LoadedVehicle {
+  Vehicle vehicle;
+  std::vector<std::string> warnings;  ///< one line each, `file:line: key: message`
+};
+
+/// Loads and validates one vehicle file. The vehicle's id is the file name without `.yaml`
+/// (a copied file is the vehicle of its new name); its `id` key may be left out, and one that
+/// differs from the file name is a warning. Only a file name that is not an id (upper case,
+/// spaces) takes the `id` key's value instead.
 /// @throws InputError naming the file, line and key of the first problem.
+[[nodiscard]] LoadedVehicle read_vehicle_file(const std::filesystem::path& path);
+
+/// read_vehicle_file(path).vehicle, its warnings dropped.
+/// @throws InputError as read_vehicle_file
 [[nodiscard]] Vehicle load_vehicle_file(const std::filesystem::path& path);
 
-/// Parses and validates vehicle YAML text; `origin` names it in errors and `expected_id`, when
-/// not empty, must equal its `id`.
+/// Parses and validates vehicle YAML text; `origin` names it in errors. Its `id` key is
+/// required and, when `expected_id` is not empty, must equal it (text has no file name to
+/// take the id from).
 /// @throws InputError as load_vehicle_file
 [[nodiscard]] Vehicle parse_vehicle(std::string_view yaml_text, const std::string& origin,
                                     const std::string& expected_id = "");
