@@ -1,5 +1,6 @@
 add_executable(terramech_cli
   main.cpp
+  completion.cpp
   buffered_stdout.cpp
   common.cpp
   output_file.cpp
@@ -34,4 +35,28 @@ target_compile_definitions(terramech_cli PRIVATE
   TERRAMECH_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/vehicles")
 if(TERRAMECH_INSTALL)
   install(TARGETS terramech_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+endif()
+
+# The man page, generated from the help by help2man (Debian package help2man), and the bash
+# completion script, generated from the CLI11 app by the tool itself: both in the build tree
+# (terramech.1, terramech.bash) and installed.
+find_program(TERRAMECH_HELP2MAN help2man REQUIRED)
+set(TERRAMECH_MAN_PAGE ${PROJECT_BINARY_DIR}/terramech.1 CACHE INTERNAL "")
+set(TERRAMECH_BASH_COMPLETION ${PROJECT_BINARY_DIR}/terramech.bash CACHE INTERNAL "")
+add_custom_command(OUTPUT ${TERRAMECH_MAN_PAGE}
+  COMMAND ${TERRAMECH_HELP2MAN} --no-info --help-option=--help-all --version-option=--version
+    "--name=vehicle-terrain mechanics for rover and off-road vehicle design"
+    --section=1 --output=${TERRAMECH_MAN_PAGE} $<TARGET_FILE:terramech_cli>
+  DEPENDS terramech_cli
+  COMMENT "Generating the man page terramech.1 with help2man"
+  VERBATIM)
+add_custom_command(OUTPUT ${TERRAMECH_BASH_COMPLETION}
+  COMMAND $<TARGET_FILE:terramech_cli> --bash-completion > ${TERRAMECH_BASH_COMPLETION}
+  DEPENDS terramech_cli
+  COMMENT "Generating the bash completion terramech.bash")
+add_custom_target(terramech_docs ALL DEPENDS ${TERRAMECH_MAN_PAGE} ${TERRAMECH_BASH_COMPLETION})
+if(TERRAMECH_INSTALL)
+  install(FILES ${TERRAMECH_MAN_PAGE} DESTINATION ${CMAKE_INSTALL_MANDIR}/man1)
+  install(FILES ${TERRAMECH_BASH_COMPLETION} DESTINATION
+    ${CMAKE_INSTALL_DATADIR}/bash-completion/completions RENAME terramech)
 endif()

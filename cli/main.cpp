@@ -9,6 +9,7 @@
 
 #include "buffered_stdout.hpp"
 #include "compare_command.hpp"
+#include "completion.hpp"
 #include "curve_command.hpp"
 #include "dimension_command.hpp"
 #include "drive_command.hpp"
@@ -81,6 +82,9 @@ int run(int argc, char** argv) {
   CLI::App app{"terramech: vehicle-terrain mechanics for rover and off-road vehicle design"};
   app.require_subcommand(1);
   app.set_version_flag("--version", "terramech 0.1.0");
+  // Before the subcommands, which inherit it: the help of every command at once, for the man
+  // page (help2man).
+  app.set_help_all_flag("--help-all", "Print the help of every command and subcommand");
   WheelOptions wheel;
   TrackOptions track;
   ReportOptions report;
@@ -107,6 +111,12 @@ int run(int argc, char** argv) {
   CLI::App* drive_cmd = setup_drive(app, drive);
   CLI::App* dimension_cmd = setup_dimension(app, dimension);
   CLI::App* fit_cmd = setup_fit(app, fit);
+  // Not an option of the parser (it needs no subcommand, and users need not see it): the build
+  // writes the bash completion script with it.
+  if (argc == 2 && std::string(argv[1]) == "--bash-completion") {
+    std::cout << bash_completion(app);
+    return 0;
+  }
   try {
     if (argc > 1 && argv[1][0] != '-') {
       std::string allowed;

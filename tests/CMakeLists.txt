@@ -62,6 +62,19 @@ if(TERRAMECH_BUILD_CLI)
   endforeach()
 endif()
 
+# The man page and the bash completion the build writes beside the tool.
+if(TERRAMECH_BUILD_CLI)
+  add_executable(test_cli_man_completion test_cli_man_completion.cpp)
+  target_link_libraries(test_cli_man_completion PRIVATE terramech::terramech terramech_test_main
+    terramech_warnings)
+  target_compile_definitions(test_cli_man_completion PRIVATE
+    TERRAMECH_CLI="$<TARGET_FILE:terramech_cli>"
+    TERRAMECH_MAN_PAGE="${TERRAMECH_MAN_PAGE}"
+    TERRAMECH_BASH_COMPLETION="${TERRAMECH_BASH_COMPLETION}")
+  add_dependencies(test_cli_man_completion terramech_docs)
+  catch_discover_tests(test_cli_man_completion TEST_PREFIX "test_cli_man_completion: ")
+endif()
+
 # find_package(terramech) from an installed tree (not under sanitizers: the consumer is built
 # without them).
 if(TERRAMECH_INSTALL AND NOT TERRAMECH_SANITIZE)
