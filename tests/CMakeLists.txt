@@ -50,7 +50,7 @@ if(TERRAMECH_BUILD_CLI)
   foreach(name IN ITEMS test_cli_calculators test_cli_errors test_cli_report test_cli_soil test_cli_mfp
       test_cli_compare test_cli_terrain test_cli_file_safety test_bad_input test_cli_soil_atomicity
       test_synthesis test_sweep test_cli_terrain_generate test_cli_drive test_cli_test_data
-      test_cli_fit test_cli_outputs)
+      test_cli_fit test_cli_outputs test_cli_what_if)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main
       terramech_warnings)
@@ -60,6 +60,19 @@ if(TERRAMECH_BUILD_CLI)
     add_dependencies(${name} terramech_cli)
     catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endforeach()
+endif()
+
+# The man page and the bash completion the build writes beside the tool.
+if(TERRAMECH_BUILD_CLI)
+  add_executable(test_cli_man_completion test_cli_man_completion.cpp)
+  target_link_libraries(test_cli_man_completion PRIVATE terramech::terramech terramech_test_main
+    terramech_warnings)
+  target_compile_definitions(test_cli_man_completion PRIVATE
+    TERRAMECH_CLI="$<TARGET_FILE:terramech_cli>"
+    TERRAMECH_MAN_PAGE="${TERRAMECH_MAN_PAGE}"
+    TERRAMECH_BASH_COMPLETION="${TERRAMECH_BASH_COMPLETION}")
+  add_dependencies(test_cli_man_completion terramech_docs)
+  catch_discover_tests(test_cli_man_completion TEST_PREFIX "test_cli_man_completion: ")
 endif()
 
 # find_package(terramech) from an installed tree (not under sanitizers: the consumer is built
