@@ -164,7 +164,7 @@ TEST_CASE("a copied vehicle file is the vehicle of its file name, its old id a w
   CHECK_THAT(r.out, Contains("1 vehicles in"));
 }
 
-TEST_CASE("a vehicle file may leave out its id; a file name that is not an id needs it") {
+TEST_CASE("a vehicle file may leave out its id, and a file name that is not an id needs it") {
   TempDir dir;
   const std::string curiosity = test_support::slurp(kSource + "/vehicles/curiosity.yaml");
   const std::string no_id = curiosity.substr(curiosity.find('\n') + 1);
