@@ -178,44 +178,6 @@ std::vector<Override> apply_what_if(const ReportOptions& o, Vehicle& v) {
   return done;
 }
 
-// The text of the JSON report `json` with a member `"what_if": {KEY: {"file": .., "used": ..}}`
-// after the `"gravity"` member of each of its `cases` case objects (the report's writer owns
-// the layout; the member is spliced into it so that a sweep is still written as it streams).
-// @throws std::logic_error when the JSON does not have one "gravity" member per case
-std::string with_what_if(const std::string& json, const std::vector<Override>& overrides,
-                         std::size_t cases) {
-  json::Object what_if = json::object(overrides.size());
-  for (const Override& x : overrides) {
-    what_if.emplace_back(x.key, json::Object{{"file", x.file}, {"used", x.used}});
-  }
-  const json::Value member(std::move(what_if));
-  const std::string key = "\"gravity\": ";
-  std::string out;
-  out.reserve(json.size() + cases * 128);
-  std::size_t pos = 0;
-  std::size_t found = 0;
-  for (auto k = json.find(key); k != std::string::npos; k = json.find(key, pos)) {
-    const std::size_t line = json.rfind('\n', k) + 1;  // npos + 1 == 0: the first line
-    const std::size_t eol = json.find('\n', k);
-    if (eol == std::string::npos || json.compare(line, k - line, std::string(k - line, ' ')) != 0) {
-      break;
-    }
-    out.append(json, pos, eol + 1 - pos);
-    out.append(k - line, ' ');
-    out += "\"what_if\": ";
-    member.dump_to(out, static_cast<int>((k - line) / 2));
-    out += ",\n";
-    pos = eol + 1;
-    ++found;
-  }
-  if (found != cases) {
-    throw std::logic_error("report --mass/--gravity/--body: the JSON has " + std::to_string(found) +
-                           " gravity members for " + std::to_string(cases) + " cases");
-  }
-  out.append(json, pos);
-  return out;
-}
-
 }  // namespace
 
 int run_report(const ReportOptions& given) {
@@ -228,6 +190,8 @@ int run_report(const ReportOptions& given) {
     for (const Override& x : overrides)
       changed += (changed.empty() ? "" : ", ") + x.text;
     request.vehicle.name += " - what-if: " + changed + "; every figure uses these values";
+    for (const Override& x : overrides)
+      request.what_if.push_back({x.key, x.file, x.used});
   }
   const ReportOptions o = with_vehicle_evaluation(given, request.vehicle);
   for (const auto& s : o.soils)
@@ -275,14 +239,13 @@ int run_report(const ReportOptions& given) {
   const Report report = build_report(request);
   std::string text;
   if (format == "json") {
-    if (o.output.empty() && overrides.empty()) {
+    if (o.output.empty()) {
       write_report_json(report, std::cout);
       return 0;
     }
     std::ostringstream json;
     write_report_json(report, json);
-    text =
-        overrides.empty() ? json.str() : with_what_if(json.str(), overrides, report.cases.size());
+    text = json.str();
   } else if (format == "csv") {
     text = report_csv(report);
   } else if (format == "markdown") {

@@ -12,6 +12,7 @@ Report build_report(const ReportRequest& request) {
   validate(request.options);
   Report report;
   report.vehicle = request.vehicle;
+  report.what_if = request.what_if;
   report.options = request.options;
   report.mfp_mode = request.mfp_mode;
   const bool on_mars = request.vehicle.body == "mars";

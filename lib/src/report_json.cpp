@@ -169,6 +169,12 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   o.emplace_back("slope", c.slope);
   o.emplace_back("weight", p.weight);
   o.emplace_back("gravity", r.vehicle.gravity);
+  if (!r.what_if.empty()) {
+    json::Object what_if;
+    for (const WhatIf& x : r.what_if)
+      what_if.emplace_back(x.key, json::Object{{"file", x.file}, {"used", x.used}});
+    o.emplace_back("what_if", std::move(what_if));
+  }
   json::Object options;
   options.emplace_back("slip", r.options.slip ? json::Value(*r.options.slip) : nullptr);
   options.emplace_back("slip_limit", r.options.slip_limit);

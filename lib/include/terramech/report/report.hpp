@@ -21,8 +21,16 @@
 namespace terramech {
 
 /// What to report.
+/// A value of the vehicle file replaced for a what-if run (`report --mass/--gravity/--body`):
+/// `mass` [kg], `gravity` [m/s^2] or `body`, with the file's value and the one used.
+struct WhatIf {
+  std::string key;
+  json::Value file, used;
+};
+
 struct ReportRequest {
   Vehicle vehicle;
+  std::vector<WhatIf> what_if;      ///< the vehicle's values replaced, for the outputs to say
   std::vector<Soil> soils;          ///< compared side by side when more than one
   std::vector<double> slopes{0.0};  ///< [rad]
   PerformanceOptions options;       ///< `slope` is overridden by each of `slopes`
@@ -62,6 +70,7 @@ struct ReportCase {
 /// A built report, ready to render.
 struct Report {
   Vehicle vehicle;
+  std::vector<WhatIf> what_if;  ///< from the request
   PerformanceOptions options;
   RockSite rocks;
   MfpMode mfp_mode = MfpMode::physical;
