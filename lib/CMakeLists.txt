@@ -1,58 +1,58 @@
 add_library(terramech
-  src/atomic_file.cpp
-  src/format.cpp
-  src/text_table.cpp
-  src/base64.cpp
-  src/id.cpp
-  src/input_file.cpp
-  src/database_journal.cpp
-  src/directory_lock.cpp
-  src/json.cpp
-  src/lateral_force.cpp
-  src/message.cpp
-  src/report_build.cpp
-  src/rock_site.cpp
-  src/rocks.cpp
-  src/report_csv.cpp
-  src/report_document.cpp
-  src/report_html.cpp
-  src/report_json.cpp
-  src/report_uncertainty.cpp
-  src/report_dimensioning.cpp
-  src/sampling.cpp
-  src/svg_plot.cpp
-  src/svg_region.cpp
+  src/io/atomic_file.cpp
+  src/io/format.cpp
+  src/io/text_table.cpp
+  src/io/base64.cpp
+  src/io/id.cpp
+  src/io/input_file.cpp
+  src/soil/database_journal.cpp
+  src/soil/directory_lock.cpp
+  src/io/json.cpp
+  src/models/lateral_force.cpp
+  src/io/message.cpp
+  src/report/report_build.cpp
+  src/rocks/rock_site.cpp
+  src/rocks/rocks.cpp
+  src/report/report_csv.cpp
+  src/report/report_document.cpp
+  src/report/report_html.cpp
+  src/report/report_json.cpp
+  src/report/report_uncertainty.cpp
+  src/report/report_dimensioning.cpp
+  src/numerics/sampling.cpp
+  src/io/svg_plot.cpp
+  src/io/svg_region.cpp
   src/terrain/raster_io.cpp
   src/terrain/gdal_raster.cpp
   src/terrain/pgm.cpp
   src/terrain/esri_ascii.cpp
-  src/vehicle_performance.cpp
-  src/vehicle_wong_reece.cpp
-  src/verdict.cpp
-  src/compare.cpp
-  src/fit.cpp
-  src/fit_soil_file.cpp
-  src/soil_parameters.cpp
-  src/wheel_tests.cpp
-  src/wheel_table.cpp
-  src/test_data_wheel.cpp
-  src/pchip.cpp
-  src/quantity.cpp
-  src/soil_database.cpp
-  src/maneuverability.cpp
+  src/performance/vehicle_performance.cpp
+  src/performance/vehicle_wong_reece.cpp
+  src/performance/verdict.cpp
+  src/validation/compare.cpp
+  src/validation/fit.cpp
+  src/validation/fit_soil_file.cpp
+  src/soil/soil_parameters.cpp
+  src/validation/wheel_tests.cpp
+  src/models/wheel_table.cpp
+  src/models/test_data_wheel.cpp
+  src/numerics/pchip.cpp
+  src/units/quantity.cpp
+  src/soil/soil_database.cpp
+  src/performance/maneuverability.cpp
   src/synthesis/design_metrics.cpp
   src/synthesis/study.cpp
   src/synthesis/synthesis.cpp
   src/synthesis/synthesis_report.cpp
   src/synthesis/sweep.cpp
-  src/soil_file.cpp
-  src/wheel_layout.cpp
-  src/wong_reece.cpp
-  src/yaml_edit.cpp
-  src/vehicle_file.cpp
-  src/yaml_checks.cpp
-  src/yaml_fields.cpp
-  src/spec_parameters.cpp
+  src/soil/soil_file.cpp
+  src/vehicle/wheel_layout.cpp
+  src/models/wong_reece.cpp
+  src/io/yaml_edit.cpp
+  src/vehicle/vehicle_file.cpp
+  src/io/yaml_checks.cpp
+  src/io/yaml_fields.cpp
+  src/io/spec_parameters.cpp
   src/terrain/craters.cpp
   src/terrain/fbm.cpp
   src/terrain/feature_csv.cpp
@@ -78,7 +78,7 @@ set_target_properties(terramech PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDE
 target_include_directories(terramech PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(terramech PRIVATE ${FFTW3_INCLUDE_DIR})
+target_include_directories(terramech PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${FFTW3_INCLUDE_DIR})
 target_link_libraries(terramech
   PUBLIC Boost::headers
   PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> yaml-cpp NLopt::nlopt_cxx Threads::Threads GDAL::GDAL $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}

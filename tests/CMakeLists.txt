@@ -36,6 +36,17 @@ set(TERRAMECH_TESTS
   test_test_data_wheel
   test_fit
 )
+# A test name that begins with '-' reads as a Catch2 option under ctest (a case named "-o x" ran
+# every test and wrote its report to a file named "x"); one with ';' is split by
+# catch_discover_tests. Neither is allowed.
+file(GLOB terramech_test_sources ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(source IN LISTS terramech_test_sources)
+  file(STRINGS ${source} bad_names REGEX "TEST_CASE\\(\"(-|[^\"]*\\;)")
+  if(bad_names)
+    message(FATAL_ERROR "${source}: a TEST_CASE name begins with '-' or contains ';': ${bad_names}")
+  endif()
+endforeach()
+
 foreach(name IN LISTS TERRAMECH_TESTS)
   add_executable(${name} ${name}.cpp)
   target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main terramech_warnings)

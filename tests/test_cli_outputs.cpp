@@ -107,7 +107,7 @@ TEST_CASE("wheel and track write CSV: one rectangular table that reads back as t
   }
 }
 
-TEST_CASE("-o picks the format from its extension and writes nothing else to stdout") {
+TEST_CASE("with -o the format follows the extension and nothing else goes to stdout") {
   TempDir dir;
   const auto json = dir.path() / "w.json";
   auto r = cli(with(kWheel, {"-o", json.string()}));

@@ -171,7 +171,7 @@ TEST_CASE("Markdown and text reports carry tables with units") {
                            Contains("J/m"));
 }
 
-TEST_CASE("-o writes the file and picks the format from its extension") {
+TEST_CASE("report with -o writes the file and picks the format from its extension") {
   test_support::TempDir dir;
   const auto path = (dir.path() / "r.json").string();
   const auto r = report({"curiosity", "--soil", "marssim-sand", "-o", path});

@@ -13,7 +13,7 @@ import zlib
 CHROMIUM_FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
                   "--no-first-run", "--disable-background-networking",
                   "--disable-component-update", "--disable-sync", "--hide-scrollbars"]
-# The first three series colours of the SVG plots (lib/src/svg_plot.cpp).
+# The first three series colours of the SVG plots (lib/src/io/svg_plot.cpp).
 SERIES = {"blue": (0x1f, 0x77, 0xb4), "red": (0xd6, 0x27, 0x28), "green": (0x2c, 0xa0, 0x2c)}
 
 
@@ -113,7 +113,7 @@ def check_synth(cli, source, work, chromium):
                    'data-requirement="drawbar_pull_to_weight &gt;= 0.15"', 'class="series"'):
         if needle not in dom:
             fail("%s missing from the rendered DOM" % needle)
-    # The region's fill and the first two boundary colours (lib/src/svg_region.cpp); blue is
+    # The region's fill and the first two boundary colours (lib/src/io/svg_region.cpp); blue is
     # also the Pareto series.
     counts = colour_counts(png, {"feasible": (0xc7, 0xe9, 0xc0), "red": (0xd6, 0x27, 0x28),
                                  "blue": (0x1f, 0x77, 0xb4)})

@@ -5,12 +5,12 @@
 #include <cmath>
 #include <numbers>
 
-#include "../vehicle_sections.hpp"
-#include "../yaml_fields.hpp"
+#include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/report/uncertainty.hpp"
+#include "vehicle/vehicle_sections.hpp"
 
 namespace terramech {
 namespace {

@@ -9,7 +9,7 @@
 #include <sstream>
 #include <thread>
 
-#include "../yaml_fields.hpp"
+#include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/units/quantity.hpp"

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <numbers>
 
-#include "../report_document.hpp"
+#include "report/report_document.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"

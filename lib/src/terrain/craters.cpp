@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "../spec_parameters.hpp"
+#include "io/spec_parameters.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/terrain/random.hpp"

@@ -1,5 +1,5 @@
 // ESRI ASCII grids, written by terramech (read through GDAL's AAIGrid driver).
-#include "raster_internal.hpp"
+#include "terrain/raster_internal.hpp"
 
 namespace terramech::detail {
 

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "spectral_field.hpp"
+#include "terrain/spectral_field.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/terrain/random.hpp"

@@ -12,7 +12,7 @@
 #include <memory>
 #include <mutex>
 
-#include "raster_internal.hpp"
+#include "terrain/raster_internal.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/terrain/raster_io.hpp"

@@ -2,8 +2,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "../yaml_fields.hpp"
-#include "raster_internal.hpp"
+#include "io/yaml_fields.hpp"
+#include "terrain/raster_internal.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/io/message.hpp"

@@ -16,7 +16,7 @@
 #include <map>
 #include <set>
 
-#include "raster_internal.hpp"
+#include "terrain/raster_internal.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/atomic_file.hpp"
 #include "terramech/io/id.hpp"

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <numbers>
 
-#include "../yaml_fields.hpp"
-#include "spectral_field.hpp"
+#include "io/yaml_fields.hpp"
+#include "terrain/spectral_field.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/terrain/random.hpp"

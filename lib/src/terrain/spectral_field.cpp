@@ -1,4 +1,4 @@
-#include "spectral_field.hpp"
+#include "terrain/spectral_field.hpp"
 
 #include <fftw3.h>
 

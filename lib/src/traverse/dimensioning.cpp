@@ -4,7 +4,7 @@
 #include <cmath>
 #include <numbers>
 
-#include "../yaml_fields.hpp"
+#include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 

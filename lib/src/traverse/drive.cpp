@@ -7,9 +7,6 @@
 #include <numbers>
 #include <optional>
 
-#include "../wheel_layout.hpp"
-#include "side_slip.hpp"
-#include "slip_wheels.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
@@ -22,6 +19,9 @@
 #include "terramech/traverse/absolute_orientation.hpp"
 #include "terramech/traverse/pass_map.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
+#include "traverse/side_slip.hpp"
+#include "traverse/slip_wheels.hpp"
+#include "vehicle/wheel_layout.hpp"
 
 namespace terramech {
 namespace {

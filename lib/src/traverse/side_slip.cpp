@@ -1,4 +1,4 @@
-#include "side_slip.hpp"
+#include "traverse/side_slip.hpp"
 
 #include <algorithm>
 #include <cmath>

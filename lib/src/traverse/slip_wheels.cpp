@@ -1,4 +1,4 @@
-#include "slip_wheels.hpp"
+#include "traverse/slip_wheels.hpp"
 
 #include <algorithm>
 #include <cmath>

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <sstream>
 
-#include "svg_axes.hpp"
+#include "io/svg_axes.hpp"
 #include "terramech/io/svg_plot.hpp"  // escape_html
 
 namespace terramech::io {

@@ -1,4 +1,4 @@
-#include "report_document.hpp"
+#include "report/report_document.hpp"
 
 #include "terramech/io/format.hpp"
 #include "terramech/io/text_table.hpp"

@@ -2,9 +2,9 @@
 
 #include <cstdlib>
 
+#include "io/yaml_edit.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/soil/soil_parameters.hpp"
-#include "yaml_edit.hpp"
 
 namespace terramech {
 namespace {

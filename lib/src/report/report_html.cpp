@@ -1,7 +1,7 @@
 #include <functional>
 #include <sstream>
 
-#include "report_document.hpp"
+#include "report/report_document.hpp"
 #include "terramech/io/svg_plot.hpp"
 
 namespace terramech {

@@ -6,7 +6,8 @@
 #include <limits>
 #include <numbers>
 
-#include "operating_point.hpp"
+#include "performance/operating_point.hpp"
+#include "performance/vehicle_wong_reece.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/foot.hpp"
@@ -14,8 +15,7 @@
 #include "terramech/models/slope.hpp"
 #include "terramech/models/track.hpp"
 #include "terramech/numerics/root.hpp"
-#include "vehicle_wong_reece.hpp"
-#include "wheel_layout.hpp"
+#include "vehicle/wheel_layout.hpp"
 
 namespace terramech {
 namespace {

@@ -8,16 +8,16 @@
 #include <cstdio>
 #include <set>
 
-#include "database_journal.hpp"
-#include "directory_lock.hpp"
+#include "io/yaml_edit.hpp"
+#include "io/yaml_fields.hpp"
+#include "soil/database_journal.hpp"
+#include "soil/directory_lock.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/atomic_file.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
-#include "yaml_edit.hpp"
-#include "yaml_fields.hpp"
 
 namespace terramech {
 namespace fs = std::filesystem;

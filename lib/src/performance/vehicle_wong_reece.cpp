@@ -1,9 +1,9 @@
 // Vehicle performance with the Wong-Reece wheel (docs/models.md section 8, "with the Wong-Reece
 // wheel"): every figure of a wheel depends on its slip, so the operating point and the maximum
 // slope solve through the stress integrals.
-#include "vehicle_wong_reece.hpp"
+#include "performance/vehicle_wong_reece.hpp"
 
-#include "operating_point.hpp"
+#include "performance/operating_point.hpp"
 
 #include <algorithm>
 #include <array>
@@ -19,7 +19,7 @@
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/numerics/peak.hpp"
 #include "terramech/numerics/root.hpp"
-#include "wheel_layout.hpp"
+#include "vehicle/wheel_layout.hpp"
 
 namespace terramech::detail {
 namespace {

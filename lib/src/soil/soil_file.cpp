@@ -5,9 +5,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "yaml_fields.hpp"
 
 namespace terramech {
 namespace {

@@ -1,4 +1,4 @@
-#include "spec_parameters.hpp"
+#include "io/spec_parameters.hpp"
 
 #include <algorithm>
 #include <charconv>

@@ -5,7 +5,7 @@
 #include <cstdio>
 #include <sstream>
 
-#include "svg_axes.hpp"
+#include "io/svg_axes.hpp"
 
 namespace terramech::io {
 namespace {

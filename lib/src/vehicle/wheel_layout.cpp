@@ -1,4 +1,4 @@
-#include "wheel_layout.hpp"
+#include "vehicle/wheel_layout.hpp"
 
 #include <algorithm>
 #include <cstddef>

@@ -1,4 +1,4 @@
-#include "database_journal.hpp"
+#include "soil/database_journal.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>

@@ -1,12 +1,12 @@
-#include "yaml_fields.hpp"
+#include "io/yaml_fields.hpp"
 
 #include <algorithm>
 #include <charconv>
 
+#include "io/yaml_checks.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
-#include "yaml_checks.hpp"
 
 namespace terramech::detail {
 namespace {

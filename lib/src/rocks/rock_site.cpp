@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "spec_parameters.hpp"
+#include "io/spec_parameters.hpp"
 #include "terramech/error.hpp"
 #include "terramech/performance/terrainability.hpp"
 

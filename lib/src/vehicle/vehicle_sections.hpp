@@ -1,8 +1,8 @@
 #pragma once
 // Sections of a vehicle file that other files may also carry (a study's steering override).
 
+#include "io/yaml_fields.hpp"
 #include "terramech/vehicle/vehicle.hpp"
-#include "yaml_fields.hpp"
 
 namespace terramech::detail {
 

@@ -1,12 +1,12 @@
-#include "yaml_edit.hpp"
+#include "io/yaml_edit.hpp"
 
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <functional>
 
+#include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
-#include "yaml_fields.hpp"
 
 namespace terramech::detail {
 namespace {

@@ -5,14 +5,14 @@
 #include <numbers>
 #include <sstream>
 
+#include "io/yaml_edit.hpp"
+#include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/units/quantity.hpp"
-#include "vehicle_sections.hpp"
-#include "yaml_edit.hpp"
-#include "yaml_fields.hpp"
+#include "vehicle/vehicle_sections.hpp"
 
 namespace terramech {
 namespace {

@@ -1,4 +1,4 @@
-#include "yaml_checks.hpp"
+#include "io/yaml_checks.hpp"
 
 #include <algorithm>
 #include <string_view>
