@@ -40,6 +40,7 @@ add_library(terramech
   src/units/quantity.cpp
   src/soil/soil_database.cpp
   src/performance/maneuverability.cpp
+  src/performance/vehicle_mfp.cpp
   src/synthesis/design_metrics.cpp
   src/synthesis/study.cpp
   src/synthesis/synthesis.cpp

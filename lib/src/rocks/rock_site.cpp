@@ -4,7 +4,6 @@
 
 #include "io/spec_parameters.hpp"
 #include "terramech/error.hpp"
-#include "terramech/performance/terrainability.hpp"
 
 namespace terramech {
 namespace {
@@ -35,17 +34,17 @@ RockSite parse_rock_site(std::string_view spec) {
   site.heights = viking_height_law(2);
   if (kind == "golombek") {
     site.area_law =
-        golombek_law(detail::spec_parameters(rest, {"k"}, spec, "--rocks", kAllowed).at("k"));
+        golombek_law(detail::spec_parameters(rest, {"k"}, spec, "RockSite spec", kAllowed).at("k"));
   } else if (kind == "number" || kind == "area") {
     const bool number = kind == "number";
     const std::string_view ck = number ? "L" : "K";
     const std::string_view ek = number ? "s" : "q";
-    const auto p = detail::spec_parameters(rest, {ck, ek}, spec, "--rocks", kAllowed);
+    const auto p = detail::spec_parameters(rest, {ck, ek}, spec, "RockSite spec", kAllowed);
     const double c = p.find(ck)->second;
     const double e = p.find(ek)->second;
     if (!(c > 0.0) || !(e > 0.0) || (!number && !(c < 1.0))) {
       throw InputError(
-          "--rocks: " +
+          "RockSite spec: " +
           std::string(number ? "L and s must be positive" : "K must be in (0, 1) and q positive") +
           ", got \"" + std::string(spec) + "\"");
     }
@@ -56,7 +55,7 @@ RockSite parse_rock_site(std::string_view spec) {
                          {}};
     (number ? site.number_law : site.area_law) = law;
   } else {
-    throw InputError("--rocks: unknown rock distribution \"" + std::string(spec) + "\" (" +
+    throw InputError("RockSite spec: unknown rock distribution \"" + std::string(spec) + "\" (" +
                      std::string(kAllowed) + ")");
   }
   return site;
@@ -65,7 +64,7 @@ RockSite parse_rock_site(std::string_view spec) {
 const RockDistribution& law_for(const RockSite& site, MfpMode mode) {
   if (mode == MfpMode::seed) {
     if (!site.area_law) {
-      throw InputError("--mode seed uses the area law's K and q; rocks \"" + site.name +
+      throw InputError("MfpMode::seed uses the area law's K and q; rocks \"" + site.name +
                        "\" has no area law");
     }
     return *site.area_law;
@@ -76,21 +75,6 @@ const RockDistribution& law_for(const RockSite& site, MfpMode mode) {
 double rocks_in_area(const RockSite& site, double d, double area) {
   const RockDistribution& law = site.number_law ? *site.number_law : *site.area_law;
   return std::floor(area * cumulative_number(law, d));
-}
-
-std::optional<VehicleMfp> vehicle_mean_free_path(const Vehicle& v, const RockSite& site,
-                                                 MfpMode mode, double mu) {
-  const auto diagonal = vehicle_diagonal(v);
-  const auto height = max_negotiable_rock_height(v, mu);
-  if (!diagonal || !height) return std::nullopt;
-  VehicleMfp m;
-  m.diagonal = *diagonal;
-  m.length = *v.geometry.length;
-  m.max_rock_height = *height;
-  m.min_diameter = limiting_diameter(site.heights, *height);
-  m.mfp = mean_free_path(law_for(site, mode), mode, m.diagonal, m.min_diameter);
-  m.in_lengths = m.mfp.mean_free_path / m.length;
-  return m;
 }
 
 ScaleSweep mfp_scale_sweep(const RockSite& site, MfpMode mode, double diagonal, double length,

@@ -9,6 +9,7 @@
 #include "terramech/numerics/sampling.hpp"
 #include "terramech/performance/maneuverability.hpp"
 #include "terramech/performance/terrainability.hpp"
+#include "terramech/performance/vehicle_mfp.hpp"
 #include "terramech/rocks/rock_site.hpp"
 #include "terramech/synthesis/study.hpp"
 

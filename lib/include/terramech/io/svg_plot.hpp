@@ -7,7 +7,7 @@
 #include <string>
 #include <vector>
 
-#include "terramech/report/report.hpp"  // CurvePoint
+#include "terramech/io/curve_point.hpp"
 
 namespace terramech::io {
 

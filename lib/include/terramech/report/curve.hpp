@@ -4,18 +4,12 @@
 
 #include <vector>
 
+#include "terramech/io/curve_point.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech {
-
-/// A point of a curve; `valid` is false where the figure does not exist (no equilibrium).
-struct CurvePoint {
-  double x = 0.0;
-  double y = 0.0;
-  bool valid = true;
-};
 
 /// The report's curves of one soil.
 struct SoilCurves {

@@ -10,6 +10,7 @@
 
 #include "terramech/io/json.hpp"
 #include "terramech/performance/maneuverability.hpp"
+#include "terramech/performance/vehicle_mfp.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/report/curve.hpp"
 #include "terramech/report/report_dimensioning.hpp"

@@ -10,7 +10,6 @@
 
 #include "terramech/rocks/mean_free_path.hpp"
 #include "terramech/rocks/rock_distribution.hpp"
-#include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech {
 
@@ -34,20 +33,6 @@ struct RockSite {
 /// The number of rocks of diameter >= `d` [m] in `area` [m^2], rounded down (the seed's
 /// Fig. 5 column), from the number law when the site has one.
 [[nodiscard]] double rocks_in_area(const RockSite& site, double d, double area);
-
-/// The mean free path of a vehicle at a site, when its file has the geometry for it.
-struct VehicleMfp {
-  double diagonal = 0.0;         ///< [m]
-  double length = 0.0;           ///< vehicle length [m]
-  double max_rock_height = 0.0;  ///< [m]
-  double min_diameter = 0.0;     ///< D0 [m]
-  MeanFreePath mfp;
-  double in_lengths = 0.0;  ///< mean free path / length [-]
-};
-/// Empty when the vehicle has no length and width, or no negotiable rock height.
-[[nodiscard]] std::optional<VehicleMfp> vehicle_mean_free_path(const Vehicle& v,
-                                                               const RockSite& site, MfpMode mode,
-                                                               double mu = 0.7);
 
 /// One vehicle scale of a scale sweep: every length of the vehicle and its negotiable rock
 /// height multiplied by `scale`.
