@@ -3,6 +3,8 @@ add_executable(terramech_cli
   completion.cpp
   buffered_stdout.cpp
   common.cpp
+  library_words.cpp
+  progress_line.cpp
   output_file.cpp
   output_options.cpp
   calculator_output.cpp

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "output_file.hpp"
+#include "progress_line.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
@@ -308,11 +309,17 @@ int run_fit(const FitCommandOptions& o) {
   r.start = start;
   const std::string id = fitted_id(o, r.start);
   r.tests = load_wheel_tests(o.data);
+  ProgressLine bar("fit", "local searches");
+  opts.progress = [&bar](int done, int total) {
+    bar.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
+  };
   try {
     r.fit = fit_soil(r.start, r.tests, opts);
   } catch (const InputError& e) {
+    bar.erase();
     throw InputError("--params " + std::string(e.what()));
   }
+  bar.erase();
   std::string keys;
   for (const auto& k : opts.keys)
     keys += (keys.empty() ? "" : ", ") + k;

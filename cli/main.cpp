@@ -14,6 +14,7 @@
 #include "dimension_command.hpp"
 #include "drive_command.hpp"
 #include "fit_command.hpp"
+#include "library_words.hpp"
 #include "mfp_command.hpp"
 #include "report_command.hpp"
 #include "soil_command.hpp"
@@ -58,7 +59,7 @@ int main(int argc, char** argv) {
     std::cerr << "terramech: " << one_line(e.what()) << " (see " << help_command << " --help)\n";
     return 2;
   } catch (const terramech::InputError& e) {
-    std::cerr << "terramech: " << one_line(e.what()) << "\n";
+    std::cerr << "terramech: " << terramech::cli::in_cli_words(one_line(e.what())) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr << "terramech: out of memory (the input asks for too much)\n";

@@ -12,6 +12,7 @@
 
 #include "common.hpp"
 #include "output_file.hpp"
+#include "progress_line.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
@@ -236,7 +237,14 @@ int run_report(const ReportOptions& given) {
   if (o.dimensioning) request.dimensioning = parse_factors(o.factors);
   const std::string format = format_of(o);
   request.curves = format == "html";
+  ProgressLine bar("report --uncertainty", "samples");
+  if (request.uncertainty) {
+    request.uncertainty->progress = [&bar](std::size_t done, std::size_t total) {
+      bar.update(done, total);
+    };
+  }
   const Report report = build_report(request);
+  bar.erase();
   std::string text;
   if (format == "json") {
     if (o.output.empty()) {

@@ -1,7 +1,5 @@
 #include "sweep_output.hpp"
 
-#include <unistd.h>
-
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -10,25 +8,13 @@
 
 #include "common.hpp"
 #include "output_file.hpp"
+#include "progress_line.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/synthesis/sweep.hpp"
 
 namespace terramech::cli {
 namespace {
-
-// A one-line bar on standard error, redrawn in place.
-void draw_progress(std::size_t done, std::size_t total) {
-  constexpr int kWidth = 30;
-  const double fraction = total == 0 ? 1.0 : static_cast<double>(done) / static_cast<double>(total);
-  const int filled = static_cast<int>(fraction * kWidth);
-  std::string bar(static_cast<std::size_t>(filled), '#');
-  bar.resize(kWidth, '.');
-  std::fprintf(stderr, "\r  sweep [%s] %3d%%  %zu of %zu designs", bar.c_str(),
-               static_cast<int>(100.0 * fraction), done, total);
-  if (done >= total) std::fputc('\n', stderr);
-  std::fflush(stderr);
-}
 
 // As the study states it: angles in degrees.
 std::string with_unit(double value, const std::string& name) {
@@ -45,7 +31,8 @@ int run_sweep(const Study& study, const SynthOptions& o) {
     axes.push_back(parse_sweep_axis(spec));
   SweepOptions options;
   options.threads = o.threads;
-  if (isatty(STDERR_FILENO) != 0) options.progress = draw_progress;
+  ProgressLine bar("sweep", "designs");
+  options.progress = [&bar](std::size_t done, std::size_t total) { bar.update(done, total); };
   // Written to a temporary file and renamed over the target, so a failed sweep leaves nothing.
   std::unique_ptr<AtomicFile> rows;
   if (!o.sweep_output.empty()) {
@@ -57,10 +44,10 @@ int run_sweep(const Study& study, const SynthOptions& o) {
     r = sweep_study(study, axes, options);
     if (rows) rows->commit();
   } catch (...) {
-    // The error is the one line on standard error: erase a half-drawn progress bar first.
-    if (options.progress) std::fputs("\r\x1b[K", stderr);
+    bar.erase();  // the error is the one line on standard error
     throw;
   }
+  bar.erase();
   const double rate = r.seconds > 0.0 ? static_cast<double>(r.evaluations) / r.seconds : 0.0;
   if (o.format == "json") {
     auto out = json::object(12);

@@ -1,8 +1,5 @@
 #include "synth_command.hpp"
 
-#include <unistd.h>
-
-#include <chrono>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -11,6 +8,7 @@
 
 #include "common.hpp"
 #include "output_file.hpp"
+#include "progress_line.hpp"
 #include "sweep_output.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/input_file.hpp"
@@ -20,49 +18,6 @@
 #include "terramech/synthesis/synthesis_report.hpp"
 
 namespace terramech::cli {
-namespace {
-
-// A progress line on standard error for a solve that runs over a second, on a terminal only:
-// the design evaluations so far and the time, redrawn at most ten times a second and erased
-// when the solve ends (so the output and any error line stay clean).
-class SolveProgress {
- public:
-  SolveProgress() : enabled_(isatty(STDERR_FILENO) != 0), start_(Clock::now()), last_(start_) {}
-  SolveProgress(const SolveProgress&) = delete;
-  SolveProgress& operator=(const SolveProgress&) = delete;
-  ~SolveProgress() { erase(); }
-
-  void tick() {
-    ++evaluations_;
-    if (!enabled_ || (evaluations_ & 15) != 0) return;
-    const auto now = Clock::now();
-    if (now - start_ < std::chrono::seconds(1) || now - last_ < std::chrono::milliseconds(100)) {
-      return;
-    }
-    last_ = now;
-    drawn_ = true;
-    std::fprintf(stderr, "\r  synth: %ld design evaluations, %.1f s", evaluations_,
-                 std::chrono::duration<double>(now - start_).count());
-    std::fflush(stderr);
-  }
-
-  void erase() {
-    if (!drawn_) return;
-    std::fputs("\r\x1b[K", stderr);
-    std::fflush(stderr);
-    drawn_ = false;
-  }
-
- private:
-  using Clock = std::chrono::steady_clock;
-  bool enabled_;
-  bool drawn_ = false;
-  long evaluations_ = 0;
-  Clock::time_point start_;
-  Clock::time_point last_;
-};
-
-}  // namespace
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   auto* cmd = app.add_subcommand("synth",
@@ -152,7 +107,7 @@ int run_synth(const SynthOptions& o) {
   }
   SynthesisReport report;
   report.study = &study;
-  SolveProgress bar;
+  ProgressLine bar("synth", "design evaluations");
   const SynthesisProgress tick = [&bar] { bar.tick(); };
   report.result = solve_study(study, true, tick);
   if (!o.pareto.empty()) {

@@ -105,6 +105,16 @@ TEST_CASE("fit: noiseless synthetic tests give back the soil they were made from
   CHECK(fit.chi_square < 1e-6);
 }
 
+TEST_CASE("fit: progress after each local search, the final polish included") {
+  FitOptions o = options(0.0);
+  o.starts = 3;
+  std::vector<std::pair<int, int>> seen;
+  o.progress = [&](int done, int total) { seen.emplace_back(done, total); };
+  (void)fit_soil(wrong_start(), synthetic(truth(), 0.0), o);
+  const std::vector<std::pair<int, int>> expected{{1, 4}, {2, 4}, {3, 4}, {4, 4}};
+  CHECK(seen == expected);
+}
+
 TEST_CASE("fit: noisy synthetic tests recover the soil within three standard errors") {
   const auto fit = fit_soil(wrong_start(), synthetic(truth(), 1.0), options(1.0));
   REQUIRE(fit.identifiable);
@@ -250,8 +260,9 @@ TEST_CASE("fit: the default measurement error is the spread of the measured valu
   WheelTests flat = t;
   for (auto& p : flat.points)
     p.torque = 2.0;
-  CHECK_THROWS_WITH(default_measurement_errors(flat),
-                    Contains("torque") && Contains("do not spread") && Contains("--error"));
+  CHECK_THROWS_WITH(default_measurement_errors(flat), Contains("torque") &&
+                                                          Contains("do not spread") &&
+                                                          Contains("FitOptions::errors"));
 }
 
 TEST_CASE("fit: the measured wheel of Ding et al. 2011 fits better than the published soil") {

@@ -186,7 +186,7 @@ TEST_CASE("every bad edit says why and changes nothing on disk") {
   check([&] { (void)db.import_csv("id,name\nx,y\n", "in.csv", false); }, "in.csv:2:");
   check([&] { (void)db.import_csv("id,name\n\"x,y\n", "in.csv", false); }, "unterminated quote");
   check([&] { (void)db.import_csv(db.export_csv(), "in.csv", false); },
-        "(use --replace to overwrite)");
+        "(import with replace to overwrite)");
   check([&] { (void)terramech::parse_assignments({"shear.friction_angle"}); }, "is not KEY=VALUE");
 }
 

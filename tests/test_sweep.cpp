@@ -140,7 +140,7 @@ TEST_CASE("sweep axes are parsed with units and checked") {
                     Contains("TO - FROM a multiple of COUNT - 1"));
   CHECK_THROWS_WITH(parse_sweep_axis("wheels.count=0.3:8:2"), Contains("whole numbers >= 1"));
   CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3kg:1.2:10"),
-                    Contains("--sweep wheels.diameter: FROM:"));
+                    Contains("SweepAxis spec wheels.diameter: FROM:"));
 }
 
 TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") {

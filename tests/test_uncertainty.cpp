@@ -162,6 +162,28 @@ TEST_CASE("uncertainty bands: same seed, same numbers, for 1 and 2 threads") {
   CHECK(*other.max_slope.q[0] != *a.max_slope.q[0]);
 }
 
+TEST_CASE("uncertainty bands: progress counts every sample once, rising, and ends at the total") {
+  const Vehicle v = test_fixtures::akin_lrv();
+  Soil s = lunar_phi(5 * kDeg);
+  s.uncertainty["density"] = {40.0, true};
+  for (const unsigned threads : {1U, 2U}) {
+    UncertaintyRequest r = request(101, 7, threads);  // 101: a last block of 5 of the 16
+    std::vector<std::size_t> seen;
+    r.progress = [&](std::size_t done, std::size_t total) {
+      CHECK(total == 101);
+      seen.push_back(done);
+    };
+    const auto with = soil_bands(v, s, {0.0}, closed_form(), r, false);
+    REQUIRE(seen.size() == 7);  // ceil(101 / 16) blocks
+    CHECK(std::is_sorted(seen.begin(), seen.end()));
+    CHECK(seen.front() >= 5);
+    CHECK(seen.back() == 101);
+    // The display changes nothing of the numbers.
+    const auto without = soil_bands(v, s, {0.0}, closed_form(), request(101, 7, threads), false);
+    CHECK(*with.max_slope.q[1] == *without.max_slope.q[1]);
+  }
+}
+
 TEST_CASE("uncertainty bands: ordered P5 <= P50 <= P95") {
   const Vehicle v = test_fixtures::akin_lrv();
   Soil s = lunar_phi(5 * kDeg);

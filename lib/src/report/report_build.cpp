@@ -24,7 +24,7 @@ Report build_report(const ReportRequest& request) {
   try {
     if (!request.rocks && !on_mars) {
       report.mean_free_path_note = "no rock law is given for a vehicle on " + request.vehicle.body +
-                                   " (the default Viking Lander 2 law is of Mars; give --rocks)";
+                                   " (the default Viking Lander 2 law is of Mars; give a rock law)";
     } else {
       report.mean_free_path =
           vehicle_mean_free_path(request.vehicle, report.rocks, request.mfp_mode);
@@ -82,9 +82,18 @@ Report build_report(const ReportRequest& request) {
   if (request.uncertainty) {
     ReportUncertainty u;
     u.request = *request.uncertainty;
-    for (const Soil& soil : request.soils) {
-      u.soils.push_back(soil_bands(request.vehicle, soil, request.slopes, request.options,
-                                   *request.uncertainty, request.curves));
+    u.request.progress = nullptr;  // the caller's display, not a figure of the report
+    // One count over every soil for the progress display.
+    UncertaintyRequest each = *request.uncertainty;
+    const std::size_t total = request.soils.size() * each.samples;
+    for (std::size_t s = 0; s < request.soils.size(); ++s) {
+      if (request.uncertainty->progress) {
+        each.progress = [&, offset = s * each.samples](std::size_t done, std::size_t) {
+          request.uncertainty->progress(offset + done, total);
+        };
+      }
+      u.soils.push_back(soil_bands(request.vehicle, request.soils[s], request.slopes,
+                                   request.options, each, request.curves));
     }
     report.uncertainty = std::move(u);
   }

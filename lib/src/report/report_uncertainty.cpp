@@ -209,9 +209,17 @@ SoilBands soil_bands(const Vehicle& vehicle, const Soil& soil, const std::vector
   const std::size_t blocks = (n + kBlock - 1) / kBlock;
   unsigned threads = request.threads != 0 ? request.threads : std::thread::hardware_concurrency();
   threads = static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, blocks));
+  std::size_t done = 0;
+  std::mutex progress_mutex;
   for_blocks(blocks, threads, [&](std::size_t b) {
-    for (std::size_t k = b * kBlock; k < std::min(n, (b + 1) * kBlock); ++k)
+    const std::size_t end = std::min(n, (b + 1) * kBlock);
+    for (std::size_t k = b * kBlock; k < end; ++k)
       run_sample(k);
+    if (request.progress) {
+      const std::lock_guard lock(progress_mutex);
+      done += end - b * kBlock;
+      request.progress(done, n);
+    }
   });
   std::vector<double> column(n);
   const auto band_at = [&](std::size_t j) {

@@ -64,7 +64,7 @@ DirectoryLock::DirectoryLock(const std::filesystem::path& dir, double wait_secon
       ::close(fd_);
       throw InputError("soil database " + one_line(dir.string()) + " is locked by process " + pid +
                        " (waited " + format_number(wait_seconds, 3) +
-                       " s); try again, or wait longer with --wait SECONDS");
+                       " s); try again, or wait longer (SoilDatabase lock_wait_seconds)");
     }
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
   }

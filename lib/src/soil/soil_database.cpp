@@ -314,7 +314,7 @@ std::vector<std::string> SoilDatabase::import_csv(const std::string& csv_text,
   for (const auto& [id, text] : soils) {
     if (contains(id) && !replace) {
       throw InputError(origin + ": soil \"" + id + "\" exists in " + directory_.string() +
-                       " (use --replace to overwrite)");
+                       " (import with replace to overwrite)");
     }
   }
   // Every soil is staged first (a full disk stops here, with nothing changed), then all are

@@ -54,21 +54,22 @@ constexpr std::size_t kMaxRows = 10'000'000;
 SweepAxis parse_sweep_axis(const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos) {
-    throw InputError("--sweep: expected FIELD=FROM:TO:COUNT, got \"" + spec + "\"");
+    throw InputError("SweepAxis spec: expected FIELD=FROM:TO:COUNT, got \"" + spec + "\"");
   }
   SweepAxis a;
   a.field = spec.substr(0, eq);
   const auto& fields = design_fields();
   if (std::find(fields.begin(), fields.end(), a.field) == fields.end()) {
     const std::string close = detail::nearest(a.field, fields);
-    throw InputError("--sweep: \"" + a.field + "\" is not a design field" +
+    throw InputError("SweepAxis spec: \"" + a.field + "\" is not a design field" +
                      (close.empty() ? "" : "; did you mean \"" + close + "\"?"));
   }
   const std::string range = spec.substr(eq + 1);
   const auto c1 = range.find(':');
   const auto c2 = c1 == std::string::npos ? c1 : range.find(':', c1 + 1);
   if (c2 == std::string::npos) {
-    throw InputError("--sweep " + a.field + ": expected FROM:TO:COUNT, got \"" + range + "\"");
+    throw InputError("SweepAxis spec " + a.field + ": expected FROM:TO:COUNT, got \"" + range +
+                     "\"");
   }
   const QuantityKind kind =
       a.field == "wheels.count" ? QuantityKind::dimensionless : QuantityKind::length;
@@ -76,7 +77,7 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
     try {
       return parse_quantity(text, kind, BareNumber::si);
     } catch (const InputError& e) {
-      throw InputError("--sweep " + a.field + ": " + which + ": " + e.what());
+      throw InputError("SweepAxis spec " + a.field + ": " + which + ": " + e.what());
     }
   };
   a.from = value(range.substr(0, c1), "FROM");
@@ -85,8 +86,8 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
   char* end = nullptr;
   const long n = std::strtol(count.c_str(), &end, 10);
   if (count.empty() || *end != '\0' || n < 1 || n > 100'000'000) {
-    throw InputError("--sweep " + a.field + ": COUNT must be a whole number from 1 to 1e8, got \"" +
-                     count + "\"");
+    throw InputError("SweepAxis spec " + a.field +
+                     ": COUNT must be a whole number from 1 to 1e8, got \"" + count + "\"");
   }
   a.count = n;
   if (a.field == "wheels.count") {
@@ -96,14 +97,14 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
     if (!whole || !(a.to >= a.from) ||
         (n > 1 && std::fmod(span, static_cast<double>(n - 1)) != 0.0) || (n == 1 && span != 0.0)) {
       throw InputError(
-          "--sweep wheels.count: FROM and TO must be whole numbers >= 1 with TO - FROM "
+          "SweepAxis spec wheels.count: FROM and TO must be whole numbers >= 1 with TO - FROM "
           "a multiple of COUNT - 1 (e.g. wheels.count=4:8:5), got " +
           range);
     }
   }
   const bool nonnegative = a.field == "wheels.grousers.height";
   if (!(a.from > 0.0 || (nonnegative && a.from >= 0.0)) || !(a.to >= a.from)) {
-    throw InputError("--sweep " + a.field + ": need " + (nonnegative ? "0 <= " : "0 < ") +
+    throw InputError("SweepAxis spec " + a.field + ": need " + (nonnegative ? "0 <= " : "0 < ") +
                      "FROM <= TO, got " + range.substr(0, c2));
   }
   // Physical bounds, the same as a vehicle file's: at most 1000 wheels; lengths from 0.1 mm
@@ -112,9 +113,9 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
   const double low = wheels ? 1.0 : (nonnegative ? 0.0 : 1e-4);
   const double high = wheels ? 1000.0 : 100.0;
   if (a.from < low || a.to > high) {
-    throw InputError("--sweep " + a.field + ": FROM and TO must be in [" + format_number(low) +
-                     ", " + format_number(high) + "]" + (wheels ? "" : " m") + ", got " +
-                     range.substr(0, c2));
+    throw InputError("SweepAxis spec " + a.field + ": FROM and TO must be in [" +
+                     format_number(low) + ", " + format_number(high) + "]" + (wheels ? "" : " m") +
+                     ", got " + range.substr(0, c2));
   }
   return a;
 }
@@ -130,13 +131,15 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
     product += (product.empty() ? "" : " x ") + std::to_string(a.count);
   for (const auto& a : axes) {
     if (designs > kMaxDesigns / static_cast<std::size_t>(a.count)) {
-      throw InputError("--sweep: the grid has " + product + " designs, more than the 1e9 allowed");
+      throw InputError("SweepAxis spec: the grid has " + product +
+                       " designs, more than the 1e9 allowed");
     }
     designs *= static_cast<std::size_t>(a.count);
   }
   if (options.rows && designs > kMaxRows) {
-    throw InputError("--sweep-output: at most 10,000,000 designs can be written, the grid has " +
-                     std::to_string(designs));
+    throw InputError(
+        "SweepOptions::rows: at most 10,000,000 designs can be written, the grid has " +
+        std::to_string(designs));
   }
   {
     Vehicle check = study.vehicle;  // an axis the vehicle lacks fails here, once

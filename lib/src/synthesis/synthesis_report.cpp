@@ -405,7 +405,8 @@ void write_synthesis_report(std::ostream& out, const SynthesisReport& r,
     out << detail::render_html(synthesis_document(r, true),
                                [&](const Block&) { return plots_html(r); });
   } else {
-    throw InputError("--format: must be text, json, csv, markdown or html, got \"" + format + "\"");
+    throw InputError("synthesis report format: must be text, json, csv, markdown or html, got \"" +
+                     format + "\"");
   }
 }
 

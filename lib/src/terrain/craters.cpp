@@ -29,16 +29,16 @@ CraterLaw parse_crater_law(std::string_view spec) {
   if (spec == "moon") return lunar_crater_law();
   const std::size_t colon = spec.find(':');
   if (spec.substr(0, colon) != "sfd" || colon == std::string_view::npos) {
-    throw InputError("--craters: unknown crater law \"" + std::string(spec) + "\" (" +
+    throw InputError("CraterLaw spec: unknown crater law \"" + std::string(spec) + "\" (" +
                      std::string(kAllowed) + ")");
   }
   const auto p =
-      detail::spec_parameters(spec.substr(colon + 1), {"c", "b"}, spec, "--craters", kAllowed);
+      detail::spec_parameters(spec.substr(colon + 1), {"c", "b"}, spec, "CraterLaw spec", kAllowed);
   const double c = p.at("c");
   const double b = p.at("b");
   if (!(c > 0.0) || !(b > 0.0) || b > 10.0) {
-    throw InputError("--craters: c must be positive and b in (0, 10], got \"" + std::string(spec) +
-                     "\"");
+    throw InputError("CraterLaw spec: c must be positive and b in (0, 10], got \"" +
+                     std::string(spec) + "\"");
   }
   return {c, b, std::string(spec)};
 }
@@ -85,7 +85,7 @@ std::vector<Crater> draw_craters(const CraterLaw& law, double d_min, double d_ma
   constexpr double kMaxCraters = 1e7;
   if (!(mean <= kMaxCraters)) {
     throw InputError("the crater law asks for " + format_number(mean) +
-                     " craters on this site; at most 1e7 (raise --crater-min)");
+                     " craters on this site; at most 1e7 (raise SiteOptions::crater_min)");
   }
   TerrainRandom random(seed, TerrainStream::craters);
   const std::uint64_t n = random.poisson(mean);

@@ -59,7 +59,7 @@ std::vector<Rock> draw_rocks(const RockSite& site, double d_min, double d_max,
   const double mean = g.width() * g.height() * rocks_between(site, d_min, d_max);
   if (!(mean <= 1e7)) {
     throw InputError("the rock law asks for " + format_number(mean) +
-                     " rocks on this site; at most 1e7 (raise --min-rock-diameter)");
+                     " rocks on this site; at most 1e7 (raise SiteOptions::rock_min)");
   }
   TerrainRandom random(seed, TerrainStream::rocks);
   const std::uint64_t n = random.poisson(mean);

@@ -218,13 +218,15 @@ double skid_couple(std::vector<Contact>& cs, const std::vector<std::array<double
 void check_options(const DriveOptions& o) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   if (!positive(o.speed)) {
-    throw InputError("drive: --speed must be positive, got " + format_number(o.speed) + " m/s");
+    throw InputError("DriveOptions::speed must be positive, got " + format_number(o.speed) +
+                     " m/s");
   }
   if (!positive(o.dt) || o.dt > 10.0) {
-    throw InputError("drive: --dt must be in (0, 10] s, got " + format_number(o.dt) + " s");
+    throw InputError("DriveOptions::dt must be in (0, 10] s, got " + format_number(o.dt) + " s");
   }
   if (!o.distance && !o.duration && o.waypoints.empty()) {
-    throw InputError("drive: give --distance, --duration or --waypoints");
+    throw InputError(
+        "drive: give DriveOptions::distance, DriveOptions::duration or DriveOptions::waypoints");
   }
   for (const auto& p : o.waypoints) {
     if (!std::isfinite(p[0]) || !std::isfinite(p[1])) {
@@ -233,10 +235,10 @@ void check_options(const DriveOptions& o) {
   }
   if (!(o.waypoint_tolerance > 0.0)) throw InputError("drive: waypoint tolerance must be positive");
   if (o.distance && !positive(*o.distance)) {
-    throw InputError("drive: --distance must be positive, got " + format_number(*o.distance));
+    throw InputError("DriveOptions::distance must be positive, got " + format_number(*o.distance));
   }
   if (o.duration && !positive(*o.duration)) {
-    throw InputError("drive: --duration must be positive, got " + format_number(*o.duration));
+    throw InputError("DriveOptions::duration must be positive, got " + format_number(*o.duration));
   }
   if (!std::isfinite(o.skid_difference) || std::abs(o.skid_difference) > 2.0 * o.speed) {
     throw InputError("drive: the skid speed difference must be at most twice the speed");
@@ -251,7 +253,7 @@ void check_options(const DriveOptions& o) {
                                    : 3.0 * (path + 1.0) / o.speed;  // room for the turns
   if (time / o.dt > static_cast<double>(o.max_steps)) {
     throw InputError("drive: " + format_number(time / o.dt) + " steps; at most " +
-                     std::to_string(o.max_steps) + " (raise --dt)");
+                     std::to_string(o.max_steps) + " (raise DriveOptions::dt)");
   }
   validate(o.performance);
 }
@@ -427,7 +429,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   if (slip_model && w.driven < w.count) {
     throw InputError(std::string("drive: with ") + wheel_model_name(o.performance.model) +
                      " wheels every wheel must be driven (towed wheels are not modelled in the "
-                     "traverse yet); use --model bekker");
+                     "traverse yet); use PerformanceOptions::model = bekker");
   }
   const TestDataWheel* data =
       o.performance.model == WheelModel::test_data ? o.performance.test_data.get() : nullptr;

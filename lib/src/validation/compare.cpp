@@ -45,7 +45,7 @@ WheelPrediction predict_wheel(const Soil& soil, WheelModel model, BulldozingOnse
   if (p.slip < 0.0) {
     throw InputError("line " + std::to_string(p.line) + ": slip " + std::to_string(p.slip) +
                      " is braked; the Bekker closed form takes slips in [0, 1] (use "
-                     "--model wong-reece)");
+                     "PerformanceOptions::model = wong_reece)");
   }
   const SoilModel s = make_soil_model(soil, p.gravity);
   const auto r =

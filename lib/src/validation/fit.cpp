@@ -212,7 +212,8 @@ void covariance(Problem& pr, const std::vector<double>& t, const Residuals& at, 
     fit.warnings.push_back("the data cannot identify " + joined(without_effect) +
                            ": no measured quantity changes with " +
                            (without_effect.size() == 1 ? "it" : "them") + " at the optimum; fix " +
-                           (without_effect.size() == 1 ? "it" : "them") + " with --fix");
+                           (without_effect.size() == 1 ? "it" : "them") +
+                           " (leave it out of the fitted keys)");
     return;
   }
   const Eigen::VectorXd d = diag.cwiseSqrt().cwiseInverse();
@@ -231,7 +232,8 @@ void covariance(Problem& pr, const std::vector<double>& t, const Residuals& at, 
         ": J^T J is near-singular (smallest eigenvalue " +
         format_number(std::max(0.0, smallest), 2) + " of its unit-diagonal form, limit " +
         format_number(kSingular, 2) + "); fix " + (names.size() > 1 ? "one of them" : "it") +
-        " with --fix, or add tests that separate them (other loads, widths or slips)");
+        " (leave it out of the fitted keys), or add tests that separate them (other loads, widths "
+        "or slips)");
     return;
   }
   const double s2 = fit.residual_variance;
@@ -266,17 +268,17 @@ std::string fit_restriction(const Soil& soil, WheelModel model, std::string_view
     if (!wong) return "";
     if (soil.reece && soil.reece->k_phi_prime) return "";
     return "the Wong-Reece wheel does not use the density of this soil (only through "
-           "reece.k_phi_prime); fit it with --model bekker";
+           "reece.k_phi_prime); fit it with the Bekker wheel model";
   }
   if (key.starts_with("bekker.")) {
     if (!wong || !soil.reece) return "";
     return "the Wong-Reece wheel takes this soil's pressure-sinkage from its reece section; "
-           "fit reece.* keys, or use --model bekker";
+           "fit reece.* keys, or the Bekker wheel model";
   }
   if (key.starts_with("reece.")) {
     if (!wong) {
       return "the Bekker closed form does not use the reece section; fit bekker.* keys, or use "
-             "--model wong-reece";
+             "the Wong-Reece wheel model";
     }
     if (!soil_parameter_value(soil, key)) return "the soil \"" + soil.id + "\" has no " + k;
     return "";
@@ -284,7 +286,7 @@ std::string fit_restriction(const Soil& soil, WheelModel model, std::string_view
   if (key.starts_with("wong_reece.")) {
     if (wong) return "";
     return "a coefficient of the Wong-Reece stress distribution, which the Bekker closed form "
-           "does not use; use --model wong-reece";
+           "does not use; use the Wong-Reece wheel model";
   }
   return "not a soil parameter";
 }
@@ -308,7 +310,7 @@ std::array<double, 3> default_measurement_errors(const WheelTests& tests) {
     if (!(sd > 0.0)) {
       throw InputError(tests.origin + ": " + std::string(kFitQuantities[q]) +
                        ": its measured values do not spread (" + std::to_string(v.size()) +
-                       " values), so no default measurement error; give --error " +
+                       " values), so no default measurement error; give FitOptions::errors " +
                        std::string(kFitQuantities[q]) + "=VALUE");
     }
     out[q] = sd;
@@ -363,12 +365,15 @@ SoilFit fit_soil(const Soil& start, const WheelTests& tests, const FitOptions& o
   }
   std::vector<std::pair<std::vector<double>, double>> ends;
   const int starts = std::max(1, options.starts);
-  for (int s = 0; s < starts; ++s)
+  for (int s = 0; s < starts; ++s) {
     ends.push_back(local_search(pr, s == 0 ? t0 : halton(s, p), 0.1));
+    if (options.progress) options.progress(s + 1, starts + 1);
+  }
   auto best = *std::min_element(ends.begin(), ends.end(),
                                 [](const auto& a, const auto& b) { return a.second < b.second; });
   // A final search from the best end with small steps, to settle it.
   const auto polished = local_search(pr, best.first, 1e-3);
+  if (options.progress) options.progress(starts + 1, starts + 1);
   if (polished.second <= best.second) best = polished;
   fit.starts = starts;
   for (const auto& e : ends) {

@@ -65,10 +65,11 @@ struct ReeceCoefficients {
 /// The warning for moduli_width_mismatch, naming both widths [m].
 [[nodiscard]] inline std::string moduli_width_warning(const BekkerModuli& s, double width) {
   char buf[200];
-  std::snprintf(buf, sizeof buf,
-                "the soil's Bekker moduli are an equivalent for a width of %.4g m only; this "
-                "element is %.4g m wide (use --model wong-reece, which reads the reece section)",
-                s.width.value_or(0.0), width);
+  std::snprintf(
+      buf, sizeof buf,
+      "the soil's Bekker moduli are an equivalent for a width of %.4g m only; this "
+      "element is %.4g m wide (the Wong-Reece wheel model reads the reece section instead)",
+      s.width.value_or(0.0), width);
   return buf;
 }
 

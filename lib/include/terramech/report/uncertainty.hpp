@@ -9,6 +9,7 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -29,6 +30,10 @@ struct UncertaintyRequest {
   /// Worker threads; 0: every core (std::thread::hardware_concurrency). The samples are split
   /// into fixed blocks, so the numbers do not depend on it.
   unsigned threads = 0;
+  /// Called with the samples done and the total after each block of samples, from the worker
+  /// thread that finished it, one call at a time: for a progress display. build_report counts
+  /// over all its soils.
+  std::function<void(std::size_t done, std::size_t total)> progress;
 };
 
 /// The quantile levels every band reports.

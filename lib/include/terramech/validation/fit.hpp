@@ -7,6 +7,7 @@
 /// from the Gauss-Newton covariance `s^2 (J^T J)^-1` of the scaled residuals.
 
 #include <array>
+#include <functional>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -33,6 +34,9 @@ struct FitOptions {
   std::array<std::optional<double>, 3> errors;
   int starts = 8;             ///< local searches: the start soil, then Halton points in the bounds
   int max_evaluations = 400;  ///< per local search
+  /// Called with the local searches done and their total (starts + 1, the final polish
+  /// included) after each one, on the calling thread: for a progress display.
+  std::function<void(int done, int total)> progress;
 };
 
 /// One fitted parameter, SI.
