@@ -56,3 +56,21 @@ TEST_CASE("the Janosi-Hanamoto factor is 0 at zero slip and rises towards 1") {
   // At x = 1: 1 - (1 - 1/e) = 1/e.
   CHECK(janosi_hanamoto_factor(0.5, 0.02, 0.01) == Approx(std::exp(-1.0)).epsilon(1e-15));
 }
+
+TEST_CASE("the Janosi-Hanamoto factor's slope is its derivative, across the series switch") {
+  using terramech::janosi_hanamoto_factor_and_slope;
+  const double l = 0.3;
+  const double k = 0.018;  // x = i l / k = 16.7 i
+  for (const double i : {1e-7, 5e-6, 5.9e-6, 6.1e-6, 1e-4, 1e-3, 0.01, 0.1, 0.5, 1.0, 3.0}) {
+    INFO("slip " << i);
+    const auto [factor, slope] = janosi_hanamoto_factor_and_slope(i, l, k);
+    CHECK(factor == janosi_hanamoto_factor(i, l, k));
+    // Central difference of the factor itself (step small against i, error O(h^2)).
+    const double h = 1e-4 * i;
+    const double numeric =
+        (janosi_hanamoto_factor(i + h, l, k) - janosi_hanamoto_factor(i - h, l, k)) / (2 * h);
+    CHECK(slope == Approx(numeric).epsilon(1e-6));
+  }
+  // The limit at zero slip: l / (2 k).
+  CHECK(janosi_hanamoto_factor_and_slope(0.0, l, k).second == Approx(l / (2 * k)));
+}

@@ -326,3 +326,63 @@ TEST_CASE("with Wong-Reece wheels the operating point balances the stress-integr
         evaluate_vehicle(t, soil, closed).totals.drawbar_pull);
   CHECK(effective_model(t, o) == WheelModel::bekker);
 }
+
+TEST_CASE("warnings off: no text, and every figure and flag exactly as with them") {
+  // Apollo LRV on lunar regolith (no cg_height: the load-split warning) and on a soft soil.
+  for (const double phi : {35.0, 5.0}) {
+    Soil soil = test_fixtures::lunar_soil();
+    soil.shear.friction_angle = phi * std::numbers::pi / 180.0;
+    const Vehicle v = test_fixtures::akin_lrv();
+    for (const double slope_deg : {0.0, 10.0, 25.0}) {
+      for (const WheelModel model : {WheelModel::bekker, WheelModel::wong_reece}) {
+        PerformanceOptions on;
+        on.slope = slope_deg * std::numbers::pi / 180.0;
+        on.model = model;
+        PerformanceOptions off = on;
+        off.warnings = false;
+        const auto a = evaluate_vehicle(v, soil, on);
+        const auto b = evaluate_vehicle(v, soil, off);
+        INFO("phi " << phi << " slope " << slope_deg << " model " << wheel_model_name(model));
+        CHECK_FALSE(a.warnings.empty());
+        CHECK(b.warnings.empty());
+        CHECK(a.valid == b.valid);
+        CHECK(a.immobilised == b.immobilised);
+        CHECK(a.operating_point.feasible == b.operating_point.feasible);
+        CHECK(a.operating_point.slip == b.operating_point.slip);
+        CHECK(a.operating_point.electrical_power == b.operating_point.electrical_power);
+        CHECK(a.totals.drawbar_pull == b.totals.drawbar_pull);
+        CHECK(a.totals.max_drawbar_pull == b.totals.max_drawbar_pull);
+        REQUIRE(a.elements.size() == b.elements.size());
+        for (std::size_t k = 0; k < a.elements.size(); ++k) {
+          CHECK(a.elements[k].sinkage == b.elements[k].sinkage);
+          CHECK(a.elements[k].soil_thrust == b.elements[k].soil_thrust);
+          CHECK(a.elements[k].required_thrust == b.elements[k].required_thrust);
+        }
+      }
+    }
+  }
+}
+
+TEST_CASE("the common slip balances the pull to round-off, and is where the pull crosses zero") {
+  // Newton's root against the definition: the net pull at the common slip is zero to round-off
+  // of the forces, and negative just below it.
+  const Vehicle v = akin_lrv();
+  for (const double phi : {20.0, 35.0}) {
+    Soil soil = lunar_soil();
+    soil.shear.friction_angle = phi * std::numbers::pi / 180.0;
+    for (const double slope_deg : {0.0, 5.0, 10.0, 15.0}) {
+      PerformanceOptions o;
+      o.model = WheelModel::bekker;
+      o.slope = slope_deg * std::numbers::pi / 180.0;
+      const auto p = evaluate_vehicle(v, soil, o);
+      if (!p.operating_point.common_slip_feasible) continue;
+      INFO("phi " << phi << " slope " << slope_deg);
+      const double i = p.operating_point.common_slip;
+      PerformanceOptions at = o;
+      at.slip = i;
+      CHECK(std::abs(evaluate_vehicle(v, soil, at).totals.drawbar_pull) < 1e-9 * p.weight);
+      at.slip = i * (1 - 1e-9);
+      CHECK(evaluate_vehicle(v, soil, at).totals.drawbar_pull < 0.0);
+    }
+  }
+}

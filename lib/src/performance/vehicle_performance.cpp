@@ -193,9 +193,9 @@ double own_resistance(const ElementResult& e) {
          e.other_resistance;
 }
 
-void check(bool ok, const std::string& field, const std::string& allowed, double value) {
+void check(bool ok, const char* field, const char* allowed, double value) {
   if (!ok) {
-    throw InputError("performance option " + field + " must be " + allowed + ", got " +
+    throw InputError(std::string("performance option ") + field + " must be " + allowed + ", got " +
                      format_number(value, 3));
   }
 }
@@ -219,6 +219,28 @@ double drawbar_pull_of(const Build& b, const SoilModel& soil, double slip) {
     dp -= own_resistance(e);
   }
   return dp;
+}
+
+// drawbar_pull_of and its derivative with respect to the common slip [N].
+std::pair<double, double> drawbar_pull_and_slope(const Build& b, const SoilModel& soil,
+                                                 double slip) {
+  const double k = soil.shear.shear_deformation_modulus;
+  double dp = 0.0;
+  double slope = 0.0;
+  double last_length = -1.0;
+  std::pair<double, double> factor{0.0, 0.0};
+  for (const auto& e : b.elements) {
+    if (e.driven) {
+      if (e.thrust_length != last_length) {
+        last_length = e.thrust_length;
+        factor = janosi_hanamoto_factor_and_slope(slip, e.thrust_length, k);
+      }
+      dp += e.max_soil_thrust * factor.first;
+      slope += e.max_soil_thrust * factor.second;
+    }
+    dp -= own_resistance(e);
+  }
+  return {dp, slope};
 }
 
 // The resistance each driven element must carry under local equilibrium: its own, and its
@@ -317,8 +339,12 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   const bool driven = any_driven(b);
   const LocalShares shares = local_shares(b);
 
-  // One margin decides feasibility here and the maximum slope in max_climbable_slope.
-  const double margin = margin_of(b, soil, o, p.weight);
+  const bool mobile = driven && !p.immobilised && !p.tipped;
+  const double at_limit = mobile ? drawbar_pull_of(b, soil, o.slip_limit) : -p.weight;
+  // One margin decides feasibility here and the maximum slope in max_climbable_slope; under
+  // common equilibrium it is the drawbar pull at the slip limit (margin_of's definition).
+  const double margin =
+      o.equilibrium == Equilibrium::common ? at_limit : margin_of(b, soil, o, p.weight);
   OperatingPoint& op = p.operating_point;
   op.feasible = margin >= 0.0;
   op.forced = o.slip.has_value();
@@ -327,14 +353,19 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   double total_resistance = 0.0;
   for (const auto& e : b.elements)
     total_resistance += own_resistance(e);
+  // The pull is smooth, rising and concave in the slip, so Newton's method from the zero of its
+  // tangent at slip 0 (a lower bound of the root) converges from below in a few steps.
   const auto common_root = [&](double hi) {
+    if (!(total_resistance > 0.0)) return 0.0;
+    const double guess =
+        std::min(hi, total_resistance / drawbar_pull_and_slope(b, soil, 0.0).second);
+    const RootResult r = find_root_newton(
+        [&](double i) { return drawbar_pull_and_slope(b, soil, i); }, guess, 0.0, hi);
+    if (r.converged) return r.value;
     return find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, 0.0, hi,
-                     -total_resistance, drawbar_pull_of(b, soil, hi))
+                     -total_resistance, at_limit)
         .value;
   };
-  const bool mobile = driven && !p.immobilised && !p.tipped;
-  const double at_limit = mobile ? drawbar_pull_of(b, soil, o.slip_limit) : -p.weight;
-  const double at_one = mobile ? drawbar_pull_of(b, soil, 1.0) : -p.weight;
   op.common_slip_feasible = mobile && at_limit >= 0.0;
   if (op.common_slip_feasible) op.common_slip = common_root(o.slip_limit);
 
@@ -344,7 +375,8 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
     if (!e.driven || !e.on_ground) continue;
     if (o.equilibrium == Equilibrium::common) {
       e.slip = op.common_slip_feasible ? op.common_slip : 1.0;
-      e.required_thrust = op.common_slip_feasible ? thrust(e, e.slip, k) : 0.0;
+      // Without a forced slip this is the thrust at the element's slip, set below.
+      e.required_thrust = op.common_slip_feasible && o.slip ? thrust(e, e.slip, k) : 0.0;
       continue;
     }
     e.required_thrust = local_need(e, shares);
@@ -371,6 +403,7 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   }
   if (o.equilibrium == Equilibrium::common && !op.feasible && mobile) {
     op.shortfall = -at_limit;
+    const double at_one = drawbar_pull_of(b, soil, 1.0);
     if (at_one > 0.0) {
       slip_needed = find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, o.slip_limit,
                               1.0, at_limit, at_one)
@@ -382,11 +415,24 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   if (!op.feasible && mobile && !beyond_one && slip_needed > 0.0) op.slip_needed = slip_needed;
   detail::set_reason(p, driven);
 
-  // Evaluate every element at its slip: the operating point's, or the one asked for.
+  // Evaluate every element at its slip: the operating point's, or the one asked for. Elements
+  // alike in slip and contact length share the slip factor.
   double max_torque = 0.0;
+  double last_slip = -1.0;
+  double last_length = -1.0;
+  double factor = 0.0;
   for (auto& e : b.elements) {
     if (o.slip) e.slip = e.driven && e.on_ground ? *o.slip : 0.0;
-    e.soil_thrust = e.driven ? thrust(e, e.slip, k) : 0.0;
+    if (e.driven && (e.slip != last_slip || e.thrust_length != last_length)) {
+      last_slip = e.slip;
+      last_length = e.thrust_length;
+      factor = janosi_hanamoto_factor(e.slip, e.thrust_length, k);
+    }
+    e.soil_thrust = e.driven ? e.max_soil_thrust * factor : 0.0;
+    if (o.equilibrium == Equilibrium::common && op.common_slip_feasible && !o.slip && e.driven &&
+        e.on_ground) {
+      e.required_thrust = e.soil_thrust;
+    }
     e.drawbar_pull = e.soil_thrust - e.compaction_resistance - e.bulldozing_resistance;
     if (e.kind == ElementKind::wheel && e.driven) {
       e.has_torque = true;
@@ -409,13 +455,14 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   t.drawbar_pull = t.soil_thrust - t.compaction_resistance - t.bulldozing_resistance -
                    t.gravitational_resistance - t.other_resistance;
   t.drawbar_pull_to_weight = t.drawbar_pull / p.weight;
-  t.max_drawbar_pull = drawbar_pull_of(b, soil, o.slip_limit);
+  t.max_drawbar_pull = mobile ? at_limit : drawbar_pull_of(b, soil, o.slip_limit);
   t.max_drawbar_pull_to_weight = t.max_drawbar_pull / p.weight;
   op.net_force = t.drawbar_pull;
 
-  p.elements = b.elements;
+  p.elements = std::move(b.elements);
   detail::finish_operating_point(
       p, o, v.locomotion == Locomotion::wheeled ? std::optional<double>(max_torque) : std::nullopt);
+  if (!o.warnings) return p;
   detail::add_common_warnings(p, v, b.transferred, o);
   const double element_width = v.wheels ? v.wheels->width : v.tracks ? v.tracks->width : 0.0;
   if (element_width > 0.0 && moduli_width_mismatch(soil.bekker, element_width)) {
@@ -424,7 +471,7 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   bool large = false;
   bool sparse = false;
   bool dozing = false;
-  for (const auto& e : b.elements) {
+  for (const auto& e : p.elements) {
     if (e.large_sinkage && !large && !e.immobilised) {
       large = true;
       p.warnings.push_back(

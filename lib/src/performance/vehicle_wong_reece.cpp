@@ -467,7 +467,12 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
     }
   }
   if (data) {
-    add_test_data_warnings(p, st, o);
+    add_test_data_warnings(p, st, o);  // also marks an extrapolated load outside validity
+    if (!o.warnings) p.warnings.clear();
+    return p;
+  }
+  if (!o.warnings) {
+    p.warnings.clear();
     return p;
   }
   if (st.src.s.coefficients_assumed) {

@@ -255,6 +255,7 @@ DesignPlan plan_design(const Study& study, const std::vector<std::string>& metri
   for (const double slope : study.slopes) {
     PerformanceOptions o = study.options;
     o.slope = slope;
+    o.warnings = false;  // the metrics read figures and flags only
     plan.cases.push_back(o);
   }
   for (std::size_t i = 0; i < study.soils.size(); ++i) {

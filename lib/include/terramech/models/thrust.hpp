@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <utility>
 
 #include "terramech/soil/soil.hpp"
 #include "terramech/vehicle/vehicle.hpp"
@@ -60,6 +61,21 @@ struct GrouserGain {
   if (!(x > 0.0)) return 0.0;
   if (x < 1e-4) return x * (0.5 - x * (1.0 / 6.0 - x / 24.0));  // series, no cancellation
   return 1.0 + std::expm1(-x) / x;
+}
+
+/// The Janosi-Hanamoto factor (janosi_hanamoto_factor) and its derivative with respect to the
+/// slip `i`: d/di [1 - (1 - exp(-x))/x] with x = i l / k is (l/k) (1 - exp(-x) (1 + x)) / x^2.
+/// Returns {factor [-], derivative [-]}; at i <= 0 the derivative is its limit l / (2 k).
+[[nodiscard]] inline std::pair<double, double> janosi_hanamoto_factor_and_slope(double i, double l,
+                                                                                double k) {
+  const double x = i * l / k;
+  if (!(x > 0.0)) return {0.0, 0.5 * l / k};
+  if (x < 1e-4) {
+    // Series, no cancellation: 1/2 - x/3 + x^2/8 for the derivative with respect to x.
+    return {x * (0.5 - x * (1.0 / 6.0 - x / 24.0)), (l / k) * (0.5 - x * (1.0 / 3.0 - x / 8.0))};
+  }
+  const double em1 = std::expm1(-x);  // exp(-x) - 1
+  return {1.0 + em1 / x, (l / k) * (-em1 - x * (em1 + 1.0)) / (x * x)};
 }
 
 }  // namespace terramech

@@ -1,7 +1,8 @@
 #pragma once
 /// @file root.hpp
-/// The one wrapper around root finding: Boost.Math's TOMS 748 on a proven bracket. Tolerances
-/// and the translation of Boost's errors live here and nowhere else.
+/// The one wrapper around root finding: Boost.Math's TOMS 748 on a proven bracket, and its
+/// Newton-Raphson where the derivative is at hand. Tolerances and the translation of Boost's
+/// errors live here and nowhere else.
 
 #include <boost/math/tools/roots.hpp>
 #include <boost/math/tools/toms748_solve.hpp>
@@ -39,6 +40,28 @@ template <class F>
         f, lo, hi, f_lo, f_hi,
         boost::math::tools::eps_tolerance<double>(static_cast<unsigned>(bits)), iterations);
     r.value = 0.5 * (a + b);
+    r.iterations = static_cast<int>(iterations);
+    r.converged = iterations < static_cast<std::uintmax_t>(max_iterations);
+    if (!r.converged) r.message = "iteration budget exhausted";
+  } catch (const boost::math::evaluation_error&) {
+    r.message = "root finder failed";
+  }
+  return r;
+}
+
+/// Finds the root of `f` in `[lo, hi]` by Boost.Math's safeguarded Newton-Raphson from `guess`,
+/// where `f_and_derivative(x)` returns `std::pair{f(x), f'(x)}`, to `bits` binary digits (the
+/// last step smaller than that relative to the root), with at most `max_iterations`
+/// evaluations. For a smooth monotone function whose derivative costs little beyond the
+/// function, it needs far fewer evaluations than find_root.
+template <class F>
+[[nodiscard]] RootResult find_root_newton(F&& f_and_derivative, double guess, double lo, double hi,
+                                          int bits = 48, int max_iterations = 100) {
+  RootResult r;
+  std::uintmax_t iterations = static_cast<std::uintmax_t>(max_iterations);
+  try {
+    r.value = boost::math::tools::newton_raphson_iterate(f_and_derivative, guess, lo, hi, bits,
+                                                         iterations);
     r.iterations = static_cast<int>(iterations);
     r.converged = iterations < static_cast<std::uintmax_t>(max_iterations);
     if (!r.converged) r.message = "iteration budget exhausted";

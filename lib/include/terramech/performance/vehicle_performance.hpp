@@ -72,6 +72,9 @@ struct PerformanceOptions {
   WheelModel model = kDefaultWheelModel;  ///< the wheel model; tracks and feet ignore it
   /// The tested wheel of WheelModel::test_data (models/test_data_wheel.hpp).
   std::shared_ptr<const TestDataWheel> test_data = nullptr;
+  /// Compose the warnings' text. False leaves VehiclePerformance::warnings empty and changes
+  /// no figure or flag: for evaluations whose text nobody reads (a study's designs).
+  bool warnings = true;
 };
 
 /// @throws InputError naming the field, its allowed range and the value, or for the test-data
