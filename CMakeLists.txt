@@ -32,14 +32,28 @@ find_package(Threads REQUIRED)  # design sweeps run on every core
 # FFTW3 (libfftw3-dev) has no CMake package on Debian: the double-precision library itself.
 find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)
 find_library(FFTW3_LIBRARY fftw3 REQUIRED)
-find_package(GDAL CONFIG REQUIRED)  # raster file I/O of the terrain layer (GDAL::GDAL)
-# Debian ships NLopt's C and C++ packages with one config name in two directories; ask for
-# the C++ one.
-find_package(NLopt CONFIG REQUIRED
-  PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE}/cmake/nlopt_cxx NO_DEFAULT_PATH)
-if(NOT TARGET NLopt::nlopt_cxx)
-  message(FATAL_ERROR "NLopt's C++ API (libnlopt-cxx-dev) was not found")
+# yaml-cpp and FFTW3 from the static archives Debian ships (libyaml-cpp.a, libfftw3.a, both
+# position-independent): as shared libraries they cost every run of the tool ~1000 symbol
+# lookups at start-up (README, "Start-up"). NLopt has no archive.
+option(TERRAMECH_STATIC_DEPS "Link yaml-cpp and FFTW3 from their static archives when found" ON)
+set(TERRAMECH_YAML_CPP_LINK yaml-cpp)
+if(TERRAMECH_STATIC_DEPS)
+  find_library(TERRAMECH_YAML_CPP_ARCHIVE libyaml-cpp.a)
+  find_library(TERRAMECH_FFTW3_ARCHIVE libfftw3.a)
+  if(TERRAMECH_YAML_CPP_ARCHIVE)
+    set(TERRAMECH_YAML_CPP_LINK ${TERRAMECH_YAML_CPP_ARCHIVE})
+  endif()
+  if(TERRAMECH_FFTW3_ARCHIVE)
+    set(FFTW3_LIBRARY ${TERRAMECH_FFTW3_ARCHIVE})
+  endif()
 endif()
+find_package(GDAL CONFIG REQUIRED)  # raster file I/O: only the module terramech_gdal links it
+# NLopt: the C++ API is the header nlopt.hpp (libnlopt-cxx-dev), inline over the C library.
+# Every algorithm terramech uses is in the C library libnlopt.so (libnlopt-dev), which needs
+# no C++ runtime: the C++ build libnlopt_cxx.so only adds StoGO and AGS, and its ~450 symbol
+# lookups and static constructors cost every start-up of the tool (README, "Start-up").
+find_path(NLOPT_HPP_DIR nlopt.hpp REQUIRED)
+find_library(NLOPT_LIBRARY NAMES nlopt REQUIRED)
 
 # Fuzzing instruments the whole library (coverage for libFuzzer, AddressSanitizer and
 # UndefinedBehaviorSanitizer), so it is set before any target.

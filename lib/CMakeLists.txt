@@ -23,7 +23,7 @@ add_library(terramech
   src/io/svg_plot.cpp
   src/io/svg_region.cpp
   src/terrain/raster_io.cpp
-  src/terrain/gdal_raster.cpp
+  src/terrain/gdal_loader.cpp
   src/terrain/pgm.cpp
   src/terrain/esri_ascii.cpp
   src/performance/vehicle_performance.cpp
@@ -78,11 +78,37 @@ set_target_properties(terramech PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDE
 target_include_directories(terramech PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_include_directories(terramech PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${FFTW3_INCLUDE_DIR})
+target_include_directories(terramech PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${FFTW3_INCLUDE_DIR}
+  $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(terramech
   PUBLIC Boost::headers
-  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> yaml-cpp NLopt::nlopt_cxx Threads::Threads GDAL::GDAL $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
-    $<BUILD_INTERFACE:terramech_warnings>)
+  PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${TERRAMECH_YAML_CPP_LINK} ${NLOPT_LIBRARY} Threads::Threads $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
+    ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:terramech_warnings>)
+
+# GDAL (and the ~110 shared libraries it needs) in a module of its own, loaded with dlopen by
+# gdal_loader.cpp on the first raster call, so that a program that reads no raster (terramech
+# --help, a wheel or a report) never loads it. It is built from the same sources as the library
+# (message.cpp and format.cpp give it one_line and the number format) and exports one function.
+# In the build tree it sits where the install puts it relative to the programs
+# (LIBDIR/terramech/ beside bin/, cli/, tests/, bench/), so both find it the same way.
+add_library(terramech_gdal MODULE src/terrain/gdal_raster.cpp src/io/message.cpp
+  src/io/format.cpp)
+set_target_properties(terramech_gdal PROPERTIES PREFIX "" CXX_EXTENSIONS OFF
+  CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON
+  LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/${CMAKE_INSTALL_LIBDIR}/terramech)
+target_compile_features(terramech_gdal PRIVATE cxx_std_20)
+target_include_directories(terramech_gdal PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(terramech_gdal PRIVATE GDAL::GDAL fmt::fmt-header-only terramech_warnings)
+if(NOT TERRAMECH_SANITIZE AND NOT TERRAMECH_FUZZ)
+  # Every symbol resolved at link time (the sanitizers' runtime is in the program, so not then).
+  target_link_options(terramech_gdal PRIVATE LINKER:-z,defs)
+endif()
+set(TERRAMECH_GDAL_MODULE_NAME terramech_gdal${CMAKE_SHARED_MODULE_SUFFIX})
+set_source_files_properties(src/terrain/gdal_loader.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TERRAMECH_GDAL_MODULE_NAME=\"${TERRAMECH_GDAL_MODULE_NAME}\";TERRAMECH_INSTALL_LIBDIR=\"${CMAKE_INSTALL_LIBDIR}\";TERRAMECH_INSTALL_FULL_LIBDIR=\"${CMAKE_INSTALL_FULL_LIBDIR}\"")
+# Whatever links the library gets the module built too.
+add_dependencies(terramech terramech_gdal)
 
 if(TERRAMECH_INSTALL)
   include(GNUInstallDirs)
@@ -91,6 +117,7 @@ if(TERRAMECH_INSTALL)
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
     LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(TARGETS terramech_gdal LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/terramech)
   install(DIRECTORY include/terramech DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(EXPORT terramechTargets NAMESPACE terramech::
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terramech)

@@ -2,7 +2,7 @@
 # Installs the Debian packages terramech needs to build, test and benchmark, when missing.
 # Run as root on Debian 12 or later.
 set -euo pipefail
-packages=(cmake ninja-build g++ clang clang-format python3 chromium libeigen3-dev libboost-math-dev libnlopt-cxx-dev
+packages=(cmake ninja-build g++ clang clang-format python3 chromium libeigen3-dev libboost-math-dev libnlopt-dev libnlopt-cxx-dev
   libcli11-dev libyaml-cpp-dev catch2 libbenchmark-dev libgdal-dev libfftw3-dev libfmt-dev help2man)
 missing=()
 for p in "${packages[@]}"; do

@@ -19,4 +19,23 @@ execute_process(COMMAND "${BUILD_DIR}/package-test/build/consumer" RESULT_VARIAB
 if(rc)
   message(FATAL_ERROR "the consumer failed")
 endif()
+# The installed tool finds its GDAL module (LIBDIR/terramech/terramech_gdal.so) from its own
+# directory, in this scratch prefix as in any other: it writes a GeoTIFF and reads it back.
+file(GLOB_RECURSE modules "${prefix}/*/terramech_gdal.so")
+if(NOT modules)
+  message(FATAL_ERROR "the GDAL module terramech_gdal.so was not installed under ${prefix}")
+endif()
+if(EXISTS "${prefix}/bin/terramech")
+  set(tif "${BUILD_DIR}/package-test/site.tif")
+  execute_process(COMMAND "${prefix}/bin/terramech" terrain generate --size 4m --resolution 0.5m
+    -o "${tif}" RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(rc)
+    message(FATAL_ERROR "the installed terramech cannot write a GeoTIFF: ${err}")
+  endif()
+  execute_process(COMMAND "${prefix}/bin/terramech" terrain stats "${tif}"
+    RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
+  if(rc)
+    message(FATAL_ERROR "the installed terramech cannot read a GeoTIFF: ${err}")
+  endif()
+endif()
 message(STATUS "find_package(terramech) works")

@@ -1,5 +1,7 @@
-// GDAL, quietly and in memory: reading band 1 of a raster, encoding GeoTIFF and PNG bytes in
-// /vsimem/. GDAL's errors are captured (never printed) and become InputError.
+// The GDAL module (terramech_gdal.so), the only code that uses GDAL: quietly and in memory,
+// reading band 1 of a raster, encoding GeoTIFF and PNG bytes in /vsimem/. GDAL's errors are
+// captured (never printed) and become InputError messages, returned to the library through
+// GdalModuleApi (gdal_module.hpp); the library loads the module on first use (gdal_loader.cpp).
 #include <cpl_conv.h>
 #include <cpl_error.h>
 #include <cpl_vsi.h>
@@ -12,10 +14,11 @@
 #include <memory>
 #include <mutex>
 
+#include "terrain/gdal_module.hpp"
 #include "terrain/raster_internal.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/message.hpp"
-#include "terramech/terrain/raster_io.hpp"
 
 namespace terramech::detail {
 namespace {
@@ -101,14 +104,11 @@ int as_int(std::size_t n) {
   return static_cast<int>(n);
 }  // n <= kMaxGridCells
 
-}  // namespace
-
-GdalRaster read_gdal_raster(const std::filesystem::path& path) {
+// read_gdal_raster of a file the library has checked is readable.
+GdalRaster read_raster(const std::filesystem::path& path, bool asc) {
   const std::string where = one_line(path.string());
-  check_readable_file(path);
   gdal_init();
   GdalErrors errors;
-  const bool asc = lower_extension(path) == ".asc";
   const char* const asc_drivers[] = {"AAIGrid", nullptr};
   const char* const asc_options[] = {"DATATYPE=Float64", nullptr};
   const Dataset dataset(
@@ -150,12 +150,12 @@ GdalRaster read_gdal_raster(const std::filesystem::path& path) {
     }
     if (gt[2] != 0.0 || gt[4] != 0.0) {
       throw InputError(where + ": the raster is rotated or sheared (geotransform terms " +
-                       shortest(gt[2]) + ", " + shortest(gt[4]) +
+                       round_trip_number(gt[2]) + ", " + round_trip_number(gt[4]) +
                        "); only north-up rasters are read: warp it (gdalwarp)");
     }
     if (gt[1] <= 0.0 || gt[5] == 0.0) {
-      throw InputError(where + ": the cell size must be positive, got " + shortest(gt[1]) + " by " +
-                       shortest(std::fabs(gt[5])));
+      throw InputError(where + ": the cell size must be positive, got " + round_trip_number(gt[1]) +
+                       " by " + round_trip_number(std::fabs(gt[5])));
     }
     g.cell_x = gt[1];
     g.cell_y = std::fabs(gt[5]);
@@ -181,7 +181,8 @@ GdalRaster read_gdal_raster(const std::filesystem::path& path) {
       if (std::fabs(to_metres - 1.0) > 1e-12) {
         throw InputError(where + ": the CRS's unit is " +
                          one_line(unit_name != nullptr ? unit_name : "?") + " (" +
-                         shortest(to_metres) + " m), not metres; reproject it (gdalwarp -t_srs)");
+                         round_trip_number(to_metres) +
+                         " m), not metres; reproject it (gdalwarp -t_srs)");
       }
     }
   }
@@ -216,10 +217,10 @@ GdalRaster read_gdal_raster(const std::filesystem::path& path) {
   return out;
 }
 
-std::string encode_geotiff(const GridGeometry& geometry, bool uint16,
-                           const std::vector<BandOut>& bands, std::optional<double> nodata,
-                           const std::vector<std::pair<std::string, std::string>>& metadata,
-                           const std::string& where) {
+std::string geotiff(const GridGeometry& geometry, bool uint16, const std::vector<BandOut>& bands,
+                    std::optional<double> nodata,
+                    const std::vector<std::pair<std::string, std::string>>& metadata,
+                    const std::string& where) {
   gdal_init();
   GdalErrors errors;
   const MemDir dir;
@@ -257,30 +258,15 @@ std::string encode_geotiff(const GridGeometry& geometry, bool uint16,
   return bytes;
 }
 
-}  // namespace terramech::detail
-
-namespace terramech {
-
-std::string encode_png_rgb(std::size_t width, std::size_t height,
-                           const std::vector<std::uint8_t>& rgb) {
-  if (width == 0 || height == 0 || width > kMaxGridCells || height > kMaxGridCells ||
-      width * height > kMaxGridCells) {
-    throw InputError("PNG image: the size must be 1 to " + std::to_string(kMaxGridCells) +
-                     " pixels, got " + std::to_string(width) + " x " + std::to_string(height));
-  }
-  if (rgb.size() != width * height * 3) {
-    throw InputError("PNG image: " + std::to_string(width) + " x " + std::to_string(height) +
-                     " RGB pixels need " + std::to_string(width * height * 3) + " bytes, got " +
-                     std::to_string(rgb.size()));
-  }
-  detail::gdal_init();
-  detail::GdalErrors errors;
-  const detail::MemDir dir;
+// encode_png_rgb of a size and pixels the library has checked.
+std::string png_rgb(std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb) {
+  gdal_init();
+  GdalErrors errors;
+  const MemDir dir;
   const std::string name = dir.file("image.png");
-  const int w = detail::as_int(width);
-  const int h = detail::as_int(height);
-  const detail::Dataset image(
-      GDALCreate(GDALGetDriverByName("MEM"), "", w, h, 3, GDT_Byte, nullptr));
+  const int w = as_int(width);
+  const int h = as_int(height);
+  const Dataset image(GDALCreate(GDALGetDriverByName("MEM"), "", w, h, 3, GDT_Byte, nullptr));
   if (!image) throw InputError("PNG image: cannot encode: " + errors.message());
   auto* data = const_cast<std::uint8_t*>(rgb.data());  // GF_Write only reads the buffer
   if (GDALDatasetRasterIO(image.get(), GF_Write, 0, 0, w, h, data, w, h, GDT_Byte, 3, nullptr, 3,
@@ -288,14 +274,59 @@ std::string encode_png_rgb(std::size_t width, std::size_t height,
     throw InputError("PNG image: cannot encode: " + errors.message());
   }
   {
-    const detail::Dataset png(GDALCreateCopy(GDALGetDriverByName("PNG"), name.c_str(), image.get(),
-                                             FALSE, nullptr, nullptr, nullptr));
+    const Dataset png(GDALCreateCopy(GDALGetDriverByName("PNG"), name.c_str(), image.get(), FALSE,
+                                     nullptr, nullptr, nullptr));
     if (!png) throw InputError("PNG image: cannot encode: " + errors.message());
   }
   if (errors.failed()) throw InputError("PNG image: cannot encode: " + errors.message());
-  std::string bytes = detail::mem_file_bytes(name);
+  std::string bytes = mem_file_bytes(name);
   if (bytes.empty()) throw InputError("PNG image: cannot encode: no bytes written");
   return bytes;
 }
 
-}  // namespace terramech
+// Runs `body`, turning its exceptions into a status and a message: none crosses the module's
+// boundary.
+template <typename Body>
+GdalStatus guarded(std::string& error, Body&& body) {
+  try {
+    body();
+    return GdalStatus::ok;
+  } catch (const InputError& e) {
+    error = e.what();
+    return GdalStatus::input_error;
+  } catch (const std::exception& e) {
+    error = e.what();
+    return GdalStatus::failure;
+  } catch (...) {
+    error = "an unknown exception in the GDAL module";
+    return GdalStatus::failure;
+  }
+}
+
+const GdalModuleApi kApi{
+    kGdalModuleAbi,
+    sizeof(GdalRaster),
+    sizeof(BandOut),
+    [](const std::filesystem::path& path, bool asc, GdalRaster& out, std::string& error) {
+      return guarded(error, [&] { out = read_raster(path, asc); });
+    },
+    [](const GridGeometry& geometry, bool uint16, const std::vector<BandOut>& bands,
+       std::optional<double> nodata,
+       const std::vector<std::pair<std::string, std::string>>& metadata, const std::string& where,
+       std::string& bytes, std::string& error) {
+      return guarded(error,
+                     [&] { bytes = geotiff(geometry, uint16, bands, nodata, metadata, where); });
+    },
+    [](std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb,
+       std::string& bytes,
+       std::string& error) { return guarded(error, [&] { bytes = png_rgb(width, height, rgb); }); },
+};
+
+}  // namespace
+}  // namespace terramech::detail
+
+/// The module's entry point (kGdalModuleEntry): its functions, for the library's loader.
+extern "C" __attribute__((visibility("default"))) const terramech::detail::GdalModuleApi*
+terramech_gdal_module_api() {
+  return &terramech::detail::kApi;
+}

@@ -1,6 +1,7 @@
 #pragma once
-// The pieces of raster_io: GDAL in memory, PGM bytes, ESRI ASCII text, the YAML sidecars.
-// Internal to the library (the PGM decoders are fuzzed from fuzz/).
+// The pieces of raster_io: GDAL in memory (through the module, gdal_module.hpp), PGM bytes,
+// ESRI ASCII text, the YAML sidecars. Internal to the library (the PGM decoders are fuzzed from
+// fuzz/).
 
 #include <cstddef>
 #include <cstdint>
@@ -35,7 +36,7 @@ void check_geometry(const GridGeometry& geometry, const std::string& where);
 /// The lower-cased extension of `path` (".tif").
 [[nodiscard]] std::string lower_extension(const std::filesystem::path& path);
 
-// --- GDAL (gdal_raster.cpp) ---
+// --- GDAL (gdal_loader.cpp, which forwards to the module gdal_raster.cpp) ---
 
 /// Band 1 of a raster read through GDAL, as stored (no scale or offset applied), north-up.
 struct GdalRaster {
@@ -50,8 +51,16 @@ struct GdalRaster {
 
 /// Reads band 1 of `path` through GDAL (a `.asc` as an ESRI ASCII grid in Float64).
 /// @throws InputError naming the file (missing, not a raster, VRT, rotated, in degrees, empty,
-///   too large, unreadable band) with GDAL's last error as one line
+///   too large, unreadable band) with GDAL's last error as one line, or the GDAL module (missing
+///   or not loadable, with the paths tried or dlerror's reason)
 [[nodiscard]] GdalRaster read_gdal_raster(const std::filesystem::path& path);
+
+/// Where the GDAL module (terramech_gdal.so) is looked for, in order: only
+/// `$TERRAMECH_GDAL_MODULE` when set; else `terramech/` beside a shared libterramech, beside
+/// the program, `../LIBDIR/terramech/` from the program's directory (the install layout, which
+/// the build tree mirrors), and the configured install `LIBDIR/terramech/`. The first that
+/// exists is loaded.
+[[nodiscard]] std::vector<std::filesystem::path> gdal_module_candidates();
 
 /// One band to encode: values row-major, converted by GDAL to the band type.
 struct BandOut {
@@ -61,8 +70,9 @@ struct BandOut {
 };
 
 /// The bytes of a DEFLATE-compressed GeoTIFF of `bands` (UInt16 when `uint16`, else Float32),
-/// with the geotransform of `geometry`, no CRS, `nodata` on every band and dataset metadata
-/// items `metadata`. `where` starts error messages.
+/// with the geotransform of `geometry` [m], no CRS, `nodata` on every band and dataset
+/// metadata items `metadata`. `where` starts error messages.
+/// @throws InputError when GDAL cannot encode it or the GDAL module cannot be loaded
 [[nodiscard]] std::string encode_geotiff(
     const GridGeometry& geometry, bool uint16, const std::vector<BandOut>& bands,
     std::optional<double> nodata, const std::vector<std::pair<std::string, std::string>>& metadata,

@@ -1,0 +1,90 @@
+// Start-up benchmark (issue 16): the wall time of `terramech --help` against an empty C++
+// program built with the same flags (empty_program.cpp), each run many times, interleaved so
+// that both see the same machine load, and the medians compared. The target is a ratio of 2 at
+// most. Report only: the guard that keeps the start-up small without timing is
+// tests/test_cli_startup.cpp (the shared libraries loaded).
+//
+//   terramech_startup_bench [--runs N]     (default 200 runs of each)
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace {
+
+// The wall time of one run of `argv` [s], its output to /dev/null; negative when it fails.
+double run_once(const std::vector<std::string>& argv) {
+  std::vector<char*> args;
+  for (const auto& a : argv)
+    args.push_back(const_cast<char*>(a.c_str()));
+  args.push_back(nullptr);
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
+  posix_spawn_file_actions_addopen(&actions, 2, "/dev/null", O_WRONLY, 0);
+  const auto start = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int error = posix_spawn(&pid, args[0], &actions, nullptr, args.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  if (error != 0) return -1.0;
+  int status = 0;
+  waitpid(pid, &status, 0);
+  const auto stop = std::chrono::steady_clock::now();
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0) return -1.0;
+  return std::chrono::duration<double>(stop - start).count();
+}
+
+// The median of `v` (sorted in place).
+double median(std::vector<double>& v) {
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 == 1 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  long runs = 200;
+  if (argc == 3 && std::string(argv[1]) == "--runs") runs = std::strtol(argv[2], nullptr, 10);
+  if (runs < 1 || runs > 100000 || (argc != 1 && argc != 3)) {
+    std::fprintf(stderr, "usage: %s [--runs N]   (N from 1 to 100000)\n", argv[0]);
+    return 2;
+  }
+  const std::vector<std::string> empty{TERRAMECH_EMPTY_PROGRAM};
+  const std::vector<std::string> help{TERRAMECH_CLI, "--help"};
+  std::vector<double> t_empty;
+  std::vector<double> t_help;
+  for (int k = 0; k < 5; ++k) {  // warm the page cache
+    run_once(empty);
+    run_once(help);
+  }
+  for (long k = 0; k < runs; ++k) {
+    const double a = run_once(empty);
+    const double b = run_once(help);
+    if (a < 0.0 || b < 0.0) {
+      std::fprintf(stderr, "%s failed\n", a < 0.0 ? TERRAMECH_EMPTY_PROGRAM : TERRAMECH_CLI);
+      return 1;
+    }
+    t_empty.push_back(a);
+    t_help.push_back(b);
+  }
+  const double m_empty = median(t_empty);
+  const double m_help = median(t_help);
+  std::printf("start-up, median of %ld interleaved runs each (wall time, spawn to exit)\n", runs);
+  std::printf("  empty C++ program (int main() {}) %8.3f ms   (min %.3f ms)\n", 1e3 * m_empty,
+              1e3 * t_empty.front());
+  std::printf("  terramech --help                  %8.3f ms   (min %.3f ms)\n", 1e3 * m_help,
+              1e3 * t_help.front());
+  std::printf("  ratio of the medians              %8.2f      (target: at most 2)\n",
+              m_help / m_empty);
+  return 0;
+}
