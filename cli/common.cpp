@@ -73,12 +73,54 @@ double option_in_range(const std::string& name, const std::string& text, Quantit
   return v;
 }
 
+std::string quantity_placeholder(QuantityKind kind) {
+  switch (kind) {
+    case QuantityKind::dimensionless:
+      return "NUMBER";
+    case QuantityKind::length:
+      return "LENGTH";
+    case QuantityKind::angle:
+      return "ANGLE";
+    case QuantityKind::pressure:
+      return "PRESSURE";
+    case QuantityKind::force:
+      return "FORCE";
+    case QuantityKind::mass:
+      return "MASS";
+    case QuantityKind::density:
+      return "DENSITY";
+    case QuantityKind::acceleration:
+      return "ACCELERATION";
+    case QuantityKind::speed:
+      return "SPEED";
+    case QuantityKind::torque:
+      return "TORQUE";
+    case QuantityKind::power:
+      return "POWER";
+    case QuantityKind::energy_per_length:
+      return "ENERGY/LENGTH";
+    case QuantityKind::force_per_volume:
+      return "FORCE/VOLUME";
+    case QuantityKind::area:
+      return "AREA";
+    case QuantityKind::volume:
+      return "VOLUME";
+    case QuantityKind::time:
+      return "TIME";
+    case QuantityKind::cohesive_modulus:
+      return "K_C";
+    case QuantityKind::frictional_modulus:
+      return "K_PHI";
+  }
+  return "VALUE";  // not reached: every kind is named above
+}
+
 void add_gravity_options(CLI::App& app, GravityOptions& options) {
   auto* body = app.add_option("--body", options.body, "Body whose gravity applies")
                    ->check(CLI::IsMember({"earth", "mars", "moon"}))
                    ->default_str("earth");
-  auto* g = app.add_option("--gravity", options.gravity,
-                           "Gravity as an acceleration, e.g. 3.71 m/s^2 (bare number: m/s^2)");
+  auto* g = add_quantity_option(app, "--gravity", options.gravity, QuantityKind::acceleration,
+                                "Gravity as an acceleration, e.g. 3.71 m/s^2 (bare number: m/s^2)");
   body->excludes(g);
   g->excludes(body);
 }
@@ -247,8 +289,10 @@ SlipSpec parse_slip(const std::string& text, bool braked) {
 }
 
 void add_grouser_options(CLI::App& app, GrouserOptions& options) {
-  app.add_option("--grousers", options.count, "Number of grousers (around the rim, along a track)");
-  app.add_option("--grouser-height", options.height, "Grouser height, e.g. 1 cm (bare number: m)");
+  app.add_option("--grousers", options.count, "Number of grousers (around the rim, along a track)")
+      ->type_name(kWholeNumberPlaceholder);
+  add_quantity_option(app, "--grouser-height", options.height, QuantityKind::length,
+                      "Grouser height, e.g. 1 cm (bare number: m)");
 }
 
 unsigned long long whole_number_option(const std::string& name, const std::string& text,
@@ -343,8 +387,11 @@ std::string model_word(WheelModel model) {
 void add_wheel_model_options(CLI::App& app, WheelModelOptions& o) {
   add_model_option(app, o.model);
   add_bulldozing_option(app, o.bulldozing);
-  app.add_option("--slip-limit", o.slip_limit, "Largest operating slip")->default_str("0.8");
-  app.add_option("--efficiency", o.efficiency, "Drive efficiency, mechanical to electrical")
+  add_quantity_option(app, "--slip-limit", o.slip_limit, QuantityKind::dimensionless,
+                      "Largest operating slip")
+      ->default_str("0.8");
+  add_quantity_option(app, "--efficiency", o.efficiency, QuantityKind::dimensionless,
+                      "Drive efficiency, mechanical to electrical")
       ->default_str("1");
 }
 

@@ -21,6 +21,22 @@ namespace terramech::cli {
 /// Output formats of the calculators.
 enum class Format { text, json };
 
+/// The help placeholder of an option whose value is a quantity of `kind`: `LENGTH`, `FORCE`,
+/// `ANGLE`, `MASS`, `SPEED`, ... (`NUMBER` for a pure number, which may be a percentage).
+[[nodiscard]] std::string quantity_placeholder(QuantityKind kind);
+
+/// The help placeholder of an option whose value is a whole number (a count or a seed).
+inline constexpr const char* kWholeNumberPlaceholder = "N";
+
+/// Adds the option `name` whose value (a string, or a vector of them for a repeated option) is
+/// a quantity of `kind`, parsed when the command runs; its help shows quantity_placeholder(kind)
+/// instead of CLI11's TEXT.
+template <typename T>
+CLI::Option* add_quantity_option(CLI::App& app, const std::string& name, T& value,
+                                 QuantityKind kind, const std::string& description) {
+  return app.add_option(name, value, description)->type_name(quantity_placeholder(kind));
+}
+
 /// Reads the value of option `name` as a quantity of `kind`; a bare number is SI (degrees for
 /// angles). Errors name the option.
 [[nodiscard]] double option_quantity(const std::string& name, const std::string& text,

@@ -236,10 +236,7 @@ std::string to_html(const Soil& soil, const WheelTests& t, const std::vector<Mod
 }  // namespace
 
 CLI::App* setup_compare(CLI::App& app, CompareOptions& o) {
-  auto* cmd =
-      app.add_subcommand("compare",
-                         "Wheel models against measured single-wheel tests: bias, rmse and largest "
-                         "error per model and quantity, and every point");
+  auto* cmd = app.add_subcommand(kCompareCommand.name, kCompareCommand.description);
   add_soil_options(*cmd, o.soil);
   cmd->add_option("--data", o.data, "Path to the test data CSV (units in the header; docs/json.md)")
       ->required();

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "command_info.hpp"
 #include "common.hpp"
 
 namespace terramech::cli {
@@ -17,6 +18,12 @@ struct CompareOptions {
   std::string format;      // empty: text, or from the -o file's extension
   std::string output;
 };
+
+/// `terramech compare`, as the top-level help lists it.
+inline constexpr CommandInfo kCompareCommand{
+    "compare",
+    "Wheel models against measured single-wheel tests: bias, rmse and largest error per model and "
+    "quantity, and every point"};
 
 /// Declares the `compare` subcommand and its options on `app`; returns it.
 CLI::App* setup_compare(CLI::App& app, CompareOptions& options);

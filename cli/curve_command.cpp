@@ -25,15 +25,18 @@ struct CurveRow {
 }  // namespace
 
 CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
-  auto* cmd = app.add_subcommand("curve",
-                                 "Drawbar pull, torque and sinkage against slip for "
-                                 "several loads");
+  auto* cmd = app.add_subcommand(kCurveCommand.name, kCurveCommand.description);
   add_soil_options(*cmd, o.soil);
-  cmd->add_option("--diameter", o.diameter, "Wheel diameter (bare: m)")->required();
-  cmd->add_option("--width", o.width, "Wheel width (bare: m)")->required();
-  cmd->add_option("--load", o.loads, "Normal load on the wheel; repeat for several (bare: N)")
+  add_quantity_option(*cmd, "--diameter", o.diameter, QuantityKind::length,
+                      "Wheel diameter (bare: m)")
       ->required();
-  cmd->add_option("--slip", o.slip, "Slip range start:stop:step (default 0:1:0.02)");
+  add_quantity_option(*cmd, "--width", o.width, QuantityKind::length, "Wheel width (bare: m)")
+      ->required();
+  add_quantity_option(*cmd, "--load", o.loads, QuantityKind::force,
+                      "Normal load on the wheel; repeat for several (bare: N)")
+      ->required();
+  add_quantity_option(*cmd, "--slip", o.slip, QuantityKind::dimensionless,
+                      "Slip range start:stop:step (default 0:1:0.02)");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
   add_model_option(*cmd, o.model);

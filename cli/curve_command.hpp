@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "command_info.hpp"
 #include "common.hpp"
 
 namespace terramech::cli {
@@ -23,6 +24,10 @@ struct CurveOptions {
   std::string format;      // empty: from -o's extension, else text
   std::string output;
 };
+
+/// `terramech curve`, as the top-level help lists it.
+inline constexpr CommandInfo kCurveCommand{
+    "curve", "Drawbar pull, torque and sinkage against slip for several loads"};
 
 CLI::App* setup_curve(CLI::App& app, CurveOptions& options);
 int run_curve(const CurveOptions& options);

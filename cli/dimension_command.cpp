@@ -96,17 +96,17 @@ std::string to_text(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
 }  // namespace
 
 CLI::App* setup_dimension(CLI::App& app, DimensionOptions& o) {
-  auto* cmd = app.add_subcommand(
-      "dimension",
-      "Motor torque, power and energy to design for, from RPAT's test cases with "
-      "its uncertainty factors and a margin");
-  cmd->add_option("VEHICLE", o.vehicle, "Vehicle id or path")->required();
+  auto* cmd = app.add_subcommand(kDimensionCommand.name, kDimensionCommand.description);
+  cmd->add_option("VEHICLE", o.vehicle, "Vehicle id or path")->type_name("")->required();
   cmd->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   cmd->add_option("--soil", o.soil, "Soil id or path")->required();
   cmd->add_option("--soil-dir", o.soil_dir, "Soil directory");
   cmd->add_option("--cases", o.cases, "rpat, or a case file (YAML)")->capture_default_str();
-  cmd->add_option("--speed", o.speed, "Commanded ground speed (bare: m/s)")->capture_default_str();
-  cmd->add_option("--dt", o.dt, "Time step (bare: s)")->capture_default_str();
+  add_quantity_option(*cmd, "--speed", o.speed, QuantityKind::speed,
+                      "Commanded ground speed (bare: m/s)")
+      ->capture_default_str();
+  add_quantity_option(*cmd, "--dt", o.dt, QuantityKind::time, "Time step (bare: s)")
+      ->capture_default_str();
   add_wheel_model_options(*cmd, o.wheel);
   add_output_options(*cmd, o.format, o.output, {"text", "json"});
   return cmd;

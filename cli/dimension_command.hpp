@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "command_info.hpp"
 #include "common.hpp"
 
 namespace terramech::cli {
@@ -22,6 +23,12 @@ struct DimensionOptions {
   std::string format;  // empty: from -o's extension, else text
   std::string output;
 };
+
+/// `terramech dimension`, as the top-level help lists it.
+inline constexpr CommandInfo kDimensionCommand{
+    "dimension",
+    "Motor torque, power and energy to design for, from RPAT's test cases with its uncertainty "
+    "factors and a margin"};
 
 /// Declares the `dimension` subcommand; returns it.
 CLI::App* setup_dimension(CLI::App& app, DimensionOptions& options);

@@ -252,11 +252,8 @@ std::string to_text(const DriveResult& r, const Vehicle& v, const DriveOptions& 
 }  // namespace
 
 CLI::App* setup_drive(CLI::App& app, DriveCommandOptions& o) {
-  auto* cmd = app.add_subcommand(
-      "drive",
-      "Drive a rover over a DEM: quasi-static traverse with wheel placement, local "
-      "force equilibrium and Horn's odometry (RPAT)");
-  cmd->add_option("VEHICLE", o.vehicle, "Vehicle id or path")->required();
+  auto* cmd = app.add_subcommand(kDriveCommand.name, kDriveCommand.description);
+  cmd->add_option("VEHICLE", o.vehicle, "Vehicle id or path")->type_name("")->required();
   cmd->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   cmd->add_option("--terrain", o.terrain, "The DEM (GeoTIFF, ESRI ASCII, PGM, any GDAL raster)")
       ->required();
@@ -265,17 +262,26 @@ CLI::App* setup_drive(CLI::App& app, DriveCommandOptions& o) {
   soil->excludes(map);
   map->excludes(soil);
   cmd->add_option("--soil-dir", o.soil_dir, "Soil directory");
-  cmd->add_option("--start", o.start, "Start X,Y in map coordinates (bare: m)")->required();
-  cmd->add_option("--heading", o.heading, "Heading, counter-clockwise from +x (bare: deg)")
+  cmd->add_option("--start", o.start, "Start X,Y in map coordinates (bare: m)")
+      ->type_name(quantity_placeholder(QuantityKind::length) + "," +
+                  quantity_placeholder(QuantityKind::length))
+      ->required();
+  add_quantity_option(*cmd, "--heading", o.heading, QuantityKind::angle,
+                      "Heading, counter-clockwise from +x (bare: deg)")
       ->capture_default_str();
-  cmd->add_option("--distance", o.distance, "Stop after this path length (bare: m)");
-  cmd->add_option("--duration", o.duration, "Stop after this simulated time (bare: s)");
+  add_quantity_option(*cmd, "--distance", o.distance, QuantityKind::length,
+                      "Stop after this path length (bare: m)");
+  add_quantity_option(*cmd, "--duration", o.duration, QuantityKind::time,
+                      "Stop after this simulated time (bare: s)");
   cmd->add_option("--waypoints", o.waypoints,
                   "Follow these points (CSV: x [m],y [m]) by skid steering, stop at the last");
-  cmd->add_option("--speed", o.speed, "Commanded ground speed (bare: m/s)")->capture_default_str();
-  cmd->add_option("--skid", o.skid,
-                  "Skid steering: right minus left wheel ground speed (bare: m/s)");
-  cmd->add_option("--dt", o.dt, "Time step (bare: s)")->capture_default_str();
+  add_quantity_option(*cmd, "--speed", o.speed, QuantityKind::speed,
+                      "Commanded ground speed (bare: m/s)")
+      ->capture_default_str();
+  add_quantity_option(*cmd, "--skid", o.skid, QuantityKind::speed,
+                      "Skid steering: right minus left wheel ground speed (bare: m/s)");
+  add_quantity_option(*cmd, "--dt", o.dt, QuantityKind::time, "Time step (bare: s)")
+      ->capture_default_str();
   add_wheel_model_options(*cmd, o.wheel);
   cmd->add_flag("--no-multipass", o.no_multipass,
                 "Every wheel on virgin soil (no pass map, no ruts)");

@@ -5,6 +5,7 @@
 
 #include <string>
 
+#include "command_info.hpp"
 #include "common.hpp"
 
 namespace terramech::cli {
@@ -33,6 +34,12 @@ struct DriveCommandOptions {
   std::string format;      // empty: from -o's extension, else text
   std::string output;
 };
+
+/// `terramech drive`, as the top-level help lists it.
+inline constexpr CommandInfo kDriveCommand{
+    "drive",
+    "Drive a rover over a DEM: quasi-static traverse with wheel placement, local force equilibrium "
+    "and Horn's odometry (RPAT)"};
 
 /// Declares the `drive` subcommand; returns it.
 CLI::App* setup_drive(CLI::App& app, DriveCommandOptions& options);

@@ -247,10 +247,7 @@ std::string to_text(const FitRun& r) {
 }  // namespace
 
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
-  auto* cmd = app.add_subcommand(
-      "fit",
-      "Soil parameters fitted to measured single-wheel tests: values, standard errors, "
-      "correlations, and the rmse before and after (docs/fit.md)");
+  auto* cmd = app.add_subcommand(kFitCommand.name, kFitCommand.description);
   add_soil_options(*cmd, o.soil);
   cmd->add_option("--data", o.data, "Path to the test data CSV (the compare format, docs/json.md)")
       ->required();
@@ -268,6 +265,7 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
                   "with its unit (repeatable; default: the spread of the data), e.g. --error "
                   "\"drawbar_pull=1 N\"");
   cmd->add_option("--starts", o.starts, "Local searches from different starts (1 to 100)")
+      ->type_name(kWholeNumberPlaceholder)
       ->default_str("8");
   cmd->add_option("--format", o.format, "text or json")
       ->check(CLI::IsMember({"text", "json"}))

@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "command_info.hpp"
 #include "common.hpp"
 
 namespace terramech::cli {
@@ -22,6 +23,12 @@ struct FitCommandOptions {
   std::string format = "text";
   std::string output;
 };
+
+/// `terramech fit`, as the top-level help lists it.
+inline constexpr CommandInfo kFitCommand{
+    "fit",
+    "Soil parameters fitted to measured single-wheel tests: values, standard errors, correlations, "
+    "and the rmse before and after (docs/fit.md)"};
 
 /// Declares the `fit` subcommand and its options on `app`; returns it.
 CLI::App* setup_fit(CLI::App& app, FitCommandOptions& options);

@@ -5,6 +5,7 @@
 
 #include <iostream>
 #include <string>
+#include <string_view>
 #include <utility>
 
 #include "buffered_stdout.hpp"
@@ -44,6 +45,24 @@ void set_help_command(const CLI::App& app, int argc, char** argv) {
     help_command += " " + next->get_name();
     at = next;
   }
+}
+
+// Whether the run needs every command's options: the help of all of them (--help-all, for the
+// man page) or the bash completion script.
+bool wants_every_command(int argc, char** argv) {
+  for (int k = 1; k < argc; ++k) {
+    const std::string_view word = argv[k];
+    if (word == "--help-all" || word == "--bash-completion") return true;
+  }
+  return false;
+}
+
+// Whether `command` is a word of the command line (a command, or an argument that happens to
+// be spelled like one: building a command that is not run costs only time).
+bool named(const terramech::cli::CommandInfo& command, int argc, char** argv) {
+  for (int k = 1; k < argc; ++k)
+    if (std::string_view(argv[k]) == command.name) return true;
+  return false;
 }
 
 }  // namespace
@@ -98,19 +117,27 @@ int run(int argc, char** argv) {
   DriveCommandOptions drive;
   DimensionOptions dimension;
   FitCommandOptions fit;
-  CLI::App* wheel_cmd = setup_wheel(app, wheel);
-  CLI::App* track_cmd = setup_track(app, track);
-  CLI::App* report_cmd = setup_report(app, report);
-  CLI::App* soil_cmd = setup_soil(app, soil);
-  CLI::App* vehicle_cmd = setup_vehicle(app, vehicle);
-  CLI::App* mfp_cmd = setup_mfp(app, mfp);
-  CLI::App* curve_cmd = setup_curve(app, curve);
-  CLI::App* synth_cmd = setup_synth(app, synth);
-  CLI::App* compare_cmd = setup_compare(app, compare);
-  CLI::App* terrain_cmd = setup_terrain(app, terrain);
-  CLI::App* drive_cmd = setup_drive(app, drive);
-  CLI::App* dimension_cmd = setup_dimension(app, dimension);
-  CLI::App* fit_cmd = setup_fit(app, fit);
+  // Only the commands named on the command line get their options: building every command's
+  // options is most of the start-up (README, "Start-up"), and the top-level help shows a
+  // command's name and description only. --help-all and the completion script need them all.
+  const bool every = wants_every_command(argc, argv);
+  const auto add = [&](const CommandInfo& command, const auto& setup) -> CLI::App* {
+    if (every || named(command, argc, argv)) return setup();
+    return app.add_subcommand(command.name, command.description);
+  };
+  CLI::App* wheel_cmd = add(kWheelCommand, [&] { return setup_wheel(app, wheel); });
+  CLI::App* track_cmd = add(kTrackCommand, [&] { return setup_track(app, track); });
+  CLI::App* report_cmd = add(kReportCommand, [&] { return setup_report(app, report); });
+  CLI::App* soil_cmd = add(kSoilCommand, [&] { return setup_soil(app, soil); });
+  CLI::App* vehicle_cmd = add(kVehicleCommand, [&] { return setup_vehicle(app, vehicle); });
+  CLI::App* mfp_cmd = add(kMfpCommand, [&] { return setup_mfp(app, mfp); });
+  CLI::App* curve_cmd = add(kCurveCommand, [&] { return setup_curve(app, curve); });
+  CLI::App* synth_cmd = add(kSynthCommand, [&] { return setup_synth(app, synth); });
+  CLI::App* compare_cmd = add(kCompareCommand, [&] { return setup_compare(app, compare); });
+  CLI::App* terrain_cmd = add(kTerrainCommand, [&] { return setup_terrain(app, terrain); });
+  CLI::App* drive_cmd = add(kDriveCommand, [&] { return setup_drive(app, drive); });
+  CLI::App* dimension_cmd = add(kDimensionCommand, [&] { return setup_dimension(app, dimension); });
+  CLI::App* fit_cmd = add(kFitCommand, [&] { return setup_fit(app, fit); });
   // Not an option of the parser (it needs no subcommand, and users need not see it): the build
   // writes the bash completion script with it.
   if (argc == 2 && std::string(argv[1]) == "--bash-completion") {

@@ -44,24 +44,23 @@ json::Value law_json(const RockDistribution& law) {
 }  // namespace
 
 CLI::App* setup_mfp(CLI::App& app, MfpOptions& o) {
-  auto* cmd = app.add_subcommand("mfp",
-                                 "Mean free path among rocks: how far a vehicle drives "
-                                 "before it meets a rock it cannot cross");
+  auto* cmd = app.add_subcommand(kMfpCommand.name, kMfpCommand.description);
   auto* vehicle = cmd->add_option("--vehicle", o.vehicle,
                                   "Vehicle id or path (gives the "
                                   "diagonal and negotiable rock height)");
   cmd->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
-  auto* diagonal = cmd->add_option("--diagonal", o.diagonal,
-                                   "Largest vehicle diagonal sqrt(l^2 + w^2) (bare: m)");
+  auto* diagonal = add_quantity_option(*cmd, "--diagonal", o.diagonal, QuantityKind::length,
+                                       "Largest vehicle diagonal sqrt(l^2 + w^2) (bare: m)");
   vehicle->excludes(diagonal);
   diagonal->excludes(vehicle);
-  cmd->add_option("--length", o.length,
-                  "Vehicle length, for MFP in lengths (default: the "
-                  "diagonal)");
-  auto* height = cmd->add_option("--max-rock-height", o.max_rock_height,
-                                 "Largest negotiable rock height (bare: m)");
-  auto* d0 =
-      cmd->add_option("--min-diameter", o.min_diameter, "Limiting rock diameter D0 (bare: m)");
+  add_quantity_option(*cmd, "--length", o.length, QuantityKind::length,
+                      "Vehicle length, for MFP in lengths (default: the "
+                      "diagonal)");
+  auto* height =
+      add_quantity_option(*cmd, "--max-rock-height", o.max_rock_height, QuantityKind::length,
+                          "Largest negotiable rock height (bare: m)");
+  auto* d0 = add_quantity_option(*cmd, "--min-diameter", o.min_diameter, QuantityKind::length,
+                                 "Limiting rock diameter D0 (bare: m)");
   height->excludes(d0);
   d0->excludes(height);
   cmd->add_option("--rocks", o.rocks,
@@ -77,13 +76,16 @@ CLI::App* setup_mfp(CLI::App& app, MfpOptions& o) {
                   "rho = K exp(-q D))")
       ->check(CLI::IsMember({"physical", "seed"}))
       ->default_str("physical");
-  cmd->add_option("--friction", o.friction, "Wheel-rock friction for step climbing")
+  add_quantity_option(*cmd, "--friction", o.friction, QuantityKind::dimensionless,
+                      "Wheel-rock friction for step climbing")
       ->default_str("0.7");
   cmd->add_flag("--table", o.table, "The seed's Fig. 5 layout for a list of diameters");
-  cmd->add_option("--area", o.area, "Area for the number of rocks in the table (bare: m^2)")
+  add_quantity_option(*cmd, "--area", o.area, QuantityKind::dimensionless,
+                      "Area for the number of rocks in the table (bare: m^2)")
       ->default_str("25");
   cmd->add_flag("--scale-sweep", o.scale_sweep, "MFP in vehicle lengths against vehicle scale");
-  cmd->add_option("--monte-carlo", o.monte_carlo, "Check by Monte Carlo with N rocks");
+  cmd->add_option("--monte-carlo", o.monte_carlo, "Check by Monte Carlo with N rocks")
+      ->type_name(kWholeNumberPlaceholder);
   cmd->add_option("--seed", o.seed, "Seed of the Monte Carlo generator")->default_str("1");
   add_output_options(*cmd, o.format, o.output, {"text", "json", "csv"});
   return cmd;

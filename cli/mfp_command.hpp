@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "command_info.hpp"
+
 namespace terramech::cli {
 
 struct MfpOptions {
@@ -26,6 +28,11 @@ struct MfpOptions {
   std::string format;  // empty: from -o's extension, else text
   std::string output;  // -o; empty: standard output
 };
+
+/// `terramech mfp`, as the top-level help lists it.
+inline constexpr CommandInfo kMfpCommand{
+    "mfp",
+    "Mean free path among rocks: how far a vehicle drives before it meets a rock it cannot cross"};
 
 /// Declares `mfp` on `app`; returns it.
 CLI::App* setup_mfp(CLI::App& app, MfpOptions& options);

@@ -25,11 +25,9 @@ const std::vector<std::string> kReportFormats{"text", "json", "csv", "markdown",
 }  // namespace
 
 CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
-  auto* cmd = app.add_subcommand("report",
-                                 "Performance report of a vehicle on one or more "
-                                 "soils: resistances, thrust, drawbar pull, operating "
-                                 "point, maximum slope");
+  auto* cmd = app.add_subcommand(kReportCommand.name, kReportCommand.description);
   cmd->add_option("VEHICLE", o.vehicle, "Vehicle id (in the vehicle directory) or path")
+      ->type_name("")
       ->required();
   cmd->add_option("--vehicle-dir", o.vehicle_dir,
                   "Vehicle directory (default: $TERRAMECH_VEHICLE_DIR, then the project's "
@@ -38,30 +36,34 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
                                "What-if: the vehicle on this body (its gravity) instead of the "
                                "vehicle file's")
                    ->check(CLI::IsMember({"earth", "mars", "moon"}));
-  auto* gravity = cmd->add_option("--gravity", o.gravity,
-                                  "What-if: this gravity instead of the vehicle file's, e.g. "
-                                  "3.71 m/s^2 (bare number: m/s^2)");
+  auto* gravity = add_quantity_option(*cmd, "--gravity", o.gravity, QuantityKind::acceleration,
+                                      "What-if: this gravity instead of the vehicle file's, e.g. "
+                                      "3.71 m/s^2 (bare number: m/s^2)");
   body->excludes(gravity);
   gravity->excludes(body);
-  cmd->add_option("--mass", o.mass,
-                  "What-if: this mass instead of the vehicle file's, e.g. 950 kg (bare: kg)");
+  add_quantity_option(*cmd, "--mass", o.mass, QuantityKind::mass,
+                      "What-if: this mass instead of the vehicle file's, e.g. 950 kg (bare: kg)");
   cmd->add_option("--soil", o.soils, "Soil id or path; repeat to compare soils")->required();
   cmd->add_option("--soil-dir", o.soil_dir,
                   "Soil directory (default: $TERRAMECH_SOIL_DIR, then the project's soils/)");
-  cmd->add_option("--slope", o.slope, "Uphill slope, or a range start:stop:step (bare: deg)")
+  add_quantity_option(*cmd, "--slope", o.slope, QuantityKind::angle,
+                      "Uphill slope, or a range start:stop:step (bare: deg)")
       ->default_str("0");
-  cmd->add_option("--speed", o.speed, "Vehicle speed for power (bare: m/s)")->default_str("0.1");
-  cmd->add_option("--slip", o.slip,
-                  "Evaluate every driven element at this slip instead of the "
-                  "operating point");
-  cmd->add_option("--slip-limit", o.slip_limit,
-                  "Largest operating slip: an operating point needs a balance at or below it, "
-                  "and the maximum slope is where that stops")
+  add_quantity_option(*cmd, "--speed", o.speed, QuantityKind::speed,
+                      "Vehicle speed for power (bare: m/s)")
+      ->default_str("0.1");
+  add_quantity_option(*cmd, "--slip", o.slip, QuantityKind::dimensionless,
+                      "Evaluate every driven element at this slip instead of the "
+                      "operating point");
+  add_quantity_option(*cmd, "--slip-limit", o.slip_limit, QuantityKind::dimensionless,
+                      "Largest operating slip: an operating point needs a balance at or below it, "
+                      "and the maximum slope is where that stops")
       ->default_str("0.8");
-  cmd->add_option("--efficiency", o.efficiency, "Drive efficiency, mechanical to electrical")
+  add_quantity_option(*cmd, "--efficiency", o.efficiency, QuantityKind::dimensionless,
+                      "Drive efficiency, mechanical to electrical")
       ->default_str("1");
-  cmd->add_option("--other-resistance", o.other_resistance,
-                  "Other motion resistance as a fraction of the normal load (e.g. 0.05)")
+  add_quantity_option(*cmd, "--other-resistance", o.other_resistance, QuantityKind::dimensionless,
+                      "Other motion resistance as a fraction of the normal load (e.g. 0.05)")
       ->default_str("0");
   cmd->add_flag("--no-multipass", o.no_multipass,
                 "Evaluate following wheels on virgin soil (no rut compaction)");
@@ -77,8 +79,10 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
                   "vehicle on Mars, none elsewhere");
   cmd->add_option("--uncertainty", o.uncertainty,
                   "Sample the soil's uncertainty entries N times (2 to 1000000) and report the "
-                  "P5, P50 and P95 of every figure; every soil needs uncertainty entries");
+                  "P5, P50 and P95 of every figure; every soil needs uncertainty entries")
+      ->type_name(kWholeNumberPlaceholder);
   cmd->add_option("--seed", o.seed, "Seed of the uncertainty sampling (0 to 2^53)")
+      ->type_name(kWholeNumberPlaceholder)
       ->default_str("1");
   cmd->add_option("--sampling", o.sampling, "Uncertainty sampling: latin-hypercube or monte-carlo")
       ->check(CLI::IsMember({"latin-hypercube", "monte-carlo"}))

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "command_info.hpp"
+
 namespace terramech::cli {
 
 struct ReportOptions {
@@ -37,6 +39,12 @@ struct ReportOptions {
   bool dimensioning = false;
   std::vector<std::string> factors;  // KEY=VALUE overrides of the dimensioning factors
 };
+
+/// `terramech report`, as the top-level help lists it.
+inline constexpr CommandInfo kReportCommand{
+    "report",
+    "Performance report of a vehicle on one or more soils: resistances, thrust, drawbar pull, "
+    "operating point, maximum slope"};
 
 /// Declares the `report` subcommand and its options on `app`; returns it.
 CLI::App* setup_report(CLI::App& app, ReportOptions& options);

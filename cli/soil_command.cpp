@@ -1,6 +1,7 @@
 #include "soil_command.hpp"
 
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <numbers>
 #include <sstream>
@@ -191,52 +192,67 @@ std::string need(const std::vector<std::string>& words, std::size_t count, const
 }  // namespace
 
 CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& o) {
-  auto* soil = app.add_subcommand("soil",
-                                  "List, show, add, change, rename, remove, validate, "
-                                  "import, export and compare soils");
+  auto* soil = app.add_subcommand(kSoilCommand.name, kSoilCommand.description);
   soil->require_subcommand(1);
   soil->add_option("--soil-dir", o.soil_dir,
                    "Soil directory (default: $TERRAMECH_SOIL_DIR, then the project's soils/)");
   const std::string wait_help =
       "Seconds an edit waits for another edit's lock (default: " + sig(kDefaultLockWait) + ")";
-  soil->add_option("--wait", o.wait, wait_help);
-  // The subcommand's words as one positional named for what it takes (`count` of them, or any
-  // number from 1 with -1), so that `show A B` is refused rather than B ignored.
-  auto words = [&o, &wait_help](CLI::App* sub, const char* name, const char* what, int count) {
-    sub->add_option(name, o.words, what)
-        ->type_name("")
-        ->required()
-        ->expected(count < 0 ? 1 : count,
-                   count < 0 ? CLI::detail::expected_max_vector_size : count);
+  soil->add_option("--wait", o.wait, wait_help)->type_name("SECONDS");
+  // The subcommand's words as positionals named for what they take (`soil rename OLD NEW`), all
+  // into o.words in order (CLI11 runs the callbacks in the order of declaration); with `repeat`
+  // the last takes any number from 1. `show A B` is refused rather than B ignored.
+  struct Word {
+    const char* name;
+    const char* what;
+  };
+  auto words = [&o, &wait_help](CLI::App* sub, std::initializer_list<Word> names, bool repeat) {
+    std::size_t k = 0;
+    for (const Word& word : names) {
+      CLI::Option* option = nullptr;
+      if (repeat && ++k == names.size()) {
+        option = sub->add_option_function<std::vector<std::string>>(
+            word.name,
+            [&o](const std::vector<std::string>& v) {
+              o.words.insert(o.words.end(), v.begin(), v.end());
+            },
+            word.what);
+      } else {
+        option = sub->add_option_function<std::string>(
+            word.name, [&o](const std::string& v) { o.words.push_back(v); }, word.what);
+      }
+      option->type_name("")->required();
+    }
     sub->add_option("--soil-dir", o.soil_dir, "Soil directory");
-    sub->add_option("--wait", o.wait, wait_help);
+    sub->add_option("--wait", o.wait, wait_help)->type_name("SECONDS");
   };
   auto* list_cmd = soil->add_subcommand("list", "List the soils");
   add_output_options(*list_cmd, o.format, o.output, {"text", "json", "csv"});
   list_cmd->add_option("--soil-dir", o.soil_dir, "Soil directory");
   auto* show = soil->add_subcommand("show", "Show one soil");
-  words(show, "ID", "The soil's id", 1);
+  words(show, {{"ID", "The soil's id"}}, false);
   add_output_options(*show, o.format, o.output, {"text", "json", "yaml"});
   words(soil->add_subcommand("add", "Add a soil from a file (a path) or from KEY=VALUE pairs"),
-        "FILE|KEY=VALUE", "A path to a soil file, or KEY=VALUE pairs", -1);
-  words(soil->add_subcommand("set", "Change values: set ID KEY=VALUE..."), "ID_KEY=VALUE",
-        "The soil's id, then KEY=VALUE pairs", -1);
-  words(soil->add_subcommand("rename", "Rename a soil: rename OLD NEW"), "OLD_NEW",
-        "The soil's id and its new id", 2);
-  words(soil->add_subcommand("remove", "Remove a soil (its last version stays in .backup/)"), "ID",
-        "The soil's id", 1);
+        {{"FILE|KEY=VALUE", "A path to a soil file, or KEY=VALUE pairs"}}, true);
+  words(soil->add_subcommand("set", "Change values: set ID KEY=VALUE..."),
+        {{"ID", "The soil's id"}, {"KEY=VALUE", "The values to set, one or more"}}, true);
+  words(soil->add_subcommand("rename", "Rename a soil: rename OLD NEW"),
+        {{"OLD", "The soil's id"}, {"NEW", "Its new id"}}, false);
+  words(soil->add_subcommand("remove", "Remove a soil (its last version stays in .backup/)"),
+        {{"ID", "The soil's id"}}, false);
   auto* validate = soil->add_subcommand("validate", "Validate every soil file of a directory");
-  validate->add_option("DIR", o.directory, "Directory path (default: the soil directory)");
+  validate->add_option("DIR", o.directory, "Directory path (default: the soil directory)")
+      ->type_name("");
   validate->add_option("--soil-dir", o.soil_dir, "Soil directory");
   auto* import =
       soil->add_subcommand("import", "Import soils from a CSV file (a path) written by export");
-  words(import, "FILE.csv", "A CSV file written by soil export (a path)", 1);
+  words(import, {{"FILE.csv", "A CSV file written by soil export (a path)"}}, false);
   import->add_flag("--replace", o.replace, "Replace soils that exist");
   auto* exp = soil->add_subcommand("export", "Export every soil");
   add_output_options(*exp, o.format, o.output, {"csv", "json", "yaml"});
   exp->add_option("--soil-dir", o.soil_dir, "Soil directory");
-  words(soil->add_subcommand("diff", "Compare two soils: diff A B"), "A_B", "The two soils' ids",
-        2);
+  words(soil->add_subcommand("diff", "Compare two soils: diff A B"),
+        {{"A", "The first soil's id"}, {"B", "The second soil's id"}}, false);
   return soil;
 }
 

@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "command_info.hpp"
+
 namespace terramech::cli {
 
 struct SoilCommandOptions {
@@ -18,6 +20,10 @@ struct SoilCommandOptions {
   bool replace = false;            // import --replace
   std::string wait;                // --wait SECONDS for the database lock; empty: the default
 };
+
+/// `terramech soil`, as the top-level help lists it.
+inline constexpr CommandInfo kSoilCommand{
+    "soil", "List, show, add, change, rename, remove, validate, import, export and compare soils"};
 
 /// Declares `soil` and its subcommands on `app`; returns it.
 CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& options);

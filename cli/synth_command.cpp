@@ -65,10 +65,9 @@ class SolveProgress {
 }  // namespace
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
-  auto* cmd = app.add_subcommand("synth",
-                                 "Solve a design study: the running gear that meets "
-                                 "the requirements at the least objective");
+  auto* cmd = app.add_subcommand(kSynthCommand.name, kSynthCommand.description);
   cmd->add_option("STUDY", o.study, "Path to a study file (YAML, see docs/synthesis.md)")
+      ->type_name("")
       ->required();
   cmd->add_option("-o,--output", o.output,
                   "Write the optimal design as a vehicle file (a .yaml path; never one of the "

@@ -6,6 +6,8 @@
 #include <string>
 #include <vector>
 
+#include "command_info.hpp"
+
 namespace terramech::cli {
 
 struct SynthOptions {
@@ -25,6 +27,11 @@ struct SynthOptions {
 /// The exit status of a solved study with no design to stand behind (infeasible or
 /// unbounded): the input was valid, so not 2. docs/synthesis.md, "Exit status".
 inline constexpr int kNoDesignStatus = 1;
+
+/// `terramech synth`, as the top-level help lists it.
+inline constexpr CommandInfo kSynthCommand{
+    "synth",
+    "Solve a design study: the running gear that meets the requirements at the least objective"};
 
 CLI::App* setup_synth(CLI::App& app, SynthOptions& options);
 int run_synth(const SynthOptions& options);

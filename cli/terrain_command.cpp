@@ -4,34 +4,40 @@
 namespace terramech::cli {
 
 CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
-  auto* terrain = app.add_subcommand(
-      "terrain",
-      "Synthetic and real terrain: generate a site, its statistics, a rendering, "
-      "a traversability map");
+  auto* terrain = app.add_subcommand(kTerrainCommand.name, kTerrainCommand.description);
   terrain->require_subcommand(1);
 
   auto& g = o.generate;
   auto* gen = terrain->add_subcommand(
       "generate", "Generate a site: fBm base, craters, rocks and a soil map (RSVE)");
-  gen->add_option("--size", g.size, "East-west extent (and north-south unless --size-y)")
+  add_quantity_option(*gen, "--size", g.size, QuantityKind::length,
+                      "East-west extent (and north-south unless --size-y)")
       ->capture_default_str();
-  gen->add_option("--size-y", g.size_y, "North-south extent");
-  gen->add_option("--resolution", g.resolution, "Cell size")->capture_default_str();
+  add_quantity_option(*gen, "--size-y", g.size_y, QuantityKind::length, "North-south extent");
+  add_quantity_option(*gen, "--resolution", g.resolution, QuantityKind::length, "Cell size")
+      ->capture_default_str();
   gen->add_option("--hurst", g.hurst, "Hurst exponent H in (0, 1) (fractal dimension 3 - H)")
       ->capture_default_str();
-  gen->add_option("--rms", g.rms, "RMS height of the fBm base about its mean plane")
+  add_quantity_option(*gen, "--rms", g.rms, QuantityKind::length,
+                      "RMS height of the fBm base about its mean plane")
       ->capture_default_str();
   gen->add_option("--seed", g.seed, "Seed: the same seed and options give the same bytes")
       ->capture_default_str();
   gen->add_option("--craters", g.craters, "none, moon, or sfd:c=C,b=B (N(>=D) = c D^-b per m^2)")
       ->capture_default_str();
-  gen->add_option("--crater-min", g.crater_min, "Smallest crater diameter")->capture_default_str();
-  gen->add_option("--crater-max", g.crater_max, "Largest crater diameter")->capture_default_str();
+  add_quantity_option(*gen, "--crater-min", g.crater_min, QuantityKind::length,
+                      "Smallest crater diameter")
+      ->capture_default_str();
+  add_quantity_option(*gen, "--crater-max", g.crater_max, QuantityKind::length,
+                      "Largest crater diameter")
+      ->capture_default_str();
   gen->add_option("--rocks", g.rocks, "none, lunar, vl1, vl2, golombek:k=K (the mfp laws)")
       ->capture_default_str();
-  gen->add_option("--min-rock-diameter", g.rock_min, "Smallest rock diameter")
+  add_quantity_option(*gen, "--min-rock-diameter", g.rock_min, QuantityKind::length,
+                      "Smallest rock diameter")
       ->capture_default_str();
-  gen->add_option("--max-rock-diameter", g.rock_max, "Largest rock diameter")
+  add_quantity_option(*gen, "--max-rock-diameter", g.rock_max, QuantityKind::length,
+                      "Largest rock diameter")
       ->capture_default_str();
   auto* rules = gen->add_option("--soil-map", g.soil_rules, "Soil-map rules (YAML)");
   auto* map_out =
@@ -50,17 +56,18 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
       "Statistics of a DEM: RMS height, Hurst exponent, slopes, roughness, and "
       "crater and rock counts against their laws");
   stats->add_option("DEM", s.dem, "The DEM (GeoTIFF, ESRI ASCII, PGM, or any GDAL raster)")
+      ->type_name("")
       ->required();
   stats->add_option("--craters-csv", s.craters_csv, "Crater list to count against its law");
   stats->add_option("--rocks-csv", s.rocks_csv, "Rock list to count against its law");
-  stats->add_option("--baseline", s.baseline,
-                    "Slope baseline (default 1 m, or two cells when they are larger)");
+  add_quantity_option(*stats, "--baseline", s.baseline, QuantityKind::length,
+                      "Slope baseline (default 1 m, or two cells when they are larger)");
   add_output_options(*stats, s.format, s.output, {"text", "json", "csv"});
 
   auto& t = o.traversability;
   auto* trav = terrain->add_subcommand("traversability",
                                        "Go/no-go and energy-per-metre maps of a vehicle on a DEM");
-  trav->add_option("DEM", t.dem, "The DEM")->required();
+  trav->add_option("DEM", t.dem, "The DEM")->type_name("")->required();
   trav->add_option("--vehicle", t.vehicle, "Vehicle id or path")->required();
   trav->add_option("--vehicle-dir", t.vehicle_dir, "Vehicle directory");
   auto* soil = trav->add_option("--soil", t.soil, "One soil everywhere (id or path)");
@@ -69,10 +76,11 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
   map->excludes(soil);
   trav->add_option("--soil-dir", t.soil_dir, "Soil directory");
   trav->add_option("--rocks-csv", t.rocks_csv, "Rocks to check against the negotiable height");
-  trav->add_option("--baseline", t.baseline,
-                   "Slope baseline (default: the wheelbase, else the vehicle length)");
+  add_quantity_option(*trav, "--baseline", t.baseline, QuantityKind::length,
+                      "Slope baseline (default: the wheelbase, else the vehicle length)");
   add_wheel_model_options(*trav, t.wheel);
-  trav->add_option("--speed", t.speed, "Vehicle speed for the energy (bare: m/s)")
+  add_quantity_option(*trav, "--speed", t.speed, QuantityKind::speed,
+                      "Vehicle speed for the energy (bare: m/s)")
       ->default_str("0.1");
   trav->add_option("-o,--output", t.output,
                    "The map: GeoTIFF, bands traversable, energy_per_metre, verdict")
@@ -84,7 +92,7 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
       "render",
       "Shaded relief of a DEM as a PNG, or an HTML page with the relief, its statistics and "
       "plots");
-  render->add_option("DEM", r.dem, "The DEM")->required();
+  render->add_option("DEM", r.dem, "The DEM")->type_name("")->required();
   render->add_option("--soil-map", r.soil_map,
                      "Colour the relief by this soil map (the DEM's grid)");
   render->add_option("--craters-csv", r.craters_csv,

@@ -6,6 +6,7 @@
 
 #include <string>
 
+#include "command_info.hpp"
 #include "common.hpp"
 
 namespace terramech::cli {
@@ -70,6 +71,11 @@ struct TerrainOptions {
   TerrainTraversabilityOptions traversability;
   TerrainRenderOptions render;
 };
+
+/// `terramech terrain`, as the top-level help lists it.
+inline constexpr CommandInfo kTerrainCommand{"terrain",
+                                             "Synthetic and real terrain: generate a site, its "
+                                             "statistics, a rendering, a traversability map"};
 
 /// Declares `terrain` and its subcommands on `app`; returns it.
 CLI::App* setup_terrain(CLI::App& app, TerrainOptions& options);

@@ -12,16 +12,19 @@
 namespace terramech::cli {
 
 CLI::App* setup_track(CLI::App& app, TrackOptions& o) {
-  auto* cmd = app.add_subcommand("track",
-                                 "Bekker track under uniform pressure: sinkage, "
-                                 "resistances, thrust and drawbar pull");
+  auto* cmd = app.add_subcommand(kTrackCommand.name, kTrackCommand.description);
   add_soil_options(*cmd, o.soil);
-  cmd->add_option("--length", o.length, "Track contact length, e.g. 2.67 m (bare number: m)")
+  add_quantity_option(*cmd, "--length", o.length, QuantityKind::length,
+                      "Track contact length, e.g. 2.67 m (bare number: m)")
       ->required();
-  cmd->add_option("--width", o.width, "Track width, e.g. 38 cm (bare number: m)")->required();
-  cmd->add_option("--load", o.load, "Normal load on the track, e.g. 50 kN (bare number: N)")
+  add_quantity_option(*cmd, "--width", o.width, QuantityKind::length,
+                      "Track width, e.g. 38 cm (bare number: m)")
       ->required();
-  cmd->add_option("--slip", o.slip, "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
+  add_quantity_option(*cmd, "--load", o.load, QuantityKind::force,
+                      "Normal load on the track, e.g. 50 kN (bare number: N)")
+      ->required();
+  add_quantity_option(*cmd, "--slip", o.slip, QuantityKind::dimensionless,
+                      "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
   add_output_options(*cmd, o.out, calculator_formats());

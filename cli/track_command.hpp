@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_info.hpp"
 #include "common.hpp"
 #include "output_options.hpp"
 
@@ -18,6 +19,10 @@ struct TrackOptions {
   GrouserOptions grousers;
   OutputOptions out;
 };
+
+/// `terramech track`, as the top-level help lists it.
+inline constexpr CommandInfo kTrackCommand{
+    "track", "Bekker track under uniform pressure: sinkage, resistances, thrust and drawbar pull"};
 
 /// Declares the `track` subcommand and its options on `app`; returns it.
 CLI::App* setup_track(CLI::App& app, TrackOptions& options);

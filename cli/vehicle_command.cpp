@@ -47,7 +47,7 @@ std::string running_gear(const Vehicle& v) {
 }  // namespace
 
 CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
-  auto* vehicle = app.add_subcommand("vehicle", "List, show and validate vehicles");
+  auto* vehicle = app.add_subcommand(kVehicleCommand.name, kVehicleCommand.description);
   vehicle->require_subcommand(1);
   vehicle->add_option("--vehicle-dir", o.vehicle_dir,
                       "Vehicle directory (default: $TERRAMECH_VEHICLE_DIR, then the project's "
@@ -57,10 +57,12 @@ CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
   add_output_options(*list, o.format, o.output, {"text", "json", "csv"});
   auto* show = vehicle->add_subcommand("show", "Show one vehicle file");
   show->add_option("ID", o.id, "Vehicle id (in the vehicle directory) or path to a vehicle file")
+      ->type_name("")
       ->required();
   show->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   auto* validate = vehicle->add_subcommand("validate", "Validate every vehicle file");
-  validate->add_option("DIR", o.directory, "Directory path (default: the vehicle directory)");
+  validate->add_option("DIR", o.directory, "Directory path (default: the vehicle directory)")
+      ->type_name("");
   validate->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   return vehicle;
 }

@@ -5,6 +5,8 @@
 
 #include <string>
 
+#include "command_info.hpp"
+
 namespace terramech::cli {
 
 struct VehicleCommandOptions {
@@ -14,6 +16,9 @@ struct VehicleCommandOptions {
   std::string format;  // list: empty from -o's extension, else text
   std::string output;  // list -o; empty: standard output
 };
+
+/// `terramech vehicle`, as the top-level help lists it.
+inline constexpr CommandInfo kVehicleCommand{"vehicle", "List, show and validate vehicles"};
 
 /// Declares `vehicle` and its subcommands on `app`; returns it.
 CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& options);

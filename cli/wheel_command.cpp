@@ -15,24 +15,27 @@
 namespace terramech::cli {
 
 CLI::App* setup_wheel(CLI::App& app, WheelOptions& o) {
-  auto* cmd = app.add_subcommand("wheel",
-                                 "Closed-form Bekker rigid wheel: sinkage, resistances, "
-                                 "thrust and drawbar pull");
+  auto* cmd = app.add_subcommand(kWheelCommand.name, kWheelCommand.description);
   add_soil_options(*cmd, o.soil);
-  cmd->add_option("--diameter", o.diameter, "Wheel diameter, e.g. 81.3 cm (bare number: m)")
+  add_quantity_option(*cmd, "--diameter", o.diameter, QuantityKind::length,
+                      "Wheel diameter, e.g. 81.3 cm (bare number: m)")
       ->required();
-  cmd->add_option("--width", o.width, "Wheel width, e.g. 23 cm (bare number: m)")->required();
-  cmd->add_option("--load", o.load, "Normal load on the wheel, e.g. 259 N or 58 lbf (bare: N)")
+  add_quantity_option(*cmd, "--width", o.width, QuantityKind::length,
+                      "Wheel width, e.g. 23 cm (bare number: m)")
       ->required();
-  cmd->add_option("--slip", o.slip, "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
+  add_quantity_option(*cmd, "--load", o.load, QuantityKind::force,
+                      "Normal load on the wheel, e.g. 259 N or 58 lbf (bare: N)")
+      ->required();
+  add_quantity_option(*cmd, "--slip", o.slip, QuantityKind::dimensionless,
+                      "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
   add_output_options(*cmd, o.out, calculator_formats());
   add_model_option(*cmd, o.model);
   add_bulldozing_option(*cmd, o.bulldozing);
-  cmd->add_option("--n-slip", o.n_slip,
-                  "Wong-Reece: slip-dependent exponent n = n0 + n1 |i|, "
-                  "the n1")
+  add_quantity_option(*cmd, "--n-slip", o.n_slip, QuantityKind::dimensionless,
+                      "Wong-Reece: slip-dependent exponent n = n0 + n1 |i|, "
+                      "the n1")
       ->default_str("0");
   return cmd;
 }

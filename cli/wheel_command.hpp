@@ -3,6 +3,7 @@
 
 #include <CLI/CLI.hpp>
 
+#include "command_info.hpp"
 #include "common.hpp"
 #include "output_options.hpp"
 
@@ -21,6 +22,10 @@ struct WheelOptions {
   std::string bulldozing;  // empty: onset
   std::string n_slip = "0";
 };
+
+/// `terramech wheel`, as the top-level help lists it.
+inline constexpr CommandInfo kWheelCommand{
+    "wheel", "Closed-form Bekker rigid wheel: sinkage, resistances, thrust and drawbar pull"};
 
 /// Declares the `wheel` subcommand and its options on `app`; returns it.
 CLI::App* setup_wheel(CLI::App& app, WheelOptions& options);
