@@ -28,6 +28,7 @@ find_package(yaml-cpp CONFIG REQUIRED)
 find_package(Boost 1.74 CONFIG REQUIRED COMPONENTS headers)
 find_package(Eigen3 CONFIG REQUIRED)
 find_package(fmt CONFIG REQUIRED)  # the number formatter (io/format.hpp), header-only
+find_package(nlohmann_json 3.10 CONFIG REQUIRED)  # the JSON value and writer (io/json.hpp)
 find_package(Threads REQUIRED)  # design sweeps run on every core
 # FFTW3 (libfftw3-dev) has no CMake package on Debian: the double-precision library itself.
 find_path(FFTW3_INCLUDE_DIR fftw3.h REQUIRED)

@@ -179,7 +179,7 @@ const std::vector<std::string>& calculator_formats() {
 }
 
 std::string render(const CalculatorOutput& out, const std::string& format) {
-  if (format == "json") return to_json(out).dump();
+  if (format == "json") return json::dump(to_json(out));
   if (format == "csv") return to_csv(out);
   return to_text(out);
 }

@@ -85,12 +85,11 @@ std::string to_json(const Soil& soil, const WheelTests& t, const std::vector<Mod
   json::Array source;
   for (const auto& c : t.comments)
     source.emplace_back(c);
-  return json::Value(json::Object{{"soil", soil.id},
-                                  {"data", t.origin},
-                                  {"source", std::move(source)},
-                                  {"models", std::move(models)},
-                                  {"points", std::move(points)}})
-             .dump() +
+  return json::dump(json::Object{{"soil", soil.id},
+                                 {"data", t.origin},
+                                 {"source", std::move(source)},
+                                 {"models", std::move(models)},
+                                 {"points", std::move(points)}}) +
          "\n";
 }
 

@@ -107,7 +107,7 @@ int run_curve(const CurveOptions& o) {
     top.emplace_back("diameter", d);
     top.emplace_back("width", b);
     top.emplace_back("curves", std::move(all));
-    out << json::Value(std::move(top)).dump();
+    out << json::dump(std::move(top));
   } else if (format == "csv") {
     out << "load_N,slip,drawbar_pull_N,torque_Nm,sinkage_m\n";
     for (std::size_t k = 0; k < loads.size(); ++k) {

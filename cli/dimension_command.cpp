@@ -39,15 +39,14 @@ std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
     factors.emplace_back(kFigures[k], f[k]);
   }
   factors.emplace_back("margin", d.factors.margin);
-  return json::Value(json::Object{{"vehicle", v.id},
-                                  {"soil", s.id},
-                                  {"model", model_word(model)},
-                                  {"all_arrived", d.all_arrived},
-                                  {"cases", std::move(cases)},
-                                  {"worst", std::move(worst)},
-                                  {"factors", std::move(factors)},
-                                  {"design", std::move(design)}})
-             .dump() +
+  return json::dump(json::Object{{"vehicle", v.id},
+                                 {"soil", s.id},
+                                 {"model", model_word(model)},
+                                 {"all_arrived", d.all_arrived},
+                                 {"cases", std::move(cases)},
+                                 {"worst", std::move(worst)},
+                                 {"factors", std::move(factors)},
+                                 {"design", std::move(design)}}) +
          "\n";
 }
 

@@ -146,8 +146,8 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
                       {"mean_power", r.mean_power},
                       {"max_torque", std::move(torques)},
                       {"mean_slip", r.mean_slip},
-                      {"common_steps", static_cast<double>(r.common_steps)},
-                      {"steps", static_cast<double>(r.steps.size())},
+                      {"common_steps", r.common_steps},
+                      {"steps", r.steps.size()},
                       {"track_width", r.track_width},
                       {"track_width_assumed", r.track_width_assumed},
                       {"wall_time", r.wall_time},
@@ -167,7 +167,7 @@ std::string to_json(const DriveResult& r, const Vehicle& v, const DriveOptions& 
                                     {"sinkage", w.sinkage},
                                     {"contact_angle", w.contact_angle},
                                     {"soil", map.soils[static_cast<std::size_t>(w.soil)]},
-                                    {"pass", static_cast<double>(w.pass)}});
+                                    {"pass", w.pass}});
     }
     steps.push_back(json::Object{{"t", s.t},
                                  {"x", s.x},
@@ -185,8 +185,7 @@ std::string to_json(const DriveResult& r, const Vehicle& v, const DriveOptions& 
                                  {"scrub_moment", s.scrub_moment},
                                  {"wheels", std::move(wheels)}});
   }
-  return json::Value(json::Object{{"summary", summary_json(r, v, d)}, {"steps", std::move(steps)}})
-             .dump() +
+  return json::dump(json::Object{{"summary", summary_json(r, v, d)}, {"steps", std::move(steps)}}) +
          "\n";
 }
 

@@ -161,25 +161,24 @@ std::string to_json(const FitRun& r) {
   json::Array warnings;
   for (const auto& w : f.warnings)
     warnings.emplace_back(w);
-  return json::Value(json::Object{{"model", model_word(r.model)},
-                                  {"soil", r.start.id},
-                                  {"data", r.tests.origin},
-                                  {"parameters", std::move(params)},
-                                  {"correlation", std::move(correlation)},
-                                  {"rmse_before", rmse_json(r.before)},
-                                  {"rmse_after", rmse_json(r.after)},
-                                  {"identifiable", f.identifiable},
-                                  {"warnings", std::move(warnings)},
-                                  {"measurement_errors", std::move(errors)},
-                                  {"residuals", f.residuals},
-                                  {"chi_square", f.chi_square},
-                                  {"residual_variance", f.residual_variance},
-                                  {"starts", f.starts},
-                                  {"starts_at_optimum", f.starts_at_optimum},
-                                  {"evaluations", f.evaluations},
-                                  {"output", r.written.empty() ? json::Value(nullptr)
-                                                               : json::Value(r.written)}})
-             .dump() +
+  return json::dump(json::Object{
+             {"model", model_word(r.model)},
+             {"soil", r.start.id},
+             {"data", r.tests.origin},
+             {"parameters", std::move(params)},
+             {"correlation", std::move(correlation)},
+             {"rmse_before", rmse_json(r.before)},
+             {"rmse_after", rmse_json(r.after)},
+             {"identifiable", f.identifiable},
+             {"warnings", std::move(warnings)},
+             {"measurement_errors", std::move(errors)},
+             {"residuals", f.residuals},
+             {"chi_square", f.chi_square},
+             {"residual_variance", f.residual_variance},
+             {"starts", f.starts},
+             {"starts_at_optimum", f.starts_at_optimum},
+             {"evaluations", f.evaluations},
+             {"output", r.written.empty() ? json::Value(nullptr) : json::Value(r.written)}}) +
          "\n";
 }
 

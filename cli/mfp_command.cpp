@@ -240,13 +240,13 @@ int run_mfp(const MfpOptions& o) {
     const auto mc = monte_carlo_mean_free_path(law, diagonal, d0, monte_carlo, o.seed);
     out.emplace_back("monte_carlo_mean", mc.mean);
     out.emplace_back("monte_carlo_stderr", mc.stderr_);
-    out.emplace_back("samples", static_cast<double>(mc.samples));
-    out.emplace_back("monte_carlo_rocks", static_cast<double>(mc.rocks));
+    out.emplace_back("samples", mc.samples);
+    out.emplace_back("monte_carlo_rocks", mc.rocks);
     text << "\n  Monte Carlo      " << sig(mc.mean) << " +- " << sig(mc.stderr_) << " m over "
          << mc.samples << " traverses among " << mc.rocks << " rocks\n";
   }
   if (format == "json") {
-    emit({format, o.output}, json::Value(std::move(out)).dump());
+    emit({format, o.output}, json::dump(std::move(out)));
   } else if (format == "csv") {
     if (csv.empty()) {
       csv = "min_diameter_m,rock_height_m,diagonal_m,mean_free_path_m,mean_free_path_in_lengths\n" +

@@ -119,7 +119,7 @@ std::string list(const SoilDatabase& db, const std::string& format) {
     json::Array all;
     for (const auto& s : soils)
       all.push_back(soil_json(s));
-    return json::Value(std::move(all)).dump();
+    return json::dump(std::move(all));
   }
   if (format == "csv") {
     out << "id,name,n,k_c_N_per_m^(n+1),k_phi_N_per_m^(n+2),cohesion_Pa,friction_angle_deg,"
@@ -276,7 +276,7 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
     if (format == "yaml") {
       emit({format, o.output}, db.text(id));
     } else if (format == "json") {
-      emit({format, o.output}, soil_json(db.load(id)).dump());
+      emit({format, o.output}, json::dump(soil_json(db.load(id))));
     } else {
       emit({format, o.output},
            id + " (" + db.file_of(id).string() + ")\n" + rows_text(soil_rows(db.load(id))));
@@ -332,7 +332,7 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
       json::Array all;
       for (const auto& id : db.ids())
         all.push_back(soil_json(db.load(id)));
-      emit({format, o.output}, json::Value(std::move(all)).dump());
+      emit({format, o.output}, json::dump(std::move(all)));
     }
     return 0;
   }

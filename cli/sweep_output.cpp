@@ -71,20 +71,20 @@ int run_sweep(const Study& study, const SynthOptions& o) {
       e.emplace_back("field", a.field);
       e.emplace_back("from", a.from);
       e.emplace_back("to", a.to);
-      e.emplace_back("count", static_cast<double>(a.count));
+      e.emplace_back("count", a.count);
       jaxes.emplace_back(std::move(e));
     }
     out.emplace_back("axes", std::move(jaxes));
-    out.emplace_back("designs", static_cast<double>(r.designs));
-    out.emplace_back("evaluations", static_cast<double>(r.evaluations));
+    out.emplace_back("designs", r.designs);
+    out.emplace_back("evaluations", r.evaluations);
     out.emplace_back("closed_form", r.closed_form);
     out.emplace_back("threads", r.threads);
     out.emplace_back("seconds", r.seconds);
     out.emplace_back("evaluations_per_second", rate);
-    out.emplace_back("feasible", static_cast<double>(r.feasible));
+    out.emplace_back("feasible", r.feasible);
     auto failing = json::object(r.failing.size());
     for (std::size_t j = 0; j < r.failing.size(); ++j)
-      failing.emplace_back(study.constraints[j].metric, static_cast<double>(r.failing[j]));
+      failing.emplace_back(study.constraints[j].metric, r.failing[j]);
     out.emplace_back("failing", std::move(failing));
     if (r.has_best) {
       auto best = json::object(3);
@@ -101,7 +101,7 @@ int run_sweep(const Study& study, const SynthOptions& o) {
     } else {
       out.emplace_back("best", json::Value());
     }
-    std::cout << json::Value(std::move(out)).dump();
+    std::cout << json::dump(std::move(out));
     return 0;
   }
   std::cout << "terramech synth: sweep of study " << study.id << " (" << study.vehicle.id << ", "

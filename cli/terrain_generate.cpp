@@ -116,18 +116,18 @@ int run_terrain_generate(const TerrainGenerateOptions& o) {
     for (const auto& w : site.warnings)
       warnings.emplace_back(w);
     json::Object out{{"dem", o.output},
-                     {"columns", static_cast<double>(g.columns)},
-                     {"rows", static_cast<double>(g.rows)},
+                     {"columns", g.columns},
+                     {"rows", g.rows},
                      {"cell_size", g.cell_x},
                      {"width", g.width()},
                      {"height", g.height()},
                      {"hurst", options.fbm.hurst},
                      {"rms_base", options.fbm.rms},
-                     {"seed", static_cast<double>(options.fbm.seed)},
-                     {"craters", static_cast<double>(site.craters.size())},
-                     {"rocks", static_cast<double>(site.rocks.size())},
+                     {"seed", options.fbm.seed},
+                     {"craters", site.craters.size()},
+                     {"rocks", site.rocks.size()},
                      {"warnings", std::move(warnings)}};
-    std::cout << json::Value(std::move(out)).dump() << "\n";
+    std::cout << json::dump(std::move(out)) << "\n";
     return 0;
   }
   std::ostringstream text;

@@ -115,8 +115,8 @@ std::string json_report(const std::string& dem, const TerrainStatistics& s,
         {"axis", std::string(1, r.axis)}, {"lag", r.lag}, {"rms_difference", r.rms_difference}});
   }
   json::Object out{{"dem", dem},
-                   {"columns", static_cast<double>(g.columns)},
-                   {"rows", static_cast<double>(g.rows)},
+                   {"columns", g.columns},
+                   {"rows", g.rows},
                    {"cell_x", g.cell_x},
                    {"cell_y", g.cell_y},
                    {"x_min", g.x_min},
@@ -140,15 +140,15 @@ std::string json_report(const std::string& dem, const TerrainStatistics& s,
     for (const SizeBin& b : c.bins) {
       bins.push_back(json::Object{{"d_min", b.d_min},
                                   {"d_max", b.d_max},
-                                  {"observed", static_cast<double>(b.observed)},
+                                  {"observed", b.observed},
                                   {"expected", b.expected}});
     }
     out.emplace_back(
-        c.what, json::Object{{"count", static_cast<double>(c.total)},
+        c.what, json::Object{{"count", c.total},
                              {"law", c.law.empty() ? json::Value(nullptr) : json::Value(c.law)},
                              {"bins", std::move(bins)}});
   }
-  return json::Value(std::move(out)).dump() + "\n";
+  return json::dump(std::move(out)) + "\n";
 }
 
 std::string csv_report(const TerrainStatistics& s, const std::vector<Counted>& counted) {

@@ -123,7 +123,7 @@ int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
                      {"traversable_fraction", static_cast<double>(go) / cells},
                      {"mean_energy_per_metre", cost_mean},
                      {"max_energy_per_metre", cost_max}};
-    std::cout << json::Value(std::move(out)).dump() << "\n";
+    std::cout << json::dump(std::move(out)) << "\n";
     return 0;
   }
   std::ostringstream t;

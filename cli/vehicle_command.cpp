@@ -127,7 +127,7 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
                                  {"gravity", v.gravity},
                                  {"running_gear", running_gear(v)}});
     }
-    out = json::Value(std::move(all)).dump();
+    out = json::dump(std::move(all));
   } else if (format == "csv") {
     out = "id,name,mass_kg,body,gravity_m_per_s2,running_gear\n";
     for (const Vehicle& v : vehicles) {

@@ -80,7 +80,7 @@ target_include_directories(terramech PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(terramech PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${FFTW3_INCLUDE_DIR})
 target_link_libraries(terramech
-  PUBLIC Boost::headers
+  PUBLIC Boost::headers nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> yaml-cpp NLopt::nlopt_cxx Threads::Threads GDAL::GDAL $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
     $<BUILD_INTERFACE:terramech_warnings>)
 

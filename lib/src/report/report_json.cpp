@@ -100,8 +100,8 @@ json::Value uncertainty_json(const ReportUncertainty& u, std::size_t soil, std::
   const SoilBands& s = u.soils[soil];
   const CaseBands& c = s.cases[index];
   auto o = json::object(14);
-  o.emplace_back("samples", static_cast<double>(u.request.samples));
-  o.emplace_back("seed", static_cast<double>(u.request.seed));
+  o.emplace_back("samples", u.request.samples);
+  o.emplace_back("seed", u.request.seed);
   o.emplace_back("method", sampling_method_name(u.request.method));
   json::Array params;
   for (const SampledParameter& p : s.parameters) {
@@ -265,13 +265,13 @@ json::Value case_json(const Report& r, const ReportCase& c) {
 
 void write_report_json(const Report& report, std::ostream& out) {
   if (report.cases.size() == 1) {
-    out << report_json(report).dump();
+    out << json::dump(report_json(report));
     return;
   }
   std::string buffer = "[";
   for (std::size_t k = 0; k < report.cases.size(); ++k) {
     buffer += k == 0 ? "\n  " : ",\n  ";
-    case_json(report, report.cases[k]).dump_to(buffer, 1);
+    json::dump_to(buffer, case_json(report, report.cases[k]), 1);
     if (buffer.size() > (1u << 16)) {
       out << buffer;
       buffer.clear();

@@ -249,10 +249,9 @@ void write_json(std::ostream& out, const SynthesisReport& r) {
   o.emplace_back("status", status_name(res.status));
   o.emplace_back("message", res.message);
   if (s.uncertainty) {
-    o.emplace_back("uncertainty",
-                   json::Object{{"samples", static_cast<double>(s.uncertainty->samples)},
-                                {"quantile", s.uncertainty->quantile},
-                                {"seed", static_cast<double>(s.uncertainty->seed)}});
+    o.emplace_back("uncertainty", json::Object{{"samples", s.uncertainty->samples},
+                                               {"quantile", s.uncertainty->quantile},
+                                               {"seed", s.uncertainty->seed}});
   } else {
     o.emplace_back("uncertainty", nullptr);
   }
@@ -304,7 +303,7 @@ void write_json(std::ostream& out, const SynthesisReport& r) {
     }
     o.emplace_back("front", std::move(points));
   }
-  out << json::Value(std::move(o)).dump();
+  out << json::dump(std::move(o));
 }
 
 // One table in long form: a row per figure, so that every section shares the columns.

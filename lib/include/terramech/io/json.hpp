@@ -1,50 +1,25 @@
 #pragma once
 /// @file json.hpp
-/// A small JSON value and writer for the machine-readable outputs (docs/json.md). Numbers are
-/// written in the shortest form that reads back to the same double; a non-finite number is a
-/// programming error and throws rather than reaching the output.
+/// The JSON value of the machine-readable outputs (docs/json.md): nlohmann/json's
+/// `ordered_json`, which keeps object keys in insertion order, under the names the writers use.
+/// Numbers are written by nlohmann/json in a form that reads back to the same double; a
+/// non-finite number never reaches the output: dump() and dump_to() throw instead.
 
-#include <memory>
+#include <nlohmann/json.hpp>
+
+#include <cstddef>
 #include <string>
-#include <utility>
-#include <variant>
-#include <vector>
 
 namespace terramech::json {
 
-class Value;
-using Array = std::vector<Value>;
-using Object = std::vector<std::pair<std::string, Value>>;
-
-/// A JSON value: null, boolean, number, string, array or object (keys kept in insertion order).
-class Value {
- public:
-  Value() = default;
-  Value(std::nullptr_t) {}
-  Value(bool b) : v_(b) {}
-  Value(double d) : v_(d) {}
-  Value(int i) : v_(static_cast<double>(i)) {}
-  Value(std::size_t i) : v_(static_cast<double>(i)) {}
-  Value(const char* s) : v_(std::string(s)) {}
-  Value(std::string s) : v_(std::move(s)) {}
-  Value(Array a) : v_(std::make_shared<Array>(std::move(a))) {}
-  Value(Object o) : v_(std::make_shared<Object>(std::move(o))) {}
-
-  /// Writes the value as indented JSON (two spaces per level).
-  /// @throws std::logic_error for a non-finite number
-  [[nodiscard]] std::string dump() const;
-
-  /// Appends the value to `out` as indented JSON, starting at nesting level `indent`, with no
-  /// final newline (for streaming the items of a large array one at a time).
-  /// @throws std::logic_error for a non-finite number
-  void dump_to(std::string& out, int indent) const { write(out, indent); }
-
- private:
-  void write(std::string& out, int indent) const;
-  std::variant<std::nullptr_t, bool, double, std::string, std::shared_ptr<Array>,
-               std::shared_ptr<Object>>
-      v_{nullptr};
-};
+/// A JSON value: null, boolean, number (integer or double), string, array or object (keys in
+/// insertion order).
+using Value = nlohmann::ordered_json;
+/// The items of a JSON array.
+using Array = Value::array_t;
+/// The members of a JSON object, in insertion order (a vector of key-value pairs:
+/// `emplace_back(key, value)` appends).
+using Object = Value::object_t;
 
 /// An empty object with room for `capacity` members (reserving up front also keeps GCC 12's
 /// -Warray-bounds false positive on a first emplace_back quiet).
@@ -54,8 +29,25 @@ class Value {
   return o;
 }
 
-/// The shortest decimal text that reads back to `x`.
-/// @throws std::logic_error for a non-finite `x`
+/// Throws unless every number in `v` (recursively) is finite.
+/// @throws InputError for an infinite or NaN number, saying the input is outside the range the
+///   models handle
+void require_finite(const Value& v);
+
+/// `v` as indented JSON (two spaces per level, `"key": value`, `[]` and `{}` when empty) with a
+/// final newline. Invalid UTF-8 in a string is written as U+FFFD.
+/// @throws InputError for a non-finite number
+[[nodiscard]] std::string dump(const Value& v);
+
+/// Appends `v` to `out` as dump() writes it, but as if nested `indent` levels deep (every line
+/// after the first indented by 2 `indent` spaces) and with no final newline: for streaming the
+/// items of a large array one at a time.
+/// @throws InputError for a non-finite number
+void dump_to(std::string& out, const Value& v, int indent);
+
+/// The shortest decimal text that reads back to `x` ("0" for both zeros), for the CSV and text
+/// writers that print a number outside a JSON value.
+/// @throws InputError for a non-finite `x`
 [[nodiscard]] std::string number(double x);
 
 }  // namespace terramech::json
