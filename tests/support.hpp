@@ -1,22 +1,21 @@
 #pragma once
-// Test support: temporary files, running the CLI, and a small strict JSON parser (so that the
-// tests check the JSON the CLI prints without trusting the writer that produced it).
+// Test support: temporary files, running the CLI, and parsing the JSON it prints (with
+// nlohmann/json's parser, which shares no code with its writer's number and string output).
 
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cctype>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <map>
-#include <memory>
+#include <set>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <variant>
 #include <vector>
+
+#include <nlohmann/json.hpp>
 
 namespace test_support {
 
@@ -121,168 +120,31 @@ inline int wait_for(pid_t pid) {
   return WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : 128 + WTERMSIG(wstatus);
 }
 
-/// A parsed JSON value.
-struct Json {
-  using Array = std::vector<Json>;
-  using Object = std::map<std::string, Json>;
-  std::variant<std::nullptr_t, bool, double, std::string, std::shared_ptr<Array>,
-               std::shared_ptr<Object>>
-      v{nullptr};
+/// A parsed JSON document: nlohmann/json's `ordered_json` (objects keep the order of the text).
+/// Read it with `at()` (a missing key or index throws, where `operator[]` would not),
+/// `get<double>()`, `get<std::string>()`, `get<bool>()` (each throws for another type) and
+/// `get_ref<const Json::array_t&>()` for the items of an array.
+using Json = nlohmann::ordered_json;
 
-  [[nodiscard]] bool is_null() const { return std::holds_alternative<std::nullptr_t>(v); }
-  [[nodiscard]] double num() const { return std::get<double>(v); }
-  [[nodiscard]] bool boolean() const { return std::get<bool>(v); }
-  [[nodiscard]] const std::string& str() const { return std::get<std::string>(v); }
-  [[nodiscard]] const Array& arr() const { return *std::get<std::shared_ptr<Array>>(v); }
-  [[nodiscard]] const Object& obj() const { return *std::get<std::shared_ptr<Object>>(v); }
-  [[nodiscard]] bool has(const std::string& k) const { return obj().count(k) != 0; }
-  const Json& operator[](const std::string& k) const {
-    const auto it = obj().find(k);
-    if (it == obj().end()) throw std::runtime_error("JSON has no key " + k);
-    return it->second;
-  }
-  const Json& operator[](std::size_t i) const { return arr().at(i); }
-};
-
-class JsonParser {
- public:
-  explicit JsonParser(const std::string& s) : s_(s) {}
-  Json parse() {
-    Json j = value();
-    ws();
-    if (i_ != s_.size()) fail("trailing characters");
-    return j;
-  }
-
- private:
-  [[noreturn]] void fail(const std::string& what) {
-    throw std::runtime_error("invalid JSON at offset " + std::to_string(i_) + ": " + what);
-  }
-  void ws() {
-    while (i_ < s_.size() && std::isspace(static_cast<unsigned char>(s_[i_])))
-      ++i_;
-  }
-  bool take(const char* lit) {
-    const std::string l(lit);
-    if (s_.compare(i_, l.size(), l) == 0) {
-      i_ += l.size();
-      return true;
+/// Parses `text` as strict JSON (RFC 8259: no NaN or infinity, no trailing text, no number out of
+/// the range of a double) and, beyond nlohmann/json, rejects an object with a duplicate key
+/// (nlohmann would keep the last one without a word).
+/// @throws nlohmann::json::parse_error for text that is not JSON, std::runtime_error for a
+///   duplicate key
+inline Json parse_json(const std::string& text) {
+  std::vector<std::set<std::string>> keys;  // the keys seen in each open object
+  const Json::parser_callback_t check = [&keys](int, Json::parse_event_t event, Json& parsed) {
+    if (event == Json::parse_event_t::object_start) {
+      keys.emplace_back();
+    } else if (event == Json::parse_event_t::object_end) {
+      keys.pop_back();
+    } else if (event == Json::parse_event_t::key) {
+      const auto& key = parsed.get_ref<const std::string&>();
+      if (!keys.back().insert(key).second) throw std::runtime_error("JSON: duplicate key " + key);
     }
-    return false;
-  }
-  std::string string() {
-    if (s_[i_] != '"') fail("expected string");
-    ++i_;
-    std::string out;
-    while (i_ < s_.size() && s_[i_] != '"') {
-      if (static_cast<unsigned char>(s_[i_]) < 0x20) fail("control character in string");
-      if (s_[i_] == '\\') {
-        ++i_;
-        if (i_ >= s_.size()) fail("bad escape");
-        const char c = s_[i_];
-        if (c == 'u') {
-          out += '?';
-          i_ += 4;
-        } else if (c == 'n') {
-          out += '\n';
-        } else if (c == 't') {
-          out += '\t';
-        } else if (c == 'r') {
-          out += '\r';
-        } else if (c == '"' || c == '\\' || c == '/') {
-          out += c;
-        } else {
-          fail("bad escape");
-        }
-        ++i_;
-      } else {
-        out += s_[i_++];
-      }
-    }
-    if (i_ >= s_.size()) fail("unterminated string");
-    ++i_;
-    return out;
-  }
-  Json value() {
-    ws();
-    if (i_ >= s_.size()) fail("unexpected end");
-    Json j;
-    const char c = s_[i_];
-    if (c == '{') {
-      ++i_;
-      auto o = std::make_shared<Json::Object>();
-      ws();
-      if (s_[i_] == '}') {
-        ++i_;
-      } else {
-        for (;;) {
-          ws();
-          std::string k = string();
-          ws();
-          if (s_[i_++] != ':') fail("expected :");
-          if (o->count(k) != 0) fail("duplicate key " + k);
-          (*o)[k] = value();
-          ws();
-          if (s_[i_] == ',') {
-            ++i_;
-            continue;
-          }
-          if (s_[i_] == '}') {
-            ++i_;
-            break;
-          }
-          fail("expected , or }");
-        }
-      }
-      j.v = o;
-    } else if (c == '[') {
-      ++i_;
-      auto a = std::make_shared<Json::Array>();
-      ws();
-      if (s_[i_] == ']') {
-        ++i_;
-      } else {
-        for (;;) {
-          a->push_back(value());
-          ws();
-          if (s_[i_] == ',') {
-            ++i_;
-            continue;
-          }
-          if (s_[i_] == ']') {
-            ++i_;
-            break;
-          }
-          fail("expected , or ]");
-        }
-      }
-      j.v = a;
-    } else if (c == '"') {
-      j.v = string();
-    } else if (take("true")) {
-      j.v = true;
-    } else if (take("false")) {
-      j.v = false;
-    } else if (take("null")) {
-      j.v = nullptr;
-    } else {
-      const char* begin = s_.c_str() + i_;
-      char* end = nullptr;
-      const double d = std::strtod(begin, &end);
-      if (end == begin) fail("expected a value");
-      const std::string token(begin, static_cast<std::size_t>(end - begin));
-      if (token.find_first_of("nNiI") != std::string::npos) fail("non-finite number");
-      i_ += static_cast<std::size_t>(end - begin);
-      j.v = d;
-    }
-    return j;
-  }
-  const std::string& s_;
-  std::size_t i_ = 0;
-};
-
-inline Json parse_json(const std::string& s) {
-  return JsonParser(s).parse();
+    return true;
+  };
+  return Json::parse(text, check);
 }
 
 }  // namespace test_support

@@ -7,6 +7,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 
@@ -32,22 +33,22 @@ TEST_CASE("wheel --format json gives Akin's LRV compaction resistance") {
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
   const auto j = parse_json(r.out);
-  CHECK(j["model"].str() == "bekker");
-  CHECK(j["inputs"]["diameter"].num() == Approx(0.8128));
-  CHECK(j["inputs"]["gravity"].num() == 1.62);
-  CHECK(j["inputs"]["slip"].is_null());
-  CHECK(j["compaction_resistance"].num() == Approx(28.3).margin(0.06));
-  CHECK(j["soil_thrust"].num() == 0.0);
-  CHECK(j["valid"].boolean());
-  CHECK(j["status"].str() == "ok");
-  CHECK(j["warnings"].arr().empty());
+  CHECK(j.at("model").get<std::string>() == "bekker");
+  CHECK(j.at("inputs").at("diameter").get<double>() == Approx(0.8128));
+  CHECK(j.at("inputs").at("gravity").get<double>() == 1.62);
+  CHECK(j.at("inputs").at("slip").is_null());
+  CHECK(j.at("compaction_resistance").get<double>() == Approx(28.3).margin(0.06));
+  CHECK(j.at("soil_thrust").get<double>() == 0.0);
+  CHECK(j.at("valid").get<bool>());
+  CHECK(j.at("status").get<std::string>() == "ok");
+  CHECK(j.at("warnings").get_ref<const Json::array_t&>().empty());
   for (const char* key : {"sinkage", "contact_length", "entry_angle", "bulldozing_resistance",
                           "max_soil_thrust", "drawbar_pull"}) {
     INFO(key);
-    CHECK(std::isfinite(j[key].num()));
+    CHECK(std::isfinite(j.at(key).get<double>()));
   }
-  CHECK(j["drawbar_pull"].num() ==
-        Approx(-j["compaction_resistance"].num() - j["bulldozing_resistance"].num()));
+  CHECK(j.at("drawbar_pull").get<double>() == Approx(-j.at("compaction_resistance").get<double>() -
+                                                     j.at("bulldozing_resistance").get<double>()));
 }
 
 TEST_CASE("a slip range gives one point per slip with the slip-dependent keys") {
@@ -56,17 +57,17 @@ TEST_CASE("a slip range gives one point per slip with the slip-dependent keys") 
            "1000", "--slip", "0:1:0.05", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  const auto& points = j["points"].arr();
+  const auto& points = j.at("points").get_ref<const Json::array_t&>();
   REQUIRE(points.size() == 21);
-  CHECK(points.front()["slip"].num() == 0.0);
-  CHECK(points.back()["slip"].num() == 1.0);
-  CHECK_FALSE(j.has("soil_thrust"));
-  CHECK(j["inputs"]["slip"]["step"].num() == 0.05);
+  CHECK(points.front().at("slip").get<double>() == 0.0);
+  CHECK(points.back().at("slip").get<double>() == 1.0);
+  CHECK_FALSE(j.contains("soil_thrust"));
+  CHECK(j.at("inputs").at("slip").at("step").get<double>() == 0.05);
   double previous = -1e300;
   for (const auto& p : points) {
-    CHECK(p["drawbar_pull"].num() > previous);
-    CHECK(p["soil_thrust"].num() <= j["max_soil_thrust"].num());
-    previous = p["drawbar_pull"].num();
+    CHECK(p.at("drawbar_pull").get<double>() > previous);
+    CHECK(p.at("soil_thrust").get<double>() <= j.at("max_soil_thrust").get<double>());
+    previous = p.at("drawbar_pull").get<double>();
   }
 }
 
@@ -75,11 +76,11 @@ TEST_CASE("an immobilised wheel has null figures, valid false and a warning") {
                       "--load", "5 kN", "--slip", "0.2", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["sinkage"].is_null());
-  CHECK(j["drawbar_pull"].is_null());
-  CHECK_FALSE(j["valid"].boolean());
-  CHECK(j["status"].str() == "immobilised");
-  CHECK_THAT(j["warnings"][0].str(), Contains("immobilised"));
+  CHECK(j.at("sinkage").is_null());
+  CHECK(j.at("drawbar_pull").is_null());
+  CHECK_FALSE(j.at("valid").get<bool>());
+  CHECK(j.at("status").get<std::string>() == "immobilised");
+  CHECK_THAT(j.at("warnings").at(0).get<std::string>(), Contains("immobilised"));
   const auto text = cli({"wheel", "--soil", "dry-sand-lll", "--diameter", "0.1", "--width", "0.02",
                          "--load", "5 kN"});
   CHECK_THAT(text.out, Contains("IMMOBILISED"));
@@ -99,13 +100,14 @@ TEST_CASE("the track calculator gives the uniform-pressure track in JSON") {
                       "--load", "50 kN", "--slip", "0.1:0.3:0.1", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["ground_pressure"].num() == Approx(50e3 / (2.67 * 0.38)));
-  CHECK(j["points"].arr().size() == 3);
-  CHECK(j["valid"].boolean());
+  CHECK(j.at("ground_pressure").get<double>() == Approx(50e3 / (2.67 * 0.38)));
+  CHECK(j.at("points").get_ref<const Json::array_t&>().size() == 3);
+  CHECK(j.at("valid").get<bool>());
   // Uniform pressure: the plate equation at the computed sinkage gives the ground pressure back
   // (dry sand, Wong Table 2.3: n = 1.1, k_c = 0.99 kN/m^(n+1), k_phi = 1528.43 kN/m^(n+2)).
-  const double z = j["sinkage"].num();
-  CHECK((990.0 / 0.38 + 1528430.0) * std::pow(z, 1.1) == Approx(j["ground_pressure"].num()));
+  const double z = j.at("sinkage").get<double>();
+  CHECK((990.0 / 0.38 + 1528430.0) * std::pow(z, 1.1) ==
+        Approx(j.at("ground_pressure").get<double>()));
 }
 
 TEST_CASE("TERRAMECH_SOIL_DIR and soil paths are honoured") {
@@ -126,24 +128,24 @@ TEST_CASE("wheel --model wong-reece gives the stress-integral keys, braked slips
                       "-0.5:0.5:0.25", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["model"].str() == "wong-reece");
-  const auto& points = j["points"].arr();
+  CHECK(j.at("model").get<std::string>() == "wong-reece");
+  const auto& points = j.at("points").get_ref<const Json::array_t&>();
   REQUIRE(points.size() == 5);
   for (const auto& p : points) {
     for (const char* key :
          {"sinkage", "entry_angle", "max_stress_angle", "exit_angle", "torque", "drawbar_pull",
           "soil_thrust", "compaction_resistance", "vertical_force_residual"}) {
       INFO(key);
-      CHECK(std::isfinite(p[key].num()));
+      CHECK(std::isfinite(p.at(key).get<double>()));
     }
-    CHECK(p["vertical_force_residual"].num() < 1e-9);
-    CHECK(p["bulldozing_resistance"].is_null());
-    CHECK(p["drawbar_pull"].num() ==
-          Approx(p["soil_thrust"].num() - p["compaction_resistance"].num()));
+    CHECK(p.at("vertical_force_residual").get<double>() < 1e-9);
+    CHECK(p.at("bulldozing_resistance").is_null());
+    CHECK(p.at("drawbar_pull").get<double>() ==
+          Approx(p.at("soil_thrust").get<double>() - p.at("compaction_resistance").get<double>()));
   }
-  CHECK(points[0]["tractive_efficiency"].is_null());  // braked
-  CHECK(points[4]["tractive_efficiency"].num() > 0.0);
-  CHECK(points[0]["drawbar_pull"].num() < 0.0);
+  CHECK(points.at(0).at("tractive_efficiency").is_null());  // braked
+  CHECK(points.at(4).at("tractive_efficiency").get<double>() > 0.0);
+  CHECK(points.at(0).at("drawbar_pull").get<double>() < 0.0);
   // The Bekker closed form takes no braked slip.
   const auto bad = cli({"wheel", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2",
                         "--load", "1000", "--model", "bekker", "--slip", "-0.2"});
@@ -157,12 +159,12 @@ TEST_CASE("curve gives drawbar pull, torque and sinkage against slip for several
            "--load", "1000 lbf", "--load", "2000 lbf", "--slip", "0:1:0.1", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  REQUIRE(j["curves"].arr().size() == 2);
-  CHECK(j["curves"][0]["points"].arr().size() == 11);
+  REQUIRE(j.at("curves").get_ref<const Json::array_t&>().size() == 2);
+  CHECK(j.at("curves").at(0).at("points").get_ref<const Json::array_t&>().size() == 11);
   // The heavier wheel sinks deeper at every slip.
   for (std::size_t k = 0; k < 11; ++k) {
-    CHECK(j["curves"][1]["points"][k]["sinkage"].num() >
-          j["curves"][0]["points"][k]["sinkage"].num());
+    CHECK(j.at("curves").at(1).at("points").at(k).at("sinkage").get<double>() >
+          j.at("curves").at(0).at("points").at(k).at("sinkage").get<double>());
   }
   const auto csv = cli({"curve", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2",
                         "--load", "500", "--model", "bekker", "--format", "csv"});

@@ -7,6 +7,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 
@@ -29,32 +30,36 @@ TEST_CASE("compare --format json follows the contract and equals terramech wheel
       cli({"compare", "--soil", "ding2011-simulant", "--data", kData, "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["soil"].str() == "ding2011-simulant");
-  REQUIRE(j["models"].arr().size() == 2);
-  for (const auto& m : j["models"].arr()) {
+  CHECK(j.at("soil").get<std::string>() == "ding2011-simulant");
+  REQUIRE(j.at("models").get_ref<const Json::array_t&>().size() == 2);
+  for (const auto& m : j.at("models").get_ref<const Json::array_t&>()) {
     for (const char* q : {"drawbar_pull", "torque", "sinkage"}) {
       INFO(q);
-      CHECK(m[q]["n"].num() == 6);
-      CHECK(m[q]["rmse"].num() >= std::abs(m[q]["bias"].num()));
-      CHECK(m[q]["max_abs_error"].num() >= m[q]["rmse"].num());
+      CHECK(m.at(q).at("n").get<double>() == 6);
+      CHECK(m.at(q).at("rmse").get<double>() >= std::abs(m.at(q).at("bias").get<double>()));
+      CHECK(m.at(q).at("max_abs_error").get<double>() >= m.at(q).at("rmse").get<double>());
     }
   }
-  const auto& points = j["points"].arr();
+  const auto& points = j.at("points").get_ref<const Json::array_t&>();
   REQUIRE(points.size() == 6);
   for (const auto& p : points) {
     for (const std::string model : {"bekker", "wong-reece"}) {
-      const auto w = cli({"wheel", "--soil", "ding2011-simulant", "--diameter", "314.7 mm",
-                          "--width", "165 mm", "--load", "80 N", "--slip",
-                          std::to_string(p["slip"].num()), "--model", model, "--format", "json"});
+      const auto w =
+          cli({"wheel", "--soil", "ding2011-simulant", "--diameter", "314.7 mm", "--width",
+               "165 mm", "--load", "80 N", "--slip", std::to_string(p.at("slip").get<double>()),
+               "--model", model, "--format", "json"});
       REQUIRE(w.status == 0);
       const auto wj = parse_json(w.out);
-      const auto& pred = p["predicted"][model];
-      INFO(model << " at slip " << p["slip"].num());
-      CHECK(pred["drawbar_pull"].num() == Approx(wj["drawbar_pull"].num()).epsilon(1e-12));
-      CHECK(pred["torque"].num() == Approx(wj["torque"].num()).epsilon(1e-12));
-      CHECK(pred["sinkage"].num() == Approx(wj["sinkage"].num()).epsilon(1e-12));
+      const auto& pred = p.at("predicted").at(model);
+      INFO(model << " at slip " << p.at("slip").get<double>());
+      CHECK(pred.at("drawbar_pull").get<double>() ==
+            Approx(wj.at("drawbar_pull").get<double>()).epsilon(1e-12));
+      CHECK(pred.at("torque").get<double>() ==
+            Approx(wj.at("torque").get<double>()).epsilon(1e-12));
+      CHECK(pred.at("sinkage").get<double>() ==
+            Approx(wj.at("sinkage").get<double>()).epsilon(1e-12));
     }
-    CHECK(p["measured"].has("drawbar_pull"));
+    CHECK(p.at("measured").contains("drawbar_pull"));
   }
 }
 

@@ -7,6 +7,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 
@@ -37,27 +38,27 @@ TEST_CASE("drive --format json follows the contract, csv has a row per step") {
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  const auto& s = j["summary"];
-  CHECK(s["status"].str() == "arrived");
-  CHECK(s["vehicle"].str() == "curiosity");
-  CHECK(s["distance"].num() == Approx(0.5).margin(0.005));
-  CHECK(s["duration"].num() == Approx(10.0).margin(0.1));
-  CHECK(s["max_torque"].arr().size() == 6);
-  CHECK(s["track_width_assumed"].boolean());
-  CHECK(s["wall_time"].num() >= 0.0);
-  const auto& steps = j["steps"].arr();
-  REQUIRE(steps.size() == static_cast<std::size_t>(s["steps"].num()));
+  const auto& s = j.at("summary");
+  CHECK(s.at("status").get<std::string>() == "arrived");
+  CHECK(s.at("vehicle").get<std::string>() == "curiosity");
+  CHECK(s.at("distance").get<double>() == Approx(0.5).margin(0.005));
+  CHECK(s.at("duration").get<double>() == Approx(10.0).margin(0.1));
+  CHECK(s.at("max_torque").get_ref<const Json::array_t&>().size() == 6);
+  CHECK(s.at("track_width_assumed").get<bool>());
+  CHECK(s.at("wall_time").get<double>() >= 0.0);
+  const auto& steps = j.at("steps").get_ref<const Json::array_t&>();
+  REQUIRE(steps.size() == static_cast<std::size_t>(s.at("steps").get<double>()));
   double energy = 0;
   for (const auto& st : steps) {
-    energy += st["power"].num() * 0.1;
-    CHECK(st["energy"].num() == Approx(energy).epsilon(1e-9));
-    REQUIRE(st["wheels"].arr().size() == 6);
-    for (const auto& w : st["wheels"].arr()) {
-      CHECK(w["soil"].str() == "marssim-sand");
-      CHECK(w["normal_load"].num() > 0.0);
+    energy += st.at("power").get<double>() * 0.1;
+    CHECK(st.at("energy").get<double>() == Approx(energy).epsilon(1e-9));
+    REQUIRE(st.at("wheels").get_ref<const Json::array_t&>().size() == 6);
+    for (const auto& w : st.at("wheels").get_ref<const Json::array_t&>()) {
+      CHECK(w.at("soil").get<std::string>() == "marssim-sand");
+      CHECK(w.at("normal_load").get<double>() > 0.0);
     }
   }
-  CHECK(s["energy"].num() == Approx(energy).epsilon(1e-9));
+  CHECK(s.at("energy").get<double>() == Approx(energy).epsilon(1e-9));
   const auto csv = run(
       kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--start",
                        "4,6", "--distance", "50cm", "--model", "bekker", "--format", "csv"}));
@@ -79,20 +80,21 @@ TEST_CASE("dimension --format json: cases, worst case, factors and design values
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["all_arrived"].boolean());
-  REQUIRE(j["cases"].arr().size() == 5);
+  CHECK(j.at("all_arrived").get<bool>());
+  REQUIRE(j.at("cases").get_ref<const Json::array_t&>().size() == 5);
   for (const char* k : {"max_torque", "mean_torque", "mean_power", "specific_energy", "slip"}) {
     INFO(k);
     double worst = 0;
-    for (const auto& c : j["cases"].arr())
-      worst = std::max(worst, c[k].num());
-    CHECK(j["worst"][k]["value"].num() == worst);
-    CHECK(
-        j["design"][k].num() ==
-        Approx(worst * (1 + j["factors"][k].num() + j["factors"]["margin"].num())).epsilon(1e-12));
+    for (const auto& c : j.at("cases").get_ref<const Json::array_t&>())
+      worst = std::max(worst, c.at(k).get<double>());
+    CHECK(j.at("worst").at(k).at("value").get<double>() == worst);
+    CHECK(j.at("design").at(k).get<double>() ==
+          Approx(worst * (1 + j.at("factors").at(k).get<double>() +
+                          j.at("factors").at("margin").get<double>()))
+              .epsilon(1e-12));
   }
-  CHECK(j["factors"]["max_torque"].num() == 0.25);
-  CHECK(j["factors"]["margin"].num() == 0.15);
+  CHECK(j.at("factors").at("max_torque").get<double>() == 0.25);
+  CHECK(j.at("factors").at("margin").get<double>() == 0.15);
 }
 
 TEST_CASE("drive --format html: the path over the hillshade and four time plots") {

@@ -10,6 +10,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 
@@ -53,30 +54,30 @@ TEST_CASE("fit --format json follows the contract, and compare on its file gives
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["model"].str() == "wong-reece");  // the project's default wheel model
-  CHECK(j["identifiable"].boolean());
-  CHECK(j["output"].str() == out);
-  const auto& params = j["parameters"];
+  CHECK(j.at("model").get<std::string>() == "wong-reece");  // the project's default wheel model
+  CHECK(j.at("identifiable").get<bool>());
+  CHECK(j.at("output").get<std::string>() == out);
+  const auto& params = j.at("parameters");
   for (const std::string key :
        {"shear.friction_angle", "shear.shear_deformation_modulus", "wong_reece.c1"}) {
     INFO(key);
-    CHECK(params[key]["standard_error"].num() > 0.0);
-    CHECK(params[key]["value"].num() >= params[key]["lower"].num());
-    CHECK(params[key]["value"].num() <= params[key]["upper"].num());
+    CHECK(params.at(key).at("standard_error").get<double>() > 0.0);
+    CHECK(params.at(key).at("value").get<double>() >= params.at(key).at("lower").get<double>());
+    CHECK(params.at(key).at("value").get<double>() <= params.at(key).at("upper").get<double>());
   }
-  REQUIRE(j["correlation"].arr().size() == 3);
-  CHECK(j["correlation"].arr()[1].arr()[1].num() == 1.0);
+  REQUIRE(j.at("correlation").get_ref<const Json::array_t&>().size() == 3);
+  CHECK(j.at("correlation").at(1).at(1).get<double>() == 1.0);
   // The fit lowers the weighted sum of squares it minimises.
   double before = 0.0, after = 0.0;
   const double error[] = {1.0, 0.2, 0.0005};
   int q = 0;
   for (const char* name : {"drawbar_pull", "torque", "sinkage"}) {
-    before += 6 * std::pow(j["rmse_before"][name].num() / error[q], 2);
-    after += 6 * std::pow(j["rmse_after"][name].num() / error[q], 2);
+    before += 6 * std::pow(j.at("rmse_before").at(name).get<double>() / error[q], 2);
+    after += 6 * std::pow(j.at("rmse_after").at(name).get<double>() / error[q], 2);
     ++q;
   }
   CHECK(after < before);
-  CHECK(after == Approx(j["chi_square"].num()).epsilon(1e-6));
+  CHECK(after == Approx(j.at("chi_square").get<double>()).epsilon(1e-6));
 
   const std::string text = test_support::slurp(out);
   CHECK_THAT(text, Contains("id: ding-fitted") && Contains("terramech fit (wong-reece)") &&
@@ -86,16 +87,18 @@ TEST_CASE("fit --format json follows the contract, and compare on its file gives
   // c1 is fitted, but a soil file carries no uncertainty of it: said, not written.
   CHECK(text.find("wong_reece.c1:") == std::string::npos);
   bool said = false;
-  for (const auto& w : j["warnings"].arr())
-    said = said || w.str().find("wong_reece.c1: its standard error is not written") == 0;
+  for (const auto& w : j.at("warnings").get_ref<const Json::array_t&>())
+    said =
+        said || w.get<std::string>().find("wong_reece.c1: its standard error is not written") == 0;
   CHECK(said);
   const auto c =
       cli({"compare", "--soil", out, "--data", kData, "--model", "wong-reece", "--format", "json"});
   REQUIRE(c.status == 0);
-  const auto m = parse_json(c.out)["models"].arr().front();
+  const auto m = parse_json(c.out).at("models").get_ref<const Json::array_t&>().front();
   for (const char* name : {"drawbar_pull", "torque", "sinkage"}) {
     INFO(name);
-    CHECK(m[name]["rmse"].num() == Approx(j["rmse_after"][name].num()).epsilon(1e-12));
+    CHECK(m.at(name).at("rmse").get<double>() ==
+          Approx(j.at("rmse_after").at(name).get<double>()).epsilon(1e-12));
   }
   const auto show = cli({"fit", "--soil", out, "--data", kData, "--params", "shear.cohesion"});
   CHECK(show.status == 0);  // the written file is a valid start soil
@@ -111,8 +114,8 @@ TEST_CASE("fit --fix sets a value on the start soil as soil set does, and the fi
   CHECK_THAT(text, Contains("cohesion: 0.5 kPa") && Contains("n: 1.0"));
   // The fixed values change the fit: its rmse differs from the fit without them.
   const auto plain = parse_json(cli(fit_args({"--format", "json"})).out);
-  CHECK(parse_json(r.out)["rmse_after"]["sinkage"].num() !=
-        Approx(plain["rmse_after"]["sinkage"].num()).epsilon(1e-3));
+  CHECK(parse_json(r.out).at("rmse_after").at("sinkage").get<double>() !=
+        Approx(plain.at("rmse_after").at("sinkage").get<double>()).epsilon(1e-3));
 }
 
 TEST_CASE("fit text output names the parameters, errors and identifiability") {
@@ -132,14 +135,14 @@ TEST_CASE("fit says when the data cannot identify the parameters, and writes no 
   CHECK(r.status == 1);
   CHECK_FALSE(std::filesystem::exists(out));
   const auto j = parse_json(r.out);
-  CHECK_FALSE(j["identifiable"].boolean());
-  CHECK(j["parameters"]["bekker.k_c"]["standard_error"].is_null());
-  CHECK(j["correlation"].is_null());
+  CHECK_FALSE(j.at("identifiable").get<bool>());
+  CHECK(j.at("parameters").at("bekker.k_c").at("standard_error").is_null());
+  CHECK(j.at("correlation").is_null());
   CHECK_THAT(r.err, Contains("not written"));
   bool named = false;
-  for (const auto& w : j["warnings"].arr())
-    named = named || (w.str().find("bekker.k_c") != std::string::npos &&
-                      w.str().find("bekker.k_phi") != std::string::npos);
+  for (const auto& w : j.at("warnings").get_ref<const Json::array_t&>())
+    named = named || (w.get<std::string>().find("bekker.k_c") != std::string::npos &&
+                      w.get<std::string>().find("bekker.k_phi") != std::string::npos);
   CHECK(named);
 }
 

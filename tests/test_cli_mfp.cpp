@@ -4,6 +4,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 
@@ -17,15 +18,16 @@ TEST_CASE("mfp --table reproduces the layout and counts of the seed's Fig. 5") {
                             "--table", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["mode"].str() == "seed");
-  const auto& rows = j["rows"].arr();
+  CHECK(j.at("mode").get<std::string>() == "seed");
+  const auto& rows = j.at("rows").get_ref<const Json::array_t&>();
   REQUIRE(rows.size() == 17);
   // RMPET Fig. 5: 14 rocks per 25 m^2 above 0.3 m, height 0.1598 m.
-  CHECK(rows[7]["min_diameter"].num() == 0.3);
-  CHECK(rows[7]["number_of_rocks"].num() == 14);
-  CHECK(rows[7]["rock_height"].num() == Approx(0.1598));
+  CHECK(rows.at(7).at("min_diameter").get<double>() == 0.3);
+  CHECK(rows.at(7).at("number_of_rocks").get<double>() == 14);
+  CHECK(rows.at(7).at("rock_height").get<double>() == Approx(0.1598));
   for (std::size_t k = 1; k < rows.size(); ++k) {
-    CHECK(rows[k]["mean_free_path"].num() < rows[k - 1]["mean_free_path"].num());
+    CHECK(rows.at(k).at("mean_free_path").get<double>() <
+          rows.at(k - 1).at("mean_free_path").get<double>());
   }
 }
 
@@ -35,12 +37,14 @@ TEST_CASE("mfp for a vehicle, with Monte Carlo and the scale sweep") {
                             "--scale-sweep", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["diagonal"].num() == Approx(std::hypot(3.0, 2.7)));
-  CHECK(j["mean_free_path_in_lengths"].num() == Approx(j["mean_free_path"].num() / 3.0));
-  CHECK(std::abs(j["monte_carlo_mean"].num() - j["poisson_mean_distance"].num()) <
-        4 * j["monte_carlo_stderr"].num());
-  CHECK(j["scale_sweep"].arr().size() == 61);
-  CHECK(j.has("best_scale"));
+  CHECK(j.at("diagonal").get<double>() == Approx(std::hypot(3.0, 2.7)));
+  CHECK(j.at("mean_free_path_in_lengths").get<double>() ==
+        Approx(j.at("mean_free_path").get<double>() / 3.0));
+  CHECK(std::abs(j.at("monte_carlo_mean").get<double>() -
+                 j.at("poisson_mean_distance").get<double>()) <
+        4 * j.at("monte_carlo_stderr").get<double>());
+  CHECK(j.at("scale_sweep").get_ref<const Json::array_t&>().size() == 61);
+  CHECK(j.contains("best_scale"));
 }
 
 TEST_CASE("the report gives the mean free path when the vehicle has the geometry") {
@@ -49,8 +53,8 @@ TEST_CASE("the report gives the mean free path when the vehicle has the geometry
                  "--soil-dir", std::string(TERRAMECH_SOURCE_DIR) + "/soils", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["mean_free_path"]["mean_free_path"].num() > 0.0);
-  CHECK(j["mean_free_path"]["rocks"].str() == "vl2");
+  CHECK(j.at("mean_free_path").at("mean_free_path").get<double>() > 0.0);
+  CHECK(j.at("mean_free_path").at("rocks").get<std::string>() == "vl2");
 }
 
 TEST_CASE("bad mfp input gets the one-line error") {

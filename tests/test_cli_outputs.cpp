@@ -12,6 +12,7 @@
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 using test_support::slurp;
@@ -81,9 +82,9 @@ TEST_CASE("wheel and track write CSV: one rectangular table that reads back as t
       CHECK(r.size() == rows.front().size());
     CHECK(rows[0][0] == "slip");
     const auto json = parse_json(cli(with(base, {"--format", "json"})).out);
-    const auto& points = json["points"];
+    const auto& points = json.at("points");
     for (std::size_t k = 1; k < rows.size(); ++k) {
-      CHECK(number(rows[k][0]) == points[k - 1]["slip"].num());
+      CHECK(number(rows[k][0]) == points.at(k - 1).at("slip").get<double>());
       for (std::size_t c = 1; c < rows[0].size(); ++c) {
         // The header is key_unit; the JSON key is the part before the SI unit.
         const std::string& h = rows[0][c];
@@ -96,11 +97,11 @@ TEST_CASE("wheel and track write CSV: one rectangular table that reads back as t
           }
         }
         INFO(h);
-        const auto& v = points[k - 1].has(key) ? points[k - 1][key] : json[key];
+        const auto& v = points.at(k - 1).contains(key) ? points.at(k - 1).at(key) : json.at(key);
         if (v.is_null()) {
           CHECK(rows[k][c].empty());
         } else {
-          CHECK(number(rows[k][c]) == v.num());  // exactly: the CSV round-trips
+          CHECK(number(rows[k][c]) == v.get<double>());  // exactly: the CSV round-trips
         }
       }
     }
@@ -113,7 +114,7 @@ TEST_CASE("with -o the format follows the extension and nothing else goes to std
   auto r = cli(with(kWheel, {"-o", json.string()}));
   REQUIRE(r.status == 0);
   CHECK(r.out.empty());
-  CHECK(parse_json(slurp(json))["model"].str() == "bekker");
+  CHECK(parse_json(slurp(json)).at("model").get<std::string>() == "bekker");
   const auto csv = dir.path() / "c.csv";
   r = cli({"curve", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load",
            "500", "--model", "bekker", "--body", "mars", "-o", csv.string()});
@@ -124,7 +125,7 @@ TEST_CASE("with -o the format follows the extension and nothing else goes to std
                  mfp.string()});
   REQUIRE(r.status == 0);
   CHECK(r.out.empty());
-  CHECK(parse_json(slurp(mfp)).has("mean_free_path"));
+  CHECK(parse_json(slurp(mfp)).contains("mean_free_path"));
 }
 
 TEST_CASE("an unknown -o extension, or one that contradicts --format, is exit 2 and no file") {
@@ -190,7 +191,7 @@ TEST_CASE("soil and vehicle lists take --format and -o like the rest") {
   REQUIRE(r.status == 0);
   CHECK(r.out.empty());
   const auto all = parse_json(slurp(soils));
-  CHECK(all.arr().size() > 10);
+  CHECK(all.get_ref<const Json::array_t&>().size() > 10);
   const std::string vehicles = kSource + "/vehicles";
   r = run(kCli, {"vehicle", "list", "--vehicle-dir", vehicles, "--format", "csv"});
   REQUIRE(r.status == 0);
@@ -200,10 +201,11 @@ TEST_CASE("soil and vehicle lists take --format and -o like the rest") {
   r = run(kCli, {"vehicle", "list", "--vehicle-dir", vehicles, "--format", "json"});
   REQUIRE(r.status == 0);
   const auto list = parse_json(r.out);
-  CHECK(list.arr().size() + 1 == rows.size());
+  CHECK(list.get_ref<const Json::array_t&>().size() + 1 == rows.size());
   bool curiosity = false;
-  for (const auto& v : list.arr())
-    curiosity = curiosity || (v["id"].str() == "curiosity" && v["mass"].num() == 899.0);
+  for (const auto& v : list.get_ref<const Json::array_t&>())
+    curiosity = curiosity || (v.at("id").get<std::string>() == "curiosity" &&
+                              v.at("mass").get<double>() == 899.0);
   CHECK(curiosity);
 }
 

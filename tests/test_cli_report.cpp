@@ -33,45 +33,45 @@ void check_case(const Json& c) {
        {"vehicle", "soil", "slope", "weight", "elements", "totals", "operating_point", "max_slope",
         "steering", "warnings", "valid", "status"}) {
     INFO(key);
-    CHECK(c.has(key));
+    CHECK(c.contains(key));
   }
-  const auto& op = c["operating_point"];
+  const auto& op = c.at("operating_point");
   for (const char* key : {"feasible", "slip", "torque_per_driven_wheel", "mechanical_power",
                           "energy_per_metre", "shortfall"}) {
     INFO(key);
-    CHECK(op.has(key));
+    CHECK(op.contains(key));
   }
-  const auto& t = c["totals"];
+  const auto& t = c.at("totals");
   for (const char* key :
        {"compaction_resistance", "bulldozing_resistance", "gravitational_resistance", "soil_thrust",
         "drawbar_pull", "drawbar_pull_to_weight"}) {
     INFO(key);
-    CHECK(t.has(key));
+    CHECK(t.contains(key));
   }
-  if (c["status"].str() == "immobilised") {
-    CHECK(t["drawbar_pull"].is_null());
-    CHECK_FALSE(op["feasible"].boolean());
+  if (c.at("status").get<std::string>() == "immobilised") {
+    CHECK(t.at("drawbar_pull").is_null());
+    CHECK_FALSE(op.at("feasible").get<bool>());
     return;
   }
-  if (!op["feasible"].boolean()) {
-    CHECK(op["slip"].is_null());
-    CHECK(op["shortfall"].num() > 0.0);
-    CHECK(c["status"].str() == "cannot_climb");
+  if (!op.at("feasible").get<bool>()) {
+    CHECK(op.at("slip").is_null());
+    CHECK(op.at("shortfall").get<double>() > 0.0);
+    CHECK(c.at("status").get<std::string>() == "cannot_climb");
   } else {
-    CHECK(op["shortfall"].num() == 0.0);
-    CHECK(op["slip"].num() >= 0.0);
-    CHECK(op["slip"].num() < 1.0);
+    CHECK(op.at("shortfall").get<double>() == 0.0);
+    CHECK(op.at("slip").get<double>() >= 0.0);
+    CHECK(op.at("slip").get<double>() < 1.0);
   }
   double rc = 0, rb = 0, h = 0;
-  for (const auto& e : c["elements"].arr()) {
-    CHECK(e.has("normal_load"));
-    rc += e["compaction_resistance"].num();
-    rb += e["bulldozing_resistance"].num();
-    h += e["soil_thrust"].num();
+  for (const auto& e : c.at("elements").get_ref<const Json::array_t&>()) {
+    CHECK(e.contains("normal_load"));
+    rc += e.at("compaction_resistance").get<double>();
+    rb += e.at("bulldozing_resistance").get<double>();
+    h += e.at("soil_thrust").get<double>();
   }
-  CHECK(t["compaction_resistance"].num() == Approx(rc).epsilon(1e-12));
-  CHECK(t["bulldozing_resistance"].num() == Approx(rb).epsilon(1e-12));
-  CHECK(t["soil_thrust"].num() == Approx(h).epsilon(1e-12));
+  CHECK(t.at("compaction_resistance").get<double>() == Approx(rc).epsilon(1e-12));
+  CHECK(t.at("bulldozing_resistance").get<double>() == Approx(rb).epsilon(1e-12));
+  CHECK(t.at("soil_thrust").get<double>() == Approx(h).epsilon(1e-12));
 }
 
 }  // namespace
@@ -83,12 +83,12 @@ TEST_CASE("report --format json follows the contract") {
   CHECK(r.err.empty());
   const auto j = parse_json(r.out);
   check_case(j);
-  CHECK(j["vehicle"].str() == "curiosity");
-  CHECK(j["slope"].num() == Approx(10 * std::numbers::pi / 180));
-  CHECK(j["weight"].num() == Approx(899 * 3.71));
-  CHECK(j["elements"].arr().size() == 6);
-  CHECK(j["operating_point"]["feasible"].boolean());
-  CHECK(j["max_slope"].num() > j["slope"].num());
+  CHECK(j.at("vehicle").get<std::string>() == "curiosity");
+  CHECK(j.at("slope").get<double>() == Approx(10 * std::numbers::pi / 180));
+  CHECK(j.at("weight").get<double>() == Approx(899 * 3.71));
+  CHECK(j.at("elements").get_ref<const Json::array_t&>().size() == 6);
+  CHECK(j.at("operating_point").at("feasible").get<bool>());
+  CHECK(j.at("max_slope").get<double>() > j.at("slope").get<double>());
 }
 
 TEST_CASE("a slope range and several soils give an array of cases") {
@@ -96,14 +96,15 @@ TEST_CASE("a slope range and several soils give an array of cases") {
                          "0:20:5", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  REQUIRE(j.arr().size() == 10);
-  for (const auto& c : j.arr())
+  REQUIRE(j.get_ref<const Json::array_t&>().size() == 10);
+  for (const auto& c : j.get_ref<const Json::array_t&>())
     check_case(c);
-  CHECK(j[0]["soil"].str() == "lunar-regolith");
-  CHECK(j[9]["soil"].str() == "hit-lss1");
+  CHECK(j.at(0).at("soil").get<std::string>() == "lunar-regolith");
+  CHECK(j.at(9).at("soil").get<std::string>() == "hit-lss1");
   // Drawbar pull at the slip limit falls as the slope rises.
   for (std::size_t k = 1; k < 5; ++k) {
-    CHECK(j[k]["totals"]["max_drawbar_pull"].num() < j[k - 1]["totals"]["max_drawbar_pull"].num());
+    CHECK(j.at(k).at("totals").at("max_drawbar_pull").get<double>() <
+          j.at(k - 1).at("totals").at("max_drawbar_pull").get<double>());
   }
 }
 
@@ -196,8 +197,8 @@ TEST_CASE("every shipped vehicle on every shipped soil gives a complete report")
     const auto r = report(args);
     REQUIRE(r.status == 0);
     const auto j = parse_json(r.out);
-    CHECK(j.arr().size() == 3 * soils.size());
-    for (const auto& c : j.arr())
+    CHECK(j.get_ref<const Json::array_t&>().size() == 3 * soils.size());
+    for (const auto& c : j.get_ref<const Json::array_t&>())
       check_case(c);
     const auto html =
         report({e.path().stem().string(), "--soil", soils.front(), "--format", "html"});
@@ -252,8 +253,8 @@ TEST_CASE("report --model wong-reece works for every wheeled vehicle and refuses
                            "0:20:10", "--model", "wong-reece", "--format", "json"});
     REQUIRE(r.status == 0);
     const auto j = parse_json(r.out);
-    for (const auto& c : j.arr()) {
-      CHECK(c["model"].str() == "wong-reece");
+    for (const auto& c : j.get_ref<const Json::array_t&>()) {
+      CHECK(c.at("model").get<std::string>() == "wong-reece");
       check_case(c);
     }
   }
@@ -281,28 +282,29 @@ geometry: {wheelbase: 2.2 m, track_width: 2.0 m}
   const auto a = report({skid.string(), "--soil", "marssim-sand", "--format", "json"});
   REQUIRE(a.status == 0);
   const auto j = parse_json(a.out);
-  const auto& st = j["steering"];
-  CHECK(st["type"].str() == "skid");
+  const auto& st = j.at("steering");
+  CHECK(st.at("type").get<std::string>() == "skid");
   // On level ground: (H - R - 2 M_r/B)/W with M_r = mu_t W L/3 for three axles.
   const double w = 900 * 3.71;
   const double moment = 0.5 * w * 2.2 / 3.0;
   double h = 0.0;
-  for (const auto& e : j["elements"].arr())
-    h += e["max_soil_thrust"].num();
+  for (const auto& e : j.at("elements").get_ref<const Json::array_t&>())
+    h += e.at("max_soil_thrust").get<double>();
   const auto level =
       report({skid.string(), "--soil", "marssim-sand", "--slope", "0", "--format", "json"});
   const auto lj = parse_json(level.out);
   double h0 = 0.0;
-  for (const auto& e : lj["elements"].arr())
-    h0 += e["max_soil_thrust"].num();
-  const double r0 =
-      lj["totals"]["compaction_resistance"].num() + lj["totals"]["bulldozing_resistance"].num();
-  CHECK(st["skid_steering_margin"].num() == Approx((h0 - r0 - 2 * moment / 2.0) / w).epsilon(1e-9));
+  for (const auto& e : lj.at("elements").get_ref<const Json::array_t&>())
+    h0 += e.at("max_soil_thrust").get<double>();
+  const double r0 = lj.at("totals").at("compaction_resistance").get<double>() +
+                    lj.at("totals").at("bulldozing_resistance").get<double>();
+  CHECK(st.at("skid_steering_margin").get<double>() ==
+        Approx((h0 - r0 - 2 * moment / 2.0) / w).epsilon(1e-9));
   CHECK(h == Approx(h0));  // the default slope is level
   const auto b = report({steered.string(), "--soil", "marssim-sand", "--format", "json"});
   REQUIRE(b.status == 0);
   const auto bj = parse_json(b.out);
-  CHECK(bj["steering"]["turning_radius"].num() ==
+  CHECK(bj.at("steering").at("turning_radius").get<double>() ==
         Approx(2.2 / std::tan(30 * std::numbers::pi / 180) + 1.0));
   const auto text = report({steered.string(), "--soil", "marssim-sand"});
   CHECK_THAT(text.out, Contains("Steering: Ackermann, inner wheel up to 30 deg: turning radius"));
@@ -323,12 +325,12 @@ TEST_CASE("a forced slip is reported as such, with unbounded power at slip 1") {
   const auto r = report({"curiosity", "--soil", "marssim-sand", "--slip", "1", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["status"].str() == "forced_slip");
-  CHECK(j["operating_point"]["forced"].boolean());
-  CHECK_FALSE(j["operating_point"]["feasible"].boolean());
-  CHECK(j["operating_point"]["power_unbounded"].boolean());
-  CHECK(j["operating_point"]["mechanical_power"].is_null());
-  CHECK(j["operating_point"]["net_force"].num() > 0.0);
+  CHECK(j.at("status").get<std::string>() == "forced_slip");
+  CHECK(j.at("operating_point").at("forced").get<bool>());
+  CHECK_FALSE(j.at("operating_point").at("feasible").get<bool>());
+  CHECK(j.at("operating_point").at("power_unbounded").get<bool>());
+  CHECK(j.at("operating_point").at("mechanical_power").is_null());
+  CHECK(j.at("operating_point").at("net_force").get<double>() > 0.0);
   const auto text = report({"curiosity", "--soil", "marssim-sand", "--slip", "1"});
   CHECK_THAT(text.out, Contains("unbounded") && Contains("not an operating point"));
 }
@@ -340,11 +342,11 @@ TEST_CASE("the report at 20 deg agrees with the maximum slope in every format") 
                            model, "--bulldozing", "full", "--format", "json"});
     REQUIRE(r.status == 0);
     const auto cases = parse_json(r.out);
-    for (const auto& c : cases.arr()) {
-      INFO(model << " at " << c["slope"].num());
-      const bool below = c["slope"].num() < c["max_slope"].num();
-      CHECK(c["operating_point"]["feasible"].boolean() == below);
-      if (below) CHECK(c["operating_point"]["slip"].num() <= 0.8);
+    for (const auto& c : cases.get_ref<const Json::array_t&>()) {
+      INFO(model << " at " << c.at("slope").get<double>());
+      const bool below = c.at("slope").get<double>() < c.at("max_slope").get<double>();
+      CHECK(c.at("operating_point").at("feasible").get<bool>() == below);
+      if (below) CHECK(c.at("operating_point").at("slip").get<double>() <= 0.8);
     }
   }
 }
@@ -360,9 +362,9 @@ test_support::RunResult lrv(std::vector<std::string> args) {
 
 void check_band(const Json& b) {
   for (const char* q : {"p5", "p50", "p95"})
-    REQUIRE(std::holds_alternative<double>(b[q].v));
-  CHECK(b["p5"].num() <= b["p50"].num());
-  CHECK(b["p50"].num() <= b["p95"].num());
+    REQUIRE(b.at(q).is_number());
+  CHECK(b.at("p5").get<double>() <= b.at("p50").get<double>());
+  CHECK(b.at("p50").get<double>() <= b.at("p95").get<double>());
 }
 
 }  // namespace
@@ -371,25 +373,26 @@ TEST_CASE("report --uncertainty: the JSON bands, the same for the same seed") {
   const auto a = lrv({"--slope", "5", "--uncertainty", "200", "--format", "json"});
   REQUIRE(a.status == 0);
   const Json j = parse_json(a.out);
-  const Json& u = j["uncertainty"];
-  CHECK(u["samples"].num() == 200);
-  CHECK(u["seed"].num() == 1);
-  CHECK(u["method"].str() == "latin-hypercube");
-  REQUIRE(u["parameters"].arr().size() == 2);
+  const Json& u = j.at("uncertainty");
+  CHECK(u.at("samples").get<double>() == 200);
+  CHECK(u.at("seed").get<double>() == 1);
+  CHECK(u.at("method").get<std::string>() == "latin-hypercube");
+  REQUIRE(u.at("parameters").get_ref<const Json::array_t&>().size() == 2);
   for (const char* key : {"max_slope", "max_drawbar_pull_to_weight", "slip",
                           "torque_per_driven_wheel", "electrical_power", "energy_per_metre"}) {
     INFO(key);
-    check_band(u[key]);
+    check_band(u.at(key));
   }
   // The nominal figures lie inside their bands (the parameters are symmetric about them and
   // the figures monotone in the friction angle).
-  CHECK(u["max_slope"]["p5"].num() < j["max_slope"].num());
-  CHECK(u["max_slope"]["p95"].num() > j["max_slope"].num());
-  CHECK(u["cannot_climb"].num() == u["status_shares"]["cannot_climb"].num());
+  CHECK(u.at("max_slope").at("p5").get<double>() < j.at("max_slope").get<double>());
+  CHECK(u.at("max_slope").at("p95").get<double>() > j.at("max_slope").get<double>());
+  CHECK(u.at("cannot_climb").get<double>() ==
+        u.at("status_shares").at("cannot_climb").get<double>());
   double total = 0.0;
   for (const char* s :
        {"ok", "outside_validity", "cannot_climb", "forced_slip", "tips_over", "immobilised"})
-    total += u["status_shares"][s].num();
+    total += u.at("status_shares").at(s).get<double>();
   CHECK(total == Approx(1.0).epsilon(1e-12));
   const auto b = lrv({"--slope", "5", "--uncertainty", "200", "--format", "json"});
   CHECK(b.out == a.out);
@@ -398,9 +401,9 @@ TEST_CASE("report --uncertainty: the JSON bands, the same for the same seed") {
   const auto mc = lrv(
       {"--slope", "5", "--uncertainty", "200", "--sampling", "monte-carlo", "--format", "json"});
   const Json mj = parse_json(mc.out);
-  const Json& m = mj["uncertainty"];
-  CHECK(m["method"].str() == "monte-carlo");
-  check_band(m["max_slope"]);
+  const Json& m = mj.at("uncertainty");
+  CHECK(m.at("method").get<std::string>() == "monte-carlo");
+  check_band(m.at("max_slope"));
 }
 
 TEST_CASE("report --uncertainty: the share that cannot climb on a steep slope") {
@@ -408,16 +411,16 @@ TEST_CASE("report --uncertainty: the share that cannot climb on a steep slope") 
   const auto probe = lrv({"--uncertainty", "100", "--format", "json"});
   REQUIRE(probe.status == 0);
   const Json pj = parse_json(probe.out);
-  const Json& band = pj["uncertainty"]["max_slope"];
+  const Json& band = pj.at("uncertainty").at("max_slope");
   const double deg = 180.0 / 3.141592653589793;
-  const double high = band["p95"].num() * deg + 1.0;
-  const double low = band["p5"].num() * deg - 1.0;
+  const double high = band.at("p95").get<double>() * deg + 1.0;
+  const double low = band.at("p5").get<double>() * deg - 1.0;
   const auto steep =
       lrv({"--slope", std::to_string(high), "--uncertainty", "100", "--format", "json"});
-  CHECK(parse_json(steep.out)["uncertainty"]["cannot_climb"].num() >= 0.95);
+  CHECK(parse_json(steep.out).at("uncertainty").at("cannot_climb").get<double>() >= 0.95);
   const auto gentle = lrv(
       {"--slope", std::to_string(std::max(0.0, low)), "--uncertainty", "100", "--format", "json"});
-  CHECK(parse_json(gentle.out)["uncertainty"]["cannot_climb"].num() == 0.0);
+  CHECK(parse_json(gentle.out).at("uncertainty").at("cannot_climb").get<double>() == 0.0);
 }
 
 TEST_CASE("report --uncertainty: text, Markdown and HTML show the bands") {
@@ -441,31 +444,34 @@ TEST_CASE("report --dimensioning: RPAT's factors and margin on the worst case") 
   const auto r = lrv({"--slope", "0:10:5", "--dimensioning", "--format", "json"});
   REQUIRE(r.status == 0);
   const Json j = parse_json(r.out);
-  REQUIRE(j.arr().size() == 3);
-  const Json& d = j.arr()[0]["dimensioning"];
+  REQUIRE(j.get_ref<const Json::array_t&>().size() == 3);
+  const Json& d = j.at(0).at("dimensioning");
   // RPAT Table 2: T_max 25 %, T_avg 2 %, P_avg 5 %, E_spec 2 %, slip 2 %; 15 % margin.
-  CHECK(d["factors"]["max_torque"].num() == 0.25);
-  CHECK(d["factors"]["mean_torque"].num() == 0.02);
-  CHECK(d["factors"]["mean_power"].num() == 0.05);
-  CHECK(d["factors"]["specific_energy"].num() == 0.02);
-  CHECK(d["factors"]["slip"].num() == 0.02);
-  CHECK(d["factors"]["margin"].num() == 0.15);
-  CHECK(d["quantile"].is_null());
+  CHECK(d.at("factors").at("max_torque").get<double>() == 0.25);
+  CHECK(d.at("factors").at("mean_torque").get<double>() == 0.02);
+  CHECK(d.at("factors").at("mean_power").get<double>() == 0.05);
+  CHECK(d.at("factors").at("specific_energy").get<double>() == 0.02);
+  CHECK(d.at("factors").at("slip").get<double>() == 0.02);
+  CHECK(d.at("factors").at("margin").get<double>() == 0.15);
+  CHECK(d.at("quantile").is_null());
   // The worst case is the steepest slope's, and the design adds factor and margin.
-  const Json& steepest = j.arr()[2]["operating_point"];
-  CHECK(d["worst"]["max_torque"]["value"].num() == steepest["torque_per_driven_wheel"].num());
-  CHECK(d["worst"]["mean_power"]["value"].num() == steepest["electrical_power"].num());
-  CHECK(d["worst"]["slip"]["value"].num() == steepest["slip"].num());
-  CHECK(d["design"]["max_torque"].num() ==
-        Approx(1.40 * steepest["torque_per_driven_wheel"].num()).epsilon(1e-14));
-  CHECK(d["design"]["specific_energy"].num() ==
-        Approx(1.17 * steepest["energy_per_metre"].num()).epsilon(1e-14));
+  const Json& steepest = j.at(2).at("operating_point");
+  CHECK(d.at("worst").at("max_torque").at("value").get<double>() ==
+        steepest.at("torque_per_driven_wheel").get<double>());
+  CHECK(d.at("worst").at("mean_power").at("value").get<double>() ==
+        steepest.at("electrical_power").get<double>());
+  CHECK(d.at("worst").at("slip").at("value").get<double>() == steepest.at("slip").get<double>());
+  CHECK(d.at("design").at("max_torque").get<double>() ==
+        Approx(1.40 * steepest.at("torque_per_driven_wheel").get<double>()).epsilon(1e-14));
+  CHECK(d.at("design").at("specific_energy").get<double>() ==
+        Approx(1.17 * steepest.at("energy_per_metre").get<double>()).epsilon(1e-14));
   const auto o = lrv({"--slope", "10", "--dimensioning", "--factor", "max_torque=30%", "--factor",
                       "margin=0.2", "--format", "json"});
   const Json k = parse_json(o.out);
-  CHECK(k["dimensioning"]["factors"]["max_torque"].num() == Approx(0.30));
-  CHECK(k["dimensioning"]["design"]["max_torque"].num() ==
-        Approx(1.50 * k["operating_point"]["torque_per_driven_wheel"].num()).epsilon(1e-14));
+  CHECK(k.at("dimensioning").at("factors").at("max_torque").get<double>() == Approx(0.30));
+  CHECK(k.at("dimensioning").at("design").at("max_torque").get<double>() ==
+        Approx(1.50 * k.at("operating_point").at("torque_per_driven_wheel").get<double>())
+            .epsilon(1e-14));
   const auto text = lrv({"--slope", "10", "--dimensioning", "--uncertainty", "50"});
   CHECK_THAT(text.out, Contains("Dimensioning (RPAT Table 2)"));
   CHECK_THAT(text.out, Contains("at its P95 over the soil samples"));
@@ -473,7 +479,7 @@ TEST_CASE("report --dimensioning: RPAT's factors and margin on the worst case") 
   const auto robust =
       lrv({"--slope", "10", "--dimensioning", "--uncertainty", "50", "--format", "json"});
   const Json rj = parse_json(robust.out);
-  CHECK(rj["dimensioning"]["quantile"].num() == 0.95);
-  CHECK(rj["dimensioning"]["worst"]["max_torque"]["value"].num() ==
-        rj["uncertainty"]["torque_per_driven_wheel"]["p95"].num());
+  CHECK(rj.at("dimensioning").at("quantile").get<double>() == 0.95);
+  CHECK(rj.at("dimensioning").at("worst").at("max_torque").at("value").get<double>() ==
+        rj.at("uncertainty").at("torque_per_driven_wheel").at("p95").get<double>());
 }

@@ -13,6 +13,7 @@
 #include "terramech/soil/soil_file.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::run;
 using test_support::slurp;
 using test_support::TempDir;
@@ -46,7 +47,7 @@ TEST_CASE("soil list, show, validate and export run on the shipped database") {
   CHECK(list.status == 0);
   CHECK_THAT(list.out, Contains("dry-sand-lll") && Contains("soils in"));
   const auto json = run(kCli, {"soil", "list", "--format", "json", "--soil-dir", dir});
-  CHECK(test_support::parse_json(json.out).arr().size() >= 30);
+  CHECK(test_support::parse_json(json.out).get_ref<const Json::array_t&>().size() >= 30);
   const auto show = run(kCli, {"soil", "show", "lunar-regolith", "--soil-dir", dir});
   CHECK_THAT(show.out, Contains("shear.friction_angle") && Contains("35 deg"));
   const auto validate = run(kCli, {"soil", "validate", dir});

@@ -135,7 +135,7 @@ TEST_CASE("render -o view.html is one self-contained page: relief, statistics an
   REQUIRE(stats.status == 0);
   const auto j = parse_json(stats.out);
   char hurst[32];
-  std::snprintf(hurst, sizeof hurst, "%.3g", j["hurst"].num());
+  std::snprintf(hurst, sizeof hurst, "%.3g", j.at("hurst").get<double>());
   CHECK_THAT(html, Contains("<tr data-quantity=\"hurst\"><th>Hurst exponent H</th><td "
                             "class=\"num\">" +
                             std::string(hurst) + "</td></tr>"));

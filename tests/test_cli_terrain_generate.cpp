@@ -10,6 +10,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 using test_support::slurp;
@@ -59,15 +60,16 @@ TEST_CASE("generate meets its RMS height, stats reads it back in every format") 
     REQUIRE(s.status == 0);
     const auto j = parse_json(s.out);
     INFO(ext);
-    CHECK(j["columns"].num() == 320);
-    CHECK(j["rows"].num() == 240);
-    CHECK(j["cell_x"].num() == Approx(0.05).epsilon(1e-12));
+    CHECK(j.at("columns").get<double>() == 320);
+    CHECK(j.at("rows").get<double>() == 240);
+    CHECK(j.at("cell_x").get<double>() == Approx(0.05).epsilon(1e-12));
     // Float32 (GeoTIFF), shortest decimal (ASC) or 16-bit steps (PGM, 1/65535 of the range).
-    CHECK(j["rms_height"].num() == Approx(0.07).epsilon(std::string(ext) == ".pgm" ? 1e-4 : 1e-6));
-    CHECK(j["hurst"].num() > 0.45);
-    CHECK(j["hurst"].num() < 0.7);
-    CHECK(j["slope_p50"].num() <= j["slope_p95"].num());
-    CHECK(j["slope_p95"].num() <= j["slope_max"].num());
+    CHECK(j.at("rms_height").get<double>() ==
+          Approx(0.07).epsilon(std::string(ext) == ".pgm" ? 1e-4 : 1e-6));
+    CHECK(j.at("hurst").get<double>() > 0.45);
+    CHECK(j.at("hurst").get<double>() < 0.7);
+    CHECK(j.at("slope_p50").get<double>() <= j.at("slope_p95").get<double>());
+    CHECK(j.at("slope_p95").get<double>() <= j.at("slope_max").get<double>());
   }
 }
 
@@ -130,23 +132,23 @@ TEST_CASE("crater and rock counts per size bin agree with their laws") {
     double observed = 0;
     double chi2 = 0;
     int bins = 0;
-    for (const auto& b : j[what]["bins"].arr()) {
-      observed += b["observed"].num();
-      const double e = b["expected"].num();
+    for (const auto& b : j.at(what).at("bins").get_ref<const Json::array_t&>()) {
+      observed += b.at("observed").get<double>();
+      const double e = b.at("expected").get<double>();
       if (e >= 5) {  // Pearson's chi-square over the bins with enough expected
-        chi2 += (b["observed"].num() - e) * (b["observed"].num() - e) / e;
+        chi2 += (b.at("observed").get<double>() - e) * (b.at("observed").get<double>() - e) / e;
         ++bins;
       }
     }
-    CHECK(observed == j[what]["count"].num());
+    CHECK(observed == j.at(what).at("count").get<double>());
     REQUIRE(bins >= 3);
     // 99.9 % quantile of chi-square with up to 6 degrees of freedom is 22.5.
     CHECK(chi2 < 22.5);
   }
   // The moon law (Trask): N(>=D) = 10^-1.1 D^-2 per m^2 between 1 and 20 m over 10^4 m^2.
   double expected = 0;
-  for (const auto& b : j["craters"]["bins"].arr())
-    expected += b["expected"].num();
+  for (const auto& b : j.at("craters").at("bins").get_ref<const Json::array_t&>())
+    expected += b.at("expected").get<double>();
   CHECK(expected == Approx(1e4 * std::pow(10.0, -1.1) * (1.0 - 1.0 / 400.0)).epsilon(1e-9));
 }
 
@@ -167,10 +169,10 @@ TEST_CASE("a soil map from rules feeds traversability, its cells are all counted
   INFO(t.err);
   REQUIRE(t.status == 0);
   const auto j = parse_json(t.out);
-  CHECK(j["soils"].arr().size() == 3);
+  CHECK(j.at("soils").get_ref<const Json::array_t&>().size() == 3);
   double cells = 0;
-  for (const auto& [k, v] : j["cells"].obj())
-    cells += v.num();
+  for (const auto& [k, v] : j.at("cells").get_ref<const Json::object_t&>())
+    cells += v.get<double>();
   CHECK(cells == 120 * 120);
   CHECK(std::filesystem::exists(p("t.tif")));
 }
@@ -188,8 +190,8 @@ TEST_CASE("traversability agrees with the report: its maximum slope and its ener
   const auto report = cli(report_args);
   REQUIRE(report.status == 0);
   const auto rj = parse_json(report.out);
-  const double max_slope = rj["max_slope"].num() * 180.0 / std::numbers::pi;
-  const double level_energy = rj["operating_point"]["energy_per_metre"].num();
+  const double max_slope = rj.at("max_slope").get<double>() * 180.0 / std::numbers::pi;
+  const double level_energy = rj.at("operating_point").at("energy_per_metre").get<double>();
   const auto trav = [&](const std::string& dem) {
     auto args = std::vector<std::string>{"terrain", "traversability", dem,  "--vehicle", "yutu",
                                          "--soil",  "lunar-regolith", "-o", p("t.tif"),  "--format",
@@ -205,16 +207,17 @@ TEST_CASE("traversability agrees with the report: its maximum slope and its ener
                p("flat.tif")})
               .status == 0);
   const auto flat = trav(p("flat.tif"));
-  CHECK(flat["traversable_fraction"].num() == 1.0);
-  CHECK(flat["mean_energy_per_metre"].num() == Approx(level_energy).epsilon(1e-12));
-  CHECK(flat["soils"][0]["max_slope"].num() == Approx(rj["max_slope"].num()).epsilon(1e-12));
+  CHECK(flat.at("traversable_fraction").get<double>() == 1.0);
+  CHECK(flat.at("mean_energy_per_metre").get<double>() == Approx(level_energy).epsilon(1e-12));
+  CHECK(flat.at("soils").at(0).at("max_slope").get<double>() ==
+        Approx(rj.at("max_slope").get<double>()).epsilon(1e-12));
   // A plane half a degree below the maximum slope goes everywhere; half a degree above, nowhere.
   dir.write("below.asc", tilted_plane(20, 0.5, max_slope - 0.5));
   dir.write("above.asc", tilted_plane(20, 0.5, max_slope + 0.5));
-  CHECK(trav(p("below.asc"))["traversable_fraction"].num() == 1.0);
+  CHECK(trav(p("below.asc")).at("traversable_fraction").get<double>() == 1.0);
   const auto above = trav(p("above.asc"));
-  CHECK(above["traversable_fraction"].num() == 0.0);
-  CHECK(above["cells"]["too_steep"].num() == 400);
+  CHECK(above.at("traversable_fraction").get<double>() == 0.0);
+  CHECK(above.at("cells").at("too_steep").get<double>() == 400);
 }
 
 TEST_CASE("bad terrain input is exit 2 with one line, and leaves nothing behind") {

@@ -9,6 +9,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 
@@ -51,11 +52,11 @@ TEST_CASE("wheel --model test-data: the measured values at the measured slips") 
   INFO(r.err);
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["model"].str() == "test-data");
-  CHECK(j["drawbar_pull"].num() == 14.5);
-  CHECK(j["torque"].num() == 4.2);
-  CHECK(j["sinkage"].num() == Approx(0.0075).epsilon(1e-12));
-  CHECK(j["towed_resistance"].num() == 6.5);  // -DP at slip 0
+  CHECK(j.at("model").get<std::string>() == "test-data");
+  CHECK(j.at("drawbar_pull").get<double>() == 14.5);
+  CHECK(j.at("torque").get<double>() == 4.2);
+  CHECK(j.at("sinkage").get<double>() == Approx(0.0075).epsilon(1e-12));
+  CHECK(j.at("towed_resistance").get<double>() == 6.5);  // -DP at slip 0
   expect_one_line_error(run(kCli, with_soils({"wheel", "--soil", "ding2011-simulant", "--diameter",
                                               "314.7 mm", "--width", "165 mm", "--load", "80 N",
                                               "--slip", "0.7", "--model", "test-data:" + kDing})),
@@ -76,7 +77,7 @@ TEST_CASE("report, drive and a vehicle file take the test-data model") {
                            "--model", "test-data:" + kCuriosityTests, "--format", "json"}));
   INFO(r.err);
   REQUIRE(r.status == 0);
-  CHECK(parse_json(r.out)["model"].str() == "test-data");
+  CHECK(parse_json(r.out).at("model").get<std::string>() == "test-data");
   expect_one_line_error(run(kCli, with_data({"report", "yutu", "--soil", "marssim-sand", "--model",
                                              "test-data:" + kCuriosityTests})),
                         "is not the wheel of vehicle");
@@ -97,7 +98,7 @@ TEST_CASE("report, drive and a vehicle file take the test-data model") {
                               "--soil", "marssim-sand", "--slope", "10", "--format", "json"});
   INFO(own.err);
   REQUIRE(own.status == 0);
-  CHECK(parse_json(own.out)["model"].str() == "test-data");
+  CHECK(parse_json(own.out).at("model").get<std::string>() == "test-data");
   // The drive, and its pass map written and read back.
   const std::string dem = (dir.path() / "flat.tif").string();
   REQUIRE(run(kCli, {"terrain", "generate", "--size", "12m", "--resolution", "5cm", "--rms", "0",
@@ -110,15 +111,15 @@ TEST_CASE("report, drive and a vehicle file take the test-data model") {
                                       "--passes-out", passes, "--format", "json"}));
   INFO(d.err);
   REQUIRE(d.status == 0);
-  const auto last = parse_json(d.out)["steps"].arr().back();
-  CHECK(last["wheels"].arr().at(2)["pass"].num() == 3);
+  const auto last = parse_json(d.out).at("steps").get_ref<const Json::array_t&>().back();
+  CHECK(last.at("wheels").at(2).at("pass").get<double>() == 3);
   const auto again =
       run(kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
                            "--start", "4,6", "--distance", "1m", "--dt", "1s", "--model", "bekker",
                            "--passes-in", passes, "--format", "json"}));
   INFO(again.err);
   REQUIRE(again.status == 0);
-  CHECK(parse_json(again.out)["steps"].arr().at(0)["wheels"].arr().at(0)["pass"].num() == 4);
+  CHECK(parse_json(again.out).at("steps").at(0).at("wheels").at(0).at("pass").get<double>() == 4);
   expect_one_line_error(run(kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil",
                                              "marssim-sand", "--start", "4,6", "--distance", "1m",
                                              "--passes-out", (dir.path() / "p.asc").string()})),
@@ -142,7 +143,7 @@ TEST_CASE("synth takes the test-data model and refuses to vary the tested wheel"
   // Only the wheel count's range stops the objective: the study is unbounded, which is exit
   // status 1 with the report on standard output (docs/synthesis.md, the exit status).
   REQUIRE(ok.status == 1);
-  CHECK(parse_json(ok.out)["status"].str() == "unbounded");
+  CHECK(parse_json(ok.out).at("status").get<std::string>() == "unbounded");
   expect_one_line_error(
       run(kCli, with_data({"synth", study("wheels.diameter: {min: 0.3 m, max: 0.6 m}")})),
       "cannot vary with test-data wheels");

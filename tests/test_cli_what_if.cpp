@@ -12,6 +12,7 @@
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
+using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
 using test_support::TempDir;
@@ -41,8 +42,8 @@ constexpr double kMars = 3.71;
 TEST_CASE("report --mass replaces the vehicle file's mass: the weight is exactly m g") {
   const auto base = report({"--format", "json"});
   REQUIRE(base.status == 0);
-  CHECK(parse_json(base.out)["weight"].num() == kFileMass * kMars);
-  CHECK_FALSE(parse_json(base.out).has("what_if"));
+  CHECK(parse_json(base.out).at("weight").get<double>() == kFileMass * kMars);
+  CHECK_FALSE(parse_json(base.out).contains("what_if"));
 
   for (const auto& [text, kg] : std::vector<std::pair<std::string, double>>{
            {"1200 kg", 1200.0}, {"2 t", 2000.0}, {"1500", 1500.0}}) {
@@ -51,10 +52,10 @@ TEST_CASE("report --mass replaces the vehicle file's mass: the weight is exactly
     REQUIRE(r.status == 0);
     CHECK(r.err.empty());
     const auto j = parse_json(r.out);
-    CHECK(j["weight"].num() == kg * kMars);
-    CHECK(j["gravity"].num() == kMars);
-    CHECK(j["what_if"]["mass"]["file"].num() == kFileMass);
-    CHECK(j["what_if"]["mass"]["used"].num() == kg);
+    CHECK(j.at("weight").get<double>() == kg * kMars);
+    CHECK(j.at("gravity").get<double>() == kMars);
+    CHECK(j.at("what_if").at("mass").at("file").get<double>() == kFileMass);
+    CHECK(j.at("what_if").at("mass").at("used").get<double>() == kg);
   }
 }
 
@@ -63,7 +64,7 @@ TEST_CASE("report --mass reaches the physics: the slope resistance is W sin(slop
   const auto r = report({"--mass", "1200 kg", "--slope", "10", "--format", "json"});
   REQUIRE(r.status == 0);
   const auto j = parse_json(r.out);
-  CHECK(j["totals"]["gravitational_resistance"].num() ==
+  CHECK(j.at("totals").at("gravitational_resistance").get<double>() ==
         Approx(1200.0 * kMars * std::sin(kSlope)).epsilon(1e-12));
 }
 
@@ -71,21 +72,21 @@ TEST_CASE("report --body and --gravity replace the vehicle file's gravity") {
   auto r = report({"--body", "moon", "--mass", "1000 kg", "--format", "json"});
   REQUIRE(r.status == 0);
   auto j = parse_json(r.out);
-  CHECK(j["gravity"].num() == 1.62);  // NASA Moon fact sheet
-  CHECK(j["weight"].num() == 1000.0 * 1.62);
-  CHECK(j["what_if"]["body"]["file"].str() == "mars");
-  CHECK(j["what_if"]["body"]["used"].str() == "moon");
-  CHECK(j["what_if"]["gravity"]["file"].num() == kMars);
+  CHECK(j.at("gravity").get<double>() == 1.62);  // NASA Moon fact sheet
+  CHECK(j.at("weight").get<double>() == 1000.0 * 1.62);
+  CHECK(j.at("what_if").at("body").at("file").get<std::string>() == "mars");
+  CHECK(j.at("what_if").at("body").at("used").get<std::string>() == "moon");
+  CHECK(j.at("what_if").at("gravity").at("file").get<double>() == kMars);
 
   r = report({"--gravity", "9.80665 m/s^2", "--format", "json", "--slope", "0:10:5"});
   REQUIRE(r.status == 0);
   j = parse_json(r.out);
-  REQUIRE(j.arr().size() == 3);
-  for (const auto& c : j.arr()) {
-    CHECK(c["gravity"].num() == 9.80665);
-    CHECK(c["weight"].num() == kFileMass * 9.80665);
-    CHECK(c["what_if"]["gravity"]["used"].num() == 9.80665);
-    CHECK(c["what_if"]["body"]["used"].str() == "custom");
+  REQUIRE(j.get_ref<const Json::array_t&>().size() == 3);
+  for (const auto& c : j.get_ref<const Json::array_t&>()) {
+    CHECK(c.at("gravity").get<double>() == 9.80665);
+    CHECK(c.at("weight").get<double>() == kFileMass * 9.80665);
+    CHECK(c.at("what_if").at("gravity").at("used").get<double>() == 9.80665);
+    CHECK(c.at("what_if").at("body").at("used").get<std::string>() == "custom");
   }
 }
 
@@ -104,8 +105,8 @@ TEST_CASE("a what-if report says in its text and in its -o JSON file that it is 
   REQUIRE(r.status == 0);
   CHECK(r.out.empty());
   const auto j = parse_json(test_support::slurp(out));
-  CHECK(j["what_if"]["gravity"]["used"].num() == 9.80665);
-  CHECK(j["weight"].num() == kFileMass * 9.80665);
+  CHECK(j.at("what_if").at("gravity").at("used").get<double>() == 9.80665);
+  CHECK(j.at("weight").get<double>() == kFileMass * 9.80665);
 }
 
 TEST_CASE("a bad what-if value is exit 2 with one line naming the option") {
@@ -140,8 +141,8 @@ TEST_CASE("a copied vehicle file is the vehicle of its file name, its old id a w
   auto r = run(kCli, {"report", copy.string(), "--soil-dir", kSource + "/soils", "--soil",
                       "marssim-sand", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
-  CHECK(parse_json(r.out)["vehicle"].str() == "heavy");
-  CHECK(parse_json(r.out)["weight"].num() == kFileMass * kMars);
+  CHECK(parse_json(r.out).at("vehicle").get<std::string>() == "heavy");
+  CHECK(parse_json(r.out).at("weight").get<double>() == kFileMass * kMars);
   CHECK(r.err ==
         "terramech: warning: " + copy.string() +
             ":1: id: \"curiosity\" differs from the file name; the vehicle is \"heavy\"\n");
@@ -151,12 +152,12 @@ TEST_CASE("a copied vehicle file is the vehicle of its file name, its old id a w
           {"report", "heavy", "--vehicle-dir", dir.path().string(), "--soil-dir",
            kSource + "/soils", "--soil", "marssim-sand", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
-  CHECK(parse_json(r.out)["vehicle"].str() == "heavy");
+  CHECK(parse_json(r.out).at("vehicle").get<std::string>() == "heavy");
 
   // vehicle list names it by its file name; validate counts it valid and shows the warning.
   r = run(kCli, {"vehicle", "list", "--vehicle-dir", dir.path().string(), "--format", "json"});
   REQUIRE(r.status == 0);
-  CHECK(parse_json(r.out)[0]["id"].str() == "heavy");
+  CHECK(parse_json(r.out).at(0).at("id").get<std::string>() == "heavy");
   CHECK_THAT(r.err, Contains("differs from the file name"));
   r = run(kCli, {"vehicle", "validate", "--vehicle-dir", dir.path().string()});
   CHECK(r.status == 0);
@@ -173,14 +174,14 @@ TEST_CASE("a vehicle file may leave out its id, and a file name that is not an i
                       "marssim-sand", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
   CHECK(r.err.empty());
-  CHECK(parse_json(r.out)["vehicle"].str() == "light");
+  CHECK(parse_json(r.out).at("vehicle").get<std::string>() == "light");
 
   // "Big Rover.yaml" is not an id: the file's id is used, and without one it is an error.
   const auto named = dir.write("Big Rover.yaml", curiosity);
   r = run(kCli, {"report", named.string(), "--soil-dir", kSource + "/soils", "--soil",
                  "marssim-sand", "--model", "bekker", "--format", "json"});
   REQUIRE(r.status == 0);
-  CHECK(parse_json(r.out)["vehicle"].str() == "curiosity");
+  CHECK(parse_json(r.out).at("vehicle").get<std::string>() == "curiosity");
   const auto unnamed = dir.write("Big Rover 2.yaml", no_id);
   r = run(kCli, {"report", unnamed.string(), "--soil-dir", kSource + "/soils", "--soil",
                  "marssim-sand", "--model", "bekker"});

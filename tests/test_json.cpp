@@ -1,5 +1,6 @@
 // The JSON writer of the machine-readable outputs (io/json.hpp, on nlohmann/json): the layout
-// docs/json.md describes, doubles that read back exactly, and no NaN or infinity in the output.
+// docs/json.md describes, doubles that read back exactly, and no NaN or infinity in the output;
+// and the strictness of the parser the CLI tests read the output with (support.hpp).
 #include <catch2/catch.hpp>
 
 #include <bit>
@@ -10,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "support.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 
@@ -143,4 +145,18 @@ TEST_CASE("strings are escaped, and bytes that are not UTF-8 become U+FFFD") {
   CHECK(text(json::Value("a\"b\\c\nd\te\x01")) == "\"a\\\"b\\\\c\\nd\\te\\u0001\"");
   CHECK(text(json::Value("caf\xc3\xa9")) == "\"caf\xc3\xa9\"");  // UTF-8 stays as it is
   CHECK(text(json::Value("ab\xff")) == "\"ab\xef\xbf\xbd\"");
+}
+
+TEST_CASE("the tests' parser is strict: duplicate keys, NaN, trailing text are errors") {
+  // test_support::parse_json reads every document the CLI tests check.
+  CHECK(test_support::parse_json("{\"a\": {\"b\": 1}, \"b\": [1, {\"b\": 2}]}").at("b").size() ==
+        2);
+  CHECK_THROWS_WITH(test_support::parse_json("{\"a\": 1, \"a\": 2}"), Contains("duplicate key a"));
+  CHECK_THROWS_WITH(test_support::parse_json("[{\"x\": {\"a\": 1, \"a\": 1}}]"),
+                    Contains("duplicate key a"));
+  CHECK_THROWS(test_support::parse_json("{\"a\": NaN}"));
+  CHECK_THROWS(test_support::parse_json("[Infinity]"));
+  CHECK_THROWS(test_support::parse_json("[1e999]"));
+  CHECK_THROWS(test_support::parse_json("{} {}"));
+  CHECK_THROWS(test_support::parse_json("[\"a\nb\"]"));  // a raw control character in a string
 }

@@ -16,6 +16,7 @@
 
 using namespace terramech;
 using Catch::Matchers::Contains;
+using test_support::Json;
 namespace fs = std::filesystem;
 
 namespace {
@@ -154,11 +155,11 @@ TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") 
        "--soil-dir", (kSource / "soils").string()});
   REQUIRE(out.status == 0);
   const auto j = test_support::parse_json(out.out);
-  CHECK(j["designs"].num() == 200);
-  CHECK(j["evaluations"].num() == 400);
-  CHECK(j["axes"].arr().size() == 2);
-  CHECK(j["feasible"].num() > 0);
-  CHECK(j["best"]["design"]["wheels.diameter"].num() >= 0.3);
+  CHECK(j.at("designs").get<double>() == 200);
+  CHECK(j.at("evaluations").get<double>() == 400);
+  CHECK(j.at("axes").get_ref<const Json::array_t&>().size() == 2);
+  CHECK(j.at("feasible").get<double>() > 0);
+  CHECK(j.at("best").at("design").at("wheels.diameter").get<double>() >= 0.3);
   const std::string text = test_support::slurp(csv);
   CHECK(text.rfind("wheels.diameter,wheels.width,sinkage,", 0) == 0);
   CHECK(std::count(text.begin(), text.end(), '\n') == 201);

@@ -18,6 +18,7 @@
 
 using namespace terramech;
 using Catch::Matchers::Contains;
+using test_support::Json;
 namespace fs = std::filesystem;
 
 namespace {
@@ -171,18 +172,18 @@ TEST_CASE("the design file gives the same figures through the report") {
             "bekker", "--format", "json", "--soil-dir", (kSource / "soils").string()});
   REQUIRE(report.status == 0);
   const auto rj = test_support::parse_json(report.out);
-  for (const auto& c : j["constraints"].arr()) {
-    const std::string m = c["metric"].str();
+  for (const auto& c : j.at("constraints").get_ref<const Json::array_t&>()) {
+    const std::string m = c.at("metric").get<std::string>();
     if (m == "drawbar_pull_to_weight") {
-      CHECK(rj["totals"]["max_drawbar_pull_to_weight"].num() ==
-            Approx(c["value"].num()).epsilon(1e-9));
+      CHECK(rj.at("totals").at("max_drawbar_pull_to_weight").get<double>() ==
+            Approx(c.at("value").get<double>()).epsilon(1e-9));
     } else if (m == "torque_per_driven_wheel") {
-      CHECK(rj["operating_point"]["torque_per_driven_wheel"].num() ==
-            Approx(c["value"].num()).epsilon(1e-9));
+      CHECK(rj.at("operating_point").at("torque_per_driven_wheel").get<double>() ==
+            Approx(c.at("value").get<double>()).epsilon(1e-9));
     }
   }
   CHECK(load_vehicle_file(design).wheels->diameter ==
-        Approx(j["design"]["wheels.diameter"].num()).epsilon(1e-5));
+        Approx(j.at("design").at("wheels.diameter").get<double>()).epsilon(1e-5));
 }
 
 TEST_CASE("an infeasible study says which requirement cannot be met") {
@@ -313,8 +314,8 @@ TEST_CASE("terramech synth writes text, JSON, CSV, Markdown and HTML") {
   const auto json = run("json");
   REQUIRE(json.status == 0);
   const auto j = test_support::parse_json(json.out);
-  CHECK(j["status"].str() == "optimal");
-  CHECK(j["front"].arr().size() >= 3);
+  CHECK(j.at("status").get<std::string>() == "optimal");
+  CHECK(j.at("front").get_ref<const Json::array_t&>().size() >= 3);
   const auto csv = run("csv");
   REQUIRE(csv.status == 0);
   std::istringstream lines(csv.out);
@@ -718,22 +719,22 @@ objective: {minimize: wheel_volume}
   CHECK(v.evaluation->multipass == false);
   const auto j = test_support::parse_json(synth.out);
   int compared = 0;
-  for (const auto& c : j["constraints"].arr()) {
-    const std::string m = c["metric"].str();
+  for (const auto& c : j.at("constraints").get_ref<const Json::array_t&>()) {
+    const std::string m = c.at("metric").get<std::string>();
     INFO(m);
-    const double slope_deg = c["slope"].num() * 180.0 / std::numbers::pi;
+    const double slope_deg = c.at("slope").get<double>() * 180.0 / std::numbers::pi;
     const auto report = test_support::run(
         cli, {"report", design.string(), "--soil", "lunar-regolith", "--slope",
               format_number(slope_deg, 17), "--format", "json", "--soil-dir", soils});
     REQUIRE(report.status == 0);
     const auto rj = test_support::parse_json(report.out);
     if (m == "drawbar_pull_to_weight") {
-      CHECK(rj["totals"]["max_drawbar_pull_to_weight"].num() ==
-            Approx(c["value"].num()).epsilon(1e-9));
+      CHECK(rj.at("totals").at("max_drawbar_pull_to_weight").get<double>() ==
+            Approx(c.at("value").get<double>()).epsilon(1e-9));
       ++compared;
     } else if (m == "torque_per_driven_wheel") {
-      CHECK(rj["operating_point"]["torque_per_driven_wheel"].num() ==
-            Approx(c["value"].num()).epsilon(1e-9));
+      CHECK(rj.at("operating_point").at("torque_per_driven_wheel").get<double>() ==
+            Approx(c.at("value").get<double>()).epsilon(1e-9));
       ++compared;
     }
   }
@@ -743,8 +744,10 @@ objective: {minimize: wheel_volume}
       cli, {"report", design.string(), "--soil", "lunar-regolith", "--slope", "10", "--format",
             "json", "--soil-dir", soils, "--no-multipass", "--slip-limit", "0.8"});
   REQUIRE(other.status == 0);
-  CHECK(test_support::parse_json(other.out)["totals"]["max_drawbar_pull_to_weight"].num() !=
-        Approx(j["constraints"].arr().at(1)["value"].num()));
+  CHECK(test_support::parse_json(other.out)
+            .at("totals")
+            .at("max_drawbar_pull_to_weight")
+            .get<double>() != Approx(j.at("constraints").at(1).at("value").get<double>()));
 }
 
 TEST_CASE("a solve reports its progress once per design evaluation") {
