@@ -82,7 +82,7 @@ target_include_directories(terramech PUBLIC
 target_include_directories(terramech PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${FFTW3_INCLUDE_DIR}
   $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
 target_link_libraries(terramech
-  PUBLIC Boost::headers
+  PUBLIC Boost::headers nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${TERRAMECH_YAML_CPP_LINK} ${NLOPT_LIBRARY} Threads::Threads $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
     ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:terramech_warnings>)
 
