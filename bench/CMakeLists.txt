@@ -7,13 +7,16 @@ target_compile_definitions(terramech_bench PRIVATE TERRAMECH_SOURCE_DIR="${PROJE
 # Start-up: `terramech --help` against an empty program built with the same flags (issue 16).
 # `cmake --build --preset release --target bench_startup` runs it; see README "Start-up".
 add_executable(terramech_empty_program empty_program.cpp)
+add_executable(terramech_empty_cxx_program empty_cxx_program.cpp)
 if(TERRAMECH_BUILD_CLI)
   add_executable(terramech_startup_bench bench_startup.cpp)
   target_link_libraries(terramech_startup_bench PRIVATE terramech_warnings)
   target_compile_definitions(terramech_startup_bench PRIVATE
     TERRAMECH_CLI="$<TARGET_FILE:terramech_cli>"
-    TERRAMECH_EMPTY_PROGRAM="$<TARGET_FILE:terramech_empty_program>")
-  add_dependencies(terramech_startup_bench terramech_cli terramech_empty_program)
+    TERRAMECH_EMPTY_PROGRAM="$<TARGET_FILE:terramech_empty_program>"
+    TERRAMECH_EMPTY_CXX_PROGRAM="$<TARGET_FILE:terramech_empty_cxx_program>")
+  add_dependencies(terramech_startup_bench terramech_cli terramech_empty_program
+    terramech_empty_cxx_program)
   add_custom_target(bench_startup COMMAND terramech_startup_bench
     COMMENT "Timing terramech --help against an empty program" USES_TERMINAL VERBATIM)
 endif()

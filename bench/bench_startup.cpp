@@ -60,31 +60,43 @@ int main(int argc, char** argv) {
     return 2;
   }
   const std::vector<std::string> empty{TERRAMECH_EMPTY_PROGRAM};
+  const std::vector<std::string> empty_cxx{TERRAMECH_EMPTY_CXX_PROGRAM};
   const std::vector<std::string> help{TERRAMECH_CLI, "--help"};
   std::vector<double> t_empty;
+  std::vector<double> t_cxx;
   std::vector<double> t_help;
   for (int k = 0; k < 5; ++k) {  // warm the page cache
     run_once(empty);
+    run_once(empty_cxx);
     run_once(help);
   }
   for (long k = 0; k < runs; ++k) {
     const double a = run_once(empty);
+    const double c = run_once(empty_cxx);
     const double b = run_once(help);
-    if (a < 0.0 || b < 0.0) {
-      std::fprintf(stderr, "%s failed\n", a < 0.0 ? TERRAMECH_EMPTY_PROGRAM : TERRAMECH_CLI);
+    if (a < 0.0 || b < 0.0 || c < 0.0) {
+      std::fprintf(stderr, "%s failed\n",
+                   a < 0.0   ? TERRAMECH_EMPTY_PROGRAM
+                   : c < 0.0 ? TERRAMECH_EMPTY_CXX_PROGRAM
+                             : TERRAMECH_CLI);
       return 1;
     }
     t_empty.push_back(a);
+    t_cxx.push_back(c);
     t_help.push_back(b);
   }
   const double m_empty = median(t_empty);
+  const double m_cxx = median(t_cxx);
   const double m_help = median(t_help);
   std::printf("start-up, median of %ld interleaved runs each (wall time, spawn to exit)\n", runs);
-  std::printf("  empty C++ program (int main() {}) %8.3f ms   (min %.3f ms)\n", 1e3 * m_empty,
-              1e3 * t_empty.front());
-  std::printf("  terramech --help                  %8.3f ms   (min %.3f ms)\n", 1e3 * m_help,
-              1e3 * t_help.front());
-  std::printf("  ratio of the medians              %8.2f      (target: at most 2)\n",
+  std::printf("  empty program (int main() {}, libc only)   %8.3f ms   (min %.3f ms)\n",
+              1e3 * m_empty, 1e3 * t_empty.front());
+  std::printf("  empty C++ program with libstdc++ loaded    %8.3f ms   (min %.3f ms)\n",
+              1e3 * m_cxx, 1e3 * t_cxx.front());
+  std::printf("  terramech --help                           %8.3f ms   (min %.3f ms)\n",
+              1e3 * m_help, 1e3 * t_help.front());
+  std::printf("  ratio to the empty program                 %8.2f      (target: at most 2)\n",
               m_help / m_empty);
+  std::printf("  ratio to the empty C++ program             %8.2f\n", m_help / m_cxx);
   return 0;
 }
