@@ -29,7 +29,8 @@ add_executable(terramech_cli
   terrain_render.cpp
 )
 set_target_properties(terramech_cli PROPERTIES OUTPUT_NAME terramech CXX_EXTENSIONS OFF)
-target_link_libraries(terramech_cli PRIVATE terramech::terramech CLI11::CLI11 terramech_warnings)
+target_link_libraries(terramech_cli PRIVATE terramech::terramech CLI11::CLI11 fmt::fmt-header-only
+  terramech_warnings)
 target_compile_definitions(terramech_cli PRIVATE
   TERRAMECH_PROJECT_SOIL_DIR="${PROJECT_SOURCE_DIR}/soils"
   TERRAMECH_PROJECT_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"

@@ -6,6 +6,8 @@
 #include <map>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
@@ -133,11 +135,9 @@ std::string stats_table(const std::vector<ModelComparison>& cs) {
     for (int q = 0; q < 3; ++q) {
       const auto& s = stats_of(c, q);
       if (s.n == 0) continue;
-      char line[160];
-      std::snprintf(line, sizeof line, "  %-11s %-13s %-5s %4d %11s %11s %13s\n",
-                    model_word(c.model).c_str(), kQuantities[q], kUnits[q], s.n,
-                    sig(s.bias).c_str(), sig(s.rmse).c_str(), sig(s.max_abs_error).c_str());
-      o << line;
+      o << fmt::format("  {:<11} {:<13} {:<5} {:4} {:>11} {:>11} {:>13}\n", model_word(c.model),
+                       kQuantities[q], kUnits[q], s.n, sig(s.bias), sig(s.rmse),
+                       sig(s.max_abs_error));
     }
   }
   return o.str();
@@ -159,10 +159,8 @@ std::string to_text(const Soil& soil, const WheelTests& t, const std::vector<Mod
     for (int q = 0; q < 3; ++q) {
       const auto m = measured(p, q);
       if (!m) continue;
-      char line[200];
-      std::snprintf(line, sizeof line, "  %4d %9s %9s   %-13s %8s", p.line, sig(p.slip).c_str(),
-                    sig(p.load).c_str(), kQuantities[q], sig(*m).c_str());
-      o << line;
+      o << fmt::format("  {:4} {:>9} {:>9}   {:<13} {:>8}", p.line, sig(p.slip), sig(p.load),
+                       kQuantities[q], sig(*m));
       for (const auto& c : cs) {
         const auto& w = c.predictions[k];
         o << "  " << (w.immobilised ? std::string("immobilised") : sig(predicted(w, q)));

@@ -1,10 +1,11 @@
 #include "curve_command.hpp"
 #include "output_options.hpp"
 
-#include <cstdio>
 #include <fstream>
 #include <iostream>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "output_file.hpp"
 #include "terramech/error.hpp"
@@ -153,15 +154,13 @@ int run_curve(const CurveOptions& o) {
       out << "\nload " << sig(loads[k]) << " N\n  slip [-]  drawbar pull [N]  torque [N m]  "
           << "sinkage [m]\n";
       for (const auto& r : curves[k]) {
-        char line[128];
         if (r.valid) {
-          std::snprintf(line, sizeof line, "  %8.3f %17.4g %13.4g %12.4g\n", r.slip,
-                        require_finite(r.drawbar_pull), require_finite(r.torque),
-                        require_finite(r.sinkage));
+          out << fmt::format("  {:8.3f} {:17.4g} {:13.4g} {:12.4g}\n", r.slip,
+                             require_finite(r.drawbar_pull), require_finite(r.torque),
+                             require_finite(r.sinkage));
         } else {
-          std::snprintf(line, sizeof line, "  %8.3f  immobilised\n", r.slip);
+          out << fmt::format("  {:8.3f}  immobilised\n", r.slip);
         }
-        out << line;
       }
     }
   }

@@ -1,9 +1,10 @@
 #include "dimension_command.hpp"
 #include "output_options.hpp"
 
-#include <cstdio>
 #include <numbers>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "output_file.hpp"
 #include "terramech/error.hpp"
@@ -54,30 +55,23 @@ std::string to_text(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
   std::ostringstream t;
   t << "terramech dimension: " << v.id << " on " << s.id << " (" << model_word(model)
     << " wheels)\n\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "  %-16s %-13s %10s %10s %9s %11s %7s\n", "case", "status",
-                "T_max", "T_avg", "P_avg", "E_spec", "slip");
-  t << line;
-  std::snprintf(line, sizeof line, "  %-16s %-13s %10s %10s %9s %11s %7s\n", "", "", "[N m]",
-                "[N m]", "[W]", "[J/m]", "[-]");
-  t << line;
+  t << fmt::format("  {:<16} {:<13} {:>10} {:>10} {:>9} {:>11} {:>7}\n", "case", "status", "T_max",
+                   "T_avg", "P_avg", "E_spec", "slip");
+  t << fmt::format("  {:<16} {:<13} {:>10} {:>10} {:>9} {:>11} {:>7}\n", "", "", "[N m]", "[N m]",
+                   "[W]", "[J/m]", "[-]");
   for (const CaseFigures& c : d.cases) {
-    std::snprintf(line, sizeof line, "  %-16s %-13s %10.4g %10.4g %9.4g %11.4g %7.3f\n",
-                  c.test.name.c_str(), drive_status_name(c.status), c.max_torque, c.mean_torque,
-                  c.mean_power, c.specific_energy, c.slip);
-    t << line;
+    t << fmt::format("  {:<16} {:<13} {:10.4g} {:10.4g} {:9.4g} {:11.4g} {:7.3f}\n", c.test.name,
+                     drive_status_name(c.status), c.max_torque, c.mean_torque, c.mean_power,
+                     c.specific_energy, c.slip);
   }
-  std::snprintf(line, sizeof line, "  %-30s %10.4g %10.4g %9.4g %11.4g %7.3f\n", "worst case",
-                d.worst[0], d.worst[1], d.worst[2], d.worst[3], d.worst[4]);
-  t << line;
+  t << fmt::format("  {:<30} {:10.4g} {:10.4g} {:9.4g} {:11.4g} {:7.3f}\n", "worst case",
+                   d.worst[0], d.worst[1], d.worst[2], d.worst[3], d.worst[4]);
   const auto f = factor_array(d.factors);
-  std::snprintf(line, sizeof line, "  %-30s %9.0f%% %9.0f%% %8.0f%% %10.0f%% %6.0f%%\n",
-                "uncertainty factor", 100 * f[0], 100 * f[1], 100 * f[2], 100 * f[3], 100 * f[4]);
-  t << line;
-  std::snprintf(line, sizeof line, "  %-30s %10.4g %10.4g %9.4g %11.4g %7.3f\n",
-                ("design (+ factor + " + sig(100 * d.factors.margin, 3) + " % margin)").c_str(),
-                d.design[0], d.design[1], d.design[2], d.design[3], d.design[4]);
-  t << line;
+  t << fmt::format("  {:<30} {:9.0f}% {:9.0f}% {:8.0f}% {:10.0f}% {:6.0f}%\n", "uncertainty factor",
+                   100 * f[0], 100 * f[1], 100 * f[2], 100 * f[3], 100 * f[4]);
+  t << fmt::format("  {:<30} {:10.4g} {:10.4g} {:9.4g} {:11.4g} {:7.3f}\n",
+                   "design (+ factor + " + sig(100 * d.factors.margin, 3) + " % margin)",
+                   d.design[0], d.design[1], d.design[2], d.design[3], d.design[4]);
   for (const CaseFigures& c : d.cases) {
     if (c.status != DriveStatus::arrived) {
       t << "  warning: " << c.test.name << " not completed (" << drive_status_name(c.status) << ": "

@@ -1,10 +1,11 @@
 #include "fit_command.hpp"
 
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
 #include <numbers>
 #include <sstream>
+
+#include <fmt/format.h>
 
 #include "output_file.hpp"
 #include "progress_line.hpp"
@@ -202,27 +203,20 @@ std::string to_text(const FitRun& r) {
   for (const auto& p : f.parameters)
     w = std::max(w, p.key.size());
   o << "Parameters\n";
-  char line[256];
-  std::snprintf(line, sizeof line, "  %-*s  %22s  %22s  %22s\n", static_cast<int>(w), "key",
-                "start", "fitted", "standard error");
-  o << line;
+  o << fmt::format("  {:<{}}  {:>22}  {:>22}  {:>22}\n", "key", w, "start", "fitted",
+                   "standard error");
   for (const auto& p : f.parameters) {
     const std::string se =
         p.standard_error ? shown(p.key, *p.standard_error) : std::string("not identifiable");
-    std::snprintf(line, sizeof line, "  %-*s  %22s  %22s  %22s%s\n", static_cast<int>(w),
-                  p.key.c_str(), shown(p.key, p.start).c_str(), shown(p.key, p.value).c_str(),
-                  se.c_str(), p.at_bound ? "  (at a bound)" : "");
-    o << line;
+    o << fmt::format("  {:<{}}  {:>22}  {:>22}  {:>22}{}\n", p.key, w, shown(p.key, p.start),
+                     shown(p.key, p.value), se, p.at_bound ? "  (at a bound)" : "");
   }
   if (!f.correlation.empty() && f.parameters.size() > 1) {
     o << "\nCorrelations\n";
     for (std::size_t i = 0; i < f.parameters.size(); ++i) {
-      std::snprintf(line, sizeof line, "  %-*s", static_cast<int>(w), f.parameters[i].key.c_str());
-      o << line;
-      for (const double c : f.correlation[i]) {
-        std::snprintf(line, sizeof line, " %7.3f", c);
-        o << line;
-      }
+      o << fmt::format("  {:<{}}", f.parameters[i].key, w);
+      for (const double c : f.correlation[i])
+        o << fmt::format(" {:7.3f}", c);
       o << "\n";
     }
   }
@@ -232,10 +226,8 @@ std::string to_text(const FitRun& r) {
     const auto& b = stats_of(r.before, q);
     const auto& a = stats_of(r.after, q);
     if (b.n == 0 && a.n == 0) continue;
-    std::snprintf(line, sizeof line, "  %-13s %-5s %4d %11s %11s\n",
-                  std::string(kFitQuantities[q]).c_str(), kUnits[q], a.n, sig(b.rmse).c_str(),
-                  sig(a.rmse).c_str());
-    o << line;
+    o << fmt::format("  {:<13} {:<5} {:4} {:>11} {:>11}\n", kFitQuantities[q], kUnits[q], a.n,
+                     sig(b.rmse), sig(a.rmse));
   }
   o << "\nidentifiable: " << (f.identifiable ? "yes" : "no") << "\n";
   for (const auto& warning : f.warnings)

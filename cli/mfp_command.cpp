@@ -8,6 +8,8 @@
 #include <iostream>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "common.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
@@ -195,9 +197,7 @@ int run_mfp(const MfpOptions& o) {
       const double x = mean_free_path(law, mode, diagonal, d).mean_free_path;
       rows.push_back(json::Object{
           {"min_diameter", d}, {"number_of_rocks", n}, {"rock_height", h}, {"mean_free_path", x}});
-      char line[128];
-      std::snprintf(line, sizeof line, "  %6.3f %17.0f %11.5f %8.4f\n", d, n, h, x);
-      text << line;
+      text << fmt::format("  {:6.3f} {:17.0f} {:11.5f} {:8.4f}\n", d, n, h, x);
       csv += round_trip_number(d) + "," + round_trip_number(n) + "," + round_trip_number(h) + "," +
              round_trip_number(x) + "\n";
     }

@@ -6,6 +6,8 @@
 #include <numbers>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "common.hpp"
 #include "output_options.hpp"
 #include "terramech/error.hpp"
@@ -138,20 +140,15 @@ std::string list(const SoilDatabase& db, const std::string& format) {
   std::size_t w = 2;
   for (const auto& s : soils)
     w = std::max(w, s.id.size());
-  char line[512];
-  std::snprintf(line, sizeof line, "%-*s %5s %10s %10s %8s %6s %7s %7s  %s\n", static_cast<int>(w),
-                "id", "n", "k_c", "k_phi", "c [Pa]", "phi", "K [m]", "rho", "name");
-  out << line;
-  std::snprintf(line, sizeof line, "%-*s %5s %10s %10s %8s %6s %7s %7s\n", static_cast<int>(w), "",
-                "", "[N/m^(n+1)]", "[N/m^(n+2)]", "", "[deg]", "", "[kg/m3]");
-  out << line;
+  out << fmt::format("{:<{}} {:>5} {:>10} {:>10} {:>8} {:>6} {:>7} {:>7}  {}\n", "id", w, "n",
+                     "k_c", "k_phi", "c [Pa]", "phi", "K [m]", "rho", "name");
+  out << fmt::format("{:<{}} {:>5} {:>10} {:>10} {:>8} {:>6} {:>7} {:>7}\n", "", w, "",
+                     "[N/m^(n+1)]", "[N/m^(n+2)]", "", "[deg]", "", "[kg/m3]");
   for (const auto& s : soils) {
-    std::snprintf(line, sizeof line, "%-*s %5s %10s %10s %8s %6s %7s %7s  ", static_cast<int>(w),
-                  s.id.c_str(), sig(s.bekker.n, 3).c_str(), sig(s.bekker.k_c, 4).c_str(),
-                  sig(s.bekker.k_phi, 4).c_str(), sig(s.shear.cohesion, 4).c_str(),
-                  sig(s.shear.friction_angle / kDeg, 3).c_str(),
-                  sig(s.shear.shear_deformation_modulus, 3).c_str(), sig(s.density, 4).c_str());
-    out << line << s.name << "\n";
+    out << fmt::format("{:<{}} {:>5} {:>10} {:>10} {:>8} {:>6} {:>7} {:>7}  {}\n", s.id, w,
+                       sig(s.bekker.n, 3), sig(s.bekker.k_c, 4), sig(s.bekker.k_phi, 4),
+                       sig(s.shear.cohesion, 4), sig(s.shear.friction_angle / kDeg, 3),
+                       sig(s.shear.shear_deformation_modulus, 3), sig(s.density, 4), s.name);
   }
   out << soils.size() << " soils in " << db.directory().string() << "\n";
   return out.str();

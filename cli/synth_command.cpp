@@ -6,6 +6,8 @@
 #include <iostream>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "common.hpp"
 #include "output_file.hpp"
 #include "progress_line.hpp"
@@ -126,11 +128,10 @@ int run_synth(const SynthOptions& o) {
   }
   if (no_design) {
     std::cout.flush();
-    std::fprintf(
-        stderr, "terramech synth: the study is %s: %s\n", status_name(r.status),
-        (!o.output.empty() && !o.force)
-            ? ("no design written to " + one_line(o.output) + " (--force writes it)").c_str()
-            : (o.force ? "design written (--force)" : "no design"));
+    fmt::print(stderr, "terramech synth: the study is {}: {}\n", status_name(r.status),
+               (!o.output.empty() && !o.force)
+                   ? "no design written to " + one_line(o.output) + " (--force writes it)"
+                   : std::string(o.force ? "design written (--force)" : "no design"));
     return kNoDesignStatus;
   }
   return 0;

@@ -7,6 +7,8 @@
 #include <optional>
 #include <sstream>
 
+#include <fmt/format.h>
+
 #include "output_file.hpp"
 #include "output_options.hpp"
 #include "terrain_command.hpp"
@@ -97,10 +99,8 @@ std::string text_report(const std::string& dem, const TerrainStatistics& s,
     t << " against " << c.law << "\n"
       << "    diameter [m]       observed  expected  (obs-exp)/sqrt(exp)\n";
     for (const SizeBin& b : c.bins) {
-      char line[128];
-      std::snprintf(line, sizeof line, "    %7.3g to %-7.3g %9llu %9.1f %8.2f\n", b.d_min, b.d_max,
-                    static_cast<unsigned long long>(b.observed), b.expected, z_score(b));
-      t << line;
+      t << fmt::format("    {:7.3g} to {:<7.3g} {:9} {:9.1f} {:8.2f}\n", b.d_min, b.d_max,
+                       b.observed, b.expected, z_score(b));
     }
   }
   return t.str();

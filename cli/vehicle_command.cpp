@@ -1,9 +1,10 @@
 #include "vehicle_command.hpp"
 
 #include <algorithm>
-#include <cstdio>
 #include <filesystem>
 #include <iostream>
+
+#include <fmt/format.h>
 
 #include "common.hpp"
 #include "output_options.hpp"
@@ -71,20 +72,19 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
   const std::string name = vehicle_app.get_subcommands().front()->get_name();
   if (name == "show") {
     const Vehicle v = find_vehicle(o.id, o.vehicle_dir);
-    std::printf(
-        "%s: %s\n  source     %s\n  mass       %s kg on %s (g = %s m/s^2)\n"
-        "  running    %s\n",
-        v.id.c_str(), v.name.c_str(), v.source.c_str(), sig(v.mass).c_str(), v.body.c_str(),
-        sig(v.gravity).c_str(), running_gear(v).c_str());
+    fmt::print(
+        "{}: {}\n  source     {}\n  mass       {} kg on {} (g = {} m/s^2)\n"
+        "  running    {}\n",
+        v.id, v.name, v.source, sig(v.mass), v.body, sig(v.gravity), running_gear(v));
     const auto& g = v.geometry;
     const std::pair<const char*, std::optional<double>> geometry[] = {
         {"wheelbase", g.wheelbase}, {"track width", g.track_width},
         {"cg height", g.cg_height}, {"clearance", g.ground_clearance},
         {"length", g.length},       {"width", g.width}};
     for (const auto& [label, value] : geometry) {
-      if (value) std::printf("  %-10s %s m\n", label, sig(*value).c_str());
+      if (value) fmt::print("  {:<10} {} m\n", label, sig(*value));
     }
-    if (!v.notes.empty()) std::printf("  notes      %s\n", v.notes.c_str());
+    if (!v.notes.empty()) fmt::print("  notes      {}\n", v.notes);
     return 0;
   }
   const std::filesystem::path dir = (name == "validate" && !o.directory.empty())
@@ -137,11 +137,9 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
              round_trip_number(v.gravity) + "," + csv_field(running_gear(v)) + "\n";
     }
   } else {
-    char line[512];
     for (const Vehicle& v : vehicles) {
-      std::snprintf(line, sizeof line, "%-20s %8s kg  %-5s  %-34s ", v.id.c_str(),
-                    sig(v.mass).c_str(), v.body.c_str(), running_gear(v).c_str());
-      out += line + v.name + "\n";
+      out += fmt::format("{:<20} {:>8} kg  {:<5}  {:<34} {}\n", v.id, sig(v.mass), v.body,
+                         running_gear(v), v.name);
     }
     out += std::to_string(files.size()) + " vehicles in " + dir.string() + "\n";
   }

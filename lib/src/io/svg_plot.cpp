@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "io/svg_axes.hpp"
+#include "terramech/io/format.hpp"
 
 namespace terramech::io {
 namespace {
@@ -69,11 +70,10 @@ Axis log_axis(double lo, double hi) {
     for (int m = 1; m <= 9; ++m) {
       const double at = k + std::log10(static_cast<double>(m));
       if (at > a.hi + 1e-9) break;
-      char buf[32];
-      std::snprintf(buf, sizeof buf, "%g", static_cast<double>(m) * std::pow(10.0, k));
+      const std::string label = format_number(static_cast<double>(m) * std::pow(10.0, k), 6);
       if (m == 1 || (one_decade && (m == 2 || m == 5))) {
         a.ticks.push_back(at);
-        a.labels.emplace_back(buf);
+        a.labels.push_back(label);
       } else if (a.hi - a.lo <= 6.5) {
         a.minor.push_back(at);
       }

@@ -3,9 +3,9 @@
 /// Pressure-sinkage relations of a plate (Bekker 1956; Reece 1965), docs/models.md section 1.
 
 #include <cmath>
-#include <cstdio>
 #include <string>
 
+#include "terramech/io/format.hpp"
 #include "terramech/soil/soil.hpp"
 
 namespace terramech {
@@ -64,13 +64,10 @@ struct ReeceCoefficients {
 
 /// The warning for moduli_width_mismatch, naming both widths [m].
 [[nodiscard]] inline std::string moduli_width_warning(const BekkerModuli& s, double width) {
-  char buf[200];
-  std::snprintf(
-      buf, sizeof buf,
-      "the soil's Bekker moduli are an equivalent for a width of %.4g m only; this "
-      "element is %.4g m wide (the Wong-Reece wheel model reads the reece section instead)",
-      s.width.value_or(0.0), width);
-  return buf;
+  return "the soil's Bekker moduli are an equivalent for a width of " +
+         format_number(s.width.value_or(0.0), 4) + " m only; this element is " +
+         format_number(width, 4) +
+         " m wide (the Wong-Reece wheel model reads the reece section instead)";
 }
 
 }  // namespace terramech

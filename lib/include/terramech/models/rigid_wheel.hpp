@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "terramech/io/format.hpp"
 #include "terramech/models/bulldozing.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/models/thrust.hpp"
@@ -126,11 +127,7 @@ struct BekkerWheelResult {
 [[nodiscard]] inline std::vector<std::string> warnings(const BekkerWheelResult& r,
                                                        const RigidWheel& wheel) {
   std::vector<std::string> w;
-  const auto fmt = [](double v) {
-    char buf[32];
-    std::snprintf(buf, sizeof buf, "%.3g", v);
-    return std::string(buf);
-  };
+  const auto fmt = [](double v) { return format_number(v, 3); };
   if (r.immobilised) {
     w.push_back("immobilised: the closed-form sinkage " + fmt(r.closed_form_sinkage) +
                 " m reaches the wheel radius " + fmt(0.5 * wheel.diameter) +
