@@ -42,6 +42,26 @@ inline void set_reason(VehiclePerformance& p, bool any_driven) {
   }
 }
 
+/// Adds up the elements' forces into the totals: each resistance, the soil thrust, the drawbar
+/// pull they leave (the net force along the slope) and its ratio to the weight, with
+/// `max_drawbar_pull` [N], the net pull at the slip limit (or its peak at or below it).
+inline void add_up_totals(VehiclePerformance& p, double max_drawbar_pull) {
+  PerformanceTotals& t = p.totals;
+  for (const auto& e : p.elements) {
+    t.compaction_resistance += e.compaction_resistance;
+    t.bulldozing_resistance += e.bulldozing_resistance;
+    t.gravitational_resistance += e.gravitational_resistance;
+    t.other_resistance += e.other_resistance;
+    t.soil_thrust += e.soil_thrust;
+  }
+  t.drawbar_pull = t.soil_thrust - t.compaction_resistance - t.bulldozing_resistance -
+                   t.gravitational_resistance - t.other_resistance;
+  t.drawbar_pull_to_weight = t.drawbar_pull / p.weight;
+  t.max_drawbar_pull = max_drawbar_pull;
+  t.max_drawbar_pull_to_weight = max_drawbar_pull / p.weight;
+  p.operating_point.net_force = t.drawbar_pull;
+}
+
 /// Sets slip (the largest over the driven elements), mechanical power (sum of their `power`),
 /// electrical power, energy per metre and torque per driven wheel. A result that is neither
 /// feasible nor at a forced slip only gets slip 1; a driven wheel at slip 1 makes power and

@@ -6,8 +6,9 @@
 #include <limits>
 #include <numbers>
 
+#include "performance/equilibrium.hpp"
 #include "performance/operating_point.hpp"
-#include "performance/vehicle_wong_reece.hpp"
+#include "performance/vehicle_closed_form.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/foot.hpp"
@@ -21,8 +22,6 @@ namespace terramech {
 namespace {
 
 using detail::WheelSlot;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 struct Build {
   std::vector<ElementResult> elements;
@@ -193,13 +192,6 @@ double own_resistance(const ElementResult& e) {
          e.other_resistance;
 }
 
-void check(bool ok, const char* field, const char* allowed, double value) {
-  if (!ok) {
-    throw InputError(std::string("performance option ") + field + " must be " + allowed + ", got " +
-                     format_number(value, 3));
-  }
-}
-
 // Drawbar pull with every driven element at one slip.
 double drawbar_pull_of(const Build& b, const SoilModel& soil, double slip) {
   const double k = soil.shear.shear_deformation_modulus;
@@ -297,34 +289,8 @@ double margin_of(const Build& b, const SoilModel& soil, const PerformanceOptions
 
 }  // namespace
 
-// The wheel model applies to wheels; tracks and feet have their Bekker models only.
-bool slip_dependent_wheels(const Vehicle& v, const PerformanceOptions& o) {
-  return o.model != WheelModel::bekker && v.locomotion == Locomotion::wheeled;
-}
-
-void validate(const PerformanceOptions& o) {
-  check(o.slope >= 0.0 && o.slope < 0.5 * std::numbers::pi, "slope", "in [0, 90) deg",
-        o.slope / kDeg);
-  if (o.slip) check(*o.slip >= 0.0 && *o.slip <= 1.0, "slip", "in [0, 1]", *o.slip);
-  check(o.slip_limit > 0.0 && o.slip_limit < 1.0, "slip_limit", "in (0, 1)", o.slip_limit);
-  check(o.efficiency >= 1e-3 && o.efficiency <= 1.0, "efficiency", "in [0.001, 1]", o.efficiency);
-  check(o.speed >= 1e-6 && o.speed <= 100.0, "speed", "in [1e-6, 100] m/s", o.speed);
-  check(o.other_resistance_coefficient >= 0.0 && o.other_resistance_coefficient < 1.0,
-        "other_resistance_coefficient", "in [0, 1)", o.other_resistance_coefficient);
-  if (o.model == WheelModel::test_data && !o.test_data) {
-    throw InputError("the test-data wheel model needs its test data file");
-  }
-}
-
-VehiclePerformance evaluate_vehicle(const Vehicle& v, const Soil& soil,
-                                    const PerformanceOptions& o) {
-  return evaluate_vehicle(v, make_soil_model(soil, v.gravity), o);
-}
-
-VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
-                                    const PerformanceOptions& o) {
-  validate(o);
-  if (slip_dependent_wheels(v, o)) return detail::evaluate_vehicle_wong_reece(v, soil, o);
+VehiclePerformance detail::evaluate_vehicle_closed_form(const Vehicle& v, const SoilModel& soil,
+                                                        const PerformanceOptions& o) {
   VehiclePerformance p;
   p.weight = weight(v);
   p.slope = o.slope;
@@ -353,66 +319,42 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
   double total_resistance = 0.0;
   for (const auto& e : b.elements)
     total_resistance += own_resistance(e);
-  // The pull is smooth, rising and concave in the slip, so Newton's method from the zero of its
-  // tangent at slip 0 (a lower bound of the root) converges from below in a few steps.
-  const auto common_root = [&](double hi) {
-    if (!(total_resistance > 0.0)) return 0.0;
+  // The pull is smooth, rising and concave in the slip, so Newton's method from below the root
+  // (the zero of its tangent at slip 0 is a lower bound) converges from below in a few steps.
+  const auto newton = [&](auto&& f, double lo, double hi, double f_lo, double f_hi) {
     const double guess =
-        std::min(hi, total_resistance / drawbar_pull_and_slope(b, soil, 0.0).second);
+        std::clamp(total_resistance / drawbar_pull_and_slope(b, soil, 0.0).second, lo, hi);
     const RootResult r = find_root_newton(
-        [&](double i) { return drawbar_pull_and_slope(b, soil, i); }, guess, 0.0, hi);
-    if (r.converged) return r.value;
-    return find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, 0.0, hi,
-                     -total_resistance, at_limit)
-        .value;
+        [&](double i) { return drawbar_pull_and_slope(b, soil, i); }, guess, lo, hi);
+    return r.converged ? r.value : detail::BracketRoot{}(f, lo, hi, f_lo, f_hi);
   };
-  op.common_slip_feasible = mobile && at_limit >= 0.0;
-  if (op.common_slip_feasible) op.common_slip = common_root(o.slip_limit);
-
-  double slip_needed = 0.0;  // the largest slip a short element would need below slip 1
-  bool beyond_one = false;   // some element has no balance below slip 1
-  for (auto& e : b.elements) {
+  const detail::SlipRange range{0.0, o.slip_limit, 1.0};
+  const auto net = [&](double i) { return drawbar_pull_of(b, soil, i); };
+  detail::Balance common;
+  if (mobile) common = detail::balance_of(net, detail::PullShape::rising, range, at_limit, newton);
+  const auto driven_on_ground = [&](std::size_t j) {
+    return b.elements[j].driven && b.elements[j].on_ground;
+  };
+  const detail::SlipSolution slips = detail::solve_slips(
+      o.equilibrium, mobile, common, b.elements.size(), driven_on_ground,
+      [&](std::size_t j, double i) {
+        return thrust(b.elements[j], i, k) - local_need(b.elements[j], shares);
+      },
+      [&](std::size_t j, double i) { b.elements[j].slip = i; }, detail::PullShape::rising, range,
+      std::nullopt);
+  op.common_slip_feasible = slips.common_slip_feasible;
+  op.common_slip = slips.common_slip;
+  op.shortfall = slips.shortfall;
+  if (!op.feasible && mobile) op.slip_needed = slips.slip_needed;
+  for (ElementResult& e : b.elements) {
     if (!e.driven || !e.on_ground) continue;
-    if (o.equilibrium == Equilibrium::common) {
-      e.slip = op.common_slip_feasible ? op.common_slip : 1.0;
+    if (o.equilibrium == Equilibrium::local) {
+      e.required_thrust = local_need(e, shares);
+    } else if (op.common_slip_feasible && o.slip) {
       // Without a forced slip this is the thrust at the element's slip, set below.
-      e.required_thrust = op.common_slip_feasible && o.slip ? thrust(e, e.slip, k) : 0.0;
-      continue;
-    }
-    e.required_thrust = local_need(e, shares);
-    if (!mobile) continue;
-    const double need = e.required_thrust;
-    const double limit_thrust = thrust(e, o.slip_limit, k);
-    const auto root_to = [&](double hi, double at_hi) {
-      return find_root([&](double i) { return thrust(e, i, k) - need; }, 0.0, hi, -need,
-                       at_hi - need)
-          .value;
-    };
-    if (need <= limit_thrust) {
-      e.slip = root_to(o.slip_limit, limit_thrust);
-      continue;
-    }
-    op.shortfall += need - limit_thrust;
-    e.slip = 1.0;
-    const double full = thrust(e, 1.0, k);
-    if (need < full) {
-      slip_needed = std::max(slip_needed, root_to(1.0, full));
-    } else {
-      beyond_one = true;
+      e.required_thrust = thrust(e, e.slip, k);
     }
   }
-  if (o.equilibrium == Equilibrium::common && !op.feasible && mobile) {
-    op.shortfall = -at_limit;
-    const double at_one = drawbar_pull_of(b, soil, 1.0);
-    if (at_one > 0.0) {
-      slip_needed = find_root([&](double i) { return drawbar_pull_of(b, soil, i); }, o.slip_limit,
-                              1.0, at_limit, at_one)
-                        .value;
-    } else {
-      beyond_one = true;
-    }
-  }
-  if (!op.feasible && mobile && !beyond_one && slip_needed > 0.0) op.slip_needed = slip_needed;
   detail::set_reason(p, driven);
 
   // Evaluate every element at its slip: the operating point's, or the one asked for. Elements
@@ -444,22 +386,9 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
     e.power_unbounded = e.driven && e.on_ground && e.slip >= 1.0 && e.soil_thrust > 0.0;
   }
 
-  PerformanceTotals& t = p.totals;
-  for (const auto& e : b.elements) {
-    t.compaction_resistance += e.compaction_resistance;
-    t.bulldozing_resistance += e.bulldozing_resistance;
-    t.gravitational_resistance += e.gravitational_resistance;
-    t.other_resistance += e.other_resistance;
-    t.soil_thrust += e.soil_thrust;
-  }
-  t.drawbar_pull = t.soil_thrust - t.compaction_resistance - t.bulldozing_resistance -
-                   t.gravitational_resistance - t.other_resistance;
-  t.drawbar_pull_to_weight = t.drawbar_pull / p.weight;
-  t.max_drawbar_pull = mobile ? at_limit : drawbar_pull_of(b, soil, o.slip_limit);
-  t.max_drawbar_pull_to_weight = t.max_drawbar_pull / p.weight;
-  op.net_force = t.drawbar_pull;
-
+  const double max_drawbar_pull = mobile ? at_limit : drawbar_pull_of(b, soil, o.slip_limit);
   p.elements = std::move(b.elements);
+  detail::add_up_totals(p, max_drawbar_pull);
   detail::finish_operating_point(
       p, o, v.locomotion == Locomotion::wheeled ? std::optional<double>(max_torque) : std::nullopt);
   if (!o.warnings) return p;
@@ -542,52 +471,16 @@ ClosedFormFigures evaluate_closed_form(const Vehicle& v, const SoilModel& soil,
   return f;
 }
 
-double drawbar_pull_at_slip(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o,
-                            double slip) {
-  if (slip_dependent_wheels(v, o)) return detail::drawbar_pull_at_slip_wong_reece(v, soil, o, slip);
+double detail::drawbar_pull_at_slip_closed_form(const Vehicle& v, const SoilModel& soil,
+                                                const PerformanceOptions& o, double slip) {
   return drawbar_pull_of(build(v, soil, o), soil, slip);
 }
 
-double operating_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
-  validate(o);
-  if (slip_dependent_wheels(v, o)) return detail::operating_margin_wong_reece(v, soil, o);
+double detail::operating_margin_closed_form(const Vehicle& v, const SoilModel& soil,
+                                            const PerformanceOptions& o) {
   thread_local Build b;
   build(b, v, soil, o);
   return margin_of(b, soil, o, weight(v));
-}
-
-MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
-                             const PerformanceOptions& options) {
-  validate(options);
-  MaxSlope m;
-  PerformanceOptions o = options;
-  o.slip.reset();
-  auto margin = [&](double slope) {
-    o.slope = slope;
-    ++m.evaluations;
-    return operating_margin(v, soil, o);
-  };
-  double lo = 0.0;
-  double f_lo = margin(lo);
-  if (!(f_lo >= 0.0)) return m;
-  m.level_ok = true;
-  constexpr double kStep = 1.0 * kDeg;  // scanned in 1 deg steps up to 80 deg
-  constexpr double kTop = 80.0 * kDeg;
-  for (int degrees = 1; degrees <= 80; ++degrees) {
-    const double hi = degrees * kStep;
-    const double f_hi = margin(hi);
-    if (f_hi < 0.0) {
-      // The largest slope with a non-negative margin, to 48 bits: the bracket's lower end.
-      const auto root = find_root(margin, lo, hi, f_lo, f_hi);
-      m.slope = root.value;
-      return m;
-    }
-    lo = hi;
-    f_lo = f_hi;
-  }
-  m.slope = kTop;
-  m.bounded = false;
-  return m;
 }
 
 }  // namespace terramech

@@ -3,6 +3,7 @@
 // slope solve through the stress integrals.
 #include "performance/vehicle_wong_reece.hpp"
 
+#include "performance/equilibrium.hpp"
 #include "performance/operating_point.hpp"
 
 #include <algorithm>
@@ -221,13 +222,6 @@ bool driven_on_ground(const Wheel& w) {
   return w.slot.driven && w.slot.on_ground;
 }
 
-// A balance of `f` (rising from slip -1 to its peak): the slip in [-1, peak] where it crosses 0.
-double balance_slip(const std::function<double(double)>& f, const Peak& peak, double lo) {
-  const double f_low = f(lo);
-  if (f_low >= 0.0) return lo;
-  return find_root(f, lo, peak.x, f_low, peak.value, 40, 80).value;
-}
-
 // The lowest slip the peak of the pull is sought from: 0, or the lowest tested slip above it.
 double peak_from(const Setting& st) {
   return std::max(0.0, st.lo);
@@ -357,60 +351,29 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   // the towed wheels, at the smallest slip up to the peak of the pull at or below the limit.
   // Driven wheels may brake (negative slip) on a descent-like balance.
   const std::function<double(double)> f = [&](double i) { return net_pull(st, i); };
-  const Peak common_peak = find_peak(f, peak_from(st), st.limit);
+  const SlipRange range{st.lo, st.limit, st.hi};
+  const BracketRoot root{40, 80};
+  const Balance common = balance_of(f, PullShape::peaked, range, std::nullopt, root);
   // The margin (margin_of), whose common-equilibrium form is this peak, computed once.
   const bool any_driven = std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground);
   const double margin = o.equilibrium == Equilibrium::local ? margin_of(st, o)
                         : (l.tipped || !any_driven)         ? -st.weight
-                                                            : common_peak.value;
+                                                            : common.best;
   op.feasible = margin >= 0.0;
-  op.common_slip_feasible = !l.tipped && common_peak.value >= 0.0;
-  if (op.common_slip_feasible) op.common_slip = balance_slip(f, common_peak, st.lo);
-  std::vector<double> slips(l.wheels.size(), 0.0);
   const auto need = local_needs(st);
-  double slip_needed = 0.0;
-  bool beyond_one = false;
-  for (std::size_t k = 0; k < l.wheels.size(); ++k) {
-    const auto& w = l.wheels[k];
-    if (!driven_on_ground(w)) continue;
-    if (o.slip) {
-      slips[k] = *o.slip;
-    } else if (o.equilibrium == Equilibrium::common) {
-      slips[k] = op.common_slip_feasible ? op.common_slip : 1.0;
-    } else {
-      const std::function<double(double)> g = [&](double i) {
-        const auto r = at(st.src, w, i);
+  std::vector<double> slips(l.wheels.size(), 0.0);
+  const SlipSolution solution = solve_slips(
+      o.equilibrium, !l.tipped, common, l.wheels.size(),
+      [&](std::size_t k) { return driven_on_ground(l.wheels[k]); },
+      [&](std::size_t k, double i) {
+        const auto r = at(st.src, l.wheels[k], i);
         return (r.immobilised ? -st.weight : r.forces.drawbar_pull) - need[k];
-      };
-      const Peak peak = find_peak(g, peak_from(st), st.limit);
-      if (peak.value >= 0.0) {
-        slips[k] = balance_slip(g, peak, st.lo);
-        continue;
-      }
-      op.shortfall += -peak.value;
-      slips[k] = 1.0;
-      const Peak beyond = find_peak(g, st.limit, st.hi);
-      if (beyond.value >= 0.0 && st.limit < st.hi) {
-        slip_needed = std::max(
-            slip_needed, find_root(g, st.limit, beyond.x, peak.value, beyond.value, 40, 80).value);
-      } else {
-        beyond_one = true;
-      }
-    }
-  }
-  if (o.equilibrium == Equilibrium::common && !op.common_slip_feasible && !l.tipped) {
-    op.shortfall = -common_peak.value;
-    const Peak beyond = find_peak(f, st.limit, st.hi);
-    if (beyond.value >= 0.0 && st.limit < st.hi) {
-      const double at_limit = f(st.limit);
-      slip_needed = at_limit >= 0.0
-                        ? st.limit
-                        : find_root(f, st.limit, beyond.x, at_limit, beyond.value, 40, 80).value;
-    } else {
-      beyond_one = true;
-    }
-  }
-  if (!op.feasible && !beyond_one && slip_needed > 0.0) op.slip_needed = slip_needed;
+      },
+      [&](std::size_t k, double i) { slips[k] = i; }, PullShape::peaked, range, o.slip, root);
+  op.common_slip_feasible = solution.common_slip_feasible;
+  op.common_slip = solution.common_slip;
+  op.shortfall = solution.shortfall;
+  if (!op.feasible) op.slip_needed = solution.slip_needed;
 
   double max_torque = 0.0;
   for (std::size_t k = 0; k < l.wheels.size(); ++k) {
@@ -441,19 +404,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   }
   p.valid = p.valid && !p.immobilised && !p.tipped;
   if (p.immobilised) op.feasible = false;
-  PerformanceTotals& t = p.totals;
-  for (const auto& e : p.elements) {
-    t.compaction_resistance += e.compaction_resistance;
-    t.gravitational_resistance += e.gravitational_resistance;
-    t.other_resistance += e.other_resistance;
-    t.soil_thrust += e.soil_thrust;
-  }
-  t.drawbar_pull =
-      t.soil_thrust - t.compaction_resistance - t.gravitational_resistance - t.other_resistance;
-  t.drawbar_pull_to_weight = t.drawbar_pull / p.weight;
-  t.max_drawbar_pull = common_peak.value;
-  t.max_drawbar_pull_to_weight = t.max_drawbar_pull / p.weight;
-  op.net_force = t.drawbar_pull;
+  add_up_totals(p, common.best);
   set_reason(p, any_driven);
   finish_operating_point(p, o, max_torque);
   add_common_warnings(p, v, l.transferred, o);

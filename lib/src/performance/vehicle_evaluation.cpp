@@ -1,0 +1,105 @@
+#include "terramech/performance/vehicle_performance.hpp"
+
+#include <numbers>
+
+#include "performance/vehicle_closed_form.hpp"
+#include "performance/vehicle_wong_reece.hpp"
+#include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/numerics/root.hpp"
+
+// The public vehicle evaluations: options checked once, then the closed form or the
+// Wong-Reece / test-data wheels (two peers: vehicle_closed_form.hpp, vehicle_wong_reece.hpp),
+// and the maximum slope over either.
+namespace terramech {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+void check(bool ok, const char* field, const char* allowed, double value) {
+  if (!ok) {
+    throw InputError(std::string("performance option ") + field + " must be " + allowed + ", got " +
+                     format_number(value, 3));
+  }
+}
+
+}  // namespace
+
+// The wheel model applies to wheels; tracks and feet have their Bekker models only.
+bool slip_dependent_wheels(const Vehicle& v, const PerformanceOptions& o) {
+  return o.model != WheelModel::bekker && v.locomotion == Locomotion::wheeled;
+}
+
+void validate(const PerformanceOptions& o) {
+  check(o.slope >= 0.0 && o.slope < 0.5 * std::numbers::pi, "slope", "in [0, 90) deg",
+        o.slope / kDeg);
+  if (o.slip) check(*o.slip >= 0.0 && *o.slip <= 1.0, "slip", "in [0, 1]", *o.slip);
+  check(o.slip_limit > 0.0 && o.slip_limit < 1.0, "slip_limit", "in (0, 1)", o.slip_limit);
+  check(o.efficiency >= 1e-3 && o.efficiency <= 1.0, "efficiency", "in [0.001, 1]", o.efficiency);
+  check(o.speed >= 1e-6 && o.speed <= 100.0, "speed", "in [1e-6, 100] m/s", o.speed);
+  check(o.other_resistance_coefficient >= 0.0 && o.other_resistance_coefficient < 1.0,
+        "other_resistance_coefficient", "in [0, 1)", o.other_resistance_coefficient);
+  if (o.model == WheelModel::test_data && !o.test_data) {
+    throw InputError("the test-data wheel model needs its test data file");
+  }
+}
+
+VehiclePerformance evaluate_vehicle(const Vehicle& v, const Soil& soil,
+                                    const PerformanceOptions& o) {
+  return evaluate_vehicle(v, make_soil_model(soil, v.gravity), o);
+}
+
+VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
+                                    const PerformanceOptions& o) {
+  validate(o);
+  return slip_dependent_wheels(v, o) ? detail::evaluate_vehicle_wong_reece(v, soil, o)
+                                     : detail::evaluate_vehicle_closed_form(v, soil, o);
+}
+
+double drawbar_pull_at_slip(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o,
+                            double slip) {
+  return slip_dependent_wheels(v, o) ? detail::drawbar_pull_at_slip_wong_reece(v, soil, o, slip)
+                                     : detail::drawbar_pull_at_slip_closed_form(v, soil, o, slip);
+}
+
+double operating_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
+  validate(o);
+  return slip_dependent_wheels(v, o) ? detail::operating_margin_wong_reece(v, soil, o)
+                                     : detail::operating_margin_closed_form(v, soil, o);
+}
+
+MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
+                             const PerformanceOptions& options) {
+  validate(options);
+  MaxSlope m;
+  PerformanceOptions o = options;
+  o.slip.reset();
+  auto margin = [&](double slope) {
+    o.slope = slope;
+    ++m.evaluations;
+    return operating_margin(v, soil, o);
+  };
+  double lo = 0.0;
+  double f_lo = margin(lo);
+  if (!(f_lo >= 0.0)) return m;
+  m.level_ok = true;
+  constexpr double kStep = 1.0 * kDeg;  // scanned in 1 deg steps up to 80 deg
+  constexpr double kTop = 80.0 * kDeg;
+  for (int degrees = 1; degrees <= 80; ++degrees) {
+    const double hi = degrees * kStep;
+    const double f_hi = margin(hi);
+    if (f_hi < 0.0) {
+      // The largest slope with a non-negative margin, to 48 bits: the bracket's lower end.
+      const auto root = find_root(margin, lo, hi, f_lo, f_hi);
+      m.slope = root.value;
+      return m;
+    }
+    lo = hi;
+    f_lo = f_hi;
+  }
+  m.slope = kTop;
+  m.bounded = false;
+  return m;
+}
+
+}  // namespace terramech
