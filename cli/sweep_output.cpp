@@ -101,7 +101,7 @@ int run_sweep(const Study& study, const SynthOptions& o) {
             << sig(r.seconds, 3) << " s on " << r.threads << " thread(s): " << sig(rate / 1e6, 3)
             << " million evaluations/s"
             << (r.closed_form ? " (closed form)"
-                              : " (some metrics need the operating point: the slow path)")
+                              : " (with operating points: some metric needs the slips)")
             << "\n  feasible   " << r.feasible << " ("
             << sig(100.0 * static_cast<double>(r.feasible) / static_cast<double>(r.designs), 3)
             << " %)\n";
