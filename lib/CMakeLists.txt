@@ -34,7 +34,7 @@ add_library(terramech
   src/validation/fit.cpp
   src/validation/fit_soil_file.cpp
   src/soil/soil_parameters.cpp
-  src/validation/wheel_tests.cpp
+  src/io/wheel_tests.cpp
   src/models/wheel_table.cpp
   src/models/test_data_wheel.cpp
   src/numerics/pchip.cpp

@@ -74,6 +74,11 @@ if(TERRAMECH_BUILD_CLI)
   endforeach()
 endif()
 
+# No two areas of the library include each other.
+add_test(NAME library_layering
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+
 # The man page and the bash completion the build writes beside the tool.
 if(TERRAMECH_BUILD_CLI)
   add_executable(test_cli_man_completion test_cli_man_completion.cpp)

@@ -6,7 +6,7 @@
 #include <numbers>
 
 #include "terramech/error.hpp"
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 #include "terramech/traverse/absolute_orientation.hpp"
 
 using namespace terramech;

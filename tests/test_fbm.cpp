@@ -9,8 +9,8 @@
 
 #include "../lib/src/terrain/spectral_field.hpp"
 #include "terramech/error.hpp"
+#include "terramech/numerics/random.hpp"
 #include "terramech/terrain/fbm.hpp"
-#include "terramech/terrain/random.hpp"
 #include "terramech/terrain/terrain_stats.hpp"
 
 using namespace terramech;

@@ -5,7 +5,7 @@
 #include <numeric>
 #include <random>
 
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 
 namespace terramech {
 namespace {

@@ -6,7 +6,7 @@
 #include "io/spec_parameters.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 
 namespace terramech {
 namespace {

@@ -6,7 +6,7 @@
 #include "terrain/spectral_field.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 
 namespace terramech {
 namespace {

@@ -5,7 +5,7 @@
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 
 namespace terramech {
 namespace {

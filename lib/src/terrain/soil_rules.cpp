@@ -8,7 +8,7 @@
 #include "terrain/spectral_field.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/id.hpp"
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 #include "terramech/terrain/terrain_stats.hpp"
 
 namespace terramech {

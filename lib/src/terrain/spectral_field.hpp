@@ -5,7 +5,7 @@
 #include <functional>
 #include <vector>
 
-#include "terramech/terrain/random.hpp"
+#include "terramech/numerics/random.hpp"
 
 namespace terramech::detail {
 

@@ -9,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "terramech/io/wheel_tests.hpp"
 #include "terramech/models/wheel_table.hpp"
-#include "terramech/validation/wheel_tests.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech {

@@ -20,7 +20,7 @@ struct FbmOptions {
   double resolution = 0.05;  ///< cell size [m]
   double hurst = 0.7;        ///< Hurst exponent H in (0, 1); fractal dimension 3 - H
   double rms = 0.2;          ///< RMS height after removing the mean plane [m], >= 0
-  std::uint64_t seed = 7;    ///< seed of the fBm stream (terramech/terrain/random.hpp)
+  std::uint64_t seed = 7;    ///< seed of the fBm stream (terramech/numerics/random.hpp)
 };
 
 /// The grid of `options`: round(size / resolution) cells each way, lower-left corner (0, 0).

@@ -6,10 +6,10 @@
 #include <optional>
 #include <vector>
 
+#include "terramech/io/wheel_tests.hpp"
 #include "terramech/models/bulldozing.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil.hpp"
-#include "terramech/validation/wheel_tests.hpp"
 
 namespace terramech {
 

@@ -1,4 +1,4 @@
-#include "terramech/validation/wheel_tests.hpp"
+#include "terramech/io/wheel_tests.hpp"
 
 #include <algorithm>
 #include <array>
