@@ -185,9 +185,14 @@ std::vector<Override> apply_what_if(const ReportOptions& o, Vehicle& v) {
 
 }  // namespace
 
-int run_report(const ReportOptions& given) {
+ReportRequest make_report_request(const ReportOptions& given) {
+  return make_report_request(given, find_vehicle(given.vehicle, given.vehicle_dir), std::nullopt);
+}
+
+ReportRequest make_report_request(const ReportOptions& given, Vehicle vehicle,
+                                  std::optional<std::vector<Soil>> soils) {
   ReportRequest request;
-  request.vehicle = find_vehicle(given.vehicle, given.vehicle_dir);
+  request.vehicle = std::move(vehicle);
   const std::vector<Override> overrides = apply_what_if(given, request.vehicle);
   if (!overrides.empty()) {
     // The report's heading names the vehicle: it says which figures are a what-if.
@@ -199,8 +204,12 @@ int run_report(const ReportOptions& given) {
       request.what_if.push_back({x.key, x.file, x.used});
   }
   const ReportOptions o = with_vehicle_evaluation(given, request.vehicle);
-  for (const auto& s : o.soils)
-    request.soils.push_back(find_soil(s, o.soil_dir));
+  if (soils) {
+    request.soils = std::move(*soils);
+  } else {
+    for (const auto& s : o.soils)
+      request.soils.push_back(find_soil(s, o.soil_dir));
+  }
   if (!o.output.empty()) check_not_input("-o", o.output);
   constexpr double kDeg = std::numbers::pi / 180.0;
   request.slopes = parse_values("--slope", o.slope, QuantityKind::angle, 100000);
@@ -239,6 +248,12 @@ int run_report(const ReportOptions& given) {
     throw InputError("--factor goes with --dimensioning");
   }
   if (o.dimensioning) request.dimensioning = parse_factors(o.factors);
+  return request;
+}
+
+int run_report(const ReportOptions& given) {
+  ReportRequest request = make_report_request(given);
+  const ReportOptions& o = given;  // -o and --format: the evaluation section sets neither
   const std::string format = format_of(o);
   request.curves = format == "html";
   ProgressLine bar("report --uncertainty", "samples");

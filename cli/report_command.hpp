@@ -4,10 +4,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "command_info.hpp"
+#include "terramech/report/report.hpp"
 
 namespace terramech::cli {
 
@@ -48,6 +50,19 @@ inline constexpr CommandInfo kReportCommand{
 
 /// Declares the `report` subcommand and its options on `app`; returns it.
 CLI::App* setup_report(CLI::App& app, ReportOptions& options);
+
+/// The library's request for the report the options ask for: the vehicle and soils loaded,
+/// the what-if overrides and the vehicle file's evaluation section applied, every option
+/// parsed (SI units; slopes [rad]). The curves are not requested (`curves` is false).
+/// @throws InputError for bad input
+[[nodiscard]] ReportRequest make_report_request(const ReportOptions& options);
+
+/// As make_report_request(options), with the vehicle already loaded (`options.vehicle` and
+/// `options.vehicle_dir` unused) and, unless empty, the soils (`options.soils` unused): the
+/// Python module's report of loaded objects.
+/// @throws InputError for bad input
+[[nodiscard]] ReportRequest make_report_request(const ReportOptions& options, Vehicle vehicle,
+                                                std::optional<std::vector<Soil>> soils);
 
 /// Builds and writes the report; returns the exit status.
 /// @throws InputError for bad input
