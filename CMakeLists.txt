@@ -14,6 +14,8 @@ option(TERRAMECH_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(TERRAMECH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
 option(TERRAMECH_INSTALL "Generate the install target" ${TERRAMECH_IS_TOP_LEVEL})
 option(TERRAMECH_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
+option(TERRAMECH_BUILD_PYTHON
+  "Build the Python module when Python with NumPy and pybind11 are found (not with sanitizers)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -41,11 +43,16 @@ set(TERRAMECH_YAML_CPP_LINK yaml-cpp)
 if(TERRAMECH_STATIC_DEPS)
   find_library(TERRAMECH_YAML_CPP_ARCHIVE libyaml-cpp.a)
   find_library(TERRAMECH_FFTW3_ARCHIVE libfftw3.a)
+  # Debian's libyaml-cpp.a is not position-independent throughout (it cannot go into a shared
+  # object), so a target whose property TERRAMECH_SHARED_DEPS is true (the Python module) links
+  # the shared libraries instead.
+  set(terramech_shared_deps "$<BOOL:$<TARGET_PROPERTY:TERRAMECH_SHARED_DEPS>>")
   if(TERRAMECH_YAML_CPP_ARCHIVE)
-    set(TERRAMECH_YAML_CPP_LINK ${TERRAMECH_YAML_CPP_ARCHIVE})
+    set(TERRAMECH_YAML_CPP_LINK
+      "$<IF:${terramech_shared_deps},yaml-cpp,${TERRAMECH_YAML_CPP_ARCHIVE}>")
   endif()
   if(TERRAMECH_FFTW3_ARCHIVE)
-    set(FFTW3_LIBRARY ${TERRAMECH_FFTW3_ARCHIVE})
+    set(FFTW3_LIBRARY "$<IF:${terramech_shared_deps},${FFTW3_LIBRARY},${TERRAMECH_FFTW3_ARCHIVE}>")
   endif()
 endif()
 find_package(GDAL CONFIG REQUIRED)  # raster file I/O: only the module terramech_gdal links it
@@ -67,6 +74,18 @@ if(TERRAMECH_FUZZ)
   add_link_options(-fsanitize=address,undefined)
 endif()
 
+# One Python for the whole build (the module, its tests and the browser tests): Debian's
+# /usr/bin/python3, where python3-numpy, python3-pytest and pybind11-dev install, unless one is
+# given with -DPython3_EXECUTABLE (another python3 on PATH, such as a pyenv one, lacks them).
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the build")
+endif()
+set(terramech_python_module OFF)
+if(TERRAMECH_BUILD_PYTHON AND NOT TERRAMECH_SANITIZE AND NOT TERRAMECH_FUZZ)
+  set(terramech_python_module ON)
+  find_package(Python3 COMPONENTS Interpreter Development.Module)
+endif()
+
 include(GNUInstallDirs)
 add_subdirectory(lib)
 if(TERRAMECH_BUILD_CLI)
@@ -77,6 +96,11 @@ if(TERRAMECH_BUILD_TESTS)
   enable_testing()
   find_package(Catch2 CONFIG REQUIRED)
   add_subdirectory(tests)
+endif()
+# The Python module links the library into a shared object: not with the sanitizers or the
+# fuzzing instrumentation, whose runtimes a Python interpreter does not load.
+if(terramech_python_module)
+  add_subdirectory(python)
 endif()
 if(TERRAMECH_IS_TOP_LEVEL AND NOT TERRAMECH_FUZZ)
   add_subdirectory(examples)

@@ -1,0 +1,83 @@
+# The terramech Python module (docs/python.md): pybind11 (pybind11-dev) over NumPy
+# (python3-numpy), built for the interpreter the top level chose (Python3_EXECUTABLE), into the
+# package directory <build>/python/terramech/ and installed into that interpreter's
+# site-packages (Python3_SITEARCH). Python3 is found once, at the top level.
+find_package(pybind11 CONFIG)
+set(terramech_python_missing "")
+if(NOT Python3_Interpreter_FOUND OR NOT Python3_Development.Module_FOUND)
+  set(terramech_python_missing "Python 3 with its headers (python3-dev)")
+elseif(NOT pybind11_FOUND)
+  set(terramech_python_missing "pybind11 (pybind11-dev)")
+else()
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import numpy"
+    RESULT_VARIABLE terramech_numpy_rc OUTPUT_QUIET ERROR_QUIET)
+  if(NOT terramech_numpy_rc EQUAL 0)
+    set(terramech_python_missing "NumPy for ${Python3_EXECUTABLE} (python3-numpy)")
+  endif()
+endif()
+if(terramech_python_missing)
+  message(STATUS "terramech: the Python module is skipped: no ${terramech_python_missing}; "
+    "bash scripts/install-deps.sh installs it (or -DTERRAMECH_BUILD_PYTHON=OFF)")
+  return()
+endif()
+message(STATUS "terramech: the Python module is built for ${Python3_EXECUTABLE}")
+if(NOT TARGET CLI11::CLI11)
+  find_package(CLI11 CONFIG REQUIRED)
+endif()
+
+# The CLI's option parsing, soil and vehicle lookup, report and mfp commands, compiled into the
+# module, so that Python and the CLI give the same figures from the same code.
+set(cli ${PROJECT_SOURCE_DIR}/cli)
+pybind11_add_module(terramech_python MODULE src/module.cpp
+  ${cli}/common.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp ${cli}/progress_line.cpp
+  ${cli}/report_command.cpp ${cli}/mfp_command.cpp)
+set(TERRAMECH_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
+set_target_properties(terramech_python PROPERTIES OUTPUT_NAME _terramech CXX_EXTENSIONS OFF
+  TERRAMECH_SHARED_DEPS ON  # the shared yaml-cpp and FFTW3 (top-level CMakeLists.txt)
+  LIBRARY_OUTPUT_DIRECTORY ${TERRAMECH_PYTHON_DIR}/terramech)
+target_link_libraries(terramech_python PRIVATE terramech::terramech CLI11::CLI11
+  terramech_warnings)
+target_compile_features(terramech_python PRIVATE cxx_std_20)
+target_compile_definitions(terramech_python PRIVATE
+  TERRAMECH_PROJECT_SOIL_DIR="${PROJECT_SOURCE_DIR}/soils"
+  TERRAMECH_PROJECT_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"
+  TERRAMECH_INSTALLED_SOIL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/soils"
+  TERRAMECH_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/vehicles")
+add_custom_command(TARGET terramech_python POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different
+    ${CMAKE_CURRENT_SOURCE_DIR}/terramech/__init__.py ${TERRAMECH_PYTHON_DIR}/terramech/__init__.py
+  VERBATIM)
+
+if(TERRAMECH_INSTALL)
+  # The interpreter's platlib (sysconfig; /usr/local/lib/python3.11/dist-packages for Debian's
+  # python3, on its sys.path) relative to the install prefix, so that `cmake --install --prefix
+  # P` (the package test) stays inside P; under another prefix, P/lib/python3.X/site-packages.
+  # Python3_SITEARCH is Debian's /usr/lib/python3/dist-packages, dpkg's own, and not used.
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import sysconfig; print(sysconfig.get_path('platlib'))"
+    OUTPUT_VARIABLE terramech_platlib OUTPUT_STRIP_TRAILING_WHITESPACE)
+  set(terramech_python_dest
+    lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/site-packages)
+  string(FIND "${terramech_platlib}/" "${CMAKE_INSTALL_PREFIX}/" terramech_prefix_at)
+  if(terramech_platlib AND terramech_prefix_at EQUAL 0)
+    file(RELATIVE_PATH terramech_python_dest ${CMAKE_INSTALL_PREFIX} ${terramech_platlib})
+  endif()
+  set(TERRAMECH_PYTHON_INSTALL_DIR ${terramech_python_dest} CACHE PATH
+    "Where cmake --install puts the Python package terramech/ (relative: under the prefix)")
+  install(TARGETS terramech_python LIBRARY DESTINATION ${TERRAMECH_PYTHON_INSTALL_DIR}/terramech)
+  install(FILES terramech/__init__.py DESTINATION ${TERRAMECH_PYTHON_INSTALL_DIR}/terramech)
+endif()
+
+if(TERRAMECH_BUILD_TESTS AND TERRAMECH_BUILD_CLI)
+  execute_process(COMMAND ${Python3_EXECUTABLE} -c "import pytest"
+    RESULT_VARIABLE terramech_pytest_rc OUTPUT_QUIET ERROR_QUIET)
+  if(terramech_pytest_rc EQUAL 0)
+    add_test(NAME python_pytest
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set_tests_properties(python_pytest PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${TERRAMECH_PYTHON_DIR};TERRAMECH_CLI=$<TARGET_FILE:terramech_cli>;TERRAMECH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+  else()
+    message(STATUS "terramech: the Python tests are skipped: no pytest for ${Python3_EXECUTABLE} "
+      "(python3-pytest)")
+  endif()
+endif()

@@ -1,0 +1,18 @@
+"""terramech: vehicle-terrain mechanics (Bekker-Wong) for Python.
+
+SI units and radians throughout, as in the CLI's JSON (docs/python.md). The figures come from
+the same C++ library calls as the `terramech` command's, bit for bit.
+"""
+
+from ._terramech import (  # noqa: F401
+    Soil,
+    Vehicle,
+    load_soil,
+    load_vehicle,
+    mfp,
+    report,
+    track,
+    wheel,
+)
+
+__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp"]

@@ -1,0 +1,88 @@
+"""terramech.report, terramech.mfp and the loaders: the CLI's JSON as Python objects."""
+
+import math
+
+import pytest
+
+import terramech
+from conftest import run_cli
+
+
+def test_a_soil_has_its_parameters_as_read_only_attributes():
+    soil = terramech.load_soil("lunar-regolith")
+    d = soil.to_dict()
+    assert soil.id == "lunar-regolith" == d["id"]
+    assert soil.n == d["bekker"]["n"]
+    assert soil.friction_angle == d["shear"]["friction_angle"]
+    assert 0.0 < soil.friction_angle < math.pi / 2  # radians, not degrees
+    with pytest.raises(AttributeError):
+        soil.n = 2.0
+
+
+def test_a_vehicle_has_its_parameters_as_attributes():
+    v = terramech.load_vehicle("apollo-lrv")
+    d = v.to_dict()
+    assert v.id == "apollo-lrv" and v.body == "moon" and v.locomotion == "wheeled"
+    assert v.mass == d["mass"] > 0.0
+    assert d["wheels"]["count"] == 4
+
+
+REPORT_CASES = [
+    # vehicle, soil, slope [rad], Python options, CLI options
+    ("apollo-lrv", "lunar-regolith", 0.0, {}, []),
+    ("apollo-lrv", "lunar-regolith", 0.2, {"model": "bekker"}, ["--model", "bekker"]),
+    ("curiosity", "marssim-sand", 0.1, {"slip_limit": 0.4, "speed": 0.04},
+     ["--slip-limit", "0.4", "--speed", "0.04"]),
+    ("yutu", "lunar-regolith", 0.05, {"multipass": False, "equilibrium": "local"},
+     ["--no-multipass", "--equilibrium", "local"]),
+    ("m113", "dry-sand-lll", 0.15, {"mass": 11000.0}, ["--mass", "11000"]),
+    ("lunokhod-1", "lunar-regolith", 0.0, {"gravity": 3.72076, "efficiency": 0.6},
+     ["--gravity", "3.72076", "--efficiency", "0.6"]),
+]
+
+
+@pytest.mark.parametrize("case", REPORT_CASES, ids=lambda c: f"{c[0]}-{c[1]}-{c[2]}")
+def test_report_equals_the_cli_to_the_last_bit(case):
+    vehicle, soil, slope, options, cli_options = case
+    cli = run_cli("report", vehicle, "--soil", soil, "--slope", f"{slope!r} rad",
+                  *cli_options)
+    r = terramech.report(vehicle, soil, slope, **options)
+    assert r == cli  # floats compared with ==, key by key, list by list
+    assert list(r) == list(cli)  # and in the same key order
+
+
+def test_report_of_loaded_objects_and_several_slopes_equals_the_cli():
+    vehicle = terramech.load_vehicle("apollo-lrv")
+    soil = terramech.load_soil("lunar-regolith")
+    slopes = [0.0, 0.1, 0.2]
+    cli = run_cli("report", "apollo-lrv", "--soil", "lunar-regolith", "--slope",
+                  "0 rad:0.2 rad:0.1 rad")
+    r = terramech.report(vehicle, soil, slopes)
+    assert isinstance(r, list) and len(r) == 3
+    assert [c["slope"] for c in r] == [c["slope"] for c in cli]
+    assert r == cli
+
+
+def test_report_bad_options_raise_value_error_with_one_line():
+    for kwargs in ({"slip_limit": 2.0}, {"model": "tyre"}, {"equilibrium": "global"},
+                   {"mass": -5.0}, {"gravity": "venus"}, {"wobble": 1}):
+        with pytest.raises(ValueError) as e:
+            terramech.report("apollo-lrv", "lunar-regolith", 0.0, **kwargs)
+        assert "\n" not in str(e.value), kwargs
+    with pytest.raises(ValueError):
+        terramech.report("apollo-lrv", "lunar-regolith", 2.0)  # 115 deg
+    with pytest.raises(ValueError):
+        terramech.report("no-such-rover", "lunar-regolith", 0.0)
+
+
+def test_mfp_equals_the_cli_to_the_last_bit():
+    cli = run_cli("mfp", "--vehicle", "curiosity")
+    assert terramech.mfp("curiosity") == cli
+    cli = run_cli("mfp", "--diagonal", "2.5", "--max-rock-height", "0.3")
+    assert terramech.mfp(diagonal=2.5, max_rock_height=0.3) == cli
+
+
+def test_mfp_without_a_size_raises_value_error():
+    with pytest.raises(ValueError) as e:
+        terramech.mfp()
+    assert "--diagonal" in str(e.value)
