@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <cstring>
 #include <filesystem>
 #include <fstream>
 #include <limits>
@@ -32,6 +33,9 @@
 #include "terramech/models/track.hpp"
 #include "terramech/models/wong_reece.hpp"
 #include "terramech/report/report.hpp"
+#include "terramech/synthesis/study.hpp"
+#include "terramech/synthesis/synthesis.hpp"
+#include "terramech/synthesis/synthesis_report.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
 namespace py = pybind11;
@@ -82,6 +86,30 @@ py::object to_python(const json::Value& v) {
     default:
       return py::none();
   }
+}
+
+// Python to JSON, for a study given as a dict (dicts, lists, strings, numbers, bools, None).
+json::Value from_python(const py::handle& o) {
+  if (o.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
+  if (py::isinstance<py::int_>(o)) return o.cast<std::int64_t>();
+  if (py::isinstance<py::float_>(o)) return o.cast<double>();
+  if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+  if (py::isinstance<py::dict>(o)) {
+    json::Value out = json::Value::object();
+    for (const auto& [k, v] : o.cast<py::dict>())
+      out[py::str(k).cast<std::string>()] = from_python(v);
+    return out;
+  }
+  if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
+    json::Value out = json::Value::array();
+    for (const auto& v : o)
+      out.push_back(from_python(v));
+    return out;
+  }
+  throw InputError("study: cannot write a Python " +
+                   py::str(py::type::of(o).attr("__name__")).cast<std::string>() +
+                   " into a study; use dicts, lists, strings and numbers");
 }
 
 std::string dir_or_empty(const std::optional<std::string>& dir) {
@@ -761,6 +789,70 @@ py::object mfp(const py::object& vehicle, const py::kwargs& kwargs) {
   return to_python(json::Value::parse(text));
 }
 
+// A temporary file that is removed when it goes out of scope.
+class TempFile {
+ public:
+  explicit TempFile(const char* suffix) {
+    std::string name = std::string("/tmp/terramech-XXXXXX") + suffix;
+    const int fd = mkstemps(name.data(), static_cast<int>(std::strlen(suffix)));
+    if (fd < 0) throw std::runtime_error("cannot create a temporary file in /tmp");
+    close(fd);
+    path_ = name;
+  }
+  TempFile(const TempFile&) = delete;
+  TempFile& operator=(const TempFile&) = delete;
+  ~TempFile() {
+    std::error_code ec;
+    std::filesystem::remove(path_, ec);
+  }
+  [[nodiscard]] const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+
+// `terramech synth STUDY --format json`: the study solved as run_synth solves it (its file
+// loaded with the same vehicle and soil lookup), its JSON report as Python objects.
+py::object synth(const py::object& study_arg, const std::optional<std::string>& vehicle_dir_arg,
+                 const std::optional<std::string>& soil_dir_arg) {
+  const std::string vehicle_dir = dir_or_empty(vehicle_dir_arg);
+  const std::string soil_dir = dir_or_empty(soil_dir_arg);
+  std::optional<TempFile> temp;
+  std::string path;
+  if (py::isinstance<py::dict>(study_arg)) {
+    // YAML reads JSON: the dict is written as one JSON document.
+    temp.emplace(".yaml");
+    std::ofstream(temp->path()) << json::dump(from_python(study_arg)) << "\n";
+    path = temp->path();
+  } else {
+    path = py::str(py::module_::import("os").attr("fspath")(study_arg)).cast<std::string>();
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError("study: no study file \"" + path + "\"");
+    }
+  }
+  const Study study = load_study_file(
+      path,
+      [&](const std::string& spec) {
+        const Vehicle v = cli::find_vehicle(spec, vehicle_dir);
+        const bool is_path = spec.find('/') != std::string::npos ||
+                             (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
+        const std::filesystem::path file =
+            is_path ? std::filesystem::path(spec)
+                    : cli::vehicle_directory(vehicle_dir) / (spec + ".yaml");
+        return std::make_pair(v, file);
+      },
+      [&](const std::string& spec) { return cli::find_soil(spec, soil_dir); });
+  std::ostringstream out;
+  {
+    py::gil_scoped_release release;
+    SynthesisReport report;
+    report.study = &study;
+    report.result = solve_study(study, true);
+    write_synthesis_report(out, report, "json");
+  }
+  return to_python(json::Value::parse(out.str()));
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_terramech, m) {
@@ -855,6 +947,10 @@ PYBIND11_MODULE(_terramech, m) {
   m.def("_report_evaluation_seconds", &report_evaluation_seconds, py::arg("vehicle"),
         py::arg("soil"), py::arg("slope") = 0.0, py::arg("repeat") = 100,
         "Median time [s] of the report's C++ evaluation alone (for the benchmark)");
+  m.def("synth", &synth, py::arg("study"), py::arg("vehicle_dir") = py::none(),
+        py::arg("soil_dir") = py::none(),
+        "A design study (a file's path, or a dict as the file's YAML reads) solved, as "
+        "`terramech synth STUDY --format json` gives it");
   m.def("mfp", &mfp, py::arg("vehicle") = py::none(),
         "The mean free path of `terramech mfp --format json` as Python objects; lengths [m]");
 }

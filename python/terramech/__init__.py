@@ -11,8 +11,9 @@ from ._terramech import (  # noqa: F401
     load_vehicle,
     mfp,
     report,
+    synth,
     track,
     wheel,
 )
 
-__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp"]
+__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp", "synth"]

@@ -1,11 +1,12 @@
 """terramech.report, terramech.mfp and the loaders: the CLI's JSON as Python objects."""
 
 import math
+import os
 
 import pytest
 
 import terramech
-from conftest import run_cli
+from conftest import SOURCE_DIR, run_cli
 
 
 def test_a_soil_has_its_parameters_as_read_only_attributes():
@@ -86,3 +87,42 @@ def test_mfp_without_a_size_raises_value_error():
     with pytest.raises(ValueError) as e:
         terramech.mfp()
     assert "--diagonal" in str(e.value)
+
+
+STUDY = {
+    # examples/studies/lunar-wheel-sizing.yaml, as a dict
+    "id": "lunar-wheel-sizing",
+    "vehicle": "apollo-lrv",
+    "soils": ["lunar-regolith"],
+    "slopes": ["0 deg", "10 deg"],
+    "model": "bekker",
+    "multipass": True,
+    "variables": {
+        "wheels.diameter": {"min": "0.3 m", "max": "1.2 m"},
+        "wheels.width": {"min": "0.1 m", "max": "0.5 m"},
+    },
+    "constraints": {
+        "sinkage": {"max": "3 cm"},
+        "drawbar_pull_to_weight": {"min": 0.15},
+        "torque_per_driven_wheel": {"max": "120 N m"},
+    },
+    "objective": {"minimize": "wheel_volume"},
+    "algorithm": "auto",
+}
+
+
+def test_synth_of_a_file_and_of_a_dict_equal_the_cli_to_the_last_bit():
+    path = os.path.join(SOURCE_DIR, "examples", "studies", "lunar-wheel-sizing.yaml")
+    cli = run_cli("synth", path)
+    assert cli["status"] == "optimal"
+    assert terramech.synth(path) == cli
+    assert terramech.synth(STUDY) == cli
+
+
+def test_synth_of_a_bad_study_raises_value_error_with_one_line():
+    bad = dict(STUDY, objective={"minimize": "wheel_colour"})
+    with pytest.raises(ValueError) as e:
+        terramech.synth(bad)
+    assert "\n" not in str(e.value) and "wheel_colour" in str(e.value)
+    with pytest.raises(ValueError):
+        terramech.synth("no/such/study.yaml")
