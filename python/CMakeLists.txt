@@ -30,7 +30,7 @@ endif()
 set(cli ${PROJECT_SOURCE_DIR}/cli)
 pybind11_add_module(terramech_python MODULE src/module.cpp
   ${cli}/common.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp ${cli}/progress_line.cpp
-  ${cli}/report_command.cpp ${cli}/mfp_command.cpp)
+  ${cli}/report_command.cpp ${cli}/mfp_command.cpp ${cli}/compare_command.cpp)
 set(TERRAMECH_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(terramech_python PROPERTIES OUTPUT_NAME _terramech CXX_EXTENSIONS OFF
   TERRAMECH_SHARED_DEPS ON  # the shared yaml-cpp and FFTW3 (top-level CMakeLists.txt)

@@ -23,6 +23,7 @@
 #include <vector>
 
 #include "../../cli/common.hpp"
+#include "../../cli/compare_command.hpp"
 #include "../../cli/mfp_command.hpp"
 #include "../../cli/report_command.hpp"
 #include "terramech/error.hpp"
@@ -853,6 +854,28 @@ py::object synth(const py::object& study_arg, const std::optional<std::string>& 
   return to_python(json::Value::parse(out.str()));
 }
 
+// `terramech compare --format json`, run by the CLI's own command into a temporary file.
+py::object compare(const py::object& soil, const py::object& data, const std::string& model,
+                   const std::optional<std::string>& bulldozing,
+                   const std::optional<std::string>& soil_dir) {
+  cli::CompareOptions o;
+  o.soil.soil = soil_spec(soil);
+  o.soil.soil_dir = dir_or_empty(soil_dir);
+  o.data = py::str(py::module_::import("os").attr("fspath")(data)).cast<std::string>();
+  o.model = word_in("model", model, {"all", "bekker", "wong-reece"});
+  if (bulldozing) {
+    o.bulldozing = word_in("bulldozing", *bulldozing, {"onset", "threshold", "none", "full"});
+  }
+  const TempFile out(".json");
+  o.format = "json";
+  o.output = out.path();
+  (void)cli::run_compare(o);
+  std::ifstream in(out.path());
+  std::ostringstream text;
+  text << in.rdbuf();
+  return to_python(json::Value::parse(text.str()));
+}
+
 }  // namespace
 
 PYBIND11_MODULE(_terramech, m) {
@@ -951,6 +974,10 @@ PYBIND11_MODULE(_terramech, m) {
         py::arg("soil_dir") = py::none(),
         "A design study (a file's path, or a dict as the file's YAML reads) solved, as "
         "`terramech synth STUDY --format json` gives it");
+  m.def("compare", &compare, py::arg("soil"), py::arg("data"), py::arg("model") = "all",
+        py::arg("bulldozing") = py::none(), py::arg("soil_dir") = py::none(),
+        "The wheel models against measured wheel tests (a CSV), as `terramech compare "
+        "--format json` gives it; soil an id or a path");
   m.def("mfp", &mfp, py::arg("vehicle") = py::none(),
         "The mean free path of `terramech mfp --format json` as Python objects; lengths [m]");
 }

@@ -7,6 +7,7 @@ the same C++ library calls as the `terramech` command's, bit for bit.
 from ._terramech import (  # noqa: F401
     Soil,
     Vehicle,
+    compare,
     load_soil,
     load_vehicle,
     mfp,
@@ -16,4 +17,4 @@ from ._terramech import (  # noqa: F401
     wheel,
 )
 
-__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp", "synth"]
+__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp", "synth", "compare"]

@@ -126,3 +126,14 @@ def test_synth_of_a_bad_study_raises_value_error_with_one_line():
     assert "\n" not in str(e.value) and "wheel_colour" in str(e.value)
     with pytest.raises(ValueError):
         terramech.synth("no/such/study.yaml")
+
+
+def test_compare_equals_the_cli_to_the_last_bit():
+    data = os.path.join(SOURCE_DIR, "tests", "data", "ding2011-smooth.csv")
+    for model in ("all", "bekker"):
+        cli = run_cli("compare", "--soil", "ding2011-simulant", "--data", data, "--model", model)
+        assert terramech.compare("ding2011-simulant", data, model=model) == cli
+    with pytest.raises(ValueError):
+        terramech.compare("ding2011-simulant", data, model="tyre")
+    with pytest.raises(ValueError):
+        terramech.compare("ding2011-simulant", "no/such/tests.csv")
