@@ -1,0 +1,20 @@
+"""terramech: vehicle-terrain mechanics (Bekker-Wong) for Python.
+
+SI units and radians throughout, as in the CLI's JSON (docs/python.md). The figures come from
+the same C++ library calls as the `terramech` command's, bit for bit.
+"""
+
+from ._terramech import (  # noqa: F401
+    Soil,
+    Vehicle,
+    compare,
+    load_soil,
+    load_vehicle,
+    mfp,
+    report,
+    synth,
+    track,
+    wheel,
+)
+
+__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp", "synth", "compare"]
