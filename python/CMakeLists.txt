@@ -28,16 +28,21 @@ endif()
 # The CLI's option parsing, soil and vehicle lookup, report and mfp commands, compiled into the
 # module, so that Python and the CLI give the same figures from the same code.
 set(cli ${PROJECT_SOURCE_DIR}/cli)
-pybind11_add_module(terramech_python MODULE src/module.cpp
+pybind11_add_module(terramech_python MODULE NO_EXTRAS src/module.cpp
   ${cli}/common.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp ${cli}/progress_line.cpp
   ${cli}/report_command.cpp ${cli}/mfp_command.cpp ${cli}/compare_command.cpp)
 set(TERRAMECH_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(terramech_python PROPERTIES OUTPUT_NAME _terramech CXX_EXTENSIONS OFF
   TERRAMECH_SHARED_DEPS ON  # the shared yaml-cpp and FFTW3 (top-level CMakeLists.txt)
   LIBRARY_OUTPUT_DIRECTORY ${TERRAMECH_PYTHON_DIR}/terramech)
-target_link_libraries(terramech_python PRIVATE terramech::terramech CLI11::CLI11
+target_link_libraries(terramech_python PRIVATE terramech::terramech CLI11::CLI11 fmt::fmt-header-only
   terramech_warnings)
 target_compile_features(terramech_python PRIVATE cxx_std_20)
+# GCC 12 reports a false -Warray-bounds on the first emplace_back into nlohmann's ordered_map
+# here, once inlined at -O3 without LTO (json.hpp's object() reserves, to no avail in this TU).
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(terramech_python PRIVATE -Wno-array-bounds)
+endif()
 target_compile_definitions(terramech_python PRIVATE
   TERRAMECH_PROJECT_SOIL_DIR="${PROJECT_SOURCE_DIR}/soils"
   TERRAMECH_PROJECT_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"

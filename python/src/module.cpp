@@ -15,6 +15,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -728,7 +729,23 @@ double report_evaluation_seconds(const py::object& vehicle, const py::object& so
   return t.empty() ? kNaN : t[t.size() / 2];
 }
 
-// `terramech mfp --format json`, run by the CLI's own command into a temporary file.
+// The text the CLI's command `run` prints on std::cout, captured in memory (no file is
+// written); std::cout is restored whatever happens.
+template <class Run>
+std::string printed_by(Run&& run) {
+  std::ostringstream text;
+  std::streambuf* const saved = std::cout.rdbuf(text.rdbuf());
+  try {
+    run();
+  } catch (...) {
+    std::cout.rdbuf(saved);
+    throw;
+  }
+  std::cout.rdbuf(saved);
+  return text.str();
+}
+
+// `terramech mfp --format json`, run by the CLI's own command with its output in memory.
 py::object mfp(const py::object& vehicle, const py::kwargs& kwargs) {
   cli::MfpOptions o;
   if (!vehicle.is_none()) {
@@ -769,48 +786,10 @@ py::object mfp(const py::object& vehicle, const py::kwargs& kwargs) {
                        "heights, mode, friction, area, table, vehicle_dir");
     }
   }
-  char name[] = "/tmp/terramech-mfp-XXXXXX";
-  const int fd = mkstemp(name);
-  if (fd < 0) throw std::runtime_error("mfp: cannot create a temporary file");
-  close(fd);
   o.format = "json";
-  o.output = name;
-  std::string text;
-  try {
-    (void)cli::run_mfp(o);
-    std::ifstream in(name);
-    std::ostringstream s;
-    s << in.rdbuf();
-    text = s.str();
-  } catch (...) {
-    std::filesystem::remove(name);
-    throw;
-  }
-  std::filesystem::remove(name);
-  return to_python(json::Value::parse(text));
+  o.output.clear();
+  return to_python(json::Value::parse(printed_by([&] { (void)cli::run_mfp(o); })));
 }
-
-// A temporary file that is removed when it goes out of scope.
-class TempFile {
- public:
-  explicit TempFile(const char* suffix) {
-    std::string name = std::string("/tmp/terramech-XXXXXX") + suffix;
-    const int fd = mkstemps(name.data(), static_cast<int>(std::strlen(suffix)));
-    if (fd < 0) throw std::runtime_error("cannot create a temporary file in /tmp");
-    close(fd);
-    path_ = name;
-  }
-  TempFile(const TempFile&) = delete;
-  TempFile& operator=(const TempFile&) = delete;
-  ~TempFile() {
-    std::error_code ec;
-    std::filesystem::remove(path_, ec);
-  }
-  [[nodiscard]] const std::string& path() const { return path_; }
-
- private:
-  std::string path_;
-};
 
 // `terramech synth STUDY --format json`: the study solved as run_synth solves it (its file
 // loaded with the same vehicle and soil lookup), its JSON report as Python objects.
@@ -818,31 +797,29 @@ py::object synth(const py::object& study_arg, const std::optional<std::string>& 
                  const std::optional<std::string>& soil_dir_arg) {
   const std::string vehicle_dir = dir_or_empty(vehicle_dir_arg);
   const std::string soil_dir = dir_or_empty(soil_dir_arg);
-  std::optional<TempFile> temp;
-  std::string path;
+  const auto find_vehicle = [&](const std::string& spec) {
+    const Vehicle v = cli::find_vehicle(spec, vehicle_dir);
+    const bool is_path = spec.find('/') != std::string::npos ||
+                         (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
+    const std::filesystem::path file = is_path
+                                           ? std::filesystem::path(spec)
+                                           : cli::vehicle_directory(vehicle_dir) / (spec + ".yaml");
+    return std::make_pair(v, file);
+  };
+  const auto find_soil = [&](const std::string& spec) { return cli::find_soil(spec, soil_dir); };
+  Study study;
   if (py::isinstance<py::dict>(study_arg)) {
-    // YAML reads JSON: the dict is written as one JSON document.
-    temp.emplace(".yaml");
-    std::ofstream(temp->path()) << json::dump(from_python(study_arg)) << "\n";
-    path = temp->path();
+    // YAML reads JSON: the dict is read as one JSON document, in memory.
+    study = load_study_text(json::dump(from_python(study_arg)), "study (dict)", find_vehicle,
+                            find_soil);
   } else {
-    path = py::str(py::module_::import("os").attr("fspath")(study_arg)).cast<std::string>();
+    const std::string path =
+        py::str(py::module_::import("os").attr("fspath")(study_arg)).cast<std::string>();
     if (!std::filesystem::is_regular_file(path)) {
       throw InputError("study: no study file \"" + path + "\"");
     }
+    study = load_study_file(path, find_vehicle, find_soil);
   }
-  const Study study = load_study_file(
-      path,
-      [&](const std::string& spec) {
-        const Vehicle v = cli::find_vehicle(spec, vehicle_dir);
-        const bool is_path = spec.find('/') != std::string::npos ||
-                             (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
-        const std::filesystem::path file =
-            is_path ? std::filesystem::path(spec)
-                    : cli::vehicle_directory(vehicle_dir) / (spec + ".yaml");
-        return std::make_pair(v, file);
-      },
-      [&](const std::string& spec) { return cli::find_soil(spec, soil_dir); });
   std::ostringstream out;
   {
     py::gil_scoped_release release;
@@ -854,7 +831,7 @@ py::object synth(const py::object& study_arg, const std::optional<std::string>& 
   return to_python(json::Value::parse(out.str()));
 }
 
-// `terramech compare --format json`, run by the CLI's own command into a temporary file.
+// `terramech compare --format json`, run by the CLI's own command with its output in memory.
 py::object compare(const py::object& soil, const py::object& data, const std::string& model,
                    const std::optional<std::string>& bulldozing,
                    const std::optional<std::string>& soil_dir) {
@@ -866,14 +843,9 @@ py::object compare(const py::object& soil, const py::object& data, const std::st
   if (bulldozing) {
     o.bulldozing = word_in("bulldozing", *bulldozing, {"onset", "threshold", "none", "full"});
   }
-  const TempFile out(".json");
   o.format = "json";
-  o.output = out.path();
-  (void)cli::run_compare(o);
-  std::ifstream in(out.path());
-  std::ostringstream text;
-  text << in.rdbuf();
-  return to_python(json::Value::parse(text.str()));
+  o.output.clear();
+  return to_python(json::Value::parse(printed_by([&] { (void)cli::run_compare(o); })));
 }
 
 }  // namespace

@@ -144,13 +144,41 @@ MetricValue evaluate_metric(const Study& study, const Vehicle& v, const std::str
   return metric_value(plan, evaluate_design(plan, v), *plan.metrics.front(), worst_is_max);
 }
 
+namespace {
+
+Study study_from(const YAML::Node& root, const std::string& origin,
+                 const std::filesystem::path& base,
+                 const std::function<std::pair<Vehicle, std::filesystem::path>(const std::string&)>&
+                     find_vehicle,
+                 const std::function<Soil(const std::string&)>& find_soil);
+
+}  // namespace
+
 Study load_study_file(
     const std::filesystem::path& path,
     const std::function<std::pair<Vehicle, std::filesystem::path>(const std::string&)>&
         find_vehicle,
     const std::function<Soil(const std::string&)>& find_soil) {
-  const YAML::Node root = detail::load_yaml_file(path);
-  const std::string origin = path.string();
+  return study_from(detail::load_yaml_file(path), path.string(), path.parent_path(), find_vehicle,
+                    find_soil);
+}
+
+Study load_study_text(
+    std::string_view text, const std::string& origin,
+    const std::function<std::pair<Vehicle, std::filesystem::path>(const std::string&)>&
+        find_vehicle,
+    const std::function<Soil(const std::string&)>& find_soil) {
+  return study_from(detail::load_yaml_text(text, origin), origin, std::filesystem::path(),
+                    find_vehicle, find_soil);
+}
+
+namespace {
+
+Study study_from(const YAML::Node& root, const std::string& origin,
+                 const std::filesystem::path& base,
+                 const std::function<std::pair<Vehicle, std::filesystem::path>(const std::string&)>&
+                     find_vehicle,
+                 const std::function<Soil(const std::string&)>& find_soil) {
   Fields f(root, origin, "");
   Study s;
   s.id = f.string("id");
@@ -195,7 +223,7 @@ Study load_study_file(
               "model", "bekker, wong-reece or test-data:FILE.csv", "\"" + *model + "\"");
     if (model->starts_with("test-data:")) {
       const std::filesystem::path file(model->substr(10));
-      test_data = (file.is_absolute() ? file : path.parent_path() / file).string();
+      test_data = (file.is_absolute() ? file : base / file).string();
     } else {
       s.options.model = *model == "wong-reece" ? WheelModel::wong_reece : WheelModel::bekker;
     }
@@ -336,6 +364,8 @@ Study load_study_file(
   f.finish();
   return s;
 }
+
+}  // namespace
 
 void set_study_uncertainty(Study& study, StudyUncertainty uncertainty) {
   UncertaintyRequest r;

@@ -10,6 +10,7 @@
 #include <map>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "terramech/performance/vehicle_performance.hpp"
@@ -79,6 +80,15 @@ void set_study_uncertainty(Study& study, StudyUncertainty uncertainty);
 /// @throws InputError naming the file, line and key of the first problem
 [[nodiscard]] Study load_study_file(
     const std::filesystem::path& path,
+    const std::function<std::pair<Vehicle, std::filesystem::path>(const std::string&)>&
+        find_vehicle,
+    const std::function<Soil(const std::string&)>& find_soil);
+
+/// Loads a study from YAML (or JSON) `text`, named `origin` in its messages; as
+/// load_study_file, with a relative test-data path taken from the working directory.
+/// @throws InputError naming the origin, line and key of the first problem
+[[nodiscard]] Study load_study_text(
+    std::string_view text, const std::string& origin,
     const std::function<std::pair<Vehicle, std::filesystem::path>(const std::string&)>&
         find_vehicle,
     const std::function<Soil(const std::string&)>& find_soil);
