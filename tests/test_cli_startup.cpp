@@ -45,7 +45,11 @@ Mapped mapped_objects(const std::vector<std::string>& args, std::vector<std::str
     std::istringstream in(test_support::slurp(entry.path()));
     for (std::string text; std::getline(in, text);) {
       std::smatch match;
-      if (std::regex_search(text, match, line)) m.objects.push_back(match[1]);
+      // The sanitizers' runtimes (the sanitize preset) are the build's, not the tool's.
+      if (std::regex_search(text, match, line) &&
+          !std::regex_search(match[1].str(), std::regex(R"(lib(a|ub|l|t)san\.so)"))) {
+        m.objects.push_back(match[1]);
+      }
     }
   }
   return m;
