@@ -1,8 +1,8 @@
 // libFuzzer target: the soil loader, and the text edits the database makes of a soil file
 // (flatten for export, set for `soil set`).
 #include "fuzz_support.hpp"
+#include "io/yaml_edit.hpp"
 #include "terramech/soil/soil_file.hpp"
-#include "yaml_edit.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   using namespace terramech;
