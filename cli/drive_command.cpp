@@ -302,7 +302,7 @@ int run_drive(const DriveCommandOptions& o) {
   if (o.soil.empty() == o.soil_map.empty()) {
     throw InputError("drive: give --soil S or --soil-map MAP");
   }
-  note_input(o.terrain);
+  if (!o.dem) note_input(o.terrain);
   if (!o.soil_map.empty()) note_input(o.soil_map);
   if (!o.waypoints.empty()) note_input(o.waypoints);
   if (!o.passes_in.empty()) note_input(o.passes_in);
@@ -319,7 +319,7 @@ int run_drive(const DriveCommandOptions& o) {
   }
   const Vehicle vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
   DriveOptions options = options_of(o, vehicle);
-  const HeightGrid dem = read_dem(o.terrain);
+  const HeightGrid dem = o.dem ? *o.dem : read_dem(o.terrain);
   if (!o.passes_in.empty()) options.prior_passes = read_passes(o.passes_in, dem.geometry);
   SoilMap map;
   std::vector<Soil> soils;

@@ -3,17 +3,22 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 #include "command_info.hpp"
 #include "common.hpp"
+#include "terramech/terrain/grid.hpp"
 
 namespace terramech::cli {
 
 struct DriveCommandOptions {
   std::string vehicle;
   std::string vehicle_dir;
-  std::string terrain;
+  std::string terrain;  // the DEM's path, or the name of `dem`
+  /// The DEM given in memory (the Python module's height arrays): used instead of reading
+  /// `terrain`, which only names it.
+  std::optional<HeightGrid> dem;
   std::string soil;
   std::string soil_map;
   std::string soil_dir;

@@ -4,10 +4,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <optional>
 #include <string>
 
 #include "command_info.hpp"
 #include "common.hpp"
+#include "terramech/terrain/grid.hpp"
+#include "terramech/terrain/site.hpp"
 
 namespace terramech::cli {
 
@@ -34,7 +37,10 @@ struct TerrainGenerateOptions {
 };
 
 struct TerrainStatsOptions {
-  std::string dem;
+  std::string dem;  // the DEM's path, or the name of `grid`
+  /// The DEM given in memory (the Python module's height arrays): used instead of reading
+  /// `dem`, which only names it.
+  std::optional<HeightGrid> grid;
   std::string craters_csv;
   std::string rocks_csv;
   std::string baseline;  // empty: the default baseline
@@ -84,6 +90,9 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& options);
 /// @throws InputError for bad input
 int run_terrain(const CLI::App& terrain, const TerrainOptions& options);
 
+/// The site that `terrain generate` with `options` makes (its outputs aside).
+/// @throws InputError naming the option, for bad input
+[[nodiscard]] SiteOptions site_options(const TerrainGenerateOptions& options);
 /// `terrain generate`.
 int run_terrain_generate(const TerrainGenerateOptions& options);
 /// `terrain stats`.

@@ -45,6 +45,8 @@ void add_raster(Outputs& outputs, const std::string& option, const std::string& 
   }
 }
 
+}  // namespace
+
 SiteOptions site_options(const TerrainGenerateOptions& o) {
   SiteOptions s;
   constexpr double kMaxSize = 100'000.0;  // 100 km
@@ -80,8 +82,6 @@ SiteOptions site_options(const TerrainGenerateOptions& o) {
   }
   return s;
 }
-
-}  // namespace
 
 int run_terrain_generate(const TerrainGenerateOptions& o) {
   const SiteOptions options = site_options(o);

@@ -185,8 +185,8 @@ std::string csv_report(const TerrainStatistics& s, const std::vector<Counted>& c
 
 int run_terrain_stats(const TerrainStatsOptions& o) {
   const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
-  note_input(o.dem);
-  const HeightGrid dem = read_dem(o.dem);
+  if (!o.grid) note_input(o.dem);
+  const HeightGrid dem = o.grid ? *o.grid : read_dem(o.dem);
   const double baseline = o.baseline.empty() ? 0.0
                                              : option_in_range("--baseline", o.baseline,
                                                                QuantityKind::length, 0.0, 1e6);

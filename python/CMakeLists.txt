@@ -25,12 +25,17 @@ if(NOT TARGET CLI11::CLI11)
   find_package(CLI11 CONFIG REQUIRED)
 endif()
 
-# The CLI's option parsing, soil and vehicle lookup, report and mfp commands, compiled into the
-# module, so that Python and the CLI give the same figures from the same code.
+# The CLI's option parsing, soil and vehicle lookup and commands, compiled into the module, so
+# that Python and the CLI give the same figures from the same code and the same checks.
 set(cli ${PROJECT_SOURCE_DIR}/cli)
-pybind11_add_module(terramech_python MODULE NO_EXTRAS src/module.cpp
-  ${cli}/common.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp ${cli}/progress_line.cpp
-  ${cli}/report_command.cpp ${cli}/mfp_command.cpp ${cli}/compare_command.cpp)
+pybind11_add_module(terramech_python MODULE NO_EXTRAS
+  src/module.cpp src/convert.cpp src/objects.cpp src/broadcast.cpp src/calculators.cpp
+  src/reports.cpp src/commands.cpp
+  ${cli}/common.cpp ${cli}/library_words.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp
+  ${cli}/progress_line.cpp ${cli}/soil_json.cpp ${cli}/report_command.cpp ${cli}/mfp_command.cpp
+  ${cli}/compare_command.cpp ${cli}/fit_command.cpp ${cli}/drive_command.cpp ${cli}/drive_html.cpp
+  ${cli}/terrain_command.cpp ${cli}/terrain_generate.cpp ${cli}/terrain_stats.cpp
+  ${cli}/terrain_traversability.cpp ${cli}/terrain_render.cpp)
 set(TERRAMECH_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(terramech_python PROPERTIES OUTPUT_NAME _terramech CXX_EXTENSIONS OFF
   TERRAMECH_SHARED_DEPS ON  # the shared yaml-cpp and FFTW3 (top-level CMakeLists.txt)
@@ -48,10 +53,20 @@ target_compile_definitions(terramech_python PRIVATE
   TERRAMECH_PROJECT_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"
   TERRAMECH_INSTALLED_SOIL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/soils"
   TERRAMECH_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/vehicles")
-add_custom_command(TARGET terramech_python POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E copy_if_different
-    ${CMAKE_CURRENT_SOURCE_DIR}/terramech/__init__.py ${TERRAMECH_PYTHON_DIR}/terramech/__init__.py
+# The package's Python files, and the GDAL module beside _terramech (where the library's loader
+# looks for it first: lib/src/terrain/gdal_loader.cpp), so that the package reads rasters from
+# the build tree and from its install alike.
+set(terramech_python_files __init__.py)
+set(terramech_python_copies "")
+foreach(f IN LISTS terramech_python_files)
+  list(APPEND terramech_python_copies COMMAND ${CMAKE_COMMAND} -E copy_if_different
+    ${CMAKE_CURRENT_SOURCE_DIR}/terramech/${f} ${TERRAMECH_PYTHON_DIR}/terramech/${f})
+endforeach()
+add_custom_command(TARGET terramech_python POST_BUILD ${terramech_python_copies}
+  COMMAND ${CMAKE_COMMAND} -E copy_if_different $<TARGET_FILE:terramech_gdal>
+    ${TERRAMECH_PYTHON_DIR}/terramech/
   VERBATIM)
+add_dependencies(terramech_python terramech_gdal)
 
 if(TERRAMECH_INSTALL)
   # The interpreter's platlib (sysconfig; /usr/local/lib/python3.11/dist-packages for Debian's
@@ -68,8 +83,10 @@ if(TERRAMECH_INSTALL)
   endif()
   set(TERRAMECH_PYTHON_INSTALL_DIR ${terramech_python_dest} CACHE PATH
     "Where cmake --install puts the Python package terramech/ (relative: under the prefix)")
-  install(TARGETS terramech_python LIBRARY DESTINATION ${TERRAMECH_PYTHON_INSTALL_DIR}/terramech)
-  install(FILES terramech/__init__.py DESTINATION ${TERRAMECH_PYTHON_INSTALL_DIR}/terramech)
+  install(TARGETS terramech_python terramech_gdal
+    LIBRARY DESTINATION ${TERRAMECH_PYTHON_INSTALL_DIR}/terramech)
+  list(TRANSFORM terramech_python_files PREPEND terramech/)
+  install(FILES ${terramech_python_files} DESTINATION ${TERRAMECH_PYTHON_INSTALL_DIR}/terramech)
 endif()
 
 if(TERRAMECH_BUILD_TESTS AND TERRAMECH_BUILD_CLI)

@@ -8,13 +8,32 @@ from ._terramech import (  # noqa: F401
     Soil,
     Vehicle,
     compare,
+    drive,
+    fit,
     load_soil,
     load_vehicle,
     mfp,
     report,
     synth,
+    terrain_generate,
+    terrain_stats,
     track,
     wheel,
 )
 
-__all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp", "synth", "compare"]
+__all__ = [
+    "Soil",
+    "Vehicle",
+    "load_soil",
+    "load_vehicle",
+    "wheel",
+    "track",
+    "report",
+    "mfp",
+    "synth",
+    "compare",
+    "fit",
+    "drive",
+    "terrain_generate",
+    "terrain_stats",
+]

@@ -86,7 +86,9 @@ def test_mfp_equals_the_cli_to_the_last_bit():
 def test_mfp_without_a_size_raises_value_error():
     with pytest.raises(ValueError) as e:
         terramech.mfp()
-    assert "--diagonal" in str(e.value)
+    # the CLI's "give --vehicle V or --diagonal R", in the module's keyword arguments
+    assert "diagonal" in str(e.value) and "vehicle" in str(e.value)
+    assert "--" not in str(e.value)
 
 
 STUDY = {

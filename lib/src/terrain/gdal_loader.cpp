@@ -48,7 +48,12 @@ std::vector<std::filesystem::path> gdal_module_candidates() {
   if (dladdr(reinterpret_cast<const void*>(&gdal_module_candidates), &info) != 0 &&
       info.dli_fname != nullptr && info.dli_fname[0] == '/') {
     const fs::path object = fs::path(info.dli_fname).lexically_normal();
-    if (ec || object != exe.lexically_normal()) add(object.parent_path() / "terramech" / name);
+    if (ec || object != exe.lexically_normal()) {
+      add(object.parent_path() / "terramech" / name);
+      // A module that has the library linked in (the Python package's _terramech): the GDAL
+      // module beside it, where that package's build and install put it.
+      add(object.parent_path() / name);
+    }
   }
   if (!ec) {
     const fs::path dir = exe.parent_path();

@@ -56,9 +56,10 @@ struct GdalRaster {
 [[nodiscard]] GdalRaster read_gdal_raster(const std::filesystem::path& path);
 
 /// Where the GDAL module (terramech_gdal.so) is looked for, in order: only
-/// `$TERRAMECH_GDAL_MODULE` when set; else `terramech/` beside a shared libterramech, beside
-/// the program, `../LIBDIR/terramech/` from the program's directory (the install layout, which
-/// the build tree mirrors), and the configured install `LIBDIR/terramech/`. The first that
+/// `$TERRAMECH_GDAL_MODULE` when set; else `terramech/` beside a shared libterramech (or beside
+/// the module that links the library in, and that module's own directory: the Python package),
+/// beside the program, `../LIBDIR/terramech/` from the program's directory (the install layout,
+/// which the build tree mirrors), and the configured install `LIBDIR/terramech/`. The first that
 /// exists is loaded.
 [[nodiscard]] std::vector<std::filesystem::path> gdal_module_candidates();
 

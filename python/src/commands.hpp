@@ -1,0 +1,53 @@
+#pragma once
+// The CLI's commands from Python: mfp, compare, fit, drive and terrain. Each keyword argument is
+// the command's option of that name (slip_limit sets --slip-limit), read by the command's own
+// parser, so that every check is the CLI's; the command runs with its output in memory and its
+// JSON comes back as Python objects. Numbers are SI, angles radians.
+
+#include <pybind11/pybind11.h>
+
+namespace terramech::python {
+
+namespace py = pybind11;
+
+/// `terramech mfp --format json`: the mean free path among rocks, for `vehicle` (a Vehicle, an
+/// id or a path; None: give `diagonal`) and mfp's options.
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::object mfp(const py::object& vehicle, const py::kwargs& options);
+
+/// `terramech compare --format json`: the wheel models against the measured wheel tests in
+/// `data` (a CSV path), on `soil` (a Soil, an id or a path).
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::object compare(const py::object& soil, const py::object& data,
+                                 const py::kwargs& options);
+
+/// `terramech fit --format json`: the soil parameters `params` (a list of soil keys, or one
+/// comma-separated string) fitted to the wheel tests in `data`, from `soil`; `fix` and `error`
+/// may be dicts (key: value with its unit).
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::object fit(const py::object& soil, const py::object& data,
+                             const py::object& params, const py::kwargs& options);
+
+/// `terramech drive --format json`: `vehicle` driven over `terrain`, a DEM file, a 2-D height
+/// array [m] (row 0 the northern row, with `cell_size` [m] and `origin`, the south-west corner
+/// (x, y) [m], default (0, 0)) or the dict of terrain_generate, on `soil` (a Soil, an id or a
+/// path; None: give soil_map); `start` (x, y) [m].
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::object drive(const py::object& vehicle, const py::object& terrain,
+                               const py::object& soil, const py::object& cell_size,
+                               const py::object& origin, const py::kwargs& options);
+
+/// `terramech terrain stats --format json` of `dem`: a DEM file, a height array (with
+/// `cell_size` and `origin`, as drive) or the dict of terrain_generate.
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::object terrain_stats(const py::object& dem, const py::object& cell_size,
+                                       const py::object& origin, const py::kwargs& options);
+
+/// The site of `terramech terrain generate` with its options (size [m], resolution [m], hurst,
+/// rms [m], seed, craters, rocks, ...), in memory: a dict with `heights` (rows x columns [m],
+/// row 0 northern), `cell_size` [m], `origin` (south-west corner [m]), `craters` and `rocks`
+/// (lists of dicts [m]), `soil_map` and `soils` with `soil_rules`, and `warnings`.
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::dict terrain_generate(const py::kwargs& options);
+
+}  // namespace terramech::python

@@ -1,0 +1,136 @@
+#include "convert.hpp"
+
+#include <cmath>
+#include <cstdint>
+#include <regex>
+#include <string>
+
+#include "../../cli/library_words.hpp"
+#include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+
+namespace terramech::python {
+
+py::object to_python(const json::Value& v) {
+  switch (v.type()) {
+    case json::Value::value_t::null:
+      return py::none();
+    case json::Value::value_t::boolean:
+      return py::bool_(v.get<bool>());
+    case json::Value::value_t::number_integer:
+      return py::int_(v.get<std::int64_t>());
+    case json::Value::value_t::number_unsigned:
+      return py::int_(v.get<std::uint64_t>());
+    case json::Value::value_t::number_float:
+      return py::float_(v.get<double>());
+    case json::Value::value_t::string:
+      return py::str(v.get_ref<const std::string&>());
+    case json::Value::value_t::array: {
+      py::list list(v.size());
+      std::size_t k = 0;
+      for (const auto& e : v)
+        list[k++] = to_python(e);
+      return list;
+    }
+    case json::Value::value_t::object: {
+      py::dict dict;
+      for (const auto& [key, e] : v.items())
+        dict[py::str(key)] = to_python(e);
+      return dict;
+    }
+    default:
+      return py::none();
+  }
+}
+
+json::Value from_python(const py::handle& o) {
+  if (o.is_none()) return nullptr;
+  if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
+  if (py::isinstance<py::int_>(o)) return o.cast<std::int64_t>();
+  if (py::isinstance<py::float_>(o)) return o.cast<double>();
+  if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+  if (py::isinstance<py::dict>(o)) {
+    json::Value out = json::Value::object();
+    for (const auto& [k, v] : o.cast<py::dict>())
+      out[py::str(k).cast<std::string>()] = from_python(v);
+    return out;
+  }
+  if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
+    json::Value out = json::Value::array();
+    for (const auto& v : o)
+      out.push_back(from_python(v));
+    return out;
+  }
+  throw InputError("study: cannot write " + type_name(o) +
+                   " into a study; use dicts, lists, strings and numbers");
+}
+
+std::string number_text(double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return round_trip_number(v);
+}
+
+std::string type_name(const py::handle& value) {
+  const std::string name = py::str(py::type::of(value).attr("__name__")).cast<std::string>();
+  const bool vowel = !name.empty() && std::string("aeiouAEIOU").find(name[0]) != std::string::npos;
+  return (vowel ? "an " : "a ") + name;
+}
+
+std::string text_argument(const char* name, const py::handle& value) {
+  if (!py::isinstance<py::str>(value)) {
+    throw InputError(std::string(name) + ": must be a string, got " + type_name(value));
+  }
+  return value.cast<std::string>();
+}
+
+std::string path_argument(const char* name, const py::handle& value) {
+  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  const py::module_ os = py::module_::import("os");
+  if (py::isinstance(value, os.attr("PathLike"))) {
+    const py::object path = os.attr("fspath")(value);
+    if (py::isinstance<py::str>(path)) return path.cast<std::string>();
+  }
+  throw InputError(std::string(name) + ": must be a path (a str or an os.PathLike), got " +
+                   type_name(value));
+}
+
+double number_argument(const char* name, const py::handle& value) {
+  const py::module_ numbers = py::module_::import("numbers");
+  if (py::isinstance<py::bool_>(value) || !py::isinstance(value, numbers.attr("Real"))) {
+    throw InputError(std::string(name) + ": must be a number, got " + type_name(value));
+  }
+  return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+}
+
+std::string word_argument(const char* name, const py::handle& value,
+                          const std::vector<std::string>& allowed) {
+  const std::string word = text_argument(name, value);
+  for (const auto& a : allowed) {
+    if (word == a) return word;
+  }
+  std::string list;
+  for (const auto& a : allowed)
+    list += (list.empty() ? "" : ", ") + a;
+  throw InputError(std::string(name) + ": must be one of " + list + ", got \"" + word + "\"");
+}
+
+std::string in_python_words(const std::string& message) {
+  static const std::regex help(R"( \(see terramech[a-z ]* --help\))");
+  static const std::regex flag(R"((^|[^A-Za-z0-9_-])--([a-z][a-z0-9]*(-[a-z0-9]+)*))");
+  std::string text = std::regex_replace(cli::in_cli_words(message), help, "");
+  std::string out;
+  std::size_t at = 0;
+  for (std::sregex_iterator m(text.begin(), text.end(), flag), end; m != end; ++m) {
+    out.append(text, at, static_cast<std::size_t>(m->position(2)) - 2 - at);
+    std::string keyword = (*m)[2].str();
+    for (char& c : keyword)
+      if (c == '-') c = '_';
+    out += keyword;
+    at = static_cast<std::size_t>(m->position(2) + m->length(2));
+  }
+  out.append(text, at, std::string::npos);
+  return out;
+}
+
+}  // namespace terramech::python

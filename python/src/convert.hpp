@@ -1,0 +1,54 @@
+#pragma once
+// Python values to and from the library's JSON, and Python arguments read as the CLI reads
+// its options: each bad argument an InputError whose one line names the argument.
+
+#include <pybind11/pybind11.h>
+
+#include <string>
+#include <vector>
+
+#include "terramech/io/json.hpp"
+
+namespace terramech::python {
+
+namespace py = pybind11;
+
+/// JSON as Python objects: objects to dicts in their key order, integers to int, other numbers
+/// to float, null to None.
+[[nodiscard]] py::object to_python(const json::Value& value);
+
+/// Python objects as JSON, for a study given as a dict: dicts, lists, tuples, strings, numbers,
+/// bools and None.
+/// @throws InputError naming the type of anything else
+[[nodiscard]] json::Value from_python(const py::handle& value);
+
+/// `v` as the CLI writes it: the shortest decimal that reads back as the same double; nan, inf
+/// and -inf by name.
+[[nodiscard]] std::string number_text(double v);
+
+/// The argument `name` as a string.
+/// @throws InputError naming `name` and the type given, when it is not a str
+[[nodiscard]] std::string text_argument(const char* name, const py::handle& value);
+
+/// The argument `name` as a path: a str or an os.PathLike.
+/// @throws InputError naming `name` and the type given, otherwise
+[[nodiscard]] std::string path_argument(const char* name, const py::handle& value);
+
+/// The argument `name` as a number (a Python or NumPy number).
+/// @throws InputError naming `name` and the type given, otherwise
+[[nodiscard]] double number_argument(const char* name, const py::handle& value);
+
+/// The word argument `name`, one of `allowed`.
+/// @throws InputError naming `name`, the allowed words and the word given
+[[nodiscard]] std::string word_argument(const char* name, const py::handle& value,
+                                        const std::vector<std::string>& allowed);
+
+/// The type of `value` with its article, for messages ("an int", "a list").
+[[nodiscard]] std::string type_name(const py::handle& value);
+
+/// `message` in the module's words: the library's option names and the CLI's flags that it names
+/// (`DriveOptions::dt`, `--slip-limit`) replaced by the keyword arguments that set them (`dt`,
+/// `slip_limit`), and the CLI's pointer to its help dropped.
+[[nodiscard]] std::string in_python_words(const std::string& message);
+
+}  // namespace terramech::python

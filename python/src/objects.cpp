@@ -1,0 +1,99 @@
+#include "objects.hpp"
+
+#include <optional>
+
+#include "../../cli/common.hpp"
+#include "convert.hpp"
+#include "terramech/error.hpp"
+
+namespace terramech::python {
+
+std::string directory_argument(const char* name, const py::handle& dir) {
+  if (dir.is_none()) return "";
+  return path_argument(name, dir);
+}
+
+std::string soil_spec(const py::handle& soil) {
+  try {
+    return path_argument("soil", soil);
+  } catch (const InputError&) {
+    throw InputError("soil: must be a Soil (terramech.load_soil), an id or a path, got " +
+                     type_name(soil));
+  }
+}
+
+Soil resolve_soil(const py::handle& soil, const std::string& soil_dir) {
+  if (py::isinstance<PySoil>(soil)) return soil.cast<const PySoil&>().soil;
+  return cli::find_soil(soil_spec(soil), soil_dir);
+}
+
+Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_dir) {
+  if (py::isinstance<PyVehicle>(vehicle)) return vehicle.cast<const PyVehicle&>().vehicle;
+  std::string spec;
+  try {
+    spec = path_argument("vehicle", vehicle);
+  } catch (const InputError&) {
+    throw InputError("vehicle: must be a Vehicle (terramech.load_vehicle), an id or a path, got " +
+                     type_name(vehicle));
+  }
+  return cli::find_vehicle(spec, vehicle_dir);
+}
+
+namespace {
+
+json::Value optional_json(const std::optional<double>& v) {
+  if (v) return *v;
+  return nullptr;
+}
+
+json::Value grousers_json(const Grousers& g) {
+  return json::Object{{"count", g.count}, {"height", g.height}};
+}
+
+}  // namespace
+
+json::Value vehicle_json(const Vehicle& v) {
+  auto o = json::object();
+  o.emplace_back("id", v.id);
+  o.emplace_back("name", v.name);
+  o.emplace_back("source", v.source);
+  o.emplace_back("body", v.body);
+  o.emplace_back("gravity", v.gravity);
+  o.emplace_back("mass", v.mass);
+  o.emplace_back("locomotion", v.locomotion == Locomotion::wheeled   ? "wheeled"
+                               : v.locomotion == Locomotion::tracked ? "tracked"
+                                                                     : "legged");
+  if (v.wheels) {
+    o.emplace_back("wheels", json::Object{{"count", v.wheels->count},
+                                          {"diameter", v.wheels->diameter},
+                                          {"width", v.wheels->width},
+                                          {"driven", v.wheels->driven},
+                                          {"per_rut", v.wheels->per_rut},
+                                          {"grousers", grousers_json(v.wheels->grousers)}});
+  }
+  if (v.tracks) {
+    o.emplace_back("tracks", json::Object{{"count", v.tracks->count},
+                                          {"contact_length", v.tracks->contact_length},
+                                          {"width", v.tracks->width},
+                                          {"grousers", grousers_json(v.tracks->grousers)}});
+  }
+  if (v.legs) {
+    o.emplace_back("legs", json::Object{{"count", v.legs->count},
+                                        {"in_stance", v.legs->in_stance},
+                                        {"foot_diameter", optional_json(v.legs->foot_diameter)},
+                                        {"foot_length", optional_json(v.legs->foot_length)},
+                                        {"foot_width", optional_json(v.legs->foot_width)},
+                                        {"stride", v.legs->stride}});
+  }
+  const VehicleGeometry& g = v.geometry;
+  o.emplace_back("geometry", json::Object{{"wheelbase", optional_json(g.wheelbase)},
+                                          {"track_width", optional_json(g.track_width)},
+                                          {"cg_height", optional_json(g.cg_height)},
+                                          {"ground_clearance", optional_json(g.ground_clearance)},
+                                          {"length", optional_json(g.length)},
+                                          {"width", optional_json(g.width)}});
+  o.emplace_back("notes", v.notes);
+  return json::Value(std::move(o));
+}
+
+}  // namespace terramech::python

@@ -1,0 +1,212 @@
+#include "reports.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <limits>
+#include <numbers>
+#include <optional>
+#include <sstream>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "../../cli/common.hpp"
+#include "../../cli/report_command.hpp"
+#include "convert.hpp"
+#include "objects.hpp"
+#include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/report/report.hpp"
+#include "terramech/synthesis/study.hpp"
+#include "terramech/synthesis/synthesis.hpp"
+#include "terramech/synthesis/synthesis_report.hpp"
+
+namespace terramech::python {
+
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+std::string report_model(const std::string& v) {
+  if (v == "bekker" || v == "wong-reece") return v;
+  if (v.starts_with("test-data:") && v.size() > 10) return v;
+  throw InputError("model: must be bekker, wong-reece or test-data:FILE.csv, got \"" + v + "\"");
+}
+
+// A number option as the CLI's text: round_trip_number reads back as the same double.
+std::string option_text(const std::string& name, const py::object& v) {
+  if (v.is_none()) return "";
+  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  double x = 0.0;
+  try {
+    x = v.cast<double>();
+  } catch (const py::cast_error&) {
+    throw InputError(name + ": must be a number or a string, got " + type_name(v));
+  }
+  return round_trip_number(x);
+}
+
+struct ReportArguments {
+  cli::ReportOptions options;
+  Vehicle vehicle;
+  std::vector<Soil> soils;
+  std::vector<double> slopes;
+};
+
+ReportArguments report_arguments(const py::object& vehicle, const py::object& soil,
+                                 const py::object& slope, const py::kwargs& kwargs) {
+  ReportArguments a;
+  cli::ReportOptions& o = a.options;
+  std::string vehicle_dir, soil_dir;
+  for (const auto& [key_handle, value_handle] : kwargs) {
+    const std::string key = py::str(key_handle).cast<std::string>();
+    const py::object value = py::reinterpret_borrow<py::object>(value_handle);
+    if (value.is_none()) continue;
+    if (key == "vehicle_dir") {
+      vehicle_dir = directory_argument("vehicle_dir", value);
+    } else if (key == "soil_dir") {
+      soil_dir = directory_argument("soil_dir", value);
+    } else if (key == "slip_limit") {
+      o.slip_limit = option_text(key, value);
+    } else if (key == "model") {
+      o.model = report_model(text_argument("model", value));
+    } else if (key == "equilibrium") {
+      o.equilibrium = word_argument("equilibrium", value, {"common", "local"});
+    } else if (key == "multipass") {
+      if (!py::isinstance<py::bool_>(value)) {
+        throw InputError("multipass: must be True or False, got " + type_name(value));
+      }
+      o.no_multipass = !value.cast<bool>();
+    } else if (key == "speed") {
+      o.speed = option_text(key, value);
+    } else if (key == "efficiency") {
+      o.efficiency = option_text(key, value);
+    } else if (key == "mass") {
+      o.mass = option_text(key, value);
+    } else if (key == "gravity") {
+      if (py::isinstance<py::str>(value)) {
+        o.body = word_argument("gravity", value, {"earth", "mars", "moon"});
+      } else {
+        o.gravity = option_text(key, value);
+      }
+    } else if (key == "slip") {
+      o.slip = option_text(key, value);
+    } else if (key == "other_resistance") {
+      o.other_resistance = option_text(key, value);
+    } else if (key == "bulldozing") {
+      o.bulldozing = word_argument("bulldozing", value, {"onset", "threshold", "none", "full"});
+    } else if (key == "rocks") {
+      o.rocks = text_argument("rocks", value);
+    } else {
+      throw InputError("report: unknown option \"" + key +
+                       "\"; known: slip_limit, model, equilibrium, multipass, speed, efficiency, "
+                       "mass, gravity, slip, other_resistance, bulldozing, rocks, vehicle_dir, "
+                       "soil_dir");
+    }
+  }
+  a.vehicle = resolve_vehicle(vehicle, vehicle_dir);
+  if (py::isinstance<py::list>(soil) || py::isinstance<py::tuple>(soil)) {
+    for (const auto& s : soil)
+      a.soils.push_back(resolve_soil(s, soil_dir));
+  } else {
+    a.soils.push_back(resolve_soil(soil, soil_dir));
+  }
+  if (a.soils.empty()) throw InputError("soil: give at least one soil");
+  constexpr double kDeg = std::numbers::pi / 180.0;
+  auto add_slope = [&a](const py::handle& s) {
+    double x = 0.0;
+    try {
+      x = s.cast<double>();
+    } catch (const py::cast_error&) {
+      throw InputError("slope: must be a number or a list of numbers [rad]");
+    }
+    if (!(x >= 0.0 && x <= 80.0 * kDeg)) {
+      throw InputError("slope: must be in [0, 1.396] rad (0 to 80 deg, uphill), got " +
+                       number_text(x));
+    }
+    a.slopes.push_back(x);
+  };
+  if (py::isinstance<py::float_>(slope) || py::isinstance<py::int_>(slope)) {
+    add_slope(slope);
+  } else {
+    for (const auto& s : py::iter(py::module_::import("numpy").attr("ravel")(slope)))
+      add_slope(s);
+  }
+  if (a.slopes.empty()) throw InputError("slope: give at least one slope");
+  return a;
+}
+
+ReportRequest report_request(ReportArguments a) {
+  ReportRequest r = cli::make_report_request(a.options, std::move(a.vehicle), std::move(a.soils));
+  r.slopes = a.slopes;
+  return r;
+}
+
+}  // namespace
+
+py::object report(const py::object& vehicle, const py::object& soil, const py::object& slope,
+                  const py::kwargs& kwargs) {
+  ReportRequest request = report_request(report_arguments(vehicle, soil, slope, kwargs));
+  json::Value j;
+  {
+    py::gil_scoped_release release;
+    j = report_json(build_report(request));
+  }
+  return to_python(j);
+}
+
+// The median time [s] of `repeat` evaluations of the report in C++ alone (build_report and
+// report_json), for the benchmark of the Python call's overhead.
+double report_evaluation_seconds(const py::object& vehicle, const py::object& soil,
+                                 const py::object& slope, int repeat, const py::kwargs& kwargs) {
+  const ReportRequest request = report_request(report_arguments(vehicle, soil, slope, kwargs));
+  std::vector<double> t;
+  py::gil_scoped_release release;
+  for (int k = 0; k < repeat; ++k) {
+    const auto start = std::chrono::steady_clock::now();
+    const json::Value j = report_json(build_report(request));
+    t.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t.empty() ? kNaN : t[t.size() / 2];
+}
+
+py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
+                 const py::object& soil_dir_arg) {
+  const std::string vehicle_dir = directory_argument("vehicle_dir", vehicle_dir_arg);
+  const std::string soil_dir = directory_argument("soil_dir", soil_dir_arg);
+  const auto find_vehicle = [&](const std::string& spec) {
+    const Vehicle v = cli::find_vehicle(spec, vehicle_dir);
+    const bool is_path = spec.find('/') != std::string::npos ||
+                         (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
+    const std::filesystem::path file = is_path
+                                           ? std::filesystem::path(spec)
+                                           : cli::vehicle_directory(vehicle_dir) / (spec + ".yaml");
+    return std::make_pair(v, file);
+  };
+  const auto find_soil = [&](const std::string& spec) { return cli::find_soil(spec, soil_dir); };
+  Study study;
+  if (py::isinstance<py::dict>(study_arg)) {
+    // YAML reads JSON: the dict is read as one JSON document, in memory.
+    study = load_study_text(json::dump(from_python(study_arg)), "study (dict)", find_vehicle,
+                            find_soil);
+  } else {
+    const std::string path = path_argument("study", study_arg);
+    if (!std::filesystem::is_regular_file(path)) {
+      throw InputError("study: no study file \"" + path + "\"");
+    }
+    study = load_study_file(path, find_vehicle, find_soil);
+  }
+  std::ostringstream out;
+  {
+    py::gil_scoped_release release;
+    SynthesisReport report;
+    report.study = &study;
+    report.result = solve_study(study, true);
+    write_synthesis_report(out, report, "json");
+  }
+  return to_python(json::Value::parse(out.str()));
+}
+
+}  // namespace terramech::python
