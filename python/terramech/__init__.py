@@ -18,3 +18,6 @@ from ._terramech import (  # noqa: F401
 )
 
 __all__ = ["Soil", "Vehicle", "load_soil", "load_vehicle", "wheel", "track", "report", "mfp", "synth", "compare"]
+
+from .dataframe import to_dataframe  # noqa: E402,F401  (pandas is imported when it is called)
+__all__.append("to_dataframe")
