@@ -9,8 +9,9 @@ from conftest import SOURCE_DIR
 
 def test_the_drawbar_pull_curve_example_runs(tmp_path):
     script = os.path.join(SOURCE_DIR, "examples", "python", "drawbar_pull_curve.py")
+    env = dict(os.environ, MPLCONFIGDIR=str(tmp_path / "matplotlib"))  # its font cache: not in ~
     done = subprocess.run([sys.executable, script, str(tmp_path / "dp.png")], capture_output=True,
-                          text=True, env=os.environ.copy(), check=True)
+                          text=True, env=env, check=True)
     assert "slip [-]" in done.stdout
     lines = [line for line in done.stdout.splitlines() if line.strip().startswith("0.")]
     assert len(lines) >= 8
