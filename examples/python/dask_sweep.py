@@ -27,6 +27,7 @@ soils), a path must name the same file there. docs/python.md, "Scale-out on Dask
 """
 
 import argparse
+import importlib
 import logging
 import math
 import os
@@ -97,7 +98,8 @@ def parse(argv):
     p.add_argument("--model", choices=("bekker", "wong-reece"), default="wong-reece")
     p.add_argument("--chunks", type=positive_int, default=16, help="chunks (default %(default)s)")
     where = p.add_mutually_exclusive_group()
-    where.add_argument("--scheduler", metavar="ADDRESS", help="a running scheduler, tcp://host:8786")
+    where.add_argument("--scheduler", metavar="ADDRESS",
+                       help="a running scheduler, e.g. tcp://host:8786")
     where.add_argument("--workers", type=positive_int,
                        help="processes of the LocalCluster (default 2)")
     where.add_argument("--local", action="store_true", help="the whole grid in this process")
@@ -137,7 +139,7 @@ def evaluate(soil, soil_dir, gravity, model, diameter, width, load, slip):
 def imports_terramech():
     """Whether terramech imports on the worker this runs on."""
     try:
-        import terramech  # noqa: F401, F811
+        importlib.import_module("terramech")
     except ImportError:
         return False
     return True
@@ -157,7 +159,12 @@ def run_on_dask(args, columns):
 
     if args.scheduler:
         client, cluster = Client(args.scheduler, timeout="30s"), None
-        client.wait_for_workers(1, timeout=60)
+        try:
+            client.wait_for_workers(1, timeout=60)
+        except TimeoutError:
+            client.close()
+            raise OSError(f"no worker joined the scheduler at {args.scheduler} "
+                          "within 60 s") from None
         missing = [w for w, ok in client.run(imports_terramech).items() if not ok]
         if missing:
             client.close()

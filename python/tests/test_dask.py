@@ -1,4 +1,4 @@
-"""examples/python/dask_sweep.py: a sweep on a two-worker LocalCluster equals the one-process one."""
+"""examples/python/dask_sweep.py: a sweep on two LocalCluster workers equals the one-process one."""
 
 import csv
 import importlib.util
@@ -40,8 +40,8 @@ def test_the_sweep_on_two_workers_equals_the_one_process_sweep(tmp_path):
     assert done.returncode == 0 and done.stderr == "" and done.stdout == "", done.stderr
     done = run(tmp_path, *GRID, "--local", "-o", "local.csv")
     assert done.returncode == 0 and done.stderr == "", done.stderr
-    dask_csv, local_csv = (tmp_path / "dask.csv").read_bytes(), (tmp_path / "local.csv").read_bytes()
-    assert dask_csv == local_csv  # every figure to the last bit, in the same order
+    # every figure to the last bit, in the same order
+    assert (tmp_path / "dask.csv").read_bytes() == (tmp_path / "local.csv").read_bytes()
     table = rows(tmp_path / "dask.csv")
     assert table[0][:4] == ["diameter_m", "width_m", "load_N", "slip"]
     assert len(table) - 1 == 6 * 5 * 3 * 5

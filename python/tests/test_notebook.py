@@ -33,7 +33,8 @@ def test_the_notebook_runs_and_prints_what_terramech_computes(tmp_path):
                IPYTHONDIR=str(tmp_path / "ipython"), MPLCONFIGDIR=str(tmp_path / "matplotlib"),
                PYDEVD_DISABLE_FILE_VALIDATION="1")
     subprocess.run([sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
-                    "--ExecutePreprocessor.timeout=120", "--ExecutePreprocessor.kernel_name=python3",
+                    "--ExecutePreprocessor.timeout=120",
+                    "--ExecutePreprocessor.kernel_name=python3",
                     "--output-dir", str(tmp_path), "--output", "executed.ipynb", NOTEBOOK],
                    capture_output=True, text=True, env=env, check=True, timeout=180)
     with open(tmp_path / "executed.ipynb") as f:
