@@ -28,6 +28,20 @@ def run(tmp_path, *args):
                           env=env, cwd=tmp_path, timeout=120)
 
 
+def processes_of(tmp_path):
+    """The processes still running with TMPDIR = tmp_path: the cluster's, if not shut down."""
+    import psutil  # a dependency of python3-distributed
+
+    left = []
+    for p in psutil.process_iter():
+        try:
+            if p.environ().get("TMPDIR") == str(tmp_path):
+                left.append(" ".join(p.cmdline()))
+        except (psutil.AccessDenied, psutil.NoSuchProcess, psutil.ZombieProcess):
+            pass
+    return left
+
+
 def rows(path):
     with open(path, newline="") as f:
         return list(csv.reader(line for line in f if not line.startswith("#")))
@@ -38,6 +52,7 @@ def rows(path):
 def test_the_sweep_on_two_workers_equals_the_one_process_sweep(tmp_path):
     done = run(tmp_path, *GRID, "--workers", "2", "--chunks", "7", "-o", "dask.csv")
     assert done.returncode == 0 and done.stderr == "" and done.stdout == "", done.stderr
+    assert processes_of(tmp_path) == []  # the scheduler and workers are gone
     done = run(tmp_path, *GRID, "--local", "-o", "local.csv")
     assert done.returncode == 0 and done.stderr == "", done.stderr
     # every figure to the last bit, in the same order
