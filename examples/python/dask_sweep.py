@@ -110,8 +110,8 @@ def parse(argv):
         p.error(f"argument --chunks: must be at most the grid's {size} points, got {args.chunks}")
     if args.soil_dir is not None:
         args.soil_dir = os.path.abspath(args.soil_dir)
-    if os.path.exists(args.soil):  # a path: the same absolute path on every worker
-        args.soil = os.path.abspath(args.soil)
+    if "/" in args.soil or args.soil.endswith(".yaml"):  # a path, as the CLI tells them apart:
+        args.soil = os.path.abspath(args.soil)  # the same absolute path on every worker
     try:  # the library's own checks, once per axis value, before any worker starts
         soil = terramech.load_soil(args.soil, soil_dir=args.soil_dir)
         for name, _, _ in AXES:
