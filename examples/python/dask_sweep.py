@@ -95,7 +95,8 @@ def parse(argv):
     p.add_argument("--soil-dir", help="soil directory for an id, as the CLI's --soil-dir")
     p.add_argument("--gravity", type=gravity, default="moon",
                    help="earth, moon, mars or [m/s^2] (default %(default)s)")
-    p.add_argument("--model", choices=("bekker", "wong-reece"), default="wong-reece")
+    p.add_argument("--model", choices=("bekker", "wong-reece"), default="wong-reece",
+                   help="the wheel model (default %(default)s)")
     p.add_argument("--chunks", type=positive_int, default=16, help="chunks (default %(default)s)")
     where = p.add_mutually_exclusive_group()
     where.add_argument("--scheduler", metavar="ADDRESS",
