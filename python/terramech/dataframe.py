@@ -51,6 +51,9 @@ def _array_frame(pandas, result, inputs):
     shape = next(iter(result.values())).shape
     if any(v.shape != shape for v in result.values()):
         raise ValueError("terramech.to_dataframe: the result's arrays differ in shape")
+    if inputs is not None and not isinstance(inputs, dict):
+        raise ValueError("terramech.to_dataframe: inputs must be a dict of argument names to "
+                         f"values, got {type(inputs).__name__}")
     columns = {}
     for name, value in (inputs or {}).items():
         if name in result:

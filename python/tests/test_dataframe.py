@@ -91,6 +91,7 @@ def test_inputs_that_do_not_fit_raise_value_error_with_one_line():
     case = terramech.report("apollo-lrv", "lunar-regolith", 0.0, model="bekker")
     for result, inputs, word in ((r, {"load": np.ones(3)}, "broadcast"),
                                  (r, {"sinkage": 0.1}, "sinkage"),
+                                 (r, [("load", 1.0)], "dict"),
                                  (case, {"slope": 0.0}, "report")):
         with pytest.raises(ValueError) as e:
             terramech.to_dataframe(result, inputs=inputs)
