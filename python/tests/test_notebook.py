@@ -32,11 +32,11 @@ def test_the_notebook_runs_and_prints_what_terramech_computes(tmp_path):
                JUPYTER_DATA_DIR=str(tmp_path / "data"), JUPYTER_CONFIG_DIR=str(tmp_path / "config"),
                IPYTHONDIR=str(tmp_path / "ipython"), MPLCONFIGDIR=str(tmp_path / "matplotlib"),
                PYDEVD_DISABLE_FILE_VALIDATION="1")
-    subprocess.run([sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
-                    "--ExecutePreprocessor.timeout=120",
-                    "--ExecutePreprocessor.kernel_name=python3",
-                    "--output-dir", str(tmp_path), "--output", "executed.ipynb", NOTEBOOK],
-                   capture_output=True, text=True, env=env, check=True, timeout=180)
+    command = [sys.executable, "-m", "nbconvert", "--to", "notebook", "--execute",
+               "--ExecutePreprocessor.timeout=120", "--ExecutePreprocessor.kernel_name=python3",
+               "--output-dir", str(tmp_path), "--output", "executed.ipynb", NOTEBOOK]
+    done = subprocess.run(command, capture_output=True, text=True, env=env, timeout=180)
+    assert done.returncode == 0, done.stderr[-3000:]  # a failing cell's traceback
     with open(tmp_path / "executed.ipynb") as f:
         outputs = [o for c in json.load(f)["cells"] for o in c.get("outputs", [])]
     assert not [o for o in outputs if o["output_type"] == "error"]
