@@ -21,6 +21,8 @@ from ._terramech import (  # noqa: F401
     wheel,
 )
 
+from .dataframe import to_dataframe  # noqa: E402,F401  (pandas is imported when it is called)
+
 __all__ = [
     "Soil",
     "Vehicle",
@@ -36,4 +38,5 @@ __all__ = [
     "drive",
     "terrain_generate",
     "terrain_stats",
+    "to_dataframe",
 ]
