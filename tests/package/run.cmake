@@ -38,7 +38,8 @@ if(EXISTS "${prefix}/bin/terramech")
     message(FATAL_ERROR "the installed terramech cannot read a GeoTIFF: ${err}")
   endif()
 endif()
-# The installed Python package imports from the scratch prefix's site-packages (when built).
+# The installed Python package imports from the scratch prefix's site-packages (when built) and
+# reads the GeoTIFF above through the GDAL module installed beside its _terramech.
 load_cache("${BUILD_DIR}" READ_WITH_PREFIX tm_ TERRAMECH_PYTHON_INSTALL_DIR Python3_EXECUTABLE)
 if(tm_TERRAMECH_PYTHON_INSTALL_DIR AND EXISTS "${BUILD_DIR}/python/terramech/__init__.py")
   set(site "${prefix}/${tm_TERRAMECH_PYTHON_INSTALL_DIR}")
@@ -46,7 +47,7 @@ if(tm_TERRAMECH_PYTHON_INSTALL_DIR AND EXISTS "${BUILD_DIR}/python/terramech/__i
     set(site "${tm_TERRAMECH_PYTHON_INSTALL_DIR}")
   endif()
   execute_process(COMMAND ${CMAKE_COMMAND} -E env "PYTHONPATH=${site}" ${tm_Python3_EXECUTABLE}
-    -c "import terramech; assert terramech.__file__.startswith('${site}'); print(terramech.load_soil('lunar-regolith').n)"
+    -c "import terramech; assert terramech.__file__.startswith('${site}'); print(terramech.load_soil('lunar-regolith').n); assert terramech.terrain_stats('${BUILD_DIR}/package-test/site.tif')['columns'] == 8"
     RESULT_VARIABLE rc ERROR_VARIABLE err OUTPUT_QUIET)
   if(rc)
     message(FATAL_ERROR "the installed Python package does not import from ${site}: ${err}")
