@@ -82,7 +82,7 @@ CLI::App* setup_mfp(CLI::App& app, MfpOptions& o) {
                       "Wheel-rock friction for step climbing")
       ->default_str("0.7");
   cmd->add_flag("--table", o.table, "The seed's Fig. 5 layout for a list of diameters");
-  add_quantity_option(*cmd, "--area", o.area, QuantityKind::dimensionless,
+  add_quantity_option(*cmd, "--area", o.area, QuantityKind::area,
                       "Area for the number of rocks in the table (bare: m^2)")
       ->default_str("25");
   cmd->add_flag("--scale-sweep", o.scale_sweep, "MFP in vehicle lengths against vehicle scale");
@@ -147,7 +147,7 @@ int run_mfp(const MfpOptions& o) {
         "give --max-rock-height H or --min-diameter D0 (the vehicle file gives "
         "neither wheels nor ground clearance)");
   }
-  const double area = option_in_range("--area", o.area, QuantityKind::dimensionless, 0.0, 1e9);
+  const double area = option_in_range("--area", o.area, QuantityKind::area, 0.0, 1e9);
   const RockDistribution& law = law_for(site, mode);
   const MeanFreePath mfp = mean_free_path(law, mode, diagonal, d0);
   const char* mode_name = mode == MfpMode::seed ? "seed" : "physical";

@@ -66,8 +66,15 @@ CLI::App* setup_report(CLI::App& app, ReportOptions& o) {
   add_quantity_option(*cmd, "--other-resistance", o.other_resistance, QuantityKind::dimensionless,
                       "Other motion resistance as a fraction of the normal load (e.g. 0.05)")
       ->default_str("0");
-  cmd->add_flag("--no-multipass", o.no_multipass,
-                "Evaluate following wheels on virgin soil (no rut compaction)");
+  auto* no_multipass =
+      cmd->add_flag("--no-multipass", o.no_multipass,
+                    "Evaluate following wheels on virgin soil (no rut compaction)");
+  auto* multipass =
+      cmd->add_flag("--multipass", o.multipass,
+                    "Following wheels in the ruts of those ahead: the default, and over a vehicle "
+                    "file's evaluation section that says otherwise");
+  no_multipass->excludes(multipass);
+  multipass->excludes(no_multipass);
   cmd->add_option("--equilibrium", o.equilibrium,
                   "Operating point: common (one slip for every driven element) or local (each "
                   "driven element balances the resistance on it, as in RPAT)")
@@ -136,7 +143,7 @@ ReportOptions with_vehicle_evaluation(ReportOptions o, const Vehicle& v) {
   auto number = [](double x) { return round_trip_number(x); };
   if (o.model.empty() && e.model) o.model = *e.model;
   if (o.slip_limit.empty() && e.slip_limit) o.slip_limit = number(*e.slip_limit);
-  if (!o.no_multipass && e.multipass) o.no_multipass = !*e.multipass;
+  if (!o.no_multipass && !o.multipass && e.multipass) o.no_multipass = !*e.multipass;
   if (o.equilibrium.empty() && e.equilibrium) o.equilibrium = *e.equilibrium;
   if (o.bulldozing.empty() && e.bulldozing) o.bulldozing = *e.bulldozing;
   if (o.efficiency.empty() && e.efficiency) o.efficiency = number(*e.efficiency);

@@ -29,6 +29,7 @@ struct ReportOptions {
   std::string efficiency;
   std::string other_resistance;
   bool no_multipass = false;
+  bool multipass = false;   // given: in the ruts even where the vehicle file's evaluation says not
   std::string equilibrium;  // empty: the vehicle file's evaluation section, else common
   std::string rocks;        // empty: the default of the vehicle's body
   std::string model;        // empty: kDefaultWheelModel

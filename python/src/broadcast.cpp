@@ -10,11 +10,24 @@ Broadcast broadcast(const std::vector<std::pair<const char*, py::object>>& args)
   py::module_ np = py::module_::import("numpy");
   py::list arrays;
   for (const auto& [name, value] : args) {
+    const std::string what = std::string(name) + ": must be a number or an array of numbers";
+    if (value.is_none()) throw InputError(what + ", got None");
     py::object a;
     try {
-      a = np.attr("asarray")(value, py::arg("dtype") = np.attr("float64"));
+      // Numbers only: not bools, strings, complex numbers or objects, which float64 would take.
+      const py::object given = np.attr("asarray")(value);
+      const std::string kind = py::str(given.attr("dtype").attr("kind")).cast<std::string>();
+      if (kind != "i" && kind != "u" && kind != "f") {
+        throw InputError(what + ", got " +
+                         (kind == "b"   ? std::string("a bool")
+                          : kind == "c" ? std::string("a complex number")
+                          : kind == "U" || kind == "S"
+                              ? std::string("a string")
+                              : "dtype " + py::str(given.attr("dtype")).cast<std::string>()));
+      }
+      a = np.attr("asarray")(given, py::arg("dtype") = np.attr("float64"));
     } catch (py::error_already_set& e) {
-      throw InputError(std::string(name) + ": must be a number or an array of numbers");
+      throw InputError(what);
     }
     arrays.append(a);
   }

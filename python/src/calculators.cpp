@@ -123,8 +123,9 @@ struct Element {
 // grousers and grouser height.
 using Arguments = std::array<const py::object*, 7>;
 
-// `evaluate(element, out, e)` for every element of the broadcast of `args`, without the GIL,
-// after `on_gravity(g)` for each new gravity; `braked` allows a negative slip.
+// `evaluate(element, out, e)` for every element of the broadcast of `args`, without the GIL
+// (taken back every 4096 elements to check for Ctrl-C), after `on_gravity(g)` for each new
+// gravity; `braked` allows a negative slip.
 template <class OnGravity, class Evaluate>
 py::dict for_each_element(const char* size_name, const Arguments& args,
                           const std::vector<std::string>& keys, bool braked, OnGravity&& on_gravity,
@@ -159,6 +160,10 @@ py::dict for_each_element(const char* size_name, const Arguments& args,
         g_model = in.gravity;
       }
       evaluate(in, out, e);
+      if ((e & 4095) == 4095) {  // Ctrl-C stops a long loop
+        py::gil_scoped_acquire gil;
+        if (PyErr_CheckSignals() != 0) throw py::error_already_set();
+      }
     }
   }
   return out.to_dict();

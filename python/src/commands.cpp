@@ -63,16 +63,16 @@ class CommandLine {
   // `name` is the Python function's ("terrain_stats"), `words` name the command ("terrain",
   // "stats"), `command` is its parser.
   CommandLine(std::string name, std::vector<std::string> words, const CLI::App& command)
-      : name_(std::move(name)), command_(command), arguments_(std::move(words)) {}
+      : name_(std::move(name)), command_(command), words_(std::move(words)) {}
 
-  // A positional argument of the command.
-  void positional(const std::string& text) { arguments_.push_back(text); }
+  // A positional argument of the command (after `--`, so that a path that begins with `-` is
+  // one).
+  void positional(const std::string& text) { positionals_.push_back(text); }
 
   // The option `flag` (with its dashes) set by the module, which a keyword may not set.
   void fixed(const std::string& flag, const std::string& text) {
     taken_.push_back(flag);
-    arguments_.push_back(flag);
-    arguments_.push_back(text);
+    add(flag, text);
   }
 
   // A long option that no keyword may set (an output file the module never writes).
@@ -87,9 +87,13 @@ class CommandLine {
   // Parses the command line (with --format json) into the options the command was set up with.
   // @throws InputError with the parser's message in the module's words
   void parse(CLI::App& app) {
-    std::vector<std::string> args = arguments_;
-    args.push_back("--format");
-    args.push_back("json");
+    std::vector<std::string> args = words_;
+    args.insert(args.end(), options_.begin(), options_.end());
+    args.push_back("--format=json");
+    if (!positionals_.empty()) {
+      args.push_back("--");
+      args.insert(args.end(), positionals_.begin(), positionals_.end());
+    }
     std::vector<std::string> reversed(args.rbegin(), args.rend());
     try {
       app.parse(reversed);
@@ -129,15 +133,20 @@ class CommandLine {
     if (py::isinstance<py::bool_>(value)) {
       throw InputError(keyword + ": must be a number or a string, got a bool");
     }
-    if (py::isinstance<py::int_>(value)) return py::str(value).cast<std::string>();
-    if (py::isinstance(value, py::module_::import("numbers").attr("Real"))) {
-      const std::string text = number_text(number_argument(keyword.c_str(), value));
-      return option.get_type_name() == "ANGLE" ? text + " rad" : text;
+    const bool whole = py::isinstance<py::int_>(value);
+    if (whole || py::isinstance(value, py::module_::import("numbers").attr("Real"))) {
+      const std::string text = whole ? py::str(value).cast<std::string>()
+                                     : number_text(number_argument(keyword.c_str(), value));
+      return option.get_type_name() == "ANGLE" ? text + " rad" : text;  // bare: degrees
     }
     return path_argument(keyword.c_str(), value);
   }
 
-  void keyword(const std::string& keyword, const py::handle& value) {
+  void add(const std::string& flag, const std::string& text) {
+    options_.push_back(flag + "=" + text);
+  }
+
+  void keyword(const std::string& keyword, const py::handle& given) {
     std::string flag = "--" + keyword;
     for (char& c : flag)
       if (c == '_') c = '-';
@@ -145,21 +154,24 @@ class CommandLine {
     if (keyword.find('-') != std::string::npos || option == nullptr || !settable(*option)) {
       throw InputError(name() + ": unknown option \"" + keyword + "\"; known: " + known());
     }
-    if (value.is_none()) return;
+    if (given.is_none()) return;
+    // A NumPy array or scalar as the Python list or number it holds.
+    const py::object value = py::hasattr(given, "tolist") && !py::isinstance<py::str>(given)
+                                 ? given.attr("tolist")()
+                                 : py::reinterpret_borrow<py::object>(given);
     if (option->get_expected_max() == 0) {  // a flag
       if (!py::isinstance<py::bool_>(value)) {
         throw InputError(keyword + ": must be True or False, got " + type_name(value));
       }
-      if (value.cast<bool>()) arguments_.push_back(flag);
+      if (value.cast<bool>()) options_.push_back(flag);
       return;
     }
     const bool repeatable = option->get_items_expected_max() > 1;
     if (py::isinstance<py::dict>(value)) {
       if (!repeatable) throw InputError(keyword + ": must be a number or a string, got a dict");
       for (const auto& [k, v] : value.cast<py::dict>()) {
-        arguments_.push_back(flag);
-        arguments_.push_back(text_argument((keyword + " key").c_str(), k) + "=" +
-                             value_text(*option, keyword, v));
+        add(flag,
+            text_argument((keyword + " key").c_str(), k) + "=" + value_text(*option, keyword, v));
       }
       return;
     }
@@ -168,25 +180,22 @@ class CommandLine {
       for (const auto& v : value) {
         const std::string text = value_text(*option, keyword, v);
         if (repeatable) {
-          arguments_.push_back(flag);
-          arguments_.push_back(text);
+          add(flag, text);
         } else {
           joined += (joined.empty() ? "" : ",") + text;
         }
       }
-      if (!repeatable) {
-        arguments_.push_back(flag);
-        arguments_.push_back(joined);
-      }
+      if (!repeatable) add(flag, joined);
       return;
     }
-    arguments_.push_back(flag);
-    arguments_.push_back(value_text(*option, keyword, value));
+    add(flag, value_text(*option, keyword, value));
   }
 
   std::string name_;
   const CLI::App& command_;
-  std::vector<std::string> arguments_;
+  std::vector<std::string> words_;        // the command's name
+  std::vector<std::string> options_;      // --flag=value and --flag
+  std::vector<std::string> positionals_;  // after --
   std::vector<std::string> taken_;
 };
 
@@ -422,7 +431,11 @@ py::dict terrain_generate(const py::kwargs& kwargs) {
   CLI::App& terrain = *cli::setup_terrain(app, o);
   const CLI::App& cmd = *terrain.get_subcommand("generate");
   CommandLine line("terrain_generate", {"terrain", "generate"}, cmd);
-  line.fixed("--output", "site.tif");  // required by the parser; nothing is written
+  // Required by the parser (the soil map's output with soil-map rules); nothing is written.
+  line.fixed("--output", "site.tif");
+  if (kwargs.contains("soil_map") && !kwargs["soil_map"].is_none()) {
+    line.fixed("--soil-map-output", "soil-map.tif");
+  }
   for (const char* file : {"--soil-map-output", "--rocks-csv", "--craters-csv"})
     line.refuse(file);
   line.keywords(kwargs);

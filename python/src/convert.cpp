@@ -43,26 +43,52 @@ py::object to_python(const json::Value& v) {
   }
 }
 
-json::Value from_python(const py::handle& o) {
+namespace {
+
+// `o` as JSON; `at` names where it is in the study, for messages ("slopes[2]").
+json::Value json_of(const py::handle& o, const std::string& at) {
+  const auto where = [&at] { return at.empty() ? std::string("study") : "study: " + at; };
   if (o.is_none()) return nullptr;
   if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
-  if (py::isinstance<py::int_>(o)) return o.cast<std::int64_t>();
-  if (py::isinstance<py::float_>(o)) return o.cast<double>();
+  if (py::isinstance<py::int_>(o)) {
+    int overflow = 0;
+    const long long v = PyLong_AsLongLongAndOverflow(o.ptr(), &overflow);
+    if (overflow != 0) {
+      throw InputError(where() + ": the whole number " +
+                       py::str(o).cast<std::string>().substr(0, 30) +
+                       " is out of range (at most 19 digits)");
+    }
+    return static_cast<std::int64_t>(v);
+  }
+  if (py::isinstance<py::float_>(o)) {
+    const double v = o.cast<double>();
+    if (!std::isfinite(v)) throw InputError(where() + ": must be finite, got " + number_text(v));
+    return v;
+  }
   if (py::isinstance<py::str>(o)) return o.cast<std::string>();
   if (py::isinstance<py::dict>(o)) {
     json::Value out = json::Value::object();
-    for (const auto& [k, v] : o.cast<py::dict>())
-      out[py::str(k).cast<std::string>()] = from_python(v);
+    for (const auto& [k, v] : o.cast<py::dict>()) {
+      const std::string key = py::str(k).cast<std::string>();
+      out[key] = json_of(v, at.empty() ? key : at + "." + key);
+    }
     return out;
   }
   if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
     json::Value out = json::Value::array();
+    std::size_t k = 0;
     for (const auto& v : o)
-      out.push_back(from_python(v));
+      out.push_back(json_of(v, at + "[" + std::to_string(k++) + "]"));
     return out;
   }
-  throw InputError("study: cannot write " + type_name(o) +
+  throw InputError(where() + ": cannot write " + type_name(o) +
                    " into a study; use dicts, lists, strings and numbers");
+}
+
+}  // namespace
+
+json::Value from_python(const py::handle& o) {
+  return json_of(o, "");
 }
 
 std::string number_text(double v) {
@@ -73,7 +99,9 @@ std::string number_text(double v) {
 
 std::string type_name(const py::handle& value) {
   const std::string name = py::str(py::type::of(value).attr("__name__")).cast<std::string>();
-  const bool vowel = !name.empty() && std::string("aeiouAEIOU").find(name[0]) != std::string::npos;
+  const bool vowel =
+      (!name.empty() && std::string("aeiouAEIOU").find(name[0]) != std::string::npos) ||
+      name.starts_with("nd");  // "an ndarray"
   return (vowel ? "an " : "a ") + name;
 }
 
@@ -100,7 +128,12 @@ double number_argument(const char* name, const py::handle& value) {
   if (py::isinstance<py::bool_>(value) || !py::isinstance(value, numbers.attr("Real"))) {
     throw InputError(std::string(name) + ": must be a number, got " + type_name(value));
   }
-  return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+  try {
+    return py::float_(py::reinterpret_borrow<py::object>(value)).cast<double>();
+  } catch (const py::error_already_set&) {  // an int too large for a double
+    throw InputError(std::string(name) + ": must be a finite number, got " +
+                     py::str(value).cast<std::string>().substr(0, 30));
+  }
 }
 
 std::string word_argument(const char* name, const py::handle& value,
@@ -118,7 +151,9 @@ std::string word_argument(const char* name, const py::handle& value,
 std::string in_python_words(const std::string& message) {
   static const std::regex help(R"( \(see terramech[a-z ]* --help\))");
   static const std::regex flag(R"((^|[^A-Za-z0-9_-])--([a-z][a-z0-9]*(-[a-z0-9]+)*))");
-  std::string text = std::regex_replace(cli::in_cli_words(message), help, "");
+  static const std::regex placeholder(R"(^VEHICLE:)");
+  std::string text = std::regex_replace(std::regex_replace(cli::in_cli_words(message), help, ""),
+                                        placeholder, "vehicle:");
   std::string out;
   std::size_t at = 0;
   for (std::sregex_iterator m(text.begin(), text.end(), flag), end; m != end; ++m) {

@@ -85,19 +85,14 @@ PYBIND11_MODULE(_terramech, m) {
   m.def(
       "load_soil",
       [](const py::object& id_or_path, const py::object& soil_dir) {
-        const std::string spec = soil_spec(id_or_path);
-        const std::string dir = directory_argument("soil_dir", soil_dir);
-        return PySoil{cli::find_soil(spec, dir), spec, dir};
+        return python::load_soil(id_or_path, soil_dir);
       },
       py::arg("id_or_path"), py::arg("soil_dir") = py::none(),
       "Loads a soil by id (in soil_dir, $TERRAMECH_SOIL_DIR or the project's soils/) or path");
   m.def(
       "load_vehicle",
       [](const py::object& id_or_path, const py::object& vehicle_dir) {
-        const std::string dir = directory_argument("vehicle_dir", vehicle_dir);
-        if (py::isinstance<PyVehicle>(id_or_path)) return id_or_path.cast<PyVehicle>();
-        const std::string spec = path_argument("id_or_path", id_or_path);
-        return PyVehicle{cli::find_vehicle(spec, dir), spec, dir};
+        return python::load_vehicle(id_or_path, vehicle_dir);
       },
       py::arg("id_or_path"), py::arg("vehicle_dir") = py::none(),
       "Loads a vehicle by id (in vehicle_dir, $TERRAMECH_VEHICLE_DIR or the project's "

@@ -1,6 +1,8 @@
 #include "objects.hpp"
 
+#include <filesystem>
 #include <optional>
+#include <utility>
 
 #include "../../cli/common.hpp"
 #include "convert.hpp"
@@ -41,6 +43,17 @@ Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_di
 
 namespace {
 
+// `spec` made absolute when it names a file rather than an id (as the CLI tells them apart: a
+// '/' or a .yaml ending), and a directory made absolute.
+std::string absolute_path(const std::string& spec) {
+  return std::filesystem::absolute(spec).lexically_normal().string();
+}
+
+bool names_a_file(const std::string& spec) {
+  return spec.find('/') != std::string::npos ||
+         (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".yaml") == 0);
+}
+
 json::Value optional_json(const std::optional<double>& v) {
   if (v) return *v;
   return nullptr;
@@ -51,6 +64,26 @@ json::Value grousers_json(const Grousers& g) {
 }
 
 }  // namespace
+
+PySoil load_soil(const py::handle& id_or_path, const py::handle& soil_dir) {
+  if (py::isinstance<PySoil>(id_or_path)) return id_or_path.cast<PySoil>();
+  std::string spec = soil_spec(id_or_path);
+  std::string dir = directory_argument("soil_dir", soil_dir);
+  Soil soil = cli::find_soil(spec, dir);
+  if (names_a_file(spec)) spec = absolute_path(spec);
+  if (!dir.empty()) dir = absolute_path(dir);
+  return PySoil{std::move(soil), spec, dir};
+}
+
+PyVehicle load_vehicle(const py::handle& id_or_path, const py::handle& vehicle_dir) {
+  if (py::isinstance<PyVehicle>(id_or_path)) return id_or_path.cast<PyVehicle>();
+  std::string dir = directory_argument("vehicle_dir", vehicle_dir);
+  Vehicle vehicle = resolve_vehicle(id_or_path, dir);
+  std::string spec = path_argument("vehicle", id_or_path);
+  if (names_a_file(spec)) spec = absolute_path(spec);
+  if (!dir.empty()) dir = absolute_path(dir);
+  return PyVehicle{std::move(vehicle), spec, dir};
+}
 
 json::Value vehicle_json(const Vehicle& v) {
   auto o = json::object();

@@ -47,6 +47,16 @@ struct PyVehicle {
 /// @throws InputError for an unknown vehicle or a bad file
 [[nodiscard]] Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_dir);
 
+/// terramech.load_soil: the soil of an id or path (a Soil as it is), looked up in `soil_dir`
+/// (None: the default); a path and the directory are kept absolute, so that a CLI command given
+/// the Soil later finds the same file from any working directory.
+/// @throws InputError for an unknown soil, a bad file or a bad argument
+[[nodiscard]] PySoil load_soil(const py::handle& id_or_path, const py::handle& soil_dir);
+
+/// terramech.load_vehicle, as load_soil.
+/// @throws InputError for an unknown vehicle, a bad file or a bad argument
+[[nodiscard]] PyVehicle load_vehicle(const py::handle& id_or_path, const py::handle& vehicle_dir);
+
 /// Every parameter of `vehicle` in SI units (Vehicle.to_dict()).
 [[nodiscard]] json::Value vehicle_json(const Vehicle& vehicle);
 

@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <chrono>
+#include <cmath>
 #include <filesystem>
+#include <iterator>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -38,14 +40,22 @@ std::string report_model(const std::string& v) {
 std::string option_text(const std::string& name, const py::object& v) {
   if (v.is_none()) return "";
   if (py::isinstance<py::str>(v)) return v.cast<std::string>();
+  if (py::isinstance<py::bool_>(v))
+    throw InputError(name + ": must be a number or a string, got a bool");
   double x = 0.0;
   try {
     x = v.cast<double>();
   } catch (const py::cast_error&) {
     throw InputError(name + ": must be a number or a string, got " + type_name(v));
   }
+  if (!std::isfinite(x)) throw InputError(name + ": must be finite, got " + number_text(x));
   return round_trip_number(x);
 }
+
+// The keyword arguments of report, in the order its help lists them.
+constexpr const char* kReportKeywords[] = {
+    "slip_limit", "model", "equilibrium",      "multipass",  "speed", "efficiency",  "mass",
+    "gravity",    "slip",  "other_resistance", "bulldozing", "rocks", "vehicle_dir", "soil_dir"};
 
 struct ReportArguments {
   cli::ReportOptions options;
@@ -62,6 +72,13 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
   for (const auto& [key_handle, value_handle] : kwargs) {
     const std::string key = py::str(key_handle).cast<std::string>();
     const py::object value = py::reinterpret_borrow<py::object>(value_handle);
+    if (std::find(std::begin(kReportKeywords), std::end(kReportKeywords), key) ==
+        std::end(kReportKeywords)) {
+      std::string known;
+      for (const char* k : kReportKeywords)
+        known += (known.empty() ? "" : ", ") + std::string(k);
+      throw InputError("report: unknown option \"" + key + "\"; known: " + known);
+    }
     if (value.is_none()) continue;
     if (key == "vehicle_dir") {
       vehicle_dir = directory_argument("vehicle_dir", value);
@@ -78,6 +95,7 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
         throw InputError("multipass: must be True or False, got " + type_name(value));
       }
       o.no_multipass = !value.cast<bool>();
+      o.multipass = value.cast<bool>();
     } else if (key == "speed") {
       o.speed = option_text(key, value);
     } else if (key == "efficiency") {
@@ -115,6 +133,10 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
   if (a.soils.empty()) throw InputError("soil: give at least one soil");
   constexpr double kDeg = std::numbers::pi / 180.0;
   auto add_slope = [&a](const py::handle& s) {
+    if (py::isinstance<py::bool_>(s) ||
+        py::isinstance(s, py::module_::import("numpy").attr("bool_"))) {
+      throw InputError("slope: must be a number or a list of numbers [rad], got a bool");
+    }
     double x = 0.0;
     try {
       x = s.cast<double>();

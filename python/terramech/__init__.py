@@ -10,16 +10,12 @@ from ._terramech import (  # noqa: F401
     compare,
     drive,
     fit,
-    load_soil,
-    load_vehicle,
     mfp,
     report,
-    synth,
     terrain_generate,
     terrain_stats,
-    track,
-    wheel,
 )
+from ._signatures import load_soil, load_vehicle, synth, track, wheel  # noqa: F401
 
 from .dataframe import to_dataframe  # noqa: E402,F401  (pandas is imported when it is called)
 

@@ -178,3 +178,105 @@ def test_a_soils_dict_is_the_clis_soil_show_json_for_every_shipped_soil():
     for f in files:
         soil_id = os.path.splitext(os.path.basename(f))[0]
         assert terramech.load_soil(soil_id).to_dict() == run_cli("soil", "show", soil_id), soil_id
+
+
+def test_a_site_with_soil_map_rules_has_the_clis_soil_map(tmp_path):
+    # the rules of tests/test_cli_terrain_generate.cpp; the CLI's soil map as ESRI ASCII (text)
+    rules = tmp_path / "rules.yaml"
+    rules.write_text("default: lunar-regolith\nrules:\n  - soil: hit-lss1\n    patches: {fraction: "
+                     "30 %, size: 2 m}\n  - soil: toyoura-sand-ishigami\n    inside_craters: true\n")
+    soils = os.path.join(SOURCE_DIR, "soils")
+    run_cli("terrain", "generate", "--size", "12m", "--resolution", "10cm", "--craters", "moon",
+            "--soil-map", str(rules), "--soil-map-output", str(tmp_path / "map.asc"),
+            "--soil-dir", soils, "-o", str(tmp_path / "dem.tif"))
+    site = terramech.terrain_generate(size=12.0, resolution=0.1, craters="moon", soil_map=rules,
+                                      soil_dir=soils)
+    cli_map = np.loadtxt(tmp_path / "map.asc", skiprows=5)
+    assert site["soil_map"].shape == cli_map.shape == (120, 120)
+    assert (site["soil_map"] == cli_map).all()
+    assert site["soils"] == ["lunar-regolith", "hit-lss1", "toyoura-sand-ishigami"]
+    assert len(np.unique(site["soil_map"])) == 3  # every rule took cells
+    assert not (tmp_path / "soil-map.tif").exists() and not os.path.exists("soil-map.tif")
+
+
+def test_an_integer_angle_is_radians_too():
+    flat = np.zeros((100, 100))
+    ends = [terramech.drive("curiosity", flat, soil="marssim-sand", cell_size=0.1, start=(5, 5),
+                           distance=2.0, heading=h, model="bekker")["steps"][-1]
+            for h in (1, 1.0, np.float64(1.0))]
+    assert ends[0] == ends[1] == ends[2]
+    # 1 rad from +x, counter-clockwise: 2 m along it (not 1 deg, which would end near x = 7)
+    assert ends[0]["x"] == pytest.approx(5 + 2 * np.cos(1.0), abs=0.05)
+    assert ends[0]["y"] == pytest.approx(5 + 2 * np.sin(1.0), abs=0.05)
+
+
+def test_paths_that_begin_with_a_dash_are_paths(tmp_path, monkeypatch):
+    dem = tmp_path / "-site.tif"
+    run_cli("terrain", "generate", "--size", "4", "--resolution", "0.5", "-o", str(dem))
+    monkeypatch.chdir(tmp_path)
+    assert terramech.terrain_stats("-site.tif")["columns"] == 8
+    one_line_error(lambda: terramech.terrain_stats("--help"), "cannot open")
+    one_line_error(lambda: terramech.terrain_stats("-o"), "-o", "cannot open")
+
+
+def test_a_soil_loaded_by_a_relative_path_stays_that_file(tmp_path, monkeypatch):
+    # two soils of one name in two folders: a Soil loaded in one is that soil from anywhere
+    for folder, phi in (("a", "35 deg"), ("b", "20 deg")):
+        (tmp_path / folder).mkdir()
+        text = pathlib.Path(SOURCE_DIR, "soils", "ding2011-simulant.yaml").read_text()
+        lines = [f"  friction_angle: {phi}" if x.strip().startswith("friction_angle:") else x
+                 for x in text.splitlines()]
+        (tmp_path / folder / "mysoil.yaml").write_text("\n".join(lines).replace(
+            "id: ding2011-simulant", "id: mysoil") + "\n")
+    monkeypatch.chdir(tmp_path / "a")
+    soil = terramech.load_soil("mysoil.yaml")
+    monkeypatch.chdir(tmp_path / "b")
+    here = terramech.compare("mysoil.yaml", DATA, model="bekker")
+    there = terramech.compare(soil, DATA, model="bekker")
+    assert there == terramech.compare(str(tmp_path / "a" / "mysoil.yaml"), DATA, model="bekker")
+    assert there != here
+
+
+def test_multipass_true_overrides_the_vehicle_files_evaluation(tmp_path):
+    text = pathlib.Path(SOURCE_DIR, "vehicles", "apollo-lrv.yaml").read_text()
+    path = tmp_path / "lrv-eval.yaml"
+    path.write_text(text.replace("id: apollo-lrv", "id: lrv-eval") +
+                    "\nevaluation:\n  study: t\n  model: bekker\n  multipass: false\n")
+    assert terramech.report(path, "lunar-regolith")["options"]["multipass"] is False
+    r = terramech.report(path, "lunar-regolith", multipass=True)
+    assert r["options"]["multipass"] is True
+    assert r == run_cli("report", str(path), "--soil", "lunar-regolith", "--multipass")
+
+
+def test_review_cases_raise_one_line_value_errors():
+    w = terramech.wheel
+    one_line_error(lambda: w("lunar-regolith", True, 0.23, 400.0), "diameter", "a bool")
+    one_line_error(lambda: w("lunar-regolith", "0.5", 0.23, 400.0), "diameter", "a string")
+    one_line_error(lambda: w("lunar-regolith", np.array([0.5 + 1j]), 0.23, 400.0), "complex")
+    one_line_error(lambda: w("lunar-regolith", None, 0.23, 400.0), "diameter", "None")
+    one_line_error(lambda: w("lunar-regolith", 0.5, 0.2, 300.0, n_slip=10**400), "n_slip")
+    one_line_error(lambda: terramech.report("apollo-lrv", "lunar-regolith", slope=True), "slope")
+    one_line_error(lambda: terramech.report("apollo-lrv", "lunar-regolith", mass=True), "mass")
+    one_line_error(lambda: terramech.report("apollo-lrv", "lunar-regolith", mass=float("nan")),
+                   "mass", "finite")
+    one_line_error(lambda: terramech.report("apollo-lrv", "lunar-regolith", slip_limt=None),
+                   'unknown option "slip_limt"')
+    one_line_error(lambda: terramech.synth({"id": 10**400}), "id", "out of range")
+    one_line_error(lambda: terramech.synth({"slopes": [float("nan")]}), "slopes[0]", "finite")
+    one_line_error(lambda: terramech.terrain_stats(np.zeros((64, 64)), cell_size=10**400),
+                   "cell_size")
+    one_line_error(lambda: terramech.load_vehicle("nope"), "vehicle:", "nope")
+    # a misspelt argument of a function without **options: Python's own one-line TypeError
+    for f in (lambda: w("lunar-regolith", 0.5, 0.23, 400.0, foo=1),
+              lambda: terramech.load_soil("lunar-regolith", foo=1),
+              lambda: terramech.synth("x.yaml", pareto="mass")):
+        with pytest.raises(TypeError) as e:
+            f()
+        assert "\n" not in str(e.value)
+        assert "foo" in str(e.value) or "pareto" in str(e.value)
+    # NumPy values where the command expects numbers or lists
+    flat = np.zeros((40, 40))
+    r = terramech.drive("curiosity", flat, soil="marssim-sand", cell_size=0.1,
+                        start=np.array([2.0, 2.0]), distance=np.float64(0.2), model="bekker")
+    assert r["summary"]["distance"] == pytest.approx(0.2, abs=1e-9)
+    assert terramech.load_soil(terramech.load_soil("lunar-regolith")).id == "lunar-regolith"
