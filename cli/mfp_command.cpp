@@ -88,13 +88,16 @@ CLI::App* setup_mfp(CLI::App& app, MfpOptions& o) {
   cmd->add_flag("--scale-sweep", o.scale_sweep, "MFP in vehicle lengths against vehicle scale");
   cmd->add_option("--monte-carlo", o.monte_carlo, "Check by Monte Carlo with N rocks")
       ->type_name(kWholeNumberPlaceholder);
-  cmd->add_option("--seed", o.seed, "Seed of the Monte Carlo generator")->default_str("1");
+  cmd->add_option("--seed", o.seed, "Seed of the Monte Carlo generator")
+      ->type_name(kWholeNumberPlaceholder)
+      ->default_str("1");
   add_output_options(*cmd, o.format, o.output, {"text", "json", "csv"});
   return cmd;
 }
 
 int run_mfp(const MfpOptions& o) {
   const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
+  const unsigned long long seed = whole_number_option("--seed", o.seed, 0, ~0ULL);
   long long monte_carlo = 0;
   if (!o.monte_carlo.empty()) {
     const char* end = o.monte_carlo.data() + o.monte_carlo.size();
@@ -239,7 +242,7 @@ int run_mfp(const MfpOptions& o) {
     if (mode == MfpMode::seed) {
       throw InputError("--monte-carlo checks the physical mean free path; drop --mode seed");
     }
-    const auto mc = monte_carlo_mean_free_path(law, diagonal, d0, monte_carlo, o.seed);
+    const auto mc = monte_carlo_mean_free_path(law, diagonal, d0, monte_carlo, seed);
     out.emplace_back("monte_carlo_mean", mc.mean);
     out.emplace_back("monte_carlo_stderr", mc.stderr_);
     out.emplace_back("samples", mc.samples);

@@ -24,9 +24,9 @@ struct MfpOptions {
   std::string area = "25";
   bool scale_sweep = false;
   std::string monte_carlo;  ///< empty unless --monte-carlo was given
-  unsigned long long seed = 1;
-  std::string format;  // empty: from -o's extension, else text
-  std::string output;  // -o; empty: standard output
+  std::string seed = "1";   // a whole number, 0 to 2^64 - 1
+  std::string format;       // empty: from -o's extension, else text
+  std::string output;       // -o; empty: standard output
 };
 
 /// `terramech mfp`, as the top-level help lists it.

@@ -22,6 +22,7 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
                       "RMS height of the fBm base about its mean plane")
       ->capture_default_str();
   gen->add_option("--seed", g.seed, "Seed: the same seed and options give the same bytes")
+      ->type_name(kWholeNumberPlaceholder)
       ->capture_default_str();
   gen->add_option("--craters", g.craters, "none, moon, or sfd:c=C,b=B (N(>=D) = c D^-b per m^2)")
       ->capture_default_str();

@@ -20,7 +20,7 @@ struct TerrainGenerateOptions {
   std::string resolution = "5 cm";
   double hurst = 0.7;
   std::string rms = "20 cm";
-  std::uint64_t seed = 7;
+  std::string seed = "7";  // a whole number, 0 to 2^64 - 1
   std::string craters = "none";
   std::string crater_min = "1 m";
   std::string crater_max = "20 m";

@@ -58,7 +58,7 @@ SiteOptions site_options(const TerrainGenerateOptions& o) {
       option_in_range("--resolution", o.resolution, QuantityKind::length, 0.0, kMaxSize);
   s.fbm.hurst = o.hurst;
   s.fbm.rms = option_in_range("--rms", o.rms, QuantityKind::length, 0.0, 10'000.0, true);
-  s.fbm.seed = o.seed;
+  s.fbm.seed = whole_number_option("--seed", o.seed, 0, ~0ULL);
   if (o.craters != "none") {
     s.craters = parse_crater_law(o.craters);
     s.crater_spec = o.craters;
