@@ -47,7 +47,7 @@ std::string printed_by(Run&& run) {
 // The JSON a command prints, as Python objects.
 template <class Run>
 py::object json_printed_by(Run&& run) {
-  return to_python(json::Value::parse(printed_by(std::forward<Run>(run))));
+  return to_python(json::Value::parse(with_python_warnings([&] { return printed_by(run); })));
 }
 
 std::string keyword_of(std::string long_name) {

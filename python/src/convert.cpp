@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdint>
 #include <regex>
+#include <sstream>
 #include <string>
 
 #include "../../cli/library_words.hpp"
@@ -166,6 +167,19 @@ std::string in_python_words(const std::string& message) {
   }
   out.append(text, at, std::string::npos);
   return out;
+}
+
+void emit_warnings(const std::string& captured) {
+  static const std::string kWarning = "terramech: warning: ";
+  std::istringstream lines(captured);
+  for (std::string line; std::getline(lines, line);) {
+    if (line.starts_with(kWarning)) {
+      const std::string text = in_python_words(line.substr(kWarning.size()));
+      if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
+    } else if (!line.empty()) {
+      std::cerr << line << "\n";
+    }
+  }
 }
 
 }  // namespace terramech::python

@@ -38,7 +38,7 @@ Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_di
     throw InputError("vehicle: must be a Vehicle (terramech.load_vehicle), an id or a path, got " +
                      type_name(vehicle));
   }
-  return cli::find_vehicle(spec, vehicle_dir);
+  return with_python_warnings([&] { return cli::find_vehicle(spec, vehicle_dir); });
 }
 
 namespace {

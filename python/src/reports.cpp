@@ -199,7 +199,7 @@ py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
   const std::string vehicle_dir = directory_argument("vehicle_dir", vehicle_dir_arg);
   const std::string soil_dir = directory_argument("soil_dir", soil_dir_arg);
   const auto find_vehicle = [&](const std::string& spec) {
-    const Vehicle v = cli::find_vehicle(spec, vehicle_dir);
+    const Vehicle v = with_python_warnings([&] { return cli::find_vehicle(spec, vehicle_dir); });
     const bool is_path = spec.find('/') != std::string::npos ||
                          (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
     const std::filesystem::path file = is_path

@@ -280,3 +280,28 @@ def test_review_cases_raise_one_line_value_errors():
                         start=np.array([2.0, 2.0]), distance=np.float64(0.2), model="bekker")
     assert r["summary"]["distance"] == pytest.approx(0.2, abs=1e-9)
     assert terramech.load_soil(terramech.load_soil("lunar-regolith")).id == "lunar-regolith"
+
+
+def test_the_clis_warnings_are_python_warnings(tmp_path):
+    # a copied vehicle file keeps its old id: the CLI warns on stderr, Python as a UserWarning
+    copy = tmp_path / "my-lrv.yaml"
+    copy.write_text(pathlib.Path(SOURCE_DIR, "vehicles", "apollo-lrv.yaml").read_text())
+    with pytest.warns(UserWarning, match="apollo-lrv") as caught:
+        v = terramech.load_vehicle(copy)
+    assert v.mass > 0 and all("\n" not in str(w.message) for w in caught)
+    with pytest.warns(UserWarning, match="apollo-lrv"):
+        terramech.report(str(copy), "lunar-regolith")
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        with pytest.raises(UserWarning):
+            terramech.load_vehicle(copy)
+
+
+def test_the_version_is_the_clis():
+    import subprocess
+    from conftest import CLI
+    if not CLI:
+        pytest.skip("TERRAMECH_CLI is not set (ctest sets it)")
+    out = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
+    assert out.split() == ["terramech", terramech.__version__]
