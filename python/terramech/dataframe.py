@@ -10,7 +10,12 @@ Two inputs are understood (docs/python.md, "Results as DataFrames"):
   soil and a slope, in the report's order), with every number, string and boolean of the case;
   nested objects are flattened with dotted names (`totals.max_drawbar_pull`,
   `operating_point.slip`), arrays (`elements`, `statuses`, `warnings`) are left out, and null
-  is NaN. SI units and radians, as in the JSON (docs/json.md).
+  is NaN. SI units and radians, as in the JSON (docs/json.md);
+- the JSON of `terramech.drive`: one row per step of the traverse (`t` [s], `x`, `y`, `z` [m],
+  `roll`, `pitch`, `yaw` [rad], `speed` [m/s], `slip`, `power` [W], `energy` [J], ...), with
+  each wheel's figures as `wheels.K.KEY` (K from 0 in the vehicle file's order:
+  `wheels.0.normal_load` [N], `wheels.0.sinkage` [m], `wheels.0.soil`, ...)
+  (docs/traverse.md).
 """
 
 import numpy as np
@@ -34,6 +39,20 @@ def _is_array_result(result):
 
 def _is_report_case(case):
     return isinstance(case, dict) and all(k in case for k in _CASE_KEYS)
+
+
+def _is_drive_result(result):
+    return (isinstance(result, dict) and isinstance(result.get("summary"), dict)
+            and isinstance(result.get("steps"), list)
+            and all(isinstance(s, dict) and "t" in s for s in result["steps"]))
+
+
+def _step_row(step):
+    """A step's scalars, and each wheel's under wheels.K.KEY."""
+    row = _flatten(step, "", {})
+    for k, wheel in enumerate(step.get("wheels", [])):
+        _flatten(wheel, f"wheels.{k}.", row)
+    return row
 
 
 def _flatten(obj, prefix, row):
@@ -70,11 +89,12 @@ def _array_frame(pandas, result, inputs):
 
 
 def to_dataframe(result, inputs=None):
-    """A pandas DataFrame of a `wheel`/`track` result or of a `report`'s JSON.
+    """A pandas DataFrame of a `wheel`/`track` result, a `report`'s JSON or a `drive`'s.
 
     result: the dict of arrays that terramech.wheel or terramech.track returns (one row per
     element of the broadcast shape, C order), or what terramech.report returns (a dict or a
-    list of dicts: one row per case). Units as in the result: SI and radians (sinkage [m],
+    list of dicts: one row per case), or what terramech.drive returns (one row per step, each
+    wheel's figures as wheels.K.KEY). Units as in the result: SI and radians (sinkage [m],
     drawbar_pull [N], torque [N m], slope [rad], ...).
     inputs: for an array result only, an optional dict of the arguments to add as the first
     columns, e.g. {"diameter": d, "slip": slip} [m, -]; each must broadcast to the result's
@@ -84,6 +104,11 @@ def to_dataframe(result, inputs=None):
     pandas = _pandas()
     if _is_array_result(result):
         return _array_frame(pandas, result, inputs)
+    if _is_drive_result(result):
+        if inputs is not None:
+            raise ValueError("terramech.to_dataframe: inputs= applies to wheel and track "
+                             "results only, not to a traverse")
+        return pandas.DataFrame([_step_row(s) for s in result["steps"]])
     cases = [result] if isinstance(result, dict) else result
     if isinstance(cases, list) and cases and all(_is_report_case(c) for c in cases):
         if inputs is not None:
@@ -91,5 +116,5 @@ def to_dataframe(result, inputs=None):
                              "results only, not to a report")
         return pandas.DataFrame([_flatten(c, "", {}) for c in cases])
     raise ValueError("terramech.to_dataframe: expected the dict of terramech.wheel or "
-                     "terramech.track, or what terramech.report returns; got "
+                     "terramech.track, or what terramech.report or terramech.drive returns; got "
                      f"{type(result).__name__}")

@@ -98,6 +98,25 @@ def test_inputs_that_do_not_fit_raise_value_error_with_one_line():
         assert "\n" not in str(e.value) and word in str(e.value)
 
 
+def test_a_traverse_is_one_row_per_step_with_each_wheels_figures():
+    # Curiosity over a flat grid: the steps of the JSON, each wheel under wheels.K.KEY
+    r = terramech.drive("curiosity", np.zeros((80, 80)), soil="marssim-sand", cell_size=0.1,
+                        start=(4.0, 4.0), distance=0.3, model="bekker")
+    df = terramech.to_dataframe(r)
+    steps = r["steps"]
+    assert len(df) == len(steps) == r["summary"]["steps"]
+    for k in (0, len(steps) // 2, len(steps) - 1):
+        for key in ("t", "x", "y", "z", "yaw", "slip", "power", "energy"):
+            assert same(df[key].iloc[k], float(steps[k][key]))
+        for w, wheel in enumerate(steps[k]["wheels"]):
+            for key in ("normal_load", "sinkage", "torque"):
+                assert same(df[f"wheels.{w}.{key}"].iloc[k], float(wheel[key]))
+            assert df[f"wheels.{w}.soil"].iloc[k] == "marssim-sand"
+    assert f"wheels.{len(steps[0]['wheels'])}.normal_load" not in df.columns
+    with pytest.raises(ValueError):
+        terramech.to_dataframe(r, inputs={"x": 1.0})
+
+
 def test_without_pandas_it_raises_import_error_naming_the_package(monkeypatch):
     monkeypatch.setitem(sys.modules, "pandas", None)  # import pandas now raises ImportError
     r = terramech.wheel("lunar-regolith", 0.5, 0.2, 200.0, 0.2)
