@@ -55,3 +55,11 @@ def test_the_notebook_runs_and_prints_what_terramech_computes(tmp_path):
     line = next(x for x in text.splitlines() if x.startswith("operating slip"))
     slip = terramech.report("apollo-lrv", "lunar-regolith", 0.1)["operating_point"]["slip"]
     assert float(line.rsplit(": ", 1)[1]) == slip
+
+    # the traverse it prints is drive's own, to the last bit
+    line = next(x for x in text.splitlines() if x.startswith("traverse"))
+    site = terramech.terrain_generate(size=16.0, resolution=0.05, rms=0.1, seed=7)
+    run = terramech.drive("curiosity", site, soil="marssim-sand", start=(3.0, 8.0), heading=0.0,
+                          distance=10.0)
+    assert line.startswith(f"traverse: {run['summary']['status']} after")
+    assert float(line.rsplit("energy ", 1)[1].split(" J")[0]) == run["summary"]["energy"]
