@@ -1,7 +1,9 @@
 // Start-up benchmark (issue 16): the wall time of `terramech --help` against an empty C++
-// program built with the same flags (empty_program.cpp), each run many times, interleaved so
-// that both see the same machine load, and the medians compared. The target is a ratio of 2 at
-// most. Report only: the guard that keeps the start-up small without timing is
+// program built with the same flags (empty_cxx_program.cpp: it loads the C++ runtime, as the
+// issue's "empty C++ program" of about 3 ms did) and against `int main() {}` (libc only, for
+// what the runtime itself costs), each run many times, interleaved so that all see the same
+// machine load, and the medians compared. The target is a ratio of 2 at most to the empty C++
+// program. Report only: the guard that keeps the start-up small without timing is
 // tests/test_cli_startup.cpp (the shared libraries loaded).
 //
 //   terramech_startup_bench [--runs N]     (default 200 runs of each)
@@ -95,8 +97,8 @@ int main(int argc, char** argv) {
               1e3 * m_cxx, 1e3 * t_cxx.front());
   std::printf("  terramech --help                           %8.3f ms   (min %.3f ms)\n",
               1e3 * m_help, 1e3 * t_help.front());
-  std::printf("  ratio to the empty program                 %8.2f      (target: at most 2)\n",
-              m_help / m_empty);
-  std::printf("  ratio to the empty C++ program             %8.2f\n", m_help / m_cxx);
+  std::printf("  ratio to the empty program                 %8.2f\n", m_help / m_empty);
+  std::printf("  ratio to the empty C++ program             %8.2f      (target: at most 2)\n",
+              m_help / m_cxx);
   return 0;
 }
