@@ -8,7 +8,7 @@ namespace terramech::cli {
 namespace {
 
 // Library phrase, command-line phrase. Longer phrases come before the phrases they contain.
-constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kWords{{
+constexpr std::array<std::pair<std::string_view, std::string_view>, 19> kWords{{
     {"PerformanceOptions::model = wong_reece", "--model wong-reece"},
     {"PerformanceOptions::model = bekker", "--model bekker"},
     {"DriveOptions::distance, DriveOptions::duration or DriveOptions::waypoints",
@@ -28,6 +28,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 18> kWords{{
     {"CraterLaw spec", "--craters"},
     {"SiteOptions::rock_min", "--min-rock-diameter"},
     {"SiteOptions::crater_min", "--crater-min"},
+    {"FbmOptions::hurst", "--hurst"},
 }};
 
 }  // namespace

@@ -142,6 +142,9 @@ def test_bad_arguments_raise_one_line_errors_that_name_the_keyword():
     one_line_error(lambda: terramech.terrain_generate(size=8, rocks_csv="r.csv"),
                    "terrain_generate", 'unknown option "rocks_csv"')
     one_line_error(lambda: terramech.terrain_generate(size=-8), "size")
+    message = one_line_error(lambda: terramech.terrain_generate(size=8, hurst=1.5),
+                             "hurst: the Hurst exponent must be in (0, 1)")
+    assert "FbmOptions" not in message
     one_line_error(lambda: terramech.terrain_stats(site, cell_size=0.0), "cell_size")
     one_line_error(lambda: terramech.terrain_stats("no/such/dem.tif"), "no/such/dem.tif")
     one_line_error(lambda: terramech.fit("ding2011-simulant", DATA, 3), "params")

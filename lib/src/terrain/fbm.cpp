@@ -37,7 +37,8 @@ std::size_t cells_along(double size, double resolution, const char* axis) {
 
 GridGeometry fbm_geometry(const FbmOptions& o) {
   if (!(o.hurst > 0.0 && o.hurst < 1.0)) {
-    throw InputError("Hurst exponent must be in (0, 1), got " + format_number(o.hurst));
+    throw InputError("FbmOptions::hurst: the Hurst exponent must be in (0, 1), got " +
+                     format_number(o.hurst));
   }
   if (!(o.rms >= 0.0) || !std::isfinite(o.rms)) {
     throw InputError("RMS height must be zero or positive, got " + format_number(o.rms) + " m");
