@@ -9,8 +9,11 @@
 
 #include "command_info.hpp"
 #include "common.hpp"
+#include "terramech/io/json.hpp"
 #include "terramech/terrain/grid.hpp"
 #include "terramech/terrain/site.hpp"
+#include "terramech/terrain/traversability.hpp"
+#include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech::cli {
 
@@ -49,7 +52,10 @@ struct TerrainStatsOptions {
 };
 
 struct TerrainTraversabilityOptions {
-  std::string dem;
+  std::string dem;  // the DEM's path, or the name of `grid`
+  /// The DEM given in memory (the Python module's height arrays): used instead of reading
+  /// `dem`, which only names it.
+  std::optional<HeightGrid> grid;
   std::string vehicle;
   std::string vehicle_dir;
   std::string soil;
@@ -99,6 +105,34 @@ int run_terrain_generate(const TerrainGenerateOptions& options);
 int run_terrain_stats(const TerrainStatsOptions& options);
 /// `terrain traversability`.
 int run_terrain_traversability(const TerrainTraversabilityOptions& options);
+
+/// The traversability map of `terrain traversability` (its output aside), with the vehicle and
+/// the options it was made with.
+struct TraversabilityRun {
+  Vehicle vehicle;
+  TraversabilityOptions options;
+  TraversabilityMap map;
+};
+
+/// The map's totals over its cells.
+struct TraversabilityTotals {
+  std::size_t go = 0;                  ///< cells the vehicle can cross
+  double traversable_fraction = 0.0;   ///< go cells over all cells [-]
+  double mean_energy_per_metre = 0.0;  ///< over the go cells [J/m]; 0 without any
+  double max_energy_per_metre = 0.0;   ///< over the go cells [J/m]
+};
+
+/// Reads the inputs `options` name (or takes its grid) and makes the map; writes nothing.
+/// @throws InputError for bad input
+[[nodiscard]] TraversabilityRun traversability_run(const TerrainTraversabilityOptions& options);
+
+/// The totals of `map`.
+[[nodiscard]] TraversabilityTotals traversability_totals(const TraversabilityMap& map);
+
+/// The JSON of `terrain traversability --format json` for `run` on `dem` (its name), the map
+/// written to `map_file` (a path, or null when none is).
+[[nodiscard]] json::Value traversability_json(const TraversabilityRun& run, const std::string& dem,
+                                              const json::Value& map_file);
 /// `terrain render`.
 int run_terrain_render(const TerrainRenderOptions& options);
 

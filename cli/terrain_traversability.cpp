@@ -47,18 +47,26 @@ std::string verdict_word(CellVerdict v) {
 
 }  // namespace
 
-int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
+namespace {
+
+// The files the run reads, which no output may overwrite.
+void note_inputs(const TerrainTraversabilityOptions& o) {
+  if (!o.grid) note_input(o.dem);
+  if (!o.soil_map.empty()) note_input(o.soil_map);
+  if (!o.rocks_csv.empty()) note_input(o.rocks_csv);
+}
+
+}  // namespace
+
+TraversabilityRun traversability_run(const TerrainTraversabilityOptions& o) {
   if (o.soil.empty() == o.soil_map.empty()) {
     throw InputError("terrain traversability: give --soil S or --soil-map MAP");
   }
-  note_input(o.dem);
-  if (!o.soil_map.empty()) note_input(o.soil_map);
-  if (!o.rocks_csv.empty()) note_input(o.rocks_csv);
-  check_not_input("-o", o.output);
-  (void)raster_format_for(o.output, "-o");
-  const HeightGrid dem = read_dem(o.dem);
-  const Vehicle vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
-  const TraversabilityOptions options = options_of(o, vehicle);
+  note_inputs(o);
+  const HeightGrid dem = o.grid ? *o.grid : read_dem(o.dem);
+  TraversabilityRun run;
+  run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
+  run.options = options_of(o, run.vehicle);
   SoilMap soil_map;
   std::vector<Soil> soils;
   if (!o.soil_map.empty()) {
@@ -75,7 +83,61 @@ int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
   if (!o.rocks_csv.empty()) {
     rocks = read_rocks_csv(o.rocks_csv).rocks;
   }
-  const TraversabilityMap map = traversability_map(dem, soil_map, soils, vehicle, rocks, options);
+  run.map = traversability_map(dem, soil_map, soils, run.vehicle, rocks, run.options);
+  return run;
+}
+
+TraversabilityTotals traversability_totals(const TraversabilityMap& map) {
+  TraversabilityTotals t;
+  t.go = map.count(CellVerdict::go);
+  double cost_sum = 0.0;
+  for (std::size_t i = 0; i < map.verdicts.size(); ++i) {
+    if (map.verdicts[i] != CellVerdict::go) continue;
+    cost_sum += map.energy_per_metre[i];
+    t.max_energy_per_metre = std::max(t.max_energy_per_metre, map.energy_per_metre[i]);
+  }
+  t.mean_energy_per_metre = t.go > 0 ? cost_sum / static_cast<double>(t.go) : 0.0;
+  t.traversable_fraction = static_cast<double>(t.go) / static_cast<double>(map.verdicts.size());
+  return t;
+}
+
+json::Value traversability_json(const TraversabilityRun& run, const std::string& dem,
+                                const json::Value& map_file) {
+  const TraversabilityMap& map = run.map;
+  const TraversabilityTotals totals = traversability_totals(map);
+  json::Array soil_rows;
+  for (const SoilLimits& l : map.soils) {
+    soil_rows.push_back(
+        json::Object{{"soil", l.soil}, {"level_ok", l.level_ok}, {"max_slope", l.max_slope}});
+  }
+  json::Object counts;
+  for (const CellVerdict v :
+       {CellVerdict::go, CellVerdict::too_steep, CellVerdict::rock, CellVerdict::soil}) {
+    counts.emplace_back(verdict_word(v), static_cast<double>(map.count(v)));
+  }
+  return json::Object{{"dem", dem},
+                      {"map", map_file},
+                      {"vehicle", run.vehicle.id},
+                      {"model", model_word(effective_model(run.vehicle, run.options.performance))},
+                      {"baseline", map.baseline},
+                      {"max_rock_height", map.max_rock_height ? json::Value(*map.max_rock_height)
+                                                              : json::Value(nullptr)},
+                      {"rocks_too_tall", static_cast<double>(map.rocks_too_tall)},
+                      {"soils", std::move(soil_rows)},
+                      {"cells", std::move(counts)},
+                      {"traversable_fraction", totals.traversable_fraction},
+                      {"mean_energy_per_metre", totals.mean_energy_per_metre},
+                      {"max_energy_per_metre", totals.max_energy_per_metre}};
+}
+
+int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
+  note_inputs(o);  // a bad -o fails before any work
+  check_not_input("-o", o.output);
+  (void)raster_format_for(o.output, "-o");
+  const TraversabilityRun run = traversability_run(o);
+  const TraversabilityMap& map = run.map;
+  const Vehicle& vehicle = run.vehicle;
+  const TraversabilityOptions& options = run.options;
 
   std::vector<RasterLayer> layers(3);
   layers[0] = {"traversable", {}, false, std::nullopt};
@@ -90,40 +152,12 @@ int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
   write_geotiff_layers(o.output, map.geometry, layers, "-o");
 
   const auto cells = static_cast<double>(map.verdicts.size());
-  double cost_sum = 0.0;
-  double cost_max = 0.0;
-  const std::size_t go = map.count(CellVerdict::go);
-  for (std::size_t i = 0; i < map.verdicts.size(); ++i) {
-    if (map.verdicts[i] != CellVerdict::go) continue;
-    cost_sum += map.energy_per_metre[i];
-    cost_max = std::max(cost_max, map.energy_per_metre[i]);
-  }
-  const double cost_mean = go > 0 ? cost_sum / static_cast<double>(go) : 0.0;
+  const TraversabilityTotals totals = traversability_totals(map);
+  const std::size_t go = totals.go;
+  const double cost_mean = totals.mean_energy_per_metre;
+  const double cost_max = totals.max_energy_per_metre;
   if (o.format == Format::json) {
-    json::Array soil_rows;
-    for (const SoilLimits& l : map.soils) {
-      soil_rows.push_back(
-          json::Object{{"soil", l.soil}, {"level_ok", l.level_ok}, {"max_slope", l.max_slope}});
-    }
-    json::Object counts;
-    for (const CellVerdict v :
-         {CellVerdict::go, CellVerdict::too_steep, CellVerdict::rock, CellVerdict::soil}) {
-      counts.emplace_back(verdict_word(v), static_cast<double>(map.count(v)));
-    }
-    json::Object out{{"dem", o.dem},
-                     {"map", o.output},
-                     {"vehicle", vehicle.id},
-                     {"model", model_word(effective_model(vehicle, options.performance))},
-                     {"baseline", map.baseline},
-                     {"max_rock_height", map.max_rock_height ? json::Value(*map.max_rock_height)
-                                                             : json::Value(nullptr)},
-                     {"rocks_too_tall", static_cast<double>(map.rocks_too_tall)},
-                     {"soils", std::move(soil_rows)},
-                     {"cells", std::move(counts)},
-                     {"traversable_fraction", static_cast<double>(go) / cells},
-                     {"mean_energy_per_metre", cost_mean},
-                     {"max_energy_per_metre", cost_max}};
-    std::cout << json::dump(std::move(out)) << "\n";
+    std::cout << json::dump(traversability_json(run, o.dem, o.output)) << "\n";
     return 0;
   }
   std::ostringstream t;

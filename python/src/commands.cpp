@@ -6,7 +6,9 @@
 
 #include <cmath>
 #include <cstddef>
+#include <cstdint>
 #include <iostream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <utility>
@@ -24,6 +26,7 @@
 #include "terramech/io/json.hpp"
 #include "terramech/terrain/grid.hpp"
 #include "terramech/terrain/site.hpp"
+#include "terramech/terrain/traversability.hpp"
 
 namespace terramech::python {
 namespace {
@@ -423,6 +426,52 @@ py::object terrain_stats(const py::object& dem, const py::object& cell_size,
   line.parse(app);
   o.stats.grid = std::move(grid);
   return json_printed_by([&] { (void)cli::run_terrain_stats(o.stats); });
+}
+
+py::dict terrain_traversability(const py::object& dem, const py::object& vehicle,
+                                const py::object& soil, const py::object& cell_size,
+                                const py::object& origin, const py::kwargs& kwargs) {
+  cli::TerrainOptions o;
+  CLI::App app;
+  CLI::App& terrain = *cli::setup_terrain(app, o);
+  const CLI::App& cmd = *terrain.get_subcommand("traversability");
+  CommandLine line("terrain_traversability", {"terrain", "traversability"}, cmd);
+  std::optional<HeightGrid> grid = grid_of(dem, cell_size, origin);
+  line.positional(grid ? std::string(kArrayName) : path_argument("dem", dem));
+  const auto [spec, dir] = vehicle_of(vehicle);
+  line.fixed("--vehicle", spec);
+  if (!dir.empty() && !kwargs.contains("vehicle_dir")) line.fixed("--vehicle-dir", dir);
+  if (!soil.is_none()) {
+    add_soil(line, soil, kwargs);
+  } else {
+    line.refuse("--soil");
+  }
+  line.fixed("--output", "traversability.tif");  // required by the parser; nothing is written
+  line.keywords(kwargs);
+  line.parse(app);
+  o.traversability.grid = std::move(grid);
+  const cli::TraversabilityRun run =
+      with_python_warnings([&] { return cli::traversability_run(o.traversability); });
+  const TraversabilityMap& map = run.map;
+  const auto rows = static_cast<py::ssize_t>(map.geometry.rows);
+  const auto columns = static_cast<py::ssize_t>(map.geometry.columns);
+  py::array_t<bool> traversable({rows, columns});
+  py::array_t<double> energy({rows, columns});
+  py::array_t<std::uint8_t> verdict({rows, columns});
+  bool* t = traversable.mutable_data();
+  double* e = energy.mutable_data();
+  std::uint8_t* v = verdict.mutable_data();
+  for (std::size_t k = 0; k < map.verdicts.size(); ++k) {
+    t[k] = map.verdicts[k] == CellVerdict::go;
+    e[k] = t[k] ? map.energy_per_metre[k] : std::numeric_limits<double>::quiet_NaN();
+    v[k] = static_cast<std::uint8_t>(map.verdicts[k]);
+  }
+  py::dict out = to_python(cli::traversability_json(run, o.traversability.dem, nullptr));
+  out["traversable"] = traversable;
+  out["energy_per_metre_map"] = energy;
+  out["verdict"] = verdict;
+  out["verdicts"] = std::vector<std::string>{"go", "too_steep", "rock", "soil"};
+  return out;
 }
 
 py::dict terrain_generate(const py::kwargs& kwargs) {

@@ -43,6 +43,16 @@ namespace py = pybind11;
 [[nodiscard]] py::object terrain_stats(const py::object& dem, const py::object& cell_size,
                                        const py::object& origin, const py::kwargs& options);
 
+/// `terramech terrain traversability` of `vehicle` on `dem` (a file, a height array with
+/// `cell_size` and `origin`, or a terrain_generate site) and `soil` (or soil_map=FILE): its JSON
+/// summary (`map` null: nothing is written) with the map as arrays of the DEM's shape:
+/// `traversable` (bool), `energy_per_metre_map` [J/m] (NaN where not traversable) and `verdict`
+/// (uint8 codes into `verdicts`: go, too_steep, rock, soil).
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::dict terrain_traversability(const py::object& dem, const py::object& vehicle,
+                                              const py::object& soil, const py::object& cell_size,
+                                              const py::object& origin, const py::kwargs& options);
+
 /// The site of `terramech terrain generate` with its options (size [m], resolution [m], hurst,
 /// rms [m], seed, craters, rocks, ...), in memory: a dict with `heights` (rows x columns [m],
 /// row 0 northern), `cell_size` [m], `origin` (south-west corner [m]), `craters` and `rocks`

@@ -141,6 +141,12 @@ PYBIND11_MODULE(_terramech, m) {
         py::arg("origin") = py::none(),
         "The statistics of a DEM (a file, a height array or a terrain_generate site), as "
         "`terramech terrain stats --format json` gives them");
+  m.def("terrain_traversability", &terrain_traversability, py::arg("dem"), py::arg("vehicle"),
+        py::arg("soil") = py::none(), py::arg("cell_size") = py::none(),
+        py::arg("origin") = py::none(),
+        "Where a vehicle can go on a DEM (a file, a height array or a terrain_generate site), as "
+        "`terramech terrain traversability --format json` summarises it, with the map as arrays: "
+        "traversable, energy_per_metre_map [J/m], verdict (codes into verdicts)");
   m.def("terrain_generate", &terrain_generate,
         "A synthetic site, as `terramech terrain generate` makes it, in memory: heights [m] "
         "(rows x columns, row 0 northern), cell_size [m], origin [m], craters, rocks; its "

@@ -16,6 +16,7 @@ from ._terramech import (  # noqa: F401
     report,
     terrain_generate,
     terrain_stats,
+    terrain_traversability,
 )
 from ._signatures import load_soil, load_vehicle, synth, track, wheel  # noqa: F401
 
@@ -36,5 +37,6 @@ __all__ = [
     "drive",
     "terrain_generate",
     "terrain_stats",
+    "terrain_traversability",
     "to_dataframe",
 ]

@@ -308,3 +308,28 @@ def test_the_version_is_the_clis():
         pytest.skip("TERRAMECH_CLI is not set (ctest sets it)")
     out = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["terramech", terramech.__version__]
+
+
+def test_traversability_of_an_array_is_the_clis_with_the_map_as_arrays(tmp_path):
+    dem, rocks = tmp_path / "site.tif", tmp_path / "rocks.csv"
+    run_cli("terrain", "generate", *SITE_CLI, "--rocks-csv", str(rocks), "-o", str(dem))
+    cli = run_cli("terrain", "traversability", str(dem), "--vehicle", "curiosity", "--soil",
+                  "marssim-sand", "--rocks-csv", str(rocks), "--model", "bekker", "-o",
+                  str(tmp_path / "map.tif"))
+    site = float32(terramech.terrain_generate(**SITE))
+    r = terramech.terrain_traversability(site, "curiosity", soil="marssim-sand", rocks_csv=rocks,
+                                         model="bekker")
+    summary = {k: v for k, v in r.items()
+               if k not in ("traversable", "energy_per_metre_map", "verdict", "verdicts")}
+    assert without(summary, "dem", "map") == without(cli, "dem", "map")
+    assert r["map"] is None  # nothing written
+    assert r["traversable"].shape == r["verdict"].shape == site["heights"].shape
+    # the arrays add up to the summary's counts and mean
+    for code, word in enumerate(r["verdicts"]):
+        assert int((r["verdict"] == code).sum()) == cli["cells"][word]
+    assert int(r["traversable"].sum()) == cli["cells"]["go"] > 0
+    assert cli["cells"]["rock"] > 0  # the rocks of the list stop it somewhere
+    energy = r["energy_per_metre_map"]
+    assert np.isnan(energy[~r["traversable"]]).all()
+    assert np.nanmean(energy) == pytest.approx(cli["mean_energy_per_metre"], rel=1e-12)
+    assert np.nanmax(energy) == cli["max_energy_per_metre"]
