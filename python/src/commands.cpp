@@ -231,6 +231,28 @@ void add_soil(CommandLine& line, const py::handle& soil, const py::kwargs& kwarg
   if (!dir.empty() && !kwargs.contains("soil_dir")) line.fixed("--soil-dir", dir);
 }
 
+// A vehicle given to a command: its id or path as the option `flag` ("": the positional), and
+// the directory it was loaded from, unless the keywords give one.
+void add_vehicle(CommandLine& line, const py::handle& vehicle, const py::kwargs& kwargs,
+                 const std::string& flag) {
+  const auto [spec, dir] = vehicle_of(vehicle);
+  if (flag.empty()) {
+    line.positional(spec);
+  } else {
+    line.fixed(flag, spec);
+  }
+  if (!dir.empty() && !kwargs.contains("vehicle_dir")) line.fixed("--vehicle-dir", dir);
+}
+
+// A soil everywhere, or None: then soil_map=FILE gives the soils, and a keyword may not.
+void add_soil_or_map(CommandLine& line, const py::object& soil, const py::kwargs& kwargs) {
+  if (!soil.is_none()) {
+    add_soil(line, soil, kwargs);
+  } else {
+    line.refuse("--soil");
+  }
+}
+
 // The name a DEM given in memory has in the command's output.
 constexpr const char* kArrayName = "(height array)";
 
@@ -344,9 +366,7 @@ py::object mfp(const py::object& vehicle, const py::kwargs& kwargs) {
   const CLI::App& cmd = *cli::setup_mfp(app, o);
   CommandLine line("mfp", {"mfp"}, cmd);
   if (!vehicle.is_none()) {
-    const auto [spec, dir] = vehicle_of(vehicle);
-    line.fixed("--vehicle", spec);
-    if (!dir.empty() && !kwargs.contains("vehicle_dir")) line.fixed("--vehicle-dir", dir);
+    add_vehicle(line, vehicle, kwargs, "--vehicle");
   } else {
     line.refuse("--vehicle");
   }
@@ -397,16 +417,10 @@ py::object drive(const py::object& vehicle, const py::object& terrain, const py:
   CLI::App app;
   const CLI::App& cmd = *cli::setup_drive(app, o);
   CommandLine line("drive", {"drive"}, cmd);
-  const auto [spec, dir] = vehicle_of(vehicle);
-  line.positional(spec);
-  if (!dir.empty() && !kwargs.contains("vehicle_dir")) line.fixed("--vehicle-dir", dir);
+  add_vehicle(line, vehicle, kwargs, "");
   std::optional<HeightGrid> grid = grid_of(terrain, cell_size, origin);
   line.fixed("--terrain", grid ? std::string(kArrayName) : path_argument("terrain", terrain));
-  if (!soil.is_none()) {
-    add_soil(line, soil, kwargs);
-  } else {
-    line.refuse("--soil");
-  }
+  add_soil_or_map(line, soil, kwargs);
   line.keywords(kwargs);
   line.parse(app);
   o.dem = std::move(grid);
@@ -438,14 +452,8 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
   CommandLine line("terrain_traversability", {"terrain", "traversability"}, cmd);
   std::optional<HeightGrid> grid = grid_of(dem, cell_size, origin);
   line.positional(grid ? std::string(kArrayName) : path_argument("dem", dem));
-  const auto [spec, dir] = vehicle_of(vehicle);
-  line.fixed("--vehicle", spec);
-  if (!dir.empty() && !kwargs.contains("vehicle_dir")) line.fixed("--vehicle-dir", dir);
-  if (!soil.is_none()) {
-    add_soil(line, soil, kwargs);
-  } else {
-    line.refuse("--soil");
-  }
+  add_vehicle(line, vehicle, kwargs, "--vehicle");
+  add_soil_or_map(line, soil, kwargs);
   line.fixed("--output", "traversability.tif");  // required by the parser; nothing is written
   line.keywords(kwargs);
   line.parse(app);
