@@ -143,7 +143,10 @@ TEST_CASE("renames and imports killed at random moments are all or nothing") {
     const std::size_t n = soils_in(db).size();
     INFO("imported " << n << " of " << all);
     CHECK((n == 0 || n == all));
-    CHECK(leftovers_in(db).empty());
+    const auto left = leftovers_in(db);
+    for (const auto& name : left)
+      UNSCOPED_INFO("left behind: " << name);
+    CHECK(left.empty());
   }
   CHECK(killed > 30);
 }
@@ -152,7 +155,10 @@ TEST_CASE("temporary files of killed edits are removed under the lock, nothing e
   TempDir dir;
   fs::copy_file(kSoils / "dry-sand-lll.yaml", dir.path() / "dry-sand-lll.yaml");
   for (const char* name : {".dry-sand-lll.yaml.Ab12Cd", ".moved.yaml.stage.Xy34Zw",
-                           ".dry-sand-lll.yaml.4242.123456.tmp", ".terramech.journal.Qw12Er"}) {
+                           ".dry-sand-lll.yaml.4242.123456.tmp", ".terramech.journal.Qw12Er",
+                           // the journal's temporary file, as the atomic-write helper names it
+                           // (io/atomic_file.cpp: "." + the target's name + ".XXXXXX")
+                           "..terramech.journal.Rt56Yu"}) {
     dir.write(name, "stale");
   }
   dir.write(".keep-me", "mine");

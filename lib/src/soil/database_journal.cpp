@@ -152,7 +152,10 @@ void replay(const fs::path& dir, const std::vector<JournalStep>& steps) {
 
 bool stale(const std::string& name) {
   if (name.size() < 2 || name.front() != '.') return false;
-  if (name.rfind(std::string(kJournal) + ".", 0) == 0) return true;  // a journal's temp file
+  // A journal's temporary file: `..terramech.journal.XXXXXX`, as the atomic-write helper names
+  // the temporary file of `.terramech.journal`, or `.terramech.journal.*` of older versions.
+  if (name.rfind("." + std::string(kJournal) + ".", 0) == 0) return true;
+  if (name.rfind(std::string(kJournal) + ".", 0) == 0) return true;
   return name.find(".yaml.") != std::string::npos;  // `.ID.yaml.XXXXXX`, `.ID.yaml.stage.*`
 }
 
