@@ -216,12 +216,7 @@ std::pair<std::string, std::string> vehicle_of(const py::handle& vehicle) {
     const auto& v = vehicle.cast<const PyVehicle&>();
     return {v.spec, v.vehicle_dir};
   }
-  try {
-    return {path_argument("vehicle", vehicle), ""};
-  } catch (const InputError&) {
-    throw InputError("vehicle: must be a Vehicle (terramech.load_vehicle), an id or a path, got " +
-                     type_name(vehicle));
-  }
+  return {vehicle_spec(vehicle), ""};
 }
 
 // A soil given to a command's --soil (and --soil-dir, unless the keywords give it).

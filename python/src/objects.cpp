@@ -29,15 +29,18 @@ Soil resolve_soil(const py::handle& soil, const std::string& soil_dir) {
   return cli::find_soil(soil_spec(soil), soil_dir);
 }
 
-Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_dir) {
-  if (py::isinstance<PyVehicle>(vehicle)) return vehicle.cast<const PyVehicle&>().vehicle;
-  std::string spec;
+std::string vehicle_spec(const py::handle& vehicle) {
   try {
-    spec = path_argument("vehicle", vehicle);
+    return path_argument("vehicle", vehicle);
   } catch (const InputError&) {
     throw InputError("vehicle: must be a Vehicle (terramech.load_vehicle), an id or a path, got " +
                      type_name(vehicle));
   }
+}
+
+Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_dir) {
+  if (py::isinstance<PyVehicle>(vehicle)) return vehicle.cast<const PyVehicle&>().vehicle;
+  const std::string spec = vehicle_spec(vehicle);
   return with_python_warnings([&] { return cli::find_vehicle(spec, vehicle_dir); });
 }
 
@@ -77,9 +80,9 @@ PySoil load_soil(const py::handle& id_or_path, const py::handle& soil_dir) {
 
 PyVehicle load_vehicle(const py::handle& id_or_path, const py::handle& vehicle_dir) {
   if (py::isinstance<PyVehicle>(id_or_path)) return id_or_path.cast<PyVehicle>();
+  std::string spec = vehicle_spec(id_or_path);
   std::string dir = directory_argument("vehicle_dir", vehicle_dir);
   Vehicle vehicle = resolve_vehicle(id_or_path, dir);
-  std::string spec = path_argument("vehicle", id_or_path);
   if (names_a_file(spec)) spec = absolute_path(spec);
   if (!dir.empty()) dir = absolute_path(dir);
   return PyVehicle{std::move(vehicle), spec, dir};

@@ -38,6 +38,10 @@ struct PyVehicle {
 /// @throws InputError otherwise
 [[nodiscard]] std::string soil_spec(const py::handle& soil);
 
+/// The id or path of a vehicle given as a str or an os.PathLike.
+/// @throws InputError otherwise
+[[nodiscard]] std::string vehicle_spec(const py::handle& vehicle);
+
 /// The soil named by a Soil, an id or a path (looked up in `soil_dir` as --soil-dir does; "":
 /// the CLI's default).
 /// @throws InputError for an unknown soil or a bad file

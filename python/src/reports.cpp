@@ -116,12 +116,7 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
       o.bulldozing = word_argument("bulldozing", value, {"onset", "threshold", "none", "full"});
     } else if (key == "rocks") {
       o.rocks = text_argument("rocks", value);
-    } else {
-      throw InputError("report: unknown option \"" + key +
-                       "\"; known: slip_limit, model, equilibrium, multipass, speed, efficiency, "
-                       "mass, gravity, slip, other_resistance, bulldozing, rocks, vehicle_dir, "
-                       "soil_dir");
-    }
+    }  // kReportKeywords holds no other key
   }
   a.vehicle = resolve_vehicle(vehicle, vehicle_dir);
   if (py::isinstance<py::list>(soil) || py::isinstance<py::tuple>(soil)) {

@@ -209,8 +209,8 @@ def test_an_integer_angle_is_radians_too():
             for h in (1, 1.0, np.float64(1.0))]
     assert ends[0] == ends[1] == ends[2]
     # 1 rad from +x, counter-clockwise: 2 m along it (not 1 deg, which would end near x = 7)
-    assert ends[0]["x"] == pytest.approx(5 + 2 * np.cos(1.0), abs=0.05)
-    assert ends[0]["y"] == pytest.approx(5 + 2 * np.sin(1.0), abs=0.05)
+    assert ends[0]["x"] == pytest.approx(5 + 2 * np.cos(1.0), abs=0.01)
+    assert ends[0]["y"] == pytest.approx(5 + 2 * np.sin(1.0), abs=0.01)
 
 
 def test_paths_that_begin_with_a_dash_are_paths(tmp_path, monkeypatch):
