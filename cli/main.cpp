@@ -4,6 +4,7 @@
 #include <CLI/CLI.hpp>
 
 #include <iostream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -71,23 +72,37 @@ bool named(const terramech::cli::CommandInfo& command, int argc, char** argv) {
 int main(int argc, char** argv) {
   using terramech::one_line;
   terramech::cli::BufferedStdout out;
+  // Warnings are collected too, and printed only when the command does not fail: a failure is
+  // its one line on standard error, whatever was said before it (docs/safety.md).
+  std::ostringstream warnings;
+  std::streambuf* const real_cerr = std::cerr.rdbuf(warnings.rdbuf());
+  struct RestoreCerr {
+    std::streambuf* real;
+    ~RestoreCerr() { std::cerr.rdbuf(real); }
+  } restore{real_cerr};
   int status = 3;
   try {
     status = run(argc, argv);
+    std::cerr.rdbuf(real_cerr);
   } catch (const CLI::ParseError& e) {
+    std::cerr.rdbuf(real_cerr);
     std::cerr << "terramech: " << one_line(e.what()) << " (see " << help_command << " --help)\n";
     return 2;
   } catch (const terramech::InputError& e) {
+    std::cerr.rdbuf(real_cerr);
     std::cerr << "terramech: " << terramech::cli::in_cli_words(one_line(e.what())) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
+    std::cerr.rdbuf(real_cerr);
     std::cerr << "terramech: out of memory (the input asks for too much)\n";
     return 2;
   } catch (const std::exception& e) {
+    std::cerr.rdbuf(real_cerr);
     std::cerr << "terramech: internal error: " << one_line(e.what()) << "\n";
     return 3;
   }
   if (status == 2 || status == 3) return status;  // its message is on standard error
+  std::cerr << warnings.str() << std::flush;
   if (const std::string error = out.release(); !error.empty()) {
     std::cerr << "terramech: cannot write standard output: " << one_line(error) << "\n";
     return 2;

@@ -15,7 +15,9 @@
 #include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/io/message.hpp"
 #include "terramech/soil/soil_database.hpp"
+#include "terramech/soil/soil_file.hpp"
 
 namespace terramech::cli {
 namespace {
@@ -68,8 +70,8 @@ std::string rows_text(const std::vector<std::pair<std::string, std::string>>& ro
 
 std::string list(const SoilDatabase& db, const std::string& format) {
   std::vector<Soil> soils;
-  for (const auto& id : db.ids())
-    soils.push_back(db.load(id));
+  for (const auto& [id, text] : db.snapshot())
+    soils.push_back(parse_soil(text, db.file_of(id).string(), id));
   std::ostringstream out;
   if (format == "json") {
     json::Array all;
@@ -134,6 +136,33 @@ int diff(const SoilDatabase& db, const std::string& a, const std::string& b) {
   return 0;
 }
 
+// Reads never complete an interrupted edit (a directory from elsewhere is not trusted to
+// write): they say that one is pending.
+void warn_if_recovery_pending(const SoilDatabase& db) {
+  if (!db.recovery_pending()) return;
+  std::cerr << "terramech: warning: soil directory " << one_line(db.directory().string())
+            << " holds the journal of an interrupted edit; it is read as the interruption left "
+               "it until `terramech soil recover` or the next edit completes it\n";
+}
+
+// `-o` of a read (show, list, export) never writes into the database: a file there would be a
+// soil (or replace one) without the lock, the validation or a backup.
+void refuse_output_in_database(const SoilDatabase& db, const std::string& output) {
+  if (output.empty()) return;
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path real = fs::weakly_canonical(fs::absolute(output, ec), ec);
+  const fs::path dir = fs::weakly_canonical(fs::absolute(db.directory(), ec), ec);
+  if (ec) return;
+  const fs::path parent = real.parent_path();
+  if (parent == dir || parent == dir / ".backup") {
+    throw InputError("-o: \"" + one_line(output) + "\" is in the soil database " +
+                     one_line(db.directory().string()) +
+                     ", which only soil add, set, rename, remove and import write; write the "
+                     "output elsewhere");
+  }
+}
+
 std::string need(const std::vector<std::string>& words, std::size_t count, const char* usage) {
   if (words.size() < count) throw InputError(std::string("usage: terramech soil ") + usage);
   return words.front();
@@ -190,6 +219,10 @@ CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& o) {
         {{"OLD", "The soil's id"}, {"NEW", "Its new id"}}, false);
   words(soil->add_subcommand("remove", "Remove a soil (its last version stays in .backup/)"),
         {{"ID", "The soil's id"}}, false);
+  auto* recover = soil->add_subcommand(
+      "recover", "Complete an edit that a crash interrupted and remove its temporary files");
+  recover->add_option("--soil-dir", o.soil_dir, "Soil directory");
+  recover->add_option("--wait", o.wait, wait_help)->type_name("SECONDS");
   auto* validate = soil->add_subcommand("validate", "Validate every soil file of a directory");
   validate->add_option("DIR", o.directory, "Directory path (default: the soil directory)")
       ->type_name("");
@@ -213,10 +246,19 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
     const std::filesystem::path dir =
         o.directory.empty() ? soil_directory(o.soil_dir) : std::filesystem::path(o.directory);
     const SoilDatabase db(dir);
-    const auto problems = db.validate_all();
+    warn_if_recovery_pending(db);
+    const auto snapshot = db.snapshot();
+    std::vector<std::string> problems;
+    for (const auto& [id, text] : snapshot) {
+      try {
+        (void)parse_soil(text, db.file_of(id).string(), id);
+      } catch (const InputError& e) {
+        problems.emplace_back(e.what());
+      }
+    }
     for (const auto& p : problems)
       std::cout << p << "\n";
-    const auto count = db.ids().size();
+    const auto count = snapshot.size();
     if (!problems.empty()) {
       std::cout << problems.size() << " of " << count << " soils in " << dir.string()
                 << " are invalid\n";
@@ -231,6 +273,10 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
           : option_in_range("--wait", o.wait, QuantityKind::dimensionless, 0.0, 3600.0, true);
   SoilDatabase db(soil_directory(o.soil_dir), wait);
   const auto& w = o.words;
+  if (name == "list" || name == "show" || name == "export" || name == "diff") {
+    refuse_output_in_database(db, o.output);
+    warn_if_recovery_pending(db);
+  }
   if (name == "list") {
     emit({o.format, o.output},
          list(db, output_format({o.format, o.output}, {"text", "json", "csv"})));
@@ -282,6 +328,12 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
               << (db.directory() / ".backup").string() << "\n";
     return 0;
   }
+  if (name == "recover") {
+    const bool completed = db.recover();
+    std::cout << "soil directory " << db.directory().string()
+              << (completed ? ": completed an interrupted edit\n" : ": no interrupted edit\n");
+    return 0;
+  }
   if (name == "import") {
     const std::string file = need(w, 1, "import FILE.csv [--replace]");
     const auto ids = db.import_csv(read_input_file(file), file, o.replace);
@@ -296,8 +348,8 @@ int run_soil(const CLI::App& soil_app, const SoilCommandOptions& o) {
       emit({format, o.output}, db.export_yaml());
     } else {
       json::Array all;
-      for (const auto& id : db.ids())
-        all.push_back(soil_json(db.load(id)));
+      for (const auto& [id, text] : db.snapshot())
+        all.push_back(soil_json(parse_soil(text, db.file_of(id).string(), id)));
       emit({format, o.output}, json::dump(std::move(all)));
     }
     return 0;

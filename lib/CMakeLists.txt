@@ -1,5 +1,6 @@
 add_library(terramech
   src/io/atomic_file.cpp
+  src/io/failpoint.cpp
   src/io/format.cpp
   src/io/text_table.cpp
   src/io/base64.cpp

@@ -26,7 +26,8 @@ const std::map<std::string, std::vector<std::string>> kCommands{
      {"wheel", "track", "report", "soil", "vehicle", "mfp", "curve", "synth", "compare", "terrain",
       "drive", "dimension", "fit"}},
     {"soil",
-     {"list", "show", "add", "set", "rename", "remove", "validate", "import", "export", "diff"}},
+     {"list", "show", "add", "set", "rename", "remove", "validate", "import", "export", "diff",
+      "recover"}},
     {"vehicle", {"list", "show", "validate"}},
     {"terrain", {"generate", "stats", "render", "traversability"}},
 };

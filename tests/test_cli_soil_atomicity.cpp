@@ -48,9 +48,9 @@ std::vector<std::string> leftovers_in(const fs::path& dir) {
   return names;
 }
 
-// Opens the database the way every command does (completing an interrupted edit).
+// Completes an interrupted edit, as the next edit does first (reads never do).
 void reopen(const fs::path& dir) {
-  const auto r = run(kCli, {"soil", "list", "--soil-dir", dir.string()});
+  const auto r = run(kCli, {"soil", "recover", "--soil-dir", dir.string()});
   INFO(r.err);
   REQUIRE(r.status == 0);
 }
@@ -157,8 +157,10 @@ TEST_CASE("temporary files of killed edits are removed under the lock, nothing e
   for (const char* name : {".dry-sand-lll.yaml.Ab12Cd", ".moved.yaml.stage.Xy34Zw",
                            ".dry-sand-lll.yaml.4242.123456.tmp", ".terramech.journal.Qw12Er",
                            // the journal's temporary file, as the atomic-write helper names it
-                           // (io/atomic_file.cpp: "." + the target's name + ".XXXXXX")
-                           "..terramech.journal.Rt56Yu"}) {
+                           // (io/atomic_file.cpp: "." + the target's name + ".terramech-XXXXXX"),
+                           // and as it named it before
+                           "..terramech.journal.terramech-Rt56Yu", "..terramech.journal.Rt56Yu",
+                           ".dry-sand-lll.yaml.terramech-Ab12Cd"}) {
     dir.write(name, "stale");
   }
   dir.write(".keep-me", "mine");

@@ -1,12 +1,15 @@
 #include "terramech/soil/soil_database.hpp"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
+#include <cstdint>
 #include <cstdio>
 #include <set>
+#include <thread>
 
 #include "io/yaml_edit.hpp"
 #include "io/yaml_fields.hpp"
@@ -89,15 +92,17 @@ SoilDatabase::SoilDatabase(fs::path directory, double lock_wait_seconds)
   if (!fs::is_directory(directory_, ec)) {
     throw InputError("soil directory \"" + one_line(directory_.string()) + "\" is not a directory");
   }
-  if (detail::has_journal(directory_)) {
-    Edit recovered(directory_, lock_wait_);  // an interrupted commit must be completed
-  } else if (detail::has_stale_files(directory_)) {
-    try {
-      Edit cleaned(directory_, 0.0);  // only when free: a running edit's files are not stale
-    } catch (const InputError&) {
-      // Locked, or a read-only directory: the next edit cleans up.
-    }
-  }
+}
+
+bool SoilDatabase::recovery_pending() const {
+  return detail::has_journal(directory_);
+}
+
+bool SoilDatabase::recover() {
+  detail::DirectoryLock lock(directory_, lock_wait_);
+  const bool pending = detail::has_journal(directory_);
+  detail::recover(directory_);
+  return pending;
 }
 
 std::vector<std::string> SoilDatabase::ids() const {
@@ -111,6 +116,61 @@ std::vector<std::string> SoilDatabase::ids() const {
   }
   std::sort(ids.begin(), ids.end());
   return ids;
+}
+
+namespace {
+
+// What a reader checks before and after it reads every soil: the directory's time of change,
+// the soil files' names and inodes, and whether a journal is there.
+struct DirectoryState {
+  std::int64_t mtime_ns = 0;
+  bool journal = false;
+  std::vector<std::pair<std::string, ino_t>> files;
+  bool operator==(const DirectoryState&) const = default;
+};
+
+DirectoryState directory_state(const fs::path& dir, const std::vector<std::string>& ids) {
+  DirectoryState state;
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) == 0) {
+    state.mtime_ns = static_cast<std::int64_t>(st.st_mtim.tv_sec) * 1000000000 + st.st_mtim.tv_nsec;
+  }
+  state.journal = detail::has_journal(dir);
+  for (const auto& id : ids) {
+    struct stat f {};
+    state.files.emplace_back(id, ::lstat((dir / (id + ".yaml")).c_str(), &f) == 0 ? f.st_ino : 0);
+  }
+  return state;
+}
+
+}  // namespace
+
+std::vector<std::pair<std::string, std::string>> SoilDatabase::snapshot() const {
+  using Clock = std::chrono::steady_clock;
+  const auto deadline = Clock::now() + std::chrono::duration<double>(std::max(lock_wait_, 1.0));
+  for (;;) {
+    const std::vector<std::string> listed = ids();
+    const DirectoryState before = directory_state(directory_, listed);
+    std::vector<std::pair<std::string, std::string>> texts;
+    bool vanished = false;
+    for (const auto& id : listed) {
+      try {
+        texts.emplace_back(id, read_input_file(file_of(id)));
+      } catch (const InputError&) {
+        if (is_regular_file_no_throw(file_of(id))) throw;  // unreadable, not renamed away
+        vanished = true;
+        break;
+      }
+    }
+    if (!vanished && ids() == listed && directory_state(directory_, listed) == before) {
+      return texts;
+    }
+    if (Clock::now() > deadline) {
+      throw InputError("soil directory \"" + one_line(directory_.string()) +
+                       "\" kept changing while it was read; try again");
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
 }
 
 bool SoilDatabase::contains(const std::string& id) const {
@@ -138,10 +198,9 @@ Soil SoilDatabase::load(const std::string& id) const {
 
 std::vector<std::string> SoilDatabase::validate_all() const {
   std::vector<std::string> problems;
-  std::set<std::string> ids_seen;
-  for (const auto& id : ids()) {
+  for (const auto& [id, text] : snapshot()) {
     try {
-      (void)load(id);
+      (void)parse_soil(text, file_of(id).string(), id);
     } catch (const InputError& e) {
       problems.emplace_back(e.what());
     }
@@ -237,8 +296,8 @@ void SoilDatabase::remove(const std::string& id) {
 std::string SoilDatabase::export_csv() const {
   std::vector<std::vector<std::pair<std::string, std::string>>> rows;
   std::vector<std::string> extra;
-  for (const auto& id : ids()) {
-    rows.push_back(detail::flatten_yaml(text(id), file_of(id).string()));
+  for (const auto& [id, text] : snapshot()) {
+    rows.push_back(detail::flatten_yaml(text, file_of(id).string()));
     for (const auto& kv : rows.back()) {
       if (std::find(kCsvOrder.begin(), kCsvOrder.end(), kv.first) == kCsvOrder.end() &&
           std::find(extra.begin(), extra.end(), kv.first) == extra.end()) {
@@ -271,8 +330,7 @@ std::string SoilDatabase::export_csv() const {
 
 std::string SoilDatabase::export_yaml() const {
   std::string out;
-  for (const auto& id : ids()) {
-    std::string t = text(id);
+  for (auto& [id, t] : snapshot()) {
     if (!t.empty() && t.back() != '\n') t += '\n';
     out += "---\n" + t;
   }

@@ -5,9 +5,11 @@
 /// over the old one), the previous version is kept under `.backup/`, and an advisory lock on
 /// `.terramech.lock` serialises concurrent edits (waiting a bounded time). Rename and import are
 /// all-or-nothing: the new files are staged, then committed through a journal that the next
-/// open completes after a crash. Edits change the YAML text in place, so the units values were
-/// written with, comments, and keys this version does not know survive. Ids are names, never
-/// paths (terramech/io/id.hpp): no id reaches a file outside the directory. See docs/safety.md.
+/// edit completes after a crash (after checking that every step is one of its own, inside the
+/// directory: a directory from elsewhere is untrusted input). Edits change the YAML text in place,
+/// so the units values were written with, comments, and keys this version does not know survive.
+/// Ids are names, never paths (terramech/io/id.hpp): no id reaches a file outside the directory.
+/// See docs/safety.md.
 
 #include <filesystem>
 #include <string>
@@ -39,11 +41,18 @@ inline constexpr double kDefaultLockWait = 5.0;
 
 class SoilDatabase {
  public:
-  /// Opens the database; completes an edit that a crash interrupted (under the lock).
-  /// `lock_wait_seconds` [s] bounds how long every edit waits for the lock.
-  /// @throws InputError when `directory` is not a directory, or the lock is held too long
+  /// Opens the database; reads nothing and writes nothing. The first edit completes an edit
+  /// that a crash interrupted and removes the temporary files of killed edits, under the lock;
+  /// reads never do (recovery_pending() tells). `lock_wait_seconds` [s] bounds how long every
+  /// edit waits for the lock.
+  /// @throws InputError when `directory` is not a directory
   explicit SoilDatabase(std::filesystem::path directory,
                         double lock_wait_seconds = kDefaultLockWait);
+
+  /// True when the directory holds the journal of an edit that a crash interrupted: reads see
+  /// the database as the crash left it (a renamed soil under both names, a part of an import)
+  /// until the next edit completes it.
+  [[nodiscard]] bool recovery_pending() const;
 
   [[nodiscard]] const std::filesystem::path& directory() const { return directory_; }
   /// Ids of the soil files (`*.yaml`, not hidden), sorted.
@@ -55,9 +64,20 @@ class SoilDatabase {
   [[nodiscard]] std::string text(const std::string& id) const;
   /// @throws InputError for an unknown id or an invalid file
   [[nodiscard]] Soil load(const std::string& id) const;
+  /// Every soil file's text, sorted by id, from one state of the directory: read again, for at
+  /// most the lock wait (and at least 1 s), while an edit changes the directory during the read,
+  /// so that a reader never sees a renamed soil vanish or a part of a commit.
+  /// @throws InputError when a file cannot be read, or the directory keeps changing
+  [[nodiscard]] std::vector<std::pair<std::string, std::string>> snapshot() const;
   /// One line per problem (file, line, key, message); empty when every file is valid.
   [[nodiscard]] std::vector<std::string> validate_all() const;
 
+  /// Completes an edit that a crash interrupted and removes the temporary files of killed
+  /// edits, under the lock, as every edit does first; returns whether there was an edit to
+  /// complete.
+  /// @throws InputError when the journal holds a step that is not one of a soil edit of this
+  ///   directory (nothing is done then), or the lock is held too long
+  bool recover();
   /// Adds a soil from YAML text; its id names the new file.
   /// @throws InputError when invalid or when the id exists
   std::string add(const std::string& yaml_text, const std::string& origin);
