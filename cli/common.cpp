@@ -9,6 +9,7 @@
 #include <numbers>
 
 #include "output_file.hpp"
+#include "terramech/catalog/catalog.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/id.hpp"
@@ -16,19 +17,6 @@
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
-
-#ifndef TERRAMECH_PROJECT_SOIL_DIR
-#define TERRAMECH_PROJECT_SOIL_DIR "soils"
-#endif
-#ifndef TERRAMECH_PROJECT_VEHICLE_DIR
-#define TERRAMECH_PROJECT_VEHICLE_DIR "vehicles"
-#endif
-#ifndef TERRAMECH_INSTALLED_VEHICLE_DIR
-#define TERRAMECH_INSTALLED_VEHICLE_DIR "/usr/local/share/terramech/vehicles"
-#endif
-#ifndef TERRAMECH_INSTALLED_SOIL_DIR
-#define TERRAMECH_INSTALLED_SOIL_DIR "/usr/local/share/terramech/soils"
-#endif
 
 namespace terramech::cli {
 
@@ -140,74 +128,26 @@ void add_soil_options(CLI::App& app, SoilOptions& options) {
 }
 
 std::filesystem::path soil_directory(const std::string& soil_dir_option) {
-  if (!soil_dir_option.empty()) return soil_dir_option;
-  if (const char* env = std::getenv("TERRAMECH_SOIL_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  const std::filesystem::path project = TERRAMECH_PROJECT_SOIL_DIR;
-  if (std::filesystem::is_directory(project)) return project;
-  return TERRAMECH_INSTALLED_SOIL_DIR;
+  return catalog::directory(catalog::Kind::soil, soil_dir_option);
 }
 
 namespace {
 
-std::vector<std::string> ids_in(const std::filesystem::path& dir) {
-  std::vector<std::string> ids;
-  std::error_code ec;
-  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
-    if (entry.path().extension() == ".yaml" && is_regular_file_no_throw(entry.path())) {
-      ids.push_back(entry.path().stem().string());
-    }
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
-
-// Resolves an id in `dir`, or a path, to an existing file; `what` is "soil" or "vehicle" and
-// `option` the option that named it.
+// Resolves an id in `dir`, or a path, to an existing file through the catalog, and notes it as
+// an input of the run (which no output may replace).
 std::filesystem::path resolve(const std::string& spec, const std::filesystem::path& dir,
-                              const std::string& what, const std::string& option,
+                              catalog::Kind kind, const std::string& option,
                               const std::string& dir_option) {
-  const bool is_path = spec.find('/') != std::string::npos ||
-                       (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
-  if (is_path) {
-    if (!is_regular_file_no_throw(spec)) {
-      throw InputError(option + ": no " + what + " file \"" + one_line(spec) + "\"");
-    }
-    note_input(spec);
-    return spec;
-  }
-  // Not a path, so a name: it must not lead out of the directory.
-  check_id(spec, option + ": " + what + " id");
-  std::error_code ec;
-  if (!std::filesystem::is_directory(dir, ec)) {
-    throw InputError(dir_option + ": \"" + one_line(dir.string()) + "\" is not a directory");
-  }
-  const std::filesystem::path file = dir / (spec + ".yaml");
-  if (is_regular_file_no_throw(file)) {
-    note_input(file);
-    return file;
-  }
-  std::string message =
-      option + ": unknown " + what + " \"" + spec + "\" in " + one_line(dir.string());
-  const auto ids = ids_in(dir);
-  std::string close;
-  for (const auto& id : ids) {
-    if (id.find(spec) != std::string::npos || spec.find(id) != std::string::npos) close = id;
-  }
-  if (!close.empty()) {
-    message += "; did you mean \"" + close + "\"?";
-  } else {
-    message += " (run `terramech " + what + " list`; " + std::to_string(ids.size()) + " " + what +
-               "s there)";
-  }
-  throw InputError(message);
+  const std::filesystem::path file = catalog::resolve(kind, spec, dir, {option, dir_option});
+  note_input(file);
+  return file;
 }
 
 }  // namespace
 
 std::filesystem::path find_soil_path(const SoilOptions& options) {
-  return resolve(options.soil, soil_directory(options.soil_dir), "soil", "--soil", "--soil-dir");
+  return resolve(options.soil, soil_directory(options.soil_dir), catalog::Kind::soil, "--soil",
+                 "--soil-dir");
 }
 
 Soil find_soil(const std::string& spec, const std::string& soil_dir_option) {
@@ -219,18 +159,13 @@ Soil find_soil(const SoilOptions& options) {
 }
 
 std::filesystem::path vehicle_directory(const std::string& vehicle_dir_option) {
-  if (!vehicle_dir_option.empty()) return vehicle_dir_option;
-  if (const char* env = std::getenv("TERRAMECH_VEHICLE_DIR"); env != nullptr && *env != '\0') {
-    return env;
-  }
-  const std::filesystem::path project = TERRAMECH_PROJECT_VEHICLE_DIR;
-  if (std::filesystem::is_directory(project)) return project;
-  return TERRAMECH_INSTALLED_VEHICLE_DIR;
+  return catalog::directory(catalog::Kind::vehicle, vehicle_dir_option);
 }
 
 Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option) {
-  LoadedVehicle loaded = read_vehicle_file(
-      resolve(spec, vehicle_directory(vehicle_dir_option), "vehicle", "VEHICLE", "--vehicle-dir"));
+  LoadedVehicle loaded =
+      read_vehicle_file(resolve(spec, vehicle_directory(vehicle_dir_option), catalog::Kind::vehicle,
+                                "VEHICLE", "--vehicle-dir"));
   for (const std::string& w : loaded.warnings)
     std::cerr << "terramech: warning: " << one_line(w) << "\n";
   return std::move(loaded.vehicle);

@@ -1,4 +1,5 @@
 add_library(terramech
+  src/catalog/catalog.cpp
   src/io/atomic_file.cpp
   src/io/failpoint.cpp
   src/io/format.cpp
@@ -87,6 +88,11 @@ target_link_libraries(terramech
   PUBLIC Boost::headers nlohmann_json::nlohmann_json
   PRIVATE $<BUILD_INTERFACE:fmt::fmt-header-only> ${TERRAMECH_YAML_CPP_LINK} ${NLOPT_LIBRARY} Threads::Threads $<BUILD_INTERFACE:Eigen3::Eigen> ${FFTW3_LIBRARY}
     ${CMAKE_DL_LIBS} $<BUILD_INTERFACE:terramech_warnings>)
+
+# The catalog's directories: the project's soils/ and vehicles/, else the installed ones.
+include(GNUInstallDirs)
+set_source_files_properties(src/catalog/catalog.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TERRAMECH_PROJECT_SOIL_DIR=\"${PROJECT_SOURCE_DIR}/soils\";TERRAMECH_PROJECT_VEHICLE_DIR=\"${PROJECT_SOURCE_DIR}/vehicles\";TERRAMECH_INSTALLED_SOIL_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/terramech/soils\";TERRAMECH_INSTALLED_VEHICLE_DIR=\"${CMAKE_INSTALL_FULL_DATADIR}/terramech/vehicles\"")
 
 # GDAL (and the ~110 shared libraries it needs) in a module of its own, loaded with dlopen by
 # gdal_loader.cpp on the first raster call, so that a program that reads no raster (terramech

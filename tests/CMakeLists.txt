@@ -36,6 +36,7 @@ set(TERRAMECH_TESTS
   test_test_data_wheel
   test_fit
   test_json
+  test_catalog
 )
 # A test name that begins with '-' reads as a Catch2 option under ctest (a case named "-o x" ran
 # every test and wrote its report to a file named "x"); one with ';' is split by

@@ -124,3 +124,21 @@ TEST_CASE("synth and curve misuse") {
                "--width", "0.2"},
               "--load is required");
 }
+
+TEST_CASE("a misspelt soil or vehicle id gets the same suggestion from every command") {
+  // Issue 27, point 1: `soil show` suggested by edit distance, `report` and `wheel` by a
+  // substring test only; both now ask the catalog.
+  for (const std::vector<std::string>& args :
+       {std::vector<std::string>{"report", "curiosity", "--soil", "marsim-sand"},
+        std::vector<std::string>{"wheel", "--soil", "marsim-sand", "--diameter", "0.5",
+                                 "--width", "0.4", "--load", "300"},
+        std::vector<std::string>{"soil", "show", "marsim-sand"}}) {
+    const auto r = run(kCli, args);
+    INFO(args[0] << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("did you mean \"marssim-sand\"?") != std::string::npos);
+  }
+  const auto r = run(kCli, {"report", "curiosty", "--soil", "marssim-sand"});
+  CHECK(r.status == 2);
+  CHECK(r.err.find("did you mean \"curiosity\"?") != std::string::npos);
+}
