@@ -137,8 +137,9 @@ namespace {
 // an input of the run (which no output may replace).
 std::filesystem::path resolve(const std::string& spec, const std::filesystem::path& dir,
                               catalog::Kind kind, const std::string& option,
-                              const std::string& dir_option) {
-  const std::filesystem::path file = catalog::resolve(kind, spec, dir, {option, dir_option});
+                              const std::string& dir_option,
+                              const std::filesystem::path& base = {}) {
+  const std::filesystem::path file = catalog::resolve(kind, spec, dir, {option, dir_option}, base);
   note_input(file);
   return file;
 }
@@ -150,8 +151,10 @@ std::filesystem::path find_soil_path(const SoilOptions& options) {
                  "--soil-dir");
 }
 
-Soil find_soil(const std::string& spec, const std::string& soil_dir_option) {
-  return load_soil_file(find_soil_path({spec, soil_dir_option}));
+Soil find_soil(const std::string& spec, const std::string& soil_dir_option,
+               const std::filesystem::path& base) {
+  return load_soil_file(resolve(spec, soil_directory(soil_dir_option), catalog::Kind::soil,
+                                "--soil", "--soil-dir", base));
 }
 
 Soil find_soil(const SoilOptions& options) {
@@ -162,13 +165,23 @@ std::filesystem::path vehicle_directory(const std::string& vehicle_dir_option) {
   return catalog::directory(catalog::Kind::vehicle, vehicle_dir_option);
 }
 
-Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option) {
-  LoadedVehicle loaded =
-      read_vehicle_file(resolve(spec, vehicle_directory(vehicle_dir_option), catalog::Kind::vehicle,
-                                "VEHICLE", "--vehicle-dir"));
+std::filesystem::path find_vehicle_path(const std::string& spec,
+                                        const std::string& vehicle_dir_option,
+                                        const std::filesystem::path& base) {
+  return resolve(spec, vehicle_directory(vehicle_dir_option), catalog::Kind::vehicle, "VEHICLE",
+                 "--vehicle-dir", base);
+}
+
+Vehicle load_vehicle_reporting(const std::filesystem::path& file) {
+  LoadedVehicle loaded = read_vehicle_file(file);
   for (const std::string& w : loaded.warnings)
     std::cerr << "terramech: warning: " << one_line(w) << "\n";
   return std::move(loaded.vehicle);
+}
+
+Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option,
+                     const std::filesystem::path& base) {
+  return load_vehicle_reporting(find_vehicle_path(spec, vehicle_dir_option, base));
 }
 
 std::vector<double> parse_values(const std::string& option, const std::string& text,

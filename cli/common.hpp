@@ -81,18 +81,31 @@ void add_soil_options(CLI::App& app, SoilOptions& options);
 /// @throws InputError for an unknown id or a missing file
 [[nodiscard]] std::filesystem::path find_soil_path(const SoilOptions& options);
 
-/// Loads the soil named by an id (looked up in the soil directory) or a path to a file.
+/// Loads the soil named by an id (looked up in the soil directory) or a path to a file (a
+/// relative one from `base` when given: the folder of the study that names it).
 [[nodiscard]] Soil find_soil(const SoilOptions& options);
-[[nodiscard]] Soil find_soil(const std::string& spec, const std::string& soil_dir_option);
+[[nodiscard]] Soil find_soil(const std::string& spec, const std::string& soil_dir_option,
+                             const std::filesystem::path& base = {});
 
 /// The vehicle directory: `--vehicle-dir`, then `TERRAMECH_VEHICLE_DIR`, then the project's
 /// `vehicles/`.
 [[nodiscard]] std::filesystem::path vehicle_directory(const std::string& vehicle_dir_option);
 
-/// Loads the vehicle named by an id (looked up in the vehicle directory) or a path to a file;
-/// its id is the file name, and the loader's warnings (an `id` key that differs) go to
-/// standard error, one line each.
-[[nodiscard]] Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option);
+/// The file of the vehicle named by an id (looked up in the vehicle directory) or a path (a
+/// relative one from `base` when given: the folder of the study that names it), noted as an
+/// input of the run.
+/// @throws InputError for an unknown id or a missing file
+[[nodiscard]] std::filesystem::path find_vehicle_path(const std::string& spec,
+                                                      const std::string& vehicle_dir_option,
+                                                      const std::filesystem::path& base = {});
+
+/// Loads the vehicle file `file`; its id is the file name, and the loader's warnings (an `id`
+/// key that differs) go to standard error, one line each.
+[[nodiscard]] Vehicle load_vehicle_reporting(const std::filesystem::path& file);
+
+/// Loads the vehicle named by an id or a path (find_vehicle_path, load_vehicle_reporting).
+[[nodiscard]] Vehicle find_vehicle(const std::string& spec, const std::string& vehicle_dir_option,
+                                   const std::filesystem::path& base = {});
 
 /// Values of a list option: one value, or an inclusive range `start:stop:step`, each a
 /// quantity of `kind` (bare numbers SI, angles in degrees); at most `max_points` values.

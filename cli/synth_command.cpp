@@ -57,18 +57,15 @@ int run_synth(const SynthOptions& o) {
     throw InputError("STUDY: no study file \"" + one_line(o.study) + "\"");
   }
   note_input(o.study);
+  const std::filesystem::path study_dir = std::filesystem::absolute(o.study).parent_path();
   const Study study = load_study_file(
       o.study,
+      // A relative path in a study is taken from the study's folder (the catalog).
       [&](const std::string& spec) {
-        const Vehicle v = find_vehicle(spec, o.vehicle_dir);
-        const bool is_path = spec.find('/') != std::string::npos ||
-                             (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
-        const std::filesystem::path file =
-            is_path ? std::filesystem::path(spec)
-                    : vehicle_directory(o.vehicle_dir) / (spec + ".yaml");
-        return std::make_pair(v, file);
+        const std::filesystem::path file = find_vehicle_path(spec, o.vehicle_dir, study_dir);
+        return std::make_pair(load_vehicle_reporting(file), file);
       },
-      [&](const std::string& spec) { return find_soil(spec, o.soil_dir); });
+      [&](const std::string& spec) { return find_soil(spec, o.soil_dir, study_dir); });
   if (!o.output.empty()) {
     check_not_input("-o", o.output);
     // -o is the design's vehicle file, never the report: refuse a name that says otherwise.

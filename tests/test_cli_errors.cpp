@@ -4,6 +4,9 @@
 
 #include <algorithm>
 
+#include <fstream>
+#include <iterator>
+
 #include "support.hpp"
 
 using test_support::run;
@@ -130,8 +133,8 @@ TEST_CASE("a misspelt soil or vehicle id gets the same suggestion from every com
   // substring test only; both now ask the catalog.
   for (const std::vector<std::string>& args :
        {std::vector<std::string>{"report", "curiosity", "--soil", "marsim-sand"},
-        std::vector<std::string>{"wheel", "--soil", "marsim-sand", "--diameter", "0.5",
-                                 "--width", "0.4", "--load", "300"},
+        std::vector<std::string>{"wheel", "--soil", "marsim-sand", "--diameter", "0.5", "--width",
+                                 "0.4", "--load", "300"},
         std::vector<std::string>{"soil", "show", "marsim-sand"}}) {
     const auto r = run(kCli, args);
     INFO(args[0] << ": " << r.err);
@@ -141,4 +144,25 @@ TEST_CASE("a misspelt soil or vehicle id gets the same suggestion from every com
   const auto r = run(kCli, {"report", "curiosty", "--soil", "marssim-sand"});
   CHECK(r.status == 2);
   CHECK(r.err.find("did you mean \"curiosity\"?") != std::string::npos);
+}
+
+TEST_CASE("a study's relative vehicle and soil paths are taken from the study's folder") {
+  // Issue 27, point 1: they were taken from the working directory.
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() / "studies" / "parts");
+  std::filesystem::copy_file(
+      std::filesystem::path(TERRAMECH_SOURCE_DIR) / "vehicles" / "apollo-lrv.yaml",
+      dir.path() / "studies" / "parts" / "rover.yaml");
+  std::filesystem::copy_file(std::filesystem::path(kSoils) / "lunar-regolith.yaml",
+                             dir.path() / "studies" / "parts" / "lunar-regolith.yaml");
+  std::ifstream in(std::filesystem::path(TERRAMECH_SOURCE_DIR) / "examples" / "studies" /
+                   "lunar-wheel-sizing.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  text.replace(text.find("vehicle: apollo-lrv"), 19, "vehicle: parts/rover.yaml");
+  text.replace(text.find("soils: [lunar-regolith]"), 23, "soils: [parts/lunar-regolith.yaml]");
+  const auto study = dir.write("studies/study.yaml", text);
+  const auto r = run(kCli, {"synth", study.string(), "--format", "json"});
+  INFO(r.err);
+  CHECK(r.status == 0);
+  CHECK(r.out.find("\"status\"") != std::string::npos);
 }

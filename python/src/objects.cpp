@@ -6,6 +6,7 @@
 
 #include "../../cli/common.hpp"
 #include "convert.hpp"
+#include "terramech/catalog/catalog.hpp"
 #include "terramech/error.hpp"
 
 namespace terramech::python {
@@ -52,11 +53,6 @@ std::string absolute_path(const std::string& spec) {
   return std::filesystem::absolute(spec).lexically_normal().string();
 }
 
-bool names_a_file(const std::string& spec) {
-  return spec.find('/') != std::string::npos ||
-         (spec.size() > 5 && spec.compare(spec.size() - 5, 5, ".yaml") == 0);
-}
-
 json::Value optional_json(const std::optional<double>& v) {
   if (v) return *v;
   return nullptr;
@@ -73,7 +69,7 @@ PySoil load_soil(const py::handle& id_or_path, const py::handle& soil_dir) {
   std::string spec = soil_spec(id_or_path);
   std::string dir = directory_argument("soil_dir", soil_dir);
   Soil soil = cli::find_soil(spec, dir);
-  if (names_a_file(spec)) spec = absolute_path(spec);
+  if (catalog::names_a_file(spec)) spec = absolute_path(spec);
   if (!dir.empty()) dir = absolute_path(dir);
   return PySoil{std::move(soil), spec, dir};
 }
@@ -83,7 +79,7 @@ PyVehicle load_vehicle(const py::handle& id_or_path, const py::handle& vehicle_d
   std::string spec = vehicle_spec(id_or_path);
   std::string dir = directory_argument("vehicle_dir", vehicle_dir);
   Vehicle vehicle = resolve_vehicle(id_or_path, dir);
-  if (names_a_file(spec)) spec = absolute_path(spec);
+  if (catalog::names_a_file(spec)) spec = absolute_path(spec);
   if (!dir.empty()) dir = absolute_path(dir);
   return PyVehicle{std::move(vehicle), spec, dir};
 }

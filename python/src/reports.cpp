@@ -193,16 +193,17 @@ py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
                  const py::object& soil_dir_arg) {
   const std::string vehicle_dir = directory_argument("vehicle_dir", vehicle_dir_arg);
   const std::string soil_dir = directory_argument("soil_dir", soil_dir_arg);
+  // A relative path in a study file is taken from the study's folder, in a dict from the
+  // working directory (the catalog, as the CLI's synth).
+  std::filesystem::path study_dir;
   const auto find_vehicle = [&](const std::string& spec) {
-    const Vehicle v = with_python_warnings([&] { return cli::find_vehicle(spec, vehicle_dir); });
-    const bool is_path = spec.find('/') != std::string::npos ||
-                         (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
-    const std::filesystem::path file = is_path
-                                           ? std::filesystem::path(spec)
-                                           : cli::vehicle_directory(vehicle_dir) / (spec + ".yaml");
+    const std::filesystem::path file = cli::find_vehicle_path(spec, vehicle_dir, study_dir);
+    const Vehicle v = with_python_warnings([&] { return cli::load_vehicle_reporting(file); });
     return std::make_pair(v, file);
   };
-  const auto find_soil = [&](const std::string& spec) { return cli::find_soil(spec, soil_dir); };
+  const auto find_soil = [&](const std::string& spec) {
+    return cli::find_soil(spec, soil_dir, study_dir);
+  };
   Study study;
   if (py::isinstance<py::dict>(study_arg)) {
     // YAML reads JSON: the dict is read as one JSON document, in memory.
@@ -213,6 +214,7 @@ py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
     if (!std::filesystem::is_regular_file(path)) {
       throw InputError("study: no study file \"" + path + "\"");
     }
+    study_dir = std::filesystem::absolute(path).parent_path();
     study = load_study_file(path, find_vehicle, find_soil);
   }
   std::ostringstream out;
