@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <charconv>
 
+#include <yaml-cpp/depthguard.h>
+
 #include "io/yaml_checks.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/input_file.hpp"
@@ -54,6 +56,11 @@ YAML::Node load_yaml_text(std::string_view text, const std::string& origin) {
   YAML::Node root;
   try {
     root = YAML::Load(contents);
+  } catch (const YAML::DeepRecursion& e) {
+    // yaml-cpp's own limit (about 450 levels, reported as "bad file"): the message of ours.
+    throw InputError(one_line(origin) + ":" +
+                     std::to_string(e.mark.line >= 0 ? e.mark.line + 1 : 1) +
+                     ": nested deeper than " + std::to_string(kMaxYamlDepth) + " levels");
   } catch (const YAML::Exception& e) {
     throw InputError(one_line(origin) + ":" + std::to_string(e.mark.line + 1) +
                      ": not valid YAML: " + one_line(e.msg));
@@ -116,10 +123,12 @@ YAML::Node Fields::node(const std::string& key) {
 }
 
 void Fields::missing(const std::string& key, const char* what) const {
-  // A misspelt key is the likeliest cause: name it rather than the key it was meant to be.
+  // A misspelt key is the likeliest cause: name it rather than the key it was meant to be
+  // (but not a key already read as itself, as c1 is when c2 is missing).
   for (auto it = node_.begin(); it != node_.end(); ++it) {
     const std::string present = it->first.IsScalar() ? it->first.Scalar() : std::string();
-    if (present != key && !nearest(present, {key}).empty()) {
+    const bool read = std::find(known_.begin(), known_.end(), present) != known_.end();
+    if (present != key && !read && !nearest(present, {key}).empty()) {
       throw InputError(origin_ + ":" + std::to_string(mark_line(it->first)) + ": " +
                        dotted(present) + ": unknown key; did you mean \"" + dotted(key) + "\"?");
     }

@@ -108,6 +108,13 @@ ReeceModuli read_reece(Fields f) {
 
 WongReeceCoefficients read_wong_reece(Fields f) {
   WongReeceCoefficients w;
+  // The two make one line (c1 + c2 i): one without the other is not a misspelling of it.
+  if (f.has("c1") != f.has("c2")) {
+    const std::string given = f.has("c1") ? "c1" : "c2";
+    const std::string other = f.has("c1") ? "c2" : "c1";
+    f.fail(given, "must come with wong_reece." + other +
+                      " (c1 and c2 go together, each a number in [0, 1]), got " + given + " alone");
+  }
   w.c1 = f.quantity("c1", QuantityKind::dimensionless);
   f.require(w.c1 >= 0.0 && w.c1 <= 1.0, "c1", "in [0, 1]", format_number(w.c1));
   w.c2 = f.quantity("c2", QuantityKind::dimensionless);
