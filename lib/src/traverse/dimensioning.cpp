@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <string_view>
 
 #include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
@@ -172,7 +174,17 @@ Dimensioning dimension(const Vehicle& v, const Soil& soil,
   Dimensioning d;
   d.factors = factors;
   for (std::size_t i = 0; i < cases.size(); ++i) {
-    CaseFigures c = run_case(v, soil, cases[i], options);
+    CaseFigures c;
+    try {
+      c = run_case(v, soil, cases[i], options);
+    } catch (const InputError& e) {
+      // The drive's messages name the drive; here the drive is the dimensioning's.
+      const std::string_view what = e.what();
+      if (what.starts_with("drive: ")) {
+        throw InputError("dimension: " + std::string(what.substr(7)));
+      }
+      throw;
+    }
     const bool arrived = c.status == DriveStatus::arrived;
     d.all_arrived = d.all_arrived && arrived;
     if (arrived) {

@@ -84,7 +84,8 @@ struct Dimensioning {
 };
 
 /// Drives every case on a synthetic DEM (2 cm cells) of one soil.
-/// @throws InputError as simulate_drive, or for no cases
+/// @throws InputError as simulate_drive (its "drive: " messages as "dimension: "), or for no
+///   cases
 [[nodiscard]] Dimensioning dimension(const Vehicle& vehicle, const Soil& soil,
                                      const std::vector<DimensioningCase>& cases,
                                      const DimensioningFactors& factors,
