@@ -306,7 +306,10 @@ int run_fit(const FitCommandOptions& o) {
     r.fit = fit_soil(r.start, r.tests, opts);
   } catch (const InputError& e) {
     bar.erase();
-    throw InputError("--params " + std::string(e.what()));
+    // The data's errors name its file; the others are the parameters'.
+    const std::string what = e.what();
+    const bool data = what.starts_with(r.tests.origin + ":");
+    throw InputError((data ? "--data " : "--params ") + what);
   }
   bar.erase();
   std::string keys;

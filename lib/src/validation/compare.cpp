@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/models/wong_reece.hpp"
@@ -43,9 +44,11 @@ WheelPrediction predict_wheel(const Soil& soil, WheelModel model, BulldozingOnse
     return out;
   }
   if (p.slip < 0.0) {
-    throw InputError("line " + std::to_string(p.line) + ": slip " + std::to_string(p.slip) +
-                     " is braked; the Bekker closed form takes slips in [0, 1] (use "
-                     "PerformanceOptions::model = wong_reece)");
+    throw InputError(std::to_string(p.line) +
+                     ": slip: must be in [0, 1] with the Bekker closed "
+                     "form, got " +
+                     format_number(p.slip) +
+                     ", a braked slip (use PerformanceOptions::model = wong_reece)");
   }
   const SoilModel s = make_soil_model(soil, p.gravity);
   const auto r =
