@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -52,6 +53,25 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   return cmd;
 }
 
+namespace {
+
+// A study names its vehicle and soils under its own keys, which its messages name: the option
+// the loaders name (VEHICLE, --soil) would give the place twice, and wrongly.
+template <class F>
+auto without_option(const std::string& option, F&& load) {
+  try {
+    return load();
+  } catch (const InputError& e) {
+    const std::string_view what = e.what();
+    if (what.starts_with(option + ": ")) {
+      throw InputError(std::string(what.substr(option.size() + 2)));
+    }
+    throw;
+  }
+}
+
+}  // namespace
+
 int run_synth(const SynthOptions& o) {
   if (!is_regular_file_no_throw(o.study)) {
     throw InputError("STUDY: no study file \"" + one_line(o.study) + "\"");
@@ -60,7 +80,8 @@ int run_synth(const SynthOptions& o) {
   const Study study = load_study_file(
       o.study,
       [&](const std::string& spec) {
-        const Vehicle v = find_vehicle(spec, o.vehicle_dir);
+        const Vehicle v =
+            without_option("VEHICLE", [&] { return find_vehicle(spec, o.vehicle_dir); });
         const bool is_path = spec.find('/') != std::string::npos ||
                              (spec.size() > 5 && spec.substr(spec.size() - 5) == ".yaml");
         const std::filesystem::path file =
@@ -68,7 +89,9 @@ int run_synth(const SynthOptions& o) {
                     : vehicle_directory(o.vehicle_dir) / (spec + ".yaml");
         return std::make_pair(v, file);
       },
-      [&](const std::string& spec) { return find_soil(spec, o.soil_dir); });
+      [&](const std::string& spec) {
+        return without_option("--soil", [&] { return find_soil(spec, o.soil_dir); });
+      });
   if (!o.output.empty()) {
     check_not_input("-o", o.output);
     // -o is the design's vehicle file, never the report: refuse a name that says otherwise.

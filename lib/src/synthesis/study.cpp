@@ -22,6 +22,28 @@ QuantityKind field_kind(const std::string& field) {
   return QuantityKind::length;
 }
 
+// "in (0, 100] m", in the unit the study writes (deg for angles).
+std::string range_text(const StudyRange& r, double (*display)(double), std::string_view unit) {
+  std::string text = std::string("in ") + (r.min_open ? "(" : "[") + format_number(display(r.min)) +
+                     ", " + format_number(display(r.max)) + (r.max_open ? ")" : "]");
+  if (!unit.empty() && unit != "-") text += " " + std::string(unit);
+  return text;
+}
+
+std::string value_text(double v, double (*display)(double), std::string_view unit) {
+  std::string text = format_number(display(v));
+  if (!unit.empty() && unit != "-") text += " " + std::string(unit);
+  return text;
+}
+
+double as_si(double v) {
+  return v;
+}
+
+double as_degrees(double v) {
+  return v * 180.0 / std::numbers::pi;
+}
+
 }  // namespace
 
 namespace {
@@ -103,6 +125,54 @@ const std::array<FieldAccess, 13> kFields = {{
 
 }  // namespace
 
+bool StudyRange::contains(double value) const {
+  const bool above = min_open ? value > min : value >= min;
+  const bool below = max_open ? value < max : value <= max;
+  return above && below;
+}
+
+StudyRange requirement_range(const Metric& m) {
+  constexpr double kRightAngle = std::numbers::pi / 2.0;
+  constexpr double kForce = 1e8;  // [N]: the weight of 10,000 t, a vehicle file's largest mass
+  struct Entry {
+    std::string_view metric;
+    StudyRange range;
+  };
+  static const std::array<Entry, 20> kRanges = {{
+      {"sinkage", {0.0, 100.0, true, false}},
+      {"compaction_resistance", {0.0, kForce, false, false}},
+      {"bulldozing_resistance", {0.0, kForce, false, false}},
+      {"drawbar_pull", {-kForce, kForce, false, false}},
+      {"drawbar_pull_to_weight", {-10.0, 10.0, false, false}},
+      {"slip", {0.0, 1.0, false, false}},
+      {"torque_per_driven_wheel", {0.0, kForce, false, false}},
+      {"mechanical_power", {0.0, 1e10, false, false}},
+      {"energy_per_metre", {0.0, 1e10, false, false}},
+      {"max_slope", {0.0, kRightAngle, false, true}},
+      {"mean_free_path", {0.0, 1e6, true, false}},
+      {"wheel_volume", {0.0, 1e9, true, false}},
+      {"footprint_area", {0.0, 1e7, true, false}},
+      {"sinkage_to_diameter", {0.0, 1.0, true, false}},
+      {"skid_steering_margin", {-10.0, 10.0, false, false}},
+      {"turning_radius", {0.0, 1e4, false, false}},
+      {"step_climbing_height", {0.0, 100.0, true, false}},
+      {"ground_clearance", {0.0, 100.0, true, false}},
+      {"lateral_tip_over_angle", {0.0, kRightAngle, true, true}},
+      {"longitudinal_tip_over_angle", {0.0, kRightAngle, true, true}},
+  }};
+  for (const Entry& e : kRanges) {
+    if (e.metric == m.name) return e.range;
+  }
+  throw InputError("metric \"" + std::string(m.name) + "\" has no range for a requirement");
+}
+
+StudyRange variable_range(const std::string& field) {
+  (void)design_field_ref(field);  // an unknown field is an error
+  if (field == "wheels.count") return {1.0, 1000.0, false, false};
+  if (field == "wheels.grousers.height") return {0.0, 100.0, false, false};
+  return {1e-4, 100.0, false, false};
+}
+
 const std::vector<std::string>& design_fields() {
   static const std::vector<std::string> fields = [] {
     std::vector<std::string> names;
@@ -182,16 +252,21 @@ Study study_from(const YAML::Node& root, const std::string& origin,
   Fields f(root, origin, "");
   Study s;
   s.id = f.string("id");
+  // Read outside the try: the study's own errors carry their location already.
+  const std::string vehicle_spec = f.string("vehicle");
   try {
-    auto [vehicle, file] = find_vehicle(f.string("vehicle"));
+    auto [vehicle, file] = find_vehicle(vehicle_spec);
     s.vehicle = vehicle;
     s.vehicle_file = file;
   } catch (const InputError& e) {
     f.fail("vehicle", e.what());
   }
   const YAML::Node soils = f.node("soils");
-  if (!soils.IsSequence() || soils.size() == 0) f.fail("soils", "must be a list of soil ids");
+  if (!soils.IsSequence() || soils.size() == 0) {
+    f.fail("soils", "must be a list of soil ids, got " + detail::given(soils));
+  }
   for (const auto& item : soils) {
+    if (!item.IsScalar()) f.fail("soils", "must be a list of soil ids, got " + detail::given(item));
     try {
       s.soils.push_back(find_soil(item.Scalar()));
     } catch (const InputError& e) {
@@ -203,6 +278,9 @@ Study study_from(const YAML::Node& root, const std::string& origin,
     if (!slopes.IsSequence() || slopes.size() == 0) f.fail("slopes", "must be a list of angles");
     s.slopes.clear();
     for (const auto& item : slopes) {
+      if (!item.IsScalar()) {
+        f.fail("slopes", "must be a list of angles, got " + detail::given(item));
+      }
       double a = 0.0;
       try {
         a = parse_quantity(item.Scalar(), QuantityKind::angle, BareNumber::rejected);
@@ -258,16 +336,24 @@ Study study_from(const YAML::Node& root, const std::string& origin,
                            (close.empty() ? " (allowed: wheels.diameter, wheels.width, ...)"
                                           : "; did you mean \"" + close + "\"?"));
     }
+    if (!kFields[design_field_ref(field).index].present(s.vehicle)) {
+      vars.fail(field, "vehicle \"" + s.vehicle.id + "\" has no such part");
+    }
     Fields bounds = vars.section(field);
     DesignVariable v;
     v.field = field;
     v.integer = field == "wheels.count";
     v.min = bounds.quantity("min", field_kind(field));
     v.max = bounds.quantity("max", field_kind(field));
+    const StudyRange range = variable_range(field);
+    const std::string_view unit = v.integer ? "" : "m";
+    for (const char* key : {"min", "max"}) {
+      const double x = std::string_view(key) == "min" ? v.min : v.max;
+      bounds.require(range.contains(x), key, range_text(range, as_si, unit),
+                     value_text(x, as_si, unit));
+    }
     bounds.require(v.max > v.min, "max", "above min (" + format_number(v.min) + ")",
                    format_number(v.max));
-    bounds.require(v.min > 0.0 || field == "wheels.grousers.height", "min", "positive",
-                   format_number(v.min));
     bounds.finish();
     s.variables.push_back(v);
   }
@@ -299,6 +385,11 @@ Study study_from(const YAML::Node& root, const std::string& origin,
       dc.metric = metric;
       dc.is_max = has_max;
       dc.limit = c.quantity(has_max ? "max" : "min", known->kind);
+      const StudyRange range = requirement_range(*known);
+      const auto display = known->kind == QuantityKind::angle ? as_degrees : as_si;
+      c.require(range.contains(dc.limit), has_max ? "max" : "min",
+                range_text(range, display, display_unit(*known)),
+                value_text(dc.limit, display, display_unit(*known)));
       c.finish({"min", "max"});
       s.constraints.push_back(dc);
     }

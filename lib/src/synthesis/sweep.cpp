@@ -110,8 +110,9 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
   // Physical bounds, the same as a vehicle file's: at most 1000 wheels; lengths from 0.1 mm
   // (a grouser height may be 0) to 100 m.
   const bool wheels = a.field == "wheels.count";
-  const double low = wheels ? 1.0 : (nonnegative ? 0.0 : 1e-4);
-  const double high = wheels ? 1000.0 : 100.0;
+  const StudyRange bounds = variable_range(a.field);  // a study's bounds
+  const double low = bounds.min;
+  const double high = bounds.max;
   if (a.from < low || a.to > high) {
     throw InputError("SweepAxis spec " + a.field + ": FROM and TO must be in [" +
                      format_number(low) + ", " + format_number(high) + "]" + (wheels ? "" : " m") +

@@ -71,6 +71,29 @@ struct Study {
 /// @throws InputError for a soil without uncertainty entries
 void set_study_uncertainty(Study& study, StudyUncertainty uncertainty);
 
+/// The physical range of a requirement's limit or a variable's bound in a study, in SI (rad for
+/// angles); a study with a value outside it is refused where it is loaded (docs/synthesis.md,
+/// "Ranges").
+struct StudyRange {
+  double min = 0.0;
+  double max = 0.0;
+  bool min_open = false;  ///< min itself lies outside
+  bool max_open = false;  ///< max itself lies outside
+  /// Whether `value` (SI) lies in the range; never for NaN.
+  [[nodiscard]] bool contains(double value) const;
+};
+
+/// The range of a requirement's limit on `metric`: angles in [0, 90) deg, lengths positive and
+/// at most 100 m (10 km for a turning radius, 1000 km for a mean free path), slip and z/D within
+/// [0, 1], forces and torques within 1e8 (SI), and so on (docs/synthesis.md).
+/// @throws InputError for a metric without a range (not one of metric_table())
+[[nodiscard]] StudyRange requirement_range(const Metric& metric);
+
+/// The range of a bound of the design variable `field`, a vehicle file's: 1 to 1000 wheels,
+/// lengths from 0.1 mm to 100 m (a grouser height from 0).
+/// @throws InputError for a name that is not a design field
+[[nodiscard]] StudyRange variable_range(const std::string& field);
+
 /// The algorithms a study may name (`algorithm:`), `auto` first.
 [[nodiscard]] const std::vector<std::string>& synthesis_algorithms();
 /// The vehicle fields a study may vary.
