@@ -1,0 +1,16 @@
+# A climbable slope of 2^31 deg (accepted before: a study's limits had no range).
+id: study-range-slope
+vehicle: apollo-lrv
+soils: [lunar-regolith]
+slopes: [0 deg, 10 deg]
+model: bekker
+multipass: true
+variables:
+  wheels.diameter: {min: 0.3 m, max: 1.2 m}
+  wheels.width: {min: 0.1 m, max: 0.5 m}
+constraints:
+  max_slope: {min: 2147483648 deg}
+  drawbar_pull_to_weight: {min: 0.15}
+  torque_per_driven_wheel: {max: 120 N m}
+objective: {minimize: wheel_volume}
+algorithm: auto
