@@ -17,8 +17,11 @@ declare -A seeds=(
   [fuzz_wheel_tests]="tests/data"
   [fuzz_pgm_sidecar]="fuzz/seeds/pgm"
   [fuzz_terrain_inputs]="fuzz/seeds/terrain"
+  [fuzz_test_data_wheel]="fuzz/seeds/test-data examples/test-data tests/data"
+  [fuzz_option_specs]="fuzz/seeds/option-specs"
 )
-targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests fuzz_pgm_sidecar fuzz_terrain_inputs)
+targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests fuzz_pgm_sidecar fuzz_terrain_inputs
+  fuzz_test_data_wheel fuzz_option_specs)
 each=$((total / ${#targets[@]}))
 [ "$each" -ge 1 ] || each=1
 mkdir -p "$build/findings"
