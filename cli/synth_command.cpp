@@ -5,6 +5,7 @@
 #include <fstream>
 #include <iostream>
 #include <numbers>
+#include <string_view>
 
 #include <fmt/format.h>
 
@@ -52,6 +53,25 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
   return cmd;
 }
 
+namespace {
+
+// A study names its vehicle and soils under its own keys, which its messages name: the option
+// the loaders name (VEHICLE, --soil) would give the place twice, and wrongly.
+template <class F>
+auto without_option(const std::string& option, F&& load) {
+  try {
+    return load();
+  } catch (const InputError& e) {
+    const std::string_view what = e.what();
+    if (what.starts_with(option + ": ")) {
+      throw InputError(std::string(what.substr(option.size() + 2)));
+    }
+    throw;
+  }
+}
+
+}  // namespace
+
 int run_synth(const SynthOptions& o) {
   if (!is_regular_file_no_throw(o.study)) {
     throw InputError("STUDY: no study file \"" + one_line(o.study) + "\"");
@@ -62,10 +82,13 @@ int run_synth(const SynthOptions& o) {
       o.study,
       // A relative path in a study is taken from the study's folder (the catalog).
       [&](const std::string& spec) {
-        const std::filesystem::path file = find_vehicle_path(spec, o.vehicle_dir, study_dir);
+        const std::filesystem::path file = without_option(
+            "VEHICLE", [&] { return find_vehicle_path(spec, o.vehicle_dir, study_dir); });
         return std::make_pair(load_vehicle_reporting(file), file);
       },
-      [&](const std::string& spec) { return find_soil(spec, o.soil_dir, study_dir); });
+      [&](const std::string& spec) {
+        return without_option("--soil", [&] { return find_soil(spec, o.soil_dir, study_dir); });
+      });
   if (!o.output.empty()) {
     check_not_input("-o", o.output);
     // -o is the design's vehicle file, never the report: refuse a name that says otherwise.

@@ -19,12 +19,15 @@ declare -A seeds=(
   [fuzz_pgm_sidecar]="fuzz/seeds/pgm"
   [fuzz_terrain_inputs]="fuzz/seeds/terrain"
   [fuzz_soil_journal]="fuzz/seeds/journal"
+  [fuzz_test_data_wheel]="fuzz/seeds/test-data examples/test-data tests/data"
+  [fuzz_option_specs]="fuzz/seeds/option-specs"
 )
 targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests fuzz_pgm_sidecar fuzz_terrain_inputs
-  fuzz_soil_journal)
+  fuzz_soil_journal fuzz_test_data_wheel fuzz_option_specs)
 # Dictionaries (libFuzzer -dict) of the targets that have one.
 declare -A dicts=(
   [fuzz_soil_journal]="fuzz/journal.dict"
+  [fuzz_option_specs]="fuzz/option_specs.dict"
 )
 # The budget is split evenly: two targets run at a time (the machine's two cores), each for
 # 2 x TOTAL / (number of targets) seconds, so the whole run takes about TOTAL seconds.
