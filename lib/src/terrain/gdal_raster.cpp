@@ -13,6 +13,10 @@
 #include <cmath>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include "terrain/gdal_module.hpp"
 #include "terrain/raster_internal.hpp"
@@ -104,27 +108,91 @@ int as_int(std::size_t n) {
   return static_cast<int>(n);
 }  // n <= kMaxGridCells
 
+// The GDAL drivers a raster is read with (docs/safety.md, "Inputs"): formats that hold their
+// data in the file named or, for the planetary labels, in files beside it. WMS, WCS, HTTP, VRT
+// and the like, which can reach the network or write caches, are never tried.
+const char* const kReadDrivers[] = {"GTiff", "AAIGrid", "PDS", "PDS4", "ISIS3", nullptr};
+const char* const kReadFormats =
+    "GeoTIFF, ESRI ASCII grid, PGM with its sidecar, or a PDS3, PDS4 or ISIS3 label";
+
+// GDAL configuration options set on this thread for its lifetime (the values before are put
+// back): the read path's network and caches off, without changing other users of GDAL in the
+// process (the Python package's host program).
+class ThreadConfig {
+ public:
+  ThreadConfig() {
+    // /vsicurl/ and the cloud file systems refuse every name (none ends with this), so a
+    // label that names a URL is not fetched; HTTP requests of any driver give up at once.
+    set("CPL_VSIL_CURL_ALLOWED_EXTENSIONS", ".terramech-no-network");
+    set("GDAL_HTTP_TIMEOUT", "1");
+    set("GDAL_HTTP_CONNECTTIMEOUT", "1");
+    set("GDAL_HTTP_MAX_RETRY", "0");
+    set("GDAL_PAM_ENABLED", "NO");
+    set("GDAL_VRT_ENABLE_PYTHON", "NO");
+  }
+  ~ThreadConfig() {
+    for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {
+      CPLSetThreadLocalConfigOption(it->first.c_str(), it->second ? it->second->c_str() : nullptr);
+    }
+  }
+  ThreadConfig(const ThreadConfig&) = delete;
+  ThreadConfig& operator=(const ThreadConfig&) = delete;
+
+ private:
+  void set(const char* key, const char* value) {
+    const char* old = CPLGetThreadLocalConfigOption(key, nullptr);
+    saved_.emplace_back(key, old != nullptr ? std::optional<std::string>(old) : std::nullopt);
+    CPLSetThreadLocalConfigOption(key, value);
+  }
+  std::vector<std::pair<std::string, std::optional<std::string>>> saved_;
+};
+
+// Throws unless the ESRI ASCII grid `path` holds enough bytes for the cells its header claims
+// (each value is at least one digit and a separator), before anything is allocated for them.
+void check_ascii_size(const std::filesystem::path& path, const std::string& where,
+                      std::size_t columns, std::size_t rows) {
+  std::error_code ec;
+  const std::uintmax_t bytes = std::filesystem::file_size(path, ec);
+  const std::uintmax_t cells = static_cast<std::uintmax_t>(columns) * rows;
+  const std::uintmax_t needed = 2 * cells - 1;
+  if (!ec && bytes < needed) {
+    throw InputError(where + ": the ESRI ASCII header claims " + std::to_string(columns) + " x " +
+                     std::to_string(rows) + " cells (ncols x nrows), which need at least " +
+                     std::to_string(needed) + " bytes of values; the file has " +
+                     std::to_string(bytes) + " bytes in all: truncated, or a wrong ncols or nrows");
+  }
+}
+
 // read_gdal_raster of a file the library has checked is readable.
-GdalRaster read_raster(const std::filesystem::path& path, bool asc) {
-  const std::string where = one_line(path.string());
+GdalRaster read_raster(const std::filesystem::path& given, bool asc) {
+  const std::string where = one_line(given.string());
+  const std::string name = given.string();
+  if (name.rfind("/vsi", 0) == 0 || name.find("://") != std::string::npos) {
+    throw InputError(where +
+                     ": a GDAL virtual file system or URL is not read; give the path of "
+                     "a local file");
+  }
+  // Absolute, so that a file a label names is looked for beside the label, never taken as a
+  // GDAL special name ("/vsicurl/...", "MEM:::...") of its own.
+  std::error_code ec;
+  const std::filesystem::path path = std::filesystem::absolute(given, ec);
+  if (ec) throw InputError(where + ": cannot make the path absolute: " + ec.message());
   gdal_init();
+  const ThreadConfig config;
   GdalErrors errors;
   const char* const asc_drivers[] = {"AAIGrid", nullptr};
   const char* const asc_options[] = {"DATATYPE=Float64", nullptr};
   const Dataset dataset(
       GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY | GDAL_OF_VERBOSE_ERROR,
-                 asc ? asc_drivers : nullptr, asc ? asc_options : nullptr, nullptr));
+                 asc ? asc_drivers : kReadDrivers, asc ? asc_options : nullptr, nullptr));
   if (!dataset) {
-    throw InputError(where + ": not a raster GDAL can read" +
-                     (asc ? " (as an ESRI ASCII grid)" : "") + ": " + errors.message());
+    throw InputError(where + ": not a raster terramech reads" +
+                     (asc ? std::string(" (as an ESRI ASCII grid)")
+                          : " (the formats read are " + std::string(kReadFormats) + ")") +
+                     ": " + errors.message());
   }
   GDALDatasetH ds = dataset.get();
   const std::string driver = GDALGetDriverShortName(GDALGetDatasetDriver(ds));
-  if (driver == "VRT") {
-    throw InputError(where +
-                     ": a GDAL virtual raster (VRT) is not read, since it can name other files "
-                     "and URLs; convert it to GeoTIFF (gdal_translate)");
-  }
   if (GDALGetRasterCount(ds) < 1) throw InputError(where + ": the raster has no band");
   GdalRaster out;
   GridGeometry& g = out.geometry;
@@ -187,6 +255,7 @@ GdalRaster read_raster(const std::filesystem::path& path, bool asc) {
     }
   }
 
+  if (driver == "AAIGrid") check_ascii_size(path, where, g.columns, g.rows);
   GDALRasterBandH band = GDALGetRasterBand(ds, 1);
   out.values.resize(g.cells());
   if (GDALRasterIO(band, GF_Read, 0, 0, columns, rows, out.values.data(), columns, rows,
