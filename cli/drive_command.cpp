@@ -17,6 +17,7 @@
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/traverse/drive.hpp"
 
@@ -36,44 +37,6 @@ std::array<double, 2> parse_point(const std::string& text) {
   }
   return {option_quantity("--start", text.substr(0, comma), QuantityKind::length),
           option_quantity("--start", text.substr(comma + 1), QuantityKind::length)};
-}
-
-// A waypoint file: the header `x [m],y [m]`, then one point a line.
-std::vector<std::array<double, 2>> read_waypoints(const std::string& path) {
-  const std::string text = read_input_file(path);
-  std::istringstream in(text);
-  std::string line;
-  std::vector<std::array<double, 2>> points;
-  int number = 0;
-  bool header = false;
-  while (std::getline(in, line)) {
-    ++number;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line[0] == '#') continue;
-    const std::string where = path + ":" + std::to_string(number) + ": ";
-    if (!header) {
-      if (line != "x [m],y [m]") {
-        throw InputError(where + "expected the header \"x [m],y [m]\", got \"" + one_line(line) +
-                         "\"");
-      }
-      header = true;
-      continue;
-    }
-    const std::size_t comma = line.find(',');
-    std::array<double, 2> p{};
-    const auto number_at = [&](std::size_t from, std::size_t to, double& v) {
-      const auto [ptr, ec] = std::from_chars(line.data() + from, line.data() + to, v);
-      return ec == std::errc{} && ptr == line.data() + to && std::isfinite(v);
-    };
-    if (comma == std::string::npos || !number_at(0, comma, p[0]) ||
-        !number_at(comma + 1, line.size(), p[1])) {
-      throw InputError(where + "expected two numbers x,y in metres, got \"" + one_line(line) +
-                       "\"");
-    }
-    points.push_back(p);
-  }
-  if (points.empty()) throw InputError(path + ": no waypoints");
-  return points;
 }
 
 // A pass map: whole counts 0..65535 on the DEM's grid.
@@ -107,7 +70,7 @@ DriveOptions options_of(const DriveCommandOptions& o, const Vehicle& v) {
   if (stops != 1) {
     throw InputError("drive: give exactly one of --distance, --duration and --waypoints");
   }
-  if (!o.waypoints.empty()) d.waypoints = read_waypoints(o.waypoints);
+  if (!o.waypoints.empty()) d.waypoints = read_waypoints_csv(o.waypoints);
   if (!o.distance.empty()) {
     d.distance = option_in_range("--distance", o.distance, QuantityKind::length, 0.0, 1e6);
   }

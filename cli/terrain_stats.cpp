@@ -85,7 +85,11 @@ std::string text_report(const std::string& dem, const TerrainStatistics& s,
     << " to " << sig(s.hurst_lag_max) << " m; fractal dimension " << sig(3.0 - s.hurst, 3) << ")\n"
     << "  slope over " << sig(s.slope_baseline) << " m: P50 " << sig(s.slope_p50 * kDeg, 3)
     << " deg, P95 " << sig(s.slope_p95 * kDeg, 3) << " deg, max " << sig(s.slope_max * kDeg, 3)
-    << " deg\n"
+    << " deg"
+    << (s.slope_baseline_shortened
+            ? " (the default baseline, 1 m or two cells, shortened to half the DEM's shorter side)"
+            : "")
+    << "\n"
     << "  roughness (RMS height difference at lag):\n";
   for (const auto& r : s.roughness) {
     t << "    " << r.axis << "  " << sig(r.lag) << " m: " << sig(r.rms_difference) << " m\n";
@@ -190,6 +194,11 @@ int run_terrain_stats(const TerrainStatsOptions& o) {
   const double baseline = o.baseline.empty() ? 0.0
                                              : option_in_range("--baseline", o.baseline,
                                                                QuantityKind::length, 0.0, 1e6);
+  if (baseline > max_slope_baseline(dem.geometry)) {
+    throw InputError("--baseline: must be at most " + sig(max_slope_baseline(dem.geometry)) +
+                     " m, half the shorter side of the DEM (" + sig(dem.geometry.width()) +
+                     " m x " + sig(dem.geometry.height()) + " m), got " + sig(baseline) + " m");
+  }
   const TerrainStatistics s = terrain_statistics(dem, baseline);
   std::vector<Counted> counted;
   if (!o.craters_csv.empty()) counted.push_back(count_craters(o.craters_csv));

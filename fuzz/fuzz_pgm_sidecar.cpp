@@ -24,7 +24,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     for (const std::uint16_t c : m.cells)
       if (c >= m.soils.size()) std::abort();
   });
-  fuzz::expect_input_error_at_most(
-      [&] { (void)detail::parse_soil_sidecar(sidecar, "fuzz.asc.yaml"); });
+  fuzz::expect_input_error_at_most([&] {
+    (void)detail::parse_soil_sidecar(sidecar, "fuzz.asc.yaml", detail::raster_identity(pgm),
+                                     "fuzz.asc");
+  });
   return 0;
 }

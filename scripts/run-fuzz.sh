@@ -17,8 +17,11 @@ declare -A seeds=(
   [fuzz_wheel_tests]="tests/data"
   [fuzz_pgm_sidecar]="fuzz/seeds/pgm"
   [fuzz_terrain_inputs]="fuzz/seeds/terrain"
+  [fuzz_gdal_rasters]="fuzz/seeds/gdal"
+  [fuzz_waypoints]="fuzz/seeds/waypoints"
 )
-targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests fuzz_pgm_sidecar fuzz_terrain_inputs)
+targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests fuzz_pgm_sidecar fuzz_terrain_inputs
+  fuzz_gdal_rasters fuzz_waypoints)
 each=$((total / ${#targets[@]}))
 [ "$each" -ge 1 ] || each=1
 mkdir -p "$build/findings"

@@ -225,3 +225,148 @@ TEST_CASE("render refuses bad input: exit 2, one line, no output") {
     ++files;
   CHECK(files == 5);  // site.tif, craters.csv, rocks.csv, corrupt.tif, bad.csv
 }
+
+// --- Rasters and terrain inputs as hostile input (issue 26) ---
+
+namespace {
+
+// Runs the CLI under `sh -c` after `limits` (`ulimit -f 4`), with `args` as its arguments.
+test_support::RunResult cli_limited(const std::string& limits,
+                                    const std::vector<std::string>& args) {
+  std::vector<std::string> sh{"-c", limits + " && exec \"$0\" \"$@\"",
+                              test_support::cli_under_test()};
+  sh.insert(sh.end(), args.begin(), args.end());
+  return run("/bin/sh", sh);
+}
+
+std::size_t lines(const std::string& text) {
+  return count(text, "\n");
+}
+
+// The RMS height terrain stats reports for `dem` (JSON).
+double rms_height(const std::filesystem::path& dem) {
+  const auto r = cli({"terrain", "stats", dem.string(), "--format", "json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  return parse_json(r.out).at("rms_height").get<double>();
+}
+
+// A generated 64 x 64 PGM DEM (8 KiB: smaller than the writer's 64 KiB buffer) of RMS `rms`.
+void generate_pgm(const std::filesystem::path& path, const std::string& rms,
+                  const std::string& seed) {
+  const auto r = cli({"terrain", "generate", "--size", "8 m", "--resolution", "12.5 cm", "--rms",
+                      rms, "--seed", seed, "-o", path.string()});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+}
+
+}  // namespace
+
+TEST_CASE("a DEM that is a GDAL WMS description is refused: no request, nothing written") {
+  const TempDir dir;
+  const auto cache = dir.path() / "tiles";
+  // A closed port on this machine: no network is needed, and none may be reached.
+  const auto wms =
+      dir.write("site.tif",
+                "<GDAL_WMS><Service name=\"WMS\"><Version>1.1.1</Version>"
+                "<ServerUrl>http://127.0.0.1:9/wms?</ServerUrl><Layers>dem</Layers></Service>"
+                "<DataWindow><UpperLeftX>0</UpperLeftX><UpperLeftY>64</UpperLeftY>"
+                "<LowerRightX>64</LowerRightX><LowerRightY>0</LowerRightY><SizeX>64</SizeX>"
+                "<SizeY>64</SizeY></DataWindow><Cache><Path>" +
+                    cache.string() + "</Path></Cache></GDAL_WMS>\n");
+  const auto r = cli({"terrain", "stats", wms.string()});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, StartsWith("terramech: " + wms.string() + ": not a raster terramech reads"));
+  CHECK_THAT(r.err, Contains("GeoTIFF, ESRI ASCII grid, PGM with its sidecar"));
+  CHECK_FALSE(std::filesystem::exists(cache));
+  SECTION("nor through a GDAL virtual file system path") {
+    const auto v = cli({"terrain", "stats", "/vsicurl/http://127.0.0.1:9/site.tif"});
+    CHECK(v.status == 2);
+    CHECK(v.out.empty());
+    CHECK(lines(v.err) == 1);
+  }
+}
+
+TEST_CASE("an ESRI ASCII grid claiming 8192^2 cells in 63 bytes is refused before allocating") {
+  // 512 MB of address space is far less than the 8192^2 doubles (537 MB) the claim would need
+  // on top of the program and GDAL: refused from the header, not killed or out of memory.
+  const auto r = cli_limited("ulimit -v 524288",
+                             {"terrain", "stats", kSource + "/tests/bad-input/huge-claim.asc"});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, Contains("huge-claim.asc: the ESRI ASCII header claims 8192 x 8192 cells"));
+  CHECK_THAT(r.err, Contains("the file has 63 bytes"));
+}
+
+TEST_CASE("a PGM DEM and its sidecar from two writes are refused, not read with wrong heights") {
+  const TempDir dir;
+  const auto site = dir.path() / "site.pgm";
+  const auto sidecar = dir.path() / "site.pgm.yaml";
+  generate_pgm(site, "2 cm", "5");
+  const TempDir other;
+  generate_pgm(other.path() / "site.pgm", "2 m", "6");
+  SECTION("the new sidecar beside the old raster (a kill between the two renames)") {
+    std::filesystem::copy_file(other.path() / "site.pgm.yaml", sidecar,
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  SECTION("the new raster beside the old sidecar") {
+    std::filesystem::copy_file(other.path() / "site.pgm", site,
+                               std::filesystem::copy_options::overwrite_existing);
+  }
+  const auto r = cli({"terrain", "stats", site.string()});
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(lines(r.err) == 1);
+  CHECK_THAT(r.err, StartsWith("terramech: " + sidecar.string() + ":"));
+  CHECK_THAT(r.err, Contains("raster_fnv1a: the sidecar was written with a raster of"));
+  CHECK_THAT(r.err, Contains("the pair is from two different writes"));
+}
+
+TEST_CASE("a PGM DEM write that fails (file size limit) leaves the old pair as it was") {
+  const TempDir dir;
+  const auto site = dir.path() / "site.pgm";
+  const auto sidecar = dir.path() / "site.pgm.yaml";
+  generate_pgm(site, "2 cm", "5");
+  const std::string pgm = slurp(site);
+  const std::string yaml = slurp(sidecar);
+  const double rms = rms_height(site);
+  // 4 KiB: room for the sidecar, not for the 8 KiB PGM. The write fails (EFBIG, or SIGXFSZ
+  // ends the process) with the new sidecar already complete.
+  const auto r =
+      cli_limited("ulimit -f 4", {"terrain", "generate", "--size", "8 m", "--resolution", "12.5 cm",
+                                  "--rms", "2 m", "--seed", "6", "-o", site.string()});
+  CHECK(r.status != 0);
+  CHECK(r.out.empty());
+  CHECK(slurp(site) == pgm);
+  CHECK(slurp(sidecar) == yaml);
+  CHECK(rms_height(site) == rms);
+}
+
+TEST_CASE("terrain stats of a DEM smaller than 2 m: the default slope baseline is shortened") {
+  const TempDir dir;
+  std::string asc = "ncols 8\nnrows 8\nxllcorner 0\nyllcorner 0\ncellsize 0.1\n";
+  for (int row = 0; row < 8; ++row) {
+    for (int column = 0; column < 8; ++column)
+      asc += std::to_string(0.01 * column) + (column < 7 ? " " : "\n");
+  }
+  const auto dem = dir.write("small.asc", asc);
+  const auto r = cli({"terrain", "stats", dem.string()});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("slope over 0.4 m: P50 5.71 deg"));
+  CHECK_THAT(r.out, Contains("shortened to half the DEM's shorter side"));
+  const auto j = cli({"terrain", "stats", dem.string(), "--format", "json"});
+  REQUIRE(j.status == 0);
+  CHECK(parse_json(j.out).at("slope_baseline").get<double>() == 0.4);
+  SECTION("a --baseline longer than the DEM allows names the option and the limit") {
+    const auto b = cli({"terrain", "stats", dem.string(), "--baseline", "1 m"});
+    CHECK(b.status == 2);
+    CHECK(b.out.empty());
+    CHECK(lines(b.err) == 1);
+    CHECK_THAT(b.err, Contains("--baseline: must be at most 0.4 m, half the shorter side of the "
+                               "DEM (0.8 m x 0.8 m), got 1 m"));
+  }
+}

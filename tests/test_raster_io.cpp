@@ -41,6 +41,19 @@ HeightGrid square(HeightGrid g) {
   return g;
 }
 
+// The 64-bit FNV-1a hash of `bytes` in 16 hexadecimal digits, computed here independently of
+// the library's.
+std::string fnv1a_hex(const std::string& bytes) {
+  std::uint64_t h = 14695981039346656037ULL;
+  for (const char c : bytes) {
+    h ^= static_cast<unsigned char>(c);
+    h *= 1099511628211ULL;
+  }
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(h));
+  return text;
+}
+
 SoilMap sample_soils() {
   SoilMap m;
   m.geometry = {4, 2, 0.5, 0.5, -10.0, 5.0};
@@ -272,12 +285,12 @@ TEST_CASE("bad rasters are refused with one line naming the file") {
     check_error([&] { (void)read_dem(cut); }, "cut.tif");
     const fs::path header = dir.write("header.tif", bytes.substr(0, 8));
     CHECK_THAT(check_error([&] { (void)read_dem(header); }, "header.tif"),
-               Contains("not a raster GDAL can read"));
+               Contains("not a raster terramech reads"));
   }
   SECTION("a text file") {
     const fs::path text = dir.write("notes.tif", "hello, not a raster\nsecond line\n");
     CHECK_THAT(check_error([&] { (void)read_dem(text); }, "notes.tif"),
-               Contains("not a raster GDAL can read: "));
+               Contains("not a raster terramech reads (the formats read are GeoTIFF"));
   }
   SECTION("NaN cells in an ESRI ASCII grid") {
     const fs::path nan = dir.write(
@@ -376,8 +389,49 @@ TEST_CASE("soil maps round-trip in every format with their id table") {
   CHECK(slurp(dir.path() / "soils.asc.yaml") ==
         "# The raster beside this file is a soil map: each cell is an index into `soils`.\n"
         "format: terramech-soil-map\n"
-        "soils:\n  0: marssim-sand\n  1: jsc-1a\n  2: bedrock\n");
+        "# raster_bytes and raster_fnv1a identify the raster written with this file: a raster\n"
+        "# that differs (one of the two replaced without the other) is refused.\n"
+        "raster_bytes: " +
+            std::to_string(fs::file_size(dir.path() / "soils.asc")) + "\nraster_fnv1a: \"" +
+            fnv1a_hex(slurp(dir.path() / "soils.asc")) +
+            "\"\n"
+            "soils:\n  0: marssim-sand\n  1: jsc-1a\n  2: bedrock\n");
   CHECK_THAT(slurp(dir.path() / "soils.tif"), Contains("0=marssim-sand;1=jsc-1a;2=bedrock"));
+}
+
+TEST_CASE("a sidecar names its raster: a pair from two writes is refused with one line") {
+  const TempDir dir;
+  SoilMap map = sample_soils();
+  for (const char* name : {"soils.asc", "soils.pgm"}) {
+    INFO(name);
+    const fs::path raster = dir.path() / name;
+    const fs::path sidecar = raster_sidecar_path(raster);
+    write_soil_map(raster, map, "-o");
+    const std::string old_sidecar = slurp(sidecar);
+    SoilMap other = map;
+    other.cells[0] = 2;
+    write_soil_map(raster, other, "-o");
+    // The old sidecar beside the new raster (or the other way round): refused.
+    dir.write(sidecar.filename().string(), old_sidecar);
+    const std::string message = check_error([&] { (void)read_soil_map(raster); }, name);
+    CHECK_THAT(message, Contains(".yaml:"));
+    CHECK_THAT(message, Contains(": raster_fnv1a: the sidecar was written with a raster of "));
+    CHECK_THAT(message, Contains("the pair is from two different writes"));
+    // A sidecar written by hand records no raster: nothing to check.
+    std::string by_hand = old_sidecar;
+    by_hand.erase(by_hand.find("# raster_bytes"),
+                  by_hand.find("soils:") - by_hand.find("# raster_bytes"));
+    dir.write(sidecar.filename().string(), by_hand);
+    CHECK(read_soil_map(raster).cells == other.cells);
+    // One of the two keys alone is refused.
+    std::string half = old_sidecar;
+    const std::size_t hash = half.find("\nraster_fnv1a") + 1;
+    half.erase(hash, half.find("soils:") - hash);
+    dir.write(sidecar.filename().string(), half);
+    CHECK_THAT(check_error([&] { (void)read_soil_map(raster); }, name),
+               Contains("raster_bytes: raster_bytes and raster_fnv1a are given together or not at "
+                        "all"));
+  }
 }
 
 TEST_CASE("a soil map cell that does not index the table is refused, naming it") {

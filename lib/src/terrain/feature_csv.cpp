@@ -148,4 +148,42 @@ RockList read_rocks_csv(const std::filesystem::path& path) {
   return list;
 }
 
+std::vector<std::array<double, 2>> read_waypoints_csv(const std::filesystem::path& path) {
+  const std::string origin = one_line(path.string());
+  const std::string text = read_input_file(path);
+  std::istringstream in(text);
+  std::string line;
+  std::vector<std::array<double, 2>> points;
+  int number = 0;
+  bool header = false;
+  while (std::getline(in, line)) {
+    ++number;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line[0] == '#') continue;
+    const std::string where = origin + ":" + std::to_string(number) + ": ";
+    if (!header) {
+      if (line != "x [m],y [m]") {
+        throw InputError(where + "expected the header \"x [m],y [m]\", got \"" + one_line(line) +
+                         "\"");
+      }
+      header = true;
+      continue;
+    }
+    const std::size_t comma = line.find(',');
+    std::array<double, 2> p{};
+    const auto number_at = [&](std::size_t from, std::size_t to, double& v) {
+      const auto [ptr, ec] = std::from_chars(line.data() + from, line.data() + to, v);
+      return ec == std::errc{} && ptr == line.data() + to && std::isfinite(v);
+    };
+    if (comma == std::string::npos || !number_at(0, comma, p[0]) ||
+        !number_at(comma + 1, line.size(), p[1])) {
+      throw InputError(where + "expected two numbers x,y in metres, got \"" + one_line(line) +
+                       "\"");
+    }
+    points.push_back(p);
+  }
+  if (points.empty()) throw InputError(origin + ": no waypoints");
+  return points;
+}
+
 }  // namespace terramech

@@ -1,6 +1,11 @@
 // 16-bit binary PGM (P5) and the YAML sidecars of terramech's PGM rasters.
+#include <charconv>
 #include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <optional>
 #include <sstream>
+#include <vector>
 
 #include "io/yaml_fields.hpp"
 #include "terrain/raster_internal.hpp"
@@ -147,7 +152,87 @@ std::vector<std::string> read_soils(Fields& f) {
   return soils;
 }
 
+// `text` on one line, in double quotes.
+std::string in_quotes(const std::string& text) {
+  std::string out = "\"";
+  out += one_line(text);
+  out += '"';
+  return out;
+}
+
+std::string hex64(std::uint64_t v) {
+  char text[17];
+  std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
+  return text;
+}
+
+constexpr std::uint64_t kFnvOffset = 14695981039346656037ULL;
+constexpr std::uint64_t kFnvPrime = 1099511628211ULL;
+
+std::uint64_t fnv1a(std::uint64_t hash, std::string_view bytes) {
+  for (const char c : bytes) {
+    hash ^= static_cast<unsigned char>(c);
+    hash *= kFnvPrime;
+  }
+  return hash;
+}
+
+std::string identity_text(const RasterIdentity& raster) {
+  return "# raster_bytes and raster_fnv1a identify the raster written with this file: a raster\n"
+         "# that differs (one of the two replaced without the other) is refused.\n"
+         "raster_bytes: " +
+         std::to_string(raster.bytes) + "\nraster_fnv1a: \"" + hex64(raster.fnv1a) + "\"\n";
+}
+
+// Throws unless the raster identity the sidecar records, if any, is `raster`'s.
+void check_identity(Fields& f, const RasterIdentity& raster, const std::string& raster_origin) {
+  const std::optional<std::string> bytes = f.optional_string("raster_bytes");
+  const std::optional<std::string> hash = f.optional_string("raster_fnv1a");
+  if (!bytes && !hash) return;  // written by hand: nothing to check
+  if (!bytes || !hash) {
+    f.fail(bytes ? "raster_bytes" : "raster_fnv1a",
+           "raster_bytes and raster_fnv1a are given together or not at all; the other is missing");
+  }
+  RasterIdentity recorded;
+  const auto [bytes_end, bytes_ec] =
+      std::from_chars(bytes->data(), bytes->data() + bytes->size(), recorded.bytes);
+  f.require(bytes_ec == std::errc{} && bytes_end == bytes->data() + bytes->size(), "raster_bytes",
+            "a whole number of bytes", in_quotes(*bytes));
+  const auto [hash_end, hash_ec] =
+      std::from_chars(hash->data(), hash->data() + hash->size(), recorded.fnv1a, 16);
+  f.require(hash->size() == 16 && hash_ec == std::errc{} && hash_end == hash->data() + 16,
+            "raster_fnv1a", "16 hexadecimal digits", in_quotes(*hash));
+  if (recorded.bytes != raster.bytes || recorded.fnv1a != raster.fnv1a) {
+    f.fail("raster_fnv1a",
+           "the sidecar was written with a raster of " + std::to_string(recorded.bytes) +
+               " bytes (FNV-1a " + hex64(recorded.fnv1a) + "), but \"" + one_line(raster_origin) +
+               "\" has " + std::to_string(raster.bytes) + " bytes (FNV-1a " + hex64(raster.fnv1a) +
+               "): the pair is from two different writes (one interrupted?); "
+               "write the raster again");
+  }
+}
+
 }  // namespace
+
+RasterIdentity raster_identity(std::string_view bytes) {
+  return {bytes.size(), fnv1a(kFnvOffset, bytes)};
+}
+
+RasterIdentity file_identity(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  RasterIdentity out{0, kFnvOffset};
+  std::vector<char> buffer(std::size_t{1} << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    out.fnv1a = fnv1a(out.fnv1a, std::string_view(buffer.data(), n));
+    out.bytes += n;
+  }
+  if (in.bad() || !in.eof()) {
+    throw InputError(one_line(path.string()) + ": cannot read the raster to check its sidecar");
+  }
+  return out;
+}
 
 std::string encode_pgm(std::size_t columns, std::size_t rows,
                        const std::vector<std::uint16_t>& values) {
@@ -211,7 +296,8 @@ PgmImage decode_pgm(std::string_view bytes, const std::string& origin) {
   return image;
 }
 
-std::string dem_sidecar_text(const GridGeometry& g, double height_offset, double height_step) {
+std::string dem_sidecar_text(const GridGeometry& g, double height_offset, double height_step,
+                             const RasterIdentity& raster) {
   std::ostringstream out;
   out << "# The PGM beside this file is a digital elevation model (16-bit counts):\n"
       << "# height = height_offset + count * height_step; row 0 is the northern row.\n"
@@ -221,11 +307,13 @@ std::string dem_sidecar_text(const GridGeometry& g, double height_offset, double
       << "x_min: " << shortest(g.x_min) << " m\n"
       << "y_max: " << shortest(g.y_max) << " m\n"
       << "height_offset: " << shortest(height_offset) << " m\n"
-      << "height_step: " << shortest(height_step) << " m\n";
+      << "height_step: " << shortest(height_step) << " m\n"
+      << identity_text(raster);
   return out.str();
 }
 
-std::string soil_sidecar_text(const GridGeometry* g, const std::vector<std::string>& soils) {
+std::string soil_sidecar_text(const GridGeometry* g, const std::vector<std::string>& soils,
+                              const RasterIdentity& raster) {
   std::ostringstream out;
   out << "# The raster beside this file is a soil map: each cell is an index into `soils`.\n"
       << "format: " << kSoilFormat << "\n";
@@ -235,7 +323,7 @@ std::string soil_sidecar_text(const GridGeometry* g, const std::vector<std::stri
         << "x_min: " << shortest(g->x_min) << " m\n"
         << "y_max: " << shortest(g->y_max) << " m\n";
   }
-  out << "soils:\n";
+  out << identity_text(raster) << "soils:\n";
   for (std::size_t i = 0; i < soils.size(); ++i)
     out << "  " << i << ": " << soils[i] << "\n";
   return out.str();
@@ -246,6 +334,7 @@ HeightGrid decode_pgm_dem(std::string_view pgm, const std::string& pgm_origin,
   Fields f(load_yaml_text(sidecar, sidecar_origin), one_line(sidecar_origin), "");
   check_format(f, kDemFormat);
   const PgmImage image = decode_pgm(pgm, pgm_origin);
+  check_identity(f, raster_identity(pgm), pgm_origin);
   HeightGrid grid;
   grid.geometry = read_geometry(f, image.columns, image.rows);
   const double offset = f.quantity("height_offset", QuantityKind::length);
@@ -262,9 +351,12 @@ HeightGrid decode_pgm_dem(std::string_view pgm, const std::string& pgm_origin,
 }
 
 std::vector<std::string> parse_soil_sidecar(std::string_view sidecar,
-                                            const std::string& sidecar_origin) {
+                                            const std::string& sidecar_origin,
+                                            const RasterIdentity& raster,
+                                            const std::string& raster_origin) {
   Fields f(load_yaml_text(sidecar, sidecar_origin), one_line(sidecar_origin), "");
   check_format(f, kSoilFormat);
+  check_identity(f, raster, raster_origin);
   std::vector<std::string> soils = read_soils(f);
   f.finish();
   return soils;
@@ -275,6 +367,7 @@ SoilMap decode_pgm_soil_map(std::string_view pgm, const std::string& pgm_origin,
   Fields f(load_yaml_text(sidecar, sidecar_origin), one_line(sidecar_origin), "");
   check_format(f, kSoilFormat);
   const PgmImage image = decode_pgm(pgm, pgm_origin);
+  check_identity(f, raster_identity(pgm), pgm_origin);
   SoilMap map;
   map.geometry = read_geometry(f, image.columns, image.rows);
   map.soils = read_soils(f);

@@ -36,6 +36,21 @@ void check_geometry(const GridGeometry& geometry, const std::string& where);
 /// The lower-cased extension of `path` (".tif").
 [[nodiscard]] std::string lower_extension(const std::filesystem::path& path);
 
+/// What a sidecar records of the raster it was written with: the raster's size [bytes] and
+/// the 64-bit FNV-1a hash of its bytes. A reader refuses a pair whose raster differs (one of
+/// the two replaced without the other: an interrupted write).
+struct RasterIdentity {
+  std::uint64_t bytes = 0;
+  std::uint64_t fnv1a = 0;
+};
+
+/// The identity of raster bytes.
+[[nodiscard]] RasterIdentity raster_identity(std::string_view bytes);
+
+/// The identity of the file `path`, read in pieces (an ESRI ASCII grid may be large).
+/// @throws InputError naming the file when it cannot be read
+[[nodiscard]] RasterIdentity file_identity(const std::filesystem::path& path);
+
 // --- GDAL (gdal_loader.cpp, which forwards to the module gdal_raster.cpp) ---
 
 /// Band 1 of a raster read through GDAL, as stored (no scale or offset applied), north-up.
@@ -95,15 +110,19 @@ struct PgmImage {
 /// Decodes a P5 PGM; `origin` names it in errors.
 [[nodiscard]] PgmImage decode_pgm(std::string_view bytes, const std::string& origin);
 
-/// The DEM sidecar of a PGM (format terramech-pgm-dem): height = offset + value * step [m].
+/// The DEM sidecar of a PGM (format terramech-pgm-dem): height = offset + value * step [m],
+/// and the identity of the PGM `raster` it goes with (raster_bytes, raster_fnv1a).
 [[nodiscard]] std::string dem_sidecar_text(const GridGeometry& geometry, double height_offset,
-                                           double height_step);
-/// A soil-map sidecar (format terramech-soil-map): the id table, and the geometry when given
-/// (PGM; an ESRI ASCII grid has its own).
+                                           double height_step, const RasterIdentity& raster);
+/// A soil-map sidecar (format terramech-soil-map): the id table, the geometry when given (PGM;
+/// an ESRI ASCII grid has its own) and the identity of the `raster` it goes with.
 [[nodiscard]] std::string soil_sidecar_text(const GridGeometry* geometry,
-                                            const std::vector<std::string>& soils);
+                                            const std::vector<std::string>& soils,
+                                            const RasterIdentity& raster);
 
-/// A DEM from the bytes of a PGM and the text of its sidecar.
+/// A DEM from the bytes of a PGM and the text of its sidecar. A sidecar that records a raster
+/// identity (raster_bytes, raster_fnv1a) must match the PGM's bytes; one that records none (a
+/// sidecar written by hand) is taken as it is.
 [[nodiscard]] HeightGrid decode_pgm_dem(std::string_view pgm, const std::string& pgm_origin,
                                         std::string_view sidecar,
                                         const std::string& sidecar_origin);
@@ -111,9 +130,12 @@ struct PgmImage {
 [[nodiscard]] SoilMap decode_pgm_soil_map(std::string_view pgm, const std::string& pgm_origin,
                                           std::string_view sidecar,
                                           const std::string& sidecar_origin);
-/// The id table of a soil-map sidecar without geometry (an ESRI ASCII grid's).
+/// The id table of a soil-map sidecar without geometry (an ESRI ASCII grid's); a raster
+/// identity it records must match `raster` (the grid file's, named `raster_origin`).
 [[nodiscard]] std::vector<std::string> parse_soil_sidecar(std::string_view sidecar,
-                                                          const std::string& sidecar_origin);
+                                                          const std::string& sidecar_origin,
+                                                          const RasterIdentity& raster,
+                                                          const std::string& raster_origin);
 
 /// Throws unless every cell of `cells` (row-major over `geometry`) indexes `soils`; the message
 /// names `origin`, the count, the first bad cell and its value.

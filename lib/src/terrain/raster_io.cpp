@@ -12,6 +12,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -94,14 +95,24 @@ std::string output_where(const std::filesystem::path& path, const std::string& o
   return option + ": \"" + one_line(path.string()) + "\"";
 }
 
-// Writes the sidecar and then the raster, both atomically. Both temporary files are opened
-// and written before either is committed, so an unwritable directory or target leaves nothing.
+// Writes a raster and its sidecar, which records the raster's identity (raster_bytes,
+// raster_fnv1a: the reader refuses a pair that does not match). Both temporary files are
+// opened and filled, and the raster's bytes written out, before either is renamed: a failed
+// write (a full disk, a file size limit) or an unwritable target leaves the old pair as it
+// was. Then the sidecar is renamed into place and the raster after it: a kill between the two
+// leaves the new sidecar beside the old raster, which the reader refuses (the identity
+// differs) rather than read with the new scale.
 void write_pair(const std::filesystem::path& path, const std::string& bytes,
-                const std::string& sidecar_text, const std::string& option) {
+                const std::function<std::string(const detail::RasterIdentity&)>& sidecar_of,
+                const std::string& option) {
   AtomicFile sidecar(raster_sidecar_path(path), option);
   AtomicFile raster(path, option);
-  sidecar.stream() << sidecar_text;
+  sidecar.stream() << sidecar_of(detail::raster_identity(bytes));
   raster.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  for (AtomicFile* file : {&raster, &sidecar}) {
+    // A write that failed: commit() gives its error and renames nothing.
+    if (!file->stream().flush()) file->commit();
+  }
   sidecar.commit();
   raster.commit();
 }
@@ -133,6 +144,27 @@ bool is_metres(std::string unit) {
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return unit.empty() || unit == "m" || unit == "metre" || unit == "metres" || unit == "meter" ||
          unit == "meters";
+}
+
+// Throws unless every height of a DEM read from `where` is finite and within
+// kMaxPlausibleHeight: a corrupt raster GDAL decodes without an error (docs/safety.md) or
+// heights in another unit are refused, not used.
+void check_plausible_heights(const HeightGrid& grid, const std::string& where) {
+  const GridGeometry& g = grid.geometry;
+  if (const auto [count, first] =
+          find_bad(grid.heights, [](double v) { return !std::isfinite(v); });
+      count > 0) {
+    throw InputError(where + ": " + std::to_string(count) +
+                     (count == 1 ? " height is" : " heights are") +
+                     " NaN or infinite, the first at " + cell_name(g, first));
+  }
+  const auto [count, first] =
+      find_bad(grid.heights, [](double v) { return std::fabs(v) > kMaxPlausibleHeight; });
+  if (count == 0) return;
+  throw InputError(
+      where + ": " + std::to_string(count) + (count == 1 ? " height is" : " heights are") +
+      " outside the plausible -100000 m to 100000 m, the first at " + cell_name(g, first) + " is " +
+      shortest(grid.heights[first]) + " m (a corrupt raster, or heights not in metres?)");
 }
 
 // The bytes of a PGM and the text of its sidecar.
@@ -226,7 +258,9 @@ HeightGrid read_dem(const std::filesystem::path& path) {
   const std::string where = one_line(path.string());
   if (detail::lower_extension(path) == ".pgm") {
     const PgmPair pair = read_pgm_pair(path);
-    return detail::decode_pgm_dem(pair.pgm, where, pair.sidecar, pair.sidecar_origin);
+    HeightGrid grid = detail::decode_pgm_dem(pair.pgm, where, pair.sidecar, pair.sidecar_origin);
+    check_plausible_heights(grid, where);
+    return grid;
   }
   detail::GdalRaster raster = detail::read_gdal_raster(path);
   if (!is_metres(raster.unit)) {
@@ -252,12 +286,7 @@ HeightGrid read_dem(const std::filesystem::path& path) {
   grid.heights = std::move(raster.values);
   for (double& h : grid.heights)
     h = h * raster.scale + raster.offset;
-  const auto [count, first] = find_bad(grid.heights, [](double v) { return !std::isfinite(v); });
-  if (count > 0) {
-    throw InputError(where + ": " + std::to_string(count) +
-                     (count == 1 ? " height is" : " heights are") +
-                     " NaN or infinite, the first at " + cell_name(g, first));
-  }
+  check_plausible_heights(grid, where);
   return grid;
 }
 
@@ -301,8 +330,12 @@ void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
           counts[i] = static_cast<std::uint16_t>(std::clamp(c, 0.0, 65535.0));
         }
       }
-      write_pair(path, detail::encode_pgm(g.columns, g.rows, counts),
-                 detail::dem_sidecar_text(g, offset, step), option);
+      write_pair(
+          path, detail::encode_pgm(g.columns, g.rows, counts),
+          [&](const detail::RasterIdentity& r) {
+            return detail::dem_sidecar_text(g, offset, step, r);
+          },
+          option);
       return;
     }
   }
@@ -321,7 +354,8 @@ SoilMap read_soil_map(const std::filesystem::path& path) {
   if (raster.soils && detail::lower_extension(path) != ".asc") {
     map.soils = parse_soils_item(*raster.soils, where);
   } else if (is_regular_file_no_throw(sidecar)) {
-    map.soils = detail::parse_soil_sidecar(read_input_file(sidecar), sidecar.string());
+    map.soils = detail::parse_soil_sidecar(read_input_file(sidecar), sidecar.string(),
+                                           detail::file_identity(path), path.string());
   } else {
     throw InputError(where +
                      ": no soil id table: neither the GeoTIFF metadata item "
@@ -372,12 +406,20 @@ void write_soil_map(const std::filesystem::path& path, const SoilMap& map,
     }
     case RasterFormat::esri_ascii:
       require_square(g, where);
-      write_pair(path, detail::encode_esri_ascii(g, values),
-                 detail::soil_sidecar_text(nullptr, map.soils), option);
+      write_pair(
+          path, detail::encode_esri_ascii(g, values),
+          [&](const detail::RasterIdentity& r) {
+            return detail::soil_sidecar_text(nullptr, map.soils, r);
+          },
+          option);
       return;
     case RasterFormat::pgm:
-      write_pair(path, detail::encode_pgm(g.columns, g.rows, map.cells),
-                 detail::soil_sidecar_text(&g, map.soils), option);
+      write_pair(
+          path, detail::encode_pgm(g.columns, g.rows, map.cells),
+          [&](const detail::RasterIdentity& r) {
+            return detail::soil_sidecar_text(&g, map.soils, r);
+          },
+          option);
       return;
   }
 }

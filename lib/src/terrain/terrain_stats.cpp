@@ -58,8 +58,12 @@ double quantile(std::vector<float>& v, double p) {
 
 }  // namespace
 
+double max_slope_baseline(const GridGeometry& g) {
+  return 0.5 * std::min(g.width(), g.height());
+}
+
 double default_slope_baseline(const GridGeometry& g) {
-  return std::max(1.0, 2.0 * std::max(g.cell_x, g.cell_y));
+  return std::min(std::max(1.0, 2.0 * std::max(g.cell_x, g.cell_y)), max_slope_baseline(g));
 }
 
 std::vector<float> slope_map(const HeightGrid& grid, double baseline) {
@@ -92,13 +96,18 @@ TerrainStatistics terrain_statistics(const HeightGrid& grid, double slope_baseli
     throw InputError("terrain statistics need at least 4 x 4 cells, got " +
                      std::to_string(g.columns) + " x " + std::to_string(g.rows));
   }
-  if (slope_baseline == 0.0) slope_baseline = default_slope_baseline(g);
-  const double longest = 0.5 * std::min(g.width(), g.height());
-  if (!(slope_baseline > 0.0) || !(slope_baseline <= longest)) {
-    throw InputError("slope baseline must be in (0, " + format_number(longest) + "] m, got " +
-                     format_number(slope_baseline) + " m");
-  }
   TerrainStatistics s;
+  const double longest = max_slope_baseline(g);
+  if (slope_baseline == 0.0) {
+    slope_baseline = default_slope_baseline(g);
+    s.slope_baseline_shortened = slope_baseline < std::max(1.0, 2.0 * std::max(g.cell_x, g.cell_y));
+  }
+  if (!(slope_baseline > 0.0) || !(slope_baseline <= longest)) {
+    throw InputError("slope baseline must be in (0, " + format_number(longest) +
+                     "] m (half the shorter side of the " + format_number(g.width()) + " m x " +
+                     format_number(g.height()) + " m DEM), got " + format_number(slope_baseline) +
+                     " m");
+  }
   s.geometry = g;
   const auto [lo, hi] = std::minmax_element(grid.heights.begin(), grid.heights.end());
   s.min_height = *lo;

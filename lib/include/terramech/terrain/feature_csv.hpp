@@ -15,6 +15,7 @@
 /// 12.5,33.25,1.5,0.294
 /// ```
 
+#include <array>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -54,5 +55,12 @@ struct RockList {
 [[nodiscard]] CraterList read_craters_csv(const std::filesystem::path& path);
 /// Reads a rock list, as read_craters_csv.
 [[nodiscard]] RockList read_rocks_csv(const std::filesystem::path& path);
+
+/// Reads a waypoint list (`drive --waypoints`): `#` lines and blank lines anywhere, the header
+/// `x [m],y [m]`, then one point a line, two finite numbers in map metres.
+/// @throws InputError naming the file and line: a missing or other header, a line that is not
+///   two numbers, or no point at all
+[[nodiscard]] std::vector<std::array<double, 2>> read_waypoints_csv(
+    const std::filesystem::path& path);
 
 }  // namespace terramech

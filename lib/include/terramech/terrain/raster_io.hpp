@@ -4,9 +4,10 @@
 /// ASCII grid and 16-bit PGM (with a YAML sidecar), and the encoders of the raster outputs
 /// (multi-band GeoTIFF layers, RGB PNG). docs/terrain.md ("File formats") describes each.
 ///
-/// - Reading goes through GDAL (any raster it reads: GeoTIFF, ESRI ASCII, PDS/HiRISE DTMs, ...),
-///   band 1; a `.pgm` is read by terramech itself with its sidecar `FILE.pgm.yaml`. Reading never
-///   writes anything (no `.aux.xml`) and GDAL never prints: its errors become InputError.
+/// - Reading goes through GDAL with an allow-list of drivers (GeoTIFF, ESRI ASCII, PDS3, PDS4 and
+///   ISIS3 DTMs; never WMS, VRT, HTTP or another format that can reach the network), band 1; a
+///   `.pgm` is read by terramech itself with its sidecar `FILE.pgm.yaml`. Reading never writes
+///   anything (no `.aux.xml`) and GDAL never prints: its errors become InputError.
 /// - Writing encodes the whole file in memory (GDAL into `/vsimem/`), then writes the bytes
 ///   through AtomicFile: nothing but the named output (and its documented sidecar) is created or
 ///   changed, and a failed write leaves nothing behind.
@@ -37,6 +38,11 @@ enum class RasterFormat {
 [[nodiscard]] RasterFormat raster_format_for(const std::filesystem::path& path,
                                              const std::string& option);
 
+/// The largest |height| a DEM that is read may have [m]: Olympus Mons rises about 22 km above
+/// the Martian datum and the Mariana trench is 11 km deep, so 1e5 m leaves a wide margin while
+/// garbage from a corrupt raster is refused.
+inline constexpr double kMaxPlausibleHeight = 1e5;
+
 /// The sidecar of a PGM raster or an ESRI ASCII soil map: `path` with `.yaml` appended
 /// (`site.pgm` -> `site.pgm.yaml`).
 [[nodiscard]] std::filesystem::path raster_sidecar_path(const std::filesystem::path& path);
@@ -48,14 +54,17 @@ enum class RasterFormat {
 /// A south-up raster is flipped to north-up. Cells need not be square.
 /// @throws InputError naming the file when it is missing or not a regular file, not a raster
 ///   GDAL reads (with GDAL's message), a VRT, rotated or sheared, in degrees or in a unit other
-///   than metres, empty, larger than kMaxGridCells cells, or has a NaN, infinite or nodata
-///   height (with their count and the first cell, `column C, row R`)
+///   than metres, empty, larger than kMaxGridCells cells, or has a NaN, infinite, nodata or
+///   implausible height (|z| above kMaxPlausibleHeight; with their count and the first cell,
+///   `column C, row R`), or when a `.pgm`'s sidecar records another raster than the one beside
+///   it
 [[nodiscard]] HeightGrid read_dem(const std::filesystem::path& path);
 
 /// Writes a digital elevation model in the format of the extension of `path`: GeoTIFF Float32
 /// heights [m]; ESRI ASCII grid (shortest text that reads back exactly); or PGM, heights
-/// quantised linearly between the lowest and the highest in 65535 steps, with the sidecar
-/// (written first, then the PGM, both atomically).
+/// quantised linearly between the lowest and the highest in 65535 steps, with the sidecar that
+/// records the PGM's size and hash (both written out in full before either is renamed, the
+/// sidecar renamed first).
 /// @param option names the path in errors ("-o")
 /// @throws InputError naming the option and the file when the grid is invalid (size, geometry,
 ///   a height that is not finite or outside Float32), the cells are not square for `.asc`, the
@@ -66,14 +75,14 @@ void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
 /// Reads a soil map: the cell indices of band 1 and the id table (GeoTIFF metadata item
 /// `TERRAMECH_SOILS`, or the sidecar `FILE.yaml` of a `.asc` or `.pgm`).
 /// @throws InputError naming the file as read_dem, when the id table is missing or malformed
-///   (an invalid id, an index twice or missing), or when a cell does not index the table (the
-///   first bad cell and its value)
+///   (an invalid id, an index twice or missing), or records another raster than the one beside
+///   it, or when a cell does not index the table (the first bad cell and its value)
 [[nodiscard]] SoilMap read_soil_map(const std::filesystem::path& path);
 
 /// Writes a soil map in the format of the extension of `path`: GeoTIFF UInt16 with the
 /// metadata item `TERRAMECH_SOILS` (`0=marssim-sand;1=...`), or ESRI ASCII integers or PGM
-/// 16-bit raw indices, each with the sidecar `FILE.yaml` (written first, then the raster, both
-/// atomically).
+/// 16-bit raw indices, each with the sidecar `FILE.yaml` that records the raster's size and hash
+/// (written as write_dem writes a PGM and its sidecar).
 /// @throws InputError naming the option and the file when the map is invalid (size, geometry,
 ///   an invalid soil id, no soils or more than 65536, a cell that does not index the table), the
 ///   cells are not square for `.asc`, the extension is unknown, or the file cannot be written

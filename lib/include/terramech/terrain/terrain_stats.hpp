@@ -27,9 +27,12 @@ struct TerrainStatistics {
   double rms_height = 0.0;   ///< about the least-squares plane [m]
   /// Half the least-squares slope of ln S(L) against ln L over [hurst_lag_min, hurst_lag_max].
   double hurst = 0.0;
-  double hurst_lag_min = 0.0;           ///< [m]
-  double hurst_lag_max = 0.0;           ///< [m]
-  double slope_baseline = 0.0;          ///< the distance slopes are measured over [m]
+  double hurst_lag_min = 0.0;   ///< [m]
+  double hurst_lag_max = 0.0;   ///< [m]
+  double slope_baseline = 0.0;  ///< the distance slopes are measured over [m]
+  /// True when the baseline is the default, shortened to half the raster's shorter side (a
+  /// DEM smaller than twice the 1 m or two-cell default).
+  bool slope_baseline_shortened = false;
   double slope_p50 = 0.0;               ///< median slope [rad]
   double slope_p95 = 0.0;               ///< [rad]
   double slope_max = 0.0;               ///< [rad]
@@ -37,8 +40,12 @@ struct TerrainStatistics {
                                         ///< of the raster, both axes
 };
 
-/// The default slope baseline of a grid: 1 m, or two cells when they are larger [m].
+/// The default slope baseline of a grid: 1 m, or two cells when they are larger, but at most
+/// half the grid's shorter side (width or height) [m].
 [[nodiscard]] double default_slope_baseline(const GridGeometry& g);
+
+/// The longest slope baseline terrain_statistics allows on `g`: half its shorter side [m].
+[[nodiscard]] double max_slope_baseline(const GridGeometry& g);
 
 /// The statistics of `grid`, slopes over `slope_baseline` [m] (0: the default). The Hurst
 /// exponent is fitted over lags from 2 cells to an eighth of the smaller extent, where the
@@ -46,7 +53,7 @@ struct TerrainStatistics {
 /// `atan |grad z|`, with the gradient by central differences over the baseline (one-sided at
 /// the edges).
 /// @throws InputError for a grid with fewer than 4 cells along an axis, or a baseline that is
-///   not positive or longer than half the raster
+///   not positive or longer than max_slope_baseline (the message names both)
 [[nodiscard]] TerrainStatistics terrain_statistics(const HeightGrid& grid,
                                                    double slope_baseline = 0.0);
 

@@ -1,0 +1,4 @@
+default: lunar-regolith
+rules:
+  - soil: ../../etc/passwd
+    slope_above: 20 deg
