@@ -2,6 +2,11 @@
 
 #include <catch2/catch.hpp>
 
+#include <arpa/inet.h>
+#include <netinet/in.h>
+#include <sys/socket.h>
+#include <unistd.h>
+
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
@@ -263,18 +268,36 @@ void generate_pgm(const std::filesystem::path& path, const std::string& rms,
 }  // namespace
 
 TEST_CASE("a DEM that is a GDAL WMS description is refused: no request, nothing written") {
+  // A TCP listener on this machine that never accepts: a connection to it stays queued, so
+  // whether terramech tried to reach the server is seen without any network.
+  const int server = ::socket(AF_INET, SOCK_STREAM | SOCK_NONBLOCK | SOCK_CLOEXEC, 0);
+  REQUIRE(server >= 0);
+  sockaddr_in address{};
+  address.sin_family = AF_INET;
+  address.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
+  socklen_t length = sizeof address;
+  REQUIRE(::bind(server, reinterpret_cast<sockaddr*>(&address), length) == 0);
+  REQUIRE(::listen(server, 8) == 0);
+  REQUIRE(::getsockname(server, reinterpret_cast<sockaddr*>(&address), &length) == 0);
+  const std::string url = "http://127.0.0.1:" + std::to_string(ntohs(address.sin_port)) + "/wms?";
   const TempDir dir;
   const auto cache = dir.path() / "tiles";
-  // A closed port on this machine: no network is needed, and none may be reached.
-  const auto wms =
-      dir.write("site.tif",
-                "<GDAL_WMS><Service name=\"WMS\"><Version>1.1.1</Version>"
-                "<ServerUrl>http://127.0.0.1:9/wms?</ServerUrl><Layers>dem</Layers></Service>"
-                "<DataWindow><UpperLeftX>0</UpperLeftX><UpperLeftY>64</UpperLeftY>"
-                "<LowerRightX>64</LowerRightX><LowerRightY>0</LowerRightY><SizeX>64</SizeX>"
-                "<SizeY>64</SizeY></DataWindow><Cache><Path>" +
-                    cache.string() + "</Path></Cache></GDAL_WMS>\n");
-  const auto r = cli({"terrain", "stats", wms.string()});
+  // Projected in metres, so that nothing else stops a reader that opens it before it reads.
+  const auto wms = dir.write(
+      "site.tif",
+      "<GDAL_WMS><Service name=\"WMS\"><Version>1.1.1</Version><ServerUrl>" + url +
+          "</ServerUrl><Layers>dem</Layers><SRS>EPSG:3857</SRS></Service>"
+          "<DataWindow><UpperLeftX>0</UpperLeftX><UpperLeftY>64</UpperLeftY>"
+          "<LowerRightX>64</LowerRightX><LowerRightY>0</LowerRightY><SizeX>64</SizeX>"
+          "<SizeY>64</SizeY></DataWindow><Projection>EPSG:3857</Projection><Cache><Path>" +
+          cache.string() + "</Path></Cache></GDAL_WMS>\n");
+  // A reader that did send the request gives up after 2 s instead of waiting for an answer.
+  const auto r = run(test_support::cli_under_test(), {"terrain", "stats", wms.string()},
+                     {"GDAL_HTTP_TIMEOUT=2"});
+  const int client = ::accept(server, nullptr, nullptr);
+  CHECK(client < 0);  // no connection was made
+  if (client >= 0) ::close(client);
+  ::close(server);
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(lines(r.err) == 1);
@@ -282,7 +305,7 @@ TEST_CASE("a DEM that is a GDAL WMS description is refused: no request, nothing 
   CHECK_THAT(r.err, Contains("GeoTIFF, ESRI ASCII grid, PGM with its sidecar"));
   CHECK_FALSE(std::filesystem::exists(cache));
   SECTION("nor through a GDAL virtual file system path") {
-    const auto v = cli({"terrain", "stats", "/vsicurl/http://127.0.0.1:9/site.tif"});
+    const auto v = cli({"terrain", "stats", "/vsicurl/" + url});
     CHECK(v.status == 2);
     CHECK(v.out.empty());
     CHECK(lines(v.err) == 1);
