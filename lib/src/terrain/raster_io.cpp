@@ -12,7 +12,6 @@
 #include <charconv>
 #include <cmath>
 #include <cstring>
-#include <functional>
 #include <limits>
 #include <map>
 #include <set>
@@ -103,11 +102,10 @@ std::string output_where(const std::filesystem::path& path, const std::string& o
 // leaves the new sidecar beside the old raster, which the reader refuses (the identity
 // differs) rather than read with the new scale.
 void write_pair(const std::filesystem::path& path, const std::string& bytes,
-                const std::function<std::string(const detail::RasterIdentity&)>& sidecar_of,
-                const std::string& option) {
+                const std::string& sidecar_text, const std::string& option) {
   AtomicFile sidecar(raster_sidecar_path(path), option);
   AtomicFile raster(path, option);
-  sidecar.stream() << sidecar_of(detail::raster_identity(bytes));
+  sidecar.stream() << sidecar_text;
   raster.stream().write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
   for (AtomicFile* file : {&raster, &sidecar}) {
     // A write that failed: commit() gives its error and renames nothing.
@@ -330,12 +328,9 @@ void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
           counts[i] = static_cast<std::uint16_t>(std::clamp(c, 0.0, 65535.0));
         }
       }
-      write_pair(
-          path, detail::encode_pgm(g.columns, g.rows, counts),
-          [&](const detail::RasterIdentity& r) {
-            return detail::dem_sidecar_text(g, offset, step, r);
-          },
-          option);
+      const std::string pgm = detail::encode_pgm(g.columns, g.rows, counts);
+      write_pair(path, pgm, detail::dem_sidecar_text(g, offset, step, detail::raster_identity(pgm)),
+                 option);
       return;
     }
   }
@@ -404,23 +399,20 @@ void write_soil_map(const std::filesystem::path& path, const SoilMap& map,
       write_file_atomically(path, bytes, option);
       return;
     }
-    case RasterFormat::esri_ascii:
+    case RasterFormat::esri_ascii: {
       require_square(g, where);
-      write_pair(
-          path, detail::encode_esri_ascii(g, values),
-          [&](const detail::RasterIdentity& r) {
-            return detail::soil_sidecar_text(nullptr, map.soils, r);
-          },
-          option);
+      const std::string asc = detail::encode_esri_ascii(g, values);
+      write_pair(path, asc,
+                 detail::soil_sidecar_text(nullptr, map.soils, detail::raster_identity(asc)),
+                 option);
       return;
-    case RasterFormat::pgm:
-      write_pair(
-          path, detail::encode_pgm(g.columns, g.rows, map.cells),
-          [&](const detail::RasterIdentity& r) {
-            return detail::soil_sidecar_text(&g, map.soils, r);
-          },
-          option);
+    }
+    case RasterFormat::pgm: {
+      const std::string pgm = detail::encode_pgm(g.columns, g.rows, map.cells);
+      write_pair(path, pgm, detail::soil_sidecar_text(&g, map.soils, detail::raster_identity(pgm)),
+                 option);
       return;
+    }
   }
 }
 
