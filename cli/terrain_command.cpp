@@ -62,7 +62,8 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
   stats->add_option("--craters-csv", s.craters_csv, "Crater list to count against its law");
   stats->add_option("--rocks-csv", s.rocks_csv, "Rock list to count against its law");
   add_quantity_option(*stats, "--baseline", s.baseline, QuantityKind::length,
-                      "Slope baseline (default 1 m, or two cells when they are larger)");
+                      "Slope baseline (default 1 m, or two cells when they are larger; at most "
+                      "half the DEM's shorter side)");
   add_output_options(*stats, s.format, s.output, {"text", "json", "csv"});
 
   auto& t = o.traversability;
