@@ -21,9 +21,11 @@ declare -A seeds=(
   [fuzz_soil_journal]="fuzz/seeds/journal"
   [fuzz_test_data_wheel]="fuzz/seeds/test-data examples/test-data tests/data"
   [fuzz_option_specs]="fuzz/seeds/option-specs"
+  [fuzz_gdal_rasters]="fuzz/seeds/gdal"
+  [fuzz_waypoints]="fuzz/seeds/waypoints"
 )
 targets=(fuzz_quantity fuzz_soil fuzz_vehicle fuzz_study fuzz_csv fuzz_wheel_tests fuzz_pgm_sidecar fuzz_terrain_inputs
-  fuzz_soil_journal fuzz_test_data_wheel fuzz_option_specs)
+  fuzz_soil_journal fuzz_test_data_wheel fuzz_option_specs fuzz_gdal_rasters fuzz_waypoints)
 # Dictionaries (libFuzzer -dict) of the targets that have one.
 declare -A dicts=(
   [fuzz_soil_journal]="fuzz/journal.dict"
