@@ -113,7 +113,7 @@ int run_curve(const CurveOptions& o) {
     top.emplace_back("curves", std::move(all));
     out << json::dump(std::move(top));
   } else if (format == "csv") {
-    out << "load_N,slip,drawbar_pull_N,torque_Nm,sinkage_m\n";
+    out << "load_N,slip,drawbar_pull_N,torque_N_m,sinkage_m\n";
     for (std::size_t k = 0; k < loads.size(); ++k) {
       for (const auto& r : curves[k]) {
         out << round_trip_number(loads[k]) << ',' << round_trip_number(r.slip);

@@ -157,8 +157,8 @@ std::string to_csv(const DriveResult& r) {
   const std::size_t n = r.steps.empty() ? 0 : r.steps.front().wheels.size();
   for (std::size_t k = 1; k <= n; ++k) {
     const std::string w = "w" + std::to_string(k) + "_";
-    csv += "," + w + "normal_load_N," + w + "drawbar_pull_N," + w + "slip," + w + "torque_Nm," + w +
-           "sinkage_m";
+    csv += "," + w + "normal_load_N," + w + "drawbar_pull_N," + w + "slip," + w + "torque_N_m," +
+           w + "sinkage_m";
   }
   csv += "\n";
   for (const DriveStep& s : r.steps) {
@@ -273,9 +273,7 @@ int run_drive(const DriveCommandOptions& o) {
   if (!o.passes_out.empty()) {
     check_not_input("--passes-out", o.passes_out);
     if (o.passes_out == o.output) throw InputError("--passes-out: the same file as -o");
-    std::string ext = std::filesystem::path(o.passes_out).extension().string();
-    std::transform(ext.begin(), ext.end(), ext.begin(),
-                   [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+    const std::string ext = lower_extension(o.passes_out);
     if (ext != ".tif" && ext != ".tiff") {
       throw InputError("--passes-out: " + o.passes_out + ": must end in .tif or .tiff (GeoTIFF)");
     }

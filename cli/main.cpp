@@ -24,6 +24,7 @@
 #include "terrain_command.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/version.hpp"
 #include "track_command.hpp"
 #include "vehicle_command.hpp"
 #include "wheel_command.hpp"
@@ -116,7 +117,7 @@ int run(int argc, char** argv) {
   using namespace terramech::cli;
   CLI::App app{"terramech: vehicle-terrain mechanics for rover and off-road vehicle design"};
   app.require_subcommand(1);
-  app.set_version_flag("--version", "terramech 0.1.0");
+  app.set_version_flag("--version", std::string("terramech ") + terramech::kVersion);
   // Before the subcommands, which inherit it: the help of every command at once, for the man
   // page (help2man).
   app.set_help_all_flag("--help-all", "Print the help of every command and subcommand");

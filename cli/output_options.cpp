@@ -6,6 +6,7 @@
 
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
 
 namespace terramech::cli {
 namespace {
@@ -58,8 +59,7 @@ std::string format_of_extension(std::string_view extension) {
 }
 
 std::string output_format(const OutputOptions& o, const std::vector<std::string>& formats) {
-  const std::string ext =
-      o.output.empty() ? std::string() : std::filesystem::path(o.output).extension().string();
+  const std::string ext = o.output.empty() ? std::string() : lower_extension(o.output);
   const std::string named = format_of_extension(ext);
   const bool allowed = std::find(formats.begin(), formats.end(), named) != formats.end();
   std::vector<std::string> extensions;

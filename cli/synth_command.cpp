@@ -92,7 +92,7 @@ int run_synth(const SynthOptions& o) {
   if (!o.output.empty()) {
     check_not_input("-o", o.output);
     // -o is the design's vehicle file, never the report: refuse a name that says otherwise.
-    const std::string ext = std::filesystem::path(o.output).extension().string();
+    const std::string ext = lower_extension(o.output);
     if (ext == ".html" || ext == ".htm" || ext == ".json" || ext == ".csv" || ext == ".md" ||
         ext == ".txt" || ext == ".svg") {
       throw InputError("-o: writes the design as a vehicle file (.yaml), not the report; got \"" +

@@ -15,6 +15,7 @@
 #include "terrain_command.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/base64.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/hillshade.hpp"
@@ -29,13 +30,6 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr std::size_t kPageImageSide = 1024;
 
 using io::escape_html;
-
-std::string lower_extension(const std::filesystem::path& p) {
-  std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
 
 std::string describe_grid(const GridGeometry& g) {
   return std::to_string(g.columns) + " x " + std::to_string(g.rows) + " cells of " + sig(g.cell_x) +

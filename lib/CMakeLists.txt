@@ -79,8 +79,12 @@ add_library(terramech::terramech ALIAS terramech)
 target_compile_features(terramech PUBLIC cxx_std_20)
 set_target_properties(terramech PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME terramech)
+# The one version (project(VERSION ...)) as a header: terramech/version.hpp.
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.hpp.in
+  ${CMAKE_CURRENT_BINARY_DIR}/generated/terramech/version.hpp @ONLY)
 target_include_directories(terramech PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_BINARY_DIR}/generated>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(terramech PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src ${FFTW3_INCLUDE_DIR}
   $<TARGET_PROPERTY:yaml-cpp,INTERFACE_INCLUDE_DIRECTORIES>)
@@ -128,6 +132,8 @@ if(TERRAMECH_INSTALL)
     INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
   install(TARGETS terramech_gdal LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/terramech)
   install(DIRECTORY include/terramech DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(FILES ${CMAKE_CURRENT_BINARY_DIR}/generated/terramech/version.hpp
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/terramech)
   install(EXPORT terramechTargets NAMESPACE terramech::
     DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/terramech)
   configure_package_config_file(${PROJECT_SOURCE_DIR}/cmake/terramechConfig.cmake.in

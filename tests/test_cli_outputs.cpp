@@ -247,3 +247,56 @@ TEST_CASE("text tables fit 100 columns, a slope range keeps the per-element tabl
     CHECK_THAT(report.out, Contains(std::string("Elements at ") + slope));
   CHECK_THAT(report.out, !Contains("e-1"));  // round-off shows as 0
 }
+
+TEST_CASE("one spelling per unit in every CSV header: the torque is torque_N_m everywhere") {
+  // Issue 27, point 7: `wheel` wrote torque_N_m, `curve`, `report` and `drive` torque_Nm.
+  TempDir dir;
+  const std::string dem = (dir.path() / "site.tif").string();
+  REQUIRE(run(kCli, {"terrain", "generate", "--size", "8m", "--resolution", "10cm", "--rms", "1cm",
+                     "-o", dem})
+              .status == 0);
+  const std::vector<std::vector<std::string>> commands = {
+      {"wheel", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load", "300",
+       "--slip", "0.2"},
+      {"curve", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load", "300"},
+      {"report", "curiosity", "--soil", "marssim-sand", "--slope", "5"},
+      {"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--start", "3,4",
+       "--heading", "0", "--distance", "20cm", "--model", "bekker"}};
+  for (auto args : commands) {
+    args.insert(args.end(), {"--format", "csv"});
+    const auto r = run(kCli, args);
+    INFO(args.front() << ": " << r.err);
+    REQUIRE(r.status == 0);
+    std::istringstream in(r.out);
+    std::string line;
+    while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+    }
+    int torques = 0;
+    std::istringstream header(line);
+    for (std::string column; std::getline(header, column, ',');) {
+      INFO(column);
+      CHECK(column.find("_Nm") == std::string::npos);
+      if (column.find("torque") != std::string::npos) {
+        ++torques;
+        CHECK(column.size() > 4);
+        CHECK(column.compare(column.size() - 4, 4, "_N_m") == 0);
+      }
+    }
+    CHECK(torques > 0);
+  }
+}
+
+TEST_CASE("an output's extension picks its format whatever its case") {
+  // Issue 27, point 7: `-o r.JSON` was refused as an unknown extension; rasters took `.TIF`.
+  TempDir dir;
+  const auto json_file = dir.path() / "r.JSON";
+  const auto csv_file = dir.path() / "r.Csv";
+  REQUIRE(run(kCli, {"report", "curiosity", "--soil", "marssim-sand", "-o", json_file.string()})
+              .status == 0);
+  CHECK_NOTHROW(parse_json(slurp(json_file)));
+  REQUIRE(run(kCli, {"soil", "list", "-o", csv_file.string()}).status == 0);
+  CHECK_THAT(slurp(csv_file), StartsWith("id,name,"));
+  const auto clash = run(kCli, {"soil", "list", "--format", "json", "-o", csv_file.string()});
+  CHECK(clash.status == 2);
+  CHECK_THAT(clash.err, Contains("is csv, but --format is json"));
+}

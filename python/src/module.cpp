@@ -19,12 +19,14 @@
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/version.hpp"
 
 namespace py = pybind11;
 using namespace terramech;
 using namespace terramech::python;
 
 PYBIND11_MODULE(_terramech, m) {
+  m.attr("__version__") = terramech::kVersion;
   m.doc() = "terramech: vehicle-terrain mechanics (Bekker-Wong), SI units and radians";
   py::register_exception_translator([](std::exception_ptr p) {
     try {

@@ -4,7 +4,9 @@ SI units and radians throughout, as in the CLI's JSON (docs/python.md). The figu
 the same C++ library calls as the `terramech` command's, bit for bit.
 """
 
-__version__ = "0.1.0"  # the CLI's `terramech --version` (python/tests/test_commands.py checks)
+# The project's one version (CMakeLists.txt, through terramech/version.hpp), as the CLI's
+# `terramech --version` (python/tests/test_commands.py checks).
+from ._terramech import __version__
 
 from ._terramech import (  # noqa: F401
     Soil,

@@ -5,6 +5,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cerrno>
 #include <cstring>
 
@@ -116,6 +117,13 @@ std::string read_input_file(const std::filesystem::path& path) {
       "the " + std::to_string(kMaxInputBytes >> 20) + " MiB an input file may have");
   check_text(text, path.string());
   return text;
+}
+
+std::string lower_extension(const std::filesystem::path& path) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return ext;
 }
 
 }  // namespace terramech

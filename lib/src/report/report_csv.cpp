@@ -37,10 +37,10 @@ std::string report_csv(const Report& r) {
   o << "vehicle,soil,slope_deg,weight_N,status,compaction_resistance_N,bulldozing_resistance_N,"
        "gravitational_resistance_N,other_resistance_N,soil_thrust_N,drawbar_pull_N,"
        "drawbar_pull_to_weight,max_drawbar_pull_to_weight,feasible,slip,"
-       "torque_per_driven_wheel_Nm,mechanical_power_W,electrical_power_W,energy_per_metre_J_m,"
+       "torque_per_driven_wheel_N_m,mechanical_power_W,electrical_power_W,energy_per_metre_J_m,"
        "shortfall_N,max_slope_deg,valid,row,driven,normal_load_N,sinkage_m,"
        "element_compaction_resistance_N,element_bulldozing_resistance_N,max_soil_thrust_N,"
-       "element_soil_thrust_N,element_slip,element_torque_Nm\n";
+       "element_soil_thrust_N,element_slip,element_torque_N_m\n";
   for (const auto& c : r.cases) {
     const auto& p = c.performance;
     const auto& t = p.totals;

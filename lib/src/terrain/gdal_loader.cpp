@@ -11,6 +11,7 @@
 #include "terrain/gdal_module.hpp"
 #include "terrain/raster_internal.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/terrain/raster_io.hpp"
 

@@ -33,9 +33,6 @@ void check_readable_file(const std::filesystem::path& path);
 /// finite origin. `where` starts the message (`-o: "site.tif"` or a file name).
 void check_geometry(const GridGeometry& geometry, const std::string& where);
 
-/// The lower-cased extension of `path` (".tif").
-[[nodiscard]] std::string lower_extension(const std::filesystem::path& path);
-
 /// What a sidecar records of the raster it was written with: the raster's size [bytes] and
 /// the 64-bit FNV-1a hash of its bytes. A reader refuses a pair whose raster differs (one of
 /// the two replaced without the other: an interrupted write).

@@ -30,13 +30,6 @@ std::string shortest(double v) {
   return round_trip_number(v);
 }
 
-std::string lower_extension(const std::filesystem::path& path) {
-  std::string ext = path.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(),
-                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-  return ext;
-}
-
 void check_readable_file(const std::filesystem::path& path) {
   check_input_file(path);
 }
@@ -241,7 +234,7 @@ std::filesystem::path raster_sidecar_path(const std::filesystem::path& path) {
 }
 
 RasterFormat raster_format_for(const std::filesystem::path& path, const std::string& option) {
-  const std::string ext = detail::lower_extension(path);
+  const std::string ext = lower_extension(path);
   if (ext == ".tif" || ext == ".tiff") return RasterFormat::geotiff;
   if (ext == ".asc") return RasterFormat::esri_ascii;
   if (ext == ".pgm") return RasterFormat::pgm;
@@ -254,7 +247,7 @@ RasterFormat raster_format_for(const std::filesystem::path& path, const std::str
 
 HeightGrid read_dem(const std::filesystem::path& path) {
   const std::string where = one_line(path.string());
-  if (detail::lower_extension(path) == ".pgm") {
+  if (lower_extension(path) == ".pgm") {
     const PgmPair pair = read_pgm_pair(path);
     HeightGrid grid = detail::decode_pgm_dem(pair.pgm, where, pair.sidecar, pair.sidecar_origin);
     check_plausible_heights(grid, where);
@@ -338,7 +331,7 @@ void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
 
 SoilMap read_soil_map(const std::filesystem::path& path) {
   const std::string where = one_line(path.string());
-  if (detail::lower_extension(path) == ".pgm") {
+  if (lower_extension(path) == ".pgm") {
     const PgmPair pair = read_pgm_pair(path);
     return detail::decode_pgm_soil_map(pair.pgm, where, pair.sidecar, pair.sidecar_origin);
   }
@@ -346,7 +339,7 @@ SoilMap read_soil_map(const std::filesystem::path& path) {
   SoilMap map;
   map.geometry = raster.geometry;
   const std::filesystem::path sidecar = raster_sidecar_path(path);
-  if (raster.soils && detail::lower_extension(path) != ".asc") {
+  if (raster.soils && lower_extension(path) != ".asc") {
     map.soils = parse_soils_item(*raster.soils, where);
   } else if (is_regular_file_no_throw(sidecar)) {
     map.soils = detail::parse_soil_sidecar(read_input_file(sidecar), sidecar.string(),

@@ -37,4 +37,8 @@ void check_text(const std::string& text, const std::string& origin);
 /// including a dangling link or a symlink loop (never throws).
 [[nodiscard]] bool is_regular_file_no_throw(const std::filesystem::path& path);
 
+/// The extension of `path` in lower case (`out.JSON` gives `.json`): every extension terramech
+/// reads a format from is case-insensitive.
+[[nodiscard]] std::string lower_extension(const std::filesystem::path& path);
+
 }  // namespace terramech
