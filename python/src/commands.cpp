@@ -132,7 +132,13 @@ class CommandLine {
   // angle in radians), strings and paths as they are.
   static std::string value_text(const CLI::Option& option, const std::string& keyword,
                                 const py::handle& value) {
-    if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+    if (py::isinstance<py::str>(value)) {
+      std::string text = value.cast<std::string>();
+      if (text.empty()) {
+        throw InputError(keyword + ": must not be an empty string (None leaves it unset)");
+      }
+      return text;
+    }
     if (py::isinstance<py::bool_>(value)) {
       throw InputError(keyword + ": must be a number or a string, got a bool");
     }
@@ -142,11 +148,24 @@ class CommandLine {
                                      : number_text(number_argument(keyword.c_str(), value));
       return option.get_type_name() == "ANGLE" ? text + " rad" : text;  // bare: degrees
     }
+    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
+        py::isinstance<py::dict>(value)) {
+      // A list inside the list (a 2-D array), or a dict: not flattened into one line.
+      throw InputError(keyword + ": each value must be a number or a string, got " +
+                       type_name(value));
+    }
     return path_argument(keyword.c_str(), value);
   }
 
+  // `flag=text`; an empty text as its own argument, which CLI11 reads as the value (it reads
+  // the argument after `--flag=` as the value, and that would be the next option).
   void add(const std::string& flag, const std::string& text) {
-    options_.push_back(flag + "=" + text);
+    if (text.empty()) {
+      options_.push_back(flag);
+      options_.push_back(text);
+    } else {
+      options_.push_back(flag + "=" + text);
+    }
   }
 
   void keyword(const std::string& keyword, const py::handle& given) {
@@ -251,17 +270,19 @@ void add_soil_or_map(CommandLine& line, const py::object& soil, const py::kwargs
 // The name a DEM given in memory has in the command's output.
 constexpr const char* kArrayName = "(height array)";
 
-// A DEM given in memory: a 2-D height array with its cell size and origin, or the dict of
-// terrain_generate. Empty when `terrain` is a path.
-std::optional<HeightGrid> grid_of(const py::object& terrain, const py::object& cell_size_arg,
-                                  const py::object& origin_arg) {
+// A DEM given in memory as the argument `name` ("terrain", "dem"): a 2-D height array with its
+// cell size and origin, or the dict of terrain_generate. Empty when it is a path. Heights are
+// real numbers: an integer or floating-point array (or a list of numbers), not bools, complex
+// numbers, strings or objects, which a cast to float64 would take.
+std::optional<HeightGrid> grid_of(const std::string& name, const py::object& terrain,
+                                  const py::object& cell_size_arg, const py::object& origin_arg) {
   py::object heights, cell_size = cell_size_arg, origin = origin_arg;
   if (py::isinstance<py::dict>(terrain)) {
     const auto site = terrain.cast<py::dict>();
     if (!site.contains("heights") || !site.contains("cell_size")) {
-      throw InputError(
-          "terrain: a dict must be a site of terrain_generate, with heights and "
-          "cell_size");
+      throw InputError(name +
+                       ": a dict must be a site of terrain_generate, with heights and "
+                       "cell_size");
     }
     heights = site["heights"];
     if (cell_size.is_none()) cell_size = site["cell_size"];
@@ -275,32 +296,45 @@ std::optional<HeightGrid> grid_of(const py::object& terrain, const py::object& c
   } else {
     heights = terrain;
   }
+  const std::string what = name +
+                           ": must be a DEM file, a 2-D array of heights [m] or a site of "
+                           "terrain_generate, got ";
+  py::object given;
+  try {
+    given = py::module_::import("numpy").attr("asarray")(heights);
+  } catch (const py::error_already_set&) {  // a ragged list, a cycle
+    throw InputError(what + type_name(heights));
+  }
+  const std::string kind = py::str(given.attr("dtype").attr("kind")).cast<std::string>();
+  if (kind != "i" && kind != "u" && kind != "f") {
+    throw InputError(name + ": heights must be real numbers [m] (an integer or float array), got " +
+                     (kind == "b"   ? std::string("bools")
+                      : kind == "c" ? std::string("complex numbers")
+                      : kind == "U" || kind == "S"
+                          ? std::string("strings")
+                          : "dtype " + py::str(given.attr("dtype")).cast<std::string>()));
+  }
   py::array_t<double, py::array::c_style | py::array::forcecast> a;
   try {
-    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(heights);
+    a = py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(given);
   } catch (const py::error_already_set&) {
   }
-  if (!a) {
-    throw InputError(
-        "terrain: must be a DEM file, a 2-D array of heights [m] or a site of "
-        "terrain_generate, got " +
-        type_name(heights));
-  }
+  if (!a) throw InputError(what + type_name(heights));
   if (a.ndim() != 2) {
-    throw InputError(
-        "terrain: a height array must be 2-D (rows north to south, columns west to "
-        "east), got " +
-        std::to_string(a.ndim()) + "-D");
+    throw InputError(name +
+                     ": a height array must be 2-D (rows north to south, columns west to "
+                     "east), got " +
+                     std::to_string(a.ndim()) + "-D");
   }
   HeightGrid g;
   g.geometry.rows = static_cast<std::size_t>(a.shape(0));
   g.geometry.columns = static_cast<std::size_t>(a.shape(1));
   if (g.geometry.rows < 2 || g.geometry.columns < 2) {
-    throw InputError("terrain: a height array needs at least 2 x 2 cells, got " +
+    throw InputError(name + ": a height array needs at least 2 x 2 cells, got " +
                      std::to_string(g.geometry.rows) + " x " + std::to_string(g.geometry.columns));
   }
   if (g.geometry.cells() > kMaxGridCells) {
-    throw InputError("terrain: at most " + std::to_string(kMaxGridCells) + " cells, got " +
+    throw InputError(name + ": at most " + std::to_string(kMaxGridCells) + " cells, got " +
                      std::to_string(g.geometry.cells()));
   }
   if (cell_size.is_none()) {
@@ -338,7 +372,7 @@ std::optional<HeightGrid> grid_of(const py::object& terrain, const py::object& c
   g.heights.assign(data, data + g.geometry.cells());
   for (std::size_t k = 0; k < g.heights.size(); ++k) {
     if (!std::isfinite(g.heights[k])) {
-      throw InputError("terrain: heights must be finite; row " +
+      throw InputError(name + ": heights must be finite; row " +
                        std::to_string(k / g.geometry.columns) + ", column " +
                        std::to_string(k % g.geometry.columns) + " is " + number_text(g.heights[k]));
     }
@@ -413,7 +447,7 @@ py::object drive(const py::object& vehicle, const py::object& terrain, const py:
   const CLI::App& cmd = *cli::setup_drive(app, o);
   CommandLine line("drive", {"drive"}, cmd);
   add_vehicle(line, vehicle, kwargs, "");
-  std::optional<HeightGrid> grid = grid_of(terrain, cell_size, origin);
+  std::optional<HeightGrid> grid = grid_of("terrain", terrain, cell_size, origin);
   line.fixed("--terrain", grid ? std::string(kArrayName) : path_argument("terrain", terrain));
   add_soil_or_map(line, soil, kwargs);
   line.keywords(kwargs);
@@ -429,7 +463,7 @@ py::object terrain_stats(const py::object& dem, const py::object& cell_size,
   CLI::App& terrain = *cli::setup_terrain(app, o);
   const CLI::App& cmd = *terrain.get_subcommand("stats");
   CommandLine line("terrain_stats", {"terrain", "stats"}, cmd);
-  std::optional<HeightGrid> grid = grid_of(dem, cell_size, origin);
+  std::optional<HeightGrid> grid = grid_of("dem", dem, cell_size, origin);
   line.positional(grid ? std::string(kArrayName) : path_argument("dem", dem));
   line.keywords(kwargs);
   line.parse(app);
@@ -445,7 +479,7 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
   CLI::App& terrain = *cli::setup_terrain(app, o);
   const CLI::App& cmd = *terrain.get_subcommand("traversability");
   CommandLine line("terrain_traversability", {"terrain", "traversability"}, cmd);
-  std::optional<HeightGrid> grid = grid_of(dem, cell_size, origin);
+  std::optional<HeightGrid> grid = grid_of("dem", dem, cell_size, origin);
   line.positional(grid ? std::string(kArrayName) : path_argument("dem", dem));
   add_vehicle(line, vehicle, kwargs, "--vehicle");
   add_soil_or_map(line, soil, kwargs);

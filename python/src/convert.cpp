@@ -5,6 +5,8 @@
 #include <regex>
 #include <sstream>
 #include <string>
+#include <utility>
+#include <vector>
 
 #include "../../cli/library_words.hpp"
 #include "terramech/error.hpp"
@@ -46,50 +48,112 @@ py::object to_python(const json::Value& v) {
 
 namespace {
 
-// `o` as JSON; `at` names where it is in the study, for messages ("slopes[2]").
-json::Value json_of(const py::handle& o, const std::string& at) {
-  const auto where = [&at] { return at.empty() ? std::string("study") : "study: " + at; };
-  if (o.is_none()) return nullptr;
-  if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
-  if (py::isinstance<py::int_>(o)) {
-    int overflow = 0;
-    const long long v = PyLong_AsLongLongAndOverflow(o.ptr(), &overflow);
-    if (overflow != 0) {
-      throw InputError(where() + ": the whole number " +
-                       py::str(o).cast<std::string>().substr(0, 30) +
-                       " is out of range (at most 19 digits)");
-    }
-    return static_cast<std::int64_t>(v);
-  }
-  if (py::isinstance<py::float_>(o)) {
-    const double v = o.cast<double>();
-    if (!std::isfinite(v)) throw InputError(where() + ": must be finite, got " + number_text(v));
-    return v;
-  }
-  if (py::isinstance<py::str>(o)) return o.cast<std::string>();
-  if (py::isinstance<py::dict>(o)) {
-    json::Value out = json::Value::object();
-    for (const auto& [k, v] : o.cast<py::dict>()) {
-      const std::string key = py::str(k).cast<std::string>();
-      out[key] = json_of(v, at.empty() ? key : at + "." + key);
-    }
-    return out;
-  }
-  if (py::isinstance<py::list>(o) || py::isinstance<py::tuple>(o)) {
-    json::Value out = json::Value::array();
-    std::size_t k = 0;
-    for (const auto& v : o)
-      out.push_back(json_of(v, at + "[" + std::to_string(k++) + "]"));
-    return out;
-  }
-  throw InputError(where() + ": cannot write " + type_name(o) +
-                   " into a study; use dicts, lists, strings and numbers");
+// As the YAML checks bound a file (lib/src/io/yaml_checks.hpp): at most 64 nested dicts and
+// lists, and at most a million values, so that a dict nested 30,000 deep or one list shared at
+// every level of 64 cannot exhaust the stack or the memory.
+constexpr std::size_t kMaxDepth = 64;
+constexpr long kMaxValues = 1'000'000;
+
+// `text` cut to at most 80 characters, for a path into the data in a message.
+std::string shortened(const std::string& text) {
+  return text.size() <= 80 ? text : text.substr(0, 38) + "..." + text.substr(text.size() - 39);
 }
+
+// The text of a Python int too large for 64 bits, at most 30 digits (Python refuses str() of
+// more than 4300 digits).
+std::string long_int_text(const py::handle& o) {
+  try {
+    return py::str(o).cast<std::string>().substr(0, 30);
+  } catch (const py::error_already_set&) {
+    return "of more than 4300 digits";
+  }
+}
+
+// Python data as JSON: a tree of dicts, lists, tuples, strings, numbers, bools and None, walked
+// with strong references to every item (a dict or list changed while it is read cannot free
+// what is being read), no deeper than kMaxDepth, with no container inside itself.
+class JsonOf {
+ public:
+  explicit JsonOf(std::string name) : name_(std::move(name)) {}
+
+  // `o` as JSON; `at` names where it is in the data, for messages ("slopes[2]").
+  json::Value operator()(const py::handle& o, const std::string& at) {
+    if (++values_ > kMaxValues) {
+      fail(at, "more than " + std::to_string(kMaxValues) + " values");
+    }
+    if (o.is_none()) return nullptr;
+    if (py::isinstance<py::bool_>(o)) return o.cast<bool>();
+    if (py::isinstance<py::int_>(o)) {
+      int overflow = 0;
+      const long long v = PyLong_AsLongLongAndOverflow(o.ptr(), &overflow);
+      if (overflow != 0) {
+        fail(at, "the whole number " + long_int_text(o) + " is out of range (at most 19 digits)");
+      }
+      return static_cast<std::int64_t>(v);
+    }
+    if (py::isinstance<py::float_>(o)) {
+      const double v = o.cast<double>();
+      if (!std::isfinite(v)) fail(at, "must be finite, got " + number_text(v));
+      return v;
+    }
+    if (py::isinstance<py::str>(o)) return o.cast<std::string>();
+    const bool dict = py::isinstance<py::dict>(o);
+    if (!dict && !py::isinstance<py::list>(o) && !py::isinstance<py::tuple>(o)) {
+      fail(at, "cannot write " + type_name(o) + " into a " + name_ +
+                   "; use dicts, lists, strings and numbers");
+    }
+    if (path_.size() >= kMaxDepth) {
+      fail(at, "nested deeper than " + std::to_string(kMaxDepth) + " levels of dicts and lists");
+    }
+    for (std::size_t k = 0; k < path_.size(); ++k) {
+      if (path_[k].first == o.ptr()) {
+        fail(at, std::string(dict ? "a dict" : "a list") + " that contains itself (it is " +
+                     (path_[k].second.empty() ? name_ : shortened(path_[k].second)) +
+                     "); give a tree");
+      }
+    }
+    path_.emplace_back(o.ptr(), at);
+    json::Value out = dict ? json::Value::object() : json::Value::array();
+    if (dict) {
+      // The (key, value) pairs as they are now, each held by the list.
+      const auto items = py::reinterpret_steal<py::list>(PyDict_Items(o.ptr()));
+      if (!items) throw py::error_already_set();
+      for (const auto& item : items) {
+        const py::handle k = PyTuple_GET_ITEM(item.ptr(), 0);
+        if (!py::isinstance<py::str>(k) &&
+            !(py::isinstance<py::int_>(k) && !py::isinstance<py::bool_>(k))) {
+          fail(at, "a key must be a string, got " + type_name(k));
+        }
+        const std::string key =
+            py::isinstance<py::str>(k) ? k.cast<std::string>() : long_int_text(k);
+        out[key] = (*this)(PyTuple_GET_ITEM(item.ptr(), 1), at.empty() ? key : at + "." + key);
+      }
+    } else {
+      // The items as they are now, each held by the tuple.
+      const auto items = py::reinterpret_steal<py::tuple>(PySequence_Tuple(o.ptr()));
+      if (!items) throw py::error_already_set();
+      std::size_t k = 0;
+      for (const auto& v : items)
+        out.push_back((*this)(v, at + "[" + std::to_string(k++) + "]"));
+    }
+    path_.pop_back();
+    return out;
+  }
+
+ private:
+  [[noreturn]] void fail(const std::string& at, const std::string& what) const {
+    throw InputError((at.empty() ? name_ : name_ + ": " + shortened(at)) + ": " + what);
+  }
+
+  std::string name_;
+  long values_ = 0;
+  std::vector<std::pair<const PyObject*, std::string>> path_;  // the containers `o` is in
+};
 
 }  // namespace
 
-json::Value from_python(const py::handle& o) {
-  return json_of(o, "");
+json::Value from_python(const py::handle& o, const std::string& name) {
+  return JsonOf(name)(o, "");
 }
 
 std::string number_text(double v) {
@@ -114,7 +178,11 @@ std::string text_argument(const char* name, const py::handle& value) {
 }
 
 std::string path_argument(const char* name, const py::handle& value) {
-  if (py::isinstance<py::str>(value)) return value.cast<std::string>();
+  if (py::isinstance<py::str>(value)) {
+    std::string path = value.cast<std::string>();
+    if (path.empty()) throw InputError(std::string(name) + ": must be a path, got \"\"");
+    return path;
+  }
   const py::module_ os = py::module_::import("os");
   if (py::isinstance(value, os.attr("PathLike"))) {
     const py::object path = os.attr("fspath")(value);

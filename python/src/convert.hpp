@@ -19,10 +19,13 @@ namespace py = pybind11;
 /// to float, null to None.
 [[nodiscard]] py::object to_python(const json::Value& value);
 
-/// Python objects as JSON, for a study given as a dict: dicts, lists, tuples, strings, numbers,
-/// bools and None.
-/// @throws InputError naming the type of anything else
-[[nodiscard]] json::Value from_python(const py::handle& value);
+/// Python objects as JSON, for a study given as a dict: dicts (string or integer keys), lists,
+/// tuples, strings, numbers, bools and None, at most 64 dicts and lists deep and a million
+/// values in all (the YAML files' limits), with no dict or list inside itself.
+/// @param name the argument, which each message names with the path into it ("study: a.b[2]")
+/// @throws InputError naming the path and the type of anything else, a cycle, a tree too deep
+/// or too large
+[[nodiscard]] json::Value from_python(const py::handle& value, const std::string& name);
 
 /// `v` as the CLI writes it: the shortest decimal that reads back as the same double; nan, inf
 /// and -inf by name.
@@ -32,7 +35,7 @@ namespace py = pybind11;
 /// @throws InputError naming `name` and the type given, when it is not a str
 [[nodiscard]] std::string text_argument(const char* name, const py::handle& value);
 
-/// The argument `name` as a path: a str or an os.PathLike.
+/// The argument `name` as a path: a str or an os.PathLike, not empty.
 /// @throws InputError naming `name` and the type given, otherwise
 [[nodiscard]] std::string path_argument(const char* name, const py::handle& value);
 

@@ -19,8 +19,9 @@ std::string soil_spec(const py::handle& soil) {
   try {
     return path_argument("soil", soil);
   } catch (const InputError&) {
+    const bool empty = py::isinstance<py::str>(soil) && py::len(soil) == 0;
     throw InputError("soil: must be a Soil (terramech.load_soil), an id or a path, got " +
-                     type_name(soil));
+                     (empty ? std::string("\"\"") : type_name(soil)));
   }
 }
 
@@ -33,8 +34,9 @@ std::string vehicle_spec(const py::handle& vehicle) {
   try {
     return path_argument("vehicle", vehicle);
   } catch (const InputError&) {
+    const bool empty = py::isinstance<py::str>(vehicle) && py::len(vehicle) == 0;
     throw InputError("vehicle: must be a Vehicle (terramech.load_vehicle), an id or a path, got " +
-                     type_name(vehicle));
+                     (empty ? std::string("\"\"") : type_name(vehicle)));
   }
 }
 

@@ -147,7 +147,20 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
   if (py::isinstance<py::float_>(slope) || py::isinstance<py::int_>(slope)) {
     add_slope(slope);
   } else {
-    for (const auto& s : py::iter(py::module_::import("numpy").attr("ravel")(slope)))
+    // A number or a 1-D list or array: a table of slopes is not read row by row.
+    py::object given;
+    try {
+      given = py::module_::import("numpy").attr("asarray")(slope);
+    } catch (const py::error_already_set&) {  // a ragged list, a cycle
+      throw InputError("slope: must be a number or a list of numbers [rad], got " +
+                       type_name(slope));
+    }
+    const auto ndim = given.attr("ndim").cast<py::ssize_t>();
+    if (ndim > 1) {
+      throw InputError("slope: must be a number or a 1-D list of numbers [rad], got the shape " +
+                       py::str(given.attr("shape")).cast<std::string>());
+    }
+    for (const auto& s : py::iter(given.attr("ravel")()))
       add_slope(s);
   }
   if (a.slopes.empty()) throw InputError("slope: give at least one slope");
@@ -206,8 +219,8 @@ py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
   Study study;
   if (py::isinstance<py::dict>(study_arg)) {
     // YAML reads JSON: the dict is read as one JSON document, in memory.
-    study = load_study_text(json::dump(from_python(study_arg)), "study (dict)", find_vehicle,
-                            find_soil);
+    study = load_study_text(json::dump(from_python(study_arg, "study")), "study (dict)",
+                            find_vehicle, find_soil);
   } else {
     const std::string path = path_argument("study", study_arg);
     if (!std::filesystem::is_regular_file(path)) {

@@ -55,12 +55,24 @@ def _step_row(step):
     return row
 
 
-def _flatten(obj, prefix, row):
-    """Adds obj's scalars to row, nested objects under dotted names; arrays are left out."""
-    for key, value in obj.items():
+_MAX_DEPTH = 64  # dicts within dicts, as the module's converter allows (docs/python.md)
+
+
+def _flatten(obj, prefix, row, within=()):
+    """Adds obj's scalars to row, nested objects under dotted names; arrays are left out. A dict
+    inside itself, or more than _MAX_DEPTH deep, is a ValueError naming where."""
+    if len(within) >= _MAX_DEPTH:
+        where = prefix.rstrip(".")[:80]
+        raise ValueError(f"terramech.to_dataframe: result: {where}: nested deeper than "
+                         f"{_MAX_DEPTH} levels")
+    within = within + (id(obj),)
+    for key, value in list(obj.items()):
         name = f"{prefix}{key}"
         if isinstance(value, dict):
-            _flatten(value, name + ".", row)
+            if id(value) in within:
+                raise ValueError(f"terramech.to_dataframe: result: {name[:80]}: a dict that "
+                                 "contains itself")
+            _flatten(value, name + ".", row, within)
         elif not isinstance(value, list):
             row[name] = np.nan if value is None else value
     return row
