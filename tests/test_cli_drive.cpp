@@ -2,6 +2,8 @@
 // docs/traverse.md, CSV and text, and the same figures as the library.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "support.hpp"
@@ -121,4 +123,46 @@ TEST_CASE("drive --format html: the path over the hillshade and four time plots"
     CHECK_THAT(html, Contains(title));
   }
   CHECK(html.find("nan") == std::string::npos);
+}
+
+TEST_CASE("drive refuses a run whose steps would not fit in memory, before it starts") {
+  // 2 x 10^6 steps of 0.1 s on a site the rover circles without leaving: the old limit took
+  // them, kept every one (about 10 kB a step while the JSON is written, some 20 GB) and ran out
+  // of memory after a minute. Refused at once with one line naming the options, without
+  // allocating: under a 1 GB address-space limit (not with AddressSanitizer, whose shadow
+  // memory needs more). TERRAMECH_TEST_CLI runs it against another build.
+  test_support::TempDir dir;
+  const std::string dem = (dir.path() / "site.tif").string();
+  REQUIRE(run(kCli, {"terrain", "generate", "--size", "20m", "--resolution", "25cm", "--rms", "1mm",
+                     "-o", dem})
+              .status == 0);
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string limit;
+#else
+  const std::string limit = "ulimit -v 1000000 && ";
+#endif
+  std::vector<std::string> args{"-c", limit + "exec \"$0\" \"$@\"", "timeout", "30",
+                                test_support::cli_under_test()};
+  for (const std::string& a : with_data(
+           {"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--start", "10,10",
+            "--skid", "0.1", "--model", "bekker", "--duration", "199999s", "--format", "json"}))
+    args.push_back(a);
+  const auto start = std::chrono::steady_clock::now();
+  const auto r = run("/bin/sh", args);
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  INFO(r.err);
+  CHECK(r.status == 2);
+  CHECK(r.out.empty());
+  CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+  CHECK_THAT(r.err, Contains("drive: 2e+06 steps of 0.1 s (2e+05 s of driving); at most 200000, "
+                             "as every step is kept in memory") &&
+                        Contains("raise --dt or shorten --distance or --duration"));
+  CHECK(seconds < 10.0);
+  // One step over the bound is refused too; the bound itself is documented in docs/traverse.md.
+  const auto over = run(test_support::cli_under_test(),
+                        with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
+                                   "--start", "10,10", "--distance", "1000.01m"}));
+  CHECK(over.status == 2);
+  CHECK_THAT(over.err, Contains("at most 200000"));
 }

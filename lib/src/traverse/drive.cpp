@@ -251,9 +251,15 @@ void check_options(const DriveOptions& o) {
   const double time = o.duration   ? *o.duration
                       : o.distance ? *o.distance / o.speed
                                    : 3.0 * (path + 1.0) / o.speed;  // room for the turns
+  // Every step is kept (DriveResult::steps) and written at the end, so the steps the options
+  // imply are bounded before the first one: docs/traverse.md, "Limits".
   if (time / o.dt > static_cast<double>(o.max_steps)) {
-    throw InputError("drive: " + format_number(time / o.dt) + " steps; at most " +
-                     std::to_string(o.max_steps) + " (raise DriveOptions::dt)");
+    throw InputError(
+        "drive: " + format_number(time / o.dt, 3) + " steps of " + format_number(o.dt) + " s (" +
+        format_number(time, 3) + " s of driving); at most " + std::to_string(o.max_steps) +
+        ", as every step is kept in memory and written (about 10 kB each while the JSON is "
+        "written): raise DriveOptions::dt or shorten DriveOptions::distance or "
+        "DriveOptions::duration");
   }
   validate(o.performance);
 }

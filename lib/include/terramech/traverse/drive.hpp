@@ -49,7 +49,12 @@ struct DriveOptions {
   double dt = 0.1;                  ///< time step [s]
   Equilibrium equilibrium = Equilibrium::local;
   PerformanceOptions performance;  ///< model, slip limit, bulldozing, multipass, efficiency
-  std::size_t max_steps = 2'000'000;
+  /// The most steps a drive may take: every step is kept in DriveResult::steps (about 0.7 kB
+  /// each for six wheels) and the CLI writes them all (about 10 kB each at the peak while the
+  /// JSON is written, 2.4 kB in the file), so a drive
+  /// whose distance or duration over `dt` (waypoints: three times the path over the speed)
+  /// implies more is refused before it starts (docs/traverse.md, "Limits").
+  std::size_t max_steps = 200'000;
   /// Wong-Reece wheels from a table per soil, built at the start over 0.2 to 3 times the
   /// static wheel load and slips -1 to 1 (PCHIP; docs/traverse.md); false: the stress
   /// integrals at every step. Loads outside the table always use the integrals.
