@@ -1,6 +1,7 @@
 #include "report_command.hpp"
 #include "output_options.hpp"
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -8,6 +9,7 @@
 #include <numbers>
 #include <sstream>
 #include <stdexcept>
+#include <thread>
 #include <vector>
 
 #include "common.hpp"
@@ -190,6 +192,47 @@ std::vector<Override> apply_what_if(const ReportOptions& o, Vehicle& v) {
   return done;
 }
 
+// The most evaluations (samples x soils x slopes) `--uncertainty` may ask for, and the
+// measured cost of one on one core of the test machine [s] (docs/models.md, section 14): a
+// sampled case is a whole report case (operating point and maximum slope), so the stress
+// integrals of Wong-Reece cost about 800 times the closed form's.
+constexpr double kMaxSampledCases = 1e7;
+constexpr double kMaxWongReeceSampledCases = 2e4;
+constexpr double kSampledCaseSeconds = 6e-5;
+constexpr double kWongReeceSampledCaseSeconds = 5e-2;
+
+// `seconds` in words: "40 s", "12 min", "3.5 h".
+std::string duration_words(double seconds) {
+  if (seconds < 120.0) return sig(seconds, 2) + " s";
+  if (seconds < 7200.0) return sig(seconds / 60.0, 2) + " min";
+  return sig(seconds / 3600.0, 2) + " h";
+}
+
+// Refuses `samples` over the cases of `request` when they would run longer than the documented
+// bound, saying how long they would take.
+void check_uncertainty_work(const ReportRequest& request, std::size_t samples) {
+  const bool integrals = request.options.model == WheelModel::wong_reece;
+  const double bound = integrals ? kMaxWongReeceSampledCases : kMaxSampledCases;
+  const double cost = integrals ? kWongReeceSampledCaseSeconds : kSampledCaseSeconds;
+  const double cases = static_cast<double>(request.soils.size() * request.slopes.size());
+  const double work = static_cast<double>(samples) * cases;
+  if (work <= bound) return;
+  const unsigned cores = std::max(1U, std::thread::hardware_concurrency());
+  const auto count = [](std::size_t n, const char* word) {
+    return std::to_string(n) + " " + word + (n == 1 ? "" : "s");
+  };
+  throw InputError(
+      "--uncertainty: " + count(samples, "sample") + " x " + count(request.soils.size(), "soil") +
+      " x " + count(request.slopes.size(), "slope") + " = " + sig(work, 3) +
+      " sampled cases would take about " +
+      duration_words(work * cost / static_cast<double>(cores)) + " on " + std::to_string(cores) +
+      " cores; at most " + sig(bound, 3) +
+      (integrals
+           ? " with Wong-Reece wheels (--model bekker allows " + sig(kMaxSampledCases, 3) + ")"
+           : "") +
+      ": give fewer samples, soils or slopes");
+}
+
 }  // namespace
 
 ReportRequest make_report_request(const ReportOptions& given) {
@@ -249,6 +292,7 @@ ReportRequest make_report_request(const ReportOptions& given, Vehicle vehicle,
     if (!o.seed.empty()) u.seed = whole_number_option("--seed", o.seed, 0, 1ULL << 53);
     u.method =
         o.sampling == "monte-carlo" ? SamplingMethod::monte_carlo : SamplingMethod::latin_hypercube;
+    check_uncertainty_work(request, u.samples);
     request.uncertainty = u;
   }
   if (!o.factors.empty() && !o.dimensioning) {

@@ -2,6 +2,8 @@
 // every shipped vehicle on every shipped soil without a crash, a NaN or an infinity.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -482,4 +484,42 @@ TEST_CASE("report --dimensioning: RPAT's factors and margin on the worst case") 
   CHECK(rj.at("dimensioning").at("quantile").get<double>() == 0.95);
   CHECK(rj.at("dimensioning").at("worst").at("max_torque").at("value").get<double>() ==
         rj.at("uncertainty").at("torque_per_driven_wheel").at("p95").get<double>());
+}
+
+TEST_CASE("report --uncertainty refuses more sampled cases than its documented bound, at once") {
+  // A million Wong-Reece samples of one case ran for hours with no estimate; the bound is
+  // 20000 sampled cases with Wong-Reece wheels, 10^7 with the closed form (docs/models.md,
+  // section 14), and the line says how long the run would have taken. `timeout` stops the old
+  // run, so that this fails instead of hanging (TERRAMECH_TEST_CLI: against another build).
+  const auto timed = [](std::vector<std::string> args) {
+    args.insert(args.begin(), {"30", test_support::cli_under_test(), "report"});
+    args.insert(args.end(),
+                {"--soil-dir", kSource + "/soils", "--vehicle-dir", kSource + "/vehicles"});
+    const auto start = std::chrono::steady_clock::now();
+    const auto r = run("/usr/bin/timeout", args);
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
+    CHECK(seconds < 10.0);
+    return r.err;
+  };
+  const std::string wr = timed({"apollo-lrv", "--soil", "lunar-regolith", "--model", "wong-reece",
+                                "--uncertainty", "1000000"});
+  CHECK_THAT(wr, Contains("--uncertainty: 1000000 samples x 1 soil x 1 slope = 1e+06 sampled "
+                          "cases would take about ") &&
+                     Contains(" h on ") &&
+                     Contains("; at most 2e+04 with Wong-Reece wheels (--model bekker allows "
+                              "1e+07): give fewer samples, soils or slopes"));
+  // 20002, over the bound: 10001 samples on two slopes (0 and 5 deg).
+  CHECK_THAT(timed({"apollo-lrv", "--soil", "lunar-regolith", "--model", "wong-reece", "--slope",
+                    "0:5:5", "--uncertainty", "10001"}),
+             Contains("10001 samples x 1 soil x 2 slopes = 2e+04 sampled cases"));
+  const std::string closed =
+      timed({"apollo-lrv", "--soil", "lunar-regolith", "--soil", "hit-lss1", "--model", "bekker",
+             "--slope", "0:25:5", "--uncertainty", "1000000"});
+  CHECK_THAT(closed, Contains("1000000 samples x 2 soils x 6 slopes = 1.2e+07 sampled cases") &&
+                         Contains("; at most 1e+07: give fewer"));
 }
