@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "convert.hpp"
 #include "terramech/error.hpp"
 
 namespace terramech::python {
@@ -15,6 +16,7 @@ Broadcast broadcast(const std::vector<std::pair<const char*, py::object>>& args)
     py::object a;
     try {
       // Numbers only: not bools, strings, complex numbers or objects, which float64 would take.
+      check_sequence(name, value);
       const py::object given = np.attr("asarray")(value);
       const std::string kind = py::str(given.attr("dtype").attr("kind")).cast<std::string>();
       if (kind != "i" && kind != "u" && kind != "f") {

@@ -299,6 +299,7 @@ std::optional<HeightGrid> grid_of(const std::string& name, const py::object& ter
   const std::string what = name +
                            ": must be a DEM file, a 2-D array of heights [m] or a site of "
                            "terrain_generate, got ";
+  check_sequence(name.c_str(), heights);
   py::object given;
   try {
     given = py::module_::import("numpy").attr("asarray")(heights);

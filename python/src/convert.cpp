@@ -1,5 +1,6 @@
 #include "convert.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <regex>
@@ -150,7 +151,50 @@ class JsonOf {
   std::vector<std::pair<const PyObject*, std::string>> path_;  // the containers `o` is in
 };
 
+// Walks the lists and tuples of a numbers argument, as NumPy would read them, no deeper than
+// NumPy's 32 dimensions and over at most kMaxGridCells values, with none inside itself.
+class SequenceCheck {
+ public:
+  explicit SequenceCheck(const char* name) : name_(name) {}
+
+  void operator()(const py::handle& o) {
+    if (++values_ > kMaxListValues) {
+      fail("more than " + std::to_string(kMaxListValues) + " values in its lists");
+    }
+    if (!py::isinstance<py::list>(o) && !py::isinstance<py::tuple>(o)) return;
+    if (path_.size() >= kMaxListDepth) {
+      fail("lists nested deeper than " + std::to_string(kMaxListDepth) + " levels");
+    }
+    if (std::find(path_.begin(), path_.end(), o.ptr()) != path_.end()) {
+      fail("a list that contains itself");
+    }
+    path_.push_back(o.ptr());
+    const auto items = py::reinterpret_steal<py::tuple>(PySequence_Tuple(o.ptr()));
+    if (!items) throw py::error_already_set();
+    for (const auto& v : items)
+      (*this)(v);
+    path_.pop_back();
+  }
+
+ private:
+  static constexpr std::size_t kMaxListDepth = 32;
+  static constexpr long kMaxListValues = 1L << 26;
+
+  [[noreturn]] void fail(const std::string& what) const {
+    throw InputError(std::string(name_) + ": " + what);
+  }
+
+  const char* name_;
+  long values_ = 0;
+  std::vector<const PyObject*> path_;
+};
+
 }  // namespace
+
+void check_sequence(const char* name, const py::handle& value) {
+  SequenceCheck check(name);
+  check(value);
+}
 
 json::Value from_python(const py::handle& o, const std::string& name) {
   return JsonOf(name)(o, "");
@@ -181,6 +225,9 @@ std::string path_argument(const char* name, const py::handle& value) {
   if (py::isinstance<py::str>(value)) {
     std::string path = value.cast<std::string>();
     if (path.empty()) throw InputError(std::string(name) + ": must be a path, got \"\"");
+    if (path.find('\0') != std::string::npos) {
+      throw InputError(std::string(name) + ": a path cannot hold a NUL character");
+    }
     return path;
   }
   const py::module_ os = py::module_::import("os");

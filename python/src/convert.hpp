@@ -27,6 +27,13 @@ namespace py = pybind11;
 /// or too large
 [[nodiscard]] json::Value from_python(const py::handle& value, const std::string& name);
 
+/// Checks the lists and tuples of the numbers argument `name` before NumPy reads them: at most 32
+/// levels deep (NumPy's dimensions) and 2^26 values (kMaxGridCells), none inside itself, so that
+/// a list shared at every level or one that contains itself is refused instead of read for ever.
+/// Anything else (an array, a number) passes.
+/// @throws InputError naming `name`
+void check_sequence(const char* name, const py::handle& value);
+
 /// `v` as the CLI writes it: the shortest decimal that reads back as the same double; nan, inf
 /// and -inf by name.
 [[nodiscard]] std::string number_text(double v);

@@ -10,6 +10,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <system_error>
 #include <utility>
 #include <vector>
 
@@ -148,6 +149,7 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
     add_slope(slope);
   } else {
     // A number or a 1-D list or array: a table of slopes is not read row by row.
+    check_sequence("slope", slope);
     py::object given;
     try {
       given = py::module_::import("numpy").attr("asarray")(slope);
@@ -223,7 +225,8 @@ py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
                             find_vehicle, find_soil);
   } else {
     const std::string path = path_argument("study", study_arg);
-    if (!std::filesystem::is_regular_file(path)) {
+    std::error_code error;  // a name too long is no study file either
+    if (!std::filesystem::is_regular_file(path, error)) {
       throw InputError("study: no study file \"" + path + "\"");
     }
     study = load_study_file(path, find_vehicle, find_soil);

@@ -214,3 +214,28 @@ def test_to_dataframe_refuses_a_report_case_that_contains_itself(monkeypatch):
         inner = inner["x"]
     assert one_line_value_error(lambda: terramech.to_dataframe(deep)).endswith(
         ": nested deeper than 64 levels")
+
+
+def test_a_study_path_too_long_or_with_a_nul_is_a_value_error():
+    # The fuzz of test_fuzz_conversions.py found the first: a RuntimeError (filesystem_error).
+    assert one_line_value_error(lambda: terramech.synth("a" * 300)) == \
+        'study: no study file "' + "a" * 300 + '"'
+    assert one_line_value_error(lambda: terramech.synth("examples/x.yaml\0junk")) == \
+        "study: a path cannot hold a NUL character"
+
+
+def test_a_list_shared_at_every_level_is_refused_where_numbers_are_read():
+    shared = [0.5]
+    for _ in range(40):
+        shared = [shared, shared]
+    for call, name in (
+            (lambda: terramech.wheel("lunar-regolith", shared, 0.2, 100.0), "diameter"),
+            (lambda: terramech.track("lunar-regolith", 1.0, shared, 100.0), "width"),
+            (lambda: terramech.report("apollo-lrv", "lunar-regolith", slope=shared), "slope"),
+            (lambda: terramech.terrain_stats(shared, cell_size=0.1), "dem")):
+        assert one_line_value_error(call) == f"{name}: lists nested deeper than 32 levels"
+    wide = [0.5]
+    for _ in range(30):
+        wide = [wide, wide]  # 30 levels of 2: 2^30 values
+    assert one_line_value_error(lambda: terramech.wheel("lunar-regolith", wide, 0.2, 100.0)) == \
+        "diameter: more than 67108864 values in its lists"
