@@ -15,7 +15,7 @@ option(TERRAMECH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(TERRAMECH_INSTALL "Generate the install target" ${TERRAMECH_IS_TOP_LEVEL})
 option(TERRAMECH_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
 option(TERRAMECH_BUILD_PYTHON
-  "Build the Python module when Python with NumPy and pybind11 are found (not with sanitizers)" ON)
+  "Build the Python module when Python with NumPy and pybind11 are found (not for fuzzing)" ON)
 
 if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
   set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
@@ -81,7 +81,7 @@ if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
   set(Python3_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "The Python interpreter of the build")
 endif()
 set(terramech_python_module OFF)
-if(TERRAMECH_BUILD_PYTHON AND NOT TERRAMECH_SANITIZE AND NOT TERRAMECH_FUZZ)
+if(TERRAMECH_BUILD_PYTHON AND NOT TERRAMECH_FUZZ)
   set(terramech_python_module ON)
   find_package(Python3 COMPONENTS Interpreter Development.Module)
 endif()
@@ -97,8 +97,8 @@ if(TERRAMECH_BUILD_TESTS)
   find_package(Catch2 CONFIG REQUIRED)
   add_subdirectory(tests)
 endif()
-# The Python module links the library into a shared object: not with the sanitizers or the
-# fuzzing instrumentation, whose runtimes a Python interpreter does not load.
+# The Python module links the library into a shared object: not with the fuzzing
+# instrumentation; with the sanitizers, its tests preload their runtime (python/CMakeLists.txt).
 if(terramech_python_module)
   add_subdirectory(python)
 endif()

@@ -96,8 +96,25 @@ if(TERRAMECH_BUILD_TESTS AND TERRAMECH_BUILD_CLI)
     add_test(NAME python_pytest
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    set(terramech_pytest_env "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${TERRAMECH_PYTHON_DIR};TERRAMECH_CLI=$<TARGET_FILE:terramech_cli>;TERRAMECH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+    if(TERRAMECH_SANITIZE)
+      # The module is built with AddressSanitizer and UndefinedBehaviorSanitizer: the interpreter,
+      # which is not, loads the compiler's ASan runtime first (LD_PRELOAD), with libstdc++ (else
+      # ASan's __cxa_throw interceptor finds no real one when the module's first C++ exception
+      # is thrown, and aborts), and CPython's allocations that live until exit are not leaks to
+      # report. The tests of third-party tools driving the module (Dask, Jupyter, the examples'
+      # plots) are left to the release build: they test those tools' integration, not the
+      # module's memory.
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libasan.so
+        OUTPUT_VARIABLE terramech_libasan OUTPUT_STRIP_TRAILING_WHITESPACE)
+      execute_process(COMMAND ${CMAKE_CXX_COMPILER} -print-file-name=libstdc++.so
+        OUTPUT_VARIABLE terramech_libstdcxx OUTPUT_STRIP_TRAILING_WHITESPACE)
+      list(APPEND terramech_pytest_env "LD_PRELOAD=${terramech_libasan} ${terramech_libstdcxx}"
+        "ASAN_OPTIONS=detect_leaks=0"
+        "PYTEST_ADDOPTS=--ignore=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_dask.py --ignore=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_notebook.py --ignore=${CMAKE_CURRENT_SOURCE_DIR}/tests/test_examples.py")
+    endif()
     set_tests_properties(python_pytest PROPERTIES TIMEOUT 600
-      ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1;PYTHONPATH=${TERRAMECH_PYTHON_DIR};TERRAMECH_CLI=$<TARGET_FILE:terramech_cli>;TERRAMECH_SOURCE_DIR=${PROJECT_SOURCE_DIR}")
+      ENVIRONMENT "${terramech_pytest_env}")
   else()
     message(STATUS "terramech: the Python tests are skipped: no pytest for ${Python3_EXECUTABLE} "
       "(python3-pytest)")
