@@ -1,10 +1,17 @@
 cmake_minimum_required(VERSION 3.20)
 # The library's areas (lib/include/terramech/<area>/, lib/src/<area>/) must not include each
-# other both ways (issue 15: "break the back-references between areas"). Run by ctest:
+# other both ways (issue 15: "break the back-references between areas"), each may include only
+# the areas below it in one full order (issue 27, point 8), and the library never includes the
+# faces built on it (cli/, python/). Run by ctest:
 #   cmake -DSOURCE_DIR=<repo> -P tests/check_layering.cmake
 file(GLOB_RECURSE files ${SOURCE_DIR}/lib/include/terramech/*.hpp ${SOURCE_DIR}/lib/src/*.hpp
   ${SOURCE_DIR}/lib/src/*.cpp)
+# Bottom to top: an area includes only areas before it ("terramech" is the top-level headers,
+# error.hpp and version.hpp, which every area may include).
+set(order terramech numerics units io rocks soil vehicle catalog models performance terrain
+  validation traverse report synthesis)
 set(edges "")
+set(faces "")
 foreach(f IN LISTS files)
   file(RELATIVE_PATH rel ${SOURCE_DIR}/lib ${f})
   string(REGEX REPLACE "^include/terramech/" "" rel "${rel}")
@@ -15,6 +22,9 @@ foreach(f IN LISTS files)
   string(REGEX REPLACE "/.*" "" area "${rel}")
   file(STRINGS ${f} includes REGEX "^#include \"")
   foreach(line IN LISTS includes)
+    if(line MATCHES "^#include \"([.][.]/)*(cli|python)/")
+      list(APPEND faces "${rel} includes ${CMAKE_MATCH_2}/")
+    endif()
     if(line MATCHES "^#include \"(terramech/)?([a-z_]+)/")
       set(to "${CMAKE_MATCH_2}")
       if(NOT to STREQUAL area)
@@ -37,5 +47,26 @@ endforeach()
 if(bad)
   message(FATAL_ERROR "areas that include each other: ${bad}")
 endif()
+if(faces)
+  message(FATAL_ERROR "the library includes a face built on it: ${faces}")
+endif()
+set(upward "")
+foreach(e IN LISTS edges)
+  string(REPLACE ">" ";" pair "${e}")
+  list(GET pair 0 a)
+  list(GET pair 1 b)
+  list(FIND order "${a}" ia)
+  list(FIND order "${b}" ib)
+  if(ia LESS 0)
+    list(APPEND upward "${a} is not in the order of areas (tests/check_layering.cmake)")
+  elseif(ib LESS 0)
+    list(APPEND upward "${b} is not in the order of areas (tests/check_layering.cmake)")
+  elseif(NOT ib LESS ia)
+    list(APPEND upward "${a} includes ${b}, above it (${where_${a}_${b}})")
+  endif()
+endforeach()
+if(upward)
+  message(FATAL_ERROR "areas out of order: ${upward}")
+endif()
 list(LENGTH edges n)
-message(STATUS "${n} dependencies between areas, none both ways")
+message(STATUS "${n} dependencies between areas, all downward in: ${order}")
