@@ -41,9 +41,10 @@ CLI::App* setup_synth(CLI::App& app, SynthOptions& o) {
                   "Second objective for a Pareto front: METRIC "
                   "(minimised) or maximize:METRIC");
   cmd->add_option("--points", o.points, "Points of the Pareto front")->default_str("20");
-  cmd->add_option("--sweep", o.sweeps,
-                  "Evaluate a grid instead of solving: FIELD=FROM:TO:COUNT, repeatable "
-                  "(e.g. wheels.diameter=0.3m:1.2m:1000)");
+  cmd->add_option(
+      "--sweep", o.sweeps,
+      "Evaluate a grid instead of solving: FIELD=FROM:TO:STEP or FIELD=FROM:TO/COUNT, "
+      "repeatable (e.g. wheels.diameter=0.3m:1.2m:1cm or wheels.diameter=0.3m:1.2m/1000)");
   cmd->add_option("--sweep-output", o.sweep_output,
                   "With --sweep: write every design as CSV to this path");
   cmd->add_option("--threads", o.threads, "With --sweep: threads (default: every core)")

@@ -18,7 +18,7 @@ struct SynthOptions {
   std::string soil_dir;
   std::string pareto;
   int points = 20;
-  std::vector<std::string> sweeps;  ///< FIELD=FROM:TO:COUNT
+  std::vector<std::string> sweeps;  ///< FIELD=FROM:TO:STEP or FIELD=FROM:TO/COUNT
   std::string sweep_output;         ///< CSV of every design of the sweep
   int threads = 0;                  ///< 0: every hardware thread
   bool force = false;               ///< write the design of an infeasible or unbounded study

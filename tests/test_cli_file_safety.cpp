@@ -188,7 +188,7 @@ TEST_CASE("no run overwrites one of its inputs") {
       "is an input of this run");
   CHECK(slurp(soil) == soil_text);
   check_refused(
-      run(kCli, {"synth", study.string(), "--sweep", "wheels.diameter=0.3:0.6:2", "--sweep-output",
+      run(kCli, {"synth", study.string(), "--sweep", "wheels.diameter=0.3:0.6/2", "--sweep-output",
                  study.string(), "--vehicle-dir", vehicles, "--soil-dir", soils}),
       "is an input of this run");
   CHECK(slurp(study) == study_text);

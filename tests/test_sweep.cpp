@@ -117,30 +117,50 @@ TEST_CASE("a refined sweep's best design agrees with the optimum, on one thread 
 }
 
 TEST_CASE("sweep axes are parsed with units and checked") {
-  const SweepAxis a = parse_sweep_axis("wheels.diameter=30cm:1.2m:1000");
+  // FROM:TO/COUNT: COUNT evenly spaced values.
+  const SweepAxis a = parse_sweep_axis("wheels.diameter=30cm:1.2m/1000");
   CHECK(a.field == "wheels.diameter");
   CHECK(a.from == Approx(0.3));
   CHECK(a.to == Approx(1.2));
   CHECK(a.count == 1000);
-  CHECK(parse_sweep_axis("wheels.width=0.1:0.5:3").to == Approx(0.5));  // bare numbers in SI
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diamter=0.3:1.2:10"),
+  CHECK(parse_sweep_axis("wheels.width=0.1:0.5/3").to == Approx(0.5));  // bare numbers in SI
+  // FROM:TO:STEP, every range's form (issue 27, point 7): 0.3, 0.4, ..., 1.2, and a STEP that
+  // does not divide the span stops at the last value at or below TO, as --slip 0:1:0.3 does.
+  const SweepAxis stepped = parse_sweep_axis("wheels.diameter=30cm:1.2m:10cm");
+  CHECK(stepped.count == 10);
+  CHECK(stepped.to == Approx(1.2));
+  const SweepAxis short_of = parse_sweep_axis("wheels.width=0.1:0.5:0.15");
+  CHECK(short_of.count == 3);
+  CHECK(short_of.to == Approx(0.4));
+  CHECK(parse_sweep_axis("wheels.diameter=0.5:0.5:1cm").count == 1);
+  // The count of older versions (a STEP larger than TO - FROM) is refused with the form to use.
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2:10"),
+                    Contains("a count of values is written FROM:TO/COUNT (e.g. "
+                             "wheels.diameter=0.3:1.2/10)"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diamter=0.3:1.2:0.1"),
                     Contains("not a design field; did you mean \"wheels.diameter\""));
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2"), Contains("FROM:TO:COUNT"));
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2:ten"),
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2"),
+                    Contains("FROM:TO:STEP or FROM:TO/COUNT"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2/ten"),
                     Contains("COUNT must be a whole number"));
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=1.2:0.3:10"), Contains("FROM <= TO"));
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3kg:1.2:10"), Contains("kg"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2:0"),
+                    Contains("STEP must be positive"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3:1.2:0.1/3"),
+                    Contains("FROM:TO:STEP or FROM:TO/COUNT"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=1.2:0.3/10"), Contains("FROM <= TO"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3kg:1.2/10"), Contains("kg"));
   const Study s = load("tracked-snow");
-  CHECK_THROWS_WITH(sweep_study(s, {parse_sweep_axis("wheels.width=0.1:0.5:3")}),
+  CHECK_THROWS_WITH(sweep_study(s, {parse_sweep_axis("wheels.width=0.1:0.5/3")}),
                     Contains("has no such part"));
   CHECK_THROWS_WITH(
       sweep_study(s, {{"tracks.width", 0.3, 1.0, 100000}, {"tracks.contact_length", 2, 5, 100000}}),
       Contains("the grid has 100000 x 100000 designs, more than the 1e9 allowed"));
-  CHECK(parse_sweep_axis("wheels.count=4:8:5").count == 5);
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.count=4:8:4"),
-                    Contains("TO - FROM a multiple of COUNT - 1"));
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.count=0.3:8:2"), Contains("whole numbers >= 1"));
-  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3kg:1.2:10"),
+  CHECK(parse_sweep_axis("wheels.count=4:8/5").count == 5);
+  CHECK(parse_sweep_axis("wheels.count=4:8:2").count == 3);
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.count=4:8/4"), Contains("whole numbers >= 1"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.count=4:8:1.5"), Contains("whole numbers >= 1"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.count=0.3:8/2"), Contains("whole numbers >= 1"));
+  CHECK_THROWS_WITH(parse_sweep_axis("wheels.diameter=0.3kg:1.2/10"),
                     Contains("SweepAxis spec wheels.diameter: FROM:"));
 }
 
@@ -150,7 +170,7 @@ TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") 
   const auto out = test_support::run(
       TERRAMECH_CLI,
       {"synth", (kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml").string(), "--sweep",
-       "wheels.diameter=0.3m:1.2m:20", "--sweep", "wheels.width=10cm:50cm:10", "--sweep-output",
+       "wheels.diameter=0.3m:1.2m/20", "--sweep", "wheels.width=10cm:50cm/10", "--sweep-output",
        csv.string(), "--format", "json", "--vehicle-dir", (kSource / "vehicles").string(),
        "--soil-dir", (kSource / "soils").string()});
   REQUIRE(out.status == 0);
@@ -169,7 +189,7 @@ TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") 
        "wheels.diameter=0.3m:1.2m", "--vehicle-dir", (kSource / "vehicles").string(), "--soil-dir",
        (kSource / "soils").string()});
   CHECK(bad.status == 2);
-  CHECK_THAT(bad.err, Contains("expected FROM:TO:COUNT"));
+  CHECK_THAT(bad.err, Contains("expected FROM:TO:STEP or FROM:TO/COUNT"));
   CHECK(std::count(bad.err.begin(), bad.err.end(), '\n') == 1);
   // Options that do not go with a sweep, or need one, are refused rather than ignored.
   const std::string study = (kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml").string();
@@ -183,9 +203,9 @@ TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") 
     CHECK(r.status == 2);
     CHECK_THAT(r.err, Contains(message));
   };
-  refused({"--sweep", "wheels.width=0.1:0.5:3", "--format", "html"},
+  refused({"--sweep", "wheels.width=0.1:0.5/3", "--format", "html"},
           "--format: with --sweep, text or json, got \"html\"");
-  refused({"--sweep", "wheels.width=0.1:0.5:3", "--pareto", "energy_per_metre"},
+  refused({"--sweep", "wheels.width=0.1:0.5/3", "--pareto", "energy_per_metre"},
           "--pareto: not with --sweep");
   refused({"--sweep-output", "x.csv"}, "--sweep-output: needs --sweep");
 }

@@ -5,8 +5,9 @@
   ... dask_sweep.py --scheduler tcp://head:8786 -o sweep.csv     # a running cluster
   ... dask_sweep.py --local -o sweep.csv                          # one process, no Dask
 
-The grid is wheel diameter [m] x width [m] x load [N] x slip [-], each given as one number or
-START:STOP:COUNT (COUNT values from START to STOP inclusive, numpy.linspace). It is flattened
+The grid is wheel diameter [m] x width [m] x load [N] x slip [-], each given as one number,
+START:STOP:STEP (as the CLI's ranges) or START:STOP/COUNT (COUNT values from START to STOP
+inclusive, numpy.linspace). It is flattened
 in C order (diameter slowest, slip fastest) and split into --chunks contiguous chunks; each
 chunk is one terramech.wheel call (the loop in C++) in a dask.distributed worker
 (python3-distributed): a LocalCluster of --workers processes (one thread each) by default, the
@@ -38,8 +39,8 @@ import numpy as np
 
 import terramech
 
-AXES = (("diameter", "m", "0.3:1.2:46"), ("width", "m", "0.1:0.5:21"), ("load", "N", "100:400:7"),
-        ("slip", "", "0:0.8:17"))
+AXES = (("diameter", "m", "0.3:1.2/46"), ("width", "m", "0.1:0.5/21"), ("load", "N", "100:400/7"),
+        ("slip", "", "0:0.8/17"))
 # The unit of each result key, as the CLI's CSV names them (empty: dimensionless).
 UNITS = {"sinkage": "m", "entry_angle": "rad", "max_stress_angle": "rad", "exit_angle": "rad",
          "contact_length": "m", "compaction_resistance": "N", "bulldozing_resistance": "N",
@@ -56,16 +57,24 @@ class Parser(argparse.ArgumentParser):
 
 
 def axis(text):
-    """A number, or START:STOP:COUNT, as a 1-D float array."""
-    parts = text.split(":")
+    """A number, START:STOP:STEP or START:STOP/COUNT (the CLI's ranges), as a 1-D float array."""
     try:
-        if len(parts) == 1:
+        if "/" in text:
+            span, count = text.split("/")
+            start, stop = span.split(":")
+            if int(count) >= 1 and float(stop) >= float(start):
+                return np.linspace(float(start), float(stop), int(count))
+        elif ":" in text:
+            start, stop, step = (float(p) for p in text.split(":"))
+            if step > 0 and stop >= start:
+                steps = np.floor((stop - start) / step + 1e-9)
+                return start + step * np.arange(steps + 1)
+        else:
             return np.array([float(text)])
-        if len(parts) == 3 and int(parts[2]) >= 1:
-            return np.linspace(float(parts[0]), float(parts[1]), int(parts[2]))
     except ValueError:
         pass
-    raise argparse.ArgumentTypeError(f"expected a number or START:STOP:COUNT, got {text!r}")
+    raise argparse.ArgumentTypeError(
+        f"expected a number, START:STOP:STEP or START:STOP/COUNT, got {text!r}")
 
 
 def positive_int(text):
@@ -90,7 +99,8 @@ def parse(argv):
     p = Parser(prog="dask_sweep.py", description="A wheel design sweep on a Dask cluster.")
     for name, unit, default in AXES:
         p.add_argument(f"--{name}", type=axis, default=axis(default),
-                       help=f"[{unit or '-'}] a number or START:STOP:COUNT (default {default})")
+                       help=f"[{unit or '-'}] a number, START:STOP:STEP or START:STOP/COUNT "
+                            f"(default {default})")
     p.add_argument("--soil", default="lunar-regolith", help="soil id or path (default %(default)s)")
     p.add_argument("--soil-dir", help="soil directory for an id, as the CLI's --soil-dir")
     p.add_argument("--gravity", type=gravity, default="moon",

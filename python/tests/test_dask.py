@@ -14,8 +14,8 @@ from conftest import CLI, SOURCE_DIR
 
 SCRIPT = os.path.join(SOURCE_DIR, "examples", "python", "dask_sweep.py")
 # 6 x 5 x 3 x 5 = 450 points in 7 chunks (of 65 and 64 points: uneven on purpose)
-GRID = ["--diameter", "0.4:0.9:6", "--width", "0.1:0.3:5", "--load", "100:300:3",
-        "--slip", "0:0.6:5", "--soil", "lunar-regolith", "--gravity", "moon"]
+GRID = ["--diameter", "0.4:0.9/6", "--width", "0.1:0.3/5", "--load", "100:300:100",
+        "--slip", "0:0.6/5", "--soil", "lunar-regolith", "--gravity", "moon"]
 AXES = [np.linspace(0.4, 0.9, 6), np.linspace(0.1, 0.3, 5), np.linspace(100.0, 300.0, 3),
         np.linspace(0.0, 0.6, 5)]
 

@@ -54,7 +54,8 @@ constexpr std::size_t kMaxRows = 10'000'000;
 SweepAxis parse_sweep_axis(const std::string& spec) {
   const auto eq = spec.find('=');
   if (eq == std::string::npos) {
-    throw InputError("SweepAxis spec: expected FIELD=FROM:TO:COUNT, got \"" + spec + "\"");
+    throw InputError("SweepAxis spec: expected FIELD=FROM:TO:STEP or FIELD=FROM:TO/COUNT, got \"" +
+                     spec + "\"");
   }
   SweepAxis a;
   a.field = spec.substr(0, eq);
@@ -64,12 +65,20 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
     throw InputError("SweepAxis spec: \"" + a.field + "\" is not a design field" +
                      (close.empty() ? "" : "; did you mean \"" + close + "\"?"));
   }
+  // The project's one range convention (README, "Formats"): FROM:TO:STEP, as every range
+  // option; a count where one is wanted is FROM:TO/COUNT.
   const std::string range = spec.substr(eq + 1);
+  const std::string usage = "expected FROM:TO:STEP or FROM:TO/COUNT";
   const auto c1 = range.find(':');
-  const auto c2 = c1 == std::string::npos ? c1 : range.find(':', c1 + 1);
-  if (c2 == std::string::npos) {
-    throw InputError("SweepAxis spec " + a.field + ": expected FROM:TO:COUNT, got \"" + range +
-                     "\"");
+  if (c1 == std::string::npos) {
+    throw InputError("SweepAxis spec " + a.field + ": " + usage + ", got \"" + range + "\"");
+  }
+  const auto slash = range.find('/', c1 + 1);
+  const auto c2 = slash != std::string::npos ? slash : range.find(':', c1 + 1);
+  const bool stray = range.find_first_of(":/", c2 + 1) != std::string::npos ||
+                     (slash != std::string::npos && range.find(':', c1 + 1) < slash);
+  if (c2 == std::string::npos || stray) {
+    throw InputError("SweepAxis spec " + a.field + ": " + usage + ", got \"" + range + "\"");
   }
   const QuantityKind kind =
       a.field == "wheels.count" ? QuantityKind::dimensionless : QuantityKind::length;
@@ -82,12 +91,37 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
   };
   a.from = value(range.substr(0, c1), "FROM");
   a.to = value(range.substr(c1 + 1, c2 - c1 - 1), "TO");
-  const std::string count = range.substr(c2 + 1);
-  char* end = nullptr;
-  const long n = std::strtol(count.c_str(), &end, 10);
-  if (count.empty() || *end != '\0' || n < 1 || n > 100'000'000) {
-    throw InputError("SweepAxis spec " + a.field +
-                     ": COUNT must be a whole number from 1 to 1e8, got \"" + count + "\"");
+  const std::string last = range.substr(c2 + 1);
+  long n = 0;
+  if (slash != std::string::npos) {
+    char* end = nullptr;
+    n = std::strtol(last.c_str(), &end, 10);
+    if (last.empty() || *end != '\0' || n < 1 || n > 100'000'000) {
+      throw InputError("SweepAxis spec " + a.field +
+                       ": COUNT must be a whole number from 1 to 1e8, got \"" + last + "\"");
+    }
+  } else {
+    const double step = value(last, "STEP");
+    const double span = a.to - a.from;
+    if (!(step > 0.0)) {
+      throw InputError("SweepAxis spec " + a.field + ": STEP must be positive, got \"" + last +
+                       "\"");
+    }
+    if (span > 0.0 && step > span) {
+      // Before the one convention the third part was a count: say so rather than sweep one
+      // value.
+      throw InputError("SweepAxis spec " + a.field + ": STEP " + last +
+                       " is larger than TO - FROM; a count of values is written FROM:TO/COUNT "
+                       "(e.g. " +
+                       a.field + "=" + range.substr(0, c2) + "/" + last + ")");
+    }
+    const double steps = span > 0.0 ? std::floor(span / step + 1e-9) : 0.0;
+    if (steps + 1.0 > 1e8) {
+      throw InputError("SweepAxis spec " + a.field + ": at most 1e8 values, got " +
+                       format_number(steps + 1.0) + " from \"" + range + "\"");
+    }
+    n = static_cast<long>(steps) + 1;
+    if (span > 0.0) a.to = a.from + steps * step;  // the last value the steps reach
   }
   a.count = n;
   if (a.field == "wheels.count") {
@@ -97,8 +131,8 @@ SweepAxis parse_sweep_axis(const std::string& spec) {
     if (!whole || !(a.to >= a.from) ||
         (n > 1 && std::fmod(span, static_cast<double>(n - 1)) != 0.0) || (n == 1 && span != 0.0)) {
       throw InputError(
-          "SweepAxis spec wheels.count: FROM and TO must be whole numbers >= 1 with TO - FROM "
-          "a multiple of COUNT - 1 (e.g. wheels.count=4:8:5), got " +
+          "SweepAxis spec wheels.count: FROM, TO and STEP must be whole numbers >= 1 (e.g. "
+          "wheels.count=4:8:2, or with a count 4:8/3), got " +
           range);
     }
   }

@@ -24,9 +24,12 @@ struct SweepAxis {
   long count = 1;
 };
 
-/// Parses `FIELD=FROM:TO:COUNT` (for example `wheels.diameter=30cm:1.2m:1000`; values with
-/// units, bare numbers in SI).
-/// @throws InputError naming the part that is wrong
+/// Parses `FIELD=FROM:TO:STEP` (every value from FROM in steps of STEP up to TO, as every range
+/// of the project: `wheels.diameter=30cm:1.2m:1cm`) or `FIELD=FROM:TO/COUNT` (COUNT evenly
+/// spaced values from FROM to TO: `wheels.diameter=30cm:1.2m/1000`); values with units, bare
+/// numbers in SI.
+/// @throws InputError naming the part that is wrong; a STEP larger than TO - FROM (the count
+///   of an older spelling) is refused with the COUNT form to use instead
 [[nodiscard]] SweepAxis parse_sweep_axis(const std::string& spec);
 
 struct SweepOptions {
