@@ -351,6 +351,12 @@ TEST_CASE("a warning followed by an error is one line on standard error") {
 
 TEST_CASE("soil list reads one state of the directory while another process renames") {
   // Issue 26, "Messages": `soil list` exited 2 during a concurrent rename.
+  // 150 listings (fewer under AddressSanitizer, where each run is about 20 times slower).
+#if defined(__SANITIZE_ADDRESS__)
+  constexpr int kListings = 30;
+#else
+  constexpr int kListings = 150;
+#endif
   Site site;
   const std::string db = site.db.string();
   fs::copy_file(kSoils / "lunar-regolith.yaml", site.db / "lunar-regolith.yaml");
@@ -363,7 +369,7 @@ TEST_CASE("soil list reads one state of the directory while another process rena
     }
   });
   int listed = 0;
-  for (int k = 0; k < 150; ++k) {
+  for (int k = 0; k < kListings; ++k) {
     const auto r = run(kCli, {"soil", "list", "--format", "csv", "--soil-dir", db});
     INFO(r.err);
     CHECK(r.status == 0);
@@ -373,5 +379,5 @@ TEST_CASE("soil list reads one state of the directory while another process rena
   }
   stop = true;
   renamer.join();
-  CHECK(listed == 150);
+  CHECK(listed == kListings);
 }

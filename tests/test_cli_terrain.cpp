@@ -315,8 +315,15 @@ TEST_CASE("a DEM that is a GDAL WMS description is refused: no request, nothing 
 TEST_CASE("an ESRI ASCII grid claiming 8192^2 cells in 63 bytes is refused before allocating") {
   // 512 MB of address space is far less than the 8192^2 doubles (537 MB) the claim would need
   // on top of the program and GDAL: refused from the header, not killed or out of memory.
-  const auto r = cli_limited("ulimit -v 524288",
-                             {"terrain", "stats", kSource + "/tests/bad-input/huge-claim.asc"});
+  // (Not under AddressSanitizer, whose shadow memory needs far more address space than any
+  // limit that would show the point.)
+#if defined(__SANITIZE_ADDRESS__)
+  const std::string limit = "true";
+#else
+  const std::string limit = "ulimit -v 524288";
+#endif
+  const auto r =
+      cli_limited(limit, {"terrain", "stats", kSource + "/tests/bad-input/huge-claim.asc"});
   CHECK(r.status == 2);
   CHECK(r.out.empty());
   CHECK(lines(r.err) == 1);
