@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -85,6 +86,28 @@ inline std::string slurp(const std::filesystem::path& p) {
   argv.push_back(nullptr);
   execv(program.c_str(), argv.data());
   _exit(127);
+}
+
+/// The soil ids in a soil directory `dir` (its `*.yaml` files that are not hidden), sorted.
+inline std::vector<std::string> soil_ids_in(const std::filesystem::path& dir) {
+  std::vector<std::string> ids;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    if (e.path().extension() == ".yaml" && e.path().filename().string().front() != '.') {
+      ids.push_back(e.path().stem().string());
+    }
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
+/// The hidden files of a soil directory other than its lock and `.backup`: what edits left.
+inline std::vector<std::string> leftovers_in(const std::filesystem::path& dir) {
+  std::vector<std::string> names;
+  for (const auto& e : std::filesystem::directory_iterator(dir)) {
+    const std::string n = e.path().filename().string();
+    if (n.front() == '.' && n != ".terramech.lock" && n != ".backup") names.push_back(n);
+  }
+  return names;
 }
 
 /// Runs `program` with `args`, capturing standard output, standard error and the exit status.

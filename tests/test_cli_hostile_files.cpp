@@ -60,26 +60,6 @@ struct Site {
   }
 };
 
-std::vector<std::string> soil_ids(const fs::path& dir) {
-  std::vector<std::string> ids;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (e.path().extension() == ".yaml" && n.front() != '.')
-      ids.push_back(e.path().stem().string());
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
-
-std::vector<std::string> hidden_leftovers(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.front() == '.' && n != ".terramech.lock" && n != ".backup") names.push_back(n);
-  }
-  return names;
-}
-
 }  // namespace
 
 TEST_CASE("a journal step outside the database is never replayed, by a read or by an edit") {
@@ -129,7 +109,7 @@ TEST_CASE("a journal step outside the database is never replayed, by a read or b
     }
     CHECK(slurp(site.victim) == "precious\n");
     CHECK(slurp(shipped) == "attacker's\n");
-    CHECK(soil_ids(site.db) == std::vector<std::string>{"dry-sand-lll"});
+    CHECK(test_support::soil_ids_in(site.db) == std::vector<std::string>{"dry-sand-lll"});
     CHECK(slurp(site.db / "dry-sand-lll.yaml") == slurp(kSoils / "dry-sand-lll.yaml"));
   }
 }
@@ -166,13 +146,13 @@ TEST_CASE("a journal of an older version (absolute paths in the directory) is st
            {{"remove", (db / "dry-sand-lll.yaml").string(), ""}}});
   // A read leaves it pending.
   CHECK(run(kCli, {"soil", "list", "--soil-dir", db.string()}).status == 0);
-  CHECK(soil_ids(db) == std::vector<std::string>{"dry-sand-lll"});
+  CHECK(test_support::soil_ids_in(db) == std::vector<std::string>{"dry-sand-lll"});
   const auto r = run(kCli, {"soil", "recover", "--soil-dir", db.string()});
   INFO(r.err);
   REQUIRE(r.status == 0);
-  CHECK(soil_ids(db) == std::vector<std::string>{"moved"});
+  CHECK(test_support::soil_ids_in(db) == std::vector<std::string>{"moved"});
   CHECK(fs::exists(db / ".backup" / "dry-sand-lll.1766000000.yaml"));
-  CHECK(hidden_leftovers(db).empty());
+  CHECK(test_support::leftovers_in(db).empty());
 }
 
 TEST_CASE("an output through /proc writes the real file atomically and keeps its checks") {
@@ -223,7 +203,7 @@ TEST_CASE("soil show, list and export never write into the database") {
     CHECK(r.err.find("soil database") != std::string::npos);
   }
   CHECK(slurp(site.db / "dry-sand-lll.yaml") == original);
-  CHECK(soil_ids(site.db) == std::vector<std::string>{"dry-sand-lll"});
+  CHECK(test_support::soil_ids_in(site.db) == std::vector<std::string>{"dry-sand-lll"});
   CHECK(run(kCli, {"soil", "validate", db}).status == 0);
   // Through a symbolic link to the database too.
   fs::create_directory_symlink(site.db, site.dir.path() / "alias");
@@ -296,7 +276,7 @@ TEST_CASE("every write, fsync, close and rename of the writers can fail: nothing
         CHECK(slurp(site.db / "dry-sand-lll.yaml") == before);
       }
       CHECK(run(kCli, {"soil", "recover", "--soil-dir", site.db.string()}).status == 0);
-      CHECK(hidden_leftovers(site.db).empty());
+      CHECK(test_support::leftovers_in(site.db).empty());
       CHECK(run(kCli, {"soil", "validate", site.db.string()}).status == 0);
     }
     {  // soil rename: staged, then the journal
@@ -309,10 +289,10 @@ TEST_CASE("every write, fsync, close and rename of the writers can fail: nothing
         CHECK(lines(r.err) == 1);
       }
       CHECK(run(kCli, {"soil", "recover", "--soil-dir", site.db.string()}).status == 0);
-      const auto ids = soil_ids(site.db);
+      const auto ids = test_support::soil_ids_in(site.db);
       CHECK((ids == std::vector<std::string>{"dry-sand-lll"} ||
              ids == std::vector<std::string>{"moved"}));
-      CHECK(hidden_leftovers(site.db).empty());
+      CHECK(test_support::leftovers_in(site.db).empty());
       CHECK(run(kCli, {"soil", "validate", site.db.string()}).status == 0);
     }
     {  // an output file

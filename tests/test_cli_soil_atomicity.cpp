@@ -27,27 +27,6 @@ namespace {
 const std::string kCli = test_support::cli_under_test();
 const fs::path kSoils = fs::path(TERRAMECH_SOURCE_DIR) / "soils";
 
-// The soil ids in `dir`, and the hidden files other than the lock and .backup.
-std::vector<std::string> soils_in(const fs::path& dir) {
-  std::vector<std::string> ids;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    if (e.path().extension() == ".yaml" && e.path().filename().string().front() != '.') {
-      ids.push_back(e.path().stem().string());
-    }
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
-}
-
-std::vector<std::string> leftovers_in(const fs::path& dir) {
-  std::vector<std::string> names;
-  for (const auto& e : fs::directory_iterator(dir)) {
-    const std::string n = e.path().filename().string();
-    if (n.front() == '.' && n != ".terramech.lock" && n != ".backup") names.push_back(n);
-  }
-  return names;
-}
-
 // Completes an interrupted edit, as the next edit does first (reads never do).
 void reopen(const fs::path& dir) {
   const auto r = run(kCli, {"soil", "recover", "--soil-dir", dir.string()});
@@ -84,13 +63,13 @@ TEST_CASE("a rename interrupted at any step leaves the old soil or the new one, 
     CHECK(run_until(point, {"soil", "rename", "dry-sand-lll", "moved", "--soil-dir",
                             dir.path().string()}) == 70);
     reopen(dir.path());
-    const auto ids = soils_in(dir.path());
+    const auto ids = test_support::soil_ids_in(dir.path());
     if (point == "after-stage") {
       CHECK(ids == std::vector<std::string>{"dry-sand-lll"});
     } else {
       CHECK(ids == std::vector<std::string>{"moved"});
     }
-    CHECK(leftovers_in(dir.path()).empty());
+    CHECK(test_support::leftovers_in(dir.path()).empty());
     CHECK(run(kCli, {"soil", "validate", dir.path().string()}).status == 0);
   }
 }
@@ -106,8 +85,8 @@ TEST_CASE("an import interrupted at any step imports every soil or none") {
     const fs::path db = dir.path() / "db";
     CHECK(run_until(point, {"soil", "import", file.string(), "--soil-dir", db.string()}) == 70);
     reopen(db);
-    CHECK(soils_in(db).size() == (point == "after-stage" ? 0 : all));
-    CHECK(leftovers_in(db).empty());
+    CHECK(test_support::soil_ids_in(db).size() == (point == "after-stage" ? 0 : all));
+    CHECK(test_support::leftovers_in(db).empty());
   }
 }
 
@@ -124,8 +103,8 @@ TEST_CASE("renames and imports killed at random moments are all or nothing") {
     ::kill(pid, SIGKILL);
     killed += test_support::wait_for(pid) == 128 + SIGKILL;
     reopen(dir.path());
-    CHECK(soils_in(dir.path()).size() == 1);
-    CHECK(leftovers_in(dir.path()).empty());
+    CHECK(test_support::soil_ids_in(dir.path()).size() == 1);
+    CHECK(test_support::leftovers_in(dir.path()).empty());
   }
   const std::string csv = shipped_csv();
   const std::size_t all = shipped_count();
@@ -140,10 +119,10 @@ TEST_CASE("renames and imports killed at random moments are all or nothing") {
     ::kill(pid, SIGKILL);
     killed += test_support::wait_for(pid) == 128 + SIGKILL;
     reopen(db);
-    const std::size_t n = soils_in(db).size();
+    const std::size_t n = test_support::soil_ids_in(db).size();
     INFO("imported " << n << " of " << all);
     CHECK((n == 0 || n == all));
-    const auto left = leftovers_in(db);
+    const auto left = test_support::leftovers_in(db);
     for (const auto& name : left)
       UNSCOPED_INFO("left behind: " << name);
     CHECK(left.empty());
@@ -168,7 +147,7 @@ TEST_CASE("temporary files of killed edits are removed under the lock, nothing e
   const auto r =
       run(kCli, {"soil", "set", "dry-sand-lll", "notes=edited", "--soil-dir", dir.path().string()});
   REQUIRE(r.status == 0);
-  CHECK(leftovers_in(dir.path()) == std::vector<std::string>{".keep-me"});
+  CHECK(test_support::leftovers_in(dir.path()) == std::vector<std::string>{".keep-me"});
   CHECK(slurp(dir.path() / "notes.tmp") == "mine");
 }
 

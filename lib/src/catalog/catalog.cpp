@@ -35,15 +35,7 @@ fs::path directory(Kind kind, const std::string& chosen) {
 }
 
 std::vector<std::string> ids_in(const fs::path& dir) {
-  std::vector<std::string> ids;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(dir, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.front() == '.' || entry.path().extension() != ".yaml") continue;
-    if (is_regular_file_no_throw(entry.path())) ids.push_back(entry.path().stem().string());
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
+  return yaml_ids_in(dir);
 }
 
 std::string nearest_id(const std::string& id, const std::vector<std::string>& ids) {

@@ -119,6 +119,18 @@ std::string read_input_file(const std::filesystem::path& path) {
   return text;
 }
 
+std::vector<std::string> yaml_ids_in(const std::filesystem::path& dir) {
+  std::vector<std::string> ids;
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    if (name.front() == '.' || entry.path().extension() != ".yaml") continue;
+    if (is_regular_file_no_throw(entry.path())) ids.push_back(entry.path().stem().string());
+  }
+  std::sort(ids.begin(), ids.end());
+  return ids;
+}
+
 std::string lower_extension(const std::filesystem::path& path) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),

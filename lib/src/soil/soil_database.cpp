@@ -106,16 +106,7 @@ bool SoilDatabase::recover() {
 }
 
 std::vector<std::string> SoilDatabase::ids() const {
-  std::vector<std::string> ids;
-  std::error_code ec;
-  for (const auto& entry : fs::directory_iterator(directory_, ec)) {
-    const std::string name = entry.path().filename().string();
-    if (name.front() == '.' || entry.path().extension() != ".yaml") continue;
-    if (!is_regular_file_no_throw(entry.path())) continue;
-    ids.push_back(entry.path().stem().string());
-  }
-  std::sort(ids.begin(), ids.end());
-  return ids;
+  return yaml_ids_in(directory_);
 }
 
 namespace {

@@ -8,6 +8,7 @@
 #include <cstddef>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 namespace terramech {
 
@@ -36,6 +37,10 @@ void check_text(const std::string& text, const std::string& origin);
 /// True when `path` is a regular file or a symbolic link to one; false for anything else,
 /// including a dangling link or a symlink loop (never throws).
 [[nodiscard]] bool is_regular_file_no_throw(const std::filesystem::path& path);
+
+/// The stems of the `*.yaml` regular files (or links to one) in `dir` that are not hidden,
+/// sorted: the ids of a soil or vehicle directory. Empty when `dir` cannot be read.
+[[nodiscard]] std::vector<std::string> yaml_ids_in(const std::filesystem::path& dir);
 
 /// The extension of `path` in lower case (`out.JSON` gives `.json`): every extension terramech
 /// reads a format from is case-insensitive.
