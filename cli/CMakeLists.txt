@@ -18,7 +18,6 @@ add_executable(terramech_cli
   synth_command.cpp
   sweep_output.cpp
   soil_command.cpp
-  soil_json.cpp
   vehicle_command.cpp
   terrain_command.cpp
   drive_command.cpp

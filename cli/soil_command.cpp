@@ -3,14 +3,10 @@
 #include <filesystem>
 #include <initializer_list>
 #include <iostream>
-#include <numbers>
 #include <sstream>
-
-#include <fmt/format.h>
 
 #include "common.hpp"
 #include "output_options.hpp"
-#include "soil_json.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
@@ -18,45 +14,11 @@
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_database.hpp"
 #include "terramech/soil/soil_file.hpp"
+#include "terramech/soil/soil_json.hpp"
+#include "terramech/soil/soil_text.hpp"
 
 namespace terramech::cli {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The SI values of a soil as (label, value with unit) rows, for show and diff.
-std::vector<std::pair<std::string, std::string>> soil_rows(const Soil& s) {
-  std::vector<std::pair<std::string, std::string>> rows = {
-      {"name", s.name},
-      {"source", s.source},
-      {"density", sig(s.density) + " kg/m^3"},
-      {"bekker.n", sig(s.bekker.n)},
-      {"bekker.k_c", sig(s.bekker.k_c) + " N/m^(n+1)"},
-      {"bekker.k_phi", sig(s.bekker.k_phi) + " N/m^(n+2)"},
-      {"shear.cohesion", sig(s.shear.cohesion) + " Pa"},
-      {"shear.friction_angle", sig(s.shear.friction_angle / kDeg) + " deg"},
-      {"shear.shear_deformation_modulus", sig(s.shear.shear_deformation_modulus) + " m"}};
-  if (s.reece) {
-    rows.emplace_back("reece.n", sig(s.reece->n));
-    if (s.reece->k_1) rows.emplace_back("reece.k_1", sig(*s.reece->k_1) + " Pa");
-    if (s.reece->k_2) rows.emplace_back("reece.k_2", sig(*s.reece->k_2) + " N/m^3");
-    if (s.reece->k_c_prime) rows.emplace_back("reece.k_c_prime", sig(*s.reece->k_c_prime));
-    if (s.reece->k_phi_prime) rows.emplace_back("reece.k_phi_prime", sig(*s.reece->k_phi_prime));
-  }
-  if (s.wong_reece) {
-    rows.emplace_back("wong_reece.c1", sig(s.wong_reece->c1));
-    rows.emplace_back("wong_reece.c2", sig(s.wong_reece->c2));
-    rows.emplace_back("wong_reece.rebound", sig(s.wong_reece->rebound));
-  }
-  for (const auto& [k, v] : s.assumed)
-    rows.emplace_back("assumed." + k, v);
-  for (const auto& [k, u] : s.uncertainty) {
-    rows.emplace_back("uncertainty." + k,
-                      (u.standard_deviation ? "sd " : "+/- ") + sig(u.value) + " (SI)");
-  }
-  if (!s.notes.empty()) rows.emplace_back("notes", s.notes);
-  return rows;
-}
 
 std::string rows_text(const std::vector<std::pair<std::string, std::string>>& rows) {
   std::size_t width = 0;
@@ -79,32 +41,8 @@ std::string list(const SoilDatabase& db, const std::string& format) {
       all.push_back(soil_json(s));
     return json::dump(std::move(all));
   }
-  if (format == "csv") {
-    out << "id,name,n,k_c_N_per_m^(n+1),k_phi_N_per_m^(n+2),cohesion_Pa,friction_angle_deg,"
-           "shear_deformation_modulus_m,density_kg_per_m3,source\n";
-    for (const auto& s : soils) {
-      out << s.id << ',' << csv_field(s.name) << ',' << round_trip_number(s.bekker.n) << ','
-          << round_trip_number(s.bekker.k_c) << ',' << round_trip_number(s.bekker.k_phi) << ','
-          << round_trip_number(s.shear.cohesion) << ','
-          << round_trip_number(s.shear.friction_angle / kDeg) << ','
-          << round_trip_number(s.shear.shear_deformation_modulus) << ','
-          << round_trip_number(s.density) << ',' << csv_field(s.source) << "\n";
-    }
-    return out.str();
-  }
-  std::size_t w = 2;
-  for (const auto& s : soils)
-    w = std::max(w, s.id.size());
-  out << fmt::format("{:<{}} {:>5} {:>10} {:>10} {:>8} {:>6} {:>7} {:>7}  {}\n", "id", w, "n",
-                     "k_c", "k_phi", "c [Pa]", "phi", "K [m]", "rho", "name");
-  out << fmt::format("{:<{}} {:>5} {:>10} {:>10} {:>8} {:>6} {:>7} {:>7}\n", "", w, "",
-                     "[N/m^(n+1)]", "[N/m^(n+2)]", "", "[deg]", "", "[kg/m3]");
-  for (const auto& s : soils) {
-    out << fmt::format("{:<{}} {:>5} {:>10} {:>10} {:>8} {:>6} {:>7} {:>7}  {}\n", s.id, w,
-                       sig(s.bekker.n, 3), sig(s.bekker.k_c, 4), sig(s.bekker.k_phi, 4),
-                       sig(s.shear.cohesion, 4), sig(s.shear.friction_angle / kDeg, 3),
-                       sig(s.shear.shear_deformation_modulus, 3), sig(s.density, 4), s.name);
-  }
+  if (format == "csv") return soil_list_csv(soils);
+  out << soil_list_table(soils);
   out << soils.size() << " soils in " << db.directory().string() << "\n";
   return out.str();
 }

@@ -36,6 +36,9 @@ add_library(terramech
   src/validation/fit.cpp
   src/validation/fit_soil_file.cpp
   src/soil/soil_parameters.cpp
+  src/soil/soil_schema.cpp
+  src/soil/soil_json.cpp
+  src/soil/soil_text.cpp
   src/io/wheel_tests.cpp
   src/models/wheel_table.cpp
   src/models/test_data_wheel.cpp

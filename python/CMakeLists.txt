@@ -32,7 +32,7 @@ pybind11_add_module(terramech_python MODULE NO_EXTRAS
   src/module.cpp src/convert.cpp src/objects.cpp src/broadcast.cpp src/calculators.cpp
   src/reports.cpp src/commands.cpp
   ${cli}/common.cpp ${cli}/library_words.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp
-  ${cli}/progress_line.cpp ${cli}/soil_json.cpp ${cli}/report_command.cpp ${cli}/mfp_command.cpp
+  ${cli}/progress_line.cpp ${cli}/report_command.cpp ${cli}/mfp_command.cpp
   ${cli}/compare_command.cpp ${cli}/fit_command.cpp ${cli}/drive_command.cpp ${cli}/drive_html.cpp
   ${cli}/terrain_command.cpp ${cli}/terrain_generate.cpp ${cli}/terrain_stats.cpp
   ${cli}/terrain_traversability.cpp ${cli}/terrain_render.cpp)

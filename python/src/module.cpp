@@ -10,7 +10,6 @@
 #include <string>
 
 #include "../../cli/common.hpp"
-#include "../../cli/soil_json.hpp"
 #include "calculators.hpp"
 #include "commands.hpp"
 #include "convert.hpp"
@@ -19,6 +18,8 @@
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/soil/soil_json.hpp"
+#include "terramech/soil/soil_schema.hpp"
 #include "terramech/version.hpp"
 
 namespace py = pybind11;
@@ -36,33 +37,23 @@ PYBIND11_MODULE(_terramech, m) {
     }
   });
 
-  py::class_<PySoil>(m, "Soil", "A soil of the library (SI units, radians)")
-      .def_property_readonly("id", [](const PySoil& s) { return s.soil.id; })
+  py::class_<PySoil> soil(m, "Soil", "A soil of the library (SI units, radians)");
+  soil.def_property_readonly("id", [](const PySoil& s) { return s.soil.id; })
       .def_property_readonly("name", [](const PySoil& s) { return s.soil.name; })
       .def_property_readonly("source", [](const PySoil& s) { return s.soil.source; })
-      .def_property_readonly(
-          "density", [](const PySoil& s) { return s.soil.density; }, "bulk density rho [kg/m^3]")
-      .def_property_readonly(
-          "n", [](const PySoil& s) { return s.soil.bekker.n; }, "sinkage exponent n [-]")
-      .def_property_readonly(
-          "k_c", [](const PySoil& s) { return s.soil.bekker.k_c; },
-          "cohesive modulus k_c [N/m^(n+1)]")
-      .def_property_readonly(
-          "k_phi", [](const PySoil& s) { return s.soil.bekker.k_phi; },
-          "frictional modulus k_phi [N/m^(n+2)]")
-      .def_property_readonly(
-          "cohesion", [](const PySoil& s) { return s.soil.shear.cohesion; }, "cohesion c [Pa]")
-      .def_property_readonly(
-          "friction_angle", [](const PySoil& s) { return s.soil.shear.friction_angle; },
-          "internal friction angle phi [rad]")
-      .def_property_readonly(
-          "shear_deformation_modulus",
-          [](const PySoil& s) { return s.soil.shear.shear_deformation_modulus; },
-          "shear deformation modulus K [m]")
       .def(
-          "to_dict", [](const PySoil& s) { return to_python(cli::soil_json(s.soil)); },
+          "to_dict", [](const PySoil& s) { return to_python(soil_json(s.soil)); },
           "The soil's parameters as a dict (SI units, radians)")
       .def("__repr__", [](const PySoil& s) { return "<terramech.Soil " + s.soil.id + ">"; });
+  // The parameters every soil has, by their names in their sections (soil_schema.hpp).
+  for (const SoilField& p : soil_schema()) {
+    if (!p.in_every_soil) continue;
+    const std::string doc =
+        std::string(p.description) + " [" + (p.unit.empty() ? "-" : std::string(p.unit)) + "]";
+    soil.def_property_readonly(
+        std::string(p.name()).c_str(),
+        [key = p.id](const PySoil& s) { return *soil_field(key).get(s.soil); }, doc.c_str());
+  }
 
   py::class_<PyVehicle>(m, "Vehicle", "A vehicle of the library (SI units)")
       .def_property_readonly("id", [](const PyVehicle& v) { return v.vehicle.id; })

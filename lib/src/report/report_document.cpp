@@ -4,6 +4,7 @@
 #include "terramech/io/text_table.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/verdict.hpp"
+#include "terramech/soil/soil_schema.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -66,13 +67,16 @@ std::string options_line(const Report& r) {
   return s.str();
 }
 
+// "n = 1.1, k_c = 990 N/m^(n+1), ..., rho = 1600 kg/m^3. Source: ...": the schema's summary.
 std::string soil_line(const Soil& soil) {
-  return "n = " + sig4(soil.bekker.n) + ", k_c = " + sig4(soil.bekker.k_c) +
-         " N/m^(n+1), k_phi = " + sig4(soil.bekker.k_phi) +
-         " N/m^(n+2), c = " + sig4(soil.shear.cohesion) +
-         " Pa, phi = " + sig4(soil.shear.friction_angle / kDeg) +
-         " deg, K = " + sig4(soil.shear.shear_deformation_modulus) +
-         " m, rho = " + sig4(soil.density) + " kg/m^3. Source: " + soil.source + ".";
+  std::string out;
+  for (const SoilKey k : soil_summary()) {
+    const SoilField& p = soil_field(k);
+    if (!out.empty()) out += ", ";
+    out += std::string(p.symbol) + " = " + sig4(p.text_value(*p.get(soil)));
+    if (!p.text_unit().empty()) out += " " + std::string(p.text_unit());
+  }
+  return out + ". Source: " + soil.source + ".";
 }
 
 std::string max_slope_line(const SoilSummary& s, const PerformanceOptions& o) {
@@ -325,14 +329,10 @@ std::string band_cell(const Band& b, double scale = 1.0) {
 
 // A parameter's value in the unit the text shows it in.
 std::string parameter_text(const std::string& key, double v) {
-  if (key == "shear.friction_angle") return sig4(v / kDeg) + " deg";
-  const char* unit = key == "density"                           ? " kg/m^3"
-                     : key == "bekker.k_c"                      ? " N/m^(n+1)"
-                     : key == "bekker.k_phi"                    ? " N/m^(n+2)"
-                     : key == "shear.cohesion"                  ? " Pa"
-                     : key == "shear.shear_deformation_modulus" ? " m"
-                                                                : "";
-  return sig4(v) + unit;
+  const SoilField* p = find_soil_field(key);
+  if (p == nullptr) return sig4(v);
+  return p->text_unit().empty() ? sig4(p->text_value(v))
+                                : sig4(p->text_value(v)) + " " + std::string(p->text_unit());
 }
 
 std::string sampling_text(const ReportUncertainty& u, const SoilBands& b) {

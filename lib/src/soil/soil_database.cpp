@@ -21,6 +21,7 @@
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_file.hpp"
+#include "terramech/soil/soil_schema.hpp"
 
 namespace terramech {
 namespace fs = std::filesystem;
@@ -46,17 +47,18 @@ void fsync_directory(const fs::path& dir) {
   }
 }
 
-// The canonical column order of the CSV; other keys follow in order of appearance.
-const std::vector<std::string> kCsvOrder = {"id",
-                                            "name",
-                                            "source",
-                                            "density",
-                                            "bekker.n",
-                                            "bekker.k_c",
-                                            "bekker.k_phi",
-                                            "shear.cohesion",
-                                            "shear.friction_angle",
-                                            "shear.shear_deformation_modulus"};
+// The canonical column order of the CSV: the soil's text fields, then the parameters of every
+// soil in the order of the schema; other keys follow in alphabetical order.
+const std::vector<std::string>& csv_order() {
+  static const std::vector<std::string> kOrder = [] {
+    std::vector<std::string> out = {"id", "name", "source"};
+    for (const SoilField& p : soil_schema()) {
+      if (p.in_every_soil) out.emplace_back(p.key);
+    }
+    return out;
+  }();
+  return kOrder;
+}
 
 }  // namespace
 
@@ -290,7 +292,7 @@ std::string SoilDatabase::export_csv() const {
   for (const auto& [id, text] : snapshot()) {
     rows.push_back(detail::flatten_yaml(text, file_of(id).string()));
     for (const auto& kv : rows.back()) {
-      if (std::find(kCsvOrder.begin(), kCsvOrder.end(), kv.first) == kCsvOrder.end() &&
+      if (std::find(csv_order().begin(), csv_order().end(), kv.first) == csv_order().end() &&
           std::find(extra.begin(), extra.end(), kv.first) == extra.end()) {
         extra.push_back(kv.first);
       }
@@ -299,7 +301,7 @@ std::string SoilDatabase::export_csv() const {
   // The canonical columns, then every other key in alphabetical order, so that an export of
   // an imported export is the same file.
   std::sort(extra.begin(), extra.end());
-  std::vector<std::string> columns = kCsvOrder;
+  std::vector<std::string> columns = csv_order();
   columns.insert(columns.end(), extra.begin(), extra.end());
   std::string out;
   for (std::size_t c = 0; c < columns.size(); ++c) {

@@ -2,140 +2,132 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
-#include <sstream>
 
 #include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/soil/soil_schema.hpp"
 
 namespace terramech {
 namespace {
 
 using detail::Fields;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The parameters that can be marked as assumed or given an uncertainty.
-const std::vector<std::string> kParameterKeys = {"density",
-                                                 "bekker.n",
-                                                 "bekker.k_c",
-                                                 "bekker.k_phi",
-                                                 "shear.cohesion",
-                                                 "shear.friction_angle",
-                                                 "shear.shear_deformation_modulus"};
-
-double exponent(Fields& f, const std::string& key) {
-  const double n = f.quantity(key, QuantityKind::dimensionless);
-  f.require(n > 0.0 && n < 3.0, key, "in (0, 3)", format_number(n));
-  return n;
+// The keys of the parameters that can be marked as assumed or given an uncertainty.
+const std::vector<std::string>& uncertain_keys() {
+  static const std::vector<std::string> kKeys = [] {
+    std::vector<std::string> out;
+    for (const SoilField& p : soil_schema()) {
+      if (p.carries_uncertainty) out.emplace_back(p.key);
+    }
+    return out;
+  }();
+  return kKeys;
 }
 
-double non_negative(Fields& f, const std::string& key, QuantityKind kind,
-                    std::optional<double> n = std::nullopt) {
-  const double v = f.quantity(key, kind, n);
-  f.require(v >= 0.0, key, "zero or positive", format_number(v));
-  return v;
+// "(allowed: density, bekker.n, ...)"
+std::string allowed_uncertain() {
+  const auto& k = uncertain_keys();
+  return " (allowed: " + k.at(0) + ", " + k.at(1) + ", ...)";
 }
 
-// Physical upper bounds (SI): far above any measured soil, low enough that no result
-// overflows.
-constexpr double kMaxModulus = 1e12;
-constexpr double kMaxCohesion = 1e8;
-
-double bounded(Fields& f, const std::string& key, double v, double max, const std::string& unit) {
-  f.require(v <= max, key, "at most " + format_number(max) + " " + unit,
-            format_number(v) + " " + unit);
-  return v;
+std::string name_of(SoilKey key) {
+  return std::string(soil_field(key).name());
 }
 
-BekkerModuli read_bekker(Fields f) {
-  BekkerModuli b;
-  b.n = exponent(f, "n");
-  b.k_c = bounded(f, "k_c", non_negative(f, "k_c", QuantityKind::cohesive_modulus, b.n),
-                  kMaxModulus, "N/m^(n+1)");
-  b.k_phi = bounded(f, "k_phi", non_negative(f, "k_phi", QuantityKind::frictional_modulus, b.n),
-                    kMaxModulus, "N/m^(n+2)");
-  f.require(b.k_c > 0.0 || b.k_phi > 0.0, "k_phi", "positive when k_c is zero", "0");
-  if (const auto w = f.optional_quantity("width", QuantityKind::length)) {
-    f.require(*w > 0.0 && *w <= 100.0, "width", "in (0, 100] m", format_number(*w) + " m");
-    b.width = *w;
+std::string section_of(SoilKey key) {
+  return std::string(soil_field(key).section());
+}
+
+// Reads parameter `key` of the section `f` into `soil`, checking its unit and range; an absent
+// optional one is left as it is.
+void read(Fields& f, SoilKey key, Soil& soil, bool required = true) {
+  const SoilField& p = soil_field(key);
+  const std::string name(p.name());
+  const std::optional<double> n =
+      p.kind == QuantityKind::cohesive_modulus || p.kind == QuantityKind::frictional_modulus
+          ? std::optional<double>(soil.bekker.n)
+          : std::nullopt;
+  const std::optional<double> v = required ? std::optional<double>(f.quantity(name, p.kind, n))
+                                           : f.optional_quantity(name, p.kind, n);
+  if (!v) return;
+  f.require(p.valid.contains(*v), name, p.allowed(*v), p.text(*v));
+  p.make(soil) = *v;
+}
+
+// Reads every parameter of the section `f` that the schema gives in `section`, in its order.
+void read_section(Fields& f, SoilKey first, SoilKey last, Soil& soil) {
+  for (auto k = static_cast<int>(first); k <= static_cast<int>(last); ++k) {
+    const auto key = static_cast<SoilKey>(k);
+    read(f, key, soil, soil_field(key).in_every_soil);
   }
-  f.finish();
-  return b;
 }
 
-ShearStrength read_shear(Fields f) {
-  ShearStrength s;
-  s.cohesion = bounded(f, "cohesion", non_negative(f, "cohesion", QuantityKind::pressure),
-                       kMaxCohesion, "Pa");
-  s.friction_angle = f.quantity("friction_angle", QuantityKind::angle);
-  // Terzaghi's bearing-capacity factors, which the bulldozing term needs, are tabulated to
-  // 50 deg; no published soil of the database comes near it (docs/soils.md).
-  f.require(s.friction_angle >= 0.0 && s.friction_angle <= 50.0 * kDeg, "friction_angle",
-            "in [0, 50] deg", format_number(s.friction_angle / kDeg) + " deg");
-  s.shear_deformation_modulus = f.quantity("shear_deformation_modulus", QuantityKind::length);
-  f.require(s.shear_deformation_modulus > 0.0, "shear_deformation_modulus", "positive",
-            format_number(s.shear_deformation_modulus) + " m");
-  f.require(s.shear_deformation_modulus >= 1e-6 && s.shear_deformation_modulus <= 10.0,
-            "shear_deformation_modulus", "from 1 um to 10 m",
-            format_number(s.shear_deformation_modulus) + " m");
+void read_bekker(Fields f, Soil& soil) {
+  read(f, SoilKey::bekker_n, soil);
+  read(f, SoilKey::bekker_k_c, soil);
+  read(f, SoilKey::bekker_k_phi, soil);
+  f.require(soil.bekker.k_c > 0.0 || soil.bekker.k_phi > 0.0, name_of(SoilKey::bekker_k_phi),
+            "positive when k_c is zero", "0");
+  read(f, SoilKey::bekker_width, soil, false);
   f.finish();
-  return s;
 }
 
-ReeceModuli read_reece(Fields f) {
-  ReeceModuli r;
-  r.n = exponent(f, "n");
-  const bool primes = f.has("k_c_prime") || f.has("k_phi_prime");
-  const bool combined = f.has("k_1") || f.has("k_2");
+void read_shear(Fields f, Soil& soil) {
+  read_section(f, SoilKey::shear_cohesion, SoilKey::shear_deformation_modulus, soil);
+  f.finish();
+}
+
+void read_reece(Fields f, Soil& soil) {
+  soil.reece = ReeceModuli{};
+  read(f, SoilKey::reece_n, soil);
+  const std::vector<std::string> pairs = {name_of(SoilKey::reece_k_c_prime),
+                                          name_of(SoilKey::reece_k_phi_prime),
+                                          name_of(SoilKey::reece_k_1), name_of(SoilKey::reece_k_2)};
+  const bool primes = f.has(pairs[0]) || f.has(pairs[1]);
+  const bool combined = f.has(pairs[2]) || f.has(pairs[3]);
   if (primes == combined) {
-    f.fail("k_c_prime",
+    f.fail(pairs[0],
            "give either k_c_prime and k_phi_prime (dimensionless) or k_1 (a "
            "pressure) and k_2 (a force per volume), not " +
                std::string(primes ? "both" : "neither"));
   }
   if (primes) {
-    r.k_c_prime = non_negative(f, "k_c_prime", QuantityKind::dimensionless);
-    r.k_phi_prime = non_negative(f, "k_phi_prime", QuantityKind::dimensionless);
+    read(f, SoilKey::reece_k_c_prime, soil);
+    read(f, SoilKey::reece_k_phi_prime, soil);
   } else {
-    r.k_1 = non_negative(f, "k_1", QuantityKind::pressure);
-    r.k_2 = non_negative(f, "k_2", QuantityKind::force_per_volume);
+    read(f, SoilKey::reece_k_1, soil);
+    read(f, SoilKey::reece_k_2, soil);
   }
-  f.finish({"k_c_prime", "k_phi_prime", "k_1", "k_2"});
-  return r;
+  f.finish(pairs);
 }
 
-WongReeceCoefficients read_wong_reece(Fields f) {
-  WongReeceCoefficients w;
+void read_wong_reece(Fields f, Soil& soil) {
+  soil.wong_reece = WongReeceCoefficients{};
   // The two make one line (c1 + c2 i): one without the other is not a misspelling of it.
-  if (f.has("c1") != f.has("c2")) {
-    const std::string given = f.has("c1") ? "c1" : "c2";
-    const std::string other = f.has("c1") ? "c2" : "c1";
-    f.fail(given, "must come with wong_reece." + other +
+  const std::string c1 = name_of(SoilKey::wong_reece_c1);
+  const std::string c2 = name_of(SoilKey::wong_reece_c2);
+  if (f.has(c1) != f.has(c2)) {
+    const std::string given = f.has(c1) ? c1 : c2;
+    const std::string other = f.has(c1) ? c2 : c1;
+    f.fail(given, "must come with " + section_of(SoilKey::wong_reece_c1) + "." + other +
                       " (c1 and c2 go together, each a number in [0, 1]), got " + given + " alone");
   }
-  w.c1 = f.quantity("c1", QuantityKind::dimensionless);
-  f.require(w.c1 >= 0.0 && w.c1 <= 1.0, "c1", "in [0, 1]", format_number(w.c1));
-  w.c2 = f.quantity("c2", QuantityKind::dimensionless);
-  f.require(w.c2 >= 0.0 && w.c2 <= 1.0, "c2", "in [0, 1]", format_number(w.c2));
-  if (auto rebound = f.optional_quantity("rebound", QuantityKind::dimensionless)) {
-    f.require(*rebound >= 0.0 && *rebound < 1.0, "rebound", "in [0, 1)", format_number(*rebound));
-    w.rebound = *rebound;
-  }
+  read(f, SoilKey::wong_reece_c1, soil);
+  read(f, SoilKey::wong_reece_c2, soil);
+  read(f, SoilKey::wong_reece_rebound, soil, false);
   f.finish();
-  return w;
 }
 
 std::map<std::string, std::string> read_assumed(Fields f, const YAML::Node& node) {
-  const std::vector<std::string>& kAssumable = kParameterKeys;
+  const std::vector<std::string>& kAssumable = uncertain_keys();
   std::map<std::string, std::string> out;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
     if (std::find(kAssumable.begin(), kAssumable.end(), key) == kAssumable.end()) {
       const std::string suggestion = detail::nearest(key, kAssumable);
       f.fail(key, "not a parameter that can be assumed" +
-                      (suggestion.empty() ? std::string(" (allowed: density, bekker.n, ...)")
+                      (suggestion.empty() ? allowed_uncertain()
                                           : "; did you mean \"" + suggestion + "\"?"));
     }
     out[key] = f.string(key);
@@ -143,25 +135,16 @@ std::map<std::string, std::string> read_assumed(Fields f, const YAML::Node& node
   return out;
 }
 
-QuantityKind kind_of(const std::string& key) {
-  if (key == "density") return QuantityKind::density;
-  if (key == "bekker.k_c") return QuantityKind::cohesive_modulus;
-  if (key == "bekker.k_phi") return QuantityKind::frictional_modulus;
-  if (key == "shear.cohesion") return QuantityKind::pressure;
-  if (key == "shear.friction_angle") return QuantityKind::angle;
-  if (key == "shear.shear_deformation_modulus") return QuantityKind::length;
-  return QuantityKind::dimensionless;
-}
-
 std::map<std::string, ParameterUncertainty> read_uncertainty(Fields f, const YAML::Node& node,
                                                              double n) {
+  const std::vector<std::string>& keys = uncertain_keys();
   std::map<std::string, ParameterUncertainty> out;
   for (auto it = node.begin(); it != node.end(); ++it) {
     const std::string key = it->first.Scalar();
-    if (std::find(kParameterKeys.begin(), kParameterKeys.end(), key) == kParameterKeys.end()) {
-      const std::string suggestion = detail::nearest(key, kParameterKeys);
+    if (std::find(keys.begin(), keys.end(), key) == keys.end()) {
+      const std::string suggestion = detail::nearest(key, keys);
       f.fail(key, "not a soil parameter" + (suggestion.empty()
-                                                ? std::string(" (allowed: density, bekker.n, ...)")
+                                                ? allowed_uncertain()
                                                 : "; did you mean \"" + suggestion + "\"?"));
     }
     Fields entry = f.section(key);
@@ -174,7 +157,7 @@ std::map<std::string, ParameterUncertainty> read_uncertainty(Fields f, const YAM
                  "standard deviation)");
     }
     u.standard_deviation = sd;
-    u.value = entry.quantity(sd ? "sd" : "plus_minus", kind_of(key), n);
+    u.value = entry.quantity(sd ? "sd" : "plus_minus", find_soil_field(key)->kind, n);
     entry.require(u.value >= 0.0, sd ? "sd" : "plus_minus", "zero or positive",
                   format_number(u.value));
     entry.finish({"plus_minus", "sd"});
@@ -193,13 +176,11 @@ Soil read_soil(const YAML::Node& root, const std::string& origin, const std::str
   }
   soil.name = f.string("name");
   soil.source = f.string("source");
-  soil.density = f.quantity("density", QuantityKind::density);
-  f.require(soil.density > 0.0 && soil.density < 2e4, "density", "in (0, 20000) kg/m^3",
-            format_number(soil.density) + " kg/m^3");
-  soil.bekker = read_bekker(f.section("bekker"));
-  soil.shear = read_shear(f.section("shear"));
-  if (auto r = f.optional_section("reece")) soil.reece = read_reece(*r);
-  if (auto w = f.optional_section("wong_reece")) soil.wong_reece = read_wong_reece(*w);
+  read(f, SoilKey::density, soil);
+  read_bekker(f.section(section_of(SoilKey::bekker_n)), soil);
+  read_shear(f.section(section_of(SoilKey::shear_cohesion)), soil);
+  if (auto r = f.optional_section(section_of(SoilKey::reece_n))) read_reece(*r, soil);
+  if (auto w = f.optional_section(section_of(SoilKey::wong_reece_c1))) read_wong_reece(*w, soil);
   if (auto a = f.optional_section("assumed")) soil.assumed = read_assumed(*a, f.node("assumed"));
   if (auto u = f.optional_section("uncertainty")) {
     soil.uncertainty = read_uncertainty(*u, f.node("uncertainty"), soil.bekker.n);
@@ -209,47 +190,44 @@ Soil read_soil(const YAML::Node& root, const std::string& origin, const std::str
   return soil;
 }
 
+// A value for a message: its text with its unit, or how it is not finite.
+std::string value_text(const SoilField& p, double v) {
+  if (std::isnan(v)) return "nan";
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return p.text(v);
+}
+
+const SoilField& uncertain_field(const std::string& key) {
+  const SoilField* p = find_soil_field(key);
+  if (p == nullptr || !p->carries_uncertainty) {
+    throw InputError("\"" + key + "\" is not a soil parameter that can carry an uncertainty");
+  }
+  return *p;
+}
+
 }  // namespace
 
 void validate(const Soil& s) {
-  auto check = [&](bool ok, const std::string& what, const std::string& allowed, double v) {
-    if (!ok) {
-      throw InputError("soil \"" + s.id + "\": " + what + " must be " + allowed + ", got " +
-                       format_number(v));
-    }
-  };
-  check(std::isfinite(s.density) && s.density > 0.0, "density [kg/m^3]", "positive", s.density);
-  check(s.bekker.n > 0.0 && s.bekker.n < 3.0, "bekker.n", "in (0, 3)", s.bekker.n);
-  check(s.bekker.k_c >= 0.0, "bekker.k_c [N/m^(n+1)]", "zero or positive", s.bekker.k_c);
-  check(s.bekker.k_phi >= 0.0, "bekker.k_phi [N/m^(n+2)]", "zero or positive", s.bekker.k_phi);
-  check(s.bekker.k_c > 0.0 || s.bekker.k_phi > 0.0, "bekker.k_phi [N/m^(n+2)]",
-        "positive when k_c is zero", s.bekker.k_phi);
-  check(s.shear.cohesion >= 0.0, "shear.cohesion [Pa]", "zero or positive", s.shear.cohesion);
-  check(s.shear.friction_angle >= 0.0 && s.shear.friction_angle <= 50.0 * kDeg,
-        "shear.friction_angle [rad]", "in [0, 50 deg]", s.shear.friction_angle);
-  check(s.shear.shear_deformation_modulus > 0.0, "shear.shear_deformation_modulus [m]", "positive",
-        s.shear.shear_deformation_modulus);
+  for (const SoilField& p : soil_schema()) {
+    const std::optional<double> v = p.get(s);
+    if (!v || p.valid.contains(*v)) continue;  // a NaN is never in a range
+    throw InputError("soil \"" + s.id + "\": " + std::string(p.key) + " must be " + p.allowed(*v) +
+                     ", got " + value_text(p, *v));
+  }
+  const SoilField& k_phi = soil_field(SoilKey::bekker_k_phi);
+  if (!(s.bekker.k_c > 0.0 || s.bekker.k_phi > 0.0)) {
+    throw InputError("soil \"" + s.id + "\": " + std::string(k_phi.key) +
+                     " must be positive when k_c is zero, got " +
+                     value_text(k_phi, s.bekker.k_phi));
+  }
 }
 
 ParameterRange parameter_range(const std::string& key) {
-  if (key == "density") return {0.0, 2e4, true, true};
-  if (key == "bekker.n") return {0.0, 3.0, true, true};
-  if (key == "bekker.k_c" || key == "bekker.k_phi") return {0.0, kMaxModulus, false, false};
-  if (key == "shear.cohesion") return {0.0, kMaxCohesion, false, false};
-  if (key == "shear.friction_angle") return {0.0, 50.0 * kDeg, false, false};
-  if (key == "shear.shear_deformation_modulus") return {1e-6, 10.0, false, false};
-  throw InputError("\"" + key + "\" is not a soil parameter that can carry an uncertainty");
+  return uncertain_field(key).valid;
 }
 
 double& parameter_value(Soil& soil, const std::string& key) {
-  if (key == "density") return soil.density;
-  if (key == "bekker.n") return soil.bekker.n;
-  if (key == "bekker.k_c") return soil.bekker.k_c;
-  if (key == "bekker.k_phi") return soil.bekker.k_phi;
-  if (key == "shear.cohesion") return soil.shear.cohesion;
-  if (key == "shear.friction_angle") return soil.shear.friction_angle;
-  if (key == "shear.shear_deformation_modulus") return soil.shear.shear_deformation_modulus;
-  throw InputError("\"" + key + "\" is not a soil parameter that can carry an uncertainty");
+  return uncertain_field(key).make(soil);
 }
 
 Soil parse_soil(std::string_view yaml_text, const std::string& origin,

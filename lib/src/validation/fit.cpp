@@ -10,6 +10,7 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/soil/soil_parameters.hpp"
+#include "terramech/soil/soil_schema.hpp"
 #include "terramech/validation/compare.hpp"
 
 namespace terramech {
@@ -264,7 +265,7 @@ std::string fit_restriction(const Soil& soil, WheelModel model, std::string_view
   const bool wong = model == WheelModel::wong_reece;
   const std::string k(key);
   if (key.starts_with("shear.")) return "";
-  if (key == "density") {
+  if (key == soil_field(SoilKey::density).key) {
     if (!wong) return "";
     if (soil.reece && soil.reece->k_phi_prime) return "";
     return "the Wong-Reece wheel does not use the density of this soil (only through "

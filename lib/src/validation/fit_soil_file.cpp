@@ -5,6 +5,7 @@
 #include "io/yaml_edit.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/soil/soil_parameters.hpp"
+#include "terramech/soil/soil_schema.hpp"
 
 namespace terramech {
 namespace {
@@ -45,8 +46,9 @@ std::string fitted_soil_text(const std::string& start_text, const std::string& o
   // A unit of the Bekker moduli depends on n: with n fitted, they are rewritten at the new n so
   // that they keep their SI values.
   for (const auto& p : fit.parameters) {
-    if (p.key != "bekker.n") continue;
-    for (const char* k : {"bekker.k_c", "bekker.k_phi"}) {
+    if (p.key != soil_field(SoilKey::bekker_n).key) continue;
+    for (const SoilKey modulus : {SoilKey::bekker_k_c, SoilKey::bekker_k_phi}) {
+      const std::string k(soil_field(modulus).key);
       const std::string unit = unit_as_written(as_written(k));
       text = detail::set_yaml_value(
           text, k,
@@ -58,9 +60,11 @@ std::string fitted_soil_text(const std::string& start_text, const std::string& o
     const SoilParameter& par = *find_soil_parameter(p.key);
     const std::string unit = unit_as_written(as_written(p.key));
     text = detail::set_yaml_value(text, p.key, in_unit(p.value, par.kind, unit, n, 7), origin);
-    if (p.key.starts_with("wong_reece.") && as_written("wong_reece.c1").empty()) {
+    const std::string c1(soil_field(SoilKey::wong_reece_c1).key);
+    if (p.key.starts_with("wong_reece.") && as_written(c1).empty()) {
       // A section added by the fit: the reader needs c1 and c2 both.
-      for (const char* k : {"wong_reece.c1", "wong_reece.c2"}) {
+      for (const SoilKey coefficient : {SoilKey::wong_reece_c1, SoilKey::wong_reece_c2}) {
+        const std::string k(soil_field(coefficient).key);
         if (as_written(k).empty() && k != p.key) {
           text = detail::set_yaml_value(
               text, k, format_number(*soil_parameter_value(fit.soil, k), 7), origin);

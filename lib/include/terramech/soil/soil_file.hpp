@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "terramech/soil/soil.hpp"
+#include "terramech/soil/soil_schema.hpp"
 
 namespace terramech {
 
@@ -35,17 +36,8 @@ namespace terramech {
 [[nodiscard]] std::vector<std::string> unknown_soil_keys(std::string_view yaml_text,
                                                          const std::string& origin);
 
-/// The physical range of a parameter that can carry an uncertainty (the loader's ranges, SI
-/// units); an open end is one the value may approach but not reach.
-struct ParameterRange {
-  double lo = 0.0;
-  double hi = 0.0;
-  bool lo_open = false;
-  bool hi_open = false;
-};
-
-/// The range of the dotted parameter `key` (`shear.friction_angle`; the keys of a soil file's
-/// `uncertainty` section).
+/// The valid range (soil_schema.hpp) of the dotted parameter `key` (`shear.friction_angle`; the
+/// keys of a soil file's `uncertainty` section).
 /// @throws InputError for a key that is not such a parameter
 [[nodiscard]] ParameterRange parameter_range(const std::string& key);
 

@@ -2,7 +2,8 @@
 /// @file soil_parameters.hpp
 /// The numeric soil parameters by the dotted keys of the soil file and of `terramech soil set`
 /// (`shear.friction_angle`, `bekker.k_phi`, `wong_reece.c1`): their kind of quantity, their
-/// physical range for fitting, and reading or setting them on a Soil. SI units.
+/// physical range for fitting, and reading or setting them on a Soil. SI units. A view of the
+/// parameters of soil_schema.hpp that can be fitted.
 
 #include <optional>
 #include <string>
