@@ -17,6 +17,7 @@ set(TERRAMECH_TESTS
   test_shipped_data
   test_vehicle_performance
   test_soil_database
+  test_soil_schema
   test_rocks
   test_maneuverability
   test_wong_reece
@@ -80,6 +81,10 @@ endif()
 add_test(NAME library_layering
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
     ${CMAKE_CURRENT_SOURCE_DIR}/check_layering.cmake)
+# The soil schema's keys are written in one table (lib/src/soil/soil_schema.cpp).
+add_test(NAME soil_schema_one_table
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
+    ${CMAKE_CURRENT_SOURCE_DIR}/check_soil_schema.cmake)
 
 # The man page and the bash completion the build writes beside the tool.
 if(TERRAMECH_BUILD_CLI)

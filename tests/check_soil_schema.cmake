@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.20)
+# The soil-parameter schema is written once (issue 27, point 5): every parameter key of a soil
+# file appears as a string literal in lib/src/soil/soil_schema.cpp and in no other source of
+# lib/, cli/ or python/src; everything else reaches a parameter through the schema
+# (terramech/soil/soil_schema.hpp). Run by ctest:
+#   cmake -DSOURCE_DIR=<repo> -P tests/check_soil_schema.cmake
+set(schema ${SOURCE_DIR}/lib/src/soil/soil_schema.cpp)
+# The dotted keys, and the names within their sections that are not common words elsewhere
+# (`n` and `width` are, and the table writes them only in their dotted form).
+set(keys density bekker.n bekker.k_c bekker.k_phi bekker.width shear.cohesion
+  shear.friction_angle shear.shear_deformation_modulus reece.n reece.k_1 reece.k_2
+  reece.k_c_prime reece.k_phi_prime wong_reece.c1 wong_reece.c2 wong_reece.rebound)
+set(names k_c k_phi cohesion friction_angle shear_deformation_modulus k_1 k_2 k_c_prime
+  k_phi_prime c1 c2 rebound)
+# Literals that are not a soil's key: the name of a kind of quantity.
+set(allowed "lib/src/units/quantity.cpp:density")
+
+file(READ ${schema} schema_text)
+set(missing "")
+foreach(k IN LISTS keys)
+  string(FIND "${schema_text}" "\"${k}\"" at)
+  if(at LESS 0)
+    list(APPEND missing "${k}")
+  endif()
+endforeach()
+if(missing)
+  message(FATAL_ERROR "soil_schema.cpp does not spell the keys: ${missing} (update this check)")
+endif()
+
+file(GLOB_RECURSE files ${SOURCE_DIR}/lib/*.hpp ${SOURCE_DIR}/lib/*.cpp ${SOURCE_DIR}/cli/*.hpp
+  ${SOURCE_DIR}/cli/*.cpp ${SOURCE_DIR}/python/src/*.hpp ${SOURCE_DIR}/python/src/*.cpp)
+list(REMOVE_ITEM files ${schema})
+string(REPLACE "." "\\." dotted "${keys}")
+list(APPEND dotted ${names})
+list(JOIN dotted "|" alternatives)
+set(found "")
+foreach(f IN LISTS files)
+  file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+  file(STRINGS ${f} lines REGEX "\"(${alternatives})\"")
+  foreach(line IN LISTS lines)
+    string(REGEX MATCHALL "\"(${alternatives})\"" hits "${line}")
+    foreach(hit IN LISTS hits)
+      string(REPLACE "\"" "" hit "${hit}")
+      if(NOT "${rel}:${hit}" IN_LIST allowed)
+        list(APPEND found "${rel}: \"${hit}\"")
+      endif()
+    endforeach()
+  endforeach()
+endforeach()
+if(found)
+  list(REMOVE_DUPLICATES found)
+  list(JOIN found "\n  " text)
+  message(FATAL_ERROR "soil parameter keys spelled outside the schema (lib/src/soil/"
+    "soil_schema.cpp; use soil_field(SoilKey::...) or find_soil_field):\n  ${text}")
+endif()
+list(LENGTH files n)
+message(STATUS "the soil parameter keys are spelled in soil_schema.cpp only (${n} other files)")
