@@ -3,7 +3,6 @@ add_executable(terramech_cli
   completion.cpp
   buffered_stdout.cpp
   common.cpp
-  library_words.cpp
   progress_line.cpp
   output_file.cpp
   output_options.cpp
@@ -21,11 +20,8 @@ add_executable(terramech_cli
   vehicle_command.cpp
   terrain_command.cpp
   drive_command.cpp
-  drive_html.cpp
   dimension_command.cpp
   terrain_generate.cpp
-  terrain_stats.cpp
-  terrain_traversability.cpp
   terrain_render.cpp
 )
 set_target_properties(terramech_cli PROPERTIES OUTPUT_NAME terramech CXX_EXTENSIONS OFF)

@@ -6,16 +6,14 @@
 #include <string>
 
 #include "command_info.hpp"
-#include "common.hpp"
+#include "terramech/app/compare.hpp"
 
 namespace terramech::cli {
 
+/// `compare`'s inputs (terramech/app/compare.hpp), and where its result goes.
 struct CompareOptions {
-  SoilOptions soil;
-  std::string data;
-  std::string model = "all";
-  std::string bulldozing;  // empty: onset
-  std::string format;      // empty: text, or from the -o file's extension
+  app::CompareInputs inputs;
+  std::string format;  // empty: text, or from the -o file's extension
   std::string output;
 };
 

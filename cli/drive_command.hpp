@@ -3,38 +3,16 @@
 
 #include <CLI/CLI.hpp>
 
-#include <optional>
 #include <string>
 
 #include "command_info.hpp"
-#include "common.hpp"
-#include "terramech/terrain/grid.hpp"
+#include "terramech/app/drive.hpp"
 
 namespace terramech::cli {
 
+/// `drive`'s inputs (terramech/app/drive.hpp), and where its results go.
 struct DriveCommandOptions {
-  std::string vehicle;
-  std::string vehicle_dir;
-  std::string terrain;  // the DEM's path, or the name of `dem`
-  /// The DEM given in memory (the Python module's height arrays): used instead of reading
-  /// `terrain`, which only names it.
-  std::optional<HeightGrid> dem;
-  std::string soil;
-  std::string soil_map;
-  std::string soil_dir;
-  std::string start;  // "X,Y" in map metres
-  std::string heading = "0";
-  std::string distance;
-  std::string duration;
-  std::string waypoints;  // CSV: x [m],y [m]
-  std::string speed = "5 cm/s";
-  std::string skid;  // right minus left ground speed
-  std::string dt = "0.1 s";
-  std::string equilibrium = "local";
-  WheelModelOptions wheel;
-  bool no_multipass = false;
-  bool exact_wheels = false;
-  std::string passes_in;   // pass map of earlier traverses
+  app::DriveInputs inputs;
   std::string passes_out;  // the pass map afterwards (GeoTIFF)
   std::string format;      // empty: from -o's extension, else text
   std::string output;

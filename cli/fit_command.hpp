@@ -7,21 +7,15 @@
 #include <vector>
 
 #include "command_info.hpp"
-#include "common.hpp"
+#include "terramech/app/fit.hpp"
 
 namespace terramech::cli {
 
+/// `fit`'s inputs (terramech/app/fit.hpp), its report's format and the fitted soil file.
 struct FitCommandOptions {
-  SoilOptions soil;
-  std::string data;
-  std::string model;  // empty: kDefaultWheelModel
-  std::string bulldozing;
-  std::string params;               // KEY,KEY,...
-  std::vector<std::string> fix;     // KEY=VALUE, each with its unit
-  std::vector<std::string> errors;  // QUANTITY=VALUE, each with its unit
-  std::string starts;
+  app::FitInputs inputs;
   std::string format = "text";
-  std::string output;
+  std::string output;  // the fitted soil file
 };
 
 /// `terramech fit`, as the top-level help lists it.

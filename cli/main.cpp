@@ -16,12 +16,13 @@
 #include "dimension_command.hpp"
 #include "drive_command.hpp"
 #include "fit_command.hpp"
-#include "library_words.hpp"
 #include "mfp_command.hpp"
 #include "report_command.hpp"
 #include "soil_command.hpp"
 #include "synth_command.hpp"
 #include "terrain_command.hpp"
+#include "terramech/app/face.hpp"
+#include "terramech/app/warnings.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/version.hpp"
@@ -91,7 +92,7 @@ int main(int argc, char** argv) {
     return 2;
   } catch (const terramech::InputError& e) {
     std::cerr.rdbuf(real_cerr);
-    std::cerr << "terramech: " << terramech::cli::in_cli_words(one_line(e.what())) << "\n";
+    std::cerr << "terramech: " << terramech::app::in_face_words(one_line(e.what())) << "\n";
     return 2;
   } catch (const std::bad_alloc&) {
     std::cerr.rdbuf(real_cerr);
@@ -103,6 +104,8 @@ int main(int argc, char** argv) {
     return 3;
   }
   if (status == 2 || status == 3) return status;  // its message is on standard error
+  for (const std::string& w : terramech::app::take_warnings())
+    std::cerr << "terramech: warning: " << one_line(w) << "\n";
   std::cerr << warnings.str() << std::flush;
   if (const std::string error = out.release(); !error.empty()) {
     std::cerr << "terramech: cannot write standard output: " << one_line(error) << "\n";

@@ -6,27 +6,15 @@
 #include <string>
 
 #include "command_info.hpp"
+#include "terramech/app/mfp.hpp"
 
 namespace terramech::cli {
 
+/// `mfp`'s inputs (terramech/app/mfp.hpp), and where its result goes.
 struct MfpOptions {
-  std::string vehicle;
-  std::string vehicle_dir;
-  std::string diagonal;
-  std::string length;
-  std::string max_rock_height;
-  std::string min_diameter;
-  std::string rocks = "vl2";
-  std::string heights;
-  std::string mode = "physical";
-  std::string friction = "0.7";
-  bool table = false;
-  std::string area = "25";
-  bool scale_sweep = false;
-  std::string monte_carlo;  ///< empty unless --monte-carlo was given
-  std::string seed = "1";   // a whole number, 0 to 2^64 - 1
-  std::string format;       // empty: from -o's extension, else text
-  std::string output;       // -o; empty: standard output
+  app::MfpInputs inputs;
+  std::string format;  // empty: from -o's extension, else text
+  std::string output;  // -o; empty: standard output
 };
 
 /// `terramech mfp`, as the top-level help lists it.

@@ -8,15 +8,13 @@
 #include <string>
 #include <string_view>
 
+#include "terramech/app/run_files.hpp"
 #include "terramech/io/atomic_file.hpp"
 
 namespace terramech::cli {
 
-/// Records that the run reads `path`.
-void note_input(const std::filesystem::path& path);
-
-/// Throws an InputError naming `option` when `path` is one of the files the run reads.
-void check_not_input(const std::string& option, const std::filesystem::path& path);
+using app::check_not_input;
+using app::note_input;
 
 /// Writes `text` to `path` atomically, after check_not_input.
 void write_output_file(const std::string& option, const std::filesystem::path& path,

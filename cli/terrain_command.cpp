@@ -1,6 +1,11 @@
 #include "terrain_command.hpp"
 #include "output_options.hpp"
 
+#include <iostream>
+
+#include "output_file.hpp"
+#include "terramech/terrain/raster_io.hpp"
+
 namespace terramech::cli {
 
 CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
@@ -10,42 +15,15 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
   auto& g = o.generate;
   auto* gen = terrain->add_subcommand(
       "generate", "Generate a site: fBm base, craters, rocks and a soil map (RSVE)");
-  add_quantity_option(*gen, "--size", g.size, QuantityKind::length,
-                      "East-west extent (and north-south unless --size-y)")
-      ->capture_default_str();
-  add_quantity_option(*gen, "--size-y", g.size_y, QuantityKind::length, "North-south extent");
-  add_quantity_option(*gen, "--resolution", g.resolution, QuantityKind::length, "Cell size")
-      ->capture_default_str();
-  gen->add_option("--hurst", g.hurst, "Hurst exponent H in (0, 1) (fractal dimension 3 - H)")
-      ->capture_default_str();
-  add_quantity_option(*gen, "--rms", g.rms, QuantityKind::length,
-                      "RMS height of the fBm base about its mean plane")
-      ->capture_default_str();
-  gen->add_option("--seed", g.seed, "Seed: the same seed and options give the same bytes")
-      ->type_name(kWholeNumberPlaceholder)
-      ->capture_default_str();
-  gen->add_option("--craters", g.craters, "none, moon, or sfd:c=C,b=B (N(>=D) = c D^-b per m^2)")
-      ->capture_default_str();
-  add_quantity_option(*gen, "--crater-min", g.crater_min, QuantityKind::length,
-                      "Smallest crater diameter")
-      ->capture_default_str();
-  add_quantity_option(*gen, "--crater-max", g.crater_max, QuantityKind::length,
-                      "Largest crater diameter")
-      ->capture_default_str();
-  gen->add_option("--rocks", g.rocks, "none, lunar, vl1, vl2, golombek:k=K (the mfp laws)")
-      ->capture_default_str();
-  add_quantity_option(*gen, "--min-rock-diameter", g.rock_min, QuantityKind::length,
-                      "Smallest rock diameter")
-      ->capture_default_str();
-  add_quantity_option(*gen, "--max-rock-diameter", g.rock_max, QuantityKind::length,
-                      "Largest rock diameter")
-      ->capture_default_str();
-  auto* rules = gen->add_option("--soil-map", g.soil_rules, "Soil-map rules (YAML)");
+  app::Fields site = app::fields(g.site);
+  const app::Fields rules{site.back()};  // the soil directory, after the soil map's output
+  site.pop_back();
+  add_fields(*gen, site);
   auto* map_out =
       gen->add_option("--soil-map-output", g.soil_map_output, "The soil map: .tif, .asc or .pgm");
-  rules->needs(map_out);
-  map_out->needs(rules);
-  gen->add_option("--soil-dir", g.soil_dir, "Soil directory (the rules' soils must be in it)");
+  field_option(*gen, "soil_map")->needs(map_out);
+  map_out->needs(field_option(*gen, "soil_map"));
+  add_fields(*gen, rules);
   gen->add_option("--rocks-csv", g.rocks_csv, "Write the rock list (x, y, diameter, height)");
   gen->add_option("--craters-csv", g.craters_csv, "Write the crater list (x, y, diameter, depth)");
   gen->add_option("-o,--output", g.output, "The DEM: .tif (GeoTIFF), .asc or .pgm")->required();
@@ -56,34 +34,14 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
       "stats",
       "Statistics of a DEM: RMS height, Hurst exponent, slopes, roughness, and "
       "crater and rock counts against their laws");
-  stats->add_option("DEM", s.dem, "The DEM (GeoTIFF, ESRI ASCII, PGM, or any GDAL raster)")
-      ->type_name("")
-      ->required();
-  stats->add_option("--craters-csv", s.craters_csv, "Crater list to count against its law");
-  stats->add_option("--rocks-csv", s.rocks_csv, "Rock list to count against its law");
-  add_quantity_option(*stats, "--baseline", s.baseline, QuantityKind::length,
-                      "Slope baseline (default 1 m, or two cells when they are larger; at most "
-                      "half the DEM's shorter side)");
-  add_output_options(*stats, s.format, s.output, {"text", "json", "csv"});
+  add_fields(*stats, app::fields(s.inputs));
+  add_output_options(*stats, s.format, s.output, app::kTerrainStatsFormats);
 
   auto& t = o.traversability;
   auto* trav = terrain->add_subcommand("traversability",
                                        "Go/no-go and energy-per-metre maps of a vehicle on a DEM");
-  trav->add_option("DEM", t.dem, "The DEM")->type_name("")->required();
-  trav->add_option("--vehicle", t.vehicle, "Vehicle id or path")->required();
-  trav->add_option("--vehicle-dir", t.vehicle_dir, "Vehicle directory");
-  auto* soil = trav->add_option("--soil", t.soil, "One soil everywhere (id or path)");
-  auto* map = trav->add_option("--soil-map", t.soil_map, "A soil map (terrain generate)");
-  soil->excludes(map);
-  map->excludes(soil);
-  trav->add_option("--soil-dir", t.soil_dir, "Soil directory");
-  trav->add_option("--rocks-csv", t.rocks_csv, "Rocks to check against the negotiable height");
-  add_quantity_option(*trav, "--baseline", t.baseline, QuantityKind::length,
-                      "Slope baseline (default: the wheelbase, else the vehicle length)");
-  add_wheel_model_options(*trav, t.wheel);
-  add_quantity_option(*trav, "--speed", t.speed, QuantityKind::speed,
-                      "Vehicle speed for the energy (bare: m/s)")
-      ->default_str("0.1");
+  add_fields(*trav, app::fields(t.inputs));
+  with_model_check(field_option(*trav, "model"));
   trav->add_option("-o,--output", t.output,
                    "The map: GeoTIFF, bands traversable, energy_per_metre, verdict")
       ->required();
@@ -117,6 +75,38 @@ int run_terrain(const CLI::App& terrain, const TerrainOptions& o) {
     return run_terrain_traversability(o.traversability);
   }
   return 2;
+}
+
+int run_terrain_stats(const TerrainStatsOptions& o) {
+  const std::string format = output_format({o.format, o.output}, app::kTerrainStatsFormats);
+  const app::Document document = app::terrain_stats(o.inputs, format);
+  write_output(o.output, app::rendered(document));
+  return 0;
+}
+
+int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
+  (void)raster_format_for(o.output, "-o");
+  const app::TraversabilityRun run = app::traversability(o.inputs);
+  check_not_input("-o", o.output);
+  const TraversabilityMap& map = run.map;
+  constexpr double kNoData = -1.0;
+  std::vector<RasterLayer> layers(3);
+  layers[0] = {"traversable", {}, false, std::nullopt};
+  layers[1] = {"energy_per_metre", {}, false, kNoData};
+  layers[2] = {"verdict", {}, false, std::nullopt};
+  for (std::size_t i = 0; i < map.verdicts.size(); ++i) {
+    const bool go = map.verdicts[i] == CellVerdict::go;
+    layers[0].values.push_back(go ? 1.0 : 0.0);
+    layers[1].values.push_back(go ? map.energy_per_metre[i] : kNoData);
+    layers[2].values.push_back(static_cast<double>(map.verdicts[i]));
+  }
+  write_geotiff_layers(o.output, map.geometry, layers, "-o");
+  if (o.format == Format::json) {
+    std::cout << json::dump(app::traversability_json(run, o.inputs.dem, o.output));
+  } else {
+    std::cout << app::traversability_text(run, o.inputs.dem, o.output, !o.inputs.rocks_csv.empty());
+  }
+  return 0;
 }
 
 }  // namespace terramech::cli

@@ -47,44 +47,8 @@ void add_raster(Outputs& outputs, const std::string& option, const std::string& 
 
 }  // namespace
 
-SiteOptions site_options(const TerrainGenerateOptions& o) {
-  SiteOptions s;
-  constexpr double kMaxSize = 100'000.0;  // 100 km
-  s.fbm.size_x = option_in_range("--size", o.size, QuantityKind::length, 0.0, kMaxSize);
-  s.fbm.size_y = o.size_y.empty()
-                     ? s.fbm.size_x
-                     : option_in_range("--size-y", o.size_y, QuantityKind::length, 0.0, kMaxSize);
-  s.fbm.resolution =
-      option_in_range("--resolution", o.resolution, QuantityKind::length, 0.0, kMaxSize);
-  s.fbm.hurst = o.hurst;
-  s.fbm.rms = option_in_range("--rms", o.rms, QuantityKind::length, 0.0, 10'000.0, true);
-  s.fbm.seed = whole_number_option("--seed", o.seed, 0, ~0ULL);
-  if (o.craters != "none") {
-    s.craters = parse_crater_law(o.craters);
-    s.crater_spec = o.craters;
-    s.crater_min =
-        option_in_range("--crater-min", o.crater_min, QuantityKind::length, 0.0, kMaxSize);
-    s.crater_max =
-        option_in_range("--crater-max", o.crater_max, QuantityKind::length, 0.0, kMaxSize);
-  }
-  if (o.rocks != "none") {
-    s.rocks = parse_rock_site(o.rocks);
-    s.rock_min =
-        option_in_range("--min-rock-diameter", o.rock_min, QuantityKind::length, 0.0, 100.0);
-    s.rock_max =
-        option_in_range("--max-rock-diameter", o.rock_max, QuantityKind::length, 0.0, 100.0);
-  }
-  if (!o.soil_rules.empty()) {
-    note_input(o.soil_rules);
-    s.soil_rules = read_soil_rules(o.soil_rules);
-    for (const std::string& id : soils_named(*s.soil_rules))
-      (void)find_soil(id, o.soil_dir);
-  }
-  return s;
-}
-
 int run_terrain_generate(const TerrainGenerateOptions& o) {
-  const SiteOptions options = site_options(o);
+  const SiteOptions options = app::site_options(o.site);
   Outputs outputs;
   add_raster(outputs, "-o", o.output);
   add_raster(outputs, "--soil-map-output", o.soil_map_output);
@@ -136,11 +100,11 @@ int run_terrain_generate(const TerrainGenerateOptions& o) {
        << sig(g.width()) << " m x " << sig(g.height()) << " m), fBm H = " << options.fbm.hurst
        << ", RMS " << sig(options.fbm.rms) << " m, seed " << options.fbm.seed << "\n";
   if (options.craters) {
-    text << "  " << site.craters.size() << " craters (" << o.craters << ", "
+    text << "  " << site.craters.size() << " craters (" << o.site.craters << ", "
          << sig(options.crater_min) << " to " << sig(options.crater_max) << " m)\n";
   }
   if (options.rocks) {
-    text << "  " << site.rocks.size() << " rocks (" << o.rocks << ", " << sig(options.rock_min)
+    text << "  " << site.rocks.size() << " rocks (" << o.site.rocks << ", " << sig(options.rock_min)
          << " to " << sig(options.rock_max) << " m)\n";
   }
   if (site.soil_map) {

@@ -1,4 +1,18 @@
 add_library(terramech
+  src/app/document.cpp
+  src/app/drive.cpp
+  src/app/face.cpp
+  src/app/fit.cpp
+  src/app/fields.cpp
+  src/app/compare.cpp
+  src/app/inputs.cpp
+  src/app/mfp.cpp
+  src/app/report.cpp
+  src/app/run_files.cpp
+  src/app/site.cpp
+  src/app/terrain_stats.cpp
+  src/app/traversability.cpp
+  src/app/warnings.cpp
   src/catalog/catalog.cpp
   src/io/atomic_file.cpp
   src/io/failpoint.cpp
@@ -72,6 +86,7 @@ add_library(terramech
   src/traverse/absolute_orientation.cpp
   src/traverse/dimensioning.cpp
   src/traverse/drive.cpp
+  src/traverse/drive_page.cpp
   src/traverse/pass_map.cpp
   src/traverse/slip_wheels.cpp
   src/traverse/side_slip.cpp

@@ -21,26 +21,18 @@ if(terramech_python_missing)
   return()
 endif()
 message(STATUS "terramech: the Python module is built for ${Python3_EXECUTABLE}")
-if(NOT TARGET CLI11::CLI11)
-  find_package(CLI11 CONFIG REQUIRED)
-endif()
 
-# The CLI's option parsing, soil and vehicle lookup and commands, compiled into the module, so
-# that Python and the CLI give the same figures from the same code and the same checks.
-set(cli ${PROJECT_SOURCE_DIR}/cli)
+# The module binds the library alone: the commands' inputs, checks and documents are the
+# application layer's (terramech/app/), which the CLI uses too, so that both give the same
+# figures from the same code and the same checks. No cli/ source is compiled in.
 pybind11_add_module(terramech_python MODULE NO_EXTRAS
-  src/module.cpp src/convert.cpp src/objects.cpp src/broadcast.cpp src/calculators.cpp
-  src/reports.cpp src/commands.cpp
-  ${cli}/common.cpp ${cli}/library_words.cpp ${cli}/output_file.cpp ${cli}/output_options.cpp
-  ${cli}/progress_line.cpp ${cli}/report_command.cpp ${cli}/mfp_command.cpp
-  ${cli}/compare_command.cpp ${cli}/fit_command.cpp ${cli}/drive_command.cpp ${cli}/drive_html.cpp
-  ${cli}/terrain_command.cpp ${cli}/terrain_generate.cpp ${cli}/terrain_stats.cpp
-  ${cli}/terrain_traversability.cpp ${cli}/terrain_render.cpp)
+  src/module.cpp src/convert.cpp src/fields.cpp src/objects.cpp src/broadcast.cpp src/calculators.cpp
+  src/reports.cpp src/commands.cpp)
 set(TERRAMECH_PYTHON_DIR ${PROJECT_BINARY_DIR}/python CACHE INTERNAL "")
 set_target_properties(terramech_python PROPERTIES OUTPUT_NAME _terramech CXX_EXTENSIONS OFF
   TERRAMECH_SHARED_DEPS ON  # the shared yaml-cpp and FFTW3 (top-level CMakeLists.txt)
   LIBRARY_OUTPUT_DIRECTORY ${TERRAMECH_PYTHON_DIR}/terramech)
-target_link_libraries(terramech_python PRIVATE terramech::terramech CLI11::CLI11 fmt::fmt-header-only
+target_link_libraries(terramech_python PRIVATE terramech::terramech fmt::fmt-header-only
   terramech_warnings)
 target_compile_features(terramech_python PRIVATE cxx_std_20)
 # GCC 12 reports a false -Warray-bounds on the first emplace_back into nlohmann's ordered_map
@@ -48,11 +40,6 @@ target_compile_features(terramech_python PRIVATE cxx_std_20)
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   target_compile_options(terramech_python PRIVATE -Wno-array-bounds)
 endif()
-target_compile_definitions(terramech_python PRIVATE
-  TERRAMECH_PROJECT_SOIL_DIR="${PROJECT_SOURCE_DIR}/soils"
-  TERRAMECH_PROJECT_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"
-  TERRAMECH_INSTALLED_SOIL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/soils"
-  TERRAMECH_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/vehicles")
 # The package's Python files, and the GDAL module beside _terramech (where the library's loader
 # looks for it first: lib/src/terrain/gdal_loader.cpp), so that the package reads rasters from
 # the build tree and from its install alike.

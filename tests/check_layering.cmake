@@ -9,7 +9,7 @@ file(GLOB_RECURSE files ${SOURCE_DIR}/lib/include/terramech/*.hpp ${SOURCE_DIR}/
 # Bottom to top: an area includes only areas before it ("terramech" is the top-level headers,
 # error.hpp and version.hpp, which every area may include).
 set(order terramech numerics units io rocks soil vehicle catalog models performance terrain
-  validation traverse report synthesis)
+  validation traverse report synthesis app)
 set(edges "")
 set(faces "")
 foreach(f IN LISTS files)
@@ -70,3 +70,22 @@ if(upward)
 endif()
 list(LENGTH edges n)
 message(STATUS "${n} dependencies between areas, all downward in: ${order}")
+
+# The Python package binds the library, not the CLI (issue 27, point 4): no file of python/src
+# includes cli/, and python/CMakeLists.txt compiles no cli/ source.
+file(GLOB python_sources ${SOURCE_DIR}/python/src/*.cpp ${SOURCE_DIR}/python/src/*.hpp)
+set(python_on_cli "")
+foreach(f IN LISTS python_sources)
+  file(STRINGS ${f} includes REGEX "^#include \"([.][.]/)*cli/")
+  if(includes)
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${f})
+    list(APPEND python_on_cli "${rel}")
+  endif()
+endforeach()
+file(STRINGS ${SOURCE_DIR}/python/CMakeLists.txt cli_sources REGEX "cli/[a-z_]+[.]cpp|SOURCE_DIR}/cli")
+if(cli_sources)
+  list(APPEND python_on_cli "python/CMakeLists.txt compiles ${cli_sources}")
+endif()
+if(python_on_cli)
+  message(FATAL_ERROR "the Python package is built on the CLI: ${python_on_cli}")
+endif()

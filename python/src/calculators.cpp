@@ -8,10 +8,10 @@
 #include <string>
 #include <vector>
 
-#include "../../cli/common.hpp"
 #include "broadcast.hpp"
 #include "convert.hpp"
 #include "objects.hpp"
+#include "terramech/app/inputs.hpp"
 #include "terramech/error.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/soil_model.hpp"
@@ -32,11 +32,11 @@ double gravity_of_name(const std::string& body) {
 
 void check_positive(const char* name, double v, double max, double minimum, const char* unit) {
   if (!(v > 0.0 && v <= max)) {
-    throw InputError(std::string(name) + ": must be in (0, " + cli::sig(max) + "] " + unit +
+    throw InputError(std::string(name) + ": must be in (0, " + app::sig(max) + "] " + unit +
                      ", got " + number_text(v));
   }
   if (v < minimum) {
-    throw InputError(std::string(name) + ": must be at least " + cli::sig(minimum) + " " + unit +
+    throw InputError(std::string(name) + ": must be at least " + app::sig(minimum) + " " + unit +
                      " to be physical, got " + number_text(v));
   }
 }
@@ -188,7 +188,7 @@ py::dict wheel(const py::object& soil_arg, const py::object& diameter, const py:
   const Soil soil = resolve_soil(soil_arg, directory_argument("soil_dir", soil_dir));
   const bool wong_reece =
       word_argument("model", model_word, {"bekker", "wong-reece"}) == "wong-reece";
-  const BulldozingOnset onset = cli::parse_bulldozing(
+  const BulldozingOnset onset = app::parse_bulldozing(
       word_argument("bulldozing", bulldozing_word, {"onset", "threshold", "none", "full"}));
   const double n_slip = number_argument("n_slip", n_slip_arg);
   if (!(n_slip >= -1.0 && n_slip <= 2.0)) {

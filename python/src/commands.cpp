@@ -2,25 +2,23 @@
 
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
-#include <CLI/CLI.hpp>
 
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
-#include <iostream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "../../cli/compare_command.hpp"
-#include "../../cli/drive_command.hpp"
-#include "../../cli/fit_command.hpp"
-#include "../../cli/mfp_command.hpp"
-#include "../../cli/terrain_command.hpp"
 #include "convert.hpp"
+#include "fields.hpp"
 #include "objects.hpp"
+#include "terramech/app/compare.hpp"
+#include "terramech/app/drive.hpp"
+#include "terramech/app/fit.hpp"
+#include "terramech/app/mfp.hpp"
+#include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
@@ -30,196 +28,6 @@
 
 namespace terramech::python {
 namespace {
-
-// The text the CLI's command `run` prints on std::cout, captured in memory (no file is
-// written); std::cout is restored whatever happens.
-template <class Run>
-std::string printed_by(Run&& run) {
-  std::ostringstream text;
-  std::streambuf* const saved = std::cout.rdbuf(text.rdbuf());
-  try {
-    run();
-  } catch (...) {
-    std::cout.rdbuf(saved);
-    throw;
-  }
-  std::cout.rdbuf(saved);
-  return text.str();
-}
-
-// The JSON a command prints, as Python objects.
-template <class Run>
-py::object json_printed_by(Run&& run) {
-  return to_python(json::Value::parse(with_python_warnings([&] { return printed_by(run); })));
-}
-
-std::string keyword_of(std::string long_name) {
-  for (char& c : long_name)
-    if (c == '-') c = '_';
-  return long_name;
-}
-
-// A command line for one of the CLI's commands, built from Python arguments and parsed by the
-// command's own CLI11 parser.
-class CommandLine {
- public:
-  // `name` is the Python function's ("terrain_stats"), `words` name the command ("terrain",
-  // "stats"), `command` is its parser.
-  CommandLine(std::string name, std::vector<std::string> words, const CLI::App& command)
-      : name_(std::move(name)), command_(command), words_(std::move(words)) {}
-
-  // A positional argument of the command (after `--`, so that a path that begins with `-` is
-  // one).
-  void positional(const std::string& text) { positionals_.push_back(text); }
-
-  // The option `flag` (with its dashes) set by the module, which a keyword may not set.
-  void fixed(const std::string& flag, const std::string& text) {
-    taken_.push_back(flag);
-    add(flag, text);
-  }
-
-  // A long option that no keyword may set (an output file the module never writes).
-  void refuse(const std::string& flag) { taken_.push_back(flag); }
-
-  // Every keyword argument as the option of its name.
-  void keywords(const py::kwargs& kwargs) {
-    for (const auto& [key, value] : kwargs)
-      keyword(py::str(key).cast<std::string>(), value);
-  }
-
-  // Parses the command line (with --format json) into the options the command was set up with.
-  // @throws InputError with the parser's message in the module's words
-  void parse(CLI::App& app) {
-    std::vector<std::string> args = words_;
-    args.insert(args.end(), options_.begin(), options_.end());
-    args.push_back("--format=json");
-    if (!positionals_.empty()) {
-      args.push_back("--");
-      args.insert(args.end(), positionals_.begin(), positionals_.end());
-    }
-    std::vector<std::string> reversed(args.rbegin(), args.rend());
-    try {
-      app.parse(reversed);
-    } catch (const CLI::ParseError& e) {
-      throw InputError(name() + ": " + e.what());
-    }
-  }
-
- private:
-  [[nodiscard]] const std::string& name() const { return name_; }
-
-  [[nodiscard]] bool settable(const CLI::Option& option) const {
-    if (option.get_positional() || option.get_lnames().empty()) return false;
-    const std::string flag = "--" + option.get_lnames().front();
-    if (flag == "--format" || flag == "--output" || flag == "--help" || flag == "--help-all") {
-      return false;
-    }
-    for (const std::string& t : taken_)
-      if (t == flag) return false;
-    return true;
-  }
-
-  [[nodiscard]] std::string known() const {
-    std::string list;
-    for (const CLI::Option* option : command_.get_options()) {
-      if (!settable(*option)) continue;
-      list += (list.empty() ? "" : ", ") + keyword_of(option->get_lnames().front());
-    }
-    return list;
-  }
-
-  // The text of one value of an option: numbers as the CLI reads them back exactly (SI; an
-  // angle in radians), strings and paths as they are.
-  static std::string value_text(const CLI::Option& option, const std::string& keyword,
-                                const py::handle& value) {
-    if (py::isinstance<py::str>(value)) {
-      std::string text = value.cast<std::string>();
-      if (text.empty()) {
-        throw InputError(keyword + ": must not be an empty string (None leaves it unset)");
-      }
-      return text;
-    }
-    if (py::isinstance<py::bool_>(value)) {
-      throw InputError(keyword + ": must be a number or a string, got a bool");
-    }
-    const bool whole = py::isinstance<py::int_>(value);
-    if (whole || py::isinstance(value, py::module_::import("numbers").attr("Real"))) {
-      const std::string text = whole ? py::str(value).cast<std::string>()
-                                     : number_text(number_argument(keyword.c_str(), value));
-      return option.get_type_name() == "ANGLE" ? text + " rad" : text;  // bare: degrees
-    }
-    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||
-        py::isinstance<py::dict>(value)) {
-      // A list inside the list (a 2-D array), or a dict: not flattened into one line.
-      throw InputError(keyword + ": each value must be a number or a string, got " +
-                       type_name(value));
-    }
-    return path_argument(keyword.c_str(), value);
-  }
-
-  // `flag=text`; an empty text as its own argument, which CLI11 reads as the value (it reads
-  // the argument after `--flag=` as the value, and that would be the next option).
-  void add(const std::string& flag, const std::string& text) {
-    if (text.empty()) {
-      options_.push_back(flag);
-      options_.push_back(text);
-    } else {
-      options_.push_back(flag + "=" + text);
-    }
-  }
-
-  void keyword(const std::string& keyword, const py::handle& given) {
-    std::string flag = "--" + keyword;
-    for (char& c : flag)
-      if (c == '_') c = '-';
-    const CLI::Option* option = command_.get_option_no_throw(flag);
-    if (keyword.find('-') != std::string::npos || option == nullptr || !settable(*option)) {
-      throw InputError(name() + ": unknown option \"" + keyword + "\"; known: " + known());
-    }
-    if (given.is_none()) return;
-    // A NumPy array or scalar as the Python list or number it holds.
-    const py::object value = py::hasattr(given, "tolist") && !py::isinstance<py::str>(given)
-                                 ? given.attr("tolist")()
-                                 : py::reinterpret_borrow<py::object>(given);
-    if (option->get_expected_max() == 0) {  // a flag
-      if (!py::isinstance<py::bool_>(value)) {
-        throw InputError(keyword + ": must be True or False, got " + type_name(value));
-      }
-      if (value.cast<bool>()) options_.push_back(flag);
-      return;
-    }
-    const bool repeatable = option->get_items_expected_max() > 1;
-    if (py::isinstance<py::dict>(value)) {
-      if (!repeatable) throw InputError(keyword + ": must be a number or a string, got a dict");
-      for (const auto& [k, v] : value.cast<py::dict>()) {
-        add(flag,
-            text_argument((keyword + " key").c_str(), k) + "=" + value_text(*option, keyword, v));
-      }
-      return;
-    }
-    if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value)) {
-      std::string joined;  // "X,Y" of a single option
-      for (const auto& v : value) {
-        const std::string text = value_text(*option, keyword, v);
-        if (repeatable) {
-          add(flag, text);
-        } else {
-          joined += (joined.empty() ? "" : ",") + text;
-        }
-      }
-      if (!repeatable) add(flag, joined);
-      return;
-    }
-    add(flag, value_text(*option, keyword, value));
-  }
-
-  std::string name_;
-  const CLI::App& command_;
-  std::vector<std::string> words_;        // the command's name
-  std::vector<std::string> options_;      // --flag=value and --flag
-  std::vector<std::string> positionals_;  // after --
-  std::vector<std::string> taken_;
-};
 
 // The id or path and directory of a soil given to a command as a Soil, an id or a path.
 std::pair<std::string, std::string> soil_of(const py::handle& soil) {
@@ -238,33 +46,22 @@ std::pair<std::string, std::string> vehicle_of(const py::handle& vehicle) {
   return {vehicle_spec(vehicle), ""};
 }
 
-// A soil given to a command's --soil (and --soil-dir, unless the keywords give it).
-void add_soil(CommandLine& line, const py::handle& soil, const py::kwargs& kwargs) {
-  const auto [spec, dir] = soil_of(soil);
-  line.fixed("--soil", spec);
-  if (!dir.empty() && !kwargs.contains("soil_dir")) line.fixed("--soil-dir", dir);
+// A vehicle given to a command as a Vehicle, an id or a path: its id or path, and the
+// directory it was loaded from unless the keywords give one.
+void set_vehicle(std::string& spec, std::string& dir, const py::handle& vehicle,
+                 const py::kwargs& kwargs) {
+  auto [s, d] = vehicle_of(vehicle);
+  spec = std::move(s);
+  if (!d.empty() && !kwargs.contains("vehicle_dir")) dir = std::move(d);
 }
 
-// A vehicle given to a command: its id or path as the option `flag` ("": the positional), and
-// the directory it was loaded from, unless the keywords give one.
-void add_vehicle(CommandLine& line, const py::handle& vehicle, const py::kwargs& kwargs,
-                 const std::string& flag) {
-  const auto [spec, dir] = vehicle_of(vehicle);
-  if (flag.empty()) {
-    line.positional(spec);
-  } else {
-    line.fixed(flag, spec);
-  }
-  if (!dir.empty() && !kwargs.contains("vehicle_dir")) line.fixed("--vehicle-dir", dir);
-}
-
-// A soil everywhere, or None: then soil_map=FILE gives the soils, and a keyword may not.
-void add_soil_or_map(CommandLine& line, const py::object& soil, const py::kwargs& kwargs) {
-  if (!soil.is_none()) {
-    add_soil(line, soil, kwargs);
-  } else {
-    line.refuse("--soil");
-  }
+// A soil given to a command as a Soil, an id or a path: its id or path, and the directory it
+// was loaded from unless the keywords give one.
+void set_soil(std::string& spec, std::string& dir, const py::handle& soil,
+              const py::kwargs& kwargs) {
+  auto [s, d] = soil_of(soil);
+  spec = std::move(s);
+  if (!d.empty() && !kwargs.contains("soil_dir")) dir = std::move(d);
 }
 
 // The name a DEM given in memory has in the command's output.
@@ -391,105 +188,80 @@ py::array_t<double> heights_array(const HeightGrid& g) {
 }  // namespace
 
 py::object mfp(const py::object& vehicle, const py::kwargs& kwargs) {
-  cli::MfpOptions o;
-  CLI::App app;
-  const CLI::App& cmd = *cli::setup_mfp(app, o);
-  CommandLine line("mfp", {"mfp"}, cmd);
-  if (!vehicle.is_none()) {
-    add_vehicle(line, vehicle, kwargs, "--vehicle");
-  } else {
-    line.refuse("--vehicle");
-  }
-  line.keywords(kwargs);
-  line.parse(app);
-  return json_printed_by([&] { (void)cli::run_mfp(o); });
+  app::MfpInputs in;
+  const app::Fields fields = app::fields(in);
+  if (!vehicle.is_none()) set_vehicle(in.vehicle, in.vehicle_dir, vehicle, kwargs);
+  set_fields("mfp", fields, kwargs, {"vehicle"});
+  return json_document([&] { return app::mfp(std::move(in), "json"); });
 }
 
 py::object compare(const py::object& soil, const py::object& data, const py::kwargs& kwargs) {
-  cli::CompareOptions o;
-  CLI::App app;
-  const CLI::App& cmd = *cli::setup_compare(app, o);
-  CommandLine line("compare", {"compare"}, cmd);
-  add_soil(line, soil, kwargs);
-  line.fixed("--data", path_argument("data", data));
-  line.keywords(kwargs);
-  line.parse(app);
-  return json_printed_by([&] { (void)cli::run_compare(o); });
+  app::CompareInputs in;
+  const app::Fields fields = app::fields(in);
+  set_soil(in.soil.soil, in.soil.soil_dir, soil, kwargs);
+  in.data = path_argument("data", data);
+  set_fields("compare", fields, kwargs, {"soil", "data"});
+  return json_document([&] { return app::compare(std::move(in), "json"); });
 }
 
 py::object fit(const py::object& soil, const py::object& data, const py::object& params,
                const py::kwargs& kwargs) {
-  cli::FitCommandOptions o;
-  CLI::App app;
-  const CLI::App& cmd = *cli::setup_fit(app, o);
-  CommandLine line("fit", {"fit"}, cmd);
-  add_soil(line, soil, kwargs);
-  line.fixed("--data", path_argument("data", data));
-  std::string keys;
+  app::FitInputs in;
+  const app::Fields fields = app::fields(in);
+  set_soil(in.soil.soil, in.soil.soil_dir, soil, kwargs);
+  in.data = path_argument("data", data);
   if (py::isinstance<py::str>(params)) {
-    keys = params.cast<std::string>();
+    in.params = params.cast<std::string>();
   } else if (py::isinstance<py::list>(params) || py::isinstance<py::tuple>(params)) {
-    for (const auto& k : params)
-      keys += (keys.empty() ? "" : ",") + text_argument("params", k);
+    for (const auto& k : params) {
+      if (!in.params.empty()) in.params += ',';
+      in.params += text_argument("params", k);
+    }
   } else {
     throw InputError("params: must be a list of soil keys or one comma-separated string, got " +
                      type_name(params));
   }
-  line.fixed("--params", keys);
-  line.keywords(kwargs);
-  line.parse(app);
-  return json_printed_by([&] { (void)cli::run_fit(o); });
+  set_fields("fit", fields, kwargs, {"soil", "data", "params"});
+  return to_python(
+      without_gil([&] { return app::fit_document(app::fit(std::move(in)), "json"); }).json);
 }
 
 py::object drive(const py::object& vehicle, const py::object& terrain, const py::object& soil,
                  const py::object& cell_size, const py::object& origin, const py::kwargs& kwargs) {
-  cli::DriveCommandOptions o;
-  CLI::App app;
-  const CLI::App& cmd = *cli::setup_drive(app, o);
-  CommandLine line("drive", {"drive"}, cmd);
-  add_vehicle(line, vehicle, kwargs, "");
-  std::optional<HeightGrid> grid = grid_of("terrain", terrain, cell_size, origin);
-  line.fixed("--terrain", grid ? std::string(kArrayName) : path_argument("terrain", terrain));
-  add_soil_or_map(line, soil, kwargs);
-  line.keywords(kwargs);
-  line.parse(app);
-  o.dem = std::move(grid);
-  return json_printed_by([&] { (void)cli::run_drive(o); });
+  app::DriveInputs in;
+  const app::Fields fields = app::fields(in);
+  set_vehicle(in.vehicle, in.vehicle_dir, vehicle, kwargs);
+  in.dem = grid_of("terrain", terrain, cell_size, origin);
+  in.terrain = in.dem ? std::string(kArrayName) : path_argument("terrain", terrain);
+  if (!soil.is_none()) set_soil(in.soil, in.soil_dir, soil, kwargs);
+  set_fields("drive", fields, kwargs, {"terrain", "soil"});
+  return to_python(
+      without_gil([&] { return app::drive_document(app::drive(std::move(in)), "json"); }).json);
 }
 
 py::object terrain_stats(const py::object& dem, const py::object& cell_size,
                          const py::object& origin, const py::kwargs& kwargs) {
-  cli::TerrainOptions o;
-  CLI::App app;
-  CLI::App& terrain = *cli::setup_terrain(app, o);
-  const CLI::App& cmd = *terrain.get_subcommand("stats");
-  CommandLine line("terrain_stats", {"terrain", "stats"}, cmd);
-  std::optional<HeightGrid> grid = grid_of("dem", dem, cell_size, origin);
-  line.positional(grid ? std::string(kArrayName) : path_argument("dem", dem));
-  line.keywords(kwargs);
-  line.parse(app);
-  o.stats.grid = std::move(grid);
-  return json_printed_by([&] { (void)cli::run_terrain_stats(o.stats); });
+  app::TerrainStatsInputs in;
+  const app::Fields fields = app::fields(in);
+  in.grid = grid_of("dem", dem, cell_size, origin);
+  in.dem = in.grid ? std::string(kArrayName) : path_argument("dem", dem);
+  set_fields("terrain_stats", fields, kwargs);
+  return json_document([&] { return app::terrain_stats(std::move(in), "json"); });
 }
 
 py::dict terrain_traversability(const py::object& dem, const py::object& vehicle,
                                 const py::object& soil, const py::object& cell_size,
                                 const py::object& origin, const py::kwargs& kwargs) {
-  cli::TerrainOptions o;
-  CLI::App app;
-  CLI::App& terrain = *cli::setup_terrain(app, o);
-  const CLI::App& cmd = *terrain.get_subcommand("traversability");
-  CommandLine line("terrain_traversability", {"terrain", "traversability"}, cmd);
-  std::optional<HeightGrid> grid = grid_of("dem", dem, cell_size, origin);
-  line.positional(grid ? std::string(kArrayName) : path_argument("dem", dem));
-  add_vehicle(line, vehicle, kwargs, "--vehicle");
-  add_soil_or_map(line, soil, kwargs);
-  line.fixed("--output", "traversability.tif");  // required by the parser; nothing is written
-  line.keywords(kwargs);
-  line.parse(app);
-  o.traversability.grid = std::move(grid);
-  const cli::TraversabilityRun run =
-      with_python_warnings([&] { return cli::traversability_run(o.traversability); });
+  app::TraversabilityInputs in;
+  const app::Fields fields = app::fields(in);
+  in.grid = grid_of("dem", dem, cell_size, origin);
+  in.dem = in.grid ? std::string(kArrayName) : path_argument("dem", dem);
+  set_vehicle(in.vehicle, in.vehicle_dir, vehicle, kwargs);
+  if (!soil.is_none()) set_soil(in.soil, in.soil_dir, soil, kwargs);
+  set_fields("terrain_traversability", fields, kwargs, {"vehicle", "soil"});
+  const std::string dem_name = in.dem;
+  const app::TraversabilityRun run =
+      without_gil([&] { return app::traversability(std::move(in)); });
   const TraversabilityMap& map = run.map;
   const auto rows = static_cast<py::ssize_t>(map.geometry.rows);
   const auto columns = static_cast<py::ssize_t>(map.geometry.columns);
@@ -504,7 +276,7 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
     e[k] = t[k] ? map.energy_per_metre[k] : std::numeric_limits<double>::quiet_NaN();
     v[k] = static_cast<std::uint8_t>(map.verdicts[k]);
   }
-  py::dict out = to_python(cli::traversability_json(run, o.traversability.dem, nullptr));
+  py::dict out = to_python(app::traversability_json(run, dem_name, nullptr));
   out["traversable"] = traversable;
   out["energy_per_metre_map"] = energy;
   out["verdict"] = verdict;
@@ -513,26 +285,14 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
 }
 
 py::dict terrain_generate(const py::kwargs& kwargs) {
-  cli::TerrainOptions o;
-  CLI::App app;
-  CLI::App& terrain = *cli::setup_terrain(app, o);
-  const CLI::App& cmd = *terrain.get_subcommand("generate");
-  CommandLine line("terrain_generate", {"terrain", "generate"}, cmd);
-  // Required by the parser (the soil map's output with soil-map rules); nothing is written.
-  line.fixed("--output", "site.tif");
-  if (kwargs.contains("soil_map") && !kwargs["soil_map"].is_none()) {
-    line.fixed("--soil-map-output", "soil-map.tif");
-  }
-  for (const char* file : {"--soil-map-output", "--rocks-csv", "--craters-csv"})
-    line.refuse(file);
-  line.keywords(kwargs);
-  line.parse(app);
-  const SiteOptions options = cli::site_options(o.generate);
-  Site site;
-  {
-    py::gil_scoped_release release;
-    site = generate_site(options);
-  }
+  app::SiteInputs in;
+  const app::Fields fields = app::fields(in);
+  set_fields("terrain_generate", fields, kwargs);
+  const auto [options, site] = without_gil([&] {
+    SiteOptions o = app::site_options(std::move(in));
+    Site generated = generate_site(o);
+    return std::pair{std::move(o), std::move(generated)};
+  });
   py::dict out;
   const GridGeometry& g = site.dem.geometry;
   out["heights"] = heights_array(site.dem);

@@ -3,13 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
 
-#include "../../cli/library_words.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 
@@ -262,39 +260,6 @@ std::string word_argument(const char* name, const py::handle& value,
   for (const auto& a : allowed)
     list += (list.empty() ? "" : ", ") + a;
   throw InputError(std::string(name) + ": must be one of " + list + ", got \"" + word + "\"");
-}
-
-std::string in_python_words(const std::string& message) {
-  static const std::regex help(R"( \(see terramech[a-z ]* --help\))");
-  static const std::regex flag(R"((^|[^A-Za-z0-9_-])--([a-z][a-z0-9]*(-[a-z0-9]+)*))");
-  static const std::regex placeholder(R"(^VEHICLE:)");
-  std::string text = std::regex_replace(std::regex_replace(cli::in_cli_words(message), help, ""),
-                                        placeholder, "vehicle:");
-  std::string out;
-  std::size_t at = 0;
-  for (std::sregex_iterator m(text.begin(), text.end(), flag), end; m != end; ++m) {
-    out.append(text, at, static_cast<std::size_t>(m->position(2)) - 2 - at);
-    std::string keyword = (*m)[2].str();
-    for (char& c : keyword)
-      if (c == '-') c = '_';
-    out += keyword;
-    at = static_cast<std::size_t>(m->position(2) + m->length(2));
-  }
-  out.append(text, at, std::string::npos);
-  return out;
-}
-
-void emit_warnings(const std::string& captured) {
-  static const std::string kWarning = "terramech: warning: ";
-  std::istringstream lines(captured);
-  for (std::string line; std::getline(lines, line);) {
-    if (line.starts_with(kWarning)) {
-      const std::string text = in_python_words(line.substr(kWarning.size()));
-      if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
-    } else if (!line.empty()) {
-      std::cerr << line << "\n";
-    }
-  }
 }
 
 }  // namespace terramech::python

@@ -4,8 +4,6 @@
 
 #include <pybind11/pybind11.h>
 
-#include <iostream>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -57,32 +55,5 @@ void check_sequence(const char* name, const py::handle& value);
 
 /// The type of `value` with its article, for messages ("an int", "a list").
 [[nodiscard]] std::string type_name(const py::handle& value);
-
-/// `message` in the module's words: the library's option names and the CLI's flags that it names
-/// (`DriveOptions::dt`, `--slip-limit`) replaced by the keyword arguments that set them (`dt`,
-/// `slip_limit`), and the CLI's pointer to its help dropped.
-[[nodiscard]] std::string in_python_words(const std::string& message);
-
-/// What the CLI's code wrote on std::cerr during a call: each `terramech: warning: TEXT` line
-/// as a Python UserWarning (TEXT in the module's words), any other line back on std::cerr.
-/// @throws py::error_already_set when the warnings filter turns a warning into an error
-void emit_warnings(const std::string& captured);
-
-/// `run()` with std::cerr captured and given to emit_warnings afterwards (std::cerr restored
-/// whatever happens; nothing emitted when `run` throws). Call with the GIL held.
-template <class Run>
-auto with_python_warnings(Run&& run) -> decltype(run()) {
-  std::ostringstream captured;
-  std::streambuf* const saved = std::cerr.rdbuf(captured.rdbuf());
-  try {
-    auto result = run();
-    std::cerr.rdbuf(saved);
-    emit_warnings(captured.str());
-    return result;
-  } catch (...) {
-    std::cerr.rdbuf(saved);
-    throw;
-  }
-}
 
 }  // namespace terramech::python

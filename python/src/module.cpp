@@ -9,12 +9,13 @@
 
 #include <string>
 
-#include "../../cli/common.hpp"
 #include "calculators.hpp"
 #include "commands.hpp"
 #include "convert.hpp"
 #include "objects.hpp"
 #include "reports.hpp"
+#include "terramech/app/face.hpp"
+#include "terramech/app/inputs.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
@@ -27,13 +28,14 @@ using namespace terramech;
 using namespace terramech::python;
 
 PYBIND11_MODULE(_terramech, m) {
+  terramech::app::set_face(terramech::app::Face::python);
   m.attr("__version__") = terramech::kVersion;
   m.doc() = "terramech: vehicle-terrain mechanics (Bekker-Wong), SI units and radians";
   py::register_exception_translator([](std::exception_ptr p) {
     try {
       if (p) std::rethrow_exception(p);
     } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, in_python_words(one_line(e.what())).c_str());
+      PyErr_SetString(PyExc_ValueError, terramech::app::in_face_words(one_line(e.what())).c_str());
     }
   });
 

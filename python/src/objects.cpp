@@ -4,8 +4,9 @@
 #include <optional>
 #include <utility>
 
-#include "../../cli/common.hpp"
 #include "convert.hpp"
+#include "fields.hpp"
+#include "terramech/app/inputs.hpp"
 #include "terramech/catalog/catalog.hpp"
 #include "terramech/error.hpp"
 
@@ -28,7 +29,7 @@ std::string soil_spec(const py::handle& soil) {
 
 Soil resolve_soil(const py::handle& soil, const std::string& soil_dir) {
   if (py::isinstance<PySoil>(soil)) return soil.cast<const PySoil&>().soil;
-  return cli::find_soil(soil_spec(soil), soil_dir);
+  return app::find_soil(soil_spec(soil), soil_dir);
 }
 
 std::string vehicle_spec(const py::handle& vehicle) {
@@ -44,7 +45,7 @@ std::string vehicle_spec(const py::handle& vehicle) {
 Vehicle resolve_vehicle(const py::handle& vehicle, const std::string& vehicle_dir) {
   if (py::isinstance<PyVehicle>(vehicle)) return vehicle.cast<const PyVehicle&>().vehicle;
   const std::string spec = vehicle_spec(vehicle);
-  return with_python_warnings([&] { return cli::find_vehicle(spec, vehicle_dir); });
+  return with_warnings([&] { return app::find_vehicle(spec, vehicle_dir); });
 }
 
 namespace {
@@ -70,7 +71,7 @@ PySoil load_soil(const py::handle& id_or_path, const py::handle& soil_dir) {
   if (py::isinstance<PySoil>(id_or_path)) return id_or_path.cast<PySoil>();
   std::string spec = soil_spec(id_or_path);
   std::string dir = directory_argument("soil_dir", soil_dir);
-  Soil soil = cli::find_soil(spec, dir);
+  Soil soil = app::find_soil(spec, dir);
   if (catalog::names_a_file(spec)) spec = absolute_path(spec);
   if (!dir.empty()) dir = absolute_path(dir);
   return PySoil{std::move(soil), spec, dir};

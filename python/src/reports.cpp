@@ -14,10 +14,11 @@
 #include <utility>
 #include <vector>
 
-#include "../../cli/common.hpp"
-#include "../../cli/report_command.hpp"
 #include "convert.hpp"
+#include "fields.hpp"
 #include "objects.hpp"
+#include "terramech/app/inputs.hpp"
+#include "terramech/app/report.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/report/report.hpp"
@@ -59,7 +60,7 @@ constexpr const char* kReportKeywords[] = {
     "gravity",    "slip",  "other_resistance", "bulldozing", "rocks", "vehicle_dir", "soil_dir"};
 
 struct ReportArguments {
-  cli::ReportOptions options;
+  app::ReportInputs options;
   Vehicle vehicle;
   std::vector<Soil> soils;
   std::vector<double> slopes;
@@ -68,7 +69,7 @@ struct ReportArguments {
 ReportArguments report_arguments(const py::object& vehicle, const py::object& soil,
                                  const py::object& slope, const py::kwargs& kwargs) {
   ReportArguments a;
-  cli::ReportOptions& o = a.options;
+  app::ReportInputs& o = a.options;
   std::string vehicle_dir, soil_dir;
   for (const auto& [key_handle, value_handle] : kwargs) {
     const std::string key = py::str(key_handle).cast<std::string>();
@@ -170,7 +171,7 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
 }
 
 ReportRequest report_request(ReportArguments a) {
-  ReportRequest r = cli::make_report_request(a.options, std::move(a.vehicle), std::move(a.soils));
+  ReportRequest r = app::make_report_request(a.options, std::move(a.vehicle), std::move(a.soils));
   r.slopes = a.slopes;
   return r;
 }
@@ -212,12 +213,12 @@ py::object synth(const py::object& study_arg, const py::object& vehicle_dir_arg,
   // working directory (the catalog, as the CLI's synth).
   std::filesystem::path study_dir;
   const auto find_vehicle = [&](const std::string& spec) {
-    const std::filesystem::path file = cli::find_vehicle_path(spec, vehicle_dir, study_dir);
-    const Vehicle v = with_python_warnings([&] { return cli::load_vehicle_reporting(file); });
+    const std::filesystem::path file = app::find_vehicle_path(spec, vehicle_dir, study_dir);
+    const Vehicle v = with_warnings([&] { return app::load_vehicle_reporting(file); });
     return std::make_pair(v, file);
   };
   const auto find_soil = [&](const std::string& spec) {
-    return cli::find_soil(spec, soil_dir, study_dir);
+    return app::find_soil(spec, soil_dir, study_dir);
   };
   Study study;
   if (py::isinstance<py::dict>(study_arg)) {

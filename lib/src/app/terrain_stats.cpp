@@ -9,16 +9,16 @@
 
 #include <fmt/format.h>
 
-#include "output_file.hpp"
-#include "output_options.hpp"
-#include "terrain_command.hpp"
+#include "terramech/app/face.hpp"
+#include "terramech/app/run_files.hpp"
+#include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/terrain_stats.hpp"
 
-namespace terramech::cli {
+namespace terramech::app {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
@@ -110,7 +110,7 @@ std::string text_report(const std::string& dem, const TerrainStatistics& s,
   return t.str();
 }
 
-std::string json_report(const std::string& dem, const TerrainStatistics& s,
+json::Value json_report(const std::string& dem, const TerrainStatistics& s,
                         const std::vector<Counted>& counted) {
   const GridGeometry& g = s.geometry;
   json::Array roughness;
@@ -152,7 +152,7 @@ std::string json_report(const std::string& dem, const TerrainStatistics& s,
                              {"law", c.law.empty() ? json::Value(nullptr) : json::Value(c.law)},
                              {"bins", std::move(bins)}});
   }
-  return json::dump(std::move(out)) + "\n";
+  return json::Value(std::move(out));
 }
 
 std::string csv_report(const TerrainStatistics& s, const std::vector<Counted>& counted) {
@@ -187,15 +187,34 @@ std::string csv_report(const TerrainStatistics& s, const std::vector<Counted>& c
 
 }  // namespace
 
-int run_terrain_stats(const TerrainStatsOptions& o) {
-  const std::string format = output_format({o.format, o.output}, {"text", "json", "csv"});
+Fields fields(TerrainStatsInputs& o) {
+  return {{.name = "DEM",
+           .kind = FieldKind::path,
+           .target = &o.dem,
+           .help = "The DEM (GeoTIFF, ESRI ASCII, PGM, or any GDAL raster)",
+           .required = true},
+          {.name = "craters_csv", .kind = FieldKind::path, .target = &o.craters_csv,
+           .help = "Crater list to count against its law"},
+          {.name = "rocks_csv", .kind = FieldKind::path, .target = &o.rocks_csv,
+           .help = "Rock list to count against its law"},
+          {.name = "baseline",
+           .kind = FieldKind::quantity,
+           .target = &o.baseline,
+           .help = "Slope baseline (default 1 m, or two cells when they are larger; at most half "
+                   "the DEM's shorter side)",
+           .quantity = QuantityKind::length}};
+}
+
+Document terrain_stats(TerrainStatsInputs o, const std::string& format) {
+  check(fields(o));
   if (!o.grid) note_input(o.dem);
-  const HeightGrid dem = o.grid ? *o.grid : read_dem(o.dem);
+  const HeightGrid dem = o.grid ? std::move(*o.grid) : read_dem(o.dem);
   const double baseline = o.baseline.empty() ? 0.0
-                                             : option_in_range("--baseline", o.baseline,
+                                             : option_in_range(spelled("--baseline"), o.baseline,
                                                                QuantityKind::length, 0.0, 1e6);
   if (baseline > max_slope_baseline(dem.geometry)) {
-    throw InputError("--baseline: must be at most " + sig(max_slope_baseline(dem.geometry)) +
+    throw InputError(spelled("baseline") + ": must be at most " +
+                     sig(max_slope_baseline(dem.geometry)) +
                      " m, half the shorter side of the DEM (" + sig(dem.geometry.width()) +
                      " m x " + sig(dem.geometry.height()) + " m), got " + sig(baseline) + " m");
   }
@@ -203,11 +222,9 @@ int run_terrain_stats(const TerrainStatsOptions& o) {
   std::vector<Counted> counted;
   if (!o.craters_csv.empty()) counted.push_back(count_craters(o.craters_csv));
   if (!o.rocks_csv.empty()) counted.push_back(count_rocks(o.rocks_csv));
-  const std::string out = format == "json"  ? json_report(o.dem, s, counted)
-                          : format == "csv" ? csv_report(s, counted)
-                                            : text_report(o.dem, s, counted);
-  write_output(o.output, out);
-  return 0;
+  if (format == "json") return document_in(format, json_report(o.dem, s, counted), {});
+  return document_in(format, {},
+                     format == "csv" ? csv_report(s, counted) : text_report(o.dem, s, counted));
 }
 
-}  // namespace terramech::cli
+}  // namespace terramech::app

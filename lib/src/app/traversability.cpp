@@ -2,31 +2,30 @@
 // metre costs.
 
 #include <algorithm>
-#include <iostream>
 #include <numbers>
 #include <sstream>
 
-#include "output_file.hpp"
-#include "terrain_command.hpp"
+#include "terramech/app/face.hpp"
+#include "terramech/app/run_files.hpp"
+#include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/traversability.hpp"
 
-namespace terramech::cli {
+namespace terramech::app {
 namespace {
 
 constexpr double kDeg = 180.0 / std::numbers::pi;
-constexpr double kNoData = -1.0;
 
-TraversabilityOptions options_of(const TerrainTraversabilityOptions& o, const Vehicle& v) {
+TraversabilityOptions options_of(const TraversabilityInputs& o, const Vehicle& v) {
   TraversabilityOptions t;
   PerformanceOptions& p = t.performance;
   apply_wheel_model_options(o.wheel, v, p);
-  if (!o.speed.empty()) p.speed = option_in_range("--speed", o.speed, QuantityKind::speed, 0, 100);
+  if (!o.speed.empty()) p.speed = option_in_range(spelled("--speed"), o.speed, QuantityKind::speed, 0, 100);
   if (!o.baseline.empty()) {
-    t.baseline = option_in_range("--baseline", o.baseline, QuantityKind::length, 0.0, 1e6);
+    t.baseline = option_in_range(spelled("--baseline"), o.baseline, QuantityKind::length, 0.0, 1e6);
   }
   return t;
 }
@@ -50,7 +49,7 @@ std::string verdict_word(CellVerdict v) {
 namespace {
 
 // The files the run reads, which no output may overwrite.
-void note_inputs(const TerrainTraversabilityOptions& o) {
+void note_inputs(const TraversabilityInputs& o) {
   if (!o.grid) note_input(o.dem);
   if (!o.soil_map.empty()) note_input(o.soil_map);
   if (!o.rocks_csv.empty()) note_input(o.rocks_csv);
@@ -58,12 +57,52 @@ void note_inputs(const TerrainTraversabilityOptions& o) {
 
 }  // namespace
 
-TraversabilityRun traversability_run(const TerrainTraversabilityOptions& o) {
+Fields fields(TraversabilityInputs& o) {
+  return Fields{{.name = "DEM", .kind = FieldKind::path, .target = &o.dem, .help = "The DEM",
+                 .required = true},
+                {.name = "vehicle",
+                 .kind = FieldKind::path,
+                 .target = &o.vehicle,
+                 .help = "Vehicle id or path",
+                 .required = true},
+                {.name = "vehicle_dir", .kind = FieldKind::path, .target = &o.vehicle_dir,
+                 .help = "Vehicle directory"},
+                {.name = "soil",
+                 .kind = FieldKind::path,
+                 .target = &o.soil,
+                 .help = "One soil everywhere (id or path)",
+                 .excludes = {"soil_map"}},
+                {.name = "soil_map",
+                 .kind = FieldKind::path,
+                 .target = &o.soil_map,
+                 .help = "A soil map (terrain generate)",
+                 .excludes = {"soil"}},
+                {.name = "soil_dir", .kind = FieldKind::path, .target = &o.soil_dir,
+                 .help = "Soil directory"},
+                {.name = "rocks_csv", .kind = FieldKind::path, .target = &o.rocks_csv,
+                 .help = "Rocks to check against the negotiable height"},
+                {.name = "baseline",
+                 .kind = FieldKind::quantity,
+                 .target = &o.baseline,
+                 .help = "Slope baseline (default: the wheelbase, else the vehicle length)",
+                 .quantity = QuantityKind::length}} +
+         fields(o.wheel) +
+         Fields{{.name = "speed",
+                 .kind = FieldKind::quantity,
+                 .target = &o.speed,
+                 .help = "Vehicle speed for the energy (bare: m/s)",
+                 .quantity = QuantityKind::speed,
+                 .shown_default = "0.1"}};
+}
+
+TraversabilityRun traversability(TraversabilityInputs o) {
+  check(fields(o));
   if (o.soil.empty() == o.soil_map.empty()) {
-    throw InputError("terrain traversability: give --soil S or --soil-map MAP");
+    throw InputError("terrain traversability: give " + spelled("soil") + " S or " +
+                     spelled("soil_map") + " MAP");
   }
   note_inputs(o);
-  const HeightGrid dem = o.grid ? *o.grid : read_dem(o.dem);
+  const HeightGrid dem = o.grid ? std::move(*o.grid) : read_dem(o.dem);
   TraversabilityRun run;
   run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
   run.options = options_of(o, run.vehicle);
@@ -130,38 +169,18 @@ json::Value traversability_json(const TraversabilityRun& run, const std::string&
                       {"max_energy_per_metre", totals.max_energy_per_metre}};
 }
 
-int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
-  note_inputs(o);  // a bad -o fails before any work
-  check_not_input("-o", o.output);
-  (void)raster_format_for(o.output, "-o");
-  const TraversabilityRun run = traversability_run(o);
+std::string traversability_text(const TraversabilityRun& run, const std::string& dem,
+                                const std::string& map_file, bool rocks_listed) {
   const TraversabilityMap& map = run.map;
   const Vehicle& vehicle = run.vehicle;
   const TraversabilityOptions& options = run.options;
-
-  std::vector<RasterLayer> layers(3);
-  layers[0] = {"traversable", {}, false, std::nullopt};
-  layers[1] = {"energy_per_metre", {}, false, kNoData};
-  layers[2] = {"verdict", {}, false, std::nullopt};
-  for (std::size_t i = 0; i < map.verdicts.size(); ++i) {
-    const bool go = map.verdicts[i] == CellVerdict::go;
-    layers[0].values.push_back(go ? 1.0 : 0.0);
-    layers[1].values.push_back(go ? map.energy_per_metre[i] : kNoData);
-    layers[2].values.push_back(static_cast<double>(map.verdicts[i]));
-  }
-  write_geotiff_layers(o.output, map.geometry, layers, "-o");
-
   const auto cells = static_cast<double>(map.verdicts.size());
   const TraversabilityTotals totals = traversability_totals(map);
   const std::size_t go = totals.go;
   const double cost_mean = totals.mean_energy_per_metre;
   const double cost_max = totals.max_energy_per_metre;
-  if (o.format == Format::json) {
-    std::cout << json::dump(traversability_json(run, o.dem, o.output)) << "\n";
-    return 0;
-  }
   std::ostringstream t;
-  t << "terramech terrain traversability: " << vehicle.id << " on " << o.dem << " -> " << o.output
+  t << "terramech terrain traversability: " << vehicle.id << " on " << dem << " -> " << map_file
     << "\n"
     << "  slopes over " << sig(map.baseline) << " m ("
     << model_word(effective_model(vehicle, options.performance)) << " model)\n";
@@ -173,7 +192,7 @@ int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
   }
   if (map.max_rock_height) {
     t << "  negotiable rock height " << sig(*map.max_rock_height) << " m";
-    if (!o.rocks_csv.empty()) t << "; " << map.rocks_too_tall << " listed rocks are taller";
+    if (rocks_listed) t << "; " << map.rocks_too_tall << " listed rocks are taller";
     t << "\n";
   }
   t << "  go " << sig(100.0 * static_cast<double>(go) / cells, 3) << " % of the cells; too steep "
@@ -183,8 +202,7 @@ int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
     t << "  energy per metre over the go cells: mean " << sig(cost_mean) << " J/m, max "
       << sig(cost_max) << " J/m\n";
   }
-  std::cout << t.str();
-  return 0;
+  return t.str();
 }
 
-}  // namespace terramech::cli
+}  // namespace terramech::app

@@ -1,0 +1,67 @@
+#pragma once
+/// @file drive.hpp
+/// `drive`: a quasi-static rover traverse over a DEM (docs/traverse.md), from the vehicle, the
+/// DEM, a soil or a soil map, and the stop (a distance, a duration or waypoints).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "terramech/app/document.hpp"
+#include "terramech/app/fields.hpp"
+#include "terramech/app/inputs.hpp"
+#include "terramech/terrain/grid.hpp"
+#include "terramech/traverse/drive.hpp"
+
+namespace terramech::app {
+
+/// The inputs of `drive`, as given.
+struct DriveInputs {
+  std::string vehicle;
+  std::string vehicle_dir;
+  std::string terrain;  ///< the DEM's path, or the name of `dem`
+  /// The DEM given in memory (the Python package's height arrays): used instead of reading
+  /// `terrain`, which only names it.
+  std::optional<HeightGrid> dem;
+  std::string soil;
+  std::string soil_map;
+  std::string soil_dir;
+  std::string start;  ///< "X,Y" in map metres
+  std::string heading = "0";
+  std::string distance;
+  std::string duration;
+  std::string waypoints;  ///< CSV: x [m],y [m]
+  std::string speed = "5 cm/s";
+  std::string skid;  ///< right minus left ground speed
+  std::string dt = "0.1 s";
+  std::string equilibrium = "local";
+  WheelModelOptions wheel;
+  bool no_multipass = false;
+  bool exact_wheels = false;
+  std::string passes_in;  ///< the pass map of earlier traverses
+};
+
+/// The formats of `drive`, the default first.
+inline const std::vector<std::string> kDriveFormats{"text", "json", "csv", "html"};
+
+/// The table of DriveInputs.
+[[nodiscard]] Fields fields(DriveInputs& inputs);
+
+/// A traverse and what its documents need.
+struct DriveRun {
+  Vehicle vehicle;
+  DriveOptions options;
+  HeightGrid dem;
+  SoilMap map;
+  DriveResult result;
+  std::string terrain;  ///< the DEM's name in the documents
+};
+
+/// Drives the vehicle.
+/// @throws InputError for bad input
+[[nodiscard]] DriveRun drive(DriveInputs inputs);
+
+/// The traverse as a document in `format` (one of kDriveFormats).
+[[nodiscard]] Document drive_document(const DriveRun& run, const std::string& format);
+
+}  // namespace terramech::app

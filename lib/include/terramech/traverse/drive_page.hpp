@@ -1,0 +1,34 @@
+#pragma once
+/// @file drive_page.hpp
+/// The documents of a traverse (docs/json.md, `drive`): JSON, CSV, text and the HTML page with
+/// the path over the hillshade and time plots.
+
+#include <string>
+
+#include "terramech/io/json.hpp"
+
+#include "terramech/terrain/grid.hpp"
+#include "terramech/traverse/drive.hpp"
+#include "terramech/vehicle/vehicle.hpp"
+
+namespace terramech {
+
+/// The traverse as JSON: `summary` (with the settings it used) and `steps` with each wheel's
+/// figures; SI units and radians.
+[[nodiscard]] json::Value drive_json(const DriveResult& result, const Vehicle& vehicle,
+                                     const DriveOptions& options, const SoilMap& map);
+
+/// One row per step (`t_s,x_m,...`, then `wK_normal_load_N,...` for each wheel K from 1).
+[[nodiscard]] std::string drive_csv(const DriveResult& result);
+
+/// The summary as text (degrees), for the traverse over the DEM named `terrain`.
+[[nodiscard]] std::string drive_text(const DriveResult& result, const Vehicle& vehicle,
+                                     const DriveOptions& options, const std::string& terrain);
+
+/// One self-contained page: the summary, the path (and the wheels' tracks) drawn over the
+/// DEM's hillshade, and plots of speed, slip, torque per wheel and power against time.
+[[nodiscard]] std::string drive_page(const DriveResult& result, const Vehicle& vehicle,
+                                     const HeightGrid& dem, const std::string& terrain,
+                                     const std::string& model);
+
+}  // namespace terramech

@@ -1,0 +1,219 @@
+#include "terramech/app/drive.hpp"
+
+#include <cmath>
+#include <cstdint>
+
+#include "terramech/app/face.hpp"
+#include "terramech/app/run_files.hpp"
+#include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/terrain/feature_csv.hpp"
+#include "terramech/terrain/raster_io.hpp"
+#include "terramech/traverse/drive_page.hpp"
+
+namespace terramech::app {
+namespace {
+
+// "X,Y" in metres (units allowed on each).
+std::array<double, 2> parse_point(const std::string& text) {
+  const std::size_t comma = text.find(',');
+  if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
+    throw InputError(spelled("--start") +
+                     ": expected X,Y in map coordinates (\"12.5,30\" or \"12.5 m,30 m\"), "
+                     "got \"" +
+                     text + "\"");
+  }
+  return {option_quantity(spelled("--start"), text.substr(0, comma), QuantityKind::length),
+          option_quantity(spelled("--start"), text.substr(comma + 1), QuantityKind::length)};
+}
+
+// A pass map: whole counts 0..65535 on the DEM's grid.
+std::vector<std::uint16_t> read_passes(const std::string& path, const GridGeometry& dem) {
+  const HeightGrid g = read_dem(path);
+  if (!same_geometry(g.geometry, dem)) {
+    throw InputError(spelled("--passes-in") + ": " + path + ": its grid differs from the DEM's");
+  }
+  std::vector<std::uint16_t> out;
+  out.reserve(g.heights.size());
+  for (std::size_t k = 0; k < g.heights.size(); ++k) {
+    const double v = g.heights[k];
+    if (!(v >= 0.0 && v <= 65535.0 && v == std::floor(v))) {
+      throw InputError(spelled("--passes-in") + ": " + path + ": cell " + std::to_string(k) +
+                       " must be a whole number of passes 0..65535, got " + format_number(v));
+    }
+    out.push_back(static_cast<std::uint16_t>(v));
+  }
+  return out;
+}
+
+DriveOptions options_of(const DriveInputs& o, const Vehicle& v) {
+  DriveOptions d;
+  if (o.start.empty()) throw InputError("drive: " + spelled("--start") + " X,Y is required");
+  const auto start = parse_point(o.start);
+  d.start_x = start[0];
+  d.start_y = start[1];
+  d.heading = option_quantity(spelled("--heading"), o.heading, QuantityKind::angle);
+  if (!std::isfinite(d.heading)) throw InputError(spelled("--heading") + ": must be finite");
+  const int stops = !o.distance.empty() + !o.duration.empty() + !o.waypoints.empty();
+  if (stops != 1) {
+    throw InputError("drive: give exactly one of " + spelled("--distance") + ", " +
+                     spelled("--duration") + " and " + spelled("--waypoints"));
+  }
+  if (!o.waypoints.empty()) d.waypoints = read_waypoints_csv(o.waypoints);
+  if (!o.distance.empty()) {
+    d.distance = option_in_range(spelled("--distance"), o.distance, QuantityKind::length, 0.0, 1e6);
+  }
+  if (!o.duration.empty()) {
+    d.duration = option_in_range(spelled("--duration"), o.duration, QuantityKind::time, 0.0, 1e8);
+  }
+  d.speed = option_in_range(spelled("--speed"), o.speed, QuantityKind::speed, 0.0, 100.0);
+  if (!o.skid.empty()) {
+    d.skid_difference = option_quantity(spelled("--skid"), o.skid, QuantityKind::speed);
+  }
+  d.dt = option_in_range(spelled("--dt"), o.dt, QuantityKind::time, 0.0, 10.0);
+  d.equilibrium = o.equilibrium == "common" ? Equilibrium::common : Equilibrium::local;
+  PerformanceOptions& p = d.performance;
+  apply_wheel_model_options(o.wheel, v, p);
+  p.multipass = !o.no_multipass;
+  d.tabulate_wong_reece = !o.exact_wheels;
+  p.speed = d.speed;
+  p.equilibrium = d.equilibrium;
+  return d;
+}
+
+}  // namespace
+
+Fields fields(DriveInputs& o) {
+  return Fields{{.name = "VEHICLE",
+                 .kind = FieldKind::path,
+                 .target = &o.vehicle,
+                 .help = "Vehicle id or path",
+                 .required = true},
+                {.name = "vehicle_dir",
+                 .kind = FieldKind::path,
+                 .target = &o.vehicle_dir,
+                 .help = "Vehicle directory"},
+                {.name = "terrain",
+                 .kind = FieldKind::path,
+                 .target = &o.terrain,
+                 .help = "The DEM (GeoTIFF, ESRI ASCII, PGM, any GDAL raster)",
+                 .required = true},
+                {.name = "soil",
+                 .kind = FieldKind::path,
+                 .target = &o.soil,
+                 .help = "One soil everywhere (id or path)",
+                 .excludes = {"soil_map"}},
+                {.name = "soil_map",
+                 .kind = FieldKind::path,
+                 .target = &o.soil_map,
+                 .help = "A soil map of the DEM's grid",
+                 .excludes = {"soil"}},
+                {.name = "soil_dir",
+                 .kind = FieldKind::path,
+                 .target = &o.soil_dir,
+                 .help = "Soil directory"},
+                {.name = "start",
+                 .target = &o.start,
+                 .help = "Start X,Y in map coordinates (bare: m)",
+                 .required = true},
+                {.name = "heading",
+                 .kind = FieldKind::quantity,
+                 .target = &o.heading,
+                 .help = "Heading, counter-clockwise from +x (bare: deg)",
+                 .quantity = QuantityKind::angle,
+                 .shown_default = "0"},
+                {.name = "distance",
+                 .kind = FieldKind::quantity,
+                 .target = &o.distance,
+                 .help = "Stop after this path length (bare: m)",
+                 .quantity = QuantityKind::length},
+                {.name = "duration",
+                 .kind = FieldKind::quantity,
+                 .target = &o.duration,
+                 .help = "Stop after this simulated time (bare: s)",
+                 .quantity = QuantityKind::time},
+                {.name = "waypoints",
+                 .kind = FieldKind::path,
+                 .target = &o.waypoints,
+                 .help = "Follow these points (CSV: x [m],y [m]) by skid steering, stop at the "
+                         "last"},
+                {.name = "speed",
+                 .kind = FieldKind::quantity,
+                 .target = &o.speed,
+                 .help = "Commanded ground speed (bare: m/s)",
+                 .quantity = QuantityKind::speed,
+                 .shown_default = "5 cm/s"},
+                {.name = "skid",
+                 .kind = FieldKind::quantity,
+                 .target = &o.skid,
+                 .help = "Skid steering: right minus left wheel ground speed (bare: m/s)",
+                 .quantity = QuantityKind::speed},
+                {.name = "dt",
+                 .kind = FieldKind::quantity,
+                 .target = &o.dt,
+                 .help = "Time step (bare: s)",
+                 .quantity = QuantityKind::time,
+                 .shown_default = "0.1 s"}} +
+         fields(o.wheel) +
+         Fields{{.name = "no_multipass",
+                 .kind = FieldKind::flag,
+                 .target = &o.no_multipass,
+                 .help = "Every wheel on virgin soil (no pass map, no ruts)"},
+                {.name = "exact_wheels",
+                 .kind = FieldKind::flag,
+                 .target = &o.exact_wheels,
+                 .help = "Wong-Reece: the stress integrals at every step instead of the table"},
+                {.name = "passes_in",
+                 .kind = FieldKind::path,
+                 .target = &o.passes_in,
+                 .help = "Pass map of earlier traverses (a raster of whole counts on the DEM's "
+                         "grid)"},
+                {.name = "equilibrium",
+                 .target = &o.equilibrium,
+                 .help = "local (each wheel, RPAT eq. 3) or common",
+                 .choices = {"local", "common"},
+                 .shown_default = "local"}};
+}
+
+DriveRun drive(DriveInputs o) {
+  check(fields(o));
+  if (o.soil.empty() == o.soil_map.empty()) {
+    throw InputError("drive: give " + spelled("soil") + " S or " + spelled("soil_map") + " MAP");
+  }
+  if (!o.dem) note_input(o.terrain);
+  if (!o.soil_map.empty()) note_input(o.soil_map);
+  if (!o.waypoints.empty()) note_input(o.waypoints);
+  if (!o.passes_in.empty()) note_input(o.passes_in);
+  DriveRun run;
+  run.terrain = o.terrain;
+  run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
+  run.options = options_of(o, run.vehicle);
+  run.dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
+  if (!o.passes_in.empty()) run.options.prior_passes = read_passes(o.passes_in, run.dem.geometry);
+  std::vector<Soil> soils;
+  if (!o.soil_map.empty()) {
+    run.map = read_soil_map(o.soil_map);
+    for (const std::string& id : run.map.soils)
+      soils.push_back(find_soil(id, o.soil_dir));
+  } else {
+    soils.push_back(find_soil(o.soil, o.soil_dir));
+    run.map.geometry = run.dem.geometry;
+    run.map.cells.assign(run.dem.geometry.cells(), 0);
+    run.map.soils = {soils.front().id};
+  }
+  run.result = simulate_drive(run.vehicle, run.dem, run.map, soils, run.options);
+  return run;
+}
+
+Document drive_document(const DriveRun& run, const std::string& format) {
+  const DriveResult& r = run.result;
+  if (format == "json")
+    return document_in(format, drive_json(r, run.vehicle, run.options, run.map), {});
+  return document_in(format, {},
+                     format == "csv"    ? drive_csv(r)
+                     : format == "html" ? drive_page(r, run.vehicle, run.dem, run.terrain,
+                                                     model_word(run.options.performance.model))
+                                        : drive_text(r, run.vehicle, run.options, run.terrain));
+}
+
+}  // namespace terramech::app

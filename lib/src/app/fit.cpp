@@ -1,0 +1,338 @@
+#include "terramech/app/fit.hpp"
+
+#include <filesystem>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "terramech/app/face.hpp"
+#include "terramech/app/inputs.hpp"
+#include "terramech/app/run_files.hpp"
+#include "terramech/error.hpp"
+#include "terramech/io/id.hpp"
+#include "terramech/io/input_file.hpp"
+#include "terramech/io/json.hpp"
+#include "terramech/io/message.hpp"
+#include "terramech/soil/soil_database.hpp"
+#include "terramech/soil/soil_file.hpp"
+#include "terramech/soil/soil_parameters.hpp"
+#include "terramech/validation/compare.hpp"
+#include "terramech/validation/fit_soil_file.hpp"
+
+namespace terramech::app {
+namespace {
+
+const std::array<QuantityKind, 3> kKinds = {QuantityKind::force, QuantityKind::torque,
+                                            QuantityKind::length};
+const char* const kUnits[] = {"N", "N m", "m"};
+
+std::string trim(const std::string& s) {
+  const auto a = s.find_first_not_of(" \t");
+  if (a == std::string::npos) return "";
+  return s.substr(a, s.find_last_not_of(" \t") - a + 1);
+}
+
+std::vector<std::string> parse_keys(const std::string& text) {
+  std::vector<std::string> keys;
+  std::istringstream in(text);
+  std::string key;
+  while (std::getline(in, key, ',')) {
+    key = trim(key);
+    if (key.empty()) {
+      throw InputError(spelled("--params") + ": an empty key in \"" + one_line(text) +
+                       "\" (give KEY,KEY,..., e.g. shear.friction_angle,bekker.k_phi)");
+    }
+    if (find_soil_parameter(key) == nullptr) {
+      throw InputError(spelled("--params") + ": \"" + one_line(key) +
+                       "\" is not a soil parameter (allowed: " + soil_parameter_list() + ")");
+    }
+    keys.push_back(key);
+  }
+  if (keys.empty())
+    throw InputError(spelled("--params") + ": no key given (e.g. shear.friction_angle)");
+  return keys;
+}
+
+std::size_t quantity_index(const std::string& name) {
+  for (std::size_t q = 0; q < 3; ++q) {
+    if (kFitQuantities[q] == name) return q;
+  }
+  throw InputError(spelled("--error") + ": unknown quantity \"" + one_line(name) +
+                   "\" (allowed: drawbar_pull, torque, sinkage)");
+}
+
+// The start soil file's text with --fix applied, as `soil set` applies values, and its soil.
+std::pair<std::string, Soil> start_soil(const FitInputs& o, const std::vector<std::string>& keys,
+                                        const std::filesystem::path& path) {
+  std::string text = read_input_file(path);
+  const std::string origin = path.string();
+  const std::string id = path.stem().string();
+  Soil soil = parse_soil(text, origin, id);
+  const Assignments fixes = parse_assignments(o.fix);
+  for (const auto& [key, value] : fixes) {
+    if (std::find(keys.begin(), keys.end(), key) != keys.end()) {
+      throw InputError(spelled("--fix") + " " + key + ": also in " + spelled("--params") +
+                       "; a parameter is fitted or fixed, "
+                       "not both");
+    }
+  }
+  try {
+    text = with_assignments(text, fixes, origin);
+    soil = parse_soil(text, origin, id);
+  } catch (const InputError& e) {
+    throw InputError(spelled("--fix") + ": " + std::string(e.what()));
+  }
+  return {text, soil};
+}
+
+// The id of the fitted soil: the -o file's name, which the soil reader requires.
+std::string fitted_id(const std::string& output, const Soil& start) {
+  if (output.empty()) return start.id;
+  const std::string id = std::filesystem::path(output).stem().string();
+  check_id(id, spelled("-o") + ": the file's name, the fitted soil's id,");
+  return id;
+}
+
+// The SI unit of `kind` after a space, as describe() names it; nothing for a pure number.
+std::string unit_of(QuantityKind kind) {
+  const std::string d = describe(kind);
+  const std::string unit = d.substr(d.rfind('[') + 1, d.size() - d.rfind('[') - 2);
+  return unit == "-" ? "" : " " + unit;
+}
+
+// A value for the text output: angles in degrees, everything else SI.
+std::string shown(const std::string& key, double v) {
+  const QuantityKind kind = find_soil_parameter(key)->kind;
+  if (kind == QuantityKind::angle) return sig(v * 180.0 / std::numbers::pi) + " deg";
+  return sig(v) + unit_of(kind);
+}
+
+const ErrorStats& stats_of(const ModelComparison& c, std::size_t q) {
+  return q == 0 ? c.drawbar_pull : q == 1 ? c.torque : c.sinkage;
+}
+
+json::Value rmse_json(const ModelComparison& c) {
+  json::Object o;
+  for (std::size_t q = 0; q < 3; ++q) {
+    if (stats_of(c, q).n > 0) o.emplace_back(std::string(kFitQuantities[q]), stats_of(c, q).rmse);
+  }
+  return o;
+}
+
+json::Value to_json(const FitRun& r) {
+  const SoilFit& f = r.fit;
+  json::Object params;
+  for (const auto& p : f.parameters) {
+    params.emplace_back(
+        p.key, json::Object{{"value", p.value},
+                            {"standard_error", p.standard_error ? json::Value(*p.standard_error)
+                                                                : json::Value(nullptr)},
+                            {"start", p.start},
+                            {"lower", p.lower},
+                            {"upper", p.upper},
+                            {"at_bound", p.at_bound}});
+  }
+  json::Value correlation = nullptr;
+  if (!f.correlation.empty()) {
+    json::Array rows;
+    for (const auto& row : f.correlation) {
+      json::Array a;
+      for (const double v : row)
+        a.emplace_back(v);
+      rows.emplace_back(std::move(a));
+    }
+    correlation = std::move(rows);
+  }
+  json::Object errors;
+  for (std::size_t q = 0; q < 3; ++q) {
+    if (stats_of(r.before, q).n == 0) continue;
+    errors.emplace_back(std::string(kFitQuantities[q]),
+                        json::Object{{"value", f.errors[q]}, {"given", f.errors_given[q]}});
+  }
+  json::Array warnings;
+  for (const auto& w : f.warnings)
+    warnings.emplace_back(w);
+  return json::Object{
+      {"model", model_word(r.model)},
+      {"soil", r.start.id},
+      {"data", r.tests.origin},
+      {"parameters", std::move(params)},
+      {"correlation", std::move(correlation)},
+      {"rmse_before", rmse_json(r.before)},
+      {"rmse_after", rmse_json(r.after)},
+      {"identifiable", f.identifiable},
+      {"warnings", std::move(warnings)},
+      {"measurement_errors", std::move(errors)},
+      {"residuals", f.residuals},
+      {"chi_square", f.chi_square},
+      {"residual_variance", f.residual_variance},
+      {"starts", f.starts},
+      {"starts_at_optimum", f.starts_at_optimum},
+      {"evaluations", f.evaluations},
+      {"output", r.written.empty() ? json::Value(nullptr) : json::Value(r.written)}};
+}
+
+std::string to_text(const FitRun& r) {
+  const SoilFit& f = r.fit;
+  std::ostringstream o;
+  o << "terramech fit: " << f.parameters.size() << " parameters of " << r.start.id << " ("
+    << model_word(r.model) << ") to " << r.tests.points.size() << " points of " << r.tests.origin
+    << "\n";
+  o << "  measurement errors:";
+  for (std::size_t q = 0; q < 3; ++q) {
+    if (stats_of(r.before, q).n == 0) continue;
+    o << " " << kFitQuantities[q] << " " << sig(f.errors[q]) << " " << kUnits[q]
+      << (f.errors_given[q] ? " (given)" : " (spread of the data)") << ";";
+  }
+  o << "\n  " << f.residuals << " measured values, chi-square " << sig(f.chi_square) << ", s^2 "
+    << sig(f.residual_variance) << "; " << f.starts_at_optimum << " of " << f.starts
+    << " starts at the optimum, " << f.evaluations << " evaluations of the file\n\n";
+  std::size_t w = 3;
+  for (const auto& p : f.parameters)
+    w = std::max(w, p.key.size());
+  o << "Parameters\n";
+  o << fmt::format("  {:<{}}  {:>22}  {:>22}  {:>22}\n", "key", w, "start", "fitted",
+                   "standard error");
+  for (const auto& p : f.parameters) {
+    const std::string se =
+        p.standard_error ? shown(p.key, *p.standard_error) : std::string("not identifiable");
+    o << fmt::format("  {:<{}}  {:>22}  {:>22}  {:>22}{}\n", p.key, w, shown(p.key, p.start),
+                     shown(p.key, p.value), se, p.at_bound ? "  (at a bound)" : "");
+  }
+  if (!f.correlation.empty() && f.parameters.size() > 1) {
+    o << "\nCorrelations\n";
+    for (std::size_t i = 0; i < f.parameters.size(); ++i) {
+      o << fmt::format("  {:<{}}", f.parameters[i].key, w);
+      for (const double c : f.correlation[i])
+        o << fmt::format(" {:7.3f}", c);
+      o << "\n";
+    }
+  }
+  o << "\nRoot mean square error, predicted minus measured\n"
+    << "  quantity      unit     n      before       after\n";
+  for (std::size_t q = 0; q < 3; ++q) {
+    const auto& b = stats_of(r.before, q);
+    const auto& a = stats_of(r.after, q);
+    if (b.n == 0 && a.n == 0) continue;
+    o << fmt::format("  {:<13} {:<5} {:4} {:>11} {:>11}\n", kFitQuantities[q], kUnits[q], a.n,
+                     sig(b.rmse), sig(a.rmse));
+  }
+  o << "\nidentifiable: " << (f.identifiable ? "yes" : "no") << "\n";
+  for (const auto& warning : f.warnings)
+    o << "Warning: " << warning << "\n";
+  if (!r.written.empty()) o << "wrote " << r.written << "\n";
+  return o.str();
+}
+
+}  // namespace
+
+Fields fields(FitInputs& o) {
+  return fields(o.soil) +
+         Fields{{.name = "data",
+                 .kind = FieldKind::path,
+                 .target = &o.data,
+                 .help = "Path to the test data CSV (the compare format, docs/json.md)",
+                 .required = true},
+                model_field(o.model),
+                bulldozing_field(o.bulldozing),
+                {.name = "params",
+                 .target = &o.params,
+                 .help = "Soil keys to fit, comma-separated (the keys of `soil set`), e.g. "
+                         "shear.friction_angle,shear.shear_deformation_modulus",
+                 .required = true},
+                {.name = "fix",
+                 .target = &o.fix,
+                 .help = "KEY=VALUE set on the start soil before the fit, with its unit as in "
+                         "`soil set` (repeatable), e.g. --fix \"shear.cohesion=0.2 kPa\""},
+                {.name = "error",
+                 .target = &o.errors,
+                 .help = "QUANTITY=VALUE, the measurement error of drawbar_pull, torque or "
+                         "sinkage with its unit (repeatable; default: the spread of the data), "
+                         "e.g. --error \"drawbar_pull=1 N\""},
+                {.name = "starts",
+                 .kind = FieldKind::whole,
+                 .target = &o.starts,
+                 .help = "Local searches from different starts (1 to 100)",
+                 .shown_default = "8"}};
+}
+
+FitRun fit(FitInputs o, const std::string& output,
+           const std::function<void(int done, int total)>& progress) {
+  check(fields(o));
+  FitRun r;
+  FitOptions opts;
+  if (o.model.starts_with("test-data:")) {
+    throw InputError(spelled("--model") + " " + one_line(o.model) +
+                     ": measured curves have no soil parameters to fit; use " + spelled("--model") +
+                     " wong-reece "
+                     "or bekker");
+  }
+  r.model = parse_model(o.model).model;
+  opts.model = r.model;
+  opts.bulldozing = parse_bulldozing(o.bulldozing);
+  opts.keys = parse_keys(o.params);
+  if (!o.starts.empty()) {
+    opts.starts = static_cast<int>(option_in_range(spelled("--starts"), o.starts,
+                                                   QuantityKind::dimensionless, 1.0, 100.0, true));
+    if (opts.starts != std::stod(o.starts)) {
+      throw InputError(spelled("--starts") + ": must be a whole number from 1 to 100, got \"" +
+                       one_line(o.starts) + "\"");
+    }
+  }
+  for (const auto& [name, value] : parse_assignments(o.errors)) {
+    const std::size_t q = quantity_index(name);
+    opts.errors[q] = option_in_range(spelled("--error") + " " + name, value, kKinds[q], 0.0, 1e9);
+  }
+  const std::filesystem::path soil_path = find_soil_path(o.soil);
+  note_input(o.data);
+  auto [start_text, start] = start_soil(o, opts.keys, soil_path);
+  r.start = start;
+  const std::string id = fitted_id(output, r.start);
+  r.tests = load_wheel_tests(o.data);
+  opts.progress = progress;
+  try {
+    r.fit = fit_soil(r.start, r.tests, opts);
+  } catch (const InputError& e) {
+    // The data's errors name its file; the others are the parameters'.
+    const std::string what = e.what();
+    const bool data = what.starts_with(r.tests.origin + ":");
+    throw InputError((data ? spelled("--data") + " " : spelled("--params") + " ") + what);
+  }
+  std::string keys;
+  for (const auto& k : opts.keys)
+    keys += (keys.empty() ? "" : ", ") + k;
+  std::string source = "terramech fit (" + model_word(r.model) + ") of ";
+  source += keys;
+  source += " to ";
+  source += r.tests.origin;
+  source += "; start: ";
+  source += r.start.source;
+  const std::string origin = output.empty() ? "the fitted soil" : output;
+  r.fitted_text = fitted_soil_text(start_text, soil_path.string(), r.fit, id, source);
+  // The statistics after the fit are those of the file as written, so that `compare` on it
+  // reproduces them.
+  const Soil fitted = parse_soil(r.fitted_text, origin);
+  r.before = compare_models(r.start, r.tests, {r.model}, opts.bulldozing).front();
+  r.after = compare_models(fitted, r.tests, {r.model}, opts.bulldozing).front();
+  if (!output.empty() && r.fit.identifiable) {
+    for (const auto& p : r.fit.parameters) {
+      if (find_soil_parameter(p.key)->carries_uncertainty) continue;
+      r.fit.warnings.push_back(p.key + ": its standard error is not written to " + output +
+                               " (a soil file carries the uncertainty of density, bekker.* and "
+                               "shear.* only)");
+    }
+  }
+  if (!output.empty() && !r.fit.identifiable) {
+    r.fit.warnings.push_back(spelled("-o") + ": " + output +
+                             " not written: the data cannot identify the parameters");
+  }
+  return r;
+}
+
+Document fit_document(const FitRun& r, const std::string& format) {
+  return format == "json" ? document_in(format, to_json(r), {})
+                          : document_in(format, {}, to_text(r));
+}
+
+}  // namespace terramech::app

@@ -1,0 +1,251 @@
+#include "terramech/traverse/drive_page.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include "terramech/io/base64.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/io/svg_plot.hpp"
+#include "terramech/terrain/hillshade.hpp"
+#include "terramech/terrain/raster_io.hpp"
+
+namespace terramech {
+namespace {
+
+constexpr std::size_t kImageSide = 1024;
+
+io::PlotSpec time_plot(const DriveResult& r, const std::string& title, const std::string& y_label,
+                       const std::vector<std::string>& names,
+                       double (*value)(const DriveStep&, std::size_t)) {
+  io::PlotSpec p;
+  p.title = title;
+  p.x_label = "time [s]";
+  p.y_label = y_label;
+  p.empty_note = "no data: the drive has no steps";
+  for (std::size_t k = 0; k < names.size(); ++k) {
+    io::PlotSeries s;
+    s.name = names[k];
+    for (const DriveStep& st : r.steps)
+      s.points.push_back({st.t, value(st, k), true});
+    p.series.push_back(std::move(s));
+  }
+  return p;
+}
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOptions& d) {
+  json::Array torques;
+  for (const double t : r.max_torque)
+    torques.emplace_back(t);
+  json::Array warnings;
+  for (const auto& w : r.warnings)
+    warnings.emplace_back(w);
+  return json::Object{{"vehicle", v.id},
+                      {"model", wheel_model_name(d.performance.model)},
+                      {"status", std::string(drive_status_name(r.status))},
+                      {"reason", r.reason},
+                      {"distance", r.distance},
+                      {"duration", r.duration},
+                      {"energy", r.energy},
+                      {"mean_power", r.mean_power},
+                      {"max_torque", std::move(torques)},
+                      {"mean_slip", r.mean_slip},
+                      {"common_steps", r.common_steps},
+                      {"steps", r.steps.size()},
+                      {"track_width", r.track_width},
+                      {"track_width_assumed", r.track_width_assumed},
+                      {"wall_time", r.wall_time},
+                      {"warnings", std::move(warnings)}};
+}
+
+}  // namespace
+
+std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid& dem,
+                       const std::string& terrain, const std::string& model) {
+  const GridGeometry& g = dem.geometry;
+  const std::size_t factor = downsample_factor(g, kImageSide);
+  const HeightGrid small = downsample(dem, factor);
+  const std::string png =
+      encode_png_rgb(small.geometry.columns, small.geometry.rows, shaded_rgb(small, nullptr));
+  const double w = static_cast<double>(small.geometry.columns);
+  const double h = static_cast<double>(small.geometry.rows);
+  // Map metres to image pixels: x east, y north (up).
+  const auto px = [&](double x) { return (x - g.x_min) / g.width() * w; };
+  const auto py = [&](double y) { return (g.y_max - y) / g.height() * h; };
+
+  std::ostringstream o;
+  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
+    << io::escape_html("terramech drive: " + v.id) << "</title>\n<style>\n"
+    << "body{font-family:sans-serif;margin:2em;max-width:72em;color:#222}\n"
+    << "table{border-collapse:collapse;margin:0.5em 0 1.5em}\n"
+    << "td,th{border:1px solid #ccc;padding:0.25em 0.6em}\nth{background:#f0f0f0;text-align:left}\n"
+    << "svg.map{max-width:100%;height:auto;border:1px solid #ccc}\n"
+    << ".plots svg{margin:0.5em 1em 0.5em 0;border:1px solid #eee;vertical-align:top}\n"
+    << "</style>\n</head>\n<body>\n<h1>" << io::escape_html("terramech drive: " + v.id) << "</h1>\n"
+    << "<p>" << io::escape_html(v.name) << " on " << io::escape_html(terrain) << ", "
+    << io::escape_html(model) << " wheels.</p>\n";
+  o << "<table class=\"summary\">\n";
+  const auto row = [&](const std::string& key, const std::string& value) {
+    o << "<tr data-quantity=\"" << key << "\"><th>" << io::escape_html(key) << "</th><td>"
+      << io::escape_html(value) << "</td></tr>\n";
+  };
+  row("status", std::string(drive_status_name(r.status)) + ": " + r.reason);
+  row("distance", format_number(r.distance) + " m");
+  row("duration", format_number(r.duration) + " s");
+  row("energy", format_number(r.energy) + " J");
+  row("mean_power", format_number(r.mean_power) + " W");
+  row("mean_slip", format_number(r.mean_slip, 3));
+  std::string torques;
+  for (const double t : r.max_torque)
+    torques += (torques.empty() ? "" : ", ") + format_number(t);
+  row("max_torque", torques + " N m");
+  o << "</table>\n";
+  for (const auto& warning : r.warnings) {
+    o << "<p class=\"warning\">warning: " << io::escape_html(warning) << "</p>\n";
+  }
+
+  o << "<h2>Path</h2>\n<svg class=\"map\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << w
+    << " " << h << "\" width=\"" << w << "\" height=\"" << h << "\">\n"
+    << "<image width=\"" << w << "\" height=\"" << h << "\" href=\"data:image/png;base64,"
+    << io::base64(png) << "\"/>\n";
+  const std::size_t wheels = r.steps.empty() ? 0 : r.steps.front().wheels.size();
+  for (std::size_t k = 0; k < wheels; ++k) {
+    o << "<polyline class=\"wheel\" fill=\"none\" stroke=\"#e69f00\" stroke-width=\"1\" points=\"";
+    for (const DriveStep& st : r.steps)
+      o << px(st.wheels[k].x) << "," << py(st.wheels[k].y) << " ";
+    o << "\"/>\n";
+  }
+  o << "<polyline class=\"path\" fill=\"none\" stroke=\"#0072b2\" stroke-width=\"2\" points=\"";
+  for (const DriveStep& st : r.steps)
+    o << px(st.x) << "," << py(st.y) << " ";
+  o << "\"/>\n";
+  if (!r.steps.empty()) {
+    o << "<circle class=\"start\" r=\"4\" fill=\"#009e73\" cx=\"" << px(r.steps.front().x)
+      << "\" cy=\"" << py(r.steps.front().y)
+      << "\"/>\n<circle class=\"end\" r=\"4\" fill=\"#d55e00\" cx=\"" << px(r.steps.back().x)
+      << "\" cy=\"" << py(r.steps.back().y) << "\"/>\n";
+  }
+  o << "</svg>\n<p>The body's path (blue, start green, end red) and the wheels' tracks (orange) "
+    << "over the hillshade; north up, " << format_number(g.width()) << " m x "
+    << format_number(g.height()) << " m.</p>\n";
+
+  std::vector<std::string> wheel_names;
+  for (std::size_t k = 0; k < wheels; ++k)
+    wheel_names.push_back("wheel " + std::to_string(k + 1));
+  o << "<h2>Time plots</h2>\n<div class=\"plots\">\n"
+    << io::svg_plot(time_plot(
+           r, "Speed", "ground speed [m/s]", {"speed"},
+           // Rounded to 1 nm/s: a steady speed is a flat line.
+           [](const DriveStep& s, std::size_t) { return std::round(s.speed * 1e9) / 1e9; }))
+    << io::svg_plot(time_plot(r, "Slip", "slip [-]", wheel_names,
+                              [](const DriveStep& s, std::size_t k) { return s.wheels[k].slip; }))
+    << io::svg_plot(time_plot(r, "Torque per wheel", "torque [N m]", wheel_names,
+                              [](const DriveStep& s, std::size_t k) { return s.wheels[k].torque; }))
+    << io::svg_plot(time_plot(r, "Power", "electrical power [W]", {"power"},
+                              [](const DriveStep& s, std::size_t) { return s.power; }))
+    << "</div>\n</body>\n</html>\n";
+  return o.str();
+}
+
+json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOptions& d,
+                       const SoilMap& map) {
+  json::Array steps;
+  for (const DriveStep& s : r.steps) {
+    json::Array wheels;
+    for (const DriveWheel& w : s.wheels) {
+      wheels.push_back(json::Object{{"normal_load", w.normal_load},
+                                    {"drawbar_pull", w.drawbar_pull},
+                                    {"slip", w.slip},
+                                    {"torque", w.torque},
+                                    {"sinkage", w.sinkage},
+                                    {"contact_angle", w.contact_angle},
+                                    {"soil", map.soils[static_cast<std::size_t>(w.soil)]},
+                                    {"pass", w.pass}});
+    }
+    steps.push_back(json::Object{{"t", s.t},
+                                 {"x", s.x},
+                                 {"y", s.y},
+                                 {"z", s.z},
+                                 {"roll", s.roll},
+                                 {"pitch", s.pitch},
+                                 {"yaw", s.yaw},
+                                 {"speed", s.speed},
+                                 {"slip", s.slip},
+                                 {"power", s.power},
+                                 {"energy", s.energy},
+                                 {"common", s.common},
+                                 {"drift", s.drift},
+                                 {"scrub_moment", s.scrub_moment},
+                                 {"wheels", std::move(wheels)}});
+  }
+  return json::Object{{"summary", summary_json(r, v, d)}, {"steps", std::move(steps)}};
+}
+
+std::string drive_csv(const DriveResult& r) {
+  std::string csv = "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,speed_m_s,slip,power_W,energy_J";
+  const std::size_t n = r.steps.empty() ? 0 : r.steps.front().wheels.size();
+  for (std::size_t k = 1; k <= n; ++k) {
+    std::string w = "w";  // appended, not "w" + ...: GCC 12 warns falsely (-Wrestrict) on that
+    w += std::to_string(k);
+    w += '_';
+    for (const char* column :
+         {"normal_load_N", "drawbar_pull_N", "slip", "torque_N_m", "sinkage_m"})
+      csv.append(",").append(w).append(column);
+  }
+  csv += "\n";
+  for (const DriveStep& s : r.steps) {
+    std::string line;
+    for (const double v :
+         {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.speed, s.slip, s.power, s.energy}) {
+      if (!line.empty()) line.push_back(',');
+      line.append(json::number(v));
+    }
+    for (const DriveWheel& w : s.wheels) {
+      for (const double v : {w.normal_load, w.drawbar_pull, w.slip, w.torque, w.sinkage}) {
+        line.push_back(',');
+        line.append(json::number(v));
+      }
+    }
+    csv += line + "\n";
+  }
+  return csv;
+}
+
+std::string drive_text(const DriveResult& r, const Vehicle& v, const DriveOptions& d,
+                       const std::string& terrain) {
+  std::ostringstream t;
+  t << "terramech drive: " << v.id << " on " << terrain << " ("
+    << wheel_model_name(d.performance.model) << " wheels, "
+    << (d.equilibrium == Equilibrium::local ? "local" : "common") << " equilibrium)\n"
+    << "  status        " << drive_status_name(r.status) << ": " << r.reason << "\n"
+    << "  distance      " << format_number(r.distance) << " m in " << format_number(r.duration)
+    << " s (" << r.steps.size() << " steps of " << format_number(d.dt) << " s)\n"
+    << "  energy        " << format_number(r.energy) << " J, mean power "
+    << format_number(r.mean_power) << " W\n"
+    << "  mean slip     " << format_number(r.mean_slip, 3) << "\n"
+    << "  max torque    ";
+  for (std::size_t k = 0; k < r.max_torque.size(); ++k) {
+    t << (k ? ", " : "") << format_number(r.max_torque[k]);
+  }
+  t << " N m (per wheel, rut by rut, front first)\n";
+  if (!r.steps.empty()) {
+    const DriveStep& last = r.steps.back();
+    t << "  final pose    x " << format_number(last.x) << " m, y " << format_number(last.y)
+      << " m, z " << format_number(last.z) << " m, pitch " << format_number(last.pitch / kDeg, 3)
+      << " deg, roll " << format_number(last.roll / kDeg, 3) << " deg, yaw "
+      << format_number(last.yaw / kDeg, 3) << " deg\n";
+  }
+  if (r.common_steps > 0) {
+    t << "  " << r.common_steps
+      << " steps needed the wheels to push together (no wheel-by-wheel balance)\n";
+  }
+  for (const auto& w : r.warnings)
+    t << "  warning: " << w << "\n";
+  t << "  simulated in " << format_number(r.wall_time, 3) << " s of wall time\n";
+  return t.str();
+}
+
+}  // namespace terramech
