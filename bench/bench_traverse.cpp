@@ -31,7 +31,7 @@ void drive(benchmark::State& state, WheelModel model, double distance) {
   o.start_x = 10.0;
   o.start_y = 50.0;
   o.distance = distance;
-  o.speed = 0.05;
+  o.performance.speed = 0.05;
   o.dt = 0.1;
   o.performance.model = model;
   double simulated = 0.0;

@@ -9,6 +9,7 @@
 #include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/traverse/dimensioning.hpp"
 
 namespace terramech::cli {
@@ -20,7 +21,8 @@ std::array<double, 5> figures_of(const CaseFigures& c) {
   return {c.max_torque, c.mean_torque, c.mean_power, c.specific_energy, c.slip};
 }
 
-std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s, WheelModel model) {
+std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s,
+                    const PerformanceOptions& p) {
   json::Array cases;
   for (const CaseFigures& c : d.cases) {
     json::Object o{{"name", c.test.name},
@@ -42,7 +44,8 @@ std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
   factors.emplace_back("margin", d.factors.margin);
   return json::dump(json::Object{{"vehicle", v.id},
                                  {"soil", s.id},
-                                 {"model", model_word(model)},
+                                 {"model", model_word(p.model)},
+                                 {"evaluation", evaluation_json(v, p)},
                                  {"all_arrived", d.all_arrived},
                                  {"cases", std::move(cases)},
                                  {"worst", std::move(worst)},
@@ -51,10 +54,12 @@ std::string to_json(const Dimensioning& d, const Vehicle& v, const Soil& s, Whee
          "\n";
 }
 
-std::string to_text(const Dimensioning& d, const Vehicle& v, const Soil& s, WheelModel model) {
+std::string to_text(const Dimensioning& d, const Vehicle& v, const Soil& s,
+                    const PerformanceOptions& p) {
+  const WheelModel model = p.model;
   std::ostringstream t;
   t << "terramech dimension: " << v.id << " on " << s.id << " (" << model_word(model)
-    << " wheels)\n\n";
+    << " wheels)\n  evaluation: " << evaluation_line(v, p) << "\n\n";
   t << fmt::format("  {:<16} {:<13} {:>10} {:>10} {:>9} {:>11} {:>7}\n", "case", "status", "T_max",
                    "T_avg", "P_avg", "E_spec", "slip");
   t << fmt::format("  {:<16} {:<13} {:>10} {:>10} {:>9} {:>11} {:>7}\n", "", "", "[N m]", "[N m]",
@@ -95,12 +100,10 @@ CLI::App* setup_dimension(CLI::App& app, DimensionOptions& o) {
   cmd->add_option("--soil", o.soil, "Soil id or path")->required();
   cmd->add_option("--soil-dir", o.soil_dir, "Soil directory");
   cmd->add_option("--cases", o.cases, "rpat, or a case file (YAML)")->capture_default_str();
-  add_quantity_option(*cmd, "--speed", o.speed, QuantityKind::speed,
-                      "Commanded ground speed (bare: m/s)")
-      ->capture_default_str();
   add_quantity_option(*cmd, "--dt", o.dt, QuantityKind::time, "Time step (bare: s)")
       ->capture_default_str();
-  add_wheel_model_options(*cmd, o.wheel);
+  add_fields(*cmd, app::fields(o.evaluation));
+  with_model_check(field_option(*cmd, "model"));
   add_output_options(*cmd, o.format, o.output, {"text", "json"});
   return cmd;
 }
@@ -119,15 +122,13 @@ int run_dimension(const DimensionOptions& o) {
     read_dimensioning_cases(o.cases, cases, factors);
   }
   DriveOptions d;
-  d.speed = option_in_range("--speed", o.speed, QuantityKind::speed, 0.0, 100.0);
   d.dt = option_in_range("--dt", o.dt, QuantityKind::time, 0.0, 10.0);
   d.distance = 1.0;  // replaced per case
   PerformanceOptions& p = d.performance;
-  apply_wheel_model_options(o.wheel, vehicle, p);
-  p.speed = d.speed;
+  app::apply_evaluation_inputs(o.evaluation, vehicle, p);
   const Dimensioning result = dimension(vehicle, soil, cases, factors, d);
-  write_output(o.output, format == "json" ? to_json(result, vehicle, soil, p.model)
-                                          : to_text(result, vehicle, soil, p.model));
+  write_output(o.output, format == "json" ? to_json(result, vehicle, soil, p)
+                                          : to_text(result, vehicle, soil, p));
   return 0;
 }
 

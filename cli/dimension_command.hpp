@@ -17,10 +17,9 @@ struct DimensionOptions {
   std::string soil;
   std::string soil_dir;
   std::string cases = "rpat";
-  std::string speed = "5 cm/s";
   std::string dt = "0.1 s";
-  WheelModelOptions wheel;
-  std::string format;  // empty: from -o's extension, else text
+  app::EvaluationInputs evaluation;  // the speed, equilibrium, wheel model and multipass
+  std::string format;                // empty: from -o's extension, else text
   std::string output;
 };
 

@@ -42,6 +42,7 @@ add_library(terramech
   src/terrain/gdal_loader.cpp
   src/terrain/pgm.cpp
   src/terrain/esri_ascii.cpp
+  src/performance/evaluation_document.cpp
   src/performance/vehicle_evaluation.cpp
   src/performance/vehicle_performance.cpp
   src/performance/vehicle_wong_reece.cpp

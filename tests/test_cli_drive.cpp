@@ -44,7 +44,8 @@ TEST_CASE("drive --format json follows the contract, csv has a row per step") {
   CHECK(s.at("status").get<std::string>() == "arrived");
   CHECK(s.at("vehicle").get<std::string>() == "curiosity");
   CHECK(s.at("distance").get<double>() == Approx(0.5).margin(0.005));
-  CHECK(s.at("duration").get<double>() == Approx(10.0).margin(0.1));
+  // 0.5 m at the default speed, 0.1 m/s (PerformanceOptions, the same as report's)
+  CHECK(s.at("duration").get<double>() == Approx(5.0).margin(0.1));
   CHECK(s.at("max_torque").get_ref<const Json::array_t&>().size() == 6);
   CHECK(s.at("track_width_assumed").get<bool>());
   CHECK(s.at("wall_time").get<double>() >= 0.0);
@@ -162,7 +163,7 @@ TEST_CASE("drive refuses a run whose steps would not fit in memory, before it st
   // One step over the bound is refused too; the bound itself is documented in docs/traverse.md.
   const auto over = run(test_support::cli_under_test(),
                         with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
-                                   "--start", "10,10", "--distance", "1000.01m"}));
+                                   "--start", "10,10", "--distance", "2000.01m"}));
   CHECK(over.status == 2);
   CHECK_THAT(over.err, Contains("at most 200000"));
 }

@@ -103,7 +103,7 @@ TEST_CASE("dimension's errors name dimension, not drive") {
       error_of({"dimension", "curiosity", "--vehicle-dir", kVehicles, "--soil", "dry-sand-lll",
                 "--soil-dir", kSoils, "--dt", "1e-6"});
   CHECK_THAT(steps, Contains("terramech: dimension: "));
-  CHECK_THAT(steps, Contains("steps of 1e-06 s (60 s of driving); at most 200000"));
+  CHECK_THAT(steps, Contains("steps of 1e-06 s (30 s of driving); at most 200000"));
   CHECK_THAT(steps, !Contains("drive"));
 }
 

@@ -20,10 +20,9 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 DriveOptions bekker_drive() {
   DriveOptions o;
-  o.speed = 0.05;
+  o.performance.speed = 0.05;
   o.distance = 1.0;
   o.performance.model = WheelModel::bekker;
-  o.performance.speed = o.speed;
   o.performance.equilibrium = Equilibrium::local;
   return o;
 }

@@ -78,9 +78,8 @@ TEST_CASE("on a uniform slope the drive is the report's local equilibrium") {
     o.start_x = 6.0;
     o.start_y = 5.0;
     o.distance = 2.5;  // the rear wheels reach the front wheels' ruts after the 2.2 m wheelbase
-    o.speed = 0.05;
+    o.performance.speed = 0.05;
     o.performance.model = model;
-    o.performance.speed = o.speed;
     o.performance.equilibrium = Equilibrium::local;
     const DriveResult r = simulate_drive(v, g, one_soil(g, s), {s}, o);
     REQUIRE(r.status == DriveStatus::arrived);
@@ -138,7 +137,7 @@ TEST_CASE("on flat ground with equal wheel speeds the rover drives straight") {
     CHECK(st.y == Approx(5.0).margin(1e-9));
     CHECK(st.yaw == Approx(0.0).margin(1e-12));
   }
-  CHECK(r.distance == Approx(6.0).margin(o.speed * o.dt));
+  CHECK(r.distance == Approx(6.0).margin(o.performance.speed * o.dt));
 }
 
 TEST_CASE("a skid-steer speed difference turns the rover at (v_R - v_L) / B") {
@@ -208,7 +207,7 @@ TEST_CASE("bad drives are refused") {
   off.start_x = -10.0;
   CHECK_THROWS_AS(simulate_drive(v, g, one_soil(g, s), {s}, off), InputError);
   DriveOptions stop = o;
-  stop.speed = 0.0;
+  stop.performance.speed = 0.0;
   CHECK_THROWS_AS(simulate_drive(v, g, one_soil(g, s), {s}, stop), InputError);
   DriveOptions forever = o;
   forever.distance.reset();
@@ -228,7 +227,7 @@ TEST_CASE("waypoints are followed in order by skid steering, and the drive stops
   DriveOptions o;
   o.start_x = 5.0;
   o.start_y = 5.0;
-  o.speed = 0.1;
+  o.performance.speed = 0.1;
   o.waypoints = {{12.0, 8.0}, {14.0, 15.0}, {6.0, 14.0}};
   o.performance.model = WheelModel::bekker;
   const DriveResult r = simulate_drive(v, g, one_soil(g, s), {s}, o);
@@ -238,7 +237,7 @@ TEST_CASE("waypoints are followed in order by skid steering, and the drive stops
   for (const DriveStep& st : r.steps) {
     if (next < o.waypoints.size() &&
         std::hypot(st.x - o.waypoints[next][0], st.y - o.waypoints[next][1]) <=
-            o.waypoint_tolerance + o.speed * o.dt) {
+            o.waypoint_tolerance + o.performance.speed * o.dt) {
       ++next;
     }
   }
@@ -328,10 +327,9 @@ TEST_CASE("the Wong-Reece table reproduces the stress integrals on the drive") {
   o.start_x = 6.0;
   o.start_y = 5.0;
   o.distance = 1.5;
-  o.speed = 0.05;
+  o.performance.speed = 0.05;
   o.dt = 1.0;
   o.performance.model = WheelModel::wong_reece;
-  o.performance.speed = o.speed;
   o.performance.equilibrium = Equilibrium::local;
   DriveOptions exact = o;
   exact.tabulate_wong_reece = false;
@@ -403,7 +401,7 @@ TEST_CASE("steered wheels turn at the sharpest turn their steering angle allows"
     const double a = kind == SteeringKind::ackermann ? 2.2 : 1.1;
     const double radius = a / std::tan(25.0 * kDeg) + 1.15;
     const DriveStep& st = r.steps[10];
-    CHECK(st.yaw == Approx(10 * o.dt * o.speed / radius).epsilon(1e-9));
+    CHECK(st.yaw == Approx(10 * o.dt * o.performance.speed / radius).epsilon(1e-9));
     // The wheels roll without scrubbing: the outer ones faster, in proportion to their
     // distance from the centre.
     const auto& w = st.wheels;
@@ -483,6 +481,7 @@ TEST_CASE("a skid turn's scrub is carried by a couple of the wheels' pulls, at i
     o.start_y = 7.5;
     o.duration = 4.0;
     o.performance.model = model;
+    o.performance.speed = 0.05;  // the skid difference below is 40 % of it
     o.performance.equilibrium = Equilibrium::local;
     const DriveResult straight = simulate_drive(v, g, one_soil(g, s), {s}, o);
     o.skid_difference = 0.02;
@@ -495,7 +494,8 @@ TEST_CASE("a skid turn's scrub is carried by a couple of the wheels' pulls, at i
     for (const DriveWheel& w : st.wheels) {
       const double bx = (w.x - st.x) * std::cos(st.yaw) + (w.y - st.y) * std::sin(st.yaw);
       const double by = -(w.x - st.x) * std::sin(st.yaw) + (w.y - st.y) * std::cos(st.yaw);
-      const double vx = o.speed - 0.5 * o.skid_difference * by / (0.5 * turn.track_width);
+      const double vx =
+          o.performance.speed - 0.5 * o.skid_difference * by / (0.5 * turn.track_width);
       const double beta = std::atan(std::abs(yaw_rate * bx) / vx);
       const LateralForces f = lateral_forces(ls, 0.5 * v.wheels->diameter, v.wheels->width,
                                              w.normal_load, std::max(0.0, w.slip), beta, 1e-6);

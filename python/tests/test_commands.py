@@ -245,9 +245,9 @@ def test_multipass_true_overrides_the_vehicle_files_evaluation(tmp_path):
     path = tmp_path / "lrv-eval.yaml"
     path.write_text(text.replace("id: apollo-lrv", "id: lrv-eval") +
                     "\nevaluation:\n  study: t\n  model: bekker\n  multipass: false\n")
-    assert terramech.report(path, "lunar-regolith")["options"]["multipass"] is False
+    assert terramech.report(path, "lunar-regolith")["evaluation"]["multipass"] is False
     r = terramech.report(path, "lunar-regolith", multipass=True)
-    assert r["options"]["multipass"] is True
+    assert r["evaluation"]["multipass"] is True
     assert r == run_cli("report", str(path), "--soil", "lunar-regolith", "--multipass")
 
 

@@ -63,7 +63,7 @@ def test_a_report_is_one_row_per_soil_and_slope_in_the_reports_order():
         for key, value in case["totals"].items():
             assert row[f"totals.{key}"] == value, key
         assert row["mean_free_path.mean_free_path"] == case["mean_free_path"]["mean_free_path"]
-        assert row["options.slip_limit"] == case["options"]["slip_limit"]
+        assert row["evaluation.slip_limit"] == case["evaluation"]["slip_limit"]
     assert math.isnan(df["operating_point.slip"][2])  # the JSON's null
     assert not df["operating_point.feasible"][2] and df["status"][2] == "cannot_climb"
     for arrays in ("elements", "statuses", "warnings"):

@@ -66,18 +66,12 @@ DriveOptions options_of(const DriveInputs& o, const Vehicle& v) {
   if (!o.duration.empty()) {
     d.duration = option_in_range(spelled("--duration"), o.duration, QuantityKind::time, 0.0, 1e8);
   }
-  d.speed = option_in_range(spelled("--speed"), o.speed, QuantityKind::speed, 0.0, 100.0);
   if (!o.skid.empty()) {
     d.skid_difference = option_quantity(spelled("--skid"), o.skid, QuantityKind::speed);
   }
   d.dt = option_in_range(spelled("--dt"), o.dt, QuantityKind::time, 0.0, 10.0);
-  d.equilibrium = o.equilibrium == "common" ? Equilibrium::common : Equilibrium::local;
-  PerformanceOptions& p = d.performance;
-  apply_wheel_model_options(o.wheel, v, p);
-  p.multipass = !o.no_multipass;
+  apply_evaluation_inputs(o.evaluation, v, d.performance);
   d.tabulate_wong_reece = !o.exact_wheels;
-  p.speed = d.speed;
-  p.equilibrium = d.equilibrium;
   return d;
 }
 
@@ -137,12 +131,6 @@ Fields fields(DriveInputs& o) {
                  .target = &o.waypoints,
                  .help = "Follow these points (CSV: x [m],y [m]) by skid steering, stop at the "
                          "last"},
-                {.name = "speed",
-                 .kind = FieldKind::quantity,
-                 .target = &o.speed,
-                 .help = "Commanded ground speed (bare: m/s)",
-                 .quantity = QuantityKind::speed,
-                 .shown_default = "5 cm/s"},
                 {.name = "skid",
                  .kind = FieldKind::quantity,
                  .target = &o.skid,
@@ -154,12 +142,8 @@ Fields fields(DriveInputs& o) {
                  .help = "Time step (bare: s)",
                  .quantity = QuantityKind::time,
                  .shown_default = "0.1 s"}} +
-         fields(o.wheel) +
-         Fields{{.name = "no_multipass",
-                 .kind = FieldKind::flag,
-                 .target = &o.no_multipass,
-                 .help = "Every wheel on virgin soil (no pass map, no ruts)"},
-                {.name = "exact_wheels",
+         fields(o.evaluation) +
+         Fields{{.name = "exact_wheels",
                  .kind = FieldKind::flag,
                  .target = &o.exact_wheels,
                  .help = "Wong-Reece: the stress integrals at every step instead of the table"},
@@ -167,12 +151,7 @@ Fields fields(DriveInputs& o) {
                  .kind = FieldKind::path,
                  .target = &o.passes_in,
                  .help = "Pass map of earlier traverses (a raster of whole counts on the DEM's "
-                         "grid)"},
-                {.name = "equilibrium",
-                 .target = &o.equilibrium,
-                 .help = "local (each wheel, RPAT eq. 3) or common",
-                 .choices = {"local", "common"},
-                 .shown_default = "local"}};
+                         "grid)"}};
 }
 
 DriveRun drive(DriveInputs o) {

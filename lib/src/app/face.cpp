@@ -17,7 +17,7 @@ constexpr std::array<std::pair<std::string_view, std::string_view>, 19> kWords{{
     {"PerformanceOptions::model = bekker", "--model bekker"},
     {"DriveOptions::distance, DriveOptions::duration or DriveOptions::waypoints",
      "--distance, --duration or --waypoints"},
-    {"DriveOptions::speed", "--speed"},
+    {"DriveOptions::performance.speed", "--speed"},
     {"DriveOptions::dt", "--dt"},
     {"DriveOptions::distance", "--distance"},
     {"DriveOptions::duration", "--duration"},

@@ -16,6 +16,7 @@
 #include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
@@ -354,6 +355,77 @@ Fields fields(WheelModelOptions& o) {
            .target = &o.efficiency,
            .help = "Drive efficiency, mechanical to electrical",
            .shown_default = "1"}};
+}
+
+const std::string& default_speed_text() {
+  static const std::string text = sig(PerformanceOptions{}.speed) + " m/s";
+  return text;
+}
+
+const std::string& default_equilibrium_text() {
+  static const std::string text = equilibrium_name(PerformanceOptions{}.equilibrium);
+  return text;
+}
+
+Fields fields(EvaluationInputs& o) {
+  return fields(o.wheel) +
+         Fields{{.name = "speed",
+                 .kind = FieldKind::quantity,
+                 .target = &o.speed,
+                 .help = "Vehicle speed (bare: m/s)",
+                 .quantity = QuantityKind::speed,
+                 .shown_default = default_speed_text()},
+                {.name = "equilibrium",
+                 .target = &o.equilibrium,
+                 .help = "common (one slip for every driven element) or local (each driven element "
+                         "balances the resistance on it, as in RPAT)",
+                 .choices = {"common", "local"},
+                 .shown_default = default_equilibrium_text()},
+                {.name = "no_multipass",
+                 .kind = FieldKind::flag,
+                 .target = &o.no_multipass,
+                 .help = "Following wheels on virgin soil (no rut compaction)",
+                 .excludes = {"multipass"}},
+                {.name = "multipass",
+                 .kind = FieldKind::flag,
+                 .target = &o.multipass,
+                 .help = "Following wheels in the ruts of those ahead: the default, and over a "
+                         "vehicle file's evaluation section that says otherwise",
+                 .excludes = {"no_multipass"}}};
+}
+
+void apply_evaluation_inputs(EvaluationInputs o, const Vehicle& v, PerformanceOptions& p) {
+  if (v.evaluation) {
+    const VehicleEvaluation& e = *v.evaluation;
+    auto number = [](double x) { return round_trip_number(x); };
+    if (o.wheel.model.empty() && e.model) o.wheel.model = *e.model;
+    if (o.wheel.slip_limit.empty() && e.slip_limit) o.wheel.slip_limit = number(*e.slip_limit);
+    if (!o.no_multipass && !o.multipass && e.multipass) o.no_multipass = !*e.multipass;
+    if (o.equilibrium.empty() && e.equilibrium) o.equilibrium = *e.equilibrium;
+    if (o.wheel.bulldozing.empty() && e.bulldozing) o.wheel.bulldozing = *e.bulldozing;
+    if (o.wheel.efficiency.empty() && e.efficiency) o.wheel.efficiency = number(*e.efficiency);
+    if (o.speed.empty() && e.speed) o.speed = number(*e.speed) + " m/s";
+    if (o.other_resistance.empty() && e.other_resistance) {
+      o.other_resistance = number(*e.other_resistance);
+    }
+  }
+  apply_wheel_model_options(o.wheel, v, p);
+  if (!o.speed.empty()) {
+    p.speed = option_in_range(spelled("speed"), o.speed, QuantityKind::speed, 0.0, 100.0);
+  }
+  if (!o.equilibrium.empty()) {
+    if (o.equilibrium != "common" && o.equilibrium != "local") {
+      throw InputError(spelled("equilibrium") + ": must be common or local, got \"" +
+                       one_line(o.equilibrium) + "\"");
+    }
+    p.equilibrium = o.equilibrium == "local" ? Equilibrium::local : Equilibrium::common;
+  }
+  p.multipass = !o.no_multipass;
+  if (!o.other_resistance.empty()) {
+    p.other_resistance_coefficient =
+        option_in_range(spelled("other_resistance"), o.other_resistance,
+                        QuantityKind::dimensionless, 0.0, 0.999, true);
+  }
 }
 
 void check_model_word(const std::string& word) {

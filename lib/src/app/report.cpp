@@ -42,25 +42,6 @@ DimensioningFactors parse_factors(const std::vector<std::string>& overrides) {
   return f;
 }
 
-// The options a vehicle file's `evaluation:` section gives (a design written by `terramech
-// synth -o`), where the command line gives none.
-ReportInputs with_vehicle_evaluation(ReportInputs o, const Vehicle& v) {
-  if (!v.evaluation) return o;
-  const VehicleEvaluation& e = *v.evaluation;
-  auto number = [](double x) { return round_trip_number(x); };
-  if (o.model.empty() && e.model) o.model = *e.model;
-  if (o.slip_limit.empty() && e.slip_limit) o.slip_limit = number(*e.slip_limit);
-  if (!o.no_multipass && !o.multipass && e.multipass) o.no_multipass = !*e.multipass;
-  if (o.equilibrium.empty() && e.equilibrium) o.equilibrium = *e.equilibrium;
-  if (o.bulldozing.empty() && e.bulldozing) o.bulldozing = *e.bulldozing;
-  if (o.efficiency.empty() && e.efficiency) o.efficiency = number(*e.efficiency);
-  if (o.speed.empty() && e.speed) o.speed = number(*e.speed) + " m/s";
-  if (o.other_resistance.empty() && e.other_resistance) {
-    o.other_resistance = number(*e.other_resistance);
-  }
-  return o;
-}
-
 // One value of the vehicle file replaced by a what-if option.
 struct Override {
   std::string key;  // body, gravity or mass
@@ -190,7 +171,7 @@ Fields fields(ReportInputs& o) {
            .target = &o.speed,
            .help = "Vehicle speed for power (bare: m/s)",
            .quantity = QuantityKind::speed,
-           .shown_default = "0.1"},
+           .shown_default = default_speed_text()},
           {.name = "slip",
            .kind = FieldKind::quantity,
            .target = &o.slip,
@@ -227,7 +208,7 @@ Fields fields(ReportInputs& o) {
            .help = "Operating point: common (one slip for every driven element) or local (each "
                    "driven element balances the resistance on it, as in RPAT)",
            .choices = {"common", "local"},
-           .shown_default = "common"},
+           .shown_default = default_equilibrium_text()},
           model_field(o.model),
           bulldozing_field(o.bulldozing),
           {.name = "rocks",
@@ -278,7 +259,7 @@ ReportRequest make_report_request(const ReportInputs& given, Vehicle vehicle,
     for (const Override& x : overrides)
       request.what_if.push_back({x.key, x.file, x.used});
   }
-  const ReportInputs o = with_vehicle_evaluation(given, request.vehicle);
+  const ReportInputs& o = given;
   if (soils) {
     request.soils = std::move(*soils);
   } else {
@@ -294,22 +275,18 @@ ReportRequest make_report_request(const ReportInputs& given, Vehicle vehicle,
     }
   }
   PerformanceOptions& p = request.options;
-  if (!o.speed.empty())
-    p.speed = option_in_range(spelled("--speed"), o.speed, QuantityKind::speed, 0, 100);
+  apply_evaluation_inputs({.wheel = {o.model, o.bulldozing, o.slip_limit, o.efficiency},
+                           .speed = o.speed,
+                           .equilibrium = o.equilibrium,
+                           .no_multipass = o.no_multipass,
+                           .multipass = o.multipass,
+                           .other_resistance = o.other_resistance},
+                          request.vehicle, p);
   if (!o.slip.empty()) {
     p.slip =
         option_in_range(spelled("--slip"), o.slip, QuantityKind::dimensionless, 0.0, 1.0, true);
   }
-  if (!o.other_resistance.empty()) {
-    p.other_resistance_coefficient =
-        option_in_range(spelled("--other-resistance"), o.other_resistance,
-                        QuantityKind::dimensionless, 0.0, 0.999, true);
-  }
-  p.multipass = !o.no_multipass;
-  p.equilibrium = o.equilibrium == "local" ? Equilibrium::local : Equilibrium::common;
   if (!o.rocks.empty()) request.rocks = parse_rock_site(o.rocks);
-  apply_wheel_model_options({o.model, o.bulldozing, o.slip_limit, o.efficiency}, request.vehicle,
-                            p);
   if (o.uncertainty.empty() && !(o.seed.empty() && o.sampling.empty())) {
     throw InputError(std::string(o.seed.empty() ? spelled("--sampling") : spelled("--seed")) +
                      " goes with " + spelled("--uncertainty") + " N");

@@ -10,6 +10,7 @@
 #include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/traversability.hpp"
@@ -21,9 +22,7 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 
 TraversabilityOptions options_of(const TraversabilityInputs& o, const Vehicle& v) {
   TraversabilityOptions t;
-  PerformanceOptions& p = t.performance;
-  apply_wheel_model_options(o.wheel, v, p);
-  if (!o.speed.empty()) p.speed = option_in_range(spelled("--speed"), o.speed, QuantityKind::speed, 0, 100);
+  apply_evaluation_inputs(o.evaluation, v, t.performance);
   if (!o.baseline.empty()) {
     t.baseline = option_in_range(spelled("--baseline"), o.baseline, QuantityKind::length, 0.0, 1e6);
   }
@@ -58,14 +57,19 @@ void note_inputs(const TraversabilityInputs& o) {
 }  // namespace
 
 Fields fields(TraversabilityInputs& o) {
-  return Fields{{.name = "DEM", .kind = FieldKind::path, .target = &o.dem, .help = "The DEM",
+  return Fields{{.name = "DEM",
+                 .kind = FieldKind::path,
+                 .target = &o.dem,
+                 .help = "The DEM",
                  .required = true},
                 {.name = "vehicle",
                  .kind = FieldKind::path,
                  .target = &o.vehicle,
                  .help = "Vehicle id or path",
                  .required = true},
-                {.name = "vehicle_dir", .kind = FieldKind::path, .target = &o.vehicle_dir,
+                {.name = "vehicle_dir",
+                 .kind = FieldKind::path,
+                 .target = &o.vehicle_dir,
                  .help = "Vehicle directory"},
                 {.name = "soil",
                  .kind = FieldKind::path,
@@ -77,22 +81,20 @@ Fields fields(TraversabilityInputs& o) {
                  .target = &o.soil_map,
                  .help = "A soil map (terrain generate)",
                  .excludes = {"soil"}},
-                {.name = "soil_dir", .kind = FieldKind::path, .target = &o.soil_dir,
+                {.name = "soil_dir",
+                 .kind = FieldKind::path,
+                 .target = &o.soil_dir,
                  .help = "Soil directory"},
-                {.name = "rocks_csv", .kind = FieldKind::path, .target = &o.rocks_csv,
+                {.name = "rocks_csv",
+                 .kind = FieldKind::path,
+                 .target = &o.rocks_csv,
                  .help = "Rocks to check against the negotiable height"},
                 {.name = "baseline",
                  .kind = FieldKind::quantity,
                  .target = &o.baseline,
                  .help = "Slope baseline (default: the wheelbase, else the vehicle length)",
                  .quantity = QuantityKind::length}} +
-         fields(o.wheel) +
-         Fields{{.name = "speed",
-                 .kind = FieldKind::quantity,
-                 .target = &o.speed,
-                 .help = "Vehicle speed for the energy (bare: m/s)",
-                 .quantity = QuantityKind::speed,
-                 .shown_default = "0.1"}};
+         fields(o.evaluation);
 }
 
 TraversabilityRun traversability(TraversabilityInputs o) {
@@ -158,6 +160,7 @@ json::Value traversability_json(const TraversabilityRun& run, const std::string&
                       {"map", map_file},
                       {"vehicle", run.vehicle.id},
                       {"model", model_word(effective_model(run.vehicle, run.options.performance))},
+                      {"evaluation", evaluation_json(run.vehicle, run.options.performance)},
                       {"baseline", map.baseline},
                       {"max_rock_height", map.max_rock_height ? json::Value(*map.max_rock_height)
                                                               : json::Value(nullptr)},

@@ -1,5 +1,6 @@
 #include <ostream>
 
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/performance/verdict.hpp"
 #include "terramech/report/report.hpp"
 
@@ -175,16 +176,7 @@ json::Value case_json(const Report& r, const ReportCase& c) {
       what_if.emplace_back(x.key, json::Object{{"file", x.file}, {"used", x.used}});
     o.emplace_back("what_if", std::move(what_if));
   }
-  json::Object options;
-  options.emplace_back("slip", r.options.slip ? json::Value(*r.options.slip) : nullptr);
-  options.emplace_back("slip_limit", r.options.slip_limit);
-  options.emplace_back("speed", r.options.speed);
-  options.emplace_back("efficiency", r.options.efficiency);
-  options.emplace_back("multipass", r.options.multipass);
-  options.emplace_back("other_resistance_coefficient", r.options.other_resistance_coefficient);
-  options.emplace_back("equilibrium",
-                       r.options.equilibrium == Equilibrium::local ? "local" : "common");
-  o.emplace_back("options", std::move(options));
+  o.emplace_back("evaluation", evaluation_json(r.vehicle, r.options));
   json::Array elements;
   for (const auto& e : p.elements)
     elements.push_back(element_json(e, imm));

@@ -76,7 +76,7 @@ Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOp
       undriven += c.own;
     }
   }
-  bool local_ok = o.equilibrium == Equilibrium::local && driven_load > 0.0;
+  bool local_ok = o.performance.equilibrium == Equilibrium::local && driven_load > 0.0;
   for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
     Contact& c = cs[k];
     if (!c.slot.driven || !c.slot.on_ground) continue;
@@ -130,7 +130,7 @@ Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>&
                          const DriveOptions& o) {
   Solved s;
   s.slip.assign(cs.size(), 0.0);
-  bool local_ok = o.equilibrium == Equilibrium::local;
+  bool local_ok = o.performance.equilibrium == Equilibrium::local;
   std::array<double, 2> common_range{-1.0, 1.0};
   for (const Contact& c : cs) {
     if (!c.slot.on_ground) continue;
@@ -217,9 +217,9 @@ double skid_couple(std::vector<Contact>& cs, const std::vector<std::array<double
 
 void check_options(const DriveOptions& o) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
-  if (!positive(o.speed)) {
-    throw InputError("DriveOptions::speed must be positive, got " + format_number(o.speed) +
-                     " m/s");
+  if (!positive(o.performance.speed)) {
+    throw InputError("DriveOptions::performance.speed must be positive, got " +
+                     format_number(o.performance.speed) + " m/s");
   }
   if (!positive(o.dt) || o.dt > 10.0) {
     throw InputError("DriveOptions::dt must be in (0, 10] s, got " + format_number(o.dt) + " s");
@@ -240,7 +240,8 @@ void check_options(const DriveOptions& o) {
   if (o.duration && !positive(*o.duration)) {
     throw InputError("DriveOptions::duration must be positive, got " + format_number(*o.duration));
   }
-  if (!std::isfinite(o.skid_difference) || std::abs(o.skid_difference) > 2.0 * o.speed) {
+  if (!std::isfinite(o.skid_difference) ||
+      std::abs(o.skid_difference) > 2.0 * o.performance.speed) {
     throw InputError("drive: the skid speed difference must be at most twice the speed");
   }
   double path = 0.0;
@@ -248,9 +249,10 @@ void check_options(const DriveOptions& o) {
     path += std::hypot(o.waypoints[k][0] - o.waypoints[k - 1][0],
                        o.waypoints[k][1] - o.waypoints[k - 1][1]);
   }
-  const double time = o.duration   ? *o.duration
-                      : o.distance ? *o.distance / o.speed
-                                   : 3.0 * (path + 1.0) / o.speed;  // room for the turns
+  const double time = o.duration ? *o.duration
+                      : o.distance
+                          ? *o.distance / o.performance.speed
+                          : 3.0 * (path + 1.0) / o.performance.speed;  // room for the turns
   // Every step is kept (DriveResult::steps) and written at the end, so the steps the options
   // imply are bounded before the first one: docs/traverse.md, "Limits".
   if (time / o.dt > static_cast<double>(o.max_steps)) {
@@ -458,6 +460,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   struct Marked {
     std::optional<std::size_t> cell;
     double sinkage = 0.0;
+    double x = 0.0, y = 0.0;  // where it marked [m]
   };
   std::vector<Marked> marked(body.size());
   if (use_passes && o.arrived_in_ruts) {
@@ -535,8 +538,8 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                         ? std::copysign(steer->max_curvature, e)
                         : std::clamp(pursuit, -steer->max_curvature, steer->max_curvature);
       } else {
-        const double rate = o.speed * pursuit;
-        const double limit = o.speed;
+        const double rate = o.performance.speed * pursuit;
+        const double limit = o.performance.speed;
         skid = std::clamp(rate * std::max(result.track_width, 1e-9), -limit, limit);
         if (std::abs(e) > 0.5 * std::numbers::pi) skid = e > 0 ? limit : -limit;
       }
@@ -549,11 +552,12 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     std::vector<double> ground(body.size());
     for (std::size_t k = 0; k < body.size(); ++k) {
       if (steer && curvature != 0.0) {
-        velocity[k] = {o.speed * (1.0 - curvature * body[k][1]),
-                       o.speed * curvature * (body[k][0] - steer->centre_x)};
+        velocity[k] = {o.performance.speed * (1.0 - curvature * body[k][1]),
+                       o.performance.speed * curvature * (body[k][0] - steer->centre_x)};
       } else {
-        velocity[k] = {o.speed + (half_track > 0.0 ? -0.5 * skid * body[k][1] / half_track : 0.0),
-                       0.0};
+        velocity[k] = {
+            o.performance.speed + (half_track > 0.0 ? -0.5 * skid * body[k][1] / half_track : 0.0),
+            0.0};
       }
       ground[k] = std::hypot(velocity[k][0], velocity[k][1]);
     }
@@ -790,9 +794,22 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       // sinks deeper than it marked.
       const auto cell = pass_cell(dem.geometry, placed[k].contact_x, placed[k].contact_y);
       if (cell == marked[k].cell && st.wheels[k].sinkage <= marked[k].sinkage) continue;
-      marked[k] = {cell, st.wheels[k].sinkage};
-      mark_pass(passes, placed[k].contact_x, placed[k].contact_y, yaw, w.width,
-                st.wheels[k].sinkage, static_cast<std::uint32_t>(k));
+      const double cx = placed[k].contact_x, cy = placed[k].contact_y;
+      if (marked[k].cell && cell != marked[k].cell) {
+        // A step longer than half a cell (a fast rover, a long dt) runs over the cells between
+        // too, so that the rut behind it has no gaps.
+        const double half_cell = 0.5 * std::min(dem.geometry.cell_x, dem.geometry.cell_y);
+        const double length = std::hypot(cx - marked[k].x, cy - marked[k].y);
+        const int pieces = static_cast<int>(std::ceil(length / half_cell));
+        for (int j = 1; j < pieces && j < 10'000; ++j) {
+          const double f = static_cast<double>(j) / pieces;
+          mark_pass(passes, marked[k].x + f * (cx - marked[k].x),
+                    marked[k].y + f * (cy - marked[k].y), yaw, w.width, st.wheels[k].sinkage,
+                    static_cast<std::uint32_t>(k));
+        }
+      }
+      marked[k] = {cell, st.wheels[k].sinkage, cx, cy};
+      mark_pass(passes, cx, cy, yaw, w.width, st.wheels[k].sinkage, static_cast<std::uint32_t>(k));
     }
     // Horn: each wheel's ground motion, as two points, on the ground and at the axle, that move
     // together. Skid-steered, a wheel moves along the heading and is fused at its lateral
@@ -804,10 +821,10 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       const double bx = turning ? body[k][0] : 0.0, by = body[k][1];
       // Body-frame displacement; a slide down a side slope (roll > 0: towards -y) adds
       // v tan(drift) across.
-      double mx = velocity[k][0] * o.dt, my = -o.speed * std::tan(drift) * o.dt;
+      double mx = velocity[k][0] * o.dt, my = -o.performance.speed * std::tan(drift) * o.dt;
       if (turning) {
         // The exact arc of the body point (bx, by) about (centre_x, 1 / curvature).
-        const double a = o.speed * curvature * o.dt;
+        const double a = o.performance.speed * curvature * o.dt;
         const double rx = bx - steer->centre_x, ry = by - 1.0 / curvature;
         mx = rx * std::cos(a) - ry * std::sin(a) - rx;
         my += rx * std::sin(a) + ry * std::cos(a) - ry;
@@ -823,8 +840,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       motion = absolute_orientation(from, to);
     } else {
       // One line of wheels: along the heading, and down a side slope.
-      const double across = -o.speed * std::tan(drift) * o.dt;
-      motion.translation = {o.speed * o.dt * c - across * s, o.speed * o.dt * s + across * c, 0.0};
+      const double across = -o.performance.speed * std::tan(drift) * o.dt;
+      motion.translation = {o.performance.speed * o.dt * c - across * s,
+                            o.performance.speed * o.dt * s + across * c, 0.0};
     }
     const Vector3 next = motion.apply({x, y, 0.0});
     const double moved = std::hypot(next[0] - x, next[1] - y);

@@ -8,6 +8,7 @@
 #include "terramech/io/base64.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/svg_plot.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/hillshade.hpp"
 #include "terramech/terrain/raster_io.hpp"
 
@@ -45,6 +46,7 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
     warnings.emplace_back(w);
   return json::Object{{"vehicle", v.id},
                       {"model", wheel_model_name(d.performance.model)},
+                      {"evaluation", evaluation_json(v, d.performance)},
                       {"status", std::string(drive_status_name(r.status))},
                       {"reason", r.reason},
                       {"distance", r.distance},
@@ -217,9 +219,8 @@ std::string drive_csv(const DriveResult& r) {
 std::string drive_text(const DriveResult& r, const Vehicle& v, const DriveOptions& d,
                        const std::string& terrain) {
   std::ostringstream t;
-  t << "terramech drive: " << v.id << " on " << terrain << " ("
-    << wheel_model_name(d.performance.model) << " wheels, "
-    << (d.equilibrium == Equilibrium::local ? "local" : "common") << " equilibrium)\n"
+  t << "terramech drive: " << v.id << " on " << terrain << "\n"
+    << "  evaluation    " << evaluation_line(v, d.performance) << "\n"
     << "  status        " << drive_status_name(r.status) << ": " << r.reason << "\n"
     << "  distance      " << format_number(r.distance) << " m in " << format_number(r.duration)
     << " s (" << r.steps.size() << " steps of " << format_number(d.dt) << " s)\n"

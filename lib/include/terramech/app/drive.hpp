@@ -31,12 +31,9 @@ struct DriveInputs {
   std::string distance;
   std::string duration;
   std::string waypoints;  ///< CSV: x [m],y [m]
-  std::string speed = "5 cm/s";
-  std::string skid;  ///< right minus left ground speed
+  std::string skid;       ///< right minus left ground speed
   std::string dt = "0.1 s";
-  std::string equilibrium = "local";
-  WheelModelOptions wheel;
-  bool no_multipass = false;
+  EvaluationInputs evaluation;  ///< the speed, equilibrium, wheel model and multipass
   bool exact_wheels = false;
   std::string passes_in;  ///< the pass map of earlier traverses
 };

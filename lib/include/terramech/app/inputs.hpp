@@ -164,6 +164,32 @@ void check_model_word(const std::string& word);
 void apply_wheel_model_options(const WheelModelOptions& options, const Vehicle& vehicle,
                                PerformanceOptions& p);
 
+/// The evaluation settings as given (terramech/performance/evaluation_document.hpp): the wheel
+/// model's, the speed, the equilibrium and multipass. What is not given comes from the vehicle
+/// file's `evaluation:` section, else from PerformanceOptions' defaults, the one set every
+/// command starts from.
+struct EvaluationInputs {
+  WheelModelOptions wheel;  ///< model, bulldozing, slip limit, efficiency
+  std::string speed;        ///< empty: the default
+  std::string equilibrium;  ///< common, local; empty: the default
+  bool no_multipass = false;
+  bool multipass = false;        ///< in the ruts even where the vehicle file's evaluation says not
+  std::string other_resistance;  ///< a fraction of the normal load; empty: the default
+};
+
+/// `model`, `bulldozing`, `slip_limit`, `efficiency`, `speed`, `equilibrium`, `no_multipass`
+/// and `multipass` (`other_resistance` is the report's alone: report.hpp).
+[[nodiscard]] Fields fields(EvaluationInputs& options);
+
+/// The default of a setting as help shows it: "0.1 m/s", "common".
+[[nodiscard]] const std::string& default_speed_text();
+[[nodiscard]] const std::string& default_equilibrium_text();
+
+/// Sets `p` from `given`, where it is silent from `vehicle`'s evaluation section, else keeps
+/// p's defaults (apply_wheel_model_options for the wheel model's settings).
+/// @throws InputError for a value out of range
+void apply_evaluation_inputs(EvaluationInputs given, const Vehicle& vehicle, PerformanceOptions& p);
+
 /// `v` with `digits` significant digits, for text output.
 [[nodiscard]] std::string sig(double v, int digits = 4);
 

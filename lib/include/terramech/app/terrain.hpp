@@ -75,9 +75,8 @@ struct TraversabilityInputs {
   std::string soil_map;
   std::string soil_dir;
   std::string rocks_csv;
-  std::string baseline;  ///< empty: the wheelbase
-  WheelModelOptions wheel;
-  std::string speed;
+  std::string baseline;         ///< empty: the wheelbase
+  EvaluationInputs evaluation;  ///< the speed, equilibrium, wheel model and multipass
 };
 
 /// The table of TraversabilityInputs.

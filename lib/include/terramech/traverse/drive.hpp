@@ -44,11 +44,12 @@ struct DriveOptions {
   /// stop at the last; a point counts as reached within `waypoint_tolerance`.
   std::vector<std::array<double, 2>> waypoints;
   double waypoint_tolerance = 0.5;  ///< [m]
-  double speed = 0.05;              ///< commanded ground speed [m/s], > 0
   double skid_difference = 0.0;     ///< right minus left wheel ground speed [m/s]
   double dt = 0.1;                  ///< time step [s]
-  Equilibrium equilibrium = Equilibrium::local;
-  PerformanceOptions performance;  ///< model, slip limit, bulldozing, multipass, efficiency
+  /// The evaluation settings, the same as every command's (performance/evaluation_document.hpp):
+  /// the commanded ground speed (`speed` [m/s], > 0), the equilibrium, model, slip limit,
+  /// bulldozing, multipass and efficiency.
+  PerformanceOptions performance;
   /// The most steps a drive may take: every step is kept in DriveResult::steps (about 0.7 kB
   /// each for six wheels) and the CLI writes them all (about 10 kB each at the peak while the
   /// JSON is written, 2.4 kB in the file), so a drive
