@@ -33,9 +33,10 @@ std::string text_value(const Figure& f, const CalculatorPoint& p) {
   return sig(v * f.text_scale, 4);
 }
 
-// The SI unit of a figure as a CSV header suffix ("_N_m", "_rad"; none when dimensionless).
+// The unit of a figure as a CSV header suffix ("_N_m", "_deg"; none when dimensionless): SI, and
+// angles in degrees as in every text and CSV (README, "Formats").
 std::string csv_suffix(const Figure& f) {
-  if (f.text_scale != 1.0) return "_rad";
+  if (f.text_scale != 1.0) return "_deg";
   if (f.unit.empty() || f.unit == "-") return "";
   std::string u = "_";
   for (const char c : f.unit) {
@@ -166,7 +167,7 @@ std::string to_csv(const CalculatorOutput& out) {
     if (out.slip_given) csv.append(round_trip_number(p.slip));
     for (const Figure& f : p.figures) {
       csv.push_back(',');
-      if (!f.absent && !out.immobilised) csv.append(round_trip_number(f.value));
+      if (!f.absent && !out.immobilised) csv.append(round_trip_number(f.value * f.text_scale));
     }
     csv.push_back('\n');
   }

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <numbers>
 
 #include "support.hpp"
 
@@ -69,6 +70,30 @@ TEST_CASE("drive --format json follows the contract, csv has a row per step") {
   CHECK(std::count(csv.out.begin(), csv.out.end(), '\n') ==
         static_cast<std::ptrdiff_t>(steps.size()) + 1);
   CHECK_THAT(csv.out, Contains("w6_sinkage_m"));
+  {
+    // Angles in degrees in the CSV (README, "Formats"), radians in the JSON: the same heading.
+    const auto cells = [](const std::string& line) {
+      std::vector<std::string> out(1);
+      for (const char c : line) {
+        if (c == ',') {
+          out.emplace_back();
+        } else {
+          out.back().push_back(c);
+        }
+      }
+      return out;
+    };
+    const std::string& t = csv.out;
+    const auto header = cells(t.substr(0, t.find('\n')));
+    const std::size_t end = t.rfind('\n', t.size() - 2);
+    const auto last = cells(t.substr(end + 1, t.size() - end - 2));
+    const auto yaw = std::find(header.begin(), header.end(), "yaw_deg");
+    REQUIRE(yaw != header.end());
+    CHECK(std::find(header.begin(), header.end(), "yaw_rad") == header.end());
+    const double json_yaw = steps.back().at("yaw").get<double>();
+    CHECK(std::stod(last.at(static_cast<std::size_t>(yaw - header.begin()))) ==
+          Approx(json_yaw * 180.0 / std::numbers::pi).margin(1e-9));
+  }
   const auto text =
       run(kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
                            "--start", "4,6", "--distance", "50cm", "--model", "bekker"}));

@@ -4,6 +4,8 @@
 // exactly as the JSON's; text shows round-off as 0; a parse error points at its command's help.
 #include <catch2/catch.hpp>
 
+#include <numbers>
+
 #include <charconv>
 #include <filesystem>
 #include <sstream>
@@ -89,10 +91,12 @@ TEST_CASE("wheel and track write CSV: one rectangular table that reads back as t
         // The header is key_unit; the JSON key is the part before the SI unit.
         const std::string& h = rows[0][c];
         std::string key = h;
-        for (const char* unit : {"_N_m", "_rad", "_m", "_N", "_Pa"}) {
+        bool degrees = false;  // angles in degrees in the CSV, radians in the JSON
+        for (const char* unit : {"_N_m", "_deg", "_m", "_N", "_Pa"}) {
           const std::string u = unit;
           if (key.size() > u.size() && key.ends_with(u)) {
             key.resize(key.size() - u.size());
+            degrees = u == "_deg";
             break;
           }
         }
@@ -101,7 +105,8 @@ TEST_CASE("wheel and track write CSV: one rectangular table that reads back as t
         if (v.is_null()) {
           CHECK(rows[k][c].empty());
         } else {
-          CHECK(number(rows[k][c]) == v.get<double>());  // exactly: the CSV round-trips
+          // exactly: the CSV round-trips (an angle is the JSON's radians times 180/pi)
+          CHECK(number(rows[k][c]) == v.get<double>() * (degrees ? 180.0 / std::numbers::pi : 1.0));
         }
       }
     }

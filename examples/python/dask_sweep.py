@@ -41,8 +41,9 @@ import terramech
 
 AXES = (("diameter", "m", "0.3:1.2/46"), ("width", "m", "0.1:0.5/21"), ("load", "N", "100:400/7"),
         ("slip", "", "0:0.8/17"))
-# The unit of each result key, as the CLI's CSV names them (empty: dimensionless).
-UNITS = {"sinkage": "m", "entry_angle": "rad", "max_stress_angle": "rad", "exit_angle": "rad",
+# The unit of each result key, as the CLI's CSV names them (empty: dimensionless); angles are in
+# degrees in every CSV, as in the CLI's (the Python results are in radians).
+UNITS = {"sinkage": "m", "entry_angle": "deg", "max_stress_angle": "deg", "exit_angle": "deg",
          "contact_length": "m", "compaction_resistance": "N", "bulldozing_resistance": "N",
          "soil_thrust": "N", "max_soil_thrust": "N", "drawbar_pull": "N", "torque": "N_m",
          "tractive_efficiency": "", "vertical_force_residual": "", "valid": "",
@@ -220,7 +221,7 @@ def write_csv(args, columns, result, out):
             raise ValueError(f"no unit known for the result key {key!r}")
         names.append(f"{key}_{UNITS[key]}" if UNITS[key] else key)
     out.write(",".join(names) + "\n")
-    table = list(columns) + list(result.values())
+    table = list(columns) + [np.degrees(v) if UNITS[k] == "deg" else v for k, v in result.items()]
     for k in range(columns[0].size):
         out.write(",".join(text(c[k]) for c in table) + "\n")
 

@@ -187,7 +187,8 @@ json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOption
 }
 
 std::string drive_csv(const DriveResult& r) {
-  std::string csv = "t_s,x_m,y_m,z_m,roll_rad,pitch_rad,yaw_rad,speed_m_s,slip,power_W,energy_J";
+  // Angles in degrees, as every text and CSV (README, "Formats"); radians only in the JSON.
+  std::string csv = "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,speed_m_s,slip,power_W,energy_J";
   const std::size_t n = r.steps.empty() ? 0 : r.steps.front().wheels.size();
   for (std::size_t k = 1; k <= n; ++k) {
     std::string w = "w";  // appended, not "w" + ...: GCC 12 warns falsely (-Wrestrict) on that
@@ -200,8 +201,8 @@ std::string drive_csv(const DriveResult& r) {
   csv += "\n";
   for (const DriveStep& s : r.steps) {
     std::string line;
-    for (const double v :
-         {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.speed, s.slip, s.power, s.energy}) {
+    for (const double v : {s.t, s.x, s.y, s.z, s.roll / kDeg, s.pitch / kDeg, s.yaw / kDeg, s.speed,
+                           s.slip, s.power, s.energy}) {
       if (!line.empty()) line.push_back(',');
       line.append(json::number(v));
     }
