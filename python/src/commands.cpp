@@ -233,7 +233,7 @@ py::object drive(const py::object& vehicle, const py::object& terrain, const py:
   set_vehicle(in.vehicle, in.vehicle_dir, vehicle, kwargs);
   in.dem = grid_of("terrain", terrain, cell_size, origin);
   in.terrain = in.dem ? std::string(kArrayName) : path_argument("terrain", terrain);
-  if (!soil.is_none()) set_soil(in.soil, in.soil_dir, soil, kwargs);
+  if (!soil.is_none()) set_soil(in.soil.soil, in.soil.soil_dir, soil, kwargs);
   set_fields("drive", fields, kwargs, {"terrain", "soil"});
   return to_python(
       without_gil([&] { return app::drive_document(app::drive(std::move(in)), "json"); }).json);
@@ -257,7 +257,7 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
   in.grid = grid_of("dem", dem, cell_size, origin);
   in.dem = in.grid ? std::string(kArrayName) : path_argument("dem", dem);
   set_vehicle(in.vehicle, in.vehicle_dir, vehicle, kwargs);
-  if (!soil.is_none()) set_soil(in.soil, in.soil_dir, soil, kwargs);
+  if (!soil.is_none()) set_soil(in.soil.soil, in.soil.soil_dir, soil, kwargs);
   set_fields("terrain_traversability", fields, kwargs, {"vehicle", "soil"});
   const std::string dem_name = in.dem;
   const app::TraversabilityRun run =

@@ -91,22 +91,9 @@ Fields fields(DriveInputs& o) {
                  .kind = FieldKind::path,
                  .target = &o.terrain,
                  .help = "The DEM (GeoTIFF, ESRI ASCII, PGM, any GDAL raster)",
-                 .required = true},
-                {.name = "soil",
-                 .kind = FieldKind::path,
-                 .target = &o.soil,
-                 .help = "One soil everywhere (id or path)",
-                 .excludes = {"soil_map"}},
-                {.name = "soil_map",
-                 .kind = FieldKind::path,
-                 .target = &o.soil_map,
-                 .help = "A soil map of the DEM's grid",
-                 .excludes = {"soil"}},
-                {.name = "soil_dir",
-                 .kind = FieldKind::path,
-                 .target = &o.soil_dir,
-                 .help = "Soil directory"},
-                {.name = "start",
+                 .required = true}} +
+         fields(o.soil, "A soil map of the DEM's grid") +
+         Fields{{.name = "start",
                  .target = &o.start,
                  .help = "Start X,Y in map coordinates (bare: m)",
                  .required = true},
@@ -156,11 +143,7 @@ Fields fields(DriveInputs& o) {
 
 DriveRun drive(DriveInputs o) {
   check(fields(o));
-  if (o.soil.empty() == o.soil_map.empty()) {
-    throw InputError("drive: give " + spelled("soil") + " S or " + spelled("soil_map") + " MAP");
-  }
   if (!o.dem) note_input(o.terrain);
-  if (!o.soil_map.empty()) note_input(o.soil_map);
   if (!o.waypoints.empty()) note_input(o.waypoints);
   if (!o.passes_in.empty()) note_input(o.passes_in);
   DriveRun run;
@@ -169,18 +152,9 @@ DriveRun drive(DriveInputs o) {
   run.options = options_of(o, run.vehicle);
   run.dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
   if (!o.passes_in.empty()) run.options.prior_passes = read_passes(o.passes_in, run.dem.geometry);
-  std::vector<Soil> soils;
-  if (!o.soil_map.empty()) {
-    run.map = read_soil_map(o.soil_map);
-    for (const std::string& id : run.map.soils)
-      soils.push_back(find_soil(id, o.soil_dir));
-  } else {
-    soils.push_back(find_soil(o.soil, o.soil_dir));
-    run.map.geometry = run.dem.geometry;
-    run.map.cells.assign(run.dem.geometry.cells(), 0);
-    run.map.soils = {soils.front().id};
-  }
-  run.result = simulate_drive(run.vehicle, run.dem, run.map, soils, run.options);
+  SoilsOnGrid on = soils_on(o.soil, run.dem.geometry, "drive");
+  run.map = std::move(on.map);
+  run.result = simulate_drive(run.vehicle, run.dem, run.map, on.soils, run.options);
   return run;
 }
 

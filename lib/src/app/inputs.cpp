@@ -18,6 +18,7 @@
 #include "terramech/io/message.hpp"
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/soil/soil_file.hpp"
+#include "terramech/terrain/raster_io.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
 namespace terramech::app {
@@ -355,6 +356,44 @@ Fields fields(WheelModelOptions& o) {
            .target = &o.efficiency,
            .help = "Drive efficiency, mechanical to electrical",
            .shown_default = "1"}};
+}
+
+Fields fields(SoilOrMapInputs& o, std::string_view map_help) {
+  return {{.name = "soil",
+           .kind = FieldKind::path,
+           .target = &o.soil,
+           .help = "One soil everywhere (id or path)",
+           .excludes = {"soil_map"}},
+          {.name = "soil_map",
+           .kind = FieldKind::path,
+           .target = &o.soil_map,
+           .help = map_help,
+           .excludes = {"soil"}},
+          {.name = "soil_dir",
+           .kind = FieldKind::path,
+           .target = &o.soil_dir,
+           .help = "Soil directory"}};
+}
+
+SoilsOnGrid soils_on(const SoilOrMapInputs& o, const GridGeometry& grid,
+                     const std::string& command) {
+  if (o.soil.empty() == o.soil_map.empty()) {
+    throw InputError(command + ": give " + spelled("soil") + " S or " + spelled("soil_map") +
+                     " MAP");
+  }
+  SoilsOnGrid out;
+  if (!o.soil_map.empty()) {
+    note_input(o.soil_map);
+    out.map = read_soil_map(o.soil_map);
+    for (const std::string& id : out.map.soils)
+      out.soils.push_back(find_soil(id, o.soil_dir));
+  } else {
+    out.soils.push_back(find_soil(o.soil, o.soil_dir));
+    out.map.geometry = grid;
+    out.map.cells.assign(grid.cells(), 0);
+    out.map.soils = {out.soils.front().id};
+  }
+  return out;
 }
 
 const std::string& default_speed_text() {

@@ -50,7 +50,6 @@ namespace {
 // The files the run reads, which no output may overwrite.
 void note_inputs(const TraversabilityInputs& o) {
   if (!o.grid) note_input(o.dem);
-  if (!o.soil_map.empty()) note_input(o.soil_map);
   if (!o.rocks_csv.empty()) note_input(o.rocks_csv);
 }
 
@@ -70,22 +69,9 @@ Fields fields(TraversabilityInputs& o) {
                 {.name = "vehicle_dir",
                  .kind = FieldKind::path,
                  .target = &o.vehicle_dir,
-                 .help = "Vehicle directory"},
-                {.name = "soil",
-                 .kind = FieldKind::path,
-                 .target = &o.soil,
-                 .help = "One soil everywhere (id or path)",
-                 .excludes = {"soil_map"}},
-                {.name = "soil_map",
-                 .kind = FieldKind::path,
-                 .target = &o.soil_map,
-                 .help = "A soil map (terrain generate)",
-                 .excludes = {"soil"}},
-                {.name = "soil_dir",
-                 .kind = FieldKind::path,
-                 .target = &o.soil_dir,
-                 .help = "Soil directory"},
-                {.name = "rocks_csv",
+                 .help = "Vehicle directory"}} +
+         fields(o.soil, "A soil map (terrain generate)") +
+         Fields{{.name = "rocks_csv",
                  .kind = FieldKind::path,
                  .target = &o.rocks_csv,
                  .help = "Rocks to check against the negotiable height"},
@@ -99,32 +85,17 @@ Fields fields(TraversabilityInputs& o) {
 
 TraversabilityRun traversability(TraversabilityInputs o) {
   check(fields(o));
-  if (o.soil.empty() == o.soil_map.empty()) {
-    throw InputError("terrain traversability: give " + spelled("soil") + " S or " +
-                     spelled("soil_map") + " MAP");
-  }
   note_inputs(o);
   const HeightGrid dem = o.grid ? std::move(*o.grid) : read_dem(o.dem);
   TraversabilityRun run;
   run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
   run.options = options_of(o, run.vehicle);
-  SoilMap soil_map;
-  std::vector<Soil> soils;
-  if (!o.soil_map.empty()) {
-    soil_map = read_soil_map(o.soil_map);
-    for (const std::string& id : soil_map.soils)
-      soils.push_back(find_soil(id, o.soil_dir));
-  } else {
-    soils.push_back(find_soil(o.soil, o.soil_dir));
-    soil_map.geometry = dem.geometry;
-    soil_map.cells.assign(dem.geometry.cells(), 0);
-    soil_map.soils = {soils.front().id};
-  }
+  const SoilsOnGrid on = soils_on(o.soil, dem.geometry, "terrain traversability");
   std::vector<Rock> rocks;
   if (!o.rocks_csv.empty()) {
     rocks = read_rocks_csv(o.rocks_csv).rocks;
   }
-  run.map = traversability_map(dem, soil_map, soils, run.vehicle, rocks, run.options);
+  run.map = traversability_map(dem, on.map, on.soils, run.vehicle, rocks, run.options);
   return run;
 }
 

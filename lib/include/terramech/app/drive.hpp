@@ -23,10 +23,8 @@ struct DriveInputs {
   /// The DEM given in memory (the Python package's height arrays): used instead of reading
   /// `terrain`, which only names it.
   std::optional<HeightGrid> dem;
-  std::string soil;
-  std::string soil_map;
-  std::string soil_dir;
-  std::string start;  ///< "X,Y" in map metres
+  SoilOrMapInputs soil;  ///< one soil, or a soil map of the DEM's grid
+  std::string start;     ///< "X,Y" in map metres
   std::string heading = "0";
   std::string distance;
   std::string duration;

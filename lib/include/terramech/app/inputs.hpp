@@ -16,6 +16,7 @@
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil.hpp"
+#include "terramech/terrain/grid.hpp"
 #include "terramech/units/quantity.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
@@ -163,6 +164,29 @@ void check_model_word(const std::string& word);
 ///   wheeled, or test data of another wheel than the vehicle's
 void apply_wheel_model_options(const WheelModelOptions& options, const Vehicle& vehicle,
                                PerformanceOptions& p);
+
+/// The soil of a run over a DEM, as given: one soil everywhere, or a soil map of the DEM's grid
+/// (its soils by id in the soil directory).
+struct SoilOrMapInputs {
+  std::string soil;
+  std::string soil_map;
+  std::string soil_dir;
+};
+
+/// `soil` and `soil_map` (which exclude each other) and `soil_dir`; `map_help` is the soil map's
+/// help.
+[[nodiscard]] Fields fields(SoilOrMapInputs& options, std::string_view map_help);
+
+/// The soil map and its soils on `grid`: the soil map read, or the one soil over every cell.
+struct SoilsOnGrid {
+  SoilMap map;
+  std::vector<Soil> soils;
+};
+/// @param command the command, which the message for neither or both given names
+/// @throws InputError unless exactly one of soil and soil_map is given, or for a file or id that
+///   cannot be read
+[[nodiscard]] SoilsOnGrid soils_on(const SoilOrMapInputs& given, const GridGeometry& grid,
+                                   const std::string& command);
 
 /// The evaluation settings as given (terramech/performance/evaluation_document.hpp): the wheel
 /// model's, the speed, the equilibrium and multipass. What is not given comes from the vehicle

@@ -71,9 +71,7 @@ struct TraversabilityInputs {
   std::optional<HeightGrid> grid;
   std::string vehicle;
   std::string vehicle_dir;
-  std::string soil;
-  std::string soil_map;
-  std::string soil_dir;
+  SoilOrMapInputs soil;  ///< one soil, or a soil map of the DEM's grid
   std::string rocks_csv;
   std::string baseline;         ///< empty: the wheelbase
   EvaluationInputs evaluation;  ///< the speed, equilibrium, wheel model and multipass
