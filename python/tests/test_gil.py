@@ -1,10 +1,16 @@
 """Every computation releases the GIL (issue 27: Python binds the library, no std::cout capture):
 while a terramech call runs over and over in a worker thread, a pure-Python loop in the main
-thread keeps at least half the rate it has alone."""
+thread keeps at least half its rate.
+
+Its rate to compare with is the loop's beside a worker thread that does the same kind of work
+without the GIL (zlib compressing a few MB, which releases it): on a loaded machine (ctest -j2
+runs other tests beside this one) the worker's CPU alone slows the loop, and that is not what
+is tested. Alone on this 2-core machine the two rates are the same."""
 
 import os
 import threading
 import time
+import zlib
 
 import numpy as np
 import pytest
@@ -46,6 +52,14 @@ def loop_rate(seconds):
     return n / seconds
 
 
+BYTES = os.urandom(1 << 22)
+
+
+def without_gil():
+    """CPU work of a few tens of milliseconds that releases the GIL."""
+    zlib.compress(BYTES, 6)
+
+
 def rate_while(call, seconds):
     """The loop's rate while `call` runs again and again in a worker thread."""
     stop = threading.Event()
@@ -75,12 +89,12 @@ def test_a_call_in_a_worker_thread_leaves_the_main_thread_at_least_half_its_rate
     call()  # warm: files read once, tables built
     ratios = []
     for _ in range(3):  # the best of three: another test may load the machine for a moment
-        idle = (loop_rate(0.2) + loop_rate(0.2)) / 2
+        free = (rate_while(without_gil, 0.2) + rate_while(without_gil, 0.2)) / 2
         busy = rate_while(call, 0.4)
-        ratios.append(busy / idle)
+        ratios.append(busy / free)
         if ratios[-1] >= 0.5:
             break
-    assert max(ratios) >= 0.5, f"{name}: the main loop ran at {ratios} of its idle rate"
+    assert max(ratios) >= 0.5, f"{name}: the main loop ran at {ratios} of its rate"
 
 
 def test_the_module_holds_no_symbol_of_the_cli_parser():

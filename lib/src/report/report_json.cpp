@@ -176,6 +176,17 @@ json::Value case_json(const Report& r, const ReportCase& c) {
       what_if.emplace_back(x.key, json::Object{{"file", x.file}, {"used", x.used}});
     o.emplace_back("what_if", std::move(what_if));
   }
+  // `options` as before the evaluation object (the contract is additive: docs/json.md): the same
+  // settings, without the model and the bulldozing.
+  json::Object options;
+  options.emplace_back("slip", r.options.slip ? json::Value(*r.options.slip) : nullptr);
+  options.emplace_back("slip_limit", r.options.slip_limit);
+  options.emplace_back("speed", r.options.speed);
+  options.emplace_back("efficiency", r.options.efficiency);
+  options.emplace_back("multipass", r.options.multipass);
+  options.emplace_back("other_resistance_coefficient", r.options.other_resistance_coefficient);
+  options.emplace_back("equilibrium", equilibrium_name(r.options.equilibrium));
+  o.emplace_back("options", std::move(options));
   o.emplace_back("evaluation", evaluation_json(r.vehicle, r.options));
   json::Array elements;
   for (const auto& e : p.elements)
