@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <set>
@@ -120,6 +121,43 @@ void gdal_tiff(const fs::path& path, int columns, int rows, const double* geotra
   CHECK(GDALRasterIO(GDALGetRasterBand(ds, 1), GF_Write, 0, 0, columns, rows, data.data(), columns,
                      rows, GDT_Float32, 0, 0) == CE_None);
   GDALClose(ds);
+}
+
+// The bytes of a little-endian TIFF of `columns` x `rows` Float64 cells stored in one tile of
+// `tile` x `tile` cells, all zero, whose data is cut to 64 bytes when the tile is larger: baseline
+// TIFF 6.0 tags (ImageWidth 256 ... SampleFormat 339, TileWidth 322 ... TileByteCounts 325).
+std::string tiff_with_one_tile(std::uint32_t columns, std::uint32_t rows, std::uint32_t tile) {
+  std::string out("II*\0", 4);
+  auto u16 = [&](std::uint32_t v) {
+    out += static_cast<char>(v & 0xff);
+    out += static_cast<char>((v >> 8) & 0xff);
+  };
+  auto u32 = [&](std::uint32_t v) {
+    u16(v & 0xffff);
+    u16(v >> 16);
+  };
+  const std::uint32_t data_bytes = tile <= 64 ? tile * tile * 8 : 64;
+  u32(8 + data_bytes);  // the directory follows the data
+  out.append(data_bytes, '\0');
+  // (tag, type 3 = SHORT or 4 = LONG, value), sorted by tag.
+  const std::uint32_t entries[][3] = {{256, 4, columns}, {257, 4, rows},       {258, 3, 64},
+                                      {259, 3, 1},       {262, 3, 1},          {277, 3, 1},
+                                      {284, 3, 1},       {322, 4, tile},       {323, 4, tile},
+                                      {324, 4, 8},       {325, 4, data_bytes}, {339, 3, 3}};
+  u16(static_cast<std::uint32_t>(std::size(entries)));
+  for (const auto& e : entries) {
+    u16(e[0]);
+    u16(e[1]);
+    u32(1);
+    if (e[1] == 3) {
+      u16(e[2]);
+      u16(0);
+    } else {
+      u32(e[2]);
+    }
+  }
+  u32(0);
+  return out;
 }
 
 }  // namespace
@@ -314,6 +352,20 @@ TEST_CASE("bad rasters are refused with one line naming the file") {
     gdal_tiff(dir.path() / "wgs84.tif", 2, 2, degrees, 4326);
     CHECK_THAT(check_error([&] { (void)read_dem(dir.path() / "wgs84.tif"); }, "wgs84.tif"),
                Contains("in degrees"));
+  }
+  SECTION("a tiny GeoTIFF that claims tiles of gigabytes is refused before GDAL allocates them") {
+    // 16 x 16 cells in one 32768 x 32768 tile of Float64: GDAL would allocate 8 GiB for it.
+    const fs::path huge = dir.write("huge-tile.tif", tiff_with_one_tile(16, 16, 32768));
+    CHECK_THAT(check_error([&] { (void)read_dem(huge); }, "huge-tile.tif"),
+               Contains("blocks (tiles or strips) of 32768 x 32768 cells, 8589934592 bytes each; "
+                        "at most 536870912 bytes"));
+    CHECK_THAT(check_error([&] { (void)read_soil_map(huge); }, "huge-tile.tif"),
+               Contains("32768 x 32768 cells"));
+    // The same file with tiles of 16 x 16 cells reads as far as its missing data.
+    const fs::path small = dir.write("small-tile.tif", tiff_with_one_tile(16, 16, 16));
+    const HeightGrid g = read_dem(small);
+    CHECK(g.geometry.columns == 16);
+    CHECK(g.heights[0] == 0.0);
   }
   SECTION("a PGM without its sidecar, a sidecar without a unit, of the wrong format") {
     write_dem(dir.path() / "site.pgm", sample_dem(), "-o");

@@ -11,10 +11,12 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdint>
 #include <memory>
 #include <mutex>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <utility>
 #include <vector>
 
@@ -163,6 +165,33 @@ void check_ascii_size(const std::filesystem::path& path, const std::string& wher
   }
 }
 
+// The most bytes GDAL may allocate for one block (a tile or strip, and for a pixel-interleaved
+// file all its bands) of a raster read: a whole raster of kMaxGridCells Float64 cells in one
+// strip, 512 MiB. A file of a few hundred bytes can claim tiles of gigabytes, which GDAL
+// allocates before it finds the data missing.
+constexpr std::uint64_t kMaxBlockBytes = std::uint64_t{8} * kMaxGridCells;
+
+// Throws unless the blocks GDAL reads band 1 of `ds` in fit kMaxBlockBytes.
+void check_block_size(GDALDatasetH ds, GDALRasterBandH band, const std::string& where) {
+  int bx = 0;
+  int by = 0;
+  GDALGetBlockSize(band, &bx, &by);
+  const char* interleave = GDALGetMetadataItem(ds, "INTERLEAVE", "IMAGE_STRUCTURE");
+  const bool pixel = interleave != nullptr && std::string_view(interleave) == "PIXEL";
+  const std::uint64_t bands = pixel ? static_cast<std::uint64_t>(GDALGetRasterCount(ds)) : 1;
+  const std::uint64_t bytes =
+      static_cast<std::uint64_t>(std::max(bx, 0)) * static_cast<std::uint64_t>(std::max(by, 0)) *
+      static_cast<std::uint64_t>(GDALGetDataTypeSizeBytes(GDALGetRasterDataType(band))) * bands;
+  if (bx <= 0 || by <= 0 || bytes > kMaxBlockBytes) {
+    throw InputError(where + ": the raster is stored in blocks (tiles or strips) of " +
+                     std::to_string(bx) + " x " + std::to_string(by) + " cells" +
+                     (bands > 1 ? " of " + std::to_string(bands) + " bands" : std::string()) +
+                     ", " + std::to_string(bytes) + " bytes each; at most " +
+                     std::to_string(kMaxBlockBytes) +
+                     " bytes are read at a time: rewrite it (gdal_translate -co TILED=YES)");
+  }
+}
+
 // read_gdal_raster of a file the library has checked is readable.
 GdalRaster read_raster(const std::filesystem::path& given, bool asc) {
   const std::string where = one_line(given.string());
@@ -257,6 +286,7 @@ GdalRaster read_raster(const std::filesystem::path& given, bool asc) {
 
   if (driver == "AAIGrid") check_ascii_size(path, where, g.columns, g.rows);
   GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+  check_block_size(ds, band, where);
   out.values.resize(g.cells());
   if (GDALRasterIO(band, GF_Read, 0, 0, columns, rows, out.values.data(), columns, rows,
                    GDT_Float64, 0, 0) != CE_None ||
