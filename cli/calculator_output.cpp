@@ -30,7 +30,7 @@ std::string text_value(const Figure& f, const CalculatorPoint& p) {
     if (!g.absent && g.unit == f.unit) scale = std::max(scale, std::abs(g.value));
   }
   const double v = std::abs(f.value) < 1e-9 * scale ? 0.0 : f.value;
-  return sig(v * f.text_scale, 4);
+  return format_number(v * f.text_scale, 4);
 }
 
 // The unit of a figure as a CSV header suffix ("_N_m", "_deg"; none when dimensionless): SI, and
@@ -61,17 +61,19 @@ json::Value slip_json(const SlipSpec& spec, bool given) {
 
 std::string slip_text(const SlipSpec& spec, bool given) {
   if (!given) return "none (towed, zero thrust)";
-  if (!spec.is_range) return sig(spec.values.front());
-  return sig(spec.start) + " to " + sig(spec.stop) + " in steps of " + sig(spec.step);
+  if (!spec.is_range) return format_number(spec.values.front());
+  return format_number(spec.start) + " to " + format_number(spec.stop) + " in steps of " +
+         format_number(spec.step);
 }
 
 std::string soil_text(const Soil& soil) {
-  return "soil      n = " + sig(soil.bekker.n) + ", k_c = " + sig(soil.bekker.k_c) +
-         " N/m^(n+1), k_phi = " + sig(soil.bekker.k_phi) +
-         " N/m^(n+2), c = " + sig(soil.shear.cohesion) +
-         " Pa, phi = " + sig(soil.shear.friction_angle * 180.0 / std::numbers::pi) +
-         " deg, K = " + sig(soil.shear.shear_deformation_modulus) +
-         " m, rho = " + sig(soil.density) + " kg/m^3";
+  return "soil      n = " + format_number(soil.bekker.n) +
+         ", k_c = " + format_number(soil.bekker.k_c) +
+         " N/m^(n+1), k_phi = " + format_number(soil.bekker.k_phi) +
+         " N/m^(n+2), c = " + format_number(soil.shear.cohesion) +
+         " Pa, phi = " + format_number(soil.shear.friction_angle * 180.0 / std::numbers::pi) +
+         " deg, K = " + format_number(soil.shear.shear_deformation_modulus) +
+         " m, rho = " + format_number(soil.density) + " kg/m^3";
 }
 
 json::Value to_json(const CalculatorOutput& out) {
@@ -131,7 +133,7 @@ std::string to_text(const CalculatorOutput& out) {
       }
       table.numeric.assign(table.header.size(), true);
       for (const CalculatorPoint& p : out.points) {
-        std::vector<std::string> cells{sig(p.slip, 4)};
+        std::vector<std::string> cells{format_number(p.slip, 4)};
         for (const Figure& f : p.figures) {
           if (f.per_slip) cells.push_back(text_value(f, p));
         }

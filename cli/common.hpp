@@ -34,7 +34,6 @@ using app::parse_values;
 using app::physical_minimum;
 using app::quantity_placeholder;
 using app::resolve_gravity;
-using app::sig;
 using app::SlipSpec;
 using app::soil_directory;
 using app::SoilOptions;

@@ -1,5 +1,6 @@
 #include "curve_command.hpp"
 #include "output_options.hpp"
+#include "terramech/io/html_page.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -87,7 +88,8 @@ int run_curve(const CurveOptions& o) {
   const std::string title = std::string(data         ? "measured (" + data->origin + ")"
                                         : wong_reece ? "Wong-Reece"
                                                      : "closed-form Bekker") +
-                            " wheel, D = " + sig(d) + " m, b = " + sig(b) + " m, on " + soil.id;
+                            " wheel, D = " + format_number(d) + " m, b = " + format_number(b) +
+                            " m, on " + soil.id;
   if (format == "json") {
     json::Array all;
     for (std::size_t k = 0; k < loads.size(); ++k) {
@@ -130,7 +132,7 @@ int run_curve(const CurveOptions& o) {
     io::PlotSpec torque{"Torque against slip", "slip [-]", "torque [N m]", {}};
     io::PlotSpec sinkage{"Sinkage against slip", "slip [-]", "sinkage [m]", {}};
     for (std::size_t k = 0; k < loads.size(); ++k) {
-      io::PlotSeries a{"load " + sig(loads[k]) + " N", {}};
+      io::PlotSeries a{"load " + format_number(loads[k]) + " N", {}};
       io::PlotSeries t = a;
       io::PlotSeries z = a;
       for (const auto& r : curves[k]) {
@@ -142,16 +144,13 @@ int run_curve(const CurveOptions& o) {
       torque.series.push_back(t);
       sinkage.series.push_back(z);
     }
-    out << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-        << io::escape_html(title)
-        << "</title>\n</head>\n<body style=\"font-family:sans-serif\">\n<h1>"
-        << io::escape_html(title) << "</h1>\n"
-        << io::svg_plot(dp) << io::svg_plot(torque) << io::svg_plot(sinkage)
-        << "</body>\n</html>\n";
+    out << io::html_page_start(title) << "<h1>" << io::escape_html(title) << "</h1>\n"
+        << io::svg_plot(dp) << io::svg_plot(torque) << io::svg_plot(sinkage) << io::html_page_end();
   } else {
     out << "terramech curve: " << title << "\n";
     for (std::size_t k = 0; k < loads.size(); ++k) {
-      out << "\nload " << sig(loads[k]) << " N\n  slip [-]  drawbar pull [N]  torque [N m]  "
+      out << "\nload " << format_number(loads[k])
+          << " N\n  slip [-]  drawbar pull [N]  torque [N m]  "
           << "sinkage [m]\n";
       for (const auto& r : curves[k]) {
         if (r.valid) {

@@ -1,5 +1,6 @@
 #include "dimension_command.hpp"
 #include "output_options.hpp"
+#include "terramech/io/format.hpp"
 
 #include <numbers>
 #include <sstream>
@@ -75,7 +76,7 @@ std::string to_text(const Dimensioning& d, const Vehicle& v, const Soil& s,
   t << fmt::format("  {:<30} {:9.0f}% {:9.0f}% {:8.0f}% {:10.0f}% {:6.0f}%\n", "uncertainty factor",
                    100 * f[0], 100 * f[1], 100 * f[2], 100 * f[3], 100 * f[4]);
   t << fmt::format("  {:<30} {:10.4g} {:10.4g} {:9.4g} {:11.4g} {:7.3f}\n",
-                   "design (+ factor + " + sig(100 * d.factors.margin, 3) + " % margin)",
+                   "design (+ factor + " + format_number(100 * d.factors.margin, 3) + " % margin)",
                    d.design[0], d.design[1], d.design[2], d.design[3], d.design[4]);
   for (const CaseFigures& c : d.cases) {
     if (c.status != DriveStatus::arrived) {

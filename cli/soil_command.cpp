@@ -114,7 +114,8 @@ CLI::App* setup_soil(CLI::App& app, SoilCommandOptions& o) {
   soil->add_option("--soil-dir", o.soil_dir,
                    "Soil directory (default: $TERRAMECH_SOIL_DIR, then the project's soils/)");
   const std::string wait_help =
-      "Seconds an edit waits for another edit's lock (default: " + sig(kDefaultLockWait) + ")";
+      "Seconds an edit waits for another edit's lock (default: " + format_number(kDefaultLockWait) +
+      ")";
   soil->add_option("--wait", o.wait, wait_help)->type_name("SECONDS");
   // The subcommand's words as positionals named for what they take (`soil rename OLD NEW`), all
   // into o.words in order (CLI11 runs the callbacks in the order of declaration); with `repeat`

@@ -1,4 +1,5 @@
 #include "sweep_output.hpp"
+#include "terramech/io/format.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -20,7 +21,7 @@ namespace {
 std::string with_unit(double value, const std::string& name) {
   const Metric& m = terramech::metric(name);
   const std::string unit(display_unit(m));
-  return sig(to_display(m, value), 5) + (unit == "-" ? "" : " " + unit);
+  return format_number(to_display(m, value), 5) + (unit == "-" ? "" : " " + unit);
 }
 
 }  // namespace
@@ -94,23 +95,24 @@ int run_sweep(const Study& study, const SynthOptions& o) {
   std::cout << "terramech synth: sweep of study " << study.id << " (" << study.vehicle.id << ", "
             << study.soils.size() << " soil(s), " << study.slopes.size() << " slope(s))\n";
   for (const auto& a : r.axes) {
-    std::cout << "  " << a.field << " from " << sig(a.from, 5) << " to " << sig(a.to, 5) << ", "
-              << a.count << " values\n";
+    std::cout << "  " << a.field << " from " << format_number(a.from, 5) << " to "
+              << format_number(a.to, 5) << ", " << a.count << " values\n";
   }
   std::cout << "  " << r.designs << " designs, " << r.evaluations << " vehicle evaluations in "
-            << sig(r.seconds, 3) << " s on " << r.threads << " thread(s): " << sig(rate / 1e6, 3)
-            << " million evaluations/s"
+            << format_number(r.seconds, 3) << " s on " << r.threads
+            << " thread(s): " << format_number(rate / 1e6, 3) << " million evaluations/s"
             << (r.closed_form ? " (closed form)"
                               : " (with operating points: some metric needs the slips)")
             << "\n  feasible   " << r.feasible << " ("
-            << sig(100.0 * static_cast<double>(r.feasible) / static_cast<double>(r.designs), 3)
+            << format_number(
+                   100.0 * static_cast<double>(r.feasible) / static_cast<double>(r.designs), 3)
             << " %)\n";
   if (r.has_best) {
     std::cout << "  best       " << (study.objective.minimize ? "minimum " : "maximum ")
               << study.objective.metric << " = "
               << with_unit(r.best_objective, study.objective.metric) << " at";
     for (const auto& [k, v] : r.best_design)
-      std::cout << " " << k << " = " << sig(v, 6);
+      std::cout << " " << k << " = " << format_number(v, 6);
     std::cout << "\n";
   } else {
     std::cout << "  best       no design of the grid meets every requirement\n";

@@ -8,6 +8,7 @@
 #include "output_file.hpp"
 #include "terrain_command.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/terrain/raster_io.hpp"
@@ -96,16 +97,18 @@ int run_terrain_generate(const TerrainGenerateOptions& o) {
   }
   std::ostringstream text;
   text << "terramech terrain generate: wrote " << o.output << "\n"
-       << "  " << g.columns << " x " << g.rows << " cells of " << sig(g.cell_x) << " m ("
-       << sig(g.width()) << " m x " << sig(g.height()) << " m), fBm H = " << options.fbm.hurst
-       << ", RMS " << sig(options.fbm.rms) << " m, seed " << options.fbm.seed << "\n";
+       << "  " << g.columns << " x " << g.rows << " cells of " << format_number(g.cell_x) << " m ("
+       << format_number(g.width()) << " m x " << format_number(g.height())
+       << " m), fBm H = " << options.fbm.hurst << ", RMS " << format_number(options.fbm.rms)
+       << " m, seed " << options.fbm.seed << "\n";
   if (options.craters) {
     text << "  " << site.craters.size() << " craters (" << o.site.craters << ", "
-         << sig(options.crater_min) << " to " << sig(options.crater_max) << " m)\n";
+         << format_number(options.crater_min) << " to " << format_number(options.crater_max)
+         << " m)\n";
   }
   if (options.rocks) {
-    text << "  " << site.rocks.size() << " rocks (" << o.site.rocks << ", " << sig(options.rock_min)
-         << " to " << sig(options.rock_max) << " m)\n";
+    text << "  " << site.rocks.size() << " rocks (" << o.site.rocks << ", "
+         << format_number(options.rock_min) << " to " << format_number(options.rock_max) << " m)\n";
   }
   if (site.soil_map) {
     text << "  soil map " << o.soil_map_output << ": " << site.soil_map->soils.size() << " soils\n";

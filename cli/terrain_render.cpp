@@ -15,6 +15,8 @@
 #include "terrain_command.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/base64.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/terrain/feature_csv.hpp"
@@ -32,9 +34,9 @@ constexpr std::size_t kPageImageSide = 1024;
 using io::escape_html;
 
 std::string describe_grid(const GridGeometry& g) {
-  return std::to_string(g.columns) + " x " + std::to_string(g.rows) + " cells of " + sig(g.cell_x) +
-         " m x " + sig(g.cell_y) + " m, north-west corner (" + sig(g.x_min) + ", " + sig(g.y_max) +
-         ") m";
+  return std::to_string(g.columns) + " x " + std::to_string(g.rows) + " cells of " +
+         format_number(g.cell_x) + " m x " + format_number(g.cell_y) + " m, north-west corner (" +
+         format_number(g.x_min) + ", " + format_number(g.y_max) + ") m";
 }
 
 std::string hex_colour(const std::array<std::uint8_t, 3>& c) {
@@ -67,7 +69,8 @@ io::PlotSpec height_plot(const HeightGrid& dem, const TerrainStatistics& s) {
   const std::size_t bins = span > 0.0 ? kBins : 1;
   const double lo = span > 0.0 ? s.min_height : s.min_height - 0.5 * width;
   io::PlotSpec p{"Height distribution", "height [m]", "cells [-]", {}};
-  p.series.push_back(histogram("cells per " + sig(width, 3) + " m", dem.heights, lo, width, bins));
+  p.series.push_back(
+      histogram("cells per " + format_number(width, 3) + " m", dem.heights, lo, width, bins));
   return p;
 }
 
@@ -86,9 +89,12 @@ io::PlotSpec slope_plot(const HeightGrid& dem, const TerrainStatistics& s) {
     }
   }
   const auto bins = static_cast<std::size_t>(std::max(1.0, std::ceil(top / width + 1e-9)));
-  io::PlotSpec p{
-      "Slope distribution (over " + sig(s.slope_baseline) + " m)", "slope [deg]", "cells [-]", {}};
-  p.series.push_back(histogram("cells per " + sig(width) + " deg", degrees, 0.0, width, bins));
+  io::PlotSpec p{"Slope distribution (over " + format_number(s.slope_baseline) + " m)",
+                 "slope [deg]",
+                 "cells [-]",
+                 {}};
+  p.series.push_back(
+      histogram("cells per " + format_number(width) + " deg", degrees, 0.0, width, bins));
   return p;
 }
 
@@ -117,8 +123,9 @@ io::PlotSpec variogram_plot(const TerrainStatistics& s) {
   if (n >= 2) {
     const double u0 = su / n, v0 = sv / n;
     const auto at = [&](double lag) { return std::exp(v0 + s.hurst * (std::log(lag) - u0)); };
-    io::PlotSeries fit{"fit H = " + sig(s.hurst, 3) + " (" + sig(s.hurst_lag_min) + " to " +
-                           sig(s.hurst_lag_max) + " m)",
+    io::PlotSeries fit{"fit H = " + format_number(s.hurst, 3) + " (" +
+                           format_number(s.hurst_lag_min) + " to " +
+                           format_number(s.hurst_lag_max) + " m)",
                        {}};
     fit.points = {{s.hurst_lag_min, at(s.hurst_lag_min), true},
                   {s.hurst_lag_max, at(s.hurst_lag_max), true}};
@@ -159,7 +166,7 @@ io::PlotSpec sfd_plot(const std::string& what, const std::vector<double>& diamet
   }
   p.series.push_back(std::move(observed));
   if (has_law) {
-    io::PlotSeries law{"law " + provenance.law + ", D to " + sig(d_max) + " m", {}};
+    io::PlotSeries law{"law " + provenance.law + ", D to " + format_number(d_max) + " m", {}};
     const std::size_t fine = 4 * steps;
     for (std::size_t j = 0; j < fine; ++j) {
       const double d =
@@ -180,8 +187,9 @@ struct Features {
 std::string count_text(std::size_t count, const FeatureProvenance& pr) {
   std::string t = std::to_string(count);
   if (!pr.law.empty())
-    t += " (law " + pr.law + ", " + sig(pr.d_min) + " to " + sig(pr.d_max) + " m";
-  if (!pr.law.empty() && pr.area > 0.0) t += ", over " + sig(pr.area) + " m^2";
+    t += " (law " + pr.law + ", " + format_number(pr.d_min) + " to " + format_number(pr.d_max) +
+         " m";
+  if (!pr.law.empty() && pr.area > 0.0) t += ", over " + format_number(pr.area) + " m^2";
   if (!pr.law.empty()) t += ")";
   return t;
 }
@@ -234,18 +242,7 @@ std::string page(const TerrainRenderOptions& opt, const HeightGrid& dem, const S
   const std::string title = std::filesystem::path(opt.dem).filename().string();
 
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-    << escape_html(title) << "</title>\n<style>\n"
-    << "body{font-family:sans-serif;margin:2em;max-width:72em;color:#222}\n"
-    << "table{border-collapse:collapse;margin:0.5em 0 1.5em}\n"
-    << "td,th{border:1px solid #ccc;padding:0.25em 0.6em}\n"
-    << "th{background:#f0f0f0;text-align:left}\n"
-    << "td.num{text-align:right;font-variant-numeric:tabular-nums}\n"
-    << "caption{font-weight:bold;text-align:left;padding:0.3em 0}\n"
-    << "img.relief{max-width:100%;height:auto;border:1px solid #ccc;image-rendering:pixelated}\n"
-    << ".swatch{display:inline-block;width:1.2em;height:1.2em;border:1px solid #888}\n"
-    << ".plots svg{margin:0.5em 1em 0.5em 0;border:1px solid #eee;vertical-align:top}\n"
-    << "</style>\n</head>\n<body>\n";
+  o << io::html_page_start(title);
   o << "<h1>" << escape_html(title) << "</h1>\n";
   o << "<p>terramech terrain render: " << escape_html(opt.dem);
   if (soils != nullptr) o << ", soils from " << escape_html(opt.soil_map);
@@ -255,7 +252,8 @@ std::string page(const TerrainRenderOptions& opt, const HeightGrid& dem, const S
     << "\" height=\"" << small.geometry.rows << "\" alt=\"Shaded relief of " << escape_html(title)
     << "\" src=\"data:image/png;base64," << io::base64(png)
     << "\">\n<figcaption>Hillshade (Horn 1981), sun from azimuth 315 deg at 45 deg "
-    << "altitude; north up; " << sig(g.width()) << " m x " << sig(g.height()) << " m";
+    << "altitude; north up; " << format_number(g.width()) << " m x " << format_number(g.height())
+    << " m";
   if (factor > 1) {
     o << "; one pixel is the mean height of " << factor << " x " << factor << " cells";
   }
@@ -271,7 +269,8 @@ std::string page(const TerrainRenderOptions& opt, const HeightGrid& dem, const S
       o << "<tr data-soil=\"" << escape_html(soils->soils[k])
         << "\"><td><span class=\"swatch\" style=\"background:" << colour << "\"></span> " << colour
         << "</td><td>" << escape_html(soils->soils[k]) << "</td><td class=\"num\">"
-        << sig(100.0 * static_cast<double>(counts[k]) / static_cast<double>(soils->cells.size()), 3)
+        << format_number(
+               100.0 * static_cast<double>(counts[k]) / static_cast<double>(soils->cells.size()), 3)
         << "</td></tr>\n";
     }
     o << "</table>\n";
@@ -279,22 +278,24 @@ std::string page(const TerrainRenderOptions& opt, const HeightGrid& dem, const S
 
   o << "<h2>Statistics</h2>\n<table class=\"stats\">\n<caption>As terramech terrain stats "
     << "prints them</caption>\n";
-  stat_row(o, "size", "size", sig(g.width()) + " m x " + sig(g.height()) + " m");
+  stat_row(o, "size", "size",
+           format_number(g.width()) + " m x " + format_number(g.height()) + " m");
   stat_row(o, "cells", "cells",
-           std::to_string(g.columns) + " x " + std::to_string(g.rows) + " of " + sig(g.cell_x) +
-               " m x " + sig(g.cell_y) + " m");
-  stat_row(
-      o, "heights", "heights",
-      sig(s.min_height) + " to " + sig(s.max_height) + " m, mean " + sig(s.mean_height) + " m");
-  stat_row(o, "rms_height", "rms height (about the mean plane)", sig(s.rms_height) + " m");
-  stat_row(o, "hurst", "Hurst exponent H", sig(s.hurst, 3));
+           std::to_string(g.columns) + " x " + std::to_string(g.rows) + " of " +
+               format_number(g.cell_x) + " m x " + format_number(g.cell_y) + " m");
+  stat_row(o, "heights", "heights",
+           format_number(s.min_height) + " to " + format_number(s.max_height) + " m, mean " +
+               format_number(s.mean_height) + " m");
+  stat_row(o, "rms_height", "rms height (about the mean plane)",
+           format_number(s.rms_height) + " m");
+  stat_row(o, "hurst", "Hurst exponent H", format_number(s.hurst, 3));
   stat_row(o, "hurst_lags", "Hurst fit (variogram) over lags",
-           sig(s.hurst_lag_min) + " to " + sig(s.hurst_lag_max) + " m");
-  stat_row(o, "fractal_dimension", "fractal dimension 3 - H", sig(3.0 - s.hurst, 3));
-  const std::string over = " over " + sig(s.slope_baseline) + " m";
-  stat_row(o, "slope_p50", "slope P50" + over, sig(s.slope_p50 * kDeg, 3) + " deg");
-  stat_row(o, "slope_p95", "slope P95" + over, sig(s.slope_p95 * kDeg, 3) + " deg");
-  stat_row(o, "slope_max", "slope max" + over, sig(s.slope_max * kDeg, 3) + " deg");
+           format_number(s.hurst_lag_min) + " to " + format_number(s.hurst_lag_max) + " m");
+  stat_row(o, "fractal_dimension", "fractal dimension 3 - H", format_number(3.0 - s.hurst, 3));
+  const std::string over = " over " + format_number(s.slope_baseline) + " m";
+  stat_row(o, "slope_p50", "slope P50" + over, format_number(s.slope_p50 * kDeg, 3) + " deg");
+  stat_row(o, "slope_p95", "slope P95" + over, format_number(s.slope_p95 * kDeg, 3) + " deg");
+  stat_row(o, "slope_max", "slope max" + over, format_number(s.slope_max * kDeg, 3) + " deg");
   for (std::size_t k = 0; k < features.size(); ++k)
     stat_row(o, feature_names[k], feature_names[k], features[k].row);
   o << "</table>\n";
@@ -304,7 +305,7 @@ std::string page(const TerrainRenderOptions& opt, const HeightGrid& dem, const S
     << io::svg_plot(slope_plot(dem, s));
   for (const Features& f : features)
     o << io::svg_plot(f.plot);
-  o << "</div>\n</body>\n</html>\n";
+  o << "</div>\n" << io::html_page_end();
   return o.str();
 }
 

@@ -1,4 +1,5 @@
 #include "track_command.hpp"
+#include "terramech/io/format.hpp"
 
 #include <algorithm>
 
@@ -58,17 +59,19 @@ int run_track(const TrackOptions& o) {
                             {"grousers", json::Object{{"count", track.grousers.count},
                                                       {"height", track.grousers.height}}}};
   out.input_lines = {
-      "track     l = " + sig(track.contact_length) + " m, b = " + sig(track.width) + " m" +
-          (track.grousers.count > 0 ? ", " + std::to_string(track.grousers.count) +
-                                          " grousers of " + sig(track.grousers.height) + " m"
-                                    : ", no grousers"),
-      "load      " + sig(load) + " N, gravity " + sig(g) + " m/s^2",
+      "track     l = " + format_number(track.contact_length) +
+          " m, b = " + format_number(track.width) + " m" +
+          (track.grousers.count > 0
+               ? ", " + std::to_string(track.grousers.count) + " grousers of " +
+                     format_number(track.grousers.height) + " m"
+               : ", no grousers"),
+      "load      " + format_number(load) + " N, gravity " + format_number(g) + " m/s^2",
       "slip      " + slip_text(slip, slip_given), soil_text(soil)};
   for (const double i : slip.values) {
     const TrackResult r = evaluate_track(model, track, load, i);
     if (out.points.empty() && r.width_exceeds_length) {
-      out.warnings.push_back("track width " + sig(track.width) + " m exceeds its length " +
-                             sig(track.contact_length) +
+      out.warnings.push_back("track width " + format_number(track.width) +
+                             " m exceeds its length " + format_number(track.contact_length) +
                              " m; the plate size b in k_c/b is taken as the length");
     }
     if (out.points.empty() && moduli_width_mismatch(model.bekker, track.width)) {
@@ -76,9 +79,9 @@ int run_track(const TrackOptions& o) {
     }
     if (out.points.empty() && r.large_sinkage) {
       out.valid = false;
-      out.warnings.push_back("outside validity: sinkage " + sig(r.sinkage) +
+      out.warnings.push_back("outside validity: sinkage " + format_number(r.sinkage) +
                              " m exceeds the plate size " +
-                             sig(std::min(track.width, track.contact_length)) +
+                             format_number(std::min(track.width, track.contact_length)) +
                              " m, beyond the plate tests the pressure-sinkage law is fitted to");
     }
     out.points.push_back(CalculatorPoint{

@@ -35,12 +35,12 @@ std::vector<std::filesystem::path> vehicle_files(const std::filesystem::path& di
 
 std::string running_gear(const Vehicle& v) {
   if (v.wheels) {
-    return std::to_string(v.wheels->count) + " wheels " + sig(v.wheels->diameter) + " m x " +
-           sig(v.wheels->width) + " m";
+    return std::to_string(v.wheels->count) + " wheels " + format_number(v.wheels->diameter) +
+           " m x " + format_number(v.wheels->width) + " m";
   }
   if (v.tracks) {
-    return std::to_string(v.tracks->count) + " tracks " + sig(v.tracks->contact_length) + " m x " +
-           sig(v.tracks->width) + " m";
+    return std::to_string(v.tracks->count) + " tracks " + format_number(v.tracks->contact_length) +
+           " m x " + format_number(v.tracks->width) + " m";
   }
   return std::to_string(v.legs->count) + " legs";
 }
@@ -75,14 +75,15 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
     fmt::print(
         "{}: {}\n  source     {}\n  mass       {} kg on {} (g = {} m/s^2)\n"
         "  running    {}\n",
-        v.id, v.name, v.source, sig(v.mass), v.body, sig(v.gravity), running_gear(v));
+        v.id, v.name, v.source, format_number(v.mass), v.body, format_number(v.gravity),
+        running_gear(v));
     const auto& g = v.geometry;
     const std::pair<const char*, std::optional<double>> geometry[] = {
         {"wheelbase", g.wheelbase}, {"track width", g.track_width},
         {"cg height", g.cg_height}, {"clearance", g.ground_clearance},
         {"length", g.length},       {"width", g.width}};
     for (const auto& [label, value] : geometry) {
-      if (value) fmt::print("  {:<10} {} m\n", label, sig(*value));
+      if (value) fmt::print("  {:<10} {} m\n", label, format_number(*value));
     }
     if (!v.notes.empty()) fmt::print("  notes      {}\n", v.notes);
     return 0;
@@ -138,7 +139,7 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
     }
   } else {
     for (const Vehicle& v : vehicles) {
-      out += fmt::format("{:<20} {:>8} kg  {:<5}  {:<34} {}\n", v.id, sig(v.mass), v.body,
+      out += fmt::format("{:<20} {:>8} kg  {:<5}  {:<34} {}\n", v.id, format_number(v.mass), v.body,
                          running_gear(v), v.name);
     }
     out += std::to_string(files.size()) + " vehicles in " + dir.string() + "\n";

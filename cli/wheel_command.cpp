@@ -1,4 +1,5 @@
 #include "wheel_command.hpp"
+#include "terramech/io/format.hpp"
 
 #include <cmath>
 #include <iostream>
@@ -64,21 +65,24 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
                             {"load", load},
                             {"slip", slip_json(slip, slip_given)},
                             {"gravity", g}};
-  out.input_lines = {"wheel     D = " + sig(wheel.diameter) + " m, b = " + sig(wheel.width) + " m",
-                     "load      " + sig(load) + " N", "slip      " + slip_text(slip, slip_given),
-                     "tests     " + data.origin};
+  out.input_lines = {"wheel     D = " + format_number(wheel.diameter) +
+                         " m, b = " + format_number(wheel.width) + " m",
+                     "load      " + format_number(load) + " N",
+                     "slip      " + slip_text(slip, slip_given), "tests     " + data.origin};
   const auto range = test_data_slip_range(data, load);
   for (const double i : slip.values) {
     if (i < range[0] || i > range[1]) {
-      throw InputError("--slip: " + sig(i) + " is outside the tested slips [" + sig(range[0]) +
-                       ", " + sig(range[1]) + "] of " + data.origin + " at " + sig(load) + " N");
+      throw InputError("--slip: " + format_number(i) + " is outside the tested slips [" +
+                       format_number(range[0]) + ", " + format_number(range[1]) + "] of " +
+                       data.origin + " at " + format_number(load) + " N");
     }
     const TestDataPoint p = evaluate_test_data_wheel(data, load, i);
     if (p.load_extrapolated && out.valid) {
       out.valid = false;
-      out.warnings.push_back("outside validity: the load " + sig(load) +
-                             " N lies outside the tested loads " + sig(data.min_load) + " to " +
-                             sig(data.max_load) + " N (curves scaled from the nearest load)");
+      out.warnings.push_back("outside validity: the load " + format_number(load) +
+                             " N lies outside the tested loads " + format_number(data.min_load) +
+                             " to " + format_number(data.max_load) +
+                             " N (curves scaled from the nearest load)");
     }
     out.points.push_back(
         CalculatorPoint{i,
@@ -92,8 +96,8 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
   }
   if (!data.table.has(WheelQuantity::sinkage)) out.warnings.push_back("sinkage not measured");
   if (std::abs(data.gravity - g) > 1e-3 * g) {
-    out.warnings.push_back("the tests were run at gravity " + sig(data.gravity) + " m/s^2, not " +
-                           sig(g) + " m/s^2");
+    out.warnings.push_back("the tests were run at gravity " + format_number(data.gravity) +
+                           " m/s^2, not " + format_number(g) + " m/s^2");
   }
   emit(o.out, render(out, output_format(o.out, calculator_formats())));
   return 0;
@@ -138,11 +142,13 @@ int run_wheel(const WheelOptions& o) {
                             {"grousers", json::Object{{"count", wheel.grousers.count},
                                                       {"height", wheel.grousers.height}}}};
   out.input_lines = {
-      "wheel     D = " + sig(wheel.diameter) + " m, b = " + sig(wheel.width) + " m" +
-          (wheel.grousers.count > 0 ? ", " + std::to_string(wheel.grousers.count) +
-                                          " grousers of " + sig(wheel.grousers.height) + " m"
-                                    : ", no grousers"),
-      "load      " + sig(load) + " N, gravity " + sig(g) + " m/s^2",
+      "wheel     D = " + format_number(wheel.diameter) + " m, b = " + format_number(wheel.width) +
+          " m" +
+          (wheel.grousers.count > 0
+               ? ", " + std::to_string(wheel.grousers.count) + " grousers of " +
+                     format_number(wheel.grousers.height) + " m"
+               : ", no grousers"),
+      "load      " + format_number(load) + " N, gravity " + format_number(g) + " m/s^2",
       "slip      " + slip_text(slip, slip_given), soil_text(soil)};
   if (wong_reece) {
     const WongReeceSoil wr = make_wong_reece_soil(soil, g, n1);
@@ -161,7 +167,7 @@ int run_wheel(const WheelOptions& o) {
       if (r.large_sinkage && !r.immobilised && out.valid) {
         out.valid = false;
         out.warnings.insert(out.warnings.begin(),
-                            "outside validity: sinkage " + sig(r.sinkage) +
+                            "outside validity: sinkage " + format_number(r.sinkage) +
                                 " m exceeds D/4 (entry angle above 60 deg), where the soil "
                                 "pushed ahead of the rim is no longer small");
       }

@@ -36,6 +36,7 @@ add_library(terramech
   src/report/report_uncertainty.cpp
   src/report/report_dimensioning.cpp
   src/numerics/sampling.cpp
+  src/io/html_page.cpp
   src/io/svg_plot.cpp
   src/io/svg_region.cpp
   src/terrain/raster_io.cpp

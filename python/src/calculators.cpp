@@ -1,4 +1,5 @@
 #include "calculators.hpp"
+#include "terramech/io/format.hpp"
 
 #include <array>
 #include <cmath>
@@ -32,12 +33,12 @@ double gravity_of_name(const std::string& body) {
 
 void check_positive(const char* name, double v, double max, double minimum, const char* unit) {
   if (!(v > 0.0 && v <= max)) {
-    throw InputError(std::string(name) + ": must be in (0, " + app::sig(max) + "] " + unit +
+    throw InputError(std::string(name) + ": must be in (0, " + format_number(max) + "] " + unit +
                      ", got " + number_text(v));
   }
   if (v < minimum) {
-    throw InputError(std::string(name) + ": must be at least " + app::sig(minimum) + " " + unit +
-                     " to be physical, got " + number_text(v));
+    throw InputError(std::string(name) + ": must be at least " + format_number(minimum) + " " +
+                     unit + " to be physical, got " + number_text(v));
   }
 }
 

@@ -1,4 +1,6 @@
 #include "terramech/app/compare.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 
 #include <filesystem>
 #include <map>
@@ -89,7 +91,7 @@ json::Value to_json(const Soil& soil, const WheelTests& t, const std::vector<Mod
 }
 
 std::string cell(std::optional<double> v) {
-  return v ? sig(*v, 6) : "";
+  return v ? format_number(*v, 6) : "";
 }
 
 std::string to_csv(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs) {
@@ -106,14 +108,14 @@ std::string to_csv(const Soil& soil, const WheelTests& t, const std::vector<Mode
   o << "\n";
   for (std::size_t k = 0; k < t.points.size(); ++k) {
     const auto& p = t.points[k];
-    o << p.line << "," << sig(p.diameter, 6) << "," << sig(p.width, 6) << "," << sig(p.load, 6)
-      << "," << sig(p.slip, 6);
+    o << p.line << "," << format_number(p.diameter, 6) << "," << format_number(p.width, 6) << ","
+      << format_number(p.load, 6) << "," << format_number(p.slip, 6);
     for (int q = 0; q < 3; ++q)
       o << "," << cell(measured(p, q));
     for (const auto& c : cs) {
       const auto& w = c.predictions[k];
       for (int q = 0; q < 3; ++q) {
-        o << "," << (w.immobilised ? "" : sig(predicted(w, q), 6));
+        o << "," << (w.immobilised ? "" : format_number(predicted(w, q), 6));
       }
     }
     o << "\n";
@@ -129,8 +131,8 @@ std::string stats_table(const std::vector<ModelComparison>& cs) {
       const auto& s = stats_of(c, q);
       if (s.n == 0) continue;
       o << fmt::format("  {:<11} {:<13} {:<5} {:4} {:>11} {:>11} {:>13}\n", model_word(c.model),
-                       kQuantities[q], kUnits[q], s.n, sig(s.bias), sig(s.rmse),
-                       sig(s.max_abs_error));
+                       kQuantities[q], kUnits[q], s.n, format_number(s.bias), format_number(s.rmse),
+                       format_number(s.max_abs_error));
     }
   }
   return o.str();
@@ -152,11 +154,11 @@ std::string to_text(const Soil& soil, const WheelTests& t, const std::vector<Mod
     for (int q = 0; q < 3; ++q) {
       const auto m = measured(p, q);
       if (!m) continue;
-      o << fmt::format("  {:4} {:>9} {:>9}   {:<13} {:>8}", p.line, sig(p.slip), sig(p.load),
-                       kQuantities[q], sig(*m));
+      o << fmt::format("  {:4} {:>9} {:>9}   {:<13} {:>8}", p.line, format_number(p.slip),
+                       format_number(p.load), kQuantities[q], format_number(*m));
       for (const auto& c : cs) {
         const auto& w = c.predictions[k];
-        o << "  " << (w.immobilised ? std::string("immobilised") : sig(predicted(w, q)));
+        o << "  " << (w.immobilised ? std::string("immobilised") : format_number(predicted(w, q)));
       }
       o << "\n";
     }
@@ -175,12 +177,8 @@ std::string to_html(const Soil& soil, const WheelTests& t, const std::vector<Mod
                     BulldozingOnset bulldozing) {
   std::ostringstream o;
   const std::string title = "terramech compare: " + t.origin + " on " + soil.id;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-    << io::escape_html(title)
-    << "</title>\n<style>body{font-family:sans-serif;margin:2em;max-width:1000px}"
-       "pre{background:#f4f4f4;padding:1em}svg{display:block;margin:1em 0}</style>\n</head>\n"
-       "<body>\n<h1>"
-    << io::escape_html(title) << "</h1>\n<pre>" << io::escape_html(stats_table(cs)) << "</pre>\n";
+  o << io::html_page_start(title) << "<h1>" << io::escape_html(title) << "</h1>\n<pre>"
+    << io::escape_html(stats_table(cs)) << "</pre>\n";
   std::map<std::tuple<double, double, double, int, double, double, int>, std::vector<std::size_t>>
       groups;
   for (std::size_t k = 0; k < t.points.size(); ++k) {
@@ -195,8 +193,8 @@ std::string to_html(const Soil& soil, const WheelTests& t, const std::vector<Mod
       lo = std::min(lo, t.points[k].slip);
     for (int q = 0; q < 3; ++q) {
       io::PlotSpec spec;
-      spec.title = std::string(kQuantities[q]) + ": D " + sig(first.diameter) + " m, b " +
-                   sig(first.width) + " m, load " + sig(first.load) + " N";
+      spec.title = std::string(kQuantities[q]) + ": D " + format_number(first.diameter) + " m, b " +
+                   format_number(first.width) + " m, load " + format_number(first.load) + " N";
       spec.x_label = "slip [-]";
       spec.y_label = std::string(kQuantities[q]) + " [" + kUnits[q] + "]";
       io::PlotSeries meas{"measured", {}, true};
@@ -219,7 +217,7 @@ std::string to_html(const Soil& soil, const WheelTests& t, const std::vector<Mod
       o << io::svg_plot(spec);
     }
   }
-  o << "</body>\n</html>\n";
+  o << io::html_page_end();
   return o.str();
 }
 

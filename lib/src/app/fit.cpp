@@ -1,4 +1,5 @@
 #include "terramech/app/fit.hpp"
+#include "terramech/io/format.hpp"
 
 #include <filesystem>
 #include <numbers>
@@ -104,8 +105,8 @@ std::string unit_of(QuantityKind kind) {
 // A value for the text output: angles in degrees, everything else SI.
 std::string shown(const std::string& key, double v) {
   const QuantityKind kind = find_soil_parameter(key)->kind;
-  if (kind == QuantityKind::angle) return sig(v * 180.0 / std::numbers::pi) + " deg";
-  return sig(v) + unit_of(kind);
+  if (kind == QuantityKind::angle) return format_number(v * 180.0 / std::numbers::pi) + " deg";
+  return format_number(v) + unit_of(kind);
 }
 
 const ErrorStats& stats_of(const ModelComparison& c, std::size_t q) {
@@ -182,12 +183,12 @@ std::string to_text(const FitRun& r) {
   o << "  measurement errors:";
   for (std::size_t q = 0; q < 3; ++q) {
     if (stats_of(r.before, q).n == 0) continue;
-    o << " " << kFitQuantities[q] << " " << sig(f.errors[q]) << " " << kUnits[q]
+    o << " " << kFitQuantities[q] << " " << format_number(f.errors[q]) << " " << kUnits[q]
       << (f.errors_given[q] ? " (given)" : " (spread of the data)") << ";";
   }
-  o << "\n  " << f.residuals << " measured values, chi-square " << sig(f.chi_square) << ", s^2 "
-    << sig(f.residual_variance) << "; " << f.starts_at_optimum << " of " << f.starts
-    << " starts at the optimum, " << f.evaluations << " evaluations of the file\n\n";
+  o << "\n  " << f.residuals << " measured values, chi-square " << format_number(f.chi_square)
+    << ", s^2 " << format_number(f.residual_variance) << "; " << f.starts_at_optimum << " of "
+    << f.starts << " starts at the optimum, " << f.evaluations << " evaluations of the file\n\n";
   std::size_t w = 3;
   for (const auto& p : f.parameters)
     w = std::max(w, p.key.size());
@@ -216,7 +217,7 @@ std::string to_text(const FitRun& r) {
     const auto& a = stats_of(r.after, q);
     if (b.n == 0 && a.n == 0) continue;
     o << fmt::format("  {:<13} {:<5} {:4} {:>11} {:>11}\n", kFitQuantities[q], kUnits[q], a.n,
-                     sig(b.rmse), sig(a.rmse));
+                     format_number(b.rmse), format_number(a.rmse));
   }
   o << "\nidentifiable: " << (f.identifiable ? "yes" : "no") << "\n";
   for (const auto& warning : f.warnings)

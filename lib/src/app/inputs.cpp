@@ -52,13 +52,13 @@ double option_in_range(const std::string& name, const std::string& text, Quantit
   const bool above = min_inclusive ? v >= min : v > min;
   if (!above || v > max) {
     throw InputError(spelled(name) + ": must be in " + std::string(min_inclusive ? "[" : "(") +
-                     sig(min) + ", " + sig(max) + "] (SI: " + describe(kind) + "), got \"" +
-                     one_line(text) + "\"");
+                     format_number(min) + ", " + format_number(max) + "] (SI: " + describe(kind) +
+                     "), got \"" + one_line(text) + "\"");
   }
   // Above an exclusive zero, a value smaller than anything physical (1e-308) would only make
   // the results overflow.
   if (!min_inclusive && min == 0.0 && v < physical_minimum(kind)) {
-    throw InputError(spelled(name) + ": must be at least " + sig(physical_minimum(kind)) +
+    throw InputError(spelled(name) + ": must be at least " + format_number(physical_minimum(kind)) +
                      " (SI: " + describe(kind) + ") to be physical, got \"" + one_line(text) +
                      "\"");
   }
@@ -219,7 +219,7 @@ std::vector<double> parse_values(const std::string& option, const std::string& t
   const double count = std::floor((stop - start) / step + 1e-9) + 1.0;
   if (count > static_cast<double>(max_points)) {
     throw InputError(spelled(option) + ": at most " + std::to_string(max_points) + " points, got " +
-                     sig(count) + " from \"" + text + "\"");
+                     format_number(count) + " from \"" + text + "\"");
   }
   std::vector<double> values;
   for (int k = 0; k < static_cast<int>(count); ++k) {
@@ -297,10 +297,6 @@ Grousers parse_grousers(const GrouserOptions& options) {
   g.count = n;
   g.height = option_in_range("--grouser-height", options.height, QuantityKind::length, 0.0, 10.0);
   return g;
-}
-
-std::string sig(double v, int digits) {
-  return format_number(v, digits);
 }
 
 BulldozingOnset parse_bulldozing(const std::string& word) {
@@ -397,7 +393,7 @@ SoilsOnGrid soils_on(const SoilOrMapInputs& o, const GridGeometry& grid,
 }
 
 const std::string& default_speed_text() {
-  static const std::string text = sig(PerformanceOptions{}.speed) + " m/s";
+  static const std::string text = format_number(PerformanceOptions{}.speed) + " m/s";
   return text;
 }
 

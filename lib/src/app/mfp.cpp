@@ -206,13 +206,13 @@ Document mfp(MfpInputs o, const std::string& format) {
   std::ostringstream text;
   text << "terramech mfp: mean free path among rocks (" << site.name << ", " << mode_name
        << " density)\n"
-       << "  vehicle diagonal " << sig(diagonal) << " m, length " << sig(length)
-       << " m; negotiable rock height " << sig(*max_height)
-       << " m, so rocks of diameter >= " << sig(d0) << " m block it\n"
-       << "  mean free path   " << sig(mfp.mean_free_path)
-       << " m = " << sig(mfp.mean_free_path / length) << " vehicle lengths (eq. 17)\n"
-       << "  Poisson mean     " << sig(mfp.poisson_mean_distance)
-       << " m (exact mean distance to the first hazard; " << sig(mfp.hazards_at_start)
+       << "  vehicle diagonal " << format_number(diagonal) << " m, length " << format_number(length)
+       << " m; negotiable rock height " << format_number(*max_height)
+       << " m, so rocks of diameter >= " << format_number(d0) << " m block it\n"
+       << "  mean free path   " << format_number(mfp.mean_free_path)
+       << " m = " << format_number(mfp.mean_free_path / length) << " vehicle lengths (eq. 17)\n"
+       << "  Poisson mean     " << format_number(mfp.poisson_mean_distance)
+       << " m (exact mean distance to the first hazard; " << format_number(mfp.hazards_at_start)
        << " hazards expected in contact at the start)\n";
   if (mfp.hazards_at_start >= 1.0) {
     text << "  warning: one or more hazards are expected in the vehicle's footprint at the "
@@ -221,7 +221,7 @@ Document mfp(MfpInputs o, const std::string& format) {
   std::string csv;
   if (o.table) {
     json::Array rows;
-    text << "\n  D0 [m]  rocks per " << sig(area) << " m^2  height [m]  MFP [m]\n";
+    text << "\n  D0 [m]  rocks per " << format_number(area) << " m^2  height [m]  MFP [m]\n";
     csv = "min_diameter_m,number_of_rocks,rock_height_m,mean_free_path_m\n";
     for (const double d : kTableDiameters) {
       const double n = rocks_in_area(site, d, area);
@@ -248,9 +248,9 @@ Document mfp(MfpInputs o, const std::string& format) {
     out.emplace_back("scale_sweep", std::move(points));
     if (sweep.best) {
       out.emplace_back("best_scale", sweep.best->scale);
-      text << "\n  MFP in vehicle lengths is largest at " << sig(sweep.best->scale)
-           << " times this vehicle (" << sig(sweep.best->in_lengths) << " lengths, diagonal "
-           << sig(sweep.best->diagonal) << " m)\n";
+      text << "\n  MFP in vehicle lengths is largest at " << format_number(sweep.best->scale)
+           << " times this vehicle (" << format_number(sweep.best->in_lengths)
+           << " lengths, diagonal " << format_number(sweep.best->diagonal) << " m)\n";
     } else {
       out.emplace_back("best_scale", nullptr);
       const bool rising = sweep.points.back().in_lengths > sweep.points.front().in_lengths;
@@ -277,8 +277,8 @@ Document mfp(MfpInputs o, const std::string& format) {
     out.emplace_back("monte_carlo_stderr", mc.stderr_);
     out.emplace_back("samples", mc.samples);
     out.emplace_back("monte_carlo_rocks", mc.rocks);
-    text << "\n  Monte Carlo      " << sig(mc.mean) << " +- " << sig(mc.stderr_) << " m over "
-         << mc.samples << " traverses among " << mc.rocks << " rocks\n";
+    text << "\n  Monte Carlo      " << format_number(mc.mean) << " +- " << format_number(mc.stderr_)
+         << " m over " << mc.samples << " traverses among " << mc.rocks << " rocks\n";
   }
   if (format == "csv" && csv.empty()) {
     csv = "min_diameter_m,rock_height_m,diagonal_m,mean_free_path_m,mean_free_path_in_lengths\n" +

@@ -59,7 +59,8 @@ std::vector<Override> apply_what_if(const ReportInputs& o, Vehicle& v) {
       done.push_back({"body", v.body, body, "body " + body + " (file: " + v.body + ")"});
     }
     done.push_back({"gravity", v.gravity, g,
-                    "g = " + sig(g, 6) + " m/s^2 (file: " + sig(v.gravity, 6) + " m/s^2)"});
+                    "g = " + format_number(g, 6) + " m/s^2 (file: " + format_number(v.gravity, 6) +
+                        " m/s^2)"});
     v.gravity = g;
     v.body = body;
   };
@@ -74,7 +75,8 @@ std::vector<Override> apply_what_if(const ReportInputs& o, Vehicle& v) {
     const double m =
         option_in_range(spelled("--mass"), o.mass, QuantityKind::mass, 1e-3, 1e7, true);
     done.push_back(
-        {"mass", v.mass, m, "mass " + sig(m, 6) + " kg (file: " + sig(v.mass, 6) + " kg)"});
+        {"mass", v.mass, m,
+         "mass " + format_number(m, 6) + " kg (file: " + format_number(v.mass, 6) + " kg)"});
     v.mass = m;
   }
   return done;
@@ -91,9 +93,9 @@ constexpr double kWongReeceSampledCaseSeconds = 5e-2;
 
 // `seconds` in words: "40 s", "12 min", "3.5 h".
 std::string duration_words(double seconds) {
-  if (seconds < 120.0) return sig(seconds, 2) + " s";
-  if (seconds < 7200.0) return sig(seconds / 60.0, 2) + " min";
-  return sig(seconds / 3600.0, 2) + " h";
+  if (seconds < 120.0) return format_number(seconds, 2) + " s";
+  if (seconds < 7200.0) return format_number(seconds / 60.0, 2) + " min";
+  return format_number(seconds / 3600.0, 2) + " h";
 }
 
 // Refuses `samples` over the cases of `request` when they would run longer than the documented
@@ -111,12 +113,12 @@ void check_uncertainty_work(const ReportRequest& request, std::size_t samples) {
   };
   throw InputError(spelled("--uncertainty") + ": " + count(samples, "sample") + " x " +
                    count(request.soils.size(), "soil") + " x " +
-                   count(request.slopes.size(), "slope") + " = " + sig(work, 3) +
+                   count(request.slopes.size(), "slope") + " = " + format_number(work, 3) +
                    " sampled cases would take about " +
                    duration_words(work * cost / static_cast<double>(cores)) + " on " +
-                   std::to_string(cores) + " cores; at most " + sig(bound, 3) +
+                   std::to_string(cores) + " cores; at most " + format_number(bound, 3) +
                    (integrals ? " with Wong-Reece wheels (" + spelled("--model") +
-                                    " bekker allows " + sig(kMaxSampledCases, 3) + ")"
+                                    " bekker allows " + format_number(kMaxSampledCases, 3) + ")"
                               : "") +
                    ": give fewer samples, soils or slopes");
 }

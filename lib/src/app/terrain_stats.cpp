@@ -13,6 +13,7 @@
 #include "terramech/app/run_files.hpp"
 #include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
@@ -76,23 +77,26 @@ std::string text_report(const std::string& dem, const TerrainStatistics& s,
   const GridGeometry& g = s.geometry;
   std::ostringstream t;
   t << "terramech terrain stats: " << dem << "\n"
-    << "  size          " << sig(g.width()) << " m x " << sig(g.height()) << " m (" << g.columns
-    << " x " << g.rows << " cells of " << sig(g.cell_x) << " m x " << sig(g.cell_y) << " m)\n"
-    << "  heights       " << sig(s.min_height) << " to " << sig(s.max_height) << " m, mean "
-    << sig(s.mean_height) << " m\n"
-    << "  rms height    " << sig(s.rms_height) << " m (about the mean plane)\n"
-    << "  Hurst         " << sig(s.hurst, 3) << " (variogram over " << sig(s.hurst_lag_min)
-    << " to " << sig(s.hurst_lag_max) << " m; fractal dimension " << sig(3.0 - s.hurst, 3) << ")\n"
-    << "  slope over " << sig(s.slope_baseline) << " m: P50 " << sig(s.slope_p50 * kDeg, 3)
-    << " deg, P95 " << sig(s.slope_p95 * kDeg, 3) << " deg, max " << sig(s.slope_max * kDeg, 3)
-    << " deg"
+    << "  size          " << format_number(g.width()) << " m x " << format_number(g.height())
+    << " m (" << g.columns << " x " << g.rows << " cells of " << format_number(g.cell_x) << " m x "
+    << format_number(g.cell_y) << " m)\n"
+    << "  heights       " << format_number(s.min_height) << " to " << format_number(s.max_height)
+    << " m, mean " << format_number(s.mean_height) << " m\n"
+    << "  rms height    " << format_number(s.rms_height) << " m (about the mean plane)\n"
+    << "  Hurst         " << format_number(s.hurst, 3) << " (variogram over "
+    << format_number(s.hurst_lag_min) << " to " << format_number(s.hurst_lag_max)
+    << " m; fractal dimension " << format_number(3.0 - s.hurst, 3) << ")\n"
+    << "  slope over " << format_number(s.slope_baseline) << " m: P50 "
+    << format_number(s.slope_p50 * kDeg, 3) << " deg, P95 " << format_number(s.slope_p95 * kDeg, 3)
+    << " deg, max " << format_number(s.slope_max * kDeg, 3) << " deg"
     << (s.slope_baseline_shortened
             ? " (the default baseline, 1 m or two cells, shortened to half the DEM's shorter side)"
             : "")
     << "\n"
     << "  roughness (RMS height difference at lag):\n";
   for (const auto& r : s.roughness) {
-    t << "    " << r.axis << "  " << sig(r.lag) << " m: " << sig(r.rms_difference) << " m\n";
+    t << "    " << r.axis << "  " << format_number(r.lag)
+      << " m: " << format_number(r.rms_difference) << " m\n";
   }
   for (const Counted& c : counted) {
     t << "  " << c.what << ": " << c.total;
@@ -217,10 +221,11 @@ Document terrain_stats(TerrainStatsInputs o, const std::string& format) {
                                              : option_in_range(spelled("--baseline"), o.baseline,
                                                                QuantityKind::length, 0.0, 1e6);
   if (baseline > max_slope_baseline(dem.geometry)) {
-    throw InputError(spelled("baseline") + ": must be at most " +
-                     sig(max_slope_baseline(dem.geometry)) +
-                     " m, half the shorter side of the DEM (" + sig(dem.geometry.width()) +
-                     " m x " + sig(dem.geometry.height()) + " m), got " + sig(baseline) + " m");
+    throw InputError(
+        spelled("baseline") + ": must be at most " +
+        format_number(max_slope_baseline(dem.geometry)) + " m, half the shorter side of the DEM (" +
+        format_number(dem.geometry.width()) + " m x " + format_number(dem.geometry.height()) +
+        " m), got " + format_number(baseline) + " m");
   }
   const TerrainStatistics s = terrain_statistics(dem, baseline);
   std::vector<Counted> counted;

@@ -9,6 +9,7 @@
 #include "terramech/app/run_files.hpp"
 #include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/feature_csv.hpp"
@@ -156,25 +157,25 @@ std::string traversability_text(const TraversabilityRun& run, const std::string&
   std::ostringstream t;
   t << "terramech terrain traversability: " << vehicle.id << " on " << dem << " -> " << map_file
     << "\n"
-    << "  slopes over " << sig(map.baseline) << " m ("
+    << "  slopes over " << format_number(map.baseline) << " m ("
     << model_word(effective_model(vehicle, options.performance)) << " model)\n";
   for (const SoilLimits& l : map.soils) {
     t << "  " << l.soil << ": "
-      << (l.level_ok ? "maximum slope " + sig(l.max_slope * kDeg, 3) + " deg"
+      << (l.level_ok ? "maximum slope " + format_number(l.max_slope * kDeg, 3) + " deg"
                      : std::string("cannot move on level ground"))
       << "\n";
   }
   if (map.max_rock_height) {
-    t << "  negotiable rock height " << sig(*map.max_rock_height) << " m";
+    t << "  negotiable rock height " << format_number(*map.max_rock_height) << " m";
     if (rocks_listed) t << "; " << map.rocks_too_tall << " listed rocks are taller";
     t << "\n";
   }
-  t << "  go " << sig(100.0 * static_cast<double>(go) / cells, 3) << " % of the cells; too steep "
-    << map.count(CellVerdict::too_steep) << ", rocks " << map.count(CellVerdict::rock) << ", soil "
-    << map.count(CellVerdict::soil) << " cells\n";
+  t << "  go " << format_number(100.0 * static_cast<double>(go) / cells, 3)
+    << " % of the cells; too steep " << map.count(CellVerdict::too_steep) << ", rocks "
+    << map.count(CellVerdict::rock) << ", soil " << map.count(CellVerdict::soil) << " cells\n";
   if (go > 0) {
-    t << "  energy per metre over the go cells: mean " << sig(cost_mean) << " J/m, max "
-      << sig(cost_max) << " J/m\n";
+    t << "  energy per metre over the go cells: mean " << format_number(cost_mean) << " J/m, max "
+      << format_number(cost_max) << " J/m\n";
   }
   return t.str();
 }

@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "report/report_document.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/svg_plot.hpp"
 
 namespace terramech {
@@ -52,15 +53,7 @@ namespace detail {
 std::string render_html(const Document& doc,
                         const std::function<std::string(const Block&)>& plots) {
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-    << escape_html(doc.front().text) << "</title>\n<style>\n"
-    << "body{font-family:sans-serif;margin:2em;max-width:72em;color:#222}\n"
-    << "table{border-collapse:collapse;margin:0.5em 0 1.5em}\n"
-    << "td,th{border:1px solid #ccc;padding:0.25em 0.6em}\n"
-    << "th{background:#f0f0f0}\ntd.num{text-align:right;font-variant-numeric:tabular-nums}\n"
-    << "caption{font-weight:bold;text-align:left;padding:0.3em 0}\n"
-    << ".plots svg{margin:0.5em 1em 0.5em 0;border:1px solid #eee;vertical-align:top}\n"
-    << "p.warning{color:#a00}\n</style>\n</head>\n<body>\n";
+  o << io::html_page_start(doc.front().text);
   for (const Block& b : doc) {
     switch (b.kind) {
       case Block::Kind::heading:
@@ -96,7 +89,7 @@ std::string render_html(const Document& doc,
       }
     }
   }
-  o << "</body>\n</html>\n";
+  o << io::html_page_end();
   return o.str();
 }
 

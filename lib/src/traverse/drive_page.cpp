@@ -1,4 +1,5 @@
 #include "terramech/traverse/drive_page.hpp"
+#include "terramech/io/html_page.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -79,14 +80,8 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
   const auto py = [&](double y) { return (g.y_max - y) / g.height() * h; };
 
   std::ostringstream o;
-  o << "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<title>"
-    << io::escape_html("terramech drive: " + v.id) << "</title>\n<style>\n"
-    << "body{font-family:sans-serif;margin:2em;max-width:72em;color:#222}\n"
-    << "table{border-collapse:collapse;margin:0.5em 0 1.5em}\n"
-    << "td,th{border:1px solid #ccc;padding:0.25em 0.6em}\nth{background:#f0f0f0;text-align:left}\n"
-    << "svg.map{max-width:100%;height:auto;border:1px solid #ccc}\n"
-    << ".plots svg{margin:0.5em 1em 0.5em 0;border:1px solid #eee;vertical-align:top}\n"
-    << "</style>\n</head>\n<body>\n<h1>" << io::escape_html("terramech drive: " + v.id) << "</h1>\n"
+  o << io::html_page_start("terramech drive: " + v.id) << "<h1>"
+    << io::escape_html("terramech drive: " + v.id) << "</h1>\n"
     << "<p>" << io::escape_html(v.name) << " on " << io::escape_html(terrain) << ", "
     << io::escape_html(model) << " wheels.</p>\n";
   o << "<table class=\"summary\">\n";
@@ -148,7 +143,8 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
                               [](const DriveStep& s, std::size_t k) { return s.wheels[k].torque; }))
     << io::svg_plot(time_plot(r, "Power", "electrical power [W]", {"power"},
                               [](const DriveStep& s, std::size_t) { return s.power; }))
-    << "</div>\n</body>\n</html>\n";
+    << "</div>\n"
+    << io::html_page_end();
   return o.str();
 }
 

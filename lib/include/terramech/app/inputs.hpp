@@ -214,7 +214,4 @@ struct EvaluationInputs {
 /// @throws InputError for a value out of range
 void apply_evaluation_inputs(EvaluationInputs given, const Vehicle& vehicle, PerformanceOptions& p);
 
-/// `v` with `digits` significant digits, for text output.
-[[nodiscard]] std::string sig(double v, int digits = 4);
-
 }  // namespace terramech::app
