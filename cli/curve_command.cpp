@@ -1,6 +1,5 @@
 #include "curve_command.hpp"
 #include "output_options.hpp"
-#include "terramech/io/html_page.hpp"
 
 #include <fstream>
 #include <iostream>
@@ -11,6 +10,7 @@
 #include "output_file.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/models/rigid_wheel.hpp"

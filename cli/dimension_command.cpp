@@ -1,6 +1,5 @@
 #include "dimension_command.hpp"
 #include "output_options.hpp"
-#include "terramech/io/format.hpp"
 
 #include <numbers>
 #include <sstream>
@@ -9,6 +8,7 @@
 
 #include "output_file.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/traverse/dimensioning.hpp"

@@ -1,5 +1,4 @@
 #include "sweep_output.hpp"
-#include "terramech/io/format.hpp"
 
 #include <cstdio>
 #include <filesystem>
@@ -11,6 +10,7 @@
 #include "output_file.hpp"
 #include "progress_line.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/synthesis/sweep.hpp"
 

@@ -1,5 +1,4 @@
 #include "track_command.hpp"
-#include "terramech/io/format.hpp"
 
 #include <algorithm>
 
@@ -8,6 +7,7 @@
 #include "calculator_output.hpp"
 #include "output_file.hpp"
 #include "output_options.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/models/track.hpp"
 
 namespace terramech::cli {

@@ -1,5 +1,4 @@
 #include "wheel_command.hpp"
-#include "terramech/io/format.hpp"
 
 #include <cmath>
 #include <iostream>
@@ -9,6 +8,7 @@
 #include "output_file.hpp"
 #include "output_options.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/models/wong_reece.hpp"

@@ -69,7 +69,7 @@ TEST_CASE("drive --format json follows the contract, csv has a row per step") {
   REQUIRE(csv.status == 0);
   CHECK(std::count(csv.out.begin(), csv.out.end(), '\n') ==
         static_cast<std::ptrdiff_t>(steps.size()) + 1);
-  CHECK_THAT(csv.out, Contains("w6_sinkage_m"));
+  CHECK_THAT(csv.out, Contains("wheel_axle_3_rut_2_sinkage_m"));
   {
     // Angles in degrees in the CSV (README, "Formats"), radians in the JSON: the same heading.
     const auto cells = [](const std::string& line) {

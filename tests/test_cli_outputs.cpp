@@ -6,8 +6,10 @@
 
 #include <numbers>
 
+#include <algorithm>
 #include <charconv>
 #include <filesystem>
+#include <set>
 #include <sstream>
 
 #include "support.hpp"
@@ -288,6 +290,71 @@ TEST_CASE("one spelling per unit in every CSV header: the torque is torque_N_m e
       }
     }
     CHECK(torques > 0);
+  }
+}
+
+TEST_CASE("every element carries one label in every format: wheel axle A rut R, both from 1") {
+  // Issue 27, point 7: wheels were numbered from 0 in the JSON and from 1 in the CSV and text,
+  // and the traverse's were "wheel 1" ... "wheel 6" where the report's were by axle and rut.
+  // Curiosity has six wheels, three to a rut (vehicles/curiosity.yaml: per_rut 3).
+  const std::set<std::string> labels{"wheel axle 1 rut 1", "wheel axle 2 rut 1",
+                                     "wheel axle 3 rut 1", "wheel axle 1 rut 2",
+                                     "wheel axle 2 rut 2", "wheel axle 3 rut 2"};
+  const auto column = [](std::string label) {
+    std::replace(label.begin(), label.end(), ' ', '_');
+    return label;
+  };
+  const std::vector<std::string> report{"report",       "curiosity", "--soil",
+                                        "marssim-sand", "--slope",   "5"};
+  const auto json = run(kCli, with(report, {"--format", "json"}));
+  REQUIRE(json.status == 0);
+  std::set<std::string> seen;
+  const Json doc = parse_json(json.out);  // kept: a range-for does not extend a temporary's life
+  for (const Json& e : doc.at("elements")) {
+    const std::string label = e.at("label").get<std::string>();
+    // The JSON's axle and rut count from 0; the label from 1.
+    CHECK(label == "wheel axle " + std::to_string(e.at("axle").get<int>() + 1) + " rut " +
+                       std::to_string(e.at("rut").get<int>() + 1));
+    seen.insert(label);
+  }
+  CHECK(seen == labels);
+  for (const char* format : {"csv", "text", "html"}) {
+    const auto r = run(kCli, with(report, {"--format", format}));
+    REQUIRE(r.status == 0);
+    for (const auto& label : labels)
+      CHECK_THAT(r.out, Contains(label));
+  }
+
+  TempDir dir;
+  const std::string dem = (dir.path() / "site.tif").string();
+  REQUIRE(run(kCli, {"terrain", "generate", "--size", "8m", "--resolution", "10cm", "--rms", "1cm",
+                     "-o", dem})
+              .status == 0);
+  const std::vector<std::string> drive{
+      "drive",   "curiosity", "--terrain", dem, "--soil",     "marssim-sand",
+      "--start", "3,4",       "--heading", "0", "--distance", "20cm"};
+  const auto d = run(kCli, with(drive, {"--format", "json"}));
+  INFO(d.err);
+  REQUIRE(d.status == 0);
+  std::set<std::string> wheels;
+  const Json steps = parse_json(d.out).at("steps");
+  for (const Json& w : steps.at(0).at("wheels")) {
+    const std::string label = w.at("label").get<std::string>();
+    CHECK(label == "wheel axle " + std::to_string(w.at("axle").get<int>() + 1) + " rut " +
+                       std::to_string(w.at("rut").get<int>() + 1));
+    wheels.insert(label);
+  }
+  CHECK(wheels == labels);
+  const auto csv = run(kCli, with(drive, {"--format", "csv"}));
+  REQUIRE(csv.status == 0);
+  const std::string header = csv.out.substr(0, csv.out.find('\n'));
+  for (const auto& label : labels)
+    CHECK_THAT(header, Contains(column(label) + "_torque_N_m"));
+  for (const char* format : {"text", "html"}) {
+    const auto r = run(kCli, with(drive, {"--format", format}));
+    REQUIRE(r.status == 0);
+    for (const auto& label : labels)
+      CHECK_THAT(r.out, Contains(label));
   }
 }
 

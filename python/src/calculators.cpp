@@ -1,5 +1,4 @@
 #include "calculators.hpp"
-#include "terramech/io/format.hpp"
 
 #include <array>
 #include <cmath>
@@ -14,6 +13,7 @@
 #include "objects.hpp"
 #include "terramech/app/inputs.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/models/track.hpp"

@@ -1,6 +1,4 @@
 #include "terramech/app/compare.hpp"
-#include "terramech/io/format.hpp"
-#include "terramech/io/html_page.hpp"
 
 #include <filesystem>
 #include <map>
@@ -12,6 +10,8 @@
 #include "terramech/app/inputs.hpp"
 #include "terramech/app/run_files.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/validation/compare.hpp"

@@ -163,7 +163,7 @@ Document drive_document(const DriveRun& run, const std::string& format) {
   if (format == "json")
     return document_in(format, drive_json(r, run.vehicle, run.options, run.map), {});
   return document_in(format, {},
-                     format == "csv"    ? drive_csv(r)
+                     format == "csv"    ? drive_csv(r, run.vehicle)
                      : format == "html" ? drive_page(r, run.vehicle, run.dem, run.terrain,
                                                      model_word(run.options.performance.model))
                                         : drive_text(r, run.vehicle, run.options, run.terrain));

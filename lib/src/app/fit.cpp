@@ -1,5 +1,4 @@
 #include "terramech/app/fit.hpp"
-#include "terramech/io/format.hpp"
 
 #include <filesystem>
 #include <numbers>
@@ -11,6 +10,7 @@
 #include "terramech/app/inputs.hpp"
 #include "terramech/app/run_files.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"

@@ -483,4 +483,22 @@ double detail::operating_margin_closed_form(const Vehicle& v, const SoilModel& s
   return margin_of(b, soil, o, weight(v));
 }
 
+std::string element_label(ElementKind kind, int axle, int rut) {
+  switch (kind) {
+    case ElementKind::track:
+      return "track " + std::to_string(rut + 1);
+    case ElementKind::foot:
+      return "foot " + std::to_string(rut + 1);
+    case ElementKind::wheel:
+      break;
+  }
+  return "wheel axle " + std::to_string(axle + 1) + " rut " + std::to_string(rut + 1);
+}
+
+std::string element_column(ElementKind kind, int axle, int rut) {
+  std::string column = element_label(kind, axle, rut);
+  std::replace(column.begin(), column.end(), ' ', '_');
+  return column;
+}
+
 }  // namespace terramech

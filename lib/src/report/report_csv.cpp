@@ -15,15 +15,7 @@ std::string cell(double v, bool ok = true) {
 }
 
 std::string element_name(const ElementResult& e) {
-  switch (e.kind) {
-    case ElementKind::track:
-      return "track " + std::to_string(e.rut + 1);
-    case ElementKind::foot:
-      return "foot " + std::to_string(e.rut + 1);
-    case ElementKind::wheel:
-      break;
-  }
-  return "wheel axle " + std::to_string(e.axle + 1) + " rut " + std::to_string(e.rut + 1);
+  return element_label(e.kind, e.axle, e.rut);
 }
 
 // The vehicle's figure columns, all empty on an element's row.

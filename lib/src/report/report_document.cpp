@@ -210,18 +210,7 @@ Table elements_table(const VehiclePerformance& p, std::string caption = "Element
   tab.numeric = {false, false, true, true, true, true, true, true, true, true};
   const bool ok = !p.immobilised;
   for (const auto& e : p.elements) {
-    std::string name;
-    switch (e.kind) {
-      case ElementKind::wheel:
-        name = "wheel axle " + std::to_string(e.axle + 1) + " rut " + std::to_string(e.rut + 1);
-        break;
-      case ElementKind::track:
-        name = "track " + std::to_string(e.rut + 1);
-        break;
-      case ElementKind::foot:
-        name = "foot " + std::to_string(e.rut + 1);
-        break;
-    }
+    const std::string name = element_label(e.kind, e.axle, e.rut);
     const double w = p.weight;
     tab.rows.push_back({name, e.driven ? "yes" : "no", sig4(e.normal_load), or_dash(e.sinkage, ok),
                         scaled(e.compaction_resistance, w, ok),

@@ -27,10 +27,11 @@ json::Value figure(double v, bool meaningless) {
 
 json::Value element_json(const ElementResult& e, bool immobilised) {
   json::Object o;
-  o.reserve(20);
+  o.reserve(21);
   o.emplace_back("kind", kind_name(e.kind));
   o.emplace_back("axle", e.axle);
   o.emplace_back("rut", e.rut);
+  o.emplace_back("label", element_label(e.kind, e.axle, e.rut));
   o.emplace_back("driven", e.driven);
   o.emplace_back("leading", e.leading);
   o.emplace_back("normal_load", e.normal_load);

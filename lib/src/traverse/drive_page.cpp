@@ -1,5 +1,4 @@
 #include "terramech/traverse/drive_page.hpp"
-#include "terramech/io/html_page.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -8,6 +7,7 @@
 
 #include "terramech/io/base64.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/hillshade.hpp"
@@ -37,6 +37,27 @@ io::PlotSpec time_plot(const DriveResult& r, const std::string& title, const std
 }
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Wheel k of the traverse's wheels (the report's order: rut by rut from the left, front axle
+// first, docs/traverse.md) as its axle and rut, both from 0.
+std::pair<int, int> axle_and_rut(const Vehicle& v, std::size_t k) {
+  const int per_rut = v.wheels && v.wheels->per_rut > 0 ? v.wheels->per_rut : 1;
+  const int i = static_cast<int>(k);
+  return {i % per_rut, i / per_rut};
+}
+
+std::string wheel_label(const Vehicle& v, std::size_t k) {
+  const auto [axle, rut] = axle_and_rut(v, k);
+  return element_label(ElementKind::wheel, axle, rut);
+}
+
+// "wheel axle 1 rut 1 12.3, wheel axle 2 rut 1 11.9" (a figure per wheel, labelled).
+std::string per_wheel(const Vehicle& v, const std::vector<double>& values) {
+  std::string out;
+  for (std::size_t k = 0; k < values.size(); ++k)
+    out += (k ? ", " : "") + wheel_label(v, k) + " " + format_number(values[k]);
+  return out;
+}
 
 json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOptions& d) {
   json::Array torques;
@@ -95,10 +116,7 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
   row("energy", format_number(r.energy) + " J");
   row("mean_power", format_number(r.mean_power) + " W");
   row("mean_slip", format_number(r.mean_slip, 3));
-  std::string torques;
-  for (const double t : r.max_torque)
-    torques += (torques.empty() ? "" : ", ") + format_number(t);
-  row("max_torque", torques + " N m");
+  row("max_torque", per_wheel(v, r.max_torque) + " N m");
   o << "</table>\n";
   for (const auto& warning : r.warnings) {
     o << "<p class=\"warning\">warning: " << io::escape_html(warning) << "</p>\n";
@@ -131,7 +149,7 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
 
   std::vector<std::string> wheel_names;
   for (std::size_t k = 0; k < wheels; ++k)
-    wheel_names.push_back("wheel " + std::to_string(k + 1));
+    wheel_names.push_back(wheel_label(v, k));
   o << "<h2>Time plots</h2>\n<div class=\"plots\">\n"
     << io::svg_plot(time_plot(
            r, "Speed", "ground speed [m/s]", {"speed"},
@@ -153,8 +171,13 @@ json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOption
   json::Array steps;
   for (const DriveStep& s : r.steps) {
     json::Array wheels;
-    for (const DriveWheel& w : s.wheels) {
-      wheels.push_back(json::Object{{"normal_load", w.normal_load},
+    for (std::size_t k = 0; k < s.wheels.size(); ++k) {
+      const DriveWheel& w = s.wheels[k];
+      const auto [axle, rut] = axle_and_rut(v, k);
+      wheels.push_back(json::Object{{"axle", axle},
+                                    {"rut", rut},
+                                    {"label", wheel_label(v, k)},
+                                    {"normal_load", w.normal_load},
                                     {"drawbar_pull", w.drawbar_pull},
                                     {"slip", w.slip},
                                     {"torque", w.torque},
@@ -182,14 +205,13 @@ json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOption
   return json::Object{{"summary", summary_json(r, v, d)}, {"steps", std::move(steps)}};
 }
 
-std::string drive_csv(const DriveResult& r) {
+std::string drive_csv(const DriveResult& r, const Vehicle& vehicle) {
   // Angles in degrees, as every text and CSV (README, "Formats"); radians only in the JSON.
   std::string csv = "t_s,x_m,y_m,z_m,roll_deg,pitch_deg,yaw_deg,speed_m_s,slip,power_W,energy_J";
   const std::size_t n = r.steps.empty() ? 0 : r.steps.front().wheels.size();
-  for (std::size_t k = 1; k <= n; ++k) {
-    std::string w = "w";  // appended, not "w" + ...: GCC 12 warns falsely (-Wrestrict) on that
-    w += std::to_string(k);
-    w += '_';
+  for (std::size_t k = 0; k < n; ++k) {
+    const auto [axle, rut] = axle_and_rut(vehicle, k);
+    const std::string w = element_column(ElementKind::wheel, axle, rut) + '_';
     for (const char* column :
          {"normal_load_N", "drawbar_pull_N", "slip", "torque_N_m", "sinkage_m"})
       csv.append(",").append(w).append(column);
@@ -224,11 +246,7 @@ std::string drive_text(const DriveResult& r, const Vehicle& v, const DriveOption
     << "  energy        " << format_number(r.energy) << " J, mean power "
     << format_number(r.mean_power) << " W\n"
     << "  mean slip     " << format_number(r.mean_slip, 3) << "\n"
-    << "  max torque    ";
-  for (std::size_t k = 0; k < r.max_torque.size(); ++k) {
-    t << (k ? ", " : "") << format_number(r.max_torque[k]);
-  }
-  t << " N m (per wheel, rut by rut, front first)\n";
+    << "  max torque    " << per_wheel(v, r.max_torque) << " N m\n";
   if (!r.steps.empty()) {
     const DriveStep& last = r.steps.back();
     t << "  final pose    x " << format_number(last.x) << " m, y " << format_number(last.y)

@@ -129,6 +129,15 @@ struct ElementResult {
   double radius = 0.0;         ///< wheel radius [m]; 0 for tracks and feet
 };
 
+/// The label of an element, the same in every format (text, CSV, HTML, plots, and the JSON's
+/// `label`): "wheel axle 1 rut 1" (axles counted from the front, ruts from the left, both from
+/// 1), "track 1", "foot 1". `axle` and `rut` are 0-based, as in ElementResult and the JSON's
+/// `axle` and `rut`.
+[[nodiscard]] std::string element_label(ElementKind kind, int axle, int rut);
+
+/// element_label as a CSV column prefix: its words joined by '_' ("wheel_axle_1_rut_1").
+[[nodiscard]] std::string element_column(ElementKind kind, int axle, int rut);
+
 /// Sums over the elements, and the vehicle's figures of merit.
 struct PerformanceTotals {
   double compaction_resistance = 0.0;     ///< [N]

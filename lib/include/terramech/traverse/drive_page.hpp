@@ -14,12 +14,14 @@
 namespace terramech {
 
 /// The traverse as JSON: `summary` (with the settings it used) and `steps` with each wheel's
-/// figures; SI units and radians.
+/// figures, each wheel with its `axle` and `rut` (from 0) and its `label` (element_label);
+/// SI units and radians.
 [[nodiscard]] json::Value drive_json(const DriveResult& result, const Vehicle& vehicle,
                                      const DriveOptions& options, const SoilMap& map);
 
-/// One row per step (`t_s,x_m,...`, then `wK_normal_load_N,...` for each wheel K from 1).
-[[nodiscard]] std::string drive_csv(const DriveResult& result);
+/// One row per step (`t_s,x_m,...`, then `wheel_axle_A_rut_R_normal_load_N,...` for each
+/// wheel, its prefix element_column's).
+[[nodiscard]] std::string drive_csv(const DriveResult& result, const Vehicle& vehicle);
 
 /// The summary as text (degrees), for the traverse over the DEM named `terrain`.
 [[nodiscard]] std::string drive_text(const DriveResult& result, const Vehicle& vehicle,
