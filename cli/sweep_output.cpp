@@ -12,6 +12,7 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/synthesis/sweep.hpp"
 
 namespace terramech::cli {
@@ -51,8 +52,9 @@ int run_sweep(const Study& study, const SynthOptions& o) {
   bar.erase();
   const double rate = r.seconds > 0.0 ? static_cast<double>(r.evaluations) / r.seconds : 0.0;
   if (o.format == "json") {
-    auto out = json::object(12);
+    auto out = json::object(13);
     out.emplace_back("study", study.id);
+    out.emplace_back("evaluation", evaluation_json(study.vehicle, study.options));
     json::Array jaxes;
     for (const auto& a : r.axes) {
       auto e = json::object(4);

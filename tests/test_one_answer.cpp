@@ -100,6 +100,20 @@ TEST_CASE("every result that evaluates a vehicle carries its evaluation object")
   INFO(dimension.err);
   REQUIRE(dimension.status == 0);
   check_evaluation(parse_json(dimension.out).at("evaluation"), "0.25");
+  // A design study: the study's settings (mars-two-soils.yaml says model: bekker), the rest the
+  // defaults; its sweep says the same.
+  const std::string study = kSource + "/examples/studies/mars-two-soils.yaml";
+  for (const std::vector<std::string>& extra :
+       {std::vector<std::string>{}, {"--sweep", "wheels.diameter=0.3m:0.6m/3"}}) {
+    std::vector<std::string> args{"synth", study, "--format", "json"};
+    args.insert(args.end(), extra.begin(), extra.end());
+    const auto synth = run(kCli, with_data(args));
+    INFO(synth.err);
+    REQUIRE(synth.status == 0);
+    const Json e = parse_json(synth.out).at("evaluation");
+    check_evaluation(e, "");
+    CHECK(e.at("model") == "bekker");
+  }
   // The text says the same in one line.
   const auto text = run(kCli, with_data({"drive", "curiosity", "--terrain", plane, "--soil",
                                          "marssim-sand", "--start", "6,10", "--distance", "1m"}));

@@ -11,6 +11,7 @@
 #include "terramech/io/json.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/io/svg_region.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/synthesis/sweep.hpp"
 
 namespace terramech {
@@ -117,6 +118,7 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
        : s.options.model == WheelModel::test_data  ? "test-data wheels"
                                                    : "closed-form Bekker model") +
       "; " + std::to_string(res.evaluations) + " evaluations, " + res.algorithm + "."));
+  d.push_back(detail::paragraph("Evaluation: " + evaluation_line(s.vehicle, s.options) + "."));
   if (s.uncertainty) {
     d.push_back(detail::paragraph(
         "Robust design at the quantile " + num(s.uncertainty->quantile) +
@@ -244,10 +246,11 @@ std::string plots_html(const SynthesisReport& r) {
 void write_json(std::ostream& out, const SynthesisReport& r) {
   const Study& s = *r.study;
   const SynthesisResult& res = r.result;
-  auto o = json::object(13);
+  auto o = json::object(14);
   o.emplace_back("study", s.id);
   o.emplace_back("status", status_name(res.status));
   o.emplace_back("message", res.message);
+  o.emplace_back("evaluation", evaluation_json(s.vehicle, s.options));
   if (s.uncertainty) {
     o.emplace_back("uncertainty", json::Object{{"samples", s.uncertainty->samples},
                                                {"quantile", s.uncertainty->quantile},
