@@ -46,6 +46,11 @@ struct BracketRoot {
   }
 };
 
+/// The root of the pulls that peak (the stress integrals and measured wheels), each evaluation
+/// costing a wheel's integrals or table look-ups: 40 bits, at most 80 evaluations. The report's
+/// Wong-Reece and test-data balances and the traverse's use it.
+inline constexpr BracketRoot peaked_root{40, 80};
+
 /// The balance of `pull` [N] over `range`: the smallest slip from `range.lo` up to the pull's
 /// best at or below the limit where it reaches zero, found by `root(f, lo, hi, f_lo, f_hi)`;
 /// else the shortfall and the slip above the limit where it would balance. `at_limit`, when

@@ -352,7 +352,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   // Driven wheels may brake (negative slip) on a descent-like balance.
   const std::function<double(double)> f = [&](double i) { return net_pull(st, i); };
   const SlipRange range{st.lo, st.limit, st.hi};
-  const BracketRoot root{40, 80};
+  const BracketRoot root = peaked_root;
   const Balance common = balance_of(f, PullShape::peaked, range, std::nullopt, root);
   // The margin (margin_of), whose common-equilibrium form is this peak, computed once.
   const bool any_driven = std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground);

@@ -3,10 +3,10 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <functional>
 #include <numbers>
 #include <optional>
 
+#include "performance/equilibrium.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
@@ -14,8 +14,6 @@
 #include "terramech/models/soil_model.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/models/wong_reece.hpp"
-#include "terramech/numerics/peak.hpp"
-#include "terramech/numerics/root.hpp"
 #include "terramech/traverse/absolute_orientation.hpp"
 #include "terramech/traverse/pass_map.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
@@ -62,10 +60,24 @@ struct Solved {
   std::string reason;
 };
 
+// The traverse's balances are the report's (performance/equilibrium.hpp, docs/models.md,
+// "Operating point"): detail::balance_of over slips from the model's lowest up to the slip
+// limit. The traverse asks for no slip beyond the limit, so the range ends there.
+detail::SlipRange up_to_limit(double lo, double limit) {
+  return {lo, limit, limit};
+}
+
+// Why no slip balances: the stuck reason of docs/traverse.md, step 4.
+std::string short_of(double limit, double shortfall) {
+  return "no slip up to the limit " + format_number(limit) + " balances the load (short of " +
+         format_number(shortfall) + " N)";
+}
+
 Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOptions& o) {
   Solved s;
   s.slip.assign(cs.size(), 0.0);
-  const double limit = o.performance.slip_limit;
+  // The closed-form thrust rises with the slip: its best at or below the limit is at the limit.
+  const detail::SlipRange range = up_to_limit(0.0, o.performance.slip_limit);
   double driven_load = 0.0, undriven = 0.0, total_own = 0.0;
   for (const Contact& c : cs) {
     if (!c.slot.on_ground) continue;
@@ -81,16 +93,11 @@ Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOp
     Contact& c = cs[k];
     if (!c.slot.driven || !c.slot.on_ground) continue;
     c.need = c.own + undriven * c.load / driven_load + c.turn;
-    const double at_limit = bekker_thrust(c, m, limit);
-    if (c.need > at_limit) {
-      local_ok = false;
-      break;
-    }
-    if (c.need > 0.0) {
-      s.slip[k] = find_root([&](double i) { return bekker_thrust(c, m, i) - c.need; }, 0.0, limit,
-                            -c.need, at_limit - c.need)
-                      .value;
-    }
+    const detail::Balance b =
+        detail::balance_of([&](double i) { return bekker_thrust(c, m, i) - c.need; },
+                           detail::PullShape::rising, range);
+    local_ok = b.feasible;
+    if (local_ok) s.slip[k] = b.slip;
   }
   if (local_ok) return s;
   // The driven wheels push together at one slip.
@@ -103,33 +110,37 @@ Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOp
     }
     return dp;
   };
-  const double at_limit = net(limit);
-  if (at_limit < 0.0 || driven_load <= 0.0) {
+  const detail::Balance common = detail::balance_of(net, detail::PullShape::rising, range);
+  if (!common.feasible || driven_load <= 0.0) {
     s.stuck = true;
-    s.reason = "no slip up to the limit " + format_number(limit) + " balances the load (short of " +
-               format_number(-at_limit) + " N)";
+    s.reason = short_of(range.limit, -common.best);
     return s;
   }
-  const double at_zero = net(0.0);
-  const double common = at_zero >= 0.0 ? 0.0 : find_root(net, 0.0, limit, at_zero, at_limit).value;
   for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (cs[k].slot.driven && cs[k].slot.on_ground) s.slip[k] = common;
+    if (cs[k].slot.driven && cs[k].slot.on_ground) s.slip[k] = common.slip;
   }
   return s;
-}
-
-// The slip in [lo, peak] where `f` (rising to its peak) first reaches 0, or lo when it
-// already has.
-double balance_from(const std::function<double(double)>& f, const Peak& peak, double lo) {
-  const double low = f(lo);
-  if (low >= 0.0) return lo;
-  return find_root(f, lo, peak.x, low, peak.value, 40, 80).value;
 }
 
 Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>& cs,
                          const DriveOptions& o) {
   Solved s;
   s.slip.assign(cs.size(), 0.0);
+  const double limit = o.performance.slip_limit;
+  // A pull that peaks, balanced from the lowest slip its model has (below 0 for a measured
+  // wheel tested braking) with the report's root for such pulls.
+  const auto balance = [&](const auto& pull, const std::array<double, 2>& r) {
+    const detail::SlipRange range = up_to_limit(r[0], std::min(limit, r[1]));
+    if (!(std::max(0.0, range.lo) < range.limit)) {
+      // The model has no slip from 0 up to the limit.
+      detail::Balance none;
+      none.best = -1.0;
+      none.shortfall = 1.0;
+      return none;
+    }
+    return detail::balance_of(pull, detail::PullShape::peaked, range, std::nullopt,
+                              detail::peaked_root);
+  };
   bool local_ok = o.performance.equilibrium == Equilibrium::local;
   std::array<double, 2> common_range{-1.0, 1.0};
   for (const Contact& c : cs) {
@@ -137,31 +148,19 @@ Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>&
     common_range[0] = std::max(common_range[0], c.range[0]);
     common_range[1] = std::min(common_range[1], c.range[1]);
   }
-  const auto peak_range = [&](const std::array<double, 2>& r) {
-    return std::array<double, 2>{std::max(0.0, r[0]), std::min(o.performance.slip_limit, r[1])};
-  };
   for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
     Contact& c = cs[k];
     if (!c.slot.on_ground) continue;
     c.need = c.slope_need + c.turn;
-    const std::function<double(double)> f = [&](double i) {
-      return wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.need;
-    };
-    const auto pr = peak_range(c.range);
-    if (!(pr[0] < pr[1])) {
-      local_ok = false;
-      break;
-    }
-    const Peak peak = find_peak(f, pr[0], pr[1]);
-    if (peak.value < 0.0) {
-      local_ok = false;
-      break;
-    }
-    s.slip[k] = balance_from(f, peak, c.range[0]);
+    const detail::Balance b = balance(
+        [&](double i) { return wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.need; }, c.range);
+    local_ok = b.feasible;
+    if (local_ok) s.slip[k] = b.slip;
   }
   if (local_ok) return s;
   s.common = true;
-  const std::function<double(double)> net = [&](double i) {
+  s.slip.assign(cs.size(), 0.0);
+  const auto net = [&](double i) {
     double dp = 0.0;
     for (const Contact& c : cs) {
       if (!c.slot.on_ground) continue;
@@ -169,17 +168,14 @@ Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>&
     }
     return dp;
   };
-  const auto pr = peak_range(common_range);
-  const Peak peak = pr[0] < pr[1] ? find_peak(net, pr[0], pr[1]) : Peak{pr[0], -1.0};
-  if (peak.value < 0.0) {
+  const detail::Balance common = balance(net, common_range);
+  if (!common.feasible) {
     s.stuck = true;
-    s.reason = "no slip up to the limit " + format_number(pr[1]) + " balances the load (short of " +
-               format_number(-peak.value) + " N)";
+    s.reason = short_of(std::min(limit, common_range[1]), common.shortfall);
     return s;
   }
-  const double common = balance_from(net, peak, common_range[0]);
   for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (cs[k].slot.on_ground) s.slip[k] = common;
+    if (cs[k].slot.on_ground) s.slip[k] = common.slip;
   }
   return s;
 }
