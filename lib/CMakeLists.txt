@@ -88,6 +88,7 @@ add_library(terramech
   src/traverse/dimensioning.cpp
   src/traverse/drive.cpp
   src/traverse/drive_page.cpp
+  src/traverse/drive_phases.cpp
   src/traverse/pass_map.cpp
   src/traverse/slip_wheels.cpp
   src/traverse/side_slip.cpp

@@ -6,210 +6,19 @@
 #include <numbers>
 #include <optional>
 
-#include "performance/equilibrium.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/models/rigid_wheel.hpp"
-#include "terramech/models/slope.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/models/test_data_wheel.hpp"
-#include "terramech/models/wong_reece.hpp"
-#include "terramech/traverse/absolute_orientation.hpp"
 #include "terramech/traverse/pass_map.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
+#include "traverse/drive_phases.hpp"
 #include "traverse/side_slip.hpp"
 #include "traverse/slip_wheels.hpp"
-#include "vehicle/wheel_layout.hpp"
 
 namespace terramech {
 namespace {
-
-// The soils of the map as the closed-form wheel uses them.
-struct SoilModels {
-  std::vector<SoilModel> bekker;
-};
-
-// One wheel's forces at this step, before its slip is known.
-struct Contact {
-  detail::WheelSlot slot;
-  int soil = 0;
-  double gamma = 0.0;        // contact incline [rad]
-  double load = 0.0;         // across the contact [N]
-  double slope_need = 0.0;   // W_k sin(gamma) [N]
-  BekkerWheelResult bekker;  // at zero slip (Bekker only)
-  double own = 0.0;          // resistance it carries itself [N] (Bekker: R_c + R_b + R_g)
-  double need = 0.0;         // local equilibrium: what it must pull [N]
-  double turn = 0.0;         // its share of a skid turn's couple, > 0 on the outer side [N]
-  int pass = 1;              // from the pass map
-  double rut = 0.0;          // rut depth under it [m] (closed form, pass > 1)
-  std::array<double, 2> range{-1.0, 1.0};  // slips its model is defined at
-};
-
-// Closed-form thrust of a contact at slip i.
-double bekker_thrust(const Contact& c, const SoilModels& m, double i) {
-  return c.bekker.max_soil_thrust *
-         janosi_hanamoto_factor(
-             i, c.bekker.contact_length,
-             m.bekker[static_cast<std::size_t>(c.soil)].shear.shear_deformation_modulus);
-}
-
-struct Solved {
-  std::vector<double> slip;
-  bool common = false;
-  bool stuck = false;
-  std::string reason;
-};
-
-// The traverse's balances are the report's (performance/equilibrium.hpp, docs/models.md,
-// "Operating point"): detail::balance_of over slips from the model's lowest up to the slip
-// limit. The traverse asks for no slip beyond the limit, so the range ends there.
-detail::SlipRange up_to_limit(double lo, double limit) {
-  return {lo, limit, limit};
-}
-
-// Why no slip balances: the stuck reason of docs/traverse.md, step 4.
-std::string short_of(double limit, double shortfall) {
-  return "no slip up to the limit " + format_number(limit) + " balances the load (short of " +
-         format_number(shortfall) + " N)";
-}
-
-Solved solve_bekker(std::vector<Contact>& cs, const SoilModels& m, const DriveOptions& o) {
-  Solved s;
-  s.slip.assign(cs.size(), 0.0);
-  // The closed-form thrust rises with the slip: its best at or below the limit is at the limit.
-  const detail::SlipRange range = up_to_limit(0.0, o.performance.slip_limit);
-  double driven_load = 0.0, undriven = 0.0, total_own = 0.0;
-  for (const Contact& c : cs) {
-    if (!c.slot.on_ground) continue;
-    total_own += c.own;
-    if (c.slot.driven) {
-      driven_load += c.load;
-    } else {
-      undriven += c.own;
-    }
-  }
-  bool local_ok = o.performance.equilibrium == Equilibrium::local && driven_load > 0.0;
-  for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
-    Contact& c = cs[k];
-    if (!c.slot.driven || !c.slot.on_ground) continue;
-    c.need = c.own + undriven * c.load / driven_load + c.turn;
-    const detail::Balance b =
-        detail::balance_of([&](double i) { return bekker_thrust(c, m, i) - c.need; },
-                           detail::PullShape::rising, range);
-    local_ok = b.feasible;
-    if (local_ok) s.slip[k] = b.slip;
-  }
-  if (local_ok) return s;
-  // The driven wheels push together at one slip.
-  s.common = true;
-  s.slip.assign(cs.size(), 0.0);
-  const auto net = [&](double i) {
-    double dp = -total_own;
-    for (const Contact& c : cs) {
-      if (c.slot.driven && c.slot.on_ground) dp += bekker_thrust(c, m, i);
-    }
-    return dp;
-  };
-  const detail::Balance common = detail::balance_of(net, detail::PullShape::rising, range);
-  if (!common.feasible || driven_load <= 0.0) {
-    s.stuck = true;
-    s.reason = short_of(range.limit, -common.best);
-    return s;
-  }
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (cs[k].slot.driven && cs[k].slot.on_ground) s.slip[k] = common.slip;
-  }
-  return s;
-}
-
-Solved solve_slip_wheels(const detail::SlipWheels& wheels, std::vector<Contact>& cs,
-                         const DriveOptions& o) {
-  Solved s;
-  s.slip.assign(cs.size(), 0.0);
-  const double limit = o.performance.slip_limit;
-  // A pull that peaks, balanced from the lowest slip its model has (below 0 for a measured
-  // wheel tested braking) with the report's root for such pulls.
-  const auto balance = [&](const auto& pull, const std::array<double, 2>& r) {
-    const detail::SlipRange range = up_to_limit(r[0], std::min(limit, r[1]));
-    if (!(std::max(0.0, range.lo) < range.limit)) {
-      // The model has no slip from 0 up to the limit.
-      detail::Balance none;
-      none.best = -1.0;
-      none.shortfall = 1.0;
-      return none;
-    }
-    return detail::balance_of(pull, detail::PullShape::peaked, range, std::nullopt,
-                              detail::peaked_root);
-  };
-  bool local_ok = o.performance.equilibrium == Equilibrium::local;
-  std::array<double, 2> common_range{-1.0, 1.0};
-  for (const Contact& c : cs) {
-    if (!c.slot.on_ground) continue;
-    common_range[0] = std::max(common_range[0], c.range[0]);
-    common_range[1] = std::min(common_range[1], c.range[1]);
-  }
-  for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
-    Contact& c = cs[k];
-    if (!c.slot.on_ground) continue;
-    c.need = c.slope_need + c.turn;
-    const detail::Balance b = balance(
-        [&](double i) { return wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.need; }, c.range);
-    local_ok = b.feasible;
-    if (local_ok) s.slip[k] = b.slip;
-  }
-  if (local_ok) return s;
-  s.common = true;
-  s.slip.assign(cs.size(), 0.0);
-  const auto net = [&](double i) {
-    double dp = 0.0;
-    for (const Contact& c : cs) {
-      if (!c.slot.on_ground) continue;
-      dp += wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.slope_need;
-    }
-    return dp;
-  };
-  const detail::Balance common = balance(net, common_range);
-  if (!common.feasible) {
-    s.stuck = true;
-    s.reason = short_of(std::min(limit, common_range[1]), common.shortfall);
-    return s;
-  }
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    if (cs[k].slot.on_ground) s.slip[k] = common.slip;
-  }
-  return s;
-}
-
-// A skid turn at yaw rate `yaw_rate` [rad/s] about the body's mid-wheelbase line (docs/traverse.md,
-// "Skid turns"): each wheel scrubs sideways at `yaw_rate * x_k`, so it runs at the slip angle
-// atan(yaw_rate x_k / v_k), and its lateral force (the Ishigami wheel of the side slopes, at its
-// slip) resists the turn with the moment |F_y| |x_k|. The driven wheels carry the couple of the
-// sum, M / B a side, the outer (faster) side pulling more and the inner less, shared by load
-// within a side. Sets each contact's `turn`; returns M [N m].
-double skid_couple(std::vector<Contact>& cs, const std::vector<std::array<double, 2>>& body,
-                   const std::vector<std::array<double, 2>>& velocity, double yaw_rate,
-                   const std::vector<double>& slip, double track_width, detail::SideSlip& side) {
-  double moment = 0.0;
-  std::array<double, 2> side_load{};  // driven wheels on the ground: left (y > 0), right
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    Contact& c = cs[k];
-    c.turn = 0.0;
-    if (!c.slot.on_ground) continue;
-    const double beta = std::atan2(std::abs(yaw_rate * body[k][0]), std::abs(velocity[k][0]));
-    moment +=
-        side.coefficient(c.soil, std::max(0.0, slip[k]), beta) * c.load * std::abs(body[k][0]);
-    if (c.slot.driven && body[k][1] != 0.0) side_load[body[k][1] > 0.0 ? 0 : 1] += c.load;
-  }
-  if (!(side_load[0] > 0.0 && side_load[1] > 0.0)) return moment;
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    Contact& c = cs[k];
-    if (!c.slot.on_ground || !c.slot.driven || body[k][1] == 0.0) continue;
-    const bool left = body[k][1] > 0.0;
-    const bool outer = left == (yaw_rate < 0.0);
-    c.turn = (outer ? 1.0 : -1.0) * moment / track_width * c.load / side_load[left ? 0 : 1];
-  }
-  return moment;
-}
 
 void check_options(const DriveOptions& o) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
@@ -261,71 +70,10 @@ void check_options(const DriveOptions& o) {
   }
   validate(o.performance);
 }
-
-// The attitude of a rocker-bogie and the vertical loads of its wheels (docs/traverse.md): per
-// side the bogie pivot lies on the line of the middle and rear axles, the rocker pivot on the
-// line of the front axle and the bogie pivot; the differential sets the body's pitch to the mean
-// of the two rockers' and its roll from the rocker pivots' heights. The loads are the rocker's
-// and bogie's moment balances at that pitch (detail::rocker_bogie_loads), each side carrying
-// half the weight less the roll's moment `W h tan(roll)` over the pivots' spacing when the CG
-// height is known.
-struct RockerBogie {
-  double pitch = 0.0, roll = 0.0, z = 0.0;
-  std::vector<double> vertical;
-  bool lifts = false;  // a wheel's share would be negative: the rover tips over
-};
-
-RockerBogie rocker_bogie(const Vehicle& v, const std::vector<std::array<double, 2>>& body,
-                         const std::vector<WheelContact>& placed) {
-  const Chassis& c = *v.chassis;
-  RockerBogie rb;
-  rb.vertical.assign(body.size(), 0.0);
-  double tan_sum = 0.0;
-  std::array<double, 2> pivot_z{}, pivot_y{};
-  std::array<detail::RockerSide, 2> sides{};
-  for (std::size_t side = 0; side < 2; ++side) {
-    const std::size_t f = 3 * side, m = f + 1, r = f + 2;
-    const detail::RockerSide& g = sides[side] =
-        detail::rocker_side(c, body[f][0], body[m][0], body[r][0]);
-    const double zf = placed[f].axle_height, zm = placed[m].axle_height, zr = placed[r].axle_height;
-    const double zb = zm + (zr - zm) * (g.middle - g.bogie) / (g.middle - g.rear);
-    pivot_z[side] = zf + (zb - zf) * (g.front - g.rocker) / (g.front - g.bogie);
-    pivot_y[side] = (body[f][1] + body[m][1] + body[r][1]) / 3.0;
-    tan_sum += (zf - zb) / (g.front - g.bogie);
-  }
-  rb.pitch = std::atan(0.5 * tan_sum);
-  const double dy = pivot_y[0] - pivot_y[1];
-  rb.roll = std::abs(dy) > 1e-12 ? std::atan((pivot_z[0] - pivot_z[1]) / dy) : 0.0;
-  rb.z = 0.5 * (pivot_z[0] + pivot_z[1]);
-  const double weight_n = weight(v);
-  const std::optional<double> h = v.geometry.cg_height;
-  const double across = h && std::abs(dy) > 1e-12 ? weight_n * *h * std::tan(rb.roll) / dy : 0.0;
-  const double cos_pitch = std::cos(rb.pitch);
-  for (std::size_t side = 0; side < 2; ++side) {
-    // Side 0 high (roll > 0 with dy > 0) carries less.
-    const double vertical =
-        std::clamp(0.5 * weight_n + (side == 0 ? -across : across), 0.0, weight_n);
-    bool lifts = false;
-    const auto n = detail::rocker_bogie_loads(sides[side], vertical * cos_pitch, std::tan(rb.pitch),
-                                              0.5 * v.wheels->diameter, h, lifts);
-    rb.lifts = rb.lifts || lifts;
-    for (std::size_t j = 0; j < 3; ++j)
-      rb.vertical[3 * side + j] = n[j] / cos_pitch;
-  }
-  return rb;
-}
-
-// The turning geometry of a vehicle with steered wheels (docs/traverse.md, "Steering"):
-// Ackermann turns about a point on the rear axle's line, four-wheel steering (front and rear
-// axles steered oppositely) about one on the mid-wheelbase line; the sharpest turn is where
-// the inner steered wheel reaches the largest steering angle.
-struct SteeredTurn {
-  double centre_x = 0.0;       // body x of the line the turn centre lies on [m]
-  double max_curvature = 0.0;  // of the reference point's path [1/m]
-};
-
-std::optional<SteeredTurn> steered_turn(const Vehicle& v,
-                                        const std::vector<std::array<double, 2>>& body) {
+// The turning geometry of `v`'s steered wheels at `body` [m] (detail::SteeredTurn), or none
+// for a skid-steered vehicle.
+std::optional<detail::SteeredTurn> steered_turn(const Vehicle& v,
+                                                const std::vector<std::array<double, 2>>& body) {
   if (!v.steering || v.steering->kind == SteeringKind::skid) return std::nullopt;
   if (!v.steering->max_steer_angle) {
     throw InputError("drive: vehicle \"" + v.id +
@@ -337,7 +85,7 @@ std::optional<SteeredTurn> steered_turn(const Vehicle& v,
   double half_track = 0.0;
   for (const auto& p : body)
     half_track = std::max(half_track, std::abs(p[1]));
-  SteeredTurn t;
+  detail::SteeredTurn t;
   const bool four = v.steering->kind == SteeringKind::four_wheel;
   t.centre_x = four ? 0.5 * (front + rear) : rear;
   // The inner steered wheel at (front, half_track) points at the centre (centre_x, R):
@@ -441,7 +189,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     if (!data) throw InputError("drive: the test-data wheel model needs its test data file");
     check_test_data_geometry(*data, w, v.id);
   }
-  SoilModels models;
+  detail::SoilModels models;
   for (const Soil& s : soils)
     models.bekker.push_back(make_soil_model(s, v.gravity));
   const std::optional<detail::SlipWheels> slip_wheels =
@@ -453,12 +201,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   detail::SideSlip side_slip(v, soils);
   PassMap passes = make_pass_map(dem.geometry, o.prior_passes);
   const bool use_passes = o.performance.multipass;
-  struct Marked {
-    std::optional<std::size_t> cell;
-    double sinkage = 0.0;
-    double x = 0.0, y = 0.0;  // where it marked [m]
-  };
-  std::vector<Marked> marked(body.size());
+  std::vector<detail::RutMark> marked(body.size());
   if (use_passes && o.arrived_in_ruts) {
     // The rover came to its start along its heading: each wheel ahead of another in its line
     // passed over that one's place on the way in.
@@ -484,29 +227,28 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         "Wong-Reece wheels: every wheel on virgin soil (the pass map is kept, the stress "
         "integrals have no rut memory)");
   }
-  const RigidWheel wheel{w.diameter, w.width, w.grousers};
   const bool rocker = v.chassis && v.chassis->suspension == Chassis::Suspension::rocker_bogie;
   if (v.chassis && !v.chassis->assumed.empty()) {
     result.warnings.push_back("chassis values assumed: " + v.chassis->assumed);
   }
-  const double weight_n = weight(v);
   const double tip_roll = v.geometry.cg_height && result.track_width > 0.0
                               ? std::atan(0.5 * result.track_width / *v.geometry.cg_height)
                               : 0.5 * std::numbers::pi;
   result.max_torque.assign(body.size(), 0.0);
 
-  const std::optional<SteeredTurn> steer = steered_turn(v, body);
+  const std::optional<detail::SteeredTurn> steer = steered_turn(v, body);
+  const detail::SteeredTurn* steering = steer ? &*steer : nullptr;
+  const detail::WheelModels wheel_models{&models, RigidWheel{w.diameter, w.width, w.grousers},
+                                         slip_wheels ? &*slip_wheels : nullptr,
+                                         o.performance.bulldozing};
   double x = o.start_x, y = o.start_y, yaw = o.heading;
   std::size_t target = 0;  // the waypoint being followed
   double t = 0.0, energy = 0.0, distance = 0.0, slip_sum = 0.0;
-  std::vector<detail::WheelSlot> slots;
-  std::vector<Contact> contacts(body.size());
-  std::vector<WheelContact> placed(body.size());
+  // The turn shares of the last skid turn: the first solve of a step starts from them.
+  std::vector<double> turn(body.size(), 0.0);
   for (std::size_t step = 0;; ++step) {
-    const double c = std::cos(yaw), s = std::sin(yaw);
-    // Steering: pure pursuit of the current waypoint (curvature 2 sin(e) / d, e the heading
-    // error, d the distance): by skid steering (yaw rate v times it, the speed difference limited
-    // to the commanded speed), or by steered wheels (the curvature limited by the steering's).
+    // Steering: pure pursuit of the current waypoint (detail::pursue), by skid steering or by
+    // steered wheels.
     double skid = o.skid_difference;
     double curvature = 0.0;  // steered wheels: 1 / turn radius of the reference [1/m]
     if (!o.waypoints.empty()) {
@@ -526,163 +268,63 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                         std::to_string(o.max_steps) + " steps";
         break;
       }
-      const double dx = o.waypoints[target][0] - x, dy = o.waypoints[target][1] - y;
-      const double e = std::remainder(std::atan2(dy, dx) - yaw, 2.0 * std::numbers::pi);
-      const double pursuit = 2.0 * std::sin(e) / std::max(std::hypot(dx, dy), 1e-9);
+      const detail::Pursuit p = detail::pursue(o.waypoints[target], x, y, yaw, o.performance.speed,
+                                               result.track_width, steering);
       if (steer) {
-        curvature = std::abs(e) > 0.5 * std::numbers::pi
-                        ? std::copysign(steer->max_curvature, e)
-                        : std::clamp(pursuit, -steer->max_curvature, steer->max_curvature);
+        curvature = p.curvature;
       } else {
-        const double rate = o.performance.speed * pursuit;
-        const double limit = o.performance.speed;
-        skid = std::clamp(rate * std::max(result.track_width, 1e-9), -limit, limit);
-        if (std::abs(e) > 0.5 * std::numbers::pi) skid = e > 0 ? limit : -limit;
+        skid = p.skid;
       }
     }
-    // Each wheel's ground speed [m/s] and, steered, its velocity in the body frame: the body
-    // turns about the instantaneous centre (steer->centre_x, 1 / curvature) at the rate
-    // v * curvature, v the speed of the point (centre_x, 0); no wheel scrubs.
-    const double half_track = 0.5 * result.track_width;
-    std::vector<std::array<double, 2>> velocity(body.size());
-    std::vector<double> ground(body.size());
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      if (steer && curvature != 0.0) {
-        velocity[k] = {o.performance.speed * (1.0 - curvature * body[k][1]),
-                       o.performance.speed * curvature * (body[k][0] - steer->centre_x)};
-      } else {
-        velocity[k] = {
-            o.performance.speed + (half_track > 0.0 ? -0.5 * skid * body[k][1] / half_track : 0.0),
-            0.0};
-      }
-      ground[k] = std::hypot(velocity[k][0], velocity[k][1]);
-    }
+    const detail::WheelSpeeds speeds = detail::wheel_speeds(
+        body, o.performance.speed, skid, curvature, steering, result.track_width);
+    const detail::BodyPoints& velocity = speeds.velocity;
     // 1. Wheel placement.
-    bool on_map = true;
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      const double wx = x + body[k][0] * c - body[k][1] * s;
-      const double wy = y + body[k][0] * s + body[k][1] * c;
-      placed[k] = place_wheel(dem, wx, wy, yaw, radius, w.width);
-      on_map = on_map && placed[k].on_map;
-    }
-    if (!on_map) {
+    const detail::Placement placement = detail::place_wheels(dem, body, x, y, yaw, radius, w.width);
+    const std::vector<WheelContact>& placed = placement.wheels;
+    if (!placement.on_map) {
       if (step == 0)
         throw InputError("drive: the rover's wheels are not all on the map at the start");
       result.status = DriveStatus::left_map;
       result.reason = "a wheel reached the edge of the map";
       break;
     }
-    // 2. Attitude: the least-squares plane z = a + p x_b + q y_b through the axle points.
-    double sx = 0, sy = 0, sz = 0, sxx = 0, syy = 0, sxy = 0, sxz = 0, syz = 0;
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      const double bx = body[k][0], by = body[k][1], z = placed[k].axle_height;
-      sx += bx;
-      sy += by;
-      sz += z;
-      sxx += bx * bx;
-      syy += by * by;
-      sxy += bx * by;
-      sxz += bx * z;
-      syz += by * z;
-    }
-    const auto n = static_cast<double>(body.size());
-    const double cxx = sxx - sx * sx / n, cyy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
-    const double cxz = sxz - sx * sz / n, cyz = syz - sy * sz / n;
-    const double det = cxx * cyy - cxy * cxy;
-    double p = 0.0, q = 0.0;
-    if (cyy <= 1e-12 * std::max(1.0, cxx)) {
-      p = cxx > 0.0 ? cxz / cxx : 0.0;
-    } else if (det > 0.0) {
-      p = (cxz * cyy - cyz * cxy) / det;
-      q = (cyz * cxx - cxz * cxy) / det;
-    }
-    double pitch = std::atan(p);
-    double roll = std::atan(q);
-    double z_ref = (sz - p * sx - q * sy) / n;
-    std::optional<RockerBogie> rb;
-    if (rocker) {
-      rb = rocker_bogie(v, body, placed);
-      pitch = rb->pitch;
-      roll = rb->roll;
-      z_ref = rb->z;
-    }
+    // 2. Attitude: the least-squares plane through the axle points, or the rocker-bogie's.
+    std::optional<detail::RockerBogie> rb;
+    if (rocker) rb = detail::rocker_bogie(v, body, placed);
+    const detail::Attitude attitude = rb ? rb->attitude : detail::plane_attitude(body, placed);
+    const double pitch = attitude.pitch, roll = attitude.roll;
     // 3. Loads at that pitch, as the report has them.
-    bool transferred = false, tipped = false;
-    detail::wheel_layout(v, normal_load(weight_n, pitch), gravitational_resistance(weight_n, pitch),
-                         transferred, tipped, slots);
-    if (rb && rb->lifts) tipped = true;
-    if (tipped || std::abs(roll) > tip_roll) {
+    const detail::WheelLoads loads = detail::wheel_loads(v, pitch, rb ? &*rb : nullptr);
+    if (loads.tipped || std::abs(roll) > tip_roll) {
       result.status = DriveStatus::tipped_over;
-      result.reason = tipped ? "the pitch " + format_number(pitch * 180 / std::numbers::pi) +
-                                   " deg tips the rover over " +
-                                   (pitch > 0.0 ? "backwards" : "forwards")
-                             : "the roll exceeds the static lateral tip-over angle";
+      result.reason = loads.tipped ? "the pitch " + format_number(pitch * 180 / std::numbers::pi) +
+                                         " deg tips the rover over " +
+                                         (pitch > 0.0 ? "backwards" : "forwards")
+                                   : "the roll exceeds the static lateral tip-over angle";
       break;
     }
-    if (rb) {
-      // The rocker-bogie keeps every wheel on the ground with its lever-arm share.
-      for (std::size_t k = 0; k < slots.size(); ++k) {
-        slots[k].on_ground = true;
-        slots[k].normal_load = rb->vertical[k] * std::cos(pitch);
-      }
-    }
     // 4. Each wheel on its own contact incline, at the pass number of the cell under it.
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      Contact& ct = contacts[k];
-      ct.slot = slots[k];
-      ct.gamma = placed[k].contact_angle;
-      const GridGeometry& g = soil_map.geometry;
-      const double fc = (placed[k].contact_x - g.x_min) / g.cell_x;
-      const double fr = (g.y_max - placed[k].contact_y) / g.cell_y;
-      const auto col =
-          static_cast<std::size_t>(std::clamp(fc, 0.0, static_cast<double>(g.columns - 1)));
-      const auto row =
-          static_cast<std::size_t>(std::clamp(fr, 0.0, static_cast<double>(g.rows - 1)));
-      ct.soil = soil_map.cells[g.index(col, row)];
-      const double vertical = ct.slot.normal_load / std::cos(pitch);
-      // Normal to the contact: its incline along the heading, and the terrain's across it (the
-      // weight's component across is the side-slope balance's).
-      ct.load = vertical * std::cos(ct.gamma) * std::cos(placed[k].cross_angle);
-      ct.slope_need = vertical * std::sin(ct.gamma);
-      const auto id = static_cast<std::uint32_t>(k);
-      ct.pass = use_passes ? pass_number(passes, placed[k].contact_x, placed[k].contact_y, id) : 1;
-      if (!ct.slot.on_ground) continue;
-      if (slip_model) {
-        ct.range = slip_wheels->slip_range(ct.load, ct.pass);
-      } else {
-        const SoilModel& sm = models.bekker[static_cast<std::size_t>(ct.soil)];
-        const bool leading = ct.pass == 1;
-        ct.bekker =
-            evaluate_bekker_wheel(sm, wheel, ct.load, 0.0, leading, o.performance.bulldozing);
-        if (!leading && !ct.bekker.immobilised) {
-          // In the rut of the wheels before it: only the soil below the rut is compacted.
-          ct.rut =
-              pass_rut_depth(passes, placed[k].contact_x, placed[k].contact_y, ct.bekker.sinkage);
-          ct.bekker.compaction_resistance =
-              ct.bekker.sinkage > ct.rut ? ct.bekker.compaction_resistance -
-                                               compaction_resistance(sm.bekker, w.width, ct.rut)
-                                         : 0.0;
-        }
-        if (ct.bekker.immobilised) {
-          result.status = DriveStatus::stuck;
-          result.reason = "a wheel sinks to its limit (immobilised)";
-        }
-        ct.own = ct.bekker.compaction_resistance + ct.bekker.bulldozing_resistance + ct.slope_need;
-      }
+    detail::Contacts contact_set = detail::wheel_contacts(
+        loads.slots, placed, pitch, soil_map, use_passes ? &passes : nullptr, wheel_models);
+    std::vector<detail::DriveContact>& contacts = contact_set.wheels;
+    if (contact_set.immobilised) {
+      result.status = DriveStatus::stuck;
+      result.reason = "a wheel sinks to its limit (immobilised)";
+      break;
     }
-    if (result.status == DriveStatus::stuck) break;
-    const auto solve = [&] {
-      return slip_model ? solve_slip_wheels(*slip_wheels, contacts, o)
-                        : solve_bekker(contacts, models, o);
-    };
-    Solved solved = solve();
-    // A skid turn: the scrub's couple at the straight slips, then the slips that carry it.
+    for (std::size_t k = 0; k < body.size(); ++k)
+      contacts[k].turn = turn[k];
+    detail::WheelSlips solved = detail::solve_wheels(contacts, wheel_models, o.performance);
+    // A skid turn: the scrub's couple at those slips, then the slips that carry it.
     double scrub = 0.0;
     const bool skid_turn = !(steer && curvature != 0.0) && skid != 0.0 && result.track_width > 0.0;
     if (skid_turn && !solved.stuck) {
-      scrub = skid_couple(contacts, body, velocity, skid / result.track_width, solved.slip,
-                          result.track_width, side_slip);
-      solved = solve();
+      scrub = detail::skid_couple(contacts, body, velocity, skid / result.track_width, solved.slip,
+                                  result.track_width, side_slip);
+      for (std::size_t k = 0; k < body.size(); ++k)
+        turn[k] = contacts[k].turn;
+      solved = detail::solve_wheels(contacts, wheel_models, o.performance);
     }
     if (solved.stuck) {
       result.status = DriveStatus::stuck;
@@ -691,33 +333,20 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     }
     // Across the slope: the weight's component along the body's lateral axis, held by the
     // wheels' lateral forces at a common slip angle (docs/traverse.md, "Side slopes").
-    double drift = 0.0;
-    if (std::abs(std::sin(roll)) > 1e-3) {
-      std::vector<detail::SideWheel> side;
-      double lateral = 0.0;
-      for (std::size_t k = 0; k < body.size(); ++k) {
-        const Contact& ct = contacts[k];
-        if (!ct.slot.on_ground) continue;
-        side.push_back({ct.soil, ct.load, std::max(0.0, solved.slip[k])});
-        lateral += ct.slot.normal_load / std::cos(pitch) * std::sin(roll);
-      }
-      const detail::Drift d = side_slip.drift(side, lateral);
-      if (!d.holds) {
-        result.status = DriveStatus::stuck;
-        result.reason = "slides down the side slope: at a slip angle of " +
-                        format_number(d.angle * 180.0 / std::numbers::pi) +
-                        " deg the wheels' lateral force falls short by " +
-                        format_number(d.shortfall) + " N";
-        break;
-      }
-      drift = std::copysign(d.angle, roll);
+    const detail::SideHold across =
+        detail::hold_across(contacts, solved.slip, pitch, roll, side_slip);
+    if (!across.holds) {
+      result.status = DriveStatus::stuck;
+      result.reason = across.reason;
+      break;
     }
+    const double drift = across.drift;
     // 5. Record the step, then move.
     DriveStep st;
     st.t = t;
     st.x = x;
     st.y = y;
-    st.z = z_ref;
+    st.z = attitude.z;
     st.roll = roll;
     st.pitch = pitch;
     st.yaw = yaw;
@@ -725,53 +354,17 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     st.drift = drift;
     st.scrub_moment = scrub;
     result.common_steps += solved.common ? 1 : 0;
-    double mechanical = 0.0;
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      const Contact& ct = contacts[k];
-      DriveWheel dw;
-      dw.x = x + body[k][0] * c - body[k][1] * s;
-      dw.y = y + body[k][0] * s + body[k][1] * c;
-      dw.normal_load = ct.slot.on_ground ? ct.load : 0.0;
-      dw.contact_angle = ct.gamma;
-      dw.soil = ct.soil;
-      dw.pass = ct.pass;
-      dw.driven = ct.slot.driven;
-      dw.slip = solved.slip[k];
-      if (ct.slot.on_ground && slip_model) {
-        const auto r = slip_wheels->forces(ct.soil, ct.load, dw.slip, ct.pass);
-        dw.sinkage = r.sinkage;
-        dw.drawbar_pull = r.drawbar_pull;
-        dw.torque = r.torque;
-        // The wheel's spin: driven r omega = v / (1 - i), braked r omega = v (1 + i).
-        const double spin = dw.slip >= 0.0 ? ground[k] / (spin_radius * (1.0 - dw.slip))
-                                           : ground[k] * (1.0 + dw.slip) / spin_radius;
-        dw.power = dw.slip < 1.0 ? dw.torque * spin : 0.0;
-      } else if (ct.slot.on_ground) {
-        const double h = ct.slot.driven ? bekker_thrust(ct, models, dw.slip) : 0.0;
-        dw.sinkage = ct.bekker.sinkage;
-        dw.drawbar_pull = h - ct.bekker.compaction_resistance - ct.bekker.bulldozing_resistance;
-        dw.torque = h * radius;
-        dw.power = ct.slot.driven && dw.slip < 1.0 ? h * ground[k] / (1.0 - dw.slip) : 0.0;
-      }
-      if (dw.driven) st.slip = std::max(st.slip, dw.slip);
-      mechanical += dw.power;
-      result.max_torque[k] = std::max(result.max_torque[k], dw.torque);
-      st.wheels.push_back(dw);
-    }
-    st.power = mechanical / o.performance.efficiency;
+    detail::StepWheels figures = detail::step_wheels(contacts, solved, body, speeds.ground, x, y,
+                                                     yaw, wheel_models, radius, spin_radius);
+    st.wheels = std::move(figures.wheels);
+    st.slip = figures.slip;
+    for (std::size_t k = 0; k < body.size(); ++k)
+      result.max_torque[k] = std::max(result.max_torque[k], st.wheels[k].torque);
+    st.power = figures.mechanical / o.performance.efficiency;
     if (scrub > 0.0) {
-      // The couple the wheels' pulls carry: each driven wheel's share plus what it pulls beyond
-      // its need (a closed-form wheel cannot brake, a test-data wheel not below its slips).
-      double couple = 0.0;
-      for (std::size_t k = 0; k < body.size(); ++k) {
-        const Contact& ct = contacts[k];
-        if (!ct.slot.on_ground || !ct.slot.driven) continue;
-        const DriveWheel& dw = st.wheels[k];
-        const double pulled = slip_model ? dw.drawbar_pull : bekker_thrust(ct, models, dw.slip);
-        const double excess = solved.common ? 0.0 : pulled - ct.need;
-        couple += (ct.turn + excess) * -body[k][1];
-      }
-      const double carried = solved.common ? 0.0 : std::abs(couple);
+      // The couple the wheels' pulls carry.
+      const double carried =
+          detail::carried_couple(contacts, solved, st.wheels, body, wheel_models);
       if (carried < 0.99 * scrub && !result.turn_shortfall) {
         result.turn_shortfall = true;
         result.warnings.push_back(
@@ -784,72 +377,19 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
             ")");
       }
     }
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      if (!contacts[k].slot.on_ground) continue;
-      // A wheel moves a few millimetres a step: it marks again when it enters another cell or
-      // sinks deeper than it marked.
-      const auto cell = pass_cell(dem.geometry, placed[k].contact_x, placed[k].contact_y);
-      if (cell == marked[k].cell && st.wheels[k].sinkage <= marked[k].sinkage) continue;
-      const double cx = placed[k].contact_x, cy = placed[k].contact_y;
-      if (marked[k].cell && cell != marked[k].cell) {
-        // A step longer than half a cell (a fast rover, a long dt) runs over the cells between
-        // too, so that the rut behind it has no gaps.
-        const double half_cell = 0.5 * std::min(dem.geometry.cell_x, dem.geometry.cell_y);
-        const double length = std::hypot(cx - marked[k].x, cy - marked[k].y);
-        const int pieces = static_cast<int>(std::ceil(length / half_cell));
-        for (int j = 1; j < pieces && j < 10'000; ++j) {
-          const double f = static_cast<double>(j) / pieces;
-          mark_pass(passes, marked[k].x + f * (cx - marked[k].x),
-                    marked[k].y + f * (cy - marked[k].y), yaw, w.width, st.wheels[k].sinkage,
-                    static_cast<std::uint32_t>(k));
-        }
-      }
-      marked[k] = {cell, st.wheels[k].sinkage, cx, cy};
-      mark_pass(passes, cx, cy, yaw, w.width, st.wheels[k].sinkage, static_cast<std::uint32_t>(k));
-    }
-    // Horn: each wheel's ground motion, as two points, on the ground and at the axle, that move
-    // together. Skid-steered, a wheel moves along the heading and is fused at its lateral
-    // position (its fore-aft offset does not constrain the yaw: it scrubs sideways); steered,
-    // it moves along its arc about the instantaneous centre.
-    std::vector<Vector3> from, to;
-    for (std::size_t k = 0; k < body.size(); ++k) {
-      const bool turning = steer && curvature != 0.0;
-      const double bx = turning ? body[k][0] : 0.0, by = body[k][1];
-      // Body-frame displacement; a slide down a side slope (roll > 0: towards -y) adds
-      // v tan(drift) across.
-      double mx = velocity[k][0] * o.dt, my = -o.performance.speed * std::tan(drift) * o.dt;
-      if (turning) {
-        // The exact arc of the body point (bx, by) about (centre_x, 1 / curvature).
-        const double a = o.performance.speed * curvature * o.dt;
-        const double rx = bx - steer->centre_x, ry = by - 1.0 / curvature;
-        mx = rx * std::cos(a) - ry * std::sin(a) - rx;
-        my += rx * std::sin(a) + ry * std::cos(a) - ry;
-      }
-      const double px = x + bx * c - by * s, py = y + bx * s + by * c;
-      for (const double pz : {0.0, radius}) {
-        from.push_back({px, py, pz});
-        to.push_back({px + mx * c - my * s, py + mx * s + my * c, pz});
-      }
-    }
-    RigidTransform motion;
-    if (result.track_width > 0.0 || (steer && curvature != 0.0)) {
-      motion = absolute_orientation(from, to);
-    } else {
-      // One line of wheels: along the heading, and down a side slope.
-      const double across = -o.performance.speed * std::tan(drift) * o.dt;
-      motion.translation = {o.performance.speed * o.dt * c - across * s,
-                            o.performance.speed * o.dt * s + across * c, 0.0};
-    }
-    const Vector3 next = motion.apply({x, y, 0.0});
-    const double moved = std::hypot(next[0] - x, next[1] - y);
+    detail::mark_ruts(passes, marked, contacts, placed, st.wheels, yaw, w.width);
+    const detail::Advance next =
+        detail::advance(body, velocity, x, y, yaw, drift, o.performance.speed, o.dt, curvature,
+                        steering, result.track_width, radius);
+    const double moved = next.moved;
     st.speed = moved / o.dt;
     energy += st.power * o.dt;
     st.energy = energy;
     slip_sum += st.slip;
     result.steps.push_back(std::move(st));
-    x = next[0];
-    y = next[1];
-    yaw += motion.yaw();
+    x = next.x;
+    y = next.y;
+    yaw = next.yaw;
     t += o.dt;
     distance += moved;
     if ((o.distance && distance >= *o.distance * (1.0 - 1e-12)) ||

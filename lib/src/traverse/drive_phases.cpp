@@ -1,0 +1,508 @@
+#include "traverse/drive_phases.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "performance/equilibrium.hpp"
+#include "terramech/io/format.hpp"
+#include "terramech/models/slope.hpp"
+#include "terramech/models/thrust.hpp"
+#include "terramech/traverse/absolute_orientation.hpp"
+
+namespace terramech::detail {
+namespace {
+
+// The traverse's balances are the report's (performance/equilibrium.hpp, docs/models.md,
+// "Operating point"): balance_of over slips from the model's lowest up to the slip limit. The
+// traverse asks for no slip beyond the limit, so the range ends there.
+SlipRange up_to_limit(double lo, double limit) {
+  return {lo, limit, limit};
+}
+
+// Why no slip balances: the stuck reason of docs/traverse.md, step 4 (`limit` [-], `shortfall`
+// [N]).
+std::string short_of(double limit, double shortfall) {
+  return "no slip up to the limit " + format_number(limit) + " balances the load (short of " +
+         format_number(shortfall) + " N)";
+}
+
+}  // namespace
+
+Placement place_wheels(const HeightGrid& dem, const BodyPoints& body, double x, double y,
+                       double yaw, double radius, double width) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  Placement p;
+  p.wheels.resize(body.size());
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    const double wx = x + body[k][0] * c - body[k][1] * s;
+    const double wy = y + body[k][0] * s + body[k][1] * c;
+    p.wheels[k] = place_wheel(dem, wx, wy, yaw, radius, width);
+    p.on_map = p.on_map && p.wheels[k].on_map;
+  }
+  return p;
+}
+
+Attitude plane_attitude(const BodyPoints& body, const std::vector<WheelContact>& placed) {
+  double sx = 0, sy = 0, sz = 0, sxx = 0, syy = 0, sxy = 0, sxz = 0, syz = 0;
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    const double bx = body[k][0], by = body[k][1], z = placed[k].axle_height;
+    sx += bx;
+    sy += by;
+    sz += z;
+    sxx += bx * bx;
+    syy += by * by;
+    sxy += bx * by;
+    sxz += bx * z;
+    syz += by * z;
+  }
+  const auto n = static_cast<double>(body.size());
+  const double cxx = sxx - sx * sx / n, cyy = syy - sy * sy / n, cxy = sxy - sx * sy / n;
+  const double cxz = sxz - sx * sz / n, cyz = syz - sy * sz / n;
+  const double det = cxx * cyy - cxy * cxy;
+  double p = 0.0, q = 0.0;
+  if (cyy <= 1e-12 * std::max(1.0, cxx)) {
+    p = cxx > 0.0 ? cxz / cxx : 0.0;
+  } else if (det > 0.0) {
+    p = (cxz * cyy - cyz * cxy) / det;
+    q = (cyz * cxx - cxz * cxy) / det;
+  }
+  return {std::atan(p), std::atan(q), (sz - p * sx - q * sy) / n};
+}
+
+RockerBogie rocker_bogie(const Vehicle& v, const BodyPoints& body,
+                         const std::vector<WheelContact>& placed) {
+  const Chassis& c = *v.chassis;
+  RockerBogie rb;
+  rb.vertical.assign(body.size(), 0.0);
+  double tan_sum = 0.0;
+  std::array<double, 2> pivot_z{}, pivot_y{};
+  std::array<RockerSide, 2> sides{};
+  for (std::size_t side = 0; side < 2; ++side) {
+    const std::size_t f = 3 * side, m = f + 1, r = f + 2;
+    const RockerSide& g = sides[side] = rocker_side(c, body[f][0], body[m][0], body[r][0]);
+    const double zf = placed[f].axle_height, zm = placed[m].axle_height, zr = placed[r].axle_height;
+    const double zb = zm + (zr - zm) * (g.middle - g.bogie) / (g.middle - g.rear);
+    pivot_z[side] = zf + (zb - zf) * (g.front - g.rocker) / (g.front - g.bogie);
+    pivot_y[side] = (body[f][1] + body[m][1] + body[r][1]) / 3.0;
+    tan_sum += (zf - zb) / (g.front - g.bogie);
+  }
+  Attitude& a = rb.attitude;
+  a.pitch = std::atan(0.5 * tan_sum);
+  const double dy = pivot_y[0] - pivot_y[1];
+  a.roll = std::abs(dy) > 1e-12 ? std::atan((pivot_z[0] - pivot_z[1]) / dy) : 0.0;
+  a.z = 0.5 * (pivot_z[0] + pivot_z[1]);
+  const double weight_n = weight(v);
+  const std::optional<double> h = v.geometry.cg_height;
+  const double across = h && std::abs(dy) > 1e-12 ? weight_n * *h * std::tan(a.roll) / dy : 0.0;
+  const double cos_pitch = std::cos(a.pitch);
+  for (std::size_t side = 0; side < 2; ++side) {
+    // Side 0 high (roll > 0 with dy > 0) carries less.
+    const double vertical =
+        std::clamp(0.5 * weight_n + (side == 0 ? -across : across), 0.0, weight_n);
+    bool lifts = false;
+    const auto n = rocker_bogie_loads(sides[side], vertical * cos_pitch, std::tan(a.pitch),
+                                      0.5 * v.wheels->diameter, h, lifts);
+    rb.lifts = rb.lifts || lifts;
+    for (std::size_t j = 0; j < 3; ++j)
+      rb.vertical[3 * side + j] = n[j] / cos_pitch;
+  }
+  return rb;
+}
+
+WheelLoads wheel_loads(const Vehicle& v, double pitch, const RockerBogie* rocker_bogie) {
+  WheelLoads l;
+  const double weight_n = weight(v);
+  bool transferred = false;
+  wheel_layout(v, normal_load(weight_n, pitch), gravitational_resistance(weight_n, pitch),
+               transferred, l.tipped, l.slots);
+  if (rocker_bogie) {
+    l.tipped = l.tipped || rocker_bogie->lifts;
+    // The rocker-bogie keeps every wheel on the ground with its lever-arm share.
+    for (std::size_t k = 0; k < l.slots.size(); ++k) {
+      l.slots[k].on_ground = true;
+      l.slots[k].normal_load = rocker_bogie->vertical[k] * std::cos(pitch);
+    }
+  }
+  return l;
+}
+
+Contacts wheel_contacts(const std::vector<WheelSlot>& loads,
+                        const std::vector<WheelContact>& placed, double pitch,
+                        const SoilMap& soil_map, const PassMap* passes, const WheelModels& models) {
+  Contacts out;
+  out.wheels.resize(placed.size());
+  for (std::size_t k = 0; k < placed.size(); ++k) {
+    DriveContact& ct = out.wheels[k];
+    ct.slot = loads[k];
+    ct.gamma = placed[k].contact_angle;
+    const GridGeometry& g = soil_map.geometry;
+    const double fc = (placed[k].contact_x - g.x_min) / g.cell_x;
+    const double fr = (g.y_max - placed[k].contact_y) / g.cell_y;
+    const auto col =
+        static_cast<std::size_t>(std::clamp(fc, 0.0, static_cast<double>(g.columns - 1)));
+    const auto row = static_cast<std::size_t>(std::clamp(fr, 0.0, static_cast<double>(g.rows - 1)));
+    ct.soil = soil_map.cells[g.index(col, row)];
+    const double vertical = ct.slot.normal_load / std::cos(pitch);
+    // Normal to the contact: its incline along the heading, and the terrain's across it (the
+    // weight's component across is the side-slope balance's).
+    ct.load = vertical * std::cos(ct.gamma) * std::cos(placed[k].cross_angle);
+    ct.slope_need = vertical * std::sin(ct.gamma);
+    const auto id = static_cast<std::uint32_t>(k);
+    ct.pass = passes ? pass_number(*passes, placed[k].contact_x, placed[k].contact_y, id) : 1;
+    if (!ct.slot.on_ground) continue;
+    if (models.slip) {
+      ct.range = models.slip->slip_range(ct.load, ct.pass);
+    } else {
+      const SoilModel& sm = models.bekker->bekker[static_cast<std::size_t>(ct.soil)];
+      const bool leading = ct.pass == 1;
+      ct.bekker = evaluate_bekker_wheel(sm, models.wheel, ct.load, 0.0, leading, models.bulldozing);
+      if (!leading && !ct.bekker.immobilised) {
+        // In the rut of the wheels before it: only the soil below the rut is compacted.
+        ct.rut =
+            pass_rut_depth(*passes, placed[k].contact_x, placed[k].contact_y, ct.bekker.sinkage);
+        ct.bekker.compaction_resistance =
+            ct.bekker.sinkage > ct.rut
+                ? ct.bekker.compaction_resistance -
+                      compaction_resistance(sm.bekker, models.wheel.width, ct.rut)
+                : 0.0;
+      }
+      out.immobilised = out.immobilised || ct.bekker.immobilised;
+      ct.own = ct.bekker.compaction_resistance + ct.bekker.bulldozing_resistance + ct.slope_need;
+    }
+  }
+  return out;
+}
+
+double bekker_thrust(const DriveContact& c, const SoilModels& m, double slip) {
+  return c.bekker.max_soil_thrust *
+         janosi_hanamoto_factor(
+             slip, c.bekker.contact_length,
+             m.bekker[static_cast<std::size_t>(c.soil)].shear.shear_deformation_modulus);
+}
+
+WheelSlips solve_bekker(const std::vector<DriveContact>& cs, const SoilModels& m,
+                        const PerformanceOptions& o) {
+  WheelSlips s;
+  s.slip.assign(cs.size(), 0.0);
+  s.need.assign(cs.size(), 0.0);
+  // The closed-form thrust rises with the slip: its best at or below the limit is at the limit.
+  const SlipRange range = up_to_limit(0.0, o.slip_limit);
+  double driven_load = 0.0, undriven = 0.0, total_own = 0.0;
+  for (const DriveContact& c : cs) {
+    if (!c.slot.on_ground) continue;
+    total_own += c.own;
+    if (c.slot.driven) {
+      driven_load += c.load;
+    } else {
+      undriven += c.own;
+    }
+  }
+  bool local_ok = o.equilibrium == Equilibrium::local && driven_load > 0.0;
+  for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
+    const DriveContact& c = cs[k];
+    if (!c.slot.driven || !c.slot.on_ground) continue;
+    const double need = s.need[k] = c.own + undriven * c.load / driven_load + c.turn;
+    const Balance b = balance_of([&](double i) { return bekker_thrust(c, m, i) - need; },
+                                 PullShape::rising, range);
+    local_ok = b.feasible;
+    if (local_ok) s.slip[k] = b.slip;
+  }
+  if (local_ok) return s;
+  // The driven wheels push together at one slip.
+  s.common = true;
+  s.slip.assign(cs.size(), 0.0);
+  const auto net = [&](double i) {
+    double dp = -total_own;
+    for (const DriveContact& c : cs) {
+      if (c.slot.driven && c.slot.on_ground) dp += bekker_thrust(c, m, i);
+    }
+    return dp;
+  };
+  const Balance common = balance_of(net, PullShape::rising, range);
+  if (!common.feasible || driven_load <= 0.0) {
+    s.stuck = true;
+    s.reason = short_of(range.limit, -common.best);
+    return s;
+  }
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    if (cs[k].slot.driven && cs[k].slot.on_ground) s.slip[k] = common.slip;
+  }
+  return s;
+}
+
+WheelSlips solve_slip_wheels(const SlipWheels& wheels, const std::vector<DriveContact>& cs,
+                             const PerformanceOptions& o) {
+  WheelSlips s;
+  s.slip.assign(cs.size(), 0.0);
+  s.need.assign(cs.size(), 0.0);
+  // A pull that peaks, balanced from the lowest slip its model has (below 0 for a measured
+  // wheel tested braking) with the report's root for such pulls.
+  const auto balance = [&](const auto& pull, const std::array<double, 2>& r) {
+    const SlipRange range = up_to_limit(r[0], std::min(o.slip_limit, r[1]));
+    if (!(std::max(0.0, range.lo) < range.limit)) {
+      // The model has no slip from 0 up to the limit.
+      Balance none;
+      none.best = -1.0;
+      none.shortfall = 1.0;
+      return none;
+    }
+    return balance_of(pull, PullShape::peaked, range, std::nullopt, peaked_root);
+  };
+  bool local_ok = o.equilibrium == Equilibrium::local;
+  std::array<double, 2> common_range{-1.0, 1.0};
+  for (const DriveContact& c : cs) {
+    if (!c.slot.on_ground) continue;
+    common_range[0] = std::max(common_range[0], c.range[0]);
+    common_range[1] = std::min(common_range[1], c.range[1]);
+  }
+  for (std::size_t k = 0; k < cs.size() && local_ok; ++k) {
+    const DriveContact& c = cs[k];
+    if (!c.slot.on_ground) continue;
+    const double need = s.need[k] = c.slope_need + c.turn;
+    const Balance b = balance(
+        [&](double i) { return wheels.drawbar_pull(c.soil, c.load, i, c.pass) - need; }, c.range);
+    local_ok = b.feasible;
+    if (local_ok) s.slip[k] = b.slip;
+  }
+  if (local_ok) return s;
+  s.common = true;
+  s.slip.assign(cs.size(), 0.0);
+  const auto net = [&](double i) {
+    double dp = 0.0;
+    for (const DriveContact& c : cs) {
+      if (!c.slot.on_ground) continue;
+      dp += wheels.drawbar_pull(c.soil, c.load, i, c.pass) - c.slope_need;
+    }
+    return dp;
+  };
+  const Balance common = balance(net, common_range);
+  if (!common.feasible) {
+    s.stuck = true;
+    s.reason = short_of(std::min(o.slip_limit, common_range[1]), common.shortfall);
+    return s;
+  }
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    if (cs[k].slot.on_ground) s.slip[k] = common.slip;
+  }
+  return s;
+}
+
+WheelSlips solve_wheels(const std::vector<DriveContact>& cs, const WheelModels& models,
+                        const PerformanceOptions& o) {
+  return models.slip ? solve_slip_wheels(*models.slip, cs, o) : solve_bekker(cs, *models.bekker, o);
+}
+
+double skid_couple(std::vector<DriveContact>& cs, const BodyPoints& body,
+                   const BodyPoints& velocity, double yaw_rate, const std::vector<double>& slip,
+                   double track_width, SideSlip& side) {
+  double moment = 0.0;
+  std::array<double, 2> side_load{};  // driven wheels on the ground: left (y > 0), right
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    DriveContact& c = cs[k];
+    c.turn = 0.0;
+    if (!c.slot.on_ground) continue;
+    const double beta = std::atan2(std::abs(yaw_rate * body[k][0]), std::abs(velocity[k][0]));
+    moment +=
+        side.coefficient(c.soil, std::max(0.0, slip[k]), beta) * c.load * std::abs(body[k][0]);
+    if (c.slot.driven && body[k][1] != 0.0) side_load[body[k][1] > 0.0 ? 0 : 1] += c.load;
+  }
+  if (!(side_load[0] > 0.0 && side_load[1] > 0.0)) return moment;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    DriveContact& c = cs[k];
+    if (!c.slot.on_ground || !c.slot.driven || body[k][1] == 0.0) continue;
+    const bool left = body[k][1] > 0.0;
+    const bool outer = left == (yaw_rate < 0.0);
+    c.turn = (outer ? 1.0 : -1.0) * moment / track_width * c.load / side_load[left ? 0 : 1];
+  }
+  return moment;
+}
+
+SideHold hold_across(const std::vector<DriveContact>& cs, const std::vector<double>& slip,
+                     double pitch, double roll, SideSlip& side) {
+  SideHold h;
+  if (!(std::abs(std::sin(roll)) > 1e-3)) return h;
+  std::vector<SideWheel> wheels;
+  double lateral = 0.0;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    const DriveContact& ct = cs[k];
+    if (!ct.slot.on_ground) continue;
+    wheels.push_back({ct.soil, ct.load, std::max(0.0, slip[k])});
+    lateral += ct.slot.normal_load / std::cos(pitch) * std::sin(roll);
+  }
+  const Drift d = side.drift(wheels, lateral);
+  if (!d.holds) {
+    h.holds = false;
+    h.reason = "slides down the side slope: at a slip angle of " +
+               format_number(d.angle * 180.0 / std::numbers::pi) +
+               " deg the wheels' lateral force falls short by " + format_number(d.shortfall) + " N";
+    return h;
+  }
+  h.drift = std::copysign(d.angle, roll);
+  return h;
+}
+
+Pursuit pursue(const std::array<double, 2>& point, double x, double y, double yaw, double speed,
+               double track_width, const SteeredTurn* steer) {
+  Pursuit p;
+  const double dx = point[0] - x, dy = point[1] - y;
+  const double e = std::remainder(std::atan2(dy, dx) - yaw, 2.0 * std::numbers::pi);
+  const double pursuit = 2.0 * std::sin(e) / std::max(std::hypot(dx, dy), 1e-9);
+  if (steer) {
+    p.curvature = std::abs(e) > 0.5 * std::numbers::pi
+                      ? std::copysign(steer->max_curvature, e)
+                      : std::clamp(pursuit, -steer->max_curvature, steer->max_curvature);
+  } else {
+    const double rate = speed * pursuit;
+    const double limit = speed;
+    p.skid = std::clamp(rate * std::max(track_width, 1e-9), -limit, limit);
+    if (std::abs(e) > 0.5 * std::numbers::pi) p.skid = e > 0 ? limit : -limit;
+  }
+  return p;
+}
+
+WheelSpeeds wheel_speeds(const BodyPoints& body, double speed, double skid, double curvature,
+                         const SteeredTurn* steer, double track_width) {
+  const double half_track = 0.5 * track_width;
+  WheelSpeeds w;
+  w.velocity.resize(body.size());
+  w.ground.resize(body.size());
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    if (steer && curvature != 0.0) {
+      w.velocity[k] = {speed * (1.0 - curvature * body[k][1]),
+                       speed * curvature * (body[k][0] - steer->centre_x)};
+    } else {
+      w.velocity[k] = {speed + (half_track > 0.0 ? -0.5 * skid * body[k][1] / half_track : 0.0),
+                       0.0};
+    }
+    w.ground[k] = std::hypot(w.velocity[k][0], w.velocity[k][1]);
+  }
+  return w;
+}
+
+Advance advance(const BodyPoints& body, const BodyPoints& velocity, double x, double y, double yaw,
+                double drift, double speed, double dt, double curvature, const SteeredTurn* steer,
+                double track_width, double radius) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  const bool turning = steer && curvature != 0.0;
+  // Horn: each wheel's ground motion, as two points, on the ground and at the axle, that move
+  // together. Skid-steered, a wheel moves along the heading and is fused at its lateral
+  // position (its fore-aft offset does not constrain the yaw: it scrubs sideways); steered,
+  // it moves along its arc about the instantaneous centre.
+  std::vector<Vector3> from, to;
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    const double bx = turning ? body[k][0] : 0.0, by = body[k][1];
+    // Body-frame displacement; a slide down a side slope (roll > 0: towards -y) adds
+    // v tan(drift) across.
+    double mx = velocity[k][0] * dt, my = -speed * std::tan(drift) * dt;
+    if (turning) {
+      // The exact arc of the body point (bx, by) about (centre_x, 1 / curvature).
+      const double a = speed * curvature * dt;
+      const double rx = bx - steer->centre_x, ry = by - 1.0 / curvature;
+      mx = rx * std::cos(a) - ry * std::sin(a) - rx;
+      my += rx * std::sin(a) + ry * std::cos(a) - ry;
+    }
+    const double px = x + bx * c - by * s, py = y + bx * s + by * c;
+    for (const double pz : {0.0, radius}) {
+      from.push_back({px, py, pz});
+      to.push_back({px + mx * c - my * s, py + mx * s + my * c, pz});
+    }
+  }
+  RigidTransform motion;
+  if (track_width > 0.0 || turning) {
+    motion = absolute_orientation(from, to);
+  } else {
+    // One line of wheels: along the heading, and down a side slope.
+    const double across = -speed * std::tan(drift) * dt;
+    motion.translation = {speed * dt * c - across * s, speed * dt * s + across * c, 0.0};
+  }
+  const Vector3 next = motion.apply({x, y, 0.0});
+  return {next[0], next[1], yaw + motion.yaw(), std::hypot(next[0] - x, next[1] - y)};
+}
+
+StepWheels step_wheels(const std::vector<DriveContact>& cs, const WheelSlips& slips,
+                       const BodyPoints& body, const std::vector<double>& ground, double x,
+                       double y, double yaw, const WheelModels& models, double radius,
+                       double spin_radius) {
+  const double c = std::cos(yaw), s = std::sin(yaw);
+  StepWheels out;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    const DriveContact& ct = cs[k];
+    DriveWheel dw;
+    dw.x = x + body[k][0] * c - body[k][1] * s;
+    dw.y = y + body[k][0] * s + body[k][1] * c;
+    dw.normal_load = ct.slot.on_ground ? ct.load : 0.0;
+    dw.contact_angle = ct.gamma;
+    dw.soil = ct.soil;
+    dw.pass = ct.pass;
+    dw.driven = ct.slot.driven;
+    dw.slip = slips.slip[k];
+    if (ct.slot.on_ground && models.slip) {
+      const auto r = models.slip->forces(ct.soil, ct.load, dw.slip, ct.pass);
+      dw.sinkage = r.sinkage;
+      dw.drawbar_pull = r.drawbar_pull;
+      dw.torque = r.torque;
+      // The wheel's spin: driven r omega = v / (1 - i), braked r omega = v (1 + i).
+      const double spin = dw.slip >= 0.0 ? ground[k] / (spin_radius * (1.0 - dw.slip))
+                                         : ground[k] * (1.0 + dw.slip) / spin_radius;
+      dw.power = dw.slip < 1.0 ? dw.torque * spin : 0.0;
+    } else if (ct.slot.on_ground) {
+      const double h = ct.slot.driven ? bekker_thrust(ct, *models.bekker, dw.slip) : 0.0;
+      dw.sinkage = ct.bekker.sinkage;
+      dw.drawbar_pull = h - ct.bekker.compaction_resistance - ct.bekker.bulldozing_resistance;
+      dw.torque = h * radius;
+      dw.power = ct.slot.driven && dw.slip < 1.0 ? h * ground[k] / (1.0 - dw.slip) : 0.0;
+    }
+    if (dw.driven) out.slip = std::max(out.slip, dw.slip);
+    out.mechanical += dw.power;
+    out.wheels.push_back(dw);
+  }
+  return out;
+}
+
+double carried_couple(const std::vector<DriveContact>& cs, const WheelSlips& slips,
+                      const std::vector<DriveWheel>& wheels, const BodyPoints& body,
+                      const WheelModels& models) {
+  if (slips.common) return 0.0;
+  double couple = 0.0;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    const DriveContact& ct = cs[k];
+    if (!ct.slot.on_ground || !ct.slot.driven) continue;
+    const double pulled =
+        models.slip ? wheels[k].drawbar_pull : bekker_thrust(ct, *models.bekker, wheels[k].slip);
+    const double excess = pulled - slips.need[k];
+    couple += (ct.turn + excess) * -body[k][1];
+  }
+  return std::abs(couple);
+}
+
+void mark_ruts(PassMap& passes, std::vector<RutMark>& marked, const std::vector<DriveContact>& cs,
+               const std::vector<WheelContact>& placed, const std::vector<DriveWheel>& wheels,
+               double yaw, double width) {
+  const GridGeometry g = passes.geometry;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    if (!cs[k].slot.on_ground) continue;
+    // A wheel moves a few millimetres a step: it marks again when it enters another cell or
+    // sinks deeper than it marked.
+    const auto cell = pass_cell(g, placed[k].contact_x, placed[k].contact_y);
+    if (cell == marked[k].cell && wheels[k].sinkage <= marked[k].sinkage) continue;
+    const double cx = placed[k].contact_x, cy = placed[k].contact_y;
+    if (marked[k].cell && cell != marked[k].cell) {
+      // A step longer than half a cell (a fast rover, a long dt) runs over the cells between
+      // too, so that the rut behind it has no gaps.
+      const double half_cell = 0.5 * std::min(g.cell_x, g.cell_y);
+      const double length = std::hypot(cx - marked[k].x, cy - marked[k].y);
+      const int pieces = static_cast<int>(std::ceil(length / half_cell));
+      for (int j = 1; j < pieces && j < 10'000; ++j) {
+        const double f = static_cast<double>(j) / pieces;
+        mark_pass(passes, marked[k].x + f * (cx - marked[k].x),
+                  marked[k].y + f * (cy - marked[k].y), yaw, width, wheels[k].sinkage,
+                  static_cast<std::uint32_t>(k));
+      }
+    }
+    marked[k] = {cell, wheels[k].sinkage, cx, cy};
+    mark_pass(passes, cx, cy, yaw, width, wheels[k].sinkage, static_cast<std::uint32_t>(k));
+  }
+}
+
+}  // namespace terramech::detail
