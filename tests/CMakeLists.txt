@@ -30,6 +30,7 @@ set(TERRAMECH_TESTS
   test_absolute_orientation
   test_lateral_force
   test_drive
+  test_drive_phases
   test_uncertainty
   test_dimensioning
   test_raster_io
@@ -58,6 +59,8 @@ foreach(name IN LISTS TERRAMECH_TESTS)
     TERRAMECH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
 endforeach()
+# The traverse's phases are tested through their internal header (lib/src/traverse/).
+target_include_directories(test_drive_phases PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 # The raster tests write and inspect files with GDAL directly too.
 target_link_libraries(test_raster_io PRIVATE GDAL::GDAL)
 
