@@ -49,6 +49,7 @@ add_library(terramech
   src/performance/vehicle_wong_reece.cpp
   src/performance/verdict.cpp
   src/validation/compare.cpp
+  src/validation/compare_document.cpp
   src/validation/fit.cpp
   src/validation/fit_soil_file.cpp
   src/soil/soil_parameters.cpp

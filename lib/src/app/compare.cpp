@@ -1,227 +1,13 @@
 #include "terramech/app/compare.hpp"
-#include "terramech/io/format.hpp"
-#include "terramech/io/html_page.hpp"
-
-#include <filesystem>
-#include <map>
-#include <sstream>
-
-#include <fmt/format.h>
 
 #include "terramech/app/face.hpp"
 #include "terramech/app/inputs.hpp"
 #include "terramech/app/run_files.hpp"
 #include "terramech/error.hpp"
-#include "terramech/io/json.hpp"
-#include "terramech/io/svg_plot.hpp"
 #include "terramech/validation/compare.hpp"
+#include "terramech/validation/compare_document.hpp"
 
 namespace terramech::app {
-namespace {
-
-const char* kQuantities[] = {"drawbar_pull", "torque", "sinkage"};
-const char* kUnits[] = {"N", "N m", "m"};
-
-const ErrorStats& stats_of(const ModelComparison& c, int q) {
-  return q == 0 ? c.drawbar_pull : q == 1 ? c.torque : c.sinkage;
-}
-
-std::optional<double> measured(const WheelTestPoint& p, int q) {
-  return q == 0 ? p.drawbar_pull : q == 1 ? p.torque : p.sinkage;
-}
-
-double predicted(const WheelPrediction& w, int q) {
-  return q == 0 ? w.drawbar_pull : q == 1 ? w.torque : w.sinkage;
-}
-
-json::Value stats_json(const ErrorStats& s) {
-  if (s.n == 0) return nullptr;
-  return json::Object{
-      {"n", s.n}, {"bias", s.bias}, {"rmse", s.rmse}, {"max_abs_error", s.max_abs_error}};
-}
-
-json::Value to_json(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs) {
-  json::Array models;
-  for (const auto& c : cs) {
-    models.emplace_back(json::Object{{"model", model_word(c.model)},
-                                     {"drawbar_pull", stats_json(c.drawbar_pull)},
-                                     {"torque", stats_json(c.torque)},
-                                     {"sinkage", stats_json(c.sinkage)},
-                                     {"immobilised_points", c.immobilised}});
-  }
-  json::Array points;
-  for (std::size_t k = 0; k < t.points.size(); ++k) {
-    const auto& p = t.points[k];
-    json::Object m;
-    for (int q = 0; q < 3; ++q) {
-      const auto v = measured(p, q);
-      m.emplace_back(kQuantities[q], v ? json::Value(*v) : nullptr);
-    }
-    json::Object pred;
-    for (const auto& c : cs) {
-      const auto& w = c.predictions[k];
-      json::Object one;
-      for (int q = 0; q < 3; ++q) {
-        one.emplace_back(kQuantities[q],
-                         w.immobilised ? json::Value(nullptr) : json::Value(predicted(w, q)));
-      }
-      one.emplace_back("valid", w.valid);
-      pred.emplace_back(model_word(c.model), std::move(one));
-    }
-    points.emplace_back(json::Object{{"line", p.line},
-                                     {"diameter", p.diameter},
-                                     {"width", p.width},
-                                     {"load", p.load},
-                                     {"slip", p.slip},
-                                     {"grouser_count", p.grouser_count},
-                                     {"grouser_height", p.grouser_height},
-                                     {"gravity", p.gravity},
-                                     {"pass", p.pass},
-                                     {"measured", std::move(m)},
-                                     {"predicted", std::move(pred)}});
-  }
-  json::Array source;
-  for (const auto& c : t.comments)
-    source.emplace_back(c);
-  return json::Object{{"soil", soil.id},
-                      {"data", t.origin},
-                      {"source", std::move(source)},
-                      {"models", std::move(models)},
-                      {"points", std::move(points)}};
-}
-
-std::string cell(std::optional<double> v) {
-  return v ? format_number(*v, 6) : "";
-}
-
-std::string to_csv(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs) {
-  std::ostringstream o;
-  o << "# terramech compare: soil " << soil.id << ", data " << t.origin << "\n";
-  for (const auto& c : t.comments)
-    o << "# " << c << "\n";
-  o << "line [-],diameter [m],width [m],load [N],slip [-],measured drawbar_pull [N],measured "
-       "torque [N m],measured sinkage [m]";
-  for (const auto& c : cs) {
-    const std::string m = model_word(c.model);
-    o << "," << m << " drawbar_pull [N]," << m << " torque [N m]," << m << " sinkage [m]";
-  }
-  o << "\n";
-  for (std::size_t k = 0; k < t.points.size(); ++k) {
-    const auto& p = t.points[k];
-    o << p.line << "," << format_number(p.diameter, 6) << "," << format_number(p.width, 6) << ","
-      << format_number(p.load, 6) << "," << format_number(p.slip, 6);
-    for (int q = 0; q < 3; ++q)
-      o << "," << cell(measured(p, q));
-    for (const auto& c : cs) {
-      const auto& w = c.predictions[k];
-      for (int q = 0; q < 3; ++q) {
-        o << "," << (w.immobilised ? "" : format_number(predicted(w, q), 6));
-      }
-    }
-    o << "\n";
-  }
-  return o.str();
-}
-
-std::string stats_table(const std::vector<ModelComparison>& cs) {
-  std::ostringstream o;
-  o << "  model       quantity      unit     n        bias        rmse   max |error|\n";
-  for (const auto& c : cs) {
-    for (int q = 0; q < 3; ++q) {
-      const auto& s = stats_of(c, q);
-      if (s.n == 0) continue;
-      o << fmt::format("  {:<11} {:<13} {:<5} {:4} {:>11} {:>11} {:>13}\n", model_word(c.model),
-                       kQuantities[q], kUnits[q], s.n, format_number(s.bias), format_number(s.rmse),
-                       format_number(s.max_abs_error));
-    }
-  }
-  return o.str();
-}
-
-std::string to_text(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs) {
-  std::ostringstream o;
-  o << "terramech compare: " << t.points.size() << " measured points of " << t.origin << " on "
-    << soil.id << " (" << soil.name << ")\n";
-  for (const auto& c : t.comments)
-    o << "  # " << c << "\n";
-  o << "\nErrors, predicted minus measured\n" << stats_table(cs);
-  o << "\nPoints\n  line  slip [-]  load [N]   quantity      measured";
-  for (const auto& c : cs)
-    o << "  " << model_word(c.model);
-  o << "\n";
-  for (std::size_t k = 0; k < t.points.size(); ++k) {
-    const auto& p = t.points[k];
-    for (int q = 0; q < 3; ++q) {
-      const auto m = measured(p, q);
-      if (!m) continue;
-      o << fmt::format("  {:4} {:>9} {:>9}   {:<13} {:>8}", p.line, format_number(p.slip),
-                       format_number(p.load), kQuantities[q], format_number(*m));
-      for (const auto& c : cs) {
-        const auto& w = c.predictions[k];
-        o << "  " << (w.immobilised ? std::string("immobilised") : format_number(predicted(w, q)));
-      }
-      o << "\n";
-    }
-  }
-  for (const auto& c : cs) {
-    if (c.immobilised > 0) {
-      o << "Warning: " << model_word(c.model) << " is immobilised at " << c.immobilised
-        << " points, left out of its statistics\n";
-    }
-  }
-  return o.str();
-}
-
-// One wheel geometry and load of the file: the measured points over each model's curve.
-std::string to_html(const Soil& soil, const WheelTests& t, const std::vector<ModelComparison>& cs,
-                    BulldozingOnset bulldozing) {
-  std::ostringstream o;
-  const std::string title = "terramech compare: " + t.origin + " on " + soil.id;
-  o << io::html_page_start(title) << "<h1>" << io::escape_html(title) << "</h1>\n<pre>"
-    << io::escape_html(stats_table(cs)) << "</pre>\n";
-  std::map<std::tuple<double, double, double, int, double, double, int>, std::vector<std::size_t>>
-      groups;
-  for (std::size_t k = 0; k < t.points.size(); ++k) {
-    const auto& p = t.points[k];
-    groups[{p.diameter, p.width, p.load, p.grouser_count, p.grouser_height, p.gravity, p.pass}]
-        .push_back(k);
-  }
-  for (const auto& [key, indices] : groups) {
-    const auto& first = t.points[indices.front()];
-    double lo = 0.0;
-    for (const auto k : indices)
-      lo = std::min(lo, t.points[k].slip);
-    for (int q = 0; q < 3; ++q) {
-      io::PlotSpec spec;
-      spec.title = std::string(kQuantities[q]) + ": D " + format_number(first.diameter) + " m, b " +
-                   format_number(first.width) + " m, load " + format_number(first.load) + " N";
-      spec.x_label = "slip [-]";
-      spec.y_label = std::string(kQuantities[q]) + " [" + kUnits[q] + "]";
-      io::PlotSeries meas{"measured", {}, true};
-      for (const auto k : indices) {
-        if (const auto m = measured(t.points[k], q)) meas.points.push_back({t.points[k].slip, *m});
-      }
-      if (meas.points.empty()) continue;
-      spec.series.push_back(meas);
-      for (const auto& c : cs) {
-        io::PlotSeries line{model_word(c.model), {}, false};
-        const double start = c.model == WheelModel::bekker ? std::max(0.0, lo) : lo;
-        for (int s = 0; s <= 50; ++s) {
-          WheelTestPoint p = first;
-          p.slip = start + (1.0 - start) * s / 50.0;
-          const auto w = predict_wheel(soil, c.model, bulldozing, p);
-          line.points.push_back({p.slip, predicted(w, q), !w.immobilised});
-        }
-        spec.series.push_back(line);
-      }
-      o << io::svg_plot(spec);
-    }
-  }
-  o << io::html_page_end();
-  return o.str();
-}
-
-}  // namespace
 
 Fields fields(CompareInputs& o) {
   return fields(o.soil) +
@@ -248,11 +34,11 @@ Document compare(CompareInputs o, const std::string& format) {
   if (o.model == "all" || o.model == "wong-reece") models.push_back(WheelModel::wong_reece);
   const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
   const auto comparison = compare_models(soil, tests, models, bulldozing);
-  if (format == "json") return document_in(format, to_json(soil, tests, comparison), {});
+  if (format == "json") return document_in(format, compare_json(soil, tests, comparison), {});
   return document_in(format, {},
-                     format == "csv"    ? to_csv(soil, tests, comparison)
-                     : format == "html" ? to_html(soil, tests, comparison, bulldozing)
-                                        : to_text(soil, tests, comparison));
+                     format == "csv"    ? compare_csv(soil, tests, comparison)
+                     : format == "html" ? compare_html(soil, tests, comparison, bulldozing)
+                                        : compare_text(soil, tests, comparison));
 }
 
 }  // namespace terramech::app
