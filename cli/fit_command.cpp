@@ -22,7 +22,7 @@ CLI::App* setup_fit(CLI::App& app, FitCommandOptions& o) {
 
 int run_fit(const FitCommandOptions& o) {
   ProgressLine bar("fit", "local searches");
-  app::FitRun r = app::fit(o.inputs, o.output, [&bar](int done, int total) {
+  FitRun r = app::fit(o.inputs, o.output, [&bar](int done, int total) {
     bar.update(static_cast<std::size_t>(done), static_cast<std::size_t>(total));
   });
   bar.erase();

@@ -51,6 +51,7 @@ add_library(terramech
   src/validation/compare.cpp
   src/validation/compare_document.cpp
   src/validation/fit.cpp
+  src/validation/fit_document.cpp
   src/validation/fit_soil_file.cpp
   src/soil/soil_parameters.cpp
   src/soil/soil_schema.cpp

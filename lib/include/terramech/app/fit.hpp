@@ -13,6 +13,7 @@
 #include "terramech/io/wheel_tests.hpp"
 #include "terramech/validation/compare.hpp"
 #include "terramech/validation/fit.hpp"
+#include "terramech/validation/fit_document.hpp"
 
 namespace terramech::app {
 
@@ -33,17 +34,6 @@ inline const std::vector<std::string> kFitFormats{"text", "json"};
 
 /// The table of FitInputs.
 [[nodiscard]] Fields fields(FitInputs& inputs);
-
-/// A fit and everything its report needs.
-struct FitRun {
-  Soil start;
-  WheelTests tests;
-  WheelModel model = kDefaultWheelModel;
-  SoilFit fit;
-  ModelComparison before, after;  ///< the statistics of the start soil and the fitted file
-  std::string fitted_text;        ///< the fitted soil file
-  std::string written;            ///< the file it was written to, when it was
-};
 
 /// Fits the soil. `output` is the file the fitted soil is meant for (its name is the fitted
 /// soil's id), or empty; nothing is written here. `progress` hears of each local search.
