@@ -27,6 +27,7 @@ add_library(terramech
   src/models/lateral_force.cpp
   src/io/message.cpp
   src/report/report_build.cpp
+  src/rocks/mfp_document.cpp
   src/rocks/rock_site.cpp
   src/rocks/rocks.cpp
   src/report/report_csv.cpp

@@ -2,47 +2,15 @@
 
 #include <charconv>
 
-#include <chrono>
-#include <cstdio>
-#include <sstream>
-
-#include <fmt/format.h>
-
 #include "terramech/app/face.hpp"
 #include "terramech/app/inputs.hpp"
 #include "terramech/error.hpp"
-#include "terramech/io/format.hpp"
-#include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/performance/terrainability.hpp"
+#include "terramech/rocks/mfp_document.hpp"
 #include "terramech/rocks/rock_site.hpp"
 
 namespace terramech::app {
-namespace {
-
-// The seed's Fig. 5 diameters [m].
-const double kTableDiameters[] = {1,    0.8, 0.6,  0.55, 0.5,   0.4,  0.325, 0.3,  0.25,
-                                  0.22, 0.2, 0.13, 0.1,  0.075, 0.05, 0.03,  0.015};
-
-json::Value law_json(const RockDistribution& law) {
-  auto o = json::object();
-  if (law.law == RockDistribution::Law::power_table) {
-    o.emplace_back("law", "power_table");
-    json::Array knots;
-    for (const auto& [d, n] : law.table) {
-      knots.push_back(json::Object{{"diameter", d}, {"rocks_per_m2", n}});
-    }
-    o.emplace_back("knots", std::move(knots));
-    return json::Value(std::move(o));
-  }
-  const bool number = law.law == RockDistribution::Law::number;
-  o.emplace_back("law", number ? "number" : "area");
-  o.emplace_back(number ? "L" : "K", law.coefficient);
-  o.emplace_back(number ? "s" : "q", law.exponent);
-  return json::Value(std::move(o));
-}
-
-}  // namespace
 
 Fields fields(MfpInputs& o) {
   return {
@@ -180,113 +148,27 @@ Document mfp(MfpInputs o, const std::string& format) {
                      "neither wheels nor ground clearance)");
   }
   const double area = option_in_range("--area", o.area, QuantityKind::area, 0.0, 1e9);
-  const RockDistribution& law = law_for(site, mode);
-  const MeanFreePath mfp = mean_free_path(law, mode, diagonal, d0);
-  const char* mode_name = mode == MfpMode::seed ? "seed" : "physical";
-
-  auto out = json::object(24);
-  auto rocks = json::object();
-  rocks.emplace_back("name", site.name);
-  if (site.number_law) rocks.emplace_back("number_law", law_json(*site.number_law));
-  if (site.area_law) rocks.emplace_back("area_law", law_json(*site.area_law));
-  rocks.emplace_back("used", law_json(law));
-  rocks.emplace_back("height_law",
-                     json::Object{{"slope", site.heights.slope}, {"offset", site.heights.offset}});
-  out.emplace_back("rocks", std::move(rocks));
-  out.emplace_back("mode", mode_name);
-  out.emplace_back("diagonal", diagonal);
-  out.emplace_back("length", length);
-  out.emplace_back("min_diameter", d0);
-  out.emplace_back("rock_height", *max_height);
-  out.emplace_back("mean_free_path", mfp.mean_free_path);
-  out.emplace_back("mean_free_path_in_lengths", mfp.mean_free_path / length);
-  out.emplace_back("poisson_mean_distance", mfp.poisson_mean_distance);
-  out.emplace_back("hazards_at_start", mfp.hazards_at_start);
-
-  std::ostringstream text;
-  text << "terramech mfp: mean free path among rocks (" << site.name << ", " << mode_name
-       << " density)\n"
-       << "  vehicle diagonal " << format_number(diagonal) << " m, length " << format_number(length)
-       << " m; negotiable rock height " << format_number(*max_height)
-       << " m, so rocks of diameter >= " << format_number(d0) << " m block it\n"
-       << "  mean free path   " << format_number(mfp.mean_free_path)
-       << " m = " << format_number(mfp.mean_free_path / length) << " vehicle lengths (eq. 17)\n"
-       << "  Poisson mean     " << format_number(mfp.poisson_mean_distance)
-       << " m (exact mean distance to the first hazard; " << format_number(mfp.hazards_at_start)
-       << " hazards expected in contact at the start)\n";
-  if (mfp.hazards_at_start >= 1.0) {
-    text << "  warning: one or more hazards are expected in the vehicle's footprint at the "
-            "start; the terrain is not traversable for it\n";
-  }
-  std::string csv;
-  if (o.table) {
-    json::Array rows;
-    text << "\n  D0 [m]  rocks per " << format_number(area) << " m^2  height [m]  MFP [m]\n";
-    csv = "min_diameter_m,number_of_rocks,rock_height_m,mean_free_path_m\n";
-    for (const double d : kTableDiameters) {
-      const double n = rocks_in_area(site, d, area);
-      const double h = site.heights.slope * d + site.heights.offset;
-      const double x = mean_free_path(law, mode, diagonal, d).mean_free_path;
-      rows.push_back(json::Object{
-          {"min_diameter", d}, {"number_of_rocks", n}, {"rock_height", h}, {"mean_free_path", x}});
-      text << fmt::format("  {:6.3f} {:17.0f} {:11.5f} {:8.4f}\n", d, n, h, x);
-      csv += round_trip_number(d) + "," + round_trip_number(n) + "," + round_trip_number(h) + "," +
-             round_trip_number(x) + "\n";
-    }
-    out.emplace_back("rows", std::move(rows));
-  }
-  if (o.scale_sweep) {
-    const ScaleSweep sweep = mfp_scale_sweep(site, mode, diagonal, length, *max_height);
-    json::Array points;
-    for (const auto& p : sweep.points) {
-      points.push_back(json::Object{{"scale", p.scale},
-                                    {"diagonal", p.diagonal},
-                                    {"min_diameter", p.min_diameter},
-                                    {"mean_free_path", p.mean_free_path},
-                                    {"mean_free_path_in_lengths", p.in_lengths}});
-    }
-    out.emplace_back("scale_sweep", std::move(points));
-    if (sweep.best) {
-      out.emplace_back("best_scale", sweep.best->scale);
-      text << "\n  MFP in vehicle lengths is largest at " << format_number(sweep.best->scale)
-           << " times this vehicle (" << format_number(sweep.best->in_lengths)
-           << " lengths, diagonal " << format_number(sweep.best->diagonal) << " m)\n";
-    } else {
-      out.emplace_back("best_scale", nullptr);
-      const bool rising = sweep.points.back().in_lengths > sweep.points.front().in_lengths;
-      text << "\n  MFP in vehicle lengths is monotonic over 0.1 to 10 times this vehicle ("
-           << (rising ? "larger is better" : "smaller is better") << ")\n";
-    }
-    if (csv.empty())
-      csv = "scale,diagonal_m,min_diameter_m,mean_free_path_m,mean_free_path_in_lengths\n";
-    for (const auto& p : sweep.points) {
-      if (!o.table) {
-        csv += round_trip_number(p.scale) + "," + round_trip_number(p.diagonal) + "," +
-               round_trip_number(p.min_diameter) + "," + round_trip_number(p.mean_free_path) + "," +
-               round_trip_number(p.in_lengths) + "\n";
-      }
-    }
-  }
+  MfpRun run;
+  run.site = site;
+  run.mode = mode;
+  run.law = law_for(site, mode);
+  run.diagonal = diagonal;
+  run.length = length;
+  run.min_diameter = d0;
+  run.rock_height = *max_height;
+  run.area = area;
+  run.mfp = mean_free_path(run.law, mode, diagonal, d0);
+  if (o.table) run.table = mfp_table(site, mode, diagonal, run.area);
+  if (o.scale_sweep) run.scale_sweep = mfp_scale_sweep(site, mode, diagonal, length, *max_height);
   if (monte_carlo > 0) {
     if (mode == MfpMode::seed) {
       throw InputError(spelled("monte_carlo") + " checks the physical mean free path; drop " +
                        spelled("mode") + " seed");
     }
-    const auto mc = monte_carlo_mean_free_path(law, diagonal, d0, monte_carlo, seed);
-    out.emplace_back("monte_carlo_mean", mc.mean);
-    out.emplace_back("monte_carlo_stderr", mc.stderr_);
-    out.emplace_back("samples", mc.samples);
-    out.emplace_back("monte_carlo_rocks", mc.rocks);
-    text << "\n  Monte Carlo      " << format_number(mc.mean) << " +- " << format_number(mc.stderr_)
-         << " m over " << mc.samples << " traverses among " << mc.rocks << " rocks\n";
+    run.monte_carlo = monte_carlo_mean_free_path(run.law, diagonal, d0, monte_carlo, seed);
   }
-  if (format == "csv" && csv.empty()) {
-    csv = "min_diameter_m,rock_height_m,diagonal_m,mean_free_path_m,mean_free_path_in_lengths\n" +
-          round_trip_number(d0) + "," + round_trip_number(*max_height) + "," +
-          round_trip_number(diagonal) + "," + round_trip_number(mfp.mean_free_path) + "," +
-          round_trip_number(mfp.mean_free_path / length) + "\n";
-  }
-  return document_in(format, json::Value(std::move(out)), format == "csv" ? csv : text.str());
+  if (format == "json") return document_in(format, mfp_json(run), {});
+  return document_in(format, {}, format == "csv" ? mfp_csv(run) : mfp_text(run));
 }
 
 }  // namespace terramech::app

@@ -11,6 +11,10 @@ namespace {
 constexpr std::string_view kAllowed =
     "allowed: vl1, vl2, lunar, golombek:k=0.1, number:L=6.84,s=8.30, area:K=0.176,q=2.73";
 
+// The seed's Fig. 5 diameters [m].
+const double kTableDiameters[] = {1,    0.8, 0.6,  0.55, 0.5,   0.4,  0.325, 0.3,  0.25,
+                                  0.22, 0.2, 0.13, 0.1,  0.075, 0.05, 0.03,  0.015};
+
 }  // namespace
 
 RockSite parse_rock_site(std::string_view spec) {
@@ -117,6 +121,19 @@ ScaleSweep mfp_scale_sweep(const RockSite& site, MfpMode mode, double diagonal, 
   }
   sweep.best = at(std::exp(0.5 * (a + b)));
   return sweep;
+}
+
+std::vector<MfpTableRow> mfp_table(const RockSite& site, MfpMode mode, double diagonal,
+                                   double area) {
+  const RockDistribution& law = law_for(site, mode);
+  std::vector<MfpTableRow> rows;
+  for (const double d : kTableDiameters) {
+    rows.push_back({.min_diameter = d,
+                    .number_of_rocks = rocks_in_area(site, d, area),
+                    .rock_height = site.heights.slope * d + site.heights.offset,
+                    .mean_free_path = mean_free_path(law, mode, diagonal, d).mean_free_path});
+  }
+  return rows;
 }
 
 }  // namespace terramech

@@ -54,4 +54,18 @@ struct ScaleSweep {
 [[nodiscard]] ScaleSweep mfp_scale_sweep(const RockSite& site, MfpMode mode, double diagonal,
                                          double length, double max_rock_height);
 
+/// One row of the seed's Fig. 5 table: rocks of diameter >= `min_diameter` block the vehicle.
+struct MfpTableRow {
+  double min_diameter = 0.0;     ///< D0 [m]
+  double number_of_rocks = 0.0;  ///< rocks of diameter >= D0 in the table's area [-]
+  double rock_height = 0.0;      ///< the height of a rock of diameter D0 [m]
+  double mean_free_path = 0.0;   ///< [m]
+};
+
+/// The seed's Fig. 5 table for a vehicle of largest diagonal `diagonal` [m]: one row for each
+/// of its 17 limiting diameters, from 1 m down to 0.015 m, with the number of rocks in `area`
+/// [m^2].
+[[nodiscard]] std::vector<MfpTableRow> mfp_table(const RockSite& site, MfpMode mode,
+                                                 double diagonal, double area);
+
 }  // namespace terramech
