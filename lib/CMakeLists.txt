@@ -86,6 +86,7 @@ add_library(terramech
   src/terrain/site.cpp
   src/terrain/soil_rules.cpp
   src/terrain/terrain_stats.cpp
+  src/terrain/terrain_stats_document.cpp
   src/terrain/hillshade.cpp
   src/terrain/traversability.cpp
   src/traverse/absolute_orientation.cpp

@@ -1,0 +1,142 @@
+#include "terramech/terrain/terrain_stats_document.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <sstream>
+
+#include <fmt/format.h>
+
+#include "terramech/io/format.hpp"
+
+namespace terramech {
+namespace {
+
+constexpr double kDeg = 180.0 / std::numbers::pi;
+
+// (observed - expected) / sqrt(expected): the bin's Poisson z-score.
+double z_score(const SizeBin& b) {
+  return b.expected > 0.0 ? (static_cast<double>(b.observed) - b.expected) / std::sqrt(b.expected)
+                          : 0.0;
+}
+
+}  // namespace
+
+std::string terrain_stats_text(const std::string& dem, const TerrainStatistics& s,
+                               const std::vector<CountedFeatures>& counted) {
+  const GridGeometry& g = s.geometry;
+  std::ostringstream t;
+  t << "terramech terrain stats: " << dem << "\n"
+    << "  size          " << format_number(g.width()) << " m x " << format_number(g.height())
+    << " m (" << g.columns << " x " << g.rows << " cells of " << format_number(g.cell_x) << " m x "
+    << format_number(g.cell_y) << " m)\n"
+    << "  heights       " << format_number(s.min_height) << " to " << format_number(s.max_height)
+    << " m, mean " << format_number(s.mean_height) << " m\n"
+    << "  rms height    " << format_number(s.rms_height) << " m (about the mean plane)\n"
+    << "  Hurst         " << format_number(s.hurst, 3) << " (variogram over "
+    << format_number(s.hurst_lag_min) << " to " << format_number(s.hurst_lag_max)
+    << " m; fractal dimension " << format_number(3.0 - s.hurst, 3) << ")\n"
+    << "  slope over " << format_number(s.slope_baseline) << " m: P50 "
+    << format_number(s.slope_p50 * kDeg, 3) << " deg, P95 " << format_number(s.slope_p95 * kDeg, 3)
+    << " deg, max " << format_number(s.slope_max * kDeg, 3) << " deg"
+    << (s.slope_baseline_shortened
+            ? " (the default baseline, 1 m or two cells, shortened to half the DEM's shorter side)"
+            : "")
+    << "\n"
+    << "  roughness (RMS height difference at lag):\n";
+  for (const auto& r : s.roughness) {
+    t << "    " << r.axis << "  " << format_number(r.lag)
+      << " m: " << format_number(r.rms_difference) << " m\n";
+  }
+  for (const CountedFeatures& c : counted) {
+    t << "  " << c.what << ": " << c.total;
+    if (c.bins.empty()) {
+      t << " (the list records no law to count against)\n";
+      continue;
+    }
+    t << " against " << c.law << "\n"
+      << "    diameter [m]       observed  expected  (obs-exp)/sqrt(exp)\n";
+    for (const SizeBin& b : c.bins) {
+      t << fmt::format("    {:7.3g} to {:<7.3g} {:9} {:9.1f} {:8.2f}\n", b.d_min, b.d_max,
+                       b.observed, b.expected, z_score(b));
+    }
+  }
+  return t.str();
+}
+
+json::Value terrain_stats_json(const std::string& dem, const TerrainStatistics& s,
+                               const std::vector<CountedFeatures>& counted) {
+  const GridGeometry& g = s.geometry;
+  json::Array roughness;
+  for (const auto& r : s.roughness) {
+    roughness.push_back(json::Object{
+        {"axis", std::string(1, r.axis)}, {"lag", r.lag}, {"rms_difference", r.rms_difference}});
+  }
+  json::Object out{{"dem", dem},
+                   {"columns", g.columns},
+                   {"rows", g.rows},
+                   {"cell_x", g.cell_x},
+                   {"cell_y", g.cell_y},
+                   {"x_min", g.x_min},
+                   {"y_max", g.y_max},
+                   {"width", g.width()},
+                   {"height", g.height()},
+                   {"min_height", s.min_height},
+                   {"max_height", s.max_height},
+                   {"mean_height", s.mean_height},
+                   {"rms_height", s.rms_height},
+                   {"hurst", s.hurst},
+                   {"hurst_lag_min", s.hurst_lag_min},
+                   {"hurst_lag_max", s.hurst_lag_max},
+                   {"slope_baseline", s.slope_baseline},
+                   {"slope_p50", s.slope_p50},
+                   {"slope_p95", s.slope_p95},
+                   {"slope_max", s.slope_max},
+                   {"roughness", std::move(roughness)}};
+  for (const CountedFeatures& c : counted) {
+    json::Array bins;
+    for (const SizeBin& b : c.bins) {
+      bins.push_back(json::Object{{"d_min", b.d_min},
+                                  {"d_max", b.d_max},
+                                  {"observed", b.observed},
+                                  {"expected", b.expected}});
+    }
+    out.emplace_back(
+        c.what, json::Object{{"count", c.total},
+                             {"law", c.law.empty() ? json::Value(nullptr) : json::Value(c.law)},
+                             {"bins", std::move(bins)}});
+  }
+  return json::Value(std::move(out));
+}
+
+std::string terrain_stats_csv(const TerrainStatistics& s,
+                              const std::vector<CountedFeatures>& counted) {
+  std::string csv = "quantity,value,unit\n";
+  const auto add = [&](const std::string& key, double v, const char* unit) {
+    csv += key + "," + json::number(v) + "," + unit + "\n";
+  };
+  add("width", s.geometry.width(), "m");
+  add("height", s.geometry.height(), "m");
+  add("cell_x", s.geometry.cell_x, "m");
+  add("cell_y", s.geometry.cell_y, "m");
+  add("rms_height", s.rms_height, "m");
+  add("hurst", s.hurst, "1");
+  add("slope_baseline", s.slope_baseline, "m");
+  add("slope_p50", s.slope_p50 * kDeg, "deg");
+  add("slope_p95", s.slope_p95 * kDeg, "deg");
+  add("slope_max", s.slope_max * kDeg, "deg");
+  for (const auto& r : s.roughness) {
+    add(std::string("roughness_") + r.axis + "_" + json::number(r.lag) + "m", r.rms_difference,
+        "m");
+  }
+  for (const CountedFeatures& c : counted) {
+    for (const SizeBin& b : c.bins) {
+      const std::string bin =
+          c.what + "_" + json::number(b.d_min) + "m_to_" + json::number(b.d_max) + "m";
+      add(bin + "_observed", static_cast<double>(b.observed), "1");
+      add(bin + "_expected", b.expected, "1");
+    }
+  }
+  return csv;
+}
+
+}  // namespace terramech
