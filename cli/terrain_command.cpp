@@ -5,6 +5,7 @@
 
 #include "output_file.hpp"
 #include "terramech/terrain/raster_io.hpp"
+#include "terramech/terrain/traversability_document.hpp"
 
 namespace terramech::cli {
 
@@ -102,9 +103,11 @@ int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
   }
   write_geotiff_layers(o.output, map.geometry, layers, "-o");
   if (o.format == Format::json) {
-    std::cout << json::dump(app::traversability_json(run, o.inputs.dem, o.output));
+    std::cout << json::dump(
+        traversability_json(run.map, run.vehicle, run.options, o.inputs.dem, o.output));
   } else {
-    std::cout << app::traversability_text(run, o.inputs.dem, o.output, !o.inputs.rocks_csv.empty());
+    std::cout << traversability_text(run.map, run.vehicle, run.options, o.inputs.dem, o.output,
+                                     !o.inputs.rocks_csv.empty());
   }
   return 0;
 }

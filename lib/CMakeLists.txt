@@ -89,6 +89,7 @@ add_library(terramech
   src/terrain/terrain_stats_document.cpp
   src/terrain/hillshade.cpp
   src/terrain/traversability.cpp
+  src/terrain/traversability_document.cpp
   src/traverse/absolute_orientation.cpp
   src/traverse/dimensioning.cpp
   src/traverse/drive.cpp

@@ -25,6 +25,7 @@
 #include "terramech/terrain/grid.hpp"
 #include "terramech/terrain/site.hpp"
 #include "terramech/terrain/traversability.hpp"
+#include "terramech/terrain/traversability_document.hpp"
 
 namespace terramech::python {
 namespace {
@@ -276,7 +277,8 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
     e[k] = t[k] ? map.energy_per_metre[k] : std::numeric_limits<double>::quiet_NaN();
     v[k] = static_cast<std::uint8_t>(map.verdicts[k]);
   }
-  py::dict out = to_python(app::traversability_json(run, dem_name, nullptr));
+  py::dict out =
+      to_python(traversability_json(run.map, run.vehicle, run.options, dem_name, nullptr));
   out["traversable"] = traversable;
   out["energy_per_metre_map"] = energy;
   out["verdict"] = verdict;

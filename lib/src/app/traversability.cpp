@@ -1,25 +1,16 @@
 // `terramech terrain traversability`: where a vehicle can go on a DEM, and the energy each
 // metre costs.
 
-#include <algorithm>
-#include <numbers>
-#include <sstream>
-
+#include "terramech/terrain/traversability.hpp"
 #include "terramech/app/face.hpp"
 #include "terramech/app/run_files.hpp"
 #include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
-#include "terramech/io/format.hpp"
-#include "terramech/io/json.hpp"
-#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
-#include "terramech/terrain/traversability.hpp"
 
 namespace terramech::app {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 TraversabilityOptions options_of(const TraversabilityInputs& o, const Vehicle& v) {
   TraversabilityOptions t;
@@ -29,24 +20,6 @@ TraversabilityOptions options_of(const TraversabilityInputs& o, const Vehicle& v
   }
   return t;
 }
-
-std::string verdict_word(CellVerdict v) {
-  switch (v) {
-    case CellVerdict::go:
-      return "go";
-    case CellVerdict::too_steep:
-      return "too_steep";
-    case CellVerdict::rock:
-      return "rock";
-    case CellVerdict::soil:
-      return "soil";
-  }
-  return "go";
-}
-
-}  // namespace
-
-namespace {
 
 // The files the run reads, which no output may overwrite.
 void note_inputs(const TraversabilityInputs& o) {
@@ -98,86 +71,6 @@ TraversabilityRun traversability(TraversabilityInputs o) {
   }
   run.map = traversability_map(dem, on.map, on.soils, run.vehicle, rocks, run.options);
   return run;
-}
-
-TraversabilityTotals traversability_totals(const TraversabilityMap& map) {
-  TraversabilityTotals t;
-  t.go = map.count(CellVerdict::go);
-  double cost_sum = 0.0;
-  for (std::size_t i = 0; i < map.verdicts.size(); ++i) {
-    if (map.verdicts[i] != CellVerdict::go) continue;
-    cost_sum += map.energy_per_metre[i];
-    t.max_energy_per_metre = std::max(t.max_energy_per_metre, map.energy_per_metre[i]);
-  }
-  t.mean_energy_per_metre = t.go > 0 ? cost_sum / static_cast<double>(t.go) : 0.0;
-  t.traversable_fraction = static_cast<double>(t.go) / static_cast<double>(map.verdicts.size());
-  return t;
-}
-
-json::Value traversability_json(const TraversabilityRun& run, const std::string& dem,
-                                const json::Value& map_file) {
-  const TraversabilityMap& map = run.map;
-  const TraversabilityTotals totals = traversability_totals(map);
-  json::Array soil_rows;
-  for (const SoilLimits& l : map.soils) {
-    soil_rows.push_back(
-        json::Object{{"soil", l.soil}, {"level_ok", l.level_ok}, {"max_slope", l.max_slope}});
-  }
-  json::Object counts;
-  for (const CellVerdict v :
-       {CellVerdict::go, CellVerdict::too_steep, CellVerdict::rock, CellVerdict::soil}) {
-    counts.emplace_back(verdict_word(v), static_cast<double>(map.count(v)));
-  }
-  return json::Object{{"dem", dem},
-                      {"map", map_file},
-                      {"vehicle", run.vehicle.id},
-                      {"model", model_word(effective_model(run.vehicle, run.options.performance))},
-                      {"evaluation", evaluation_json(run.vehicle, run.options.performance)},
-                      {"baseline", map.baseline},
-                      {"max_rock_height", map.max_rock_height ? json::Value(*map.max_rock_height)
-                                                              : json::Value(nullptr)},
-                      {"rocks_too_tall", static_cast<double>(map.rocks_too_tall)},
-                      {"soils", std::move(soil_rows)},
-                      {"cells", std::move(counts)},
-                      {"traversable_fraction", totals.traversable_fraction},
-                      {"mean_energy_per_metre", totals.mean_energy_per_metre},
-                      {"max_energy_per_metre", totals.max_energy_per_metre}};
-}
-
-std::string traversability_text(const TraversabilityRun& run, const std::string& dem,
-                                const std::string& map_file, bool rocks_listed) {
-  const TraversabilityMap& map = run.map;
-  const Vehicle& vehicle = run.vehicle;
-  const TraversabilityOptions& options = run.options;
-  const auto cells = static_cast<double>(map.verdicts.size());
-  const TraversabilityTotals totals = traversability_totals(map);
-  const std::size_t go = totals.go;
-  const double cost_mean = totals.mean_energy_per_metre;
-  const double cost_max = totals.max_energy_per_metre;
-  std::ostringstream t;
-  t << "terramech terrain traversability: " << vehicle.id << " on " << dem << " -> " << map_file
-    << "\n"
-    << "  slopes over " << format_number(map.baseline) << " m ("
-    << model_word(effective_model(vehicle, options.performance)) << " model)\n";
-  for (const SoilLimits& l : map.soils) {
-    t << "  " << l.soil << ": "
-      << (l.level_ok ? "maximum slope " + format_number(l.max_slope * kDeg, 3) + " deg"
-                     : std::string("cannot move on level ground"))
-      << "\n";
-  }
-  if (map.max_rock_height) {
-    t << "  negotiable rock height " << format_number(*map.max_rock_height) << " m";
-    if (rocks_listed) t << "; " << map.rocks_too_tall << " listed rocks are taller";
-    t << "\n";
-  }
-  t << "  go " << format_number(100.0 * static_cast<double>(go) / cells, 3)
-    << " % of the cells; too steep " << map.count(CellVerdict::too_steep) << ", rocks "
-    << map.count(CellVerdict::rock) << ", soil " << map.count(CellVerdict::soil) << " cells\n";
-  if (go > 0) {
-    t << "  energy per metre over the go cells: mean " << format_number(cost_mean) << " J/m, max "
-      << format_number(cost_max) << " J/m\n";
-  }
-  return t.str();
 }
 
 }  // namespace terramech::app

@@ -87,28 +87,8 @@ struct TraversabilityRun {
   TraversabilityMap map;
 };
 
-/// The map's totals over its cells.
-struct TraversabilityTotals {
-  std::size_t go = 0;                  ///< cells the vehicle can cross
-  double traversable_fraction = 0.0;   ///< go cells over all cells [-]
-  double mean_energy_per_metre = 0.0;  ///< over the go cells [J/m]; 0 without any
-  double max_energy_per_metre = 0.0;   ///< over the go cells [J/m]
-};
-
-/// The totals of `map`.
-[[nodiscard]] TraversabilityTotals traversability_totals(const TraversabilityMap& map);
-
 /// The map.
 /// @throws InputError for bad input
 [[nodiscard]] TraversabilityRun traversability(TraversabilityInputs inputs);
-
-/// The map's summary as JSON; `map_file` is the GeoTIFF it was written to, or null.
-[[nodiscard]] json::Value traversability_json(const TraversabilityRun& run, const std::string& dem,
-                                              const json::Value& map_file);
-
-/// The map's summary as text, for the map written to `map_file`; `rocks_listed` says whether
-/// a rock list was checked.
-[[nodiscard]] std::string traversability_text(const TraversabilityRun& run, const std::string& dem,
-                                              const std::string& map_file, bool rocks_listed);
 
 }  // namespace terramech::app
