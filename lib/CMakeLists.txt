@@ -92,6 +92,7 @@ add_library(terramech
   src/terrain/traversability_document.cpp
   src/traverse/absolute_orientation.cpp
   src/traverse/dimensioning.cpp
+  src/traverse/dimensioning_document.cpp
   src/traverse/drive.cpp
   src/traverse/drive_page.cpp
   src/traverse/pass_map.cpp
