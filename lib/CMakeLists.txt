@@ -27,6 +27,7 @@ add_library(terramech
   src/models/lateral_force.cpp
   src/io/message.cpp
   src/report/report_build.cpp
+  src/rocks/mfp_document.cpp
   src/rocks/rock_site.cpp
   src/rocks/rocks.cpp
   src/report/report_csv.cpp
@@ -49,7 +50,9 @@ add_library(terramech
   src/performance/vehicle_wong_reece.cpp
   src/performance/verdict.cpp
   src/validation/compare.cpp
+  src/validation/compare_document.cpp
   src/validation/fit.cpp
+  src/validation/fit_document.cpp
   src/validation/fit_soil_file.cpp
   src/soil/soil_parameters.cpp
   src/soil/soil_schema.cpp
@@ -83,10 +86,13 @@ add_library(terramech
   src/terrain/site.cpp
   src/terrain/soil_rules.cpp
   src/terrain/terrain_stats.cpp
+  src/terrain/terrain_stats_document.cpp
   src/terrain/hillshade.cpp
   src/terrain/traversability.cpp
+  src/terrain/traversability_document.cpp
   src/traverse/absolute_orientation.cpp
   src/traverse/dimensioning.cpp
+  src/traverse/dimensioning_document.cpp
   src/traverse/drive.cpp
   src/traverse/drive_page.cpp
   src/traverse/drive_phases.cpp
