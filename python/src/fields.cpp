@@ -26,6 +26,12 @@ std::string value_text(const app::Field& field, const std::string& keyword,
     }
     return text;
   }
+  if (!field.choices.empty()) {  // a word of the list, never a number
+    std::string list;
+    for (const std::string_view c : field.choices)
+      list += (list.empty() ? "" : ", ") + std::string(c);
+    throw InputError(keyword + ": must be a string, got " + type_name(value) + "; one of " + list);
+  }
   if (py::isinstance<py::bool_>(value)) {
     throw InputError(keyword + ": must be a number or a string, got a bool");
   }

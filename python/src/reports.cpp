@@ -1,6 +1,7 @@
 #include "reports.hpp"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -10,6 +11,7 @@
 #include <optional>
 #include <sstream>
 #include <string>
+#include <string_view>
 #include <system_error>
 #include <utility>
 #include <vector>
@@ -32,33 +34,6 @@ namespace {
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-std::string report_model(const std::string& v) {
-  if (v == "bekker" || v == "wong-reece") return v;
-  if (v.starts_with("test-data:") && v.size() > 10) return v;
-  throw InputError("model: must be bekker, wong-reece or test-data:FILE.csv, got \"" + v + "\"");
-}
-
-// A number option as the CLI's text: round_trip_number reads back as the same double.
-std::string option_text(const std::string& name, const py::object& v) {
-  if (v.is_none()) return "";
-  if (py::isinstance<py::str>(v)) return v.cast<std::string>();
-  if (py::isinstance<py::bool_>(v))
-    throw InputError(name + ": must be a number or a string, got a bool");
-  double x = 0.0;
-  try {
-    x = v.cast<double>();
-  } catch (const py::cast_error&) {
-    throw InputError(name + ": must be a number or a string, got " + type_name(v));
-  }
-  if (!std::isfinite(x)) throw InputError(name + ": must be finite, got " + number_text(x));
-  return round_trip_number(x);
-}
-
-// The keyword arguments of report, in the order its help lists them.
-constexpr const char* kReportKeywords[] = {
-    "slip_limit", "model", "equilibrium",      "multipass",  "speed", "efficiency",  "mass",
-    "gravity",    "slip",  "other_resistance", "bulldozing", "rocks", "vehicle_dir", "soil_dir"};
-
 struct ReportArguments {
   app::ReportInputs options;
   Vehicle vehicle;
@@ -66,60 +41,49 @@ struct ReportArguments {
   std::vector<double> slopes;
 };
 
+// The inputs of report from its keywords, through the library's table of report's inputs
+// (app::fields(ReportInputs), the CLI's options) but for what Python gives otherwise: the
+// vehicle, soils and slopes as arguments (objects, ids or paths; slopes in radians),
+// `multipass` as one bool (the CLI's --multipass and --no-multipass), and `gravity` as a body's
+// name or an acceleration (the CLI's --body or --gravity).
 ReportArguments report_arguments(const py::object& vehicle, const py::object& soil,
                                  const py::object& slope, const py::kwargs& kwargs) {
   ReportArguments a;
   app::ReportInputs& o = a.options;
-  std::string vehicle_dir, soil_dir;
+  py::kwargs rest;
   for (const auto& [key_handle, value_handle] : kwargs) {
     const std::string key = py::str(key_handle).cast<std::string>();
     const py::object value = py::reinterpret_borrow<py::object>(value_handle);
-    if (std::find(std::begin(kReportKeywords), std::end(kReportKeywords), key) ==
-        std::end(kReportKeywords)) {
-      std::string known;
-      for (const char* k : kReportKeywords)
-        known += (known.empty() ? "" : ", ") + std::string(k);
-      throw InputError("report: unknown option \"" + key + "\"; known: " + known);
-    }
-    if (value.is_none()) continue;
-    if (key == "vehicle_dir") {
-      vehicle_dir = directory_argument("vehicle_dir", value);
-    } else if (key == "soil_dir") {
-      soil_dir = directory_argument("soil_dir", value);
-    } else if (key == "slip_limit") {
-      o.slip_limit = option_text(key, value);
-    } else if (key == "model") {
-      o.model = report_model(text_argument("model", value));
-    } else if (key == "equilibrium") {
-      o.equilibrium = word_argument("equilibrium", value, {"common", "local"});
-    } else if (key == "multipass") {
+    if (key == "multipass") {
+      if (value.is_none()) continue;
       if (!py::isinstance<py::bool_>(value)) {
         throw InputError("multipass: must be True or False, got " + type_name(value));
       }
       o.no_multipass = !value.cast<bool>();
       o.multipass = value.cast<bool>();
-    } else if (key == "speed") {
-      o.speed = option_text(key, value);
-    } else if (key == "efficiency") {
-      o.efficiency = option_text(key, value);
-    } else if (key == "mass") {
-      o.mass = option_text(key, value);
-    } else if (key == "gravity") {
-      if (py::isinstance<py::str>(value)) {
-        o.body = word_argument("gravity", value, {"earth", "mars", "moon"});
-      } else {
-        o.gravity = option_text(key, value);
-      }
-    } else if (key == "slip") {
-      o.slip = option_text(key, value);
-    } else if (key == "other_resistance") {
-      o.other_resistance = option_text(key, value);
-    } else if (key == "bulldozing") {
-      o.bulldozing = word_argument("bulldozing", value, {"onset", "threshold", "none", "full"});
-    } else if (key == "rocks") {
-      o.rocks = text_argument("rocks", value);
-    }  // kReportKeywords holds no other key
+    } else if (key == "gravity" && py::isinstance<py::str>(value)) {
+      o.body = word_argument("gravity", value, {"earth", "mars", "moon"});
+    } else {
+      rest[key_handle] = value;
+    }
   }
+  const app::Fields fields = app::fields(o);
+  const std::vector<std::string_view> taken{"soil", "slope", "no_multipass", "body"};
+  set_fields("report", fields, rest, taken);
+  // The table's rules over the fields a keyword sets (the vehicle, soils and slopes are checked
+  // as they are resolved below).
+  app::Fields keywords;
+  for (const app::Field& f : fields) {
+    if (std::isupper(static_cast<unsigned char>(f.name.front())) ||
+        std::find(taken.begin(), taken.end(), f.name) != taken.end()) {
+      continue;
+    }
+    keywords.push_back(f);
+  }
+  app::check(keywords);
+  app::check_model_word(o.model);
+  const std::string vehicle_dir = o.vehicle_dir;
+  const std::string soil_dir = o.soil_dir;
   a.vehicle = resolve_vehicle(vehicle, vehicle_dir);
   if (py::isinstance<py::list>(soil) || py::isinstance<py::tuple>(soil)) {
     for (const auto& s : soil)
