@@ -170,4 +170,16 @@ inline Json parse_json(const std::string& text) {
   return Json::parse(text, check);
 }
 
+#ifdef TERRAMECH_SOURCE_DIR
+/// `args` with the repository's vehicle and soil directories (--vehicle-dir, --soil-dir), so a
+/// CLI run reads the shipped data whatever the environment says.
+inline std::vector<std::string> with_data(std::vector<std::string> args) {
+  const std::string source = TERRAMECH_SOURCE_DIR;
+  for (const std::string& a : {std::string("--vehicle-dir"), source + "/vehicles",
+                               std::string("--soil-dir"), source + "/soils"})
+    args.push_back(a);
+  return args;
+}
+#endif
+
 }  // namespace test_support

@@ -13,18 +13,12 @@ using Catch::Matchers::Contains;
 using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
+using test_support::with_data;
 
 namespace {
 
 const std::string kCli = TERRAMECH_CLI;
 const std::string kSource = TERRAMECH_SOURCE_DIR;
-
-std::vector<std::string> with_data(std::vector<std::string> args) {
-  for (const std::string& a : {std::string("--vehicle-dir"), kSource + "/vehicles",
-                               std::string("--soil-dir"), kSource + "/soils"})
-    args.push_back(a);
-  return args;
-}
 
 }  // namespace
 

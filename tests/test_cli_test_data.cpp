@@ -12,6 +12,7 @@ using Catch::Matchers::Contains;
 using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
+using test_support::with_data;
 
 namespace {
 
@@ -19,13 +20,6 @@ const std::string kCli = TERRAMECH_CLI;
 const std::string kSource = TERRAMECH_SOURCE_DIR;
 const std::string kDing = kSource + "/tests/data/ding2011-smooth.csv";
 const std::string kCuriosityTests = kSource + "/examples/test-data/curiosity-wheel-generated.csv";
-
-std::vector<std::string> with_data(std::vector<std::string> args) {
-  for (const std::string& a : {std::string("--vehicle-dir"), kSource + "/vehicles",
-                               std::string("--soil-dir"), kSource + "/soils"})
-    args.push_back(a);
-  return args;
-}
 
 std::vector<std::string> with_soils(std::vector<std::string> args) {
   args.push_back("--soil-dir");

@@ -13,18 +13,12 @@
 using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
+using test_support::with_data;
 
 namespace {
 
 const std::string kCli = TERRAMECH_CLI;
 const std::string kSource = TERRAMECH_SOURCE_DIR;
-
-std::vector<std::string> with_data(std::vector<std::string> args) {
-  for (const std::string& a : {std::string("--vehicle-dir"), kSource + "/vehicles",
-                               std::string("--soil-dir"), kSource + "/soils"})
-    args.push_back(a);
-  return args;
-}
 
 // A plane rising towards +x at `degrees`: 200 x 200 cells of 10 cm (ESRI ASCII).
 std::string write_plane(const test_support::TempDir& dir, double degrees) {
