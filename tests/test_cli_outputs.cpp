@@ -255,7 +255,7 @@ TEST_CASE("text tables fit 100 columns, a slope range keeps the per-element tabl
   CHECK_THAT(report.out, !Contains("e-1"));  // round-off shows as 0
 }
 
-TEST_CASE("one spelling per unit in every CSV header: the torque is torque_N_m everywhere") {
+TEST_CASE("one spelling per unit in every CSV header: torque_N_m, and angles in _deg") {
   // Issue 27, point 7: `wheel` wrote torque_N_m, `curve`, `report` and `drive` torque_Nm.
   TempDir dir;
   const std::string dem = (dir.path() / "site.tif").string();
@@ -283,6 +283,14 @@ TEST_CASE("one spelling per unit in every CSV header: the torque is torque_N_m e
     for (std::string column; std::getline(header, column, ',');) {
       INFO(column);
       CHECK(column.find("_Nm") == std::string::npos);
+      // Angles in degrees in every CSV (README, "Formats"); radians only in the JSON.
+      CHECK(column.find("_rad") == std::string::npos);
+      for (const char* angle : {"slope", "roll", "pitch", "yaw", "angle"}) {
+        if (column.find(angle) != std::string::npos) {
+          CHECK(column.size() > 4);
+          CHECK(column.compare(column.size() - 4, 4, "_deg") == 0);
+        }
+      }
       if (column.find("torque") != std::string::npos) {
         ++torques;
         CHECK(column.size() > 4);
