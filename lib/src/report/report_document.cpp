@@ -18,7 +18,7 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string or_dash(double v, bool ok) {
-  return ok ? sig4(v) : "-";
+  return ok ? format_number(v) : "-";
 }
 
 // `v` for the text, round-off below 1e-9 of `scale` (the weight for a force, 1 for a ratio)
@@ -29,21 +29,23 @@ std::string scaled(double v, double scale, bool ok = true) {
 
 std::string vehicle_line(const Vehicle& v) {
   std::ostringstream s;
-  s << sig4(v.mass) << " kg on " << v.body << " (g = " << sig4(v.gravity) << " m/s^2), weight "
-    << sig4(weight(v)) << " N; ";
+  s << format_number(v.mass) << " kg on " << v.body << " (g = " << format_number(v.gravity)
+    << " m/s^2), weight " << format_number(weight(v)) << " N; ";
   if (v.wheels) {
     const auto& w = *v.wheels;
-    s << w.count << " wheels " << sig4(w.diameter) << " m x " << sig4(w.width) << " m, " << w.driven
-      << " driven, " << w.per_rut << " per rut";
+    s << w.count << " wheels " << format_number(w.diameter) << " m x " << format_number(w.width)
+      << " m, " << w.driven << " driven, " << w.per_rut << " per rut";
     if (w.grousers.count > 0) {
-      s << ", " << w.grousers.count << " grousers of " << sig4(w.grousers.height) << " m";
+      s << ", " << w.grousers.count << " grousers of " << format_number(w.grousers.height) << " m";
     }
   } else if (v.tracks) {
     const auto& t = *v.tracks;
-    s << t.count << " tracks " << sig4(t.contact_length) << " m x " << sig4(t.width) << " m";
+    s << t.count << " tracks " << format_number(t.contact_length) << " m x "
+      << format_number(t.width) << " m";
   } else if (v.legs) {
     const auto& l = *v.legs;
-    s << l.count << " legs, " << l.in_stance << " in stance, stride " << sig4(l.stride) << " m";
+    s << l.count << " legs, " << l.in_stance << " in stance, stride " << format_number(l.stride)
+      << " m";
   }
   return s.str();
 }
@@ -51,7 +53,7 @@ std::string vehicle_line(const Vehicle& v) {
 std::string options_line(const Report& r) {
   const auto& o = r.options;
   std::ostringstream s;
-  s << (o.slip ? "every driven element at slip " + sig4(*o.slip)
+  s << (o.slip ? "every driven element at slip " + format_number(*o.slip)
                : std::string(o.equilibrium == Equilibrium::local
                                  ? "at the operating point (local force equilibrium: each driven "
                                    "element balances the resistance on it, as in RPAT)"
@@ -59,10 +61,10 @@ std::string options_line(const Report& r) {
                                    "together balancing every resistance)"))
     << "; multi-pass "
     << (o.multipass && effective_model(r.vehicle, o) != WheelModel::wong_reece ? "on" : "off")
-    << "; slip limit " << sig4(o.slip_limit) << "; speed " << sig4(o.speed)
-    << " m/s; drive efficiency " << sig4(o.efficiency);
+    << "; slip limit " << format_number(o.slip_limit) << "; speed " << format_number(o.speed)
+    << " m/s; drive efficiency " << format_number(o.efficiency);
   if (o.other_resistance_coefficient > 0) {
-    s << "; other resistance " << sig4(o.other_resistance_coefficient) << " W";
+    s << "; other resistance " << format_number(o.other_resistance_coefficient) << " W";
   }
   return s.str();
 }
@@ -73,7 +75,7 @@ std::string soil_line(const Soil& soil) {
   for (const SoilKey k : soil_summary()) {
     const SoilField& p = soil_field(k);
     if (!out.empty()) out += ", ";
-    out += std::string(p.symbol) + " = " + sig4(p.text_value(*p.get(soil)));
+    out += std::string(p.symbol) + " = " + format_number(p.text_value(*p.get(soil)));
     if (!p.text_unit().empty()) out += " " + std::string(p.text_unit());
   }
   return out + ". Source: " + soil.source + ".";
@@ -83,16 +85,16 @@ std::string max_slope_line(const SoilSummary& s, const PerformanceOptions& o) {
   if (!s.max_slope.level_ok) {
     return "Maximum climbable slope: none; no operating point on level ground at or below the "
            "slip limit " +
-           sig4(o.slip_limit) + ".";
+           format_number(o.slip_limit) + ".";
   }
   if (!s.max_slope.bounded) {
     return "Maximum climbable slope: above 80 deg (drawbar pull stays positive).";
   }
-  return "Maximum climbable slope: " + sig4(s.max_slope.slope / kDeg) + " deg (" +
+  return "Maximum climbable slope: " + format_number(s.max_slope.slope / kDeg) + " deg (" +
          (o.equilibrium == Equilibrium::local
               ? "the first driven element to need more than the slip limit "
               : "the best drawbar pull at or below the slip limit ") +
-         sig4(o.slip_limit) + " falls to zero there).";
+         format_number(o.slip_limit) + " falls to zero there).";
 }
 
 // Skid steering on one soil, or nothing for a vehicle that does not skid-steer.
@@ -101,15 +103,15 @@ std::string skid_line(const Vehicle& v, const SoilSummary& s) {
   if (!s.skid) return "Skid steering: not evaluated (" + s.steering_note + ").";
   const SkidSteering& k = *s.skid;
   std::string text = "Skid steering on level ground (mu_max " +
-                     sig4(*v.steering->lateral_resistance_coefficient) + "): margin " +
-                     sig4(k.margin) +
+                     format_number(*v.steering->lateral_resistance_coefficient) + "): margin " +
+                     format_number(k.margin) +
                      (k.margin >= 0.0 ? " (steerable about a locked inner side)"
                                       : " (cannot turn about a locked inner side)") +
                      "; ";
-  text += k.turning_radius
-              ? "smallest skid turn " + sig4(*k.turning_radius) + " m radius to the centre line."
-              : "no skid turn at any radius: the soil's thrust does not cover the "
-                "motion resistance.";
+  text += k.turning_radius ? "smallest skid turn " + format_number(*k.turning_radius) +
+                                 " m radius to the centre line."
+                           : "no skid turn at any radius: the soil's thrust does not cover the "
+                             "motion resistance.";
   return text;
 }
 
@@ -127,11 +129,12 @@ std::string status_text(const VehiclePerformance& p) {
         out += "TIPS OVER";
         break;
       case Status::forced_slip:
-        out += "forced slip, net force " + sig4(op.net_force) + " N";
+        out += "forced slip, net force " + format_number(op.net_force) + " N";
         break;
       case Status::cannot_climb:
-        out += "CANNOT CLIMB (" + sig4(op.shortfall) + " N short" +
-               (op.slip_needed ? ", needs slip " + sig4(*op.slip_needed) : std::string()) + ")";
+        out += "CANNOT CLIMB (" + format_number(op.shortfall) + " N short" +
+               (op.slip_needed ? ", needs slip " + format_number(*op.slip_needed) : std::string()) +
+               ")";
         break;
       case Status::outside_validity:
         out += "outside validity";
@@ -152,7 +155,7 @@ bool has_figures(const VehiclePerformance& p) {
 // Power and energy: a number, "unbounded" at slip 1, or a dash.
 std::string power_cell(double v, const VehiclePerformance& p) {
   if (!has_figures(p)) return "-";
-  return p.operating_point.power_unbounded ? "unbounded" : sig4(v);
+  return p.operating_point.power_unbounded ? "unbounded" : format_number(v);
 }
 
 Table totals_table(const VehiclePerformance& p) {
@@ -194,7 +197,8 @@ Table operating_table(const VehiclePerformance& p) {
       {"energy per metre", power_cell(op.energy_per_metre, p), "J/m"},
   };
   if (op.forced) {
-    tab.rows.push_back({"net force (zero at an operating point)", sig4(op.net_force), "N"});
+    tab.rows.push_back(
+        {"net force (zero at an operating point)", format_number(op.net_force), "N"});
   } else {
     tab.rows.push_back(
         {"shortfall at the slip limit", or_dash(op.shortfall, !p.immobilised && !p.tipped), "N"});
@@ -212,8 +216,8 @@ Table elements_table(const VehiclePerformance& p, std::string caption = "Element
   for (const auto& e : p.elements) {
     const std::string name = element_label(e.kind, e.axle, e.rut);
     const double w = p.weight;
-    tab.rows.push_back({name, e.driven ? "yes" : "no", sig4(e.normal_load), or_dash(e.sinkage, ok),
-                        scaled(e.compaction_resistance, w, ok),
+    tab.rows.push_back({name, e.driven ? "yes" : "no", format_number(e.normal_load),
+                        or_dash(e.sinkage, ok), scaled(e.compaction_resistance, w, ok),
                         scaled(e.bulldozing_resistance, w, ok), scaled(e.max_soil_thrust, w, ok),
                         scaled(e.soil_thrust, w, ok), scaled(e.slip, 1.0, ok),
                         scaled(e.torque, w, ok && e.has_torque)});
@@ -233,8 +237,8 @@ Table slope_table(const Report& r, std::size_t soil) {
     const auto& op = p.operating_point;
     const bool ok = has_figures(p);
     tab.rows.push_back(
-        {sig4(c.slope / kDeg), or_dash(p.totals.max_drawbar_pull_to_weight, !p.immobilised),
-         or_dash(op.slip, ok),
+        {format_number(c.slope / kDeg),
+         or_dash(p.totals.max_drawbar_pull_to_weight, !p.immobilised), or_dash(op.slip, ok),
          or_dash(op.torque_per_driven_wheel.value_or(0), ok && op.torque_per_driven_wheel),
          power_cell(op.electrical_power, p), power_cell(op.energy_per_metre, p), status_text(p)});
   }
@@ -275,7 +279,7 @@ Table comparison_table(const Report& r) {
           cells.push_back(or_dash(p.totals.bulldozing_resistance, ok));
           break;
         case 2:
-          cells.push_back(sig4(p.totals.gravitational_resistance));
+          cells.push_back(format_number(p.totals.gravitational_resistance));
           break;
         case 3:
           cells.push_back(or_dash(p.totals.max_drawbar_pull_to_weight, ok));
@@ -294,7 +298,7 @@ Table comparison_table(const Report& r) {
           cells.push_back(power_cell(op.energy_per_metre, p));
           break;
         case 8:
-          cells.push_back(sig4(r.soils[c.soil].max_slope.slope / kDeg));
+          cells.push_back(format_number(r.soils[c.soil].max_slope.slope / kDeg));
           break;
         default:
           cells.push_back(status_text(p));
@@ -311,7 +315,7 @@ std::string band_cell(const Band& b, double scale = 1.0) {
   std::string out;
   for (std::size_t k = 0; k < b.q.size(); ++k) {
     if (k > 0) out += " / ";
-    out += b.q[k] ? sig4(*b.q[k] / scale) : std::string("-");
+    out += b.q[k] ? format_number(*b.q[k] / scale) : std::string("-");
   }
   return out;
 }
@@ -319,9 +323,10 @@ std::string band_cell(const Band& b, double scale = 1.0) {
 // A parameter's value in the unit the text shows it in.
 std::string parameter_text(const std::string& key, double v) {
   const SoilField* p = find_soil_field(key);
-  if (p == nullptr) return sig4(v);
-  return p->text_unit().empty() ? sig4(p->text_value(v))
-                                : sig4(p->text_value(v)) + " " + std::string(p->text_unit());
+  if (p == nullptr) return format_number(v);
+  return p->text_unit().empty()
+             ? format_number(p->text_value(v))
+             : format_number(p->text_value(v)) + " " + std::string(p->text_unit());
 }
 
 std::string sampling_text(const ReportUncertainty& u, const SoilBands& b) {
@@ -352,17 +357,17 @@ Table uncertainty_table(const Report& r, std::size_t soil) {
   tab.numeric = {true, true, true, true, true, true, true};
   for (std::size_t c = 0; c < b.cases.size(); ++c) {
     const CaseBands& k = b.cases[c];
-    tab.rows.push_back({sig4(r.cases[soil * r.slopes + c].slope / kDeg),
+    tab.rows.push_back({format_number(r.cases[soil * r.slopes + c].slope / kDeg),
                         band_cell(k.drawbar_pull_to_weight), band_cell(k.slip), band_cell(k.torque),
                         band_cell(k.electrical_power), band_cell(k.energy_per_metre),
-                        sig4(100.0 * k.cannot_climb()) + " %"});
+                        format_number(100.0 * k.cannot_climb()) + " %"});
   }
   return tab;
 }
 
 std::string case_name(const Report& r, std::size_t i) {
   const ReportCase& c = r.cases[i];
-  return r.soils[c.soil].soil.id + " at " + sig4(c.slope / kDeg) + " deg";
+  return r.soils[c.soil].soil.id + " at " + format_number(c.slope / kDeg) + " deg";
 }
 
 void dimensioning_blocks(const Report& r, Document& d) {
@@ -380,16 +385,20 @@ void dimensioning_blocks(const Report& r, Document& d) {
     const bool ok = dim.found[k];
     tab.rows.push_back({names[k], or_dash(dim.worst[k], ok),
                         ok ? case_name(r, dim.worst_case[k]) : std::string("-"),
-                        sig4(100.0 * factor[k]) + " %", or_dash(dim.design[k], ok), units[k]});
+                        format_number(100.0 * factor[k]) + " %", or_dash(dim.design[k], ok),
+                        units[k]});
   }
   d.push_back(heading(2, "Dimensioning (RPAT Table 2)"));
   std::string text = "The worst case over the report's cases of each figure";
-  text += dim.quantile ? " at its P" + sig4(100.0 * *dim.quantile) + " over the soil samples"
-                       : std::string(" (nominal soils)");
-  text += ", plus its uncertainty factor (T_max " + sig4(100.0 * factor[0]) + " %, T_avg " +
-          sig4(100.0 * factor[1]) + " %, P_avg " + sig4(100.0 * factor[2]) + " %, E_spec " +
-          sig4(100.0 * factor[3]) + " %, slip " + sig4(100.0 * factor[4]) + " %) and a " +
-          sig4(100.0 * dim.factors.margin) + " % margin: design = worst (1 + factor + margin).";
+  text += dim.quantile
+              ? " at its P" + format_number(100.0 * *dim.quantile) + " over the soil samples"
+              : std::string(" (nominal soils)");
+  text += ", plus its uncertainty factor (T_max " + format_number(100.0 * factor[0]) +
+          " %, T_avg " + format_number(100.0 * factor[1]) + " %, P_avg " +
+          format_number(100.0 * factor[2]) + " %, E_spec " + format_number(100.0 * factor[3]) +
+          " %, slip " + format_number(100.0 * factor[4]) + " %) and a " +
+          format_number(100.0 * dim.factors.margin) +
+          " % margin: design = worst (1 + factor + margin).";
   d.push_back(paragraph(text));
   d.push_back(table(std::move(tab)));
   if (!dim.left_out.empty()) {
@@ -429,7 +438,7 @@ std::string warnings_text(const Report& r, std::size_t soil) {
     for (const auto& w : c.performance.warnings) {
       const auto it =
           std::find_if(counts.begin(), counts.end(), [&](const auto& p) { return p.first == w; });
-      if (it->second < cases) lines.push_back("at " + sig4(c.slope / kDeg) + " deg: " + w);
+      if (it->second < cases) lines.push_back("at " + format_number(c.slope / kDeg) + " deg: " + w);
     }
   }
   std::string out;
@@ -439,10 +448,6 @@ std::string warnings_text(const Report& r, std::size_t soil) {
 }
 
 }  // namespace
-
-std::string sig4(double v) {
-  return format_number(v, 4);
-}
 
 static std::string model_line(const Report& r) {
   switch (effective_model(r.vehicle, r.options)) {
@@ -467,26 +472,28 @@ Document report_document(const Report& r, bool with_plots) {
     const bool four = r.vehicle.steering->kind == SteeringKind::four_wheel;
     d.push_back(paragraph(
         std::string("Steering: ") + (four ? "four-wheel" : "Ackermann") + ", inner wheel up to " +
-        sig4(*r.vehicle.steering->max_steer_angle / kDeg) + " deg: " +
-        (r.steered_turning_radius
-             ? "turning radius " + sig4(*r.steered_turning_radius) + " m to the centre line."
-             : "turning radius not computed (" + r.steering_note + ").")));
+        format_number(*r.vehicle.steering->max_steer_angle / kDeg) + " deg: " +
+        (r.steered_turning_radius ? "turning radius " + format_number(*r.steered_turning_radius) +
+                                        " m to the centre line."
+                                  : "turning radius not computed (" + r.steering_note + ").")));
   }
   if (r.mean_free_path) {
     const auto& m = *r.mean_free_path;
-    d.push_back(paragraph("Mean free path among rocks (" + r.rocks.name + ", " +
-                          (r.mfp_mode == MfpMode::seed ? "seed" : "physical") +
-                          " density): " + sig4(m.mfp.mean_free_path) +
-                          " m = " + sig4(m.in_lengths) + " vehicle lengths; rocks of diameter " +
-                          sig4(m.min_diameter) + " m and more (height " + sig4(m.max_rock_height) +
-                          " m) block the vehicle, whose diagonal is " + sig4(m.diagonal) + " m."));
+    d.push_back(paragraph(
+        "Mean free path among rocks (" + r.rocks.name + ", " +
+        (r.mfp_mode == MfpMode::seed ? "seed" : "physical") +
+        " density): " + format_number(m.mfp.mean_free_path) +
+        " m = " + format_number(m.in_lengths) + " vehicle lengths; rocks of diameter " +
+        format_number(m.min_diameter) + " m and more (height " + format_number(m.max_rock_height) +
+        " m) block the vehicle, whose diagonal is " + format_number(m.diagonal) + " m."));
   } else {
     d.push_back(
         paragraph("Mean free path among rocks: not computed (" + r.mean_free_path_note + ")."));
   }
   const bool one_slope = r.cases.size() == r.soils.size();
   if (r.soils.size() > 1 && one_slope) {
-    d.push_back(heading(2, "Soils compared at " + sig4(r.cases.front().slope / kDeg) + " deg"));
+    d.push_back(
+        heading(2, "Soils compared at " + format_number(r.cases.front().slope / kDeg) + " deg"));
     d.push_back(table(comparison_table(r)));
   }
   if (with_plots) {
@@ -508,7 +515,7 @@ Document report_document(const Report& r, bool with_plots) {
       for (const auto& k : r.cases) {
         if (k.soil == s) c = &k;
       }
-      d.push_back(paragraph("Slope " + sig4(c->slope / kDeg) + " deg."));
+      d.push_back(paragraph("Slope " + format_number(c->slope / kDeg) + " deg."));
       d.push_back(table(totals_table(c->performance)));
       d.push_back(table(operating_table(c->performance)));
       d.push_back(table(elements_table(c->performance)));
@@ -516,8 +523,8 @@ Document report_document(const Report& r, bool with_plots) {
       d.push_back(table(slope_table(r, s)));
       for (const auto& c : r.cases) {
         if (c.soil == s) {
-          d.push_back(
-              table(elements_table(c.performance, "Elements at " + sig4(c.slope / kDeg) + " deg")));
+          d.push_back(table(elements_table(
+              c.performance, "Elements at " + format_number(c.slope / kDeg) + " deg")));
         }
       }
     }

@@ -58,7 +58,4 @@ inline Block table(Table t) {
 [[nodiscard]] std::string render_html(const Document& doc,
                                       const std::function<std::string(const Block&)>& plots);
 
-/// `v` with four significant digits.
-[[nodiscard]] std::string sig4(double v);
-
 }  // namespace terramech::detail

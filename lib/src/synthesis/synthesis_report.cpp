@@ -23,15 +23,6 @@ using detail::Table;
 
 constexpr double kDeg = std::numbers::pi / 180.0;
 
-std::string num(double v) {
-  return format_number(v, 5);
-}
-
-// Full precision for CSV.
-std::string exact(double v) {
-  return format_number(v, 12);
-}
-
 std::string field_unit(const std::string& field) {
   return field == "wheels.count" ? "-" : "m";
 }
@@ -51,14 +42,14 @@ double shown_sensitivity(const std::string& objective, const std::string& limit,
 }
 
 std::string with_unit(double v, const std::string& unit) {
-  return num(v) + (unit == "-" ? "" : " " + unit);
+  return format_number(v, 5) + (unit == "-" ? "" : " " + unit);
 }
 
 // A robust design names its quantile and samples.
 std::string robust_text(const Study& s) {
   if (!s.uncertainty) return "";
-  return "; robust: each at its P" + num(100.0 * s.uncertainty->quantile) + " (P" +
-         num(100.0 * (1.0 - s.uncertainty->quantile)) + " for a minimum) over " +
+  return "; robust: each at its P" + format_number(100.0 * s.uncertainty->quantile, 5) + " (P" +
+         format_number(100.0 * (1.0 - s.uncertainty->quantile), 5) + " for a minimum) over " +
          std::to_string(s.uncertainty->samples) + " Latin hypercube samples of each soil";
 }
 
@@ -84,9 +75,11 @@ std::string drivers(const SynthesisReport& r) {
     binding += (binding.empty() ? "" : "; ") + requirement_label(c.constraint);
     const auto s = res.sensitivities.find(c.constraint.metric);
     if (s != res.sensitivities.end()) {
-      binding += " (d " + r.study->objective.metric + " / d limit = " +
-                 num(shown_sensitivity(r.study->objective.metric, c.constraint.metric, s->second)) +
-                 ")";
+      binding +=
+          " (d " + r.study->objective.metric + " / d limit = " +
+          format_number(
+              shown_sensitivity(r.study->objective.metric, c.constraint.metric, s->second), 5) +
+          ")";
     }
   }
   std::string bounds;
@@ -121,10 +114,10 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
   d.push_back(detail::paragraph("Evaluation: " + evaluation_line(s.vehicle, s.options) + "."));
   if (s.uncertainty) {
     d.push_back(detail::paragraph(
-        "Robust design at the quantile " + num(s.uncertainty->quantile) +
+        "Robust design at the quantile " + format_number(s.uncertainty->quantile, 5) +
         ": every requirement and the objective hold at their P" +
-        num(100.0 * s.uncertainty->quantile) + " (on the low side, P" +
-        num(100.0 * (1.0 - s.uncertainty->quantile)) +
+        format_number(100.0 * s.uncertainty->quantile, 5) + " (on the low side, P" +
+        format_number(100.0 * (1.0 - s.uncertainty->quantile), 5) +
         ", for a minimum or a maximised "
         "objective) over " +
         std::to_string(s.uncertainty->samples) + " Latin hypercube samples (seed " +
@@ -133,19 +126,19 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
   d.push_back(detail::paragraph("Status: " + std::string(status_name(res.status)) +
                                 (res.message.empty() ? "." : ": " + res.message)));
   if (const std::string why = drivers(r); !why.empty()) d.push_back(detail::paragraph(why));
-  Table objective{
-      "Objective",
-      {"metric", "sense", "value", "unit"},
-      {{s.objective.metric, s.objective.minimize ? "minimise" : "maximise",
-        num(shown(s.objective.metric, res.objective)), metric_unit(s.objective.metric)}},
-      {false, false, true, false}};
+  Table objective{"Objective",
+                  {"metric", "sense", "value", "unit"},
+                  {{s.objective.metric, s.objective.minimize ? "minimise" : "maximise",
+                    format_number(shown(s.objective.metric, res.objective), 5),
+                    metric_unit(s.objective.metric)}},
+                  {false, false, true, false}};
   d.push_back(detail::table(objective));
   Table design{"Design", {"variable", "value", "unit", "bounds", "note"}, {}, {}};
   design.numeric = {false, true, false, false, false};
   for (const auto& v : s.variables) {
     const auto bound = res.at_bound.find(v.field);
-    design.rows.push_back({v.field, num(res.design.at(v.field)), field_unit(v.field),
-                           num(v.min) + " to " + num(v.max),
+    design.rows.push_back({v.field, format_number(res.design.at(v.field), 5), field_unit(v.field),
+                           format_number(v.min, 5) + " to " + format_number(v.max, 5),
                            bound == res.at_bound.end() ? "" : "at its " + bound->second});
   }
   d.push_back(detail::table(design));
@@ -171,7 +164,8 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
         {},
         {false, true}};
     for (const auto& [metric, v] : res.sensitivities)
-      sens.rows.push_back({metric, num(shown_sensitivity(s.objective.metric, metric, v))});
+      sens.rows.push_back(
+          {metric, format_number(shown_sensitivity(s.objective.metric, metric, v), 5)});
     d.push_back(detail::table(sens));
   }
   if (with_plots && !r.region) {
@@ -195,9 +189,9 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
     for (const auto& p : r.front) {
       std::string des;
       for (const auto& [k, v] : p.design)
-        des += (des.empty() ? "" : ", ") + k + " = " + num(v);
-      front.rows.push_back({num(shown(s.objective.metric, p.objective)),
-                            num(shown(r.second->metric, p.second)), des});
+        des += (des.empty() ? "" : ", ") + k + " = " + format_number(v, 5);
+      front.rows.push_back({format_number(shown(s.objective.metric, p.objective), 5),
+                            format_number(shown(r.second->metric, p.second), 5), des});
     }
     if (r.front.empty()) d.push_back(detail::paragraph("The Pareto front is empty."));
     d.push_back(detail::table(front));
@@ -223,7 +217,7 @@ std::string plots_html(const SynthesisReport& r) {
     if (r.result.status != SynthesisStatus::infeasible) {
       spec.optimum = std::make_pair(r.result.design.at(g.x_field), r.result.design.at(g.y_field));
       spec.optimum_label = s.objective.metric + " = " +
-                           num(shown(s.objective.metric, r.result.objective)) + " " +
+                           format_number(shown(s.objective.metric, r.result.objective), 5) + " " +
                            metric_unit(s.objective.metric);
     }
     html += io::svg_region(spec);
@@ -316,31 +310,33 @@ void write_csv(std::ostream& out, const SynthesisReport& r) {
   out << "section,name,value,unit,limit,slack,active,satisfied,soil,slope_deg\n";
   out << "status," << status_name(res.status) << ",,,,,,,,\n";
   out << "objective," << s.objective.metric << ","
-      << exact(shown(s.objective.metric, res.objective)) << "," << metric_unit(s.objective.metric)
-      << ",,,,,,\n";
+      << format_number(shown(s.objective.metric, res.objective), 12) << ","
+      << metric_unit(s.objective.metric) << ",,,,,,\n";
   for (const auto& [k, v] : res.design)
-    out << "design," << k << "," << exact(v) << "," << field_unit(k) << ",,,,,,\n";
+    out << "design," << k << "," << format_number(v, 12) << "," << field_unit(k) << ",,,,,,\n";
   for (const auto& c : res.constraints) {
     const std::string& m = c.constraint.metric;
-    out << "requirement," << m << "," << exact(shown(m, c.value)) << "," << metric_unit(m) << ","
-        << exact(shown(m, c.constraint.limit)) << "," << exact(shown(m, c.slack)) << ","
-        << (c.active ? "true" : "false") << "," << (c.satisfied ? "true" : "false") << "," << c.soil
-        << "," << exact(c.slope / kDeg) << "\n";
+    out << "requirement," << m << "," << format_number(shown(m, c.value), 12) << ","
+        << metric_unit(m) << "," << format_number(shown(m, c.constraint.limit), 12) << ","
+        << format_number(shown(m, c.slack), 12) << "," << (c.active ? "true" : "false") << ","
+        << (c.satisfied ? "true" : "false") << "," << c.soil << ","
+        << format_number(c.slope / kDeg, 12) << "\n";
   }
   for (const auto& [k, v] : res.sensitivities)
-    out << "sensitivity," << k << "," << exact(shown_sensitivity(s.objective.metric, k, v))
-        << ",,,,,,,\n";
+    out << "sensitivity," << k << ","
+        << format_number(shown_sensitivity(s.objective.metric, k, v), 12) << ",,,,,,,\n";
   for (std::size_t i = 0; i < r.front.size(); ++i) {
     const auto& p = r.front[i];
     const std::string tag = std::to_string(i + 1);
     out << "front_" << tag << "," << s.objective.metric << ","
-        << exact(shown(s.objective.metric, p.objective)) << "," << metric_unit(s.objective.metric)
-        << ",,,,,,\n";
+        << format_number(shown(s.objective.metric, p.objective), 12) << ","
+        << metric_unit(s.objective.metric) << ",,,,,,\n";
     out << "front_" << tag << "," << r.second->metric << ","
-        << exact(shown(r.second->metric, p.second)) << "," << metric_unit(r.second->metric)
-        << ",,,,,,\n";
+        << format_number(shown(r.second->metric, p.second), 12) << ","
+        << metric_unit(r.second->metric) << ",,,,,,\n";
     for (const auto& [k, v] : p.design)
-      out << "front_" << tag << "," << k << "," << exact(v) << "," << field_unit(k) << ",,,,,,\n";
+      out << "front_" << tag << "," << k << "," << format_number(v, 12) << "," << field_unit(k)
+          << ",,,,,,\n";
   }
 }
 
