@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <numbers>
 #include <string>
@@ -13,6 +14,7 @@
 using test_support::Json;
 using test_support::parse_json;
 using test_support::run;
+using test_support::slurp;
 using test_support::with_data;
 
 namespace {
@@ -115,4 +117,47 @@ TEST_CASE("every result that evaluates a vehicle carries its evaluation object")
   CHECK_THAT(text.out, Catch::Matchers::Contains(
                            "evaluation    wong-reece wheels, slip limit 0.8, common equilibrium, "
                            "multipass, 0.1 m/s, efficiency 1"));
+}
+
+TEST_CASE("a vehicle file's evaluation section overrides the defaults in report and synth alike") {
+  // Issue 27, point 3: one set of defaults, overridden by a vehicle file's `evaluation:`
+  // section (docs/vehicles.md), then by the command's options or the study's settings.
+  test_support::TempDir dir;
+  std::string text = slurp(std::filesystem::path(kSource) / "vehicles" / "curiosity.yaml");
+  text.replace(text.find("id: curiosity"), 13, "id: curiosity-eval");
+  text +=
+      "\nevaluation:\n  study: t\n  speed: 0.25 m/s\n  bulldozing: none\n"
+      "  multipass: false\n  equilibrium: local\n  efficiency: 0.5\n";
+  const std::filesystem::path vehicle = dir.write("curiosity-eval.yaml", text);
+  const auto check_section = [](const Json& e) {
+    CHECK(e.at("speed").get<double>() == 0.25);
+    CHECK(e.at("bulldozing") == "none");
+    CHECK(e.at("multipass") == false);
+    CHECK(e.at("equilibrium") == "local");
+    CHECK(e.at("efficiency").get<double>() == 0.5);
+  };
+  const auto report = run(
+      kCli, with_data({"report", vehicle.string(), "--soil", "marssim-sand", "--format", "json"}));
+  INFO(report.err);
+  REQUIRE(report.status == 0);
+  check_section(parse_json(report.out).at("evaluation"));
+  // The command's options over the section.
+  const auto fast = run(kCli, with_data({"report", vehicle.string(), "--soil", "marssim-sand",
+                                         "--speed", "0.5", "--multipass", "--format", "json"}));
+  REQUIRE(fast.status == 0);
+  const Json e = parse_json(fast.out).at("evaluation");
+  CHECK(e.at("speed").get<double>() == 0.5);
+  CHECK(e.at("multipass") == true);
+  CHECK(e.at("bulldozing") == "none");
+  // A study of that vehicle reads the same section; the study's own model over it.
+  std::string study =
+      slurp(std::filesystem::path(kSource) / "examples/studies/mars-two-soils.yaml");
+  study.replace(study.find("vehicle: curiosity"), 18, "vehicle: " + vehicle.string());
+  const auto synth =
+      run(kCli, with_data({"synth", dir.write("study.yaml", study).string(), "--format", "json"}));
+  INFO(synth.err);
+  REQUIRE(synth.status == 0);
+  const Json s = parse_json(synth.out).at("evaluation");
+  check_section(s);
+  CHECK(s.at("model") == "bekker");
 }

@@ -431,18 +431,8 @@ Fields fields(EvaluationInputs& o) {
 
 void apply_evaluation_inputs(EvaluationInputs o, const Vehicle& v, PerformanceOptions& p) {
   if (v.evaluation) {
-    const VehicleEvaluation& e = *v.evaluation;
-    auto number = [](double x) { return round_trip_number(x); };
-    if (o.wheel.model.empty() && e.model) o.wheel.model = *e.model;
-    if (o.wheel.slip_limit.empty() && e.slip_limit) o.wheel.slip_limit = number(*e.slip_limit);
-    if (!o.no_multipass && !o.multipass && e.multipass) o.no_multipass = !*e.multipass;
-    if (o.equilibrium.empty() && e.equilibrium) o.equilibrium = *e.equilibrium;
-    if (o.wheel.bulldozing.empty() && e.bulldozing) o.wheel.bulldozing = *e.bulldozing;
-    if (o.wheel.efficiency.empty() && e.efficiency) o.wheel.efficiency = number(*e.efficiency);
-    if (o.speed.empty() && e.speed) o.speed = number(*e.speed) + " m/s";
-    if (o.other_resistance.empty() && e.other_resistance) {
-      o.other_resistance = number(*e.other_resistance);
-    }
+    apply_vehicle_evaluation(*v.evaluation, p);
+    if (o.wheel.model.empty() && v.evaluation->model) o.wheel.model = *v.evaluation->model;
   }
   apply_wheel_model_options(o.wheel, v, p);
   if (!o.speed.empty()) {
@@ -455,7 +445,11 @@ void apply_evaluation_inputs(EvaluationInputs o, const Vehicle& v, PerformanceOp
     }
     p.equilibrium = o.equilibrium == "local" ? Equilibrium::local : Equilibrium::common;
   }
-  p.multipass = !o.no_multipass;
+  if (o.no_multipass) {
+    p.multipass = false;
+  } else if (o.multipass) {
+    p.multipass = true;
+  }
   if (!o.other_resistance.empty()) {
     p.other_resistance_coefficient =
         option_in_range(spelled("other_resistance"), o.other_resistance,
@@ -487,7 +481,7 @@ void apply_wheel_model_options(const WheelModelOptions& o, const Vehicle& vehicl
   if (p.test_data && vehicle.wheels) {
     check_test_data_geometry(*p.test_data, *vehicle.wheels, vehicle.id);
   }
-  p.bulldozing = parse_bulldozing(o.bulldozing);
+  if (!o.bulldozing.empty()) p.bulldozing = parse_bulldozing(o.bulldozing);
   if (!o.slip_limit.empty()) {
     p.slip_limit =
         option_in_range("--slip-limit", o.slip_limit, QuantityKind::dimensionless, 0.0, 0.999);

@@ -501,4 +501,23 @@ std::string element_column(ElementKind kind, int axle, int rut) {
   return column;
 }
 
+void apply_vehicle_evaluation(const VehicleEvaluation& e, PerformanceOptions& p) {
+  // The values were checked when the vehicle file was read (vehicle_file.cpp).
+  if (e.slip_limit) p.slip_limit = *e.slip_limit;
+  if (e.multipass) p.multipass = *e.multipass;
+  if (e.equilibrium) {
+    p.equilibrium = *e.equilibrium == "local" ? Equilibrium::local : Equilibrium::common;
+  }
+  if (e.bulldozing) {
+    const std::string& b = *e.bulldozing;
+    p.bulldozing = b == "threshold" ? BulldozingOnset::threshold
+                   : b == "none"    ? BulldozingOnset::none
+                   : b == "full"    ? BulldozingOnset::full
+                                    : BulldozingOnset::onset;
+  }
+  if (e.efficiency) p.efficiency = *e.efficiency;
+  if (e.speed) p.speed = *e.speed;
+  if (e.other_resistance) p.other_resistance_coefficient = *e.other_resistance;
+}
+
 }  // namespace terramech

@@ -294,6 +294,13 @@ Study study_from(const YAML::Node& root, const std::string& origin,
   } else {
     (void)f.node("slopes");
   }
+  // The template vehicle's evaluation section first (as every command reads it), then the
+  // study's own settings over it.
+  std::optional<std::string> evaluation_model;
+  if (s.vehicle.evaluation) {
+    apply_vehicle_evaluation(*s.vehicle.evaluation, s.options);
+    evaluation_model = s.vehicle.evaluation->model;
+  }
   std::optional<std::string> test_data;  // the file of a test-data model
   if (auto model = f.optional_string("model")) {
     f.require(*model == "bekker" || *model == "wong-reece" ||
@@ -304,6 +311,13 @@ Study study_from(const YAML::Node& root, const std::string& origin,
       test_data = (file.is_absolute() ? file : base / file).string();
     } else {
       s.options.model = *model == "wong-reece" ? WheelModel::wong_reece : WheelModel::bekker;
+    }
+  } else if (evaluation_model) {
+    if (evaluation_model->starts_with("test-data:")) {
+      test_data = evaluation_model->substr(10);  // resolved against the vehicle file
+    } else {
+      s.options.model =
+          *evaluation_model == "wong-reece" ? WheelModel::wong_reece : WheelModel::bekker;
     }
   } else if (s.vehicle.wheel_test_data) {
     test_data = s.vehicle.wheel_test_data;

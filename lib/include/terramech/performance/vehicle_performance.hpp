@@ -92,6 +92,13 @@ void validate(const PerformanceOptions& options);
   return vehicle.locomotion == Locomotion::wheeled ? options.model : WheelModel::bekker;
 }
 
+/// `options` with every setting a vehicle file's `evaluation:` section gives, but its model
+/// (which the caller resolves, a test-data model being a file to load): slip limit, multipass,
+/// equilibrium, bulldozing, efficiency, speed [m/s] and the other-resistance coefficient. The
+/// one place the section overrides the defaults, for every command and study; a command's
+/// own options then override it.
+void apply_vehicle_evaluation(const VehicleEvaluation& evaluation, PerformanceOptions& options);
+
 /// The kind of a running-gear element.
 enum class ElementKind { wheel, track, foot };
 
