@@ -1,31 +1,16 @@
 #include "sweep_output.hpp"
 
-#include <cstdio>
-#include <filesystem>
-#include <fstream>
 #include <iostream>
-#include <numbers>
 
 #include "common.hpp"
 #include "output_file.hpp"
 #include "progress_line.hpp"
 #include "terramech/error.hpp"
-#include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
-#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/synthesis/sweep.hpp"
+#include "terramech/synthesis/sweep_document.hpp"
 
 namespace terramech::cli {
-namespace {
-
-// As the study states it: angles in degrees.
-std::string with_unit(double value, const std::string& name) {
-  const Metric& m = terramech::metric(name);
-  const std::string unit(display_unit(m));
-  return format_number(to_display(m, value), 5) + (unit == "-" ? "" : " " + unit);
-}
-
-}  // namespace
 
 int run_sweep(const Study& study, const SynthOptions& o) {
   std::vector<SweepAxis> axes;
@@ -50,81 +35,10 @@ int run_sweep(const Study& study, const SynthOptions& o) {
     throw;
   }
   bar.erase();
-  const double rate = r.seconds > 0.0 ? static_cast<double>(r.evaluations) / r.seconds : 0.0;
   if (o.format == "json") {
-    auto out = json::object(13);
-    out.emplace_back("study", study.id);
-    out.emplace_back("evaluation", evaluation_json(study.vehicle, study.options));
-    json::Array jaxes;
-    for (const auto& a : r.axes) {
-      auto e = json::object(4);
-      e.emplace_back("field", a.field);
-      e.emplace_back("from", a.from);
-      e.emplace_back("to", a.to);
-      e.emplace_back("count", a.count);
-      jaxes.emplace_back(std::move(e));
-    }
-    out.emplace_back("axes", std::move(jaxes));
-    out.emplace_back("designs", r.designs);
-    out.emplace_back("evaluations", r.evaluations);
-    out.emplace_back("closed_form", r.closed_form);
-    out.emplace_back("threads", r.threads);
-    out.emplace_back("seconds", r.seconds);
-    out.emplace_back("evaluations_per_second", rate);
-    out.emplace_back("feasible", r.feasible);
-    auto failing = json::object(r.failing.size());
-    for (std::size_t j = 0; j < r.failing.size(); ++j)
-      failing.emplace_back(study.constraints[j].metric, r.failing[j]);
-    out.emplace_back("failing", std::move(failing));
-    if (r.has_best) {
-      auto best = json::object(3);
-      best.emplace_back("objective", r.best_objective);
-      auto design = json::object(r.best_design.size());
-      for (const auto& [k, v] : r.best_design)
-        design.emplace_back(k, v);
-      best.emplace_back("design", std::move(design));
-      auto values = json::object(r.best_constraint_values.size());
-      for (std::size_t j = 0; j < r.best_constraint_values.size(); ++j)
-        values.emplace_back(study.constraints[j].metric, r.best_constraint_values[j]);
-      best.emplace_back("constraints", std::move(values));
-      out.emplace_back("best", std::move(best));
-    } else {
-      out.emplace_back("best", json::Value());
-    }
-    std::cout << json::dump(std::move(out));
-    return 0;
-  }
-  std::cout << "terramech synth: sweep of study " << study.id << " (" << study.vehicle.id << ", "
-            << study.soils.size() << " soil(s), " << study.slopes.size() << " slope(s))\n";
-  for (const auto& a : r.axes) {
-    std::cout << "  " << a.field << " from " << format_number(a.from, 5) << " to "
-              << format_number(a.to, 5) << ", " << a.count << " values\n";
-  }
-  std::cout << "  " << r.designs << " designs, " << r.evaluations << " vehicle evaluations in "
-            << format_number(r.seconds, 3) << " s on " << r.threads
-            << " thread(s): " << format_number(rate / 1e6, 3) << " million evaluations/s"
-            << (r.closed_form ? " (closed form)"
-                              : " (with operating points: some metric needs the slips)")
-            << "\n  feasible   " << r.feasible << " ("
-            << format_number(
-                   100.0 * static_cast<double>(r.feasible) / static_cast<double>(r.designs), 3)
-            << " %)\n";
-  if (r.has_best) {
-    std::cout << "  best       " << (study.objective.minimize ? "minimum " : "maximum ")
-              << study.objective.metric << " = "
-              << with_unit(r.best_objective, study.objective.metric) << " at";
-    for (const auto& [k, v] : r.best_design)
-      std::cout << " " << k << " = " << format_number(v, 6);
-    std::cout << "\n";
+    std::cout << json::dump(sweep_json(study, r));
   } else {
-    std::cout << "  best       no design of the grid meets every requirement\n";
-  }
-  std::cout << "  requirement (worst over soils and slopes)   designs failing it\n";
-  for (std::size_t j = 0; j < r.failing.size(); ++j) {
-    const auto& c = study.constraints[j];
-    std::string label = c.metric + (c.is_max ? " <= " : " >= ") + with_unit(c.limit, c.metric);
-    label.resize(std::max<std::size_t>(label.size(), 44), ' ');
-    std::cout << "    " << label << r.failing[j] << "\n";
+    std::cout << sweep_text(study, r);
   }
   return 0;
 }

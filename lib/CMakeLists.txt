@@ -71,6 +71,7 @@ add_library(terramech
   src/synthesis/synthesis.cpp
   src/synthesis/synthesis_report.cpp
   src/synthesis/sweep.cpp
+  src/synthesis/sweep_document.cpp
   src/soil/soil_file.cpp
   src/vehicle/wheel_layout.cpp
   src/models/wong_reece.cpp
