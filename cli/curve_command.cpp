@@ -1,30 +1,16 @@
 #include "curve_command.hpp"
 #include "output_options.hpp"
 
-#include <fstream>
 #include <iostream>
-#include <sstream>
-
-#include <fmt/format.h>
 
 #include "output_file.hpp"
 #include "terramech/error.hpp"
-#include "terramech/io/format.hpp"
-#include "terramech/io/html_page.hpp"
 #include "terramech/io/json.hpp"
-#include "terramech/io/svg_plot.hpp"
+#include "terramech/models/curve_document.hpp"
 #include "terramech/models/rigid_wheel.hpp"
 #include "terramech/models/wong_reece.hpp"
 
 namespace terramech::cli {
-namespace {
-
-struct CurveRow {
-  double slip, drawbar_pull, torque, sinkage;
-  bool valid;
-};
-
-}  // namespace
 
 CLI::App* setup_curve(CLI::App& app, CurveOptions& o) {
   auto* cmd = app.add_subcommand(kCurveCommand.name, kCurveCommand.description);
@@ -66,9 +52,16 @@ int run_curve(const CurveOptions& o) {
   }
   const WongReeceSoil wr = make_wong_reece_soil(soil, g);
   const SoilModel bekker = make_soil_model(soil, g);
-  std::vector<std::vector<CurveRow>> curves;
+  WheelCurves curves;
+  curves.model = wheel_model_name(choice.model);
+  curves.wheel = data         ? "measured (" + data->origin + ")"
+                 : wong_reece ? "Wong-Reece"
+                              : "closed-form Bekker";
+  curves.soil = soil.id;
+  curves.diameter = d;
+  curves.width = b;
   for (const double load : loads) {
-    std::vector<CurveRow> rows;
+    std::vector<SlipPoint> rows;
     for (const double i : slips.values) {
       if (data) {
         // Outside the tested slips the curve has no value (an empty cell, null in JSON).
@@ -82,91 +75,22 @@ int run_curve(const CurveOptions& o) {
         rows.push_back({i, r.drawbar_pull, r.soil_thrust * 0.5 * d, r.sinkage, !r.immobilised});
       }
     }
-    curves.push_back(std::move(rows));
+    curves.curves.push_back({load, std::move(rows)});
   }
-  std::ostringstream out;
-  const std::string title = std::string(data         ? "measured (" + data->origin + ")"
-                                        : wong_reece ? "Wong-Reece"
-                                                     : "closed-form Bekker") +
-                            " wheel, D = " + format_number(d) + " m, b = " + format_number(b) +
-                            " m, on " + soil.id;
+  std::string out;
   if (format == "json") {
-    json::Array all;
-    for (std::size_t k = 0; k < loads.size(); ++k) {
-      json::Array points;
-      for (const auto& r : curves[k]) {
-        auto p = json::object();
-        p.emplace_back("slip", r.slip);
-        p.emplace_back("drawbar_pull", r.valid ? json::Value(r.drawbar_pull) : nullptr);
-        p.emplace_back("torque", r.valid ? json::Value(r.torque) : nullptr);
-        p.emplace_back("sinkage", r.valid ? json::Value(r.sinkage) : nullptr);
-        points.emplace_back(std::move(p));
-      }
-      auto c = json::object();
-      c.emplace_back("load", loads[k]);
-      c.emplace_back("points", std::move(points));
-      all.emplace_back(std::move(c));
-    }
-    auto top = json::object();
-    top.emplace_back("model", wheel_model_name(choice.model));
-    top.emplace_back("soil", soil.id);
-    top.emplace_back("diameter", d);
-    top.emplace_back("width", b);
-    top.emplace_back("curves", std::move(all));
-    out << json::dump(std::move(top));
+    out = json::dump(curve_json(curves));
   } else if (format == "csv") {
-    out << "load_N,slip,drawbar_pull_N,torque_N_m,sinkage_m\n";
-    for (std::size_t k = 0; k < loads.size(); ++k) {
-      for (const auto& r : curves[k]) {
-        out << round_trip_number(loads[k]) << ',' << round_trip_number(r.slip);
-        if (r.valid) {
-          out << ',' << round_trip_number(r.drawbar_pull) << ',' << round_trip_number(r.torque)
-              << ',' << round_trip_number(r.sinkage) << '\n';
-        } else {
-          out << ",,,\n";
-        }
-      }
-    }
+    out = curve_csv(curves);
   } else if (format == "html") {
-    io::PlotSpec dp{"Drawbar pull against slip", "slip [-]", "drawbar pull [N]", {}};
-    io::PlotSpec torque{"Torque against slip", "slip [-]", "torque [N m]", {}};
-    io::PlotSpec sinkage{"Sinkage against slip", "slip [-]", "sinkage [m]", {}};
-    for (std::size_t k = 0; k < loads.size(); ++k) {
-      io::PlotSeries a{"load " + format_number(loads[k]) + " N", {}};
-      io::PlotSeries t = a;
-      io::PlotSeries z = a;
-      for (const auto& r : curves[k]) {
-        a.points.push_back({r.slip, r.drawbar_pull, r.valid});
-        t.points.push_back({r.slip, r.torque, r.valid});
-        z.points.push_back({r.slip, r.sinkage, r.valid});
-      }
-      dp.series.push_back(a);
-      torque.series.push_back(t);
-      sinkage.series.push_back(z);
-    }
-    out << io::html_page_start(title) << "<h1>" << io::escape_html(title) << "</h1>\n"
-        << io::svg_plot(dp) << io::svg_plot(torque) << io::svg_plot(sinkage) << io::html_page_end();
+    out = curve_html(curves);
   } else {
-    out << "terramech curve: " << title << "\n";
-    for (std::size_t k = 0; k < loads.size(); ++k) {
-      out << "\nload " << format_number(loads[k])
-          << " N\n  slip [-]  drawbar pull [N]  torque [N m]  "
-          << "sinkage [m]\n";
-      for (const auto& r : curves[k]) {
-        if (r.valid) {
-          out << fmt::format("  {:8.3f} {:17.4g} {:13.4g} {:12.4g}\n", r.slip,
-                             require_finite(r.drawbar_pull), require_finite(r.torque),
-                             require_finite(r.sinkage));
-        } else {
-          out << fmt::format("  {:8.3f}  immobilised\n", r.slip);
-        }
-      }
-    }
+    out = curve_text(curves);
   }
   if (o.output.empty()) {
-    std::cout << out.str();
+    std::cout << out;
   } else {
-    write_output_file("-o", o.output, out.str());
+    write_output_file("-o", o.output, out);
   }
   return 0;
 }
