@@ -48,7 +48,7 @@ int run_track(const TrackOptions& o) {
   CalculatorOutput out;
   out.model = "bekker";
   out.title = "terramech track: Bekker track on " + soil.id + " (" + soil.name + ")";
-  out.slip = slip;
+  out.slip_range = slip.is_range;
   out.slip_given = slip_given;
   out.inputs = json::Object{{"soil", soil.id},
                             {"length", track.contact_length},
@@ -66,7 +66,7 @@ int run_track(const TrackOptions& o) {
                      format_number(track.grousers.height) + " m"
                : ", no grousers"),
       "load      " + format_number(load) + " N, gravity " + format_number(g) + " m/s^2",
-      "slip      " + slip_text(slip, slip_given), soil_text(soil)};
+      "slip      " + slip_text(slip, slip_given), calculator_soil_line(soil)};
   for (const double i : slip.values) {
     const TrackResult r = evaluate_track(model, track, load, i);
     if (out.points.empty() && r.width_exceeds_length) {
@@ -84,16 +84,7 @@ int run_track(const TrackOptions& o) {
                              format_number(std::min(track.width, track.contact_length)) +
                              " m, beyond the plate tests the pressure-sinkage law is fitted to");
     }
-    out.points.push_back(CalculatorPoint{
-        i,
-        {{"ground_pressure", "ground pressure", r.ground_pressure, "Pa"},
-         {"sinkage", "sinkage", r.sinkage, "m"},
-         {"contact_length", "contact length", r.contact_length, "m"},
-         {"compaction_resistance", "compaction resistance", r.compaction_resistance, "N"},
-         {"bulldozing_resistance", "bulldozing resistance", r.bulldozing_resistance, "N"},
-         {"max_soil_thrust", "max soil thrust", r.max_soil_thrust, "N"},
-         {"soil_thrust", "soil thrust", r.soil_thrust, "N", 1.0, true},
-         {"drawbar_pull", "drawbar pull", r.drawbar_pull, "N", 1.0, true}}});
+    out.points.push_back(CalculatorPoint{i, track_figures(r)});
   }
   emit(o.out, render(out, output_format(o.out, calculator_formats())));
   return 0;

@@ -56,7 +56,7 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
   out.model = "test-data";
   out.title =
       "terramech wheel: measured tests " + data.origin + " on " + soil.id + " (" + soil.name + ")";
-  out.slip = slip;
+  out.slip_range = slip.is_range;
   out.slip_given = slip_given;
   out.inputs = json::Object{{"soil", soil.id},
                             {"test_data", data.origin},
@@ -84,12 +84,7 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
                              " to " + format_number(data.max_load) +
                              " N (curves scaled from the nearest load)");
     }
-    out.points.push_back(
-        CalculatorPoint{i,
-                        {{"sinkage", "sinkage", p.sinkage, "m", 1.0, true, !p.sinkage_measured},
-                         {"towed_resistance", "towed resistance", p.resistance, "N", 1.0, true},
-                         {"drawbar_pull", "drawbar pull", p.drawbar_pull, "N", 1.0, true},
-                         {"torque", "torque", p.torque, "N m", 1.0, true}}});
+    out.points.push_back(CalculatorPoint{i, test_data_wheel_figures(p)});
     if (p.torque_estimated && out.points.size() == 1) {
       out.warnings.push_back("torque not measured: estimated as (D/2 + h) (DP(i) - DP(0))");
     }
@@ -131,7 +126,7 @@ int run_wheel(const WheelOptions& o) {
   out.title = std::string("terramech wheel: ") +
               (wong_reece ? "Wong-Reece stress-integral" : "closed-form Bekker") +
               " rigid wheel on " + soil.id + " (" + soil.name + ")";
-  out.slip = slip;
+  out.slip_range = slip.is_range;
   out.slip_given = slip_given;
   out.inputs = json::Object{{"soil", soil.id},
                             {"diameter", wheel.diameter},
@@ -149,7 +144,7 @@ int run_wheel(const WheelOptions& o) {
                      format_number(wheel.grousers.height) + " m"
                : ", no grousers"),
       "load      " + format_number(load) + " N, gravity " + format_number(g) + " m/s^2",
-      "slip      " + slip_text(slip, slip_given), soil_text(soil)};
+      "slip      " + slip_text(slip, slip_given), calculator_soil_line(soil)};
   if (wong_reece) {
     const WongReeceSoil wr = make_wong_reece_soil(soil, g, n1);
     if (wr.coefficients_assumed) {
@@ -171,27 +166,8 @@ int run_wheel(const WheelOptions& o) {
                                 " m exceeds D/4 (entry angle above 60 deg), where the soil "
                                 "pushed ahead of the rim is no longer small");
       }
-      const double radius = 0.5 * wheel.diameter + wheel.grousers.height;
-      const double deg = 180.0 / std::numbers::pi;
-      const auto& f = r.forces;
-      out.points.push_back(CalculatorPoint{
-          i,
-          {{"sinkage", "sinkage", r.sinkage, "m", 1.0, true},
-           {"entry_angle", "entry angle", r.angles.theta_1, "deg", deg, true},
-           {"max_stress_angle", "max stress angle", r.angles.theta_m, "deg", deg, true},
-           {"exit_angle", "exit angle", r.angles.theta_2, "deg", deg, true},
-           {"contact_length", "contact length",
-            radius * (std::sin(r.angles.theta_1) - std::sin(r.angles.theta_2)), "m", 1.0, true},
-           {"compaction_resistance", "compaction resistance", f.resistance, "N", 1.0, true},
-           {"bulldozing_resistance", "bulldozing resistance", 0.0, "N", 1.0, true, true},
-           {"soil_thrust", "soil thrust", f.thrust, "N", 1.0, true},
-           {"max_soil_thrust", "max soil thrust", 0.0, "N", 1.0, true, true},
-           {"drawbar_pull", "drawbar pull", f.drawbar_pull, "N", 1.0, true},
-           {"torque", "torque", f.torque, "N m", 1.0, true},
-           {"tractive_efficiency", "tractive efficiency", r.tractive_efficiency.value_or(0.0), "-",
-            1.0, true, !r.tractive_efficiency.has_value()},
-           {"vertical_force_residual", "vertical force residual", r.vertical_force_residual, "-",
-            1.0, true}}});
+      out.points.push_back(
+          CalculatorPoint{i, wong_reece_wheel_figures(r, wheel.diameter, wheel.grousers.height)});
     }
     if (out.immobilised) {
       out.valid = false;
@@ -212,17 +188,7 @@ int run_wheel(const WheelOptions& o) {
         out.warnings.push_back(moduli_width_warning(model.bekker, wheel.width));
       }
     }
-    out.points.push_back(CalculatorPoint{
-        i,
-        {{"sinkage", "sinkage", r.sinkage, "m"},
-         {"entry_angle", "entry angle", r.entry_angle, "deg", 180.0 / std::numbers::pi},
-         {"contact_length", "contact length", r.contact_length, "m"},
-         {"compaction_resistance", "compaction resistance", r.compaction_resistance, "N"},
-         {"bulldozing_resistance", "bulldozing resistance", r.bulldozing_resistance, "N"},
-         {"max_soil_thrust", "max soil thrust", r.max_soil_thrust, "N"},
-         {"soil_thrust", "soil thrust", r.soil_thrust, "N", 1.0, true},
-         {"drawbar_pull", "drawbar pull", r.drawbar_pull, "N", 1.0, true},
-         {"torque", "torque", r.soil_thrust * 0.5 * wheel.diameter, "N m", 1.0, true}}});
+    out.points.push_back(CalculatorPoint{i, bekker_wheel_figures(r, wheel.diameter)});
   }
   emit(o.out, render(out, output_format(o.out, calculator_formats())));
   return 0;

@@ -76,6 +76,7 @@ add_library(terramech
   src/vehicle/wheel_layout.cpp
   src/models/wong_reece.cpp
   src/models/curve_document.cpp
+  src/models/calculator_document.cpp
   src/io/yaml_edit.cpp
   src/vehicle/vehicle_file.cpp
   src/io/yaml_checks.cpp
