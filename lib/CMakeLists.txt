@@ -90,6 +90,7 @@ add_library(terramech
   src/terrain/soil_rules.cpp
   src/terrain/terrain_stats.cpp
   src/terrain/terrain_stats_document.cpp
+  src/terrain/render_page.cpp
   src/terrain/hillshade.cpp
   src/terrain/traversability.cpp
   src/terrain/traversability_document.cpp
