@@ -71,9 +71,12 @@ add_library(terramech
   src/synthesis/synthesis.cpp
   src/synthesis/synthesis_report.cpp
   src/synthesis/sweep.cpp
+  src/synthesis/sweep_document.cpp
   src/soil/soil_file.cpp
   src/vehicle/wheel_layout.cpp
   src/models/wong_reece.cpp
+  src/models/curve_document.cpp
+  src/models/calculator_document.cpp
   src/io/yaml_edit.cpp
   src/vehicle/vehicle_file.cpp
   src/io/yaml_checks.cpp
@@ -87,6 +90,7 @@ add_library(terramech
   src/terrain/soil_rules.cpp
   src/terrain/terrain_stats.cpp
   src/terrain/terrain_stats_document.cpp
+  src/terrain/render_page.cpp
   src/terrain/hillshade.cpp
   src/terrain/traversability.cpp
   src/terrain/traversability_document.cpp
