@@ -274,9 +274,11 @@ TEST_CASE(
   const DriveStep& st = d.steps.front();
   // Axles at x = 1.1, 0, -1.1 m; bogie pivot -0.55 m, rocker pivot 0 m (the defaults). The
   // left bogie pivot rises h/2, the left rocker turns by -(h/2)/1.65, the body by half of it;
-  // the left rocker pivot rises (h/2)(1.1/1.65) = h/3.
-  CHECK(st.pitch == Approx(std::atan(-0.5 * (0.5 * h) / 1.65)).epsilon(1e-6));
-  CHECK(st.roll == Approx(std::atan((h / 3.0) / track)).epsilon(1e-6));
+  // the left rocker pivot rises (h/2)(1.1/1.65) = h/3. The roll is the Euler angle about the
+  // pitched x axis, atan(q cos(pitch)) for the pivots' rise q across the track.
+  const double pitch = std::atan(-0.5 * (0.5 * h) / 1.65);
+  CHECK(st.pitch == Approx(pitch).epsilon(1e-6));
+  CHECK(st.roll == Approx(std::atan((h / 3.0) / track * std::cos(pitch))).epsilon(1e-6));
   CHECK(st.z == Approx(r + h / 6.0).epsilon(1e-6));
   const double sixth = weight(v) / 6.0;
   for (const DriveWheel& w : st.wheels) {
@@ -445,9 +447,10 @@ TEST_CASE("across a side slope the rover slides down at the slip angle that hold
     for (const DriveWheel& w : st.wheels)
       held += -lateral_forces(ls, 0.25, 0.4, w.normal_load, w.slip, st.drift).lateral;
     CHECK(held == Approx(weight(v) * std::sin(phi)).epsilon(0.03));
-    // It moved downhill (towards -y) by tan(beta) per metre driven.
+    // It moved downhill (towards -y) by tan(beta) per metre driven, along the slope: in plan
+    // cos(phi) of that.
     CHECK(r.steps.back().y - r.steps.front().y ==
-          Approx(-std::tan(st.drift) * (st.x - r.steps.front().x)).epsilon(1e-6));
+          Approx(-std::tan(st.drift) * std::cos(phi) * (st.x - r.steps.front().x)).epsilon(1e-6));
     CHECK(st.drift > last_drift);
     last_drift = st.drift;
   }
@@ -601,4 +604,94 @@ TEST_CASE("a rocker-bogie with a known CG height transfers load uphill by its ow
         Approx(2.0 * 1.0 * std::tan(st.roll) / d.track_width).epsilon(1e-6));
   // Normal to the slope: the weight's component W cos(roll).
   CHECK(low + high == Approx(w * std::cos(st.roll)).epsilon(1e-6));
+}
+
+TEST_CASE("with unequal axle loads each wheel compacts only below the ruts ahead of it") {
+  // Issue 29, defect 1: a wheel's own mark was taken for the rut ahead of it, so a heavier
+  // following wheel compacted nothing once it had marked its cell, and the energy depended on
+  // the time step. Curiosity with a CG height of 1 m (a test value) on 10 deg: the drive's
+  // energy per metre is the report's (Bekker, multi-pass, local equilibrium) at every dt.
+  Vehicle v = curiosity();
+  v.geometry.cg_height = 1.0;
+  const Soil s = soil("marssim-sand");
+  const double theta = 10.0 * kDeg;
+  const HeightGrid g = dem(300, 200, 0.05, [&](double x, double) { return std::tan(theta) * x; });
+  PerformanceOptions p;
+  p.model = WheelModel::bekker;
+  p.equilibrium = Equilibrium::local;
+  p.slope = theta;
+  const VehiclePerformance report = evaluate_vehicle(v, s, p);
+  REQUIRE(report.operating_point.feasible);
+  for (const double dt : {0.1, 0.5, 1.0}) {
+    INFO("dt " << dt);
+    DriveOptions o;
+    o.start_x = 6.0;
+    o.start_y = 5.0;
+    o.distance = 3.0;
+    o.dt = dt;
+    o.performance = p;
+    o.performance.slope = 0.0;
+    const DriveResult d = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    REQUIRE(d.status == DriveStatus::arrived);
+    CHECK(d.energy / d.distance == Approx(report.operating_point.energy_per_metre).epsilon(0.005));
+  }
+}
+
+TEST_CASE("the start's sub-centimetre offset does not move a wheel out of the rut ahead") {
+  // Issue 29, defect 1: an Apollo LRV with a track width and a CG height (test values) on
+  // flat ground; moving the start 13 mm sideways put one rear wheel on virgin soil.
+  Vehicle v = load_vehicle_file(kSource + "/vehicles/apollo-lrv.yaml");
+  v.geometry.track_width = 1.83;
+  v.geometry.cg_height = 0.6;
+  const Soil s = soil("lunar-regolith");
+  const HeightGrid g = dem(300, 300, 0.05, [](double, double) { return 0.0; });
+  PerformanceOptions p;
+  p.model = WheelModel::bekker;
+  const VehiclePerformance report = evaluate_vehicle(v, s, p);
+  REQUIRE(report.operating_point.feasible);
+  for (const double dy : {0.0, 0.013, -0.013, 0.024, 0.0071}) {
+    INFO("offset " << dy);
+    DriveOptions o;
+    o.start_x = 5.0;
+    o.start_y = 7.5 + dy;
+    o.distance = 1.0;
+    o.performance = p;
+    const DriveResult d = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    REQUIRE(d.status == DriveStatus::arrived);
+    CHECK(d.energy / d.distance == Approx(report.operating_point.energy_per_metre).epsilon(0.005));
+    for (const DriveStep& st : d.steps)
+      for (std::size_t k = 0; k < st.wheels.size(); ++k)
+        CHECK(st.wheels[k].pass == static_cast<int>(k % 2) + 1);
+  }
+}
+
+TEST_CASE("on a slope the body moves over the ground at the commanded speed") {
+  // Issue 29, defect 2: the body advanced v dt horizontally, so it moved faster than its
+  // wheels along the ground. On 20 deg the body's speed along the ground is the commanded
+  // speed, and the horizontal distance is cos(20 deg) of the distance along the ground.
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const double theta = 20.0 * kDeg;
+  const HeightGrid g = dem(300, 200, 0.05, [&](double x, double) { return std::tan(theta) * x; });
+  DriveOptions o;
+  o.start_x = 5.0;
+  o.start_y = 5.0;
+  o.distance = 1.0;
+  o.performance.model = WheelModel::wong_reece;
+  const DriveResult d = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE(d.status == DriveStatus::arrived);
+  CHECK(d.distance == Approx(1.0).epsilon(1e-9));
+  CHECK(d.horizontal_distance == Approx(std::cos(theta)).epsilon(1e-6));
+  const DriveStep& a = d.steps.front();
+  const DriveStep& b = d.steps.back();
+  CHECK(std::hypot(b.x - a.x, b.y - a.y) ==
+        Approx(std::cos(theta) * o.performance.speed * (b.t - a.t)).epsilon(1e-6));
+  for (const DriveStep& st : d.steps)
+    CHECK(st.speed == Approx(o.performance.speed).epsilon(1e-9));
+  // The energy to reach a point is the report's energy per metre along the ground.
+  PerformanceOptions p = o.performance;
+  p.slope = theta;
+  const VehiclePerformance r = evaluate_vehicle(v, s, p);
+  REQUIRE(r.operating_point.feasible);
+  CHECK(d.energy / d.distance == Approx(r.operating_point.energy_per_metre).epsilon(0.01));
 }

@@ -211,8 +211,8 @@ TEST_CASE("a skid difference turns the rover by atan(dv dt / B) a step, straight
   const detail::BodyPoints body{{0.5, 0.4}, {-0.5, 0.4}, {0.5, -0.4}, {-0.5, -0.4}};
   const double v = 0.2, dt = 0.5, b = 0.8;
   const detail::WheelSpeeds straight = detail::wheel_speeds(body, v, 0.0, 0.0, nullptr, b);
-  const detail::Advance a =
-      detail::advance(body, straight.velocity, 1.0, 2.0, 0.3, 0.0, v, dt, 0.0, nullptr, b, 0.1);
+  const detail::Advance a = detail::advance(body, straight.velocity, 1.0, 2.0, 0.3, 0.0, 0.0, 0.0,
+                                            v, dt, 0.0, nullptr, b, 0.1);
   CHECK(a.moved == Approx(v * dt).epsilon(1e-12));
   CHECK(a.x == Approx(1.0 + v * dt * std::cos(0.3)).epsilon(1e-12));
   CHECK(a.y == Approx(2.0 + v * dt * std::sin(0.3)).epsilon(1e-12));
@@ -221,9 +221,39 @@ TEST_CASE("a skid difference turns the rover by atan(dv dt / B) a step, straight
   const detail::WheelSpeeds turning = detail::wheel_speeds(body, v, dv, 0.0, nullptr, b);
   CHECK(turning.ground[0] == Approx(v - 0.5 * dv).epsilon(1e-14));
   CHECK(turning.ground[2] == Approx(v + 0.5 * dv).epsilon(1e-14));
-  const detail::Advance t =
-      detail::advance(body, turning.velocity, 1.0, 2.0, 0.3, 0.0, v, dt, 0.0, nullptr, b, 0.1);
+  const detail::Advance t = detail::advance(body, turning.velocity, 1.0, 2.0, 0.3, 0.0, 0.0, 0.0, v,
+                                            dt, 0.0, nullptr, b, 0.1);
   CHECK(t.yaw - 0.3 == Approx(std::atan(dv * dt / b)).epsilon(1e-9));
+}
+
+TEST_CASE("a pitched and rolled body moves v dt along the ground, its plan projection less") {
+  // Issue 29, defect 2 (docs/traverse.md, step 5): the wheels move over the ground at v, so a
+  // body pitched 20 deg advances v dt cos(20 deg) in plan; a slide across a roll of 10 deg
+  // moves cos(10 deg) of it in plan.
+  const detail::BodyPoints body{{0.5, 0.4}, {-0.5, 0.4}, {0.5, -0.4}, {-0.5, -0.4}};
+  const double v = 0.2, dt = 0.5, b = 0.8, deg = std::numbers::pi / 180.0;
+  const detail::WheelSpeeds straight = detail::wheel_speeds(body, v, 0.0, 0.0, nullptr, b);
+  const detail::Advance up = detail::advance(body, straight.velocity, 1.0, 2.0, 0.0, 20.0 * deg,
+                                             0.0, 0.0, v, dt, 0.0, nullptr, b, 0.1);
+  CHECK(up.moved == Approx(v * dt * std::cos(20.0 * deg)).epsilon(1e-12));
+  CHECK(up.along == Approx(v * dt).epsilon(1e-12));
+  CHECK(up.x == Approx(1.0 + v * dt * std::cos(20.0 * deg)).epsilon(1e-12));
+  const double drift = 5.0 * deg;
+  const detail::Advance side = detail::advance(body, straight.velocity, 0.0, 0.0, 0.0, 0.0,
+                                               10.0 * deg, drift, v, dt, 0.0, nullptr, b, 0.1);
+  CHECK(side.x == Approx(v * dt).epsilon(1e-12));
+  CHECK(side.y == Approx(-v * dt * std::tan(drift) * std::cos(10.0 * deg)).epsilon(1e-12));
+  CHECK(side.along == Approx(v * dt / std::cos(drift)).epsilon(1e-12));
+  // Both at once: the body's plane is spanned by (cos p, 0, sin p) and
+  // (-sin p sin r, cos r, cos p sin r); the path along the ground is the body-frame length.
+  const detail::Advance both = detail::advance(body, straight.velocity, 0.0, 0.0, 0.0, 20.0 * deg,
+                                               10.0 * deg, drift, v, dt, 0.0, nullptr, b, 0.1);
+  const double a = v * dt, across = -v * dt * std::tan(drift);
+  CHECK(both.x ==
+        Approx(a * std::cos(20.0 * deg) - across * std::sin(20.0 * deg) * std::sin(10.0 * deg))
+            .epsilon(1e-12));
+  CHECK(both.y == Approx(across * std::cos(10.0 * deg)).epsilon(1e-12));
+  CHECK(both.along == Approx(std::hypot(a, across)).epsilon(1e-12));
 }
 
 TEST_CASE("a closed-form wheel's power is H v / (1 - i), its torque H r") {

@@ -202,26 +202,6 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   PassMap passes = make_pass_map(dem.geometry, o.prior_passes);
   const bool use_passes = o.performance.multipass;
   std::vector<detail::RutMark> marked(body.size());
-  if (use_passes && o.arrived_in_ruts) {
-    // The rover came to its start along its heading: each wheel ahead of another in its line
-    // passed over that one's place on the way in.
-    const double c0 = std::cos(o.heading), s0 = std::sin(o.heading);
-    const auto world = [&](const std::array<double, 2>& b) {
-      return std::array<double, 2>{o.start_x + b[0] * c0 - b[1] * s0,
-                                   o.start_y + b[0] * s0 + b[1] * c0};
-    };
-    for (std::size_t j = 0; j < body.size(); ++j) {
-      for (std::size_t k = 0; k < body.size(); ++k) {
-        if (k == j || std::abs(body[k][1] - body[j][1]) > 0.5 * w.width ||
-            body[k][0] >= body[j][0]) {
-          continue;
-        }
-        const auto from = world(body[k]), to = world(body[j]);
-        mark_approach(passes, from[0], from[1], to[0], to[1], w.width,
-                      static_cast<std::uint32_t>(j));
-      }
-    }
-  }
   if (slip_model && !data && use_passes) {
     result.warnings.push_back(
         "Wong-Reece wheels: every wheel on virgin soil (the pass map is kept, the stress "
@@ -243,7 +223,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                                          o.performance.bulldozing};
   double x = o.start_x, y = o.start_y, yaw = o.heading;
   std::size_t target = 0;  // the waypoint being followed
-  double t = 0.0, energy = 0.0, distance = 0.0, slip_sum = 0.0;
+  double t = 0.0, energy = 0.0, distance = 0.0, horizontal = 0.0, slip_sum = 0.0;
   // The turn shares of the last skid turn: the first solve of a step starts from them.
   std::vector<double> turn(body.size(), 0.0);
   for (std::size_t step = 0;; ++step) {
@@ -303,6 +283,31 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                                          (pitch > 0.0 ? "backwards" : "forwards")
                                    : "the roll exceeds the static lateral tip-over angle";
       break;
+    }
+    if (step == 0 && use_passes && o.arrived_in_ruts) {
+      // The rover came to its start along its heading: each wheel ahead of another in its line
+      // passed over that one's place on the way in, leaving a rut as deep as it sinks here.
+      const detail::Contacts start =
+          detail::wheel_contacts(loads.slots, placed, pitch, soil_map, nullptr, wheel_models);
+      const double c0 = std::cos(o.heading), s0 = std::sin(o.heading);
+      const auto world = [&](const std::array<double, 2>& b) {
+        return std::array<double, 2>{o.start_x + b[0] * c0 - b[1] * s0,
+                                     o.start_y + b[0] * s0 + b[1] * c0};
+      };
+      for (std::size_t j = 0; j < body.size(); ++j) {
+        const double sinkage = slip_model || !start.wheels[j].slot.on_ground
+                                   ? std::numeric_limits<double>::quiet_NaN()
+                                   : start.wheels[j].bekker.sinkage;
+        for (std::size_t k = 0; k < body.size(); ++k) {
+          if (k == j || std::abs(body[k][1] - body[j][1]) > 0.5 * w.width ||
+              body[k][0] >= body[j][0]) {
+            continue;
+          }
+          const auto from = world(body[k]), to = world(body[j]);
+          mark_approach(passes, from[0], from[1], to[0], to[1], w.width, sinkage,
+                        static_cast<std::uint32_t>(j));
+        }
+      }
     }
     // 4. Each wheel on its own contact incline, at the pass number of the cell under it.
     detail::Contacts contact_set = detail::wheel_contacts(
@@ -379,9 +384,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     }
     detail::mark_ruts(passes, marked, contacts, placed, st.wheels, yaw, w.width);
     const detail::Advance next =
-        detail::advance(body, velocity, x, y, yaw, drift, o.performance.speed, o.dt, curvature,
-                        steering, result.track_width, radius);
-    const double moved = next.moved;
+        detail::advance(body, velocity, x, y, yaw, pitch, roll, drift, o.performance.speed, o.dt,
+                        curvature, steering, result.track_width, radius);
+    const double moved = next.along;
     st.speed = moved / o.dt;
     energy += st.power * o.dt;
     st.energy = energy;
@@ -392,7 +397,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     yaw = next.yaw;
     t += o.dt;
     distance += moved;
-    if ((o.distance && distance >= *o.distance * (1.0 - 1e-12)) ||
+    horizontal += next.moved;
+    // Within a millionth of a step of the distance counts as there (the path's round-off).
+    if ((o.distance && distance >= *o.distance - 1e-6 * moved) ||
         (o.duration && t >= *o.duration * (1.0 - 1e-12))) {
       result.status = DriveStatus::arrived;
       result.reason = o.distance ? "drove the distance" : "drove for the duration";
@@ -400,6 +407,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     }
   }
   result.distance = distance;
+  result.horizontal_distance = horizontal;
   result.duration = t;
   result.energy = energy;
   result.mean_power = t > 0.0 ? energy / t : 0.0;

@@ -72,6 +72,7 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
                       {"status", std::string(drive_status_name(r.status))},
                       {"reason", r.reason},
                       {"distance", r.distance},
+                      {"horizontal_distance", r.horizontal_distance},
                       {"duration", r.duration},
                       {"energy", r.energy},
                       {"mean_power", r.mean_power},
@@ -111,7 +112,8 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
       << io::escape_html(value) << "</td></tr>\n";
   };
   row("status", std::string(drive_status_name(r.status)) + ": " + r.reason);
-  row("distance", format_number(r.distance) + " m");
+  row("distance", format_number(r.distance) + " m along the ground, " +
+                      format_number(r.horizontal_distance) + " m in plan");
   row("duration", format_number(r.duration) + " s");
   row("energy", format_number(r.energy) + " J");
   row("mean_power", format_number(r.mean_power) + " W");
@@ -241,7 +243,8 @@ std::string drive_text(const DriveResult& r, const Vehicle& v, const DriveOption
   t << "terramech drive: " << v.id << " on " << terrain << "\n"
     << "  evaluation    " << evaluation_line(v, d.performance) << "\n"
     << "  status        " << drive_status_name(r.status) << ": " << r.reason << "\n"
-    << "  distance      " << format_number(r.distance) << " m in " << format_number(r.duration)
+    << "  distance      " << format_number(r.distance) << " m along the ground ("
+    << format_number(r.horizontal_distance) << " m in plan) in " << format_number(r.duration)
     << " s (" << r.steps.size() << " steps of " << format_number(d.dt) << " s)\n"
     << "  energy        " << format_number(r.energy) << " J, mean power "
     << format_number(r.mean_power) << " W\n"

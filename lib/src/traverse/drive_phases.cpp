@@ -67,7 +67,9 @@ Attitude plane_attitude(const BodyPoints& body, const std::vector<WheelContact>&
     p = (cxz * cyy - cyz * cxy) / det;
     q = (cyz * cxx - cxz * cxy) / det;
   }
-  return {std::atan(p), std::atan(q), (sz - p * sx - q * sy) / n};
+  // The body's x axis lies in the plane along the heading, its y axis in the plane square to
+  // it: pitch atan(p), roll (the Euler angle about the pitched x axis) atan(q / sqrt(1 + p^2)).
+  return {std::atan(p), std::atan(q / std::sqrt(1.0 + p * p)), (sz - p * sx - q * sy) / n};
 }
 
 RockerBogie rocker_bogie(const Vehicle& v, const BodyPoints& body,
@@ -90,7 +92,9 @@ RockerBogie rocker_bogie(const Vehicle& v, const BodyPoints& body,
   Attitude& a = rb.attitude;
   a.pitch = std::atan(0.5 * tan_sum);
   const double dy = pivot_y[0] - pivot_y[1];
-  a.roll = std::abs(dy) > 1e-12 ? std::atan((pivot_z[0] - pivot_z[1]) / dy) : 0.0;
+  // The Euler roll about the pitched x axis (plane_attitude).
+  a.roll =
+      std::abs(dy) > 1e-12 ? std::atan((pivot_z[0] - pivot_z[1]) / dy * std::cos(a.pitch)) : 0.0;
   a.z = 0.5 * (pivot_z[0] + pivot_z[1]);
   const double weight_n = weight(v);
   const std::optional<double> h = v.geometry.cg_height;
@@ -149,7 +153,7 @@ Contacts wheel_contacts(const std::vector<WheelSlot>& loads,
     ct.load = vertical * std::cos(ct.gamma) * std::cos(placed[k].cross_angle);
     ct.slope_need = vertical * std::sin(ct.gamma);
     const auto id = static_cast<std::uint32_t>(k);
-    ct.pass = passes ? pass_number(*passes, placed[k].contact_x, placed[k].contact_y, id) : 1;
+    ct.pass = passes ? pass_number(*passes, placed[k].rut_x, placed[k].rut_y, id) : 1;
     if (!ct.slot.on_ground) continue;
     if (models.slip) {
       ct.range = models.slip->slip_range(ct.load, ct.pass);
@@ -159,8 +163,7 @@ Contacts wheel_contacts(const std::vector<WheelSlot>& loads,
       ct.bekker = evaluate_bekker_wheel(sm, models.wheel, ct.load, 0.0, leading, models.bulldozing);
       if (!leading && !ct.bekker.immobilised) {
         // In the rut of the wheels before it: only the soil below the rut is compacted.
-        ct.rut =
-            pass_rut_depth(*passes, placed[k].contact_x, placed[k].contact_y, ct.bekker.sinkage);
+        ct.rut = pass_rut_depth(*passes, placed[k].rut_x, placed[k].rut_y, id, ct.bekker.sinkage);
         ct.bekker.compaction_resistance =
             ct.bekker.sinkage > ct.rut
                 ? ct.bekker.compaction_resistance -
@@ -328,7 +331,8 @@ SideHold hold_across(const std::vector<DriveContact>& cs, const std::vector<doub
     const DriveContact& ct = cs[k];
     if (!ct.slot.on_ground) continue;
     wheels.push_back({ct.soil, ct.load, std::max(0.0, slip[k])});
-    lateral += ct.slot.normal_load / std::cos(pitch) * std::sin(roll);
+    // The weight's component along the body's y axis, W cos(pitch) sin(roll) (Euler angles).
+    lateral += ct.slot.normal_load / std::cos(pitch) * std::cos(pitch) * std::sin(roll);
   }
   const Drift d = side.drift(wheels, lateral);
   if (!d.holds) {
@@ -381,9 +385,15 @@ WheelSpeeds wheel_speeds(const BodyPoints& body, double speed, double skid, doub
 }
 
 Advance advance(const BodyPoints& body, const BodyPoints& velocity, double x, double y, double yaw,
-                double drift, double speed, double dt, double curvature, const SteeredTurn* steer,
-                double track_width, double radius) {
+                double pitch, double roll, double drift, double speed, double dt, double curvature,
+                const SteeredTurn* steer, double track_width, double radius) {
   const double c = std::cos(yaw), s = std::sin(yaw);
+  const double cp = std::cos(pitch), sp = std::sin(pitch), cr = std::cos(roll), sr = std::sin(roll);
+  // A displacement (a, b) in the body's plane (x forward, y left) seen in plan, in the
+  // heading's frame: the body's axes are (cos p, 0, sin p) and (-sin p sin r, cos r, cos p sin r).
+  const auto plan = [&](double a, double b) {
+    return std::array<double, 2>{a * cp - b * sp * sr, b * cr};
+  };
   const bool turning = steer && curvature != 0.0;
   // Horn: each wheel's ground motion, as two points, on the ground and at the axle, that move
   // together. Skid-steered, a wheel moves along the heading and is fused at its lateral
@@ -402,10 +412,11 @@ Advance advance(const BodyPoints& body, const BodyPoints& velocity, double x, do
       mx = rx * std::cos(a) - ry * std::sin(a) - rx;
       my += rx * std::sin(a) + ry * std::cos(a) - ry;
     }
+    const auto [hx, hy] = plan(mx, my);
     const double px = x + bx * c - by * s, py = y + bx * s + by * c;
     for (const double pz : {0.0, radius}) {
       from.push_back({px, py, pz});
-      to.push_back({px + mx * c - my * s, py + mx * s + my * c, pz});
+      to.push_back({px + hx * c - hy * s, py + hx * s + hy * c, pz});
     }
   }
   RigidTransform motion;
@@ -413,11 +424,15 @@ Advance advance(const BodyPoints& body, const BodyPoints& velocity, double x, do
     motion = absolute_orientation(from, to);
   } else {
     // One line of wheels: along the heading, and down a side slope.
-    const double across = -speed * std::tan(drift) * dt;
-    motion.translation = {speed * dt * c - across * s, speed * dt * s + across * c, 0.0};
+    const auto [hx, hy] = plan(speed * dt, -speed * std::tan(drift) * dt);
+    motion.translation = {hx * c - hy * s, hx * s + hy * c, 0.0};
   }
   const Vector3 next = motion.apply({x, y, 0.0});
-  return {next[0], next[1], yaw + motion.yaw(), std::hypot(next[0] - x, next[1] - y)};
+  // Back into the body's plane: the reference point's path along the ground.
+  const double dx = next[0] - x, dy = next[1] - y;
+  const double hx = dx * c + dy * s, hy = -dx * s + dy * c;
+  const double b = hy / cr, a = (hx + b * sp * sr) / cp;
+  return {next[0], next[1], yaw + motion.yaw(), std::hypot(dx, dy), std::hypot(a, b)};
 }
 
 StepWheels step_wheels(const std::vector<DriveContact>& cs, const WheelSlips& slips,
@@ -484,9 +499,9 @@ void mark_ruts(PassMap& passes, std::vector<RutMark>& marked, const std::vector<
     if (!cs[k].slot.on_ground) continue;
     // A wheel moves a few millimetres a step: it marks again when it enters another cell or
     // sinks deeper than it marked.
-    const auto cell = pass_cell(g, placed[k].contact_x, placed[k].contact_y);
+    const auto cell = pass_cell(g, placed[k].rut_x, placed[k].rut_y);
     if (cell == marked[k].cell && wheels[k].sinkage <= marked[k].sinkage) continue;
-    const double cx = placed[k].contact_x, cy = placed[k].contact_y;
+    const double cx = placed[k].rut_x, cy = placed[k].rut_y;
     if (marked[k].cell && cell != marked[k].cell) {
       // A step longer than half a cell (a fast rover, a long dt) runs over the cells between
       // too, so that the rut behind it has no gaps.

@@ -73,15 +73,17 @@ struct Attitude {
 };
 
 /// A rigid chassis's attitude: the least-squares plane `z = a + p x_b + q y_b` through the axle
-/// points of `placed` at `body` [m]; pitch `atan p`, roll `atan q`, z = a [m]. One line of
-/// wheels across (no track) has no roll.
+/// points of `placed` at `body` [m]; pitch `atan p`, roll the Euler angle about the pitched x
+/// axis, `atan(q / sqrt(1 + p^2))`, z = a [m]. One line of wheels across (no track) has no
+/// roll.
 [[nodiscard]] Attitude plane_attitude(const BodyPoints& body,
                                       const std::vector<WheelContact>& placed);
 
 /// The attitude of a rocker-bogie and the vertical loads of its wheels (docs/traverse.md): per
 /// side the bogie pivot lies on the line of the middle and rear axles, the rocker pivot on the
 /// line of the front axle and the bogie pivot; the differential sets the body's pitch to the
-/// mean of the two rockers' and its roll from the rocker pivots' heights. The loads are the
+/// mean of the two rockers' and its roll (the Euler angle, as plane_attitude's) from the rocker
+/// pivots' heights. The loads are the
 /// rocker's and bogie's moment balances at that pitch (rocker_bogie_loads), each side carrying
 /// half the weight less the roll's moment `W h tan(roll)` over the pivots' spacing when the CG
 /// height is known.
@@ -248,19 +250,23 @@ struct WheelSpeeds {
 struct Advance {
   double x = 0.0, y = 0.0;  ///< the reference point [m]
   double yaw = 0.0;         ///< the heading [rad]
-  double moved = 0.0;       ///< the reference point's displacement over the step [m]
+  double moved = 0.0;       ///< the reference point's plan displacement over the step [m]
+  double along = 0.0;       ///< the same along the ground, in the body's plane [m]
 };
 
-/// Moves the rover at (`x`, `y`) [m], heading `yaw` [rad], for `dt` [s] (docs/traverse.md,
-/// step 5): each wheel at `body` [m] moves by its `velocity` [m/s] (steered: along its exact
-/// arc about the turn centre), a slide down the side slope adding `speed tan(drift)` across
-/// (`drift` [rad]); Horn's absolute orientation of the wheels' ground and axle points (`radius`
-/// [m]) before and after gives the translation and yaw. One line of wheels (no track, not
-/// steered) moves along the heading and down the slope.
+/// Moves the rover at (`x`, `y`) [m], heading `yaw` [rad], attitude `pitch` and `roll` [rad]
+/// (Euler angles, Attitude), for `dt` [s] (docs/traverse.md, step 5): each wheel at `body` [m]
+/// moves over the ground by its `velocity` [m/s] (steered: along its exact arc about the turn
+/// centre), a slide down the side slope adding `speed tan(drift)` across (`drift` [rad]). The
+/// motion lies in the body's plane; its plan projection is `(a cos(pitch) - b sin(pitch)
+/// sin(roll), b cos(roll))` for a body-frame displacement (a, b). Horn's absolute orientation
+/// of the wheels' ground and axle points (`radius` [m]) before and after gives the translation
+/// and yaw. One line of wheels (no track, not steered) moves along the heading and down the
+/// slope.
 [[nodiscard]] Advance advance(const BodyPoints& body, const BodyPoints& velocity, double x,
-                              double y, double yaw, double drift, double speed, double dt,
-                              double curvature, const SteeredTurn* steer, double track_width,
-                              double radius);
+                              double y, double yaw, double pitch, double roll, double drift,
+                              double speed, double dt, double curvature, const SteeredTurn* steer,
+                              double track_width, double radius);
 
 // ---------------------------------------------------------------------------------------------
 // 5. Accounting

@@ -26,7 +26,7 @@ PassMap::Cell cell(const PassMap& m, std::size_t c) {
   PassMap::Cell fresh;
   if (m.prior && (*m.prior)[c] > 0) {
     fresh.passes = (*m.prior)[c];
-    fresh.rut_depth = std::numeric_limits<float>::quiet_NaN();
+    fresh.rut_depth = fresh.before_last = std::numeric_limits<float>::quiet_NaN();
   }
   return fresh;
 }
@@ -53,10 +53,12 @@ int pass_number(const PassMap& map, double x, double y, std::uint32_t wheel) {
   return 1 + k.passes - (k.last == wheel ? 1 : 0);
 }
 
-double pass_rut_depth(const PassMap& map, double x, double y, double own_sinkage) {
+double pass_rut_depth(const PassMap& map, double x, double y, std::uint32_t wheel,
+                      double own_sinkage) {
   const auto c = pass_cell(map.geometry, x, y);
   if (!c) return 0.0;
-  const float d = cell(map, *c).rut_depth;
+  const PassMap::Cell k = cell(map, *c);
+  const float d = k.last == wheel ? k.before_last : k.rut_depth;
   return std::isnan(d) ? own_sinkage : static_cast<double>(d);
 }
 
@@ -70,33 +72,43 @@ void mark_pass(PassMap& map, double x, double y, double yaw, double width, doubl
     const auto c = pass_cell(g, x + k * step * lx, y + k * step * ly);
     if (!c) continue;
     auto it = map.touched.find(*c);
-    if (it == map.touched.end()) {
-      PassMap::Cell fresh = cell(map, *c);
-      if (std::isnan(sinkage)) fresh.rut_depth = std::numeric_limits<float>::quiet_NaN();
-      it = map.touched.emplace(*c, fresh).first;
-    }
+    if (it == map.touched.end()) it = map.touched.emplace(*c, cell(map, *c)).first;
     PassMap::Cell& m = it->second;
+    const bool virgin = m.passes == 0;
     if (m.last != wheel) {
+      // What the wheels before this one left: the rut this one runs in while it stays here.
       m.last = wheel;
+      m.before_last = m.rut_depth;
       if (m.passes < 0xffff) ++m.passes;
     }
-    // NaN (an approach before the traverse) leaves the depth unrecorded.
+    // NaN, an unrecorded depth, stands for the cell's rut only on virgin soil; a recorded one
+    // replaces an unrecorded one and keeps the deeper of two recorded ones.
     const auto s = static_cast<float>(sinkage);
-    if (!std::isnan(s)) m.rut_depth = std::isnan(m.rut_depth) ? s : std::max(m.rut_depth, s);
+    if (std::isnan(s)) {
+      if (virgin) m.rut_depth = s;
+    } else {
+      m.rut_depth = std::isnan(m.rut_depth) ? s : std::max(m.rut_depth, s);
+    }
   }
 }
 
 void mark_approach(PassMap& map, double x0, double y0, double x1, double y1, double width,
-                   std::uint32_t wheel) {
+                   double sinkage, std::uint32_t wheel) {
   const GridGeometry& g = map.geometry;
   const double step = 0.5 * std::min(g.cell_x, g.cell_y);
   const double length = std::hypot(x1 - x0, y1 - y0);
-  const int n = static_cast<int>(std::ceil(length / step));
-  const double yaw = std::atan2(y1 - y0, x1 - x0);
+  if (!(length > 0.0)) {
+    mark_pass(map, x0, y0, 0.0, width, sinkage, wheel);
+    return;
+  }
+  const double back = std::hypot(g.cell_x, g.cell_y);
+  const double ux = (x1 - x0) / length, uy = (y1 - y0) / length;
+  const double total = length + back;
+  const int n = static_cast<int>(std::ceil(total / step));
+  const double yaw = std::atan2(uy, ux);
   for (int k = 0; k <= n; ++k) {
-    const double f = n > 0 ? static_cast<double>(k) / n : 0.0;
-    const double x = x0 + f * (x1 - x0), y = y0 + f * (y1 - y0);
-    mark_pass(map, x, y, yaw, width, std::numeric_limits<double>::quiet_NaN(), wheel);
+    const double along = static_cast<double>(k) / n * total - back;
+    mark_pass(map, x0 + along * ux, y0 + along * uy, yaw, width, sinkage, wheel);
   }
 }
 

@@ -112,6 +112,8 @@ WheelContact place_wheel(const HeightGrid& dem, double x, double y, double headi
   w.contact_angle = std::asin(std::clamp(u / radius, -1.0, 1.0));
   w.contact_x = x + u * hx - v * hy;
   w.contact_y = y + u * hy + v * hx;
+  w.rut_x = x + u * hx;
+  w.rut_y = y + u * hy;
   // Across: the terrain's incline between the rims at the contact's offset u.
   const double half = 0.5 * width;
   if (half > 0.0) {

@@ -108,7 +108,8 @@ struct DriveResult {
   DriveStatus status = DriveStatus::arrived;
   std::string reason;  ///< why it stopped, in words
   std::vector<DriveStep> steps;
-  double distance = 0.0;             ///< path length of the body reference [m]
+  double distance = 0.0;             ///< path length of the body reference along the ground [m]
+  double horizontal_distance = 0.0;  ///< the same path's plan length [m]
   double duration = 0.0;             ///< simulated [s]
   double energy = 0.0;               ///< electrical [J]
   double mean_power = 0.0;           ///< [W]

@@ -21,7 +21,10 @@ struct WheelContact {
                                ///< contact's offset along it; > 0 left side up [rad]
   double contact_x = 0.0;      ///< [m]
   double contact_y = 0.0;      ///< [m]
-  bool on_map = true;          ///< the whole footprint lies on the raster
+  /// The point of the wheel's centre line at the contact's offset along it [m]: where the
+  /// wheel runs in a rut and leaves one (the contact itself may lie on a rim).
+  double rut_x = 0.0, rut_y = 0.0;
+  bool on_map = true;  ///< the whole footprint lies on the raster
 };
 
 /// Places a wheel of radius `radius` and width `width` [m] centred (in plan) at (x, y) [m],
