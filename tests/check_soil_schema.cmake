@@ -9,9 +9,10 @@ set(schema ${SOURCE_DIR}/lib/src/soil/soil_schema.cpp)
 # (`n` and `width` are, and the table writes them only in their dotted form).
 set(keys density bekker.n bekker.k_c bekker.k_phi bekker.width shear.cohesion
   shear.friction_angle shear.shear_deformation_modulus reece.n reece.k_1 reece.k_2
-  reece.k_c_prime reece.k_phi_prime wong_reece.c1 wong_reece.c2 wong_reece.rebound)
+  reece.k_c_prime reece.k_phi_prime wong_reece.c1 wong_reece.c2 wong_reece.rebound
+  lateral.k_y0 lateral.k_y1)
 set(names k_c k_phi cohesion friction_angle shear_deformation_modulus k_1 k_2 k_c_prime
-  k_phi_prime c1 c2 rebound)
+  k_phi_prime c1 c2 rebound k_y0 k_y1)
 # Literals that are not a soil's key: the name of a kind of quantity.
 set(allowed "lib/src/units/quantity.cpp:density")
 

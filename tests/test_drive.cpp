@@ -695,3 +695,115 @@ TEST_CASE("on a slope the body moves over the ground at the commanded speed") {
   REQUIRE(r.operating_point.feasible);
   CHECK(d.energy / d.distance == Approx(r.operating_point.energy_per_metre).epsilon(0.01));
 }
+
+TEST_CASE("a rigid chassis with a CG height moves load to the low side of a side slope") {
+  // Issue 29, gap 4: every wheel had W/4 across a slope. Statics of a rigid rover across a
+  // slope phi, CG height h over the middle of a track B: the normal loads carry W cos(phi) and
+  // their moment about the centre line balances the weight's lateral component at h:
+  // (N_low - N_high) B / 2 = W h sin(phi). An Apollo LRV with a track width of 1.83 m and a
+  // CG height of 0.6 m (test values) on 10 deg across.
+  Vehicle v = load_vehicle_file(kSource + "/vehicles/apollo-lrv.yaml");
+  const double b = 1.83, h = 0.6, phi = 10.0 * kDeg;
+  v.geometry.track_width = b;
+  v.geometry.cg_height = h;
+  const Soil s = soil("lunar-regolith");
+  const HeightGrid g = dem(300, 300, 0.05, [&](double, double y) { return std::tan(phi) * y; });
+  DriveOptions o;
+  o.start_x = 5.0;
+  o.start_y = 7.5;
+  o.duration = 0.1;
+  o.performance.model = WheelModel::bekker;
+  const DriveResult d = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE_FALSE(d.steps.empty());
+  const DriveStep& st = d.steps.front();
+  REQUIRE(st.roll == Approx(phi).epsilon(1e-9));
+  double high = 0.0, low = 0.0;
+  for (const DriveWheel& w : st.wheels)
+    (w.y > st.y ? high : low) += w.normal_load;
+  const double w = weight(v);
+  CHECK(high + low == Approx(w * std::cos(phi)).epsilon(1e-9));
+  CHECK((low - high) * 0.5 * b == Approx(w * h * std::sin(phi)).epsilon(1e-9));
+  // Without a CG height the sides stay equal.
+  v.geometry.cg_height.reset();
+  const DriveResult even = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE_FALSE(even.steps.empty());
+  for (const DriveWheel& wh : even.steps.front().wheels)
+    CHECK(wh.normal_load == Approx(w * std::cos(phi) / 4.0).epsilon(1e-9));
+}
+
+TEST_CASE("at small side slopes the drift is the exact model's, side bulldozing included") {
+  // Issue 29, gap 5: the side-slip table interpolated across the jump of Ishigami's side
+  // bulldozing at slip angle 0 (it acts with the sign of the angle), so at 1 deg across it gave
+  // 0.33 deg of drift where the model's own forces just off 0 were twice what is needed. The
+  // exact model: the smallest common slip angle at which the wheels' lateral forces, each at
+  // its own load and slip, carry W cos(pitch) sin(roll); 0 when the side bulldozing alone
+  // (angle 0+) does.
+  const Vehicle v = curiosity();
+  int held_by_bulldozing = 0;
+  for (const char* id : {"marssim-sand", "toyoura-sand-ishigami", "lete-sand", "dry-sand-lll"})
+    for (const double phi_deg : {1.0, 2.0, 3.0, 5.0, 8.0}) {
+      INFO(id << " " << phi_deg);
+      const Soil s = soil(id);
+      const LateralForceSoil ls = make_lateral_force_soil(s, v.gravity);
+      const double phi = phi_deg * kDeg;
+      const HeightGrid g = dem(300, 300, 0.05, [&](double, double y) { return std::tan(phi) * y; });
+      DriveOptions o;
+      o.start_x = 5.0;
+      o.start_y = 7.0;
+      o.duration = 0.1;
+      o.performance.model = WheelModel::bekker;
+      const DriveResult r = simulate_drive(v, g, one_soil(g, s), {s}, o);
+      REQUIRE(r.status == DriveStatus::arrived);
+      const DriveStep& st = r.steps.back();
+      const auto held = [&](double beta) {
+        double f = 0.0;
+        for (const DriveWheel& w : st.wheels)
+          f += -lateral_forces(ls, 0.25, 0.4, w.normal_load, w.slip, beta).lateral;
+        return f - weight(v) * std::sin(phi);
+      };
+      double exact = 0.0;
+      if (held(1e-9) >= 0.0) {
+        ++held_by_bulldozing;
+      } else {
+        double lo = 1e-9, hi = 40.0 * kDeg;
+        for (int k = 0; k < 60; ++k)
+          (held(0.5 * (lo + hi)) < 0.0 ? lo : hi) = 0.5 * (lo + hi);
+        exact = 0.5 * (lo + hi);
+      }
+      CHECK(st.drift == Approx(exact).epsilon(0.03).margin(1e-9));
+    }
+  CHECK(held_by_bulldozing > 0);
+}
+
+TEST_CASE("a soil's published lateral modulus sets the drift, and an assumed one is said") {
+  // Issue 29: the lateral shear modulus k_y was K on every soil. Toyoura sand has Ishigami et
+  // al.'s (2007, Table I as quoted in the reference models.md) k_y = 0.013 + 0.020 beta m
+  // against K = 3.6 cm: the stiffer lateral shear holds the rover at a smaller slip angle.
+  const Vehicle v = curiosity();
+  const Soil published = soil("toyoura-sand-ishigami");
+  REQUIRE(published.lateral);
+  CHECK(published.lateral->k_y0 == Approx(0.013).epsilon(1e-12));
+  CHECK(published.lateral->k_y1 == Approx(0.020).epsilon(1e-12));
+  Soil assumed = published;
+  assumed.lateral.reset();
+  const double phi = 10.0 * kDeg;
+  const HeightGrid g = dem(300, 300, 0.05, [&](double, double y) { return std::tan(phi) * y; });
+  DriveOptions o;
+  o.start_x = 5.0;
+  o.start_y = 7.0;
+  o.duration = 0.1;
+  o.performance.model = WheelModel::bekker;
+  const DriveResult a = simulate_drive(v, g, one_soil(g, published), {published}, o);
+  const DriveResult b = simulate_drive(v, g, one_soil(g, assumed), {assumed}, o);
+  REQUIRE(a.status == DriveStatus::arrived);
+  REQUIRE(b.status == DriveStatus::arrived);
+  CHECK(a.steps.back().drift > 0.0);
+  CHECK(a.steps.back().drift < 0.75 * b.steps.back().drift);
+  const auto says = [](const DriveResult& r) {
+    return std::any_of(r.warnings.begin(), r.warnings.end(), [](const std::string& w) {
+      return w.find("lateral shear modulus k_y is taken equal to K") != std::string::npos;
+    });
+  };
+  CHECK_FALSE(says(a));
+  CHECK(says(b));
+}

@@ -110,7 +110,7 @@ TEST_CASE("the static loads of a four-wheeled rover on a plane are W/4, on a slo
   // Apollo LRV: four wheels, two axles, no CG height in the file (equal axle loads).
   Vehicle v = vehicle("apollo-lrv");
   const double w = v.mass * v.gravity;  // W = m g
-  const detail::WheelLoads level = detail::wheel_loads(v, 0.0, nullptr);
+  const detail::WheelLoads level = detail::wheel_loads(v, 0.0, 0.0, {}, nullptr);
   REQUIRE(level.slots.size() == 4);
   CHECK_FALSE(level.tipped);
   for (const auto& s : level.slots) {
@@ -118,14 +118,14 @@ TEST_CASE("the static loads of a four-wheeled rover on a plane are W/4, on a slo
     CHECK(s.normal_load == Approx(w / 4.0).epsilon(1e-12));
   }
   const double theta = 15.0 * kDeg;
-  const detail::WheelLoads slope = detail::wheel_loads(v, theta, nullptr);
+  const detail::WheelLoads slope = detail::wheel_loads(v, theta, 0.0, {}, nullptr);
   for (const auto& s : slope.slots)
     CHECK(s.normal_load == Approx(w * std::cos(theta) / 4.0).epsilon(1e-12));
   // With a CG height h the axles' moment balance about the CG (midway along the wheelbase L):
   // the front axle carries W cos(theta) / 2 - W sin(theta) h / L, the rear the rest.
   v.geometry.cg_height = 0.5;
   const double l = *v.geometry.wheelbase;
-  const detail::WheelLoads transferred = detail::wheel_loads(v, theta, nullptr);
+  const detail::WheelLoads transferred = detail::wheel_loads(v, theta, 0.0, {}, nullptr);
   double sum = 0.0;
   for (const auto& s : transferred.slots) {
     sum += s.normal_load;
@@ -148,7 +148,7 @@ TEST_CASE("a rocker-bogie on level ground carries a sixth of the weight on every
   const detail::RockerBogie rb = detail::rocker_bogie(v, body, p.wheels);
   CHECK(rb.attitude.pitch == Approx(0.0).margin(1e-9));
   CHECK(rb.attitude.roll == Approx(0.0).margin(1e-9));
-  const detail::WheelLoads loads = detail::wheel_loads(v, rb.attitude.pitch, &rb);
+  const detail::WheelLoads loads = detail::wheel_loads(v, rb.attitude.pitch, rb.attitude.roll, {}, &rb);
   const double w = v.mass * v.gravity;
   for (const auto& s : loads.slots)
     CHECK(s.normal_load == Approx(w / 6.0).epsilon(1e-9));

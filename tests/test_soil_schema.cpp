@@ -45,6 +45,9 @@ wong_reece:
   c1: 0.43
   c2: 0.32
   rebound: 0.05
+lateral:
+  k_y0: 1.3 cm
+  k_y1: 0.8 in
 uncertainty:
   shear.friction_angle: {plus_minus: 2 deg}
 assumed:

@@ -140,6 +140,10 @@ LateralForceSoil make_lateral_force_soil(const Soil& s, double gravity) {
   }
   l.k_x0 = l.k_y0 = s.shear.shear_deformation_modulus;
   l.k_x1 = l.k_y1 = 0.0;
+  if (s.lateral) {
+    l.k_y0 = s.lateral->k_y0;
+    l.k_y1 = s.lateral->k_y1;
+  }
   return l;
 }
 

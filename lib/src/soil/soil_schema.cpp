@@ -161,6 +161,14 @@ const std::vector<SoilField>& table() {
        "Wong-Reece rebound, theta_2 = rebound theta_1",
        in<&Soil::wong_reece, &WongReeceCoefficients::rebound>,
        make_in<&Soil::wong_reece, &WongReeceCoefficients::rebound>},
+      // Ishigami et al. (2007): measured under a slip angle, not fitted from straight-driving
+      // wheel tests.
+      {K::lateral_k_y0, "lateral.k_y0", "k_y0", Q::length, "m", "m", limits(1e-6, 10.0), kNoFit,
+       false, false, "lateral shear deformation modulus at slip angle 0, k_y = k_y0 + k_y1 beta",
+       in<&Soil::lateral, &LateralShear::k_y0>, make_in<&Soil::lateral, &LateralShear::k_y0>},
+      {K::lateral_k_y1, "lateral.k_y1", "k_y1", Q::length, "m", "m", limits(0.0, 10.0), kNoFit,
+       false, false, "growth of the lateral shear deformation modulus per radian of slip angle",
+       in<&Soil::lateral, &LateralShear::k_y1>, make_in<&Soil::lateral, &LateralShear::k_y1>},
   };
   return kSchema;
 }

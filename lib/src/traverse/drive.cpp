@@ -275,7 +275,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     const detail::Attitude attitude = rb ? rb->attitude : detail::plane_attitude(body, placed);
     const double pitch = attitude.pitch, roll = attitude.roll;
     // 3. Loads at that pitch, as the report has them.
-    const detail::WheelLoads loads = detail::wheel_loads(v, pitch, rb ? &*rb : nullptr);
+    const detail::WheelLoads loads = detail::wheel_loads(v, pitch, roll, body, rb ? &*rb : nullptr);
     if (loads.tipped || std::abs(roll) > tip_roll) {
       result.status = DriveStatus::tipped_over;
       result.reason = loads.tipped ? "the pitch " + format_number(pitch * 180 / std::numbers::pi) +
@@ -405,6 +405,14 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       result.reason = o.distance ? "drove the distance" : "drove for the duration";
       break;
     }
+  }
+  if (const auto assumed = side_slip.assumed_lateral_modulus(); !assumed.empty()) {
+    std::string ids;
+    for (const std::string& id : assumed)
+      ids += (ids.empty() ? "" : ", ") + id;
+    result.warnings.push_back(
+        "side slopes: the lateral shear modulus k_y is taken equal to K on " + ids +
+        " (no lateral section in the soil file; docs/traverse.md, \"Side slopes\")");
   }
   result.distance = distance;
   result.horizontal_distance = horizontal;

@@ -114,7 +114,8 @@ RockerBogie rocker_bogie(const Vehicle& v, const BodyPoints& body,
   return rb;
 }
 
-WheelLoads wheel_loads(const Vehicle& v, double pitch, const RockerBogie* rocker_bogie) {
+WheelLoads wheel_loads(const Vehicle& v, double pitch, double roll, const BodyPoints& body,
+                       const RockerBogie* rocker_bogie) {
   WheelLoads l;
   const double weight_n = weight(v);
   bool transferred = false;
@@ -127,6 +128,36 @@ WheelLoads wheel_loads(const Vehicle& v, double pitch, const RockerBogie* rocker
       l.slots[k].on_ground = true;
       l.slots[k].normal_load = rocker_bogie->vertical[k] * std::cos(pitch);
     }
+    return l;
+  }
+  // A rigid chassis across a slope: the roll's moment `W h tan(roll)` moves vertical load to
+  // the low side, each wheel's load changed in proportion to it and to its lateral offset (the
+  // equal-stiffness distribution across, as wheel_layout's along), so that the loads keep their
+  // sum and their moment along the body and gain the roll's.
+  const std::optional<double> h = v.geometry.cg_height;
+  if (!h || roll == 0.0 || body.size() != l.slots.size()) return l;
+  // About the loads' own centre across (0 for a symmetric layout), so that the sum is kept.
+  double total = 0.0, first = 0.0;
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    total += l.slots[k].normal_load;
+    first += l.slots[k].normal_load * body[k][1];
+  }
+  if (!(total > 0.0)) return l;
+  const double centre = first / total;
+  double second = 0.0;  // sum of N_k (y_k - centre) y_k [N m^2]
+  for (std::size_t k = 0; k < body.size(); ++k)
+    second += l.slots[k].normal_load * (body[k][1] - centre) * body[k][1];
+  if (!(second > 0.0)) return l;
+  const double moment = -weight_n * *h * std::tan(roll) * std::cos(pitch);  // added to sum N_k y_k
+  const double kappa = moment / second;
+  for (std::size_t k = 0; k < body.size(); ++k) {
+    WheelSlot& s = l.slots[k];
+    if (!s.on_ground) continue;
+    const double n = s.normal_load * (1.0 + kappa * (body[k][1] - centre));
+    // A side would carry less than nothing: the rover rolls over (the drive's lateral tip-over
+    // angle says so too).
+    if (n < 0.0) l.tipped = true;
+    s.normal_load = std::max(0.0, n);
   }
   return l;
 }

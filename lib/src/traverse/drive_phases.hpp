@@ -107,13 +107,17 @@ struct WheelLoads {
   bool tipped = false;           ///< the pitch tips the rover over (or a rocker-bogie lifts)
 };
 
-/// The normal loads of `v`'s wheels at `pitch` [rad] (docs/traverse.md, step 3): the report's
-/// (wheel_layout with `W cos(pitch)` across and `W sin(pitch)` along, load transfer and
-/// lift-off when the CG height is known), or, with `rocker_bogie` given, every wheel on the
-/// ground with its lever-arm share `vertical_k cos(pitch)`. On a plane the loads sum to
-/// `W cos(pitch)`.
-[[nodiscard]] WheelLoads wheel_loads(const Vehicle& v, double pitch,
-                                     const RockerBogie* rocker_bogie);
+/// The normal loads of `v`'s wheels at `pitch` and `roll` [rad] (docs/traverse.md, step 3):
+/// the report's (wheel_layout with `W cos(pitch)` across and `W sin(pitch)` along, load
+/// transfer and lift-off when the CG height is known), or, with `rocker_bogie` given, every
+/// wheel on the ground with its lever-arm share `vertical_k cos(pitch)`. A rigid chassis with a
+/// CG height h moves load across too: each wheel at lateral offset `y_k` (`body` [m]) carries
+/// `N_k (1 + kappa (y_k - c))`, c the loads' centre across (0 when symmetric) and
+/// `kappa = -W h tan(roll) cos(pitch) / sum(N_j (y_j - c) y_j)`, so that the loads keep their sum
+/// and `sum N_k y_k` gains `-W h tan(roll) cos(pitch)`, the side-slope balance. On a plane the
+/// loads sum to `W cos(pitch)`.
+[[nodiscard]] WheelLoads wheel_loads(const Vehicle& v, double pitch, double roll,
+                                     const BodyPoints& body, const RockerBogie* rocker_bogie);
 
 // ---------------------------------------------------------------------------------------------
 // 3. Wheel solve

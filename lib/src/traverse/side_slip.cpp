@@ -10,6 +10,7 @@ namespace terramech::detail {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
+constexpr double kZeroPlus = 1e-9;  // [rad]: the lateral shear there is 1e-9 of its size at 1 rad
 
 // The cell [k, k + 1] of `nodes` holding x, and the fraction of the way across it (clamped).
 std::pair<std::size_t, double> locate(const std::vector<double>& nodes, double x) {
@@ -25,7 +26,8 @@ std::pair<std::size_t, double> locate(const std::vector<double>& nodes, double x
 const std::vector<double>& SideSlip::angles() {
   static const std::vector<double> a = [] {
     std::vector<double> out;
-    for (const double d : {0.0, 1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 14.0, 18.0, 23.0, 30.0, 40.0})
+    for (const double d :
+         {0.0, 0.25, 0.5, 1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 14.0, 18.0, 23.0, 30.0, 40.0})
       out.push_back(d * kDeg);
     return out;
   }();
@@ -38,9 +40,19 @@ const std::vector<double>& SideSlip::slips() {
 }
 
 SideSlip::SideSlip(const Vehicle& v, const std::vector<Soil>& soils) : v_(v) {
-  for (const Soil& s : soils)
+  for (const Soil& s : soils) {
     soils_.push_back(make_lateral_force_soil(s, v.gravity));
+    ids_.push_back(s.id);
+    assumed_.push_back(!s.lateral);
+  }
   tables_.resize(soils.size());
+}
+
+std::vector<std::string> SideSlip::assumed_lateral_modulus() const {
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < tables_.size(); ++k)
+    if (!tables_[k].empty() && assumed_[k]) out.push_back(ids_[k]);
+  return out;
 }
 
 double SideSlip::coefficient(int soil, double slip, double beta) {
@@ -62,8 +74,12 @@ double SideSlip::coefficient(int soil, double slip, double beta) {
           t.push_back(0.0);
           continue;
         }
-        const LateralForces f =
-            lateral_forces_at(ls, 0.5 * w.diameter, w.width, i, b, level.entry_angle, kTolerance);
+        // The side bulldozing acts with the sign of the slip angle: at 0 the force jumps from 0
+        // to the bulldozing term, so the first node holds the limit from above (0+), and the
+        // interpolation never runs across the jump.
+        const double angle = b > 0.0 ? b : kZeroPlus;
+        const LateralForces f = lateral_forces_at(ls, 0.5 * w.diameter, w.width, i, angle,
+                                                  level.entry_angle, kTolerance);
         t.push_back(std::max(0.0, -f.lateral) / load);
       }
     }

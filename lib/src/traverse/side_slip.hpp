@@ -34,11 +34,17 @@ class SideSlip {
 
   /// The lateral force coefficient |F_y| / W [-] of a wheel on `soil` at slip `slip` and slip
   /// angle `beta` [rad], >= 0: the table at the static wheel load (forces taken in proportion
-  /// to the load), bilinear in slip and slip angle; built for a soil when first asked.
+  /// to the load), bilinear in slip and slip angle; built for a soil when first asked. Its
+  /// first angle is 0+, the limit from above: the side bulldozing jumps there from 0 to its
+  /// full size, so a rover whose side bulldozing alone holds it does not drift.
   [[nodiscard]] double coefficient(int soil, double slip, double beta);
 
   /// The smallest common slip angle at which the wheels' lateral forces sum to `lateral` [N].
   [[nodiscard]] Drift drift(const std::vector<SideWheel>& wheels, double lateral);
+
+  /// The ids of the soils that have held the rover across a slope with their lateral shear
+  /// modulus assumed equal to K (no `lateral` section), in the map's order.
+  [[nodiscard]] std::vector<std::string> assumed_lateral_modulus() const;
 
   /// The tabulated slip angles [rad] and slips [-].
   [[nodiscard]] static const std::vector<double>& angles();
@@ -48,6 +54,8 @@ class SideSlip {
   const Vehicle& v_;
   std::vector<LateralForceSoil> soils_;
   std::vector<std::vector<double>> tables_;  // per soil: slips x angles, empty until built
+  std::vector<std::string> ids_;             // per soil
+  std::vector<bool> assumed_;                // per soil: no lateral section
 };
 
 }  // namespace terramech::detail

@@ -45,9 +45,11 @@ struct LateralForceSoil {
 /// The slip-angle wheel's soil for a soil file under `gravity` [m/s^2] (docs/traverse.md, "Side
 /// slopes"): Bekker moduli and exponent, cohesion, friction
 /// angle and density as given; `theta_m = (c1 + c2 s) theta_f` from the soil's wong_reece
-/// section (else Ishigami's a0 = 0.4, a1 = 0.15); the shear moduli `k_x = k_y = K` (the file's
-/// K, with no slip-angle dependence: Ishigami's k(beta) is measured for Toyoura sand only);
-/// the destructive angle `X_c = 45 deg - phi/2`.
+/// section (else Ishigami's a0 = 0.4, a1 = 0.15); the longitudinal modulus `k_x = K` (the
+/// file's K, with no slip-angle dependence, so that the pull and torque at a slip angle are
+/// those at 0); the lateral modulus `k_y = k_y0 + k_y1 beta` from the file's `lateral` section,
+/// else `k_y = K` (assumed: Ishigami's k_y(beta) is measured for Toyoura sand only); the
+/// destructive angle `X_c = 45 deg - phi/2`.
 [[nodiscard]] LateralForceSoil make_lateral_force_soil(const Soil& soil, double gravity);
 
 /// Ishigami et al. (2007) Table I as quoted in models.md (reference): Toyoura sand, r = 0.09 m,

@@ -43,6 +43,14 @@ struct WongReeceCoefficients {
   double rebound = 0.0;  ///< theta_2 = rebound * theta_1 [-], in [0, 1)
 };
 
+/// The lateral shear of Ishigami et al. (2007) under a slip angle beta: the lateral shear
+/// deformation modulus `k_y = k_y0 + k_y1 |beta|` (beta in rad). A soil without it takes
+/// `k_y = K` (docs/traverse.md, "Side slopes").
+struct LateralShear {
+  double k_y0 = 0.0;  ///< [m]
+  double k_y1 = 0.0;  ///< [m per rad of slip angle]
+};
+
 /// The uncertainty of one parameter, in its SI unit.
 struct ParameterUncertainty {
   double value = 0.0;  ///< half-width of the published range, or one standard deviation
@@ -59,6 +67,7 @@ struct Soil {
   ShearStrength shear;
   std::optional<ReeceModuli> reece;
   std::optional<WongReeceCoefficients> wong_reece;
+  std::optional<LateralShear> lateral;
   /// Values assumed rather than measured: dotted key (`shear.shear_deformation_modulus`) to the
   /// reason.
   std::map<std::string, std::string> assumed;

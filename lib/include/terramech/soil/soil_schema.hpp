@@ -37,6 +37,8 @@ enum class SoilKey {
   wong_reece_c1,
   wong_reece_c2,
   wong_reece_rebound,
+  lateral_k_y0,
+  lateral_k_y1,
 };
 
 /// A range of valid values [SI]; an open end is one the value may approach but not reach, an
