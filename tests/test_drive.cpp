@@ -807,3 +807,53 @@ TEST_CASE("a soil's published lateral modulus sets the drift, and an assumed one
   CHECK_FALSE(says(a));
   CHECK(says(b));
 }
+
+TEST_CASE("under local equilibrium the drive and the report climb to the same slope") {
+  // Issue 29, gap 3: the drive fell back to a common slip where a wheel alone could not balance,
+  // so it climbed past the report's local maximum slope (23.37 deg for Curiosity on MarsSim
+  // sand, Bekker). Both now push together there: one maximum slope, to 0.1 deg; below it both
+  // say that the wheels push together above the slope where every wheel balances alone.
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  // The same agreement, to 0.1 deg, with Wong-Reece wheels.
+  for (const WheelModel model : {WheelModel::wong_reece, WheelModel::bekker}) {
+    INFO(wheel_model_name(model));
+    PerformanceOptions p;
+    p.model = model;
+    p.equilibrium = Equilibrium::local;
+    const MaxSlope max = max_climbable_slope(v, make_soil_model(s, v.gravity), p);
+    REQUIRE(max.level_ok);
+    const auto drive_at = [&](double theta) {
+      const HeightGrid g =
+          dem(300, 200, 0.05, [&](double x, double) { return std::tan(theta) * x; });
+      DriveOptions o;
+      o.start_x = 5.0;
+      o.start_y = 5.0;
+      o.distance = 0.5;
+      o.performance = p;
+      return simulate_drive(v, g, one_soil(g, s), {s}, o);
+    };
+    REQUIRE(max.each_balanced);
+    const DriveResult below = drive_at(max.slope - 0.1 * kDeg);
+    CHECK(below.status == DriveStatus::arrived);
+    CHECK(drive_at(max.slope + 0.1 * kDeg).status == DriveStatus::stuck);
+    if (model == WheelModel::wong_reece) continue;
+    CHECK(*max.each_balanced < max.slope - 1.0 * kDeg);
+    CHECK(below.common_steps == below.steps.size());
+    // Between the two slopes the report pushes together too, and the drive's power is its.
+    const double between = 0.5 * (*max.each_balanced + max.slope);
+    p.slope = between;
+    const VehiclePerformance r = evaluate_vehicle(v, s, p);
+    REQUIRE(r.operating_point.feasible);
+    CHECK(r.operating_point.pushed_together);
+    const DriveResult d = drive_at(between);
+    REQUIRE(d.status == DriveStatus::arrived);
+    CHECK(d.steps.back().power == Approx(r.operating_point.electrical_power).epsilon(0.01));
+    // Below the slope where each wheel balances alone, neither pushes together.
+    p.slope = *max.each_balanced - 0.5 * kDeg;
+    CHECK_FALSE(evaluate_vehicle(v, s, p).operating_point.pushed_together);
+    const DriveResult alone = drive_at(p.slope);
+    REQUIRE(alone.status == DriveStatus::arrived);
+    CHECK(alone.common_steps == 0);
+  }
+}

@@ -413,7 +413,8 @@ Fields fields(EvaluationInputs& o) {
                 {.name = "equilibrium",
                  .target = &o.equilibrium,
                  .help = "common (one slip for every driven element) or local (each driven element "
-                         "balances the resistance on it, as in RPAT)",
+                         "balances the resistance on it, as in RPAT; where one cannot alone, all "
+                         "push at one slip)",
                  .choices = {"common", "local"},
                  .shown_default = default_equilibrium_text()},
                 {.name = "no_multipass",

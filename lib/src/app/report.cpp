@@ -208,7 +208,8 @@ Fields fields(ReportInputs& o) {
           {.name = "equilibrium",
            .target = &o.equilibrium,
            .help = "Operating point: common (one slip for every driven element) or local (each "
-                   "driven element balances the resistance on it, as in RPAT)",
+                   "driven element balances the resistance on it, as in RPAT; where one cannot "
+                   "alone, all push at one slip)",
            .choices = {"common", "local"},
            .shown_default = default_equilibrium_text()},
           model_field(o.model),

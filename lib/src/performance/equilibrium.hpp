@@ -89,6 +89,9 @@ struct SlipSolution {
   double shortfall = 0.0;             ///< [N]: the common pull's, or the sum of the elements'
   std::optional<double> slip_needed;  ///< when some pull falls short but every one balances
                                       ///< below `range.hi`: the largest balancing slip
+  /// Local equilibrium: some element could not balance what acts on it, and the elements push
+  /// together at the common slip instead (the traverse's fallback, docs/traverse.md step 4).
+  bool pushed_together = false;
 };
 
 /// Solves the driven elements' slips under `equilibrium`: one common slip where the net pull
@@ -98,7 +101,9 @@ struct SlipSolution {
 /// balance: slip 1 under common equilibrium, 0 under local, and no shortfall. A forced `slip`
 /// then sets every driven element's, the shortfall staying that of the balance. Each driven
 /// element's slip goes to `set_slip(k, slip)`; `root` finds the elements' balances
-/// (balance_of).
+/// (balance_of). Under local equilibrium, when some element alone cannot balance but the common
+/// slip does, every driven element takes the common slip (`pushed_together`): the elements of
+/// one chassis push one another, as in the traverse.
 template <class Excess, class Driven, class SetSlip, class Root = BracketRoot>
 [[nodiscard]] SlipSolution solve_slips(Equilibrium equilibrium, bool mobile, const Balance& common,
                                        std::size_t count, Driven&& driven, Excess&& excess,
@@ -108,6 +113,7 @@ template <class Excess, class Driven, class SetSlip, class Root = BracketRoot>
   s.common_slip_feasible = mobile && common.feasible;
   if (s.common_slip_feasible) s.common_slip = common.slip;
   bool short_of_hi = false;
+  bool some_short = false;
   double needed = 0.0;
   if (equilibrium == Equilibrium::common && mobile && !common.feasible) {
     s.shortfall = common.shortfall;
@@ -124,6 +130,7 @@ template <class Excess, class Driven, class SetSlip, class Root = BracketRoot>
           balance_of([&](double i) { return excess(k, i); }, shape, range, std::nullopt, root);
       at = b.slip;
       if (!b.feasible) {
+        some_short = true;
         s.shortfall += b.shortfall;
         if (b.slip_needed) {
           needed = std::max(needed, *b.slip_needed);
@@ -133,6 +140,13 @@ template <class Excess, class Driven, class SetSlip, class Root = BracketRoot>
       }
     }
     set_slip(k, slip ? *slip : at);
+  }
+  if (equilibrium == Equilibrium::local && some_short && s.common_slip_feasible) {
+    s.pushed_together = true;
+    s.shortfall = 0.0;
+    for (std::size_t k = 0; k < count; ++k)
+      if (driven(k)) set_slip(k, slip ? *slip : s.common_slip);
+    return s;
   }
   if (!short_of_hi && needed > 0.0) s.slip_needed = needed;
   return s;

@@ -146,13 +146,13 @@ inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool tr
     text += op.slip_needed ? " (a balance needs slip " + format_number(*op.slip_needed, 3) + ")"
                            : " (no balance below slip 1)";
     p.warnings.push_back(text);
-    if (o.equilibrium == Equilibrium::local && op.common_slip_feasible) {
-      p.warnings.push_back(
-          "some driven elements cannot balance the resistance acting on them, "
-          "but with every driven element at a common slip of " +
-          format_number(op.common_slip, 3) +
-          " the vehicle as a whole balances (the default, common equilibrium)");
-    }
+  }
+  if (op.pushed_together) {
+    p.warnings.push_back(
+        "local equilibrium: some driven elements cannot balance the resistance acting on them "
+        "alone, so every driven element pushes at the common slip " +
+        format_number(op.common_slip, 3) +
+        " (as the traverse does); the figures are the common equilibrium's");
   }
 }
 

@@ -1,5 +1,6 @@
 #include "terramech/performance/vehicle_performance.hpp"
 
+#include <functional>
 #include <numbers>
 
 #include "performance/vehicle_closed_form.hpp"
@@ -68,30 +69,34 @@ double operating_margin(const Vehicle& v, const SoilModel& soil, const Performan
                                      : detail::operating_margin_closed_form(v, soil, o);
 }
 
-MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
-                             const PerformanceOptions& options) {
-  validate(options);
+double each_element_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
+  validate(o);
+  return slip_dependent_wheels(v, o) ? detail::operating_margin_wong_reece(v, soil, o, true)
+                                     : detail::operating_margin_closed_form(v, soil, o, true);
+}
+
+namespace {
+
+// The largest slope with a non-negative `margin(slope)`: scanned in 1 deg steps up to 80 deg,
+// then to 48 bits in the bracket. `evaluations` counts the calls.
+MaxSlope largest_slope(const std::function<double(double)>& margin, int& evaluations) {
   MaxSlope m;
-  PerformanceOptions o = options;
-  o.slip.reset();
-  auto margin = [&](double slope) {
-    o.slope = slope;
-    ++m.evaluations;
-    return operating_margin(v, soil, o);
+  const auto counted = [&](double slope) {
+    ++evaluations;
+    return margin(slope);
   };
   double lo = 0.0;
-  double f_lo = margin(lo);
+  double f_lo = counted(lo);
   if (!(f_lo >= 0.0)) return m;
   m.level_ok = true;
-  constexpr double kStep = 1.0 * kDeg;  // scanned in 1 deg steps up to 80 deg
+  constexpr double kStep = 1.0 * kDeg;
   constexpr double kTop = 80.0 * kDeg;
   for (int degrees = 1; degrees <= 80; ++degrees) {
     const double hi = degrees * kStep;
-    const double f_hi = margin(hi);
+    const double f_hi = counted(hi);
     if (f_hi < 0.0) {
       // The largest slope with a non-negative margin, to 48 bits: the bracket's lower end.
-      const auto root = find_root(margin, lo, hi, f_lo, f_hi);
-      m.slope = root.value;
+      m.slope = find_root(counted, lo, hi, f_lo, f_hi).value;
       return m;
     }
     lo = hi;
@@ -99,6 +104,34 @@ MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
   }
   m.slope = kTop;
   m.bounded = false;
+  return m;
+}
+
+}  // namespace
+
+MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
+                             const PerformanceOptions& options) {
+  validate(options);
+  PerformanceOptions o = options;
+  o.slip.reset();
+  int evaluations = 0;
+  MaxSlope m = largest_slope(
+      [&](double slope) {
+        o.slope = slope;
+        return operating_margin(v, soil, o);
+      },
+      evaluations);
+  if (o.equilibrium == Equilibrium::local && m.level_ok) {
+    // Up to where every driven element balances alone (RPAT's local maximum slope).
+    const MaxSlope each = largest_slope(
+        [&](double slope) {
+          o.slope = slope;
+          return each_element_margin(v, soil, o);
+        },
+        evaluations);
+    m.each_balanced = each.level_ok ? each.slope : 0.0;
+  }
+  m.evaluations = evaluations;
   return m;
 }
 

@@ -272,11 +272,13 @@ bool any_driven(const Build& b) {
                      [](const ElementResult& e) { return e.driven && e.on_ground; });
 }
 
-// The operating margin of a built vehicle (operating_margin's definition).
+// The operating margin of a built vehicle (operating_margin's definition), or with
+// `each_only` local equilibrium's own (each_element_margin's).
 double margin_of(const Build& b, const SoilModel& soil, const PerformanceOptions& o,
-                 double vehicle_weight) {
+                 double vehicle_weight, bool each_only = false) {
   if (any_immobilised(b) || b.tipped || !any_driven(b)) return -vehicle_weight;
-  if (o.equilibrium == Equilibrium::common) return drawbar_pull_of(b, soil, o.slip_limit);
+  const double together = drawbar_pull_of(b, soil, o.slip_limit);
+  if (o.equilibrium == Equilibrium::common && !each_only) return together;
   const double k = soil.shear.shear_deformation_modulus;
   const LocalShares shares = local_shares(b);
   double margin = std::numeric_limits<double>::infinity();
@@ -284,7 +286,8 @@ double margin_of(const Build& b, const SoilModel& soil, const PerformanceOptions
     if (!e.driven || !e.on_ground) continue;
     margin = std::min(margin, thrust(e, o.slip_limit, k) - local_need(e, shares));
   }
-  return margin;
+  // Where one element alone cannot balance, the elements push together (solve_slips).
+  return each_only ? margin : std::max(margin, together);
 }
 
 }  // namespace
@@ -344,11 +347,12 @@ VehiclePerformance detail::evaluate_vehicle_closed_form(const Vehicle& v, const 
       std::nullopt);
   op.common_slip_feasible = slips.common_slip_feasible;
   op.common_slip = slips.common_slip;
+  op.pushed_together = slips.pushed_together;
   op.shortfall = slips.shortfall;
   if (!op.feasible && mobile) op.slip_needed = slips.slip_needed;
   for (ElementResult& e : b.elements) {
     if (!e.driven || !e.on_ground) continue;
-    if (o.equilibrium == Equilibrium::local) {
+    if (o.equilibrium == Equilibrium::local && !slips.pushed_together) {
       e.required_thrust = local_need(e, shares);
     } else if (op.common_slip_feasible && o.slip) {
       // Without a forced slip this is the thrust at the element's slip, set below.
@@ -371,8 +375,8 @@ VehiclePerformance detail::evaluate_vehicle_closed_form(const Vehicle& v, const 
       factor = janosi_hanamoto_factor(e.slip, e.thrust_length, k);
     }
     e.soil_thrust = e.driven ? e.max_soil_thrust * factor : 0.0;
-    if (o.equilibrium == Equilibrium::common && op.common_slip_feasible && !o.slip && e.driven &&
-        e.on_ground) {
+    if ((o.equilibrium == Equilibrium::common || slips.pushed_together) &&
+        op.common_slip_feasible && !o.slip && e.driven && e.on_ground) {
       e.required_thrust = e.soil_thrust;
     }
     e.drawbar_pull = e.soil_thrust - e.compaction_resistance - e.bulldozing_resistance;
@@ -477,10 +481,10 @@ double detail::drawbar_pull_at_slip_closed_form(const Vehicle& v, const SoilMode
 }
 
 double detail::operating_margin_closed_form(const Vehicle& v, const SoilModel& soil,
-                                            const PerformanceOptions& o) {
+                                            const PerformanceOptions& o, bool each_only) {
   thread_local Build b;
   build(b, v, soil, o);
-  return margin_of(b, soil, o, weight(v));
+  return margin_of(b, soil, o, weight(v), each_only);
 }
 
 std::string element_label(ElementKind kind, int axle, int rut) {

@@ -228,14 +228,15 @@ double peak_from(const Setting& st) {
 }
 
 // The operating margin on this setting (operating_margin's definition).
-double margin_of(const Setting& st, const PerformanceOptions& o) {
+double margin_of(const Setting& st, const PerformanceOptions& o, bool each_only = false) {
   bool any = false;
   for (const auto& w : st.l.wheels)
     any = any || driven_on_ground(w);
   if (st.l.tipped || !any) return -st.weight;
-  if (o.equilibrium == Equilibrium::common) {
+  const auto together = [&] {
     return find_peak([&](double i) { return net_pull(st, i); }, peak_from(st), st.limit).value;
-  }
+  };
+  if (o.equilibrium == Equilibrium::common && !each_only) return together();
   const auto need = local_needs(st);
   double margin = std::numeric_limits<double>::infinity();
   for (std::size_t k = 0; k < st.l.wheels.size(); ++k) {
@@ -250,7 +251,8 @@ double margin_of(const Setting& st, const PerformanceOptions& o) {
                             .value;
     margin = std::min(margin, best - need[k]);
   }
-  return margin;
+  // Where one wheel alone cannot balance, the wheels push together (solve_slips).
+  return each_only || margin >= 0.0 ? margin : std::max(margin, together());
 }
 
 void fill(ElementResult& e, const WongReeceResult& r, double slip, double radius, double speed) {
@@ -324,8 +326,8 @@ void add_test_data_warnings(VehiclePerformance& p, const Setting& st, const Perf
 }  // namespace
 
 double operating_margin_wong_reece(const Vehicle& v, const SoilModel& soil,
-                                   const PerformanceOptions& o) {
-  return margin_of(setting(v, soil, o), o);
+                                   const PerformanceOptions& o, bool each_only) {
+  return margin_of(setting(v, soil, o), o, each_only);
 }
 
 VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel& soil,
@@ -372,6 +374,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
       [&](std::size_t k, double i) { slips[k] = i; }, PullShape::peaked, range, o.slip, root);
   op.common_slip_feasible = solution.common_slip_feasible;
   op.common_slip = solution.common_slip;
+  op.pushed_together = solution.pushed_together;
   op.shortfall = solution.shortfall;
   if (!op.feasible) op.slip_needed = solution.slip_needed;
 

@@ -10,9 +10,11 @@ namespace terramech::detail {
                                                              const SoilModel& soil,
                                                              const PerformanceOptions& o);
 
-/// The operating margin (operating_margin) with Wong-Reece wheels [N].
+/// The operating margin (operating_margin) with Wong-Reece wheels [N]; with `each_only`,
+/// local equilibrium's own (each_element_margin).
 [[nodiscard]] double operating_margin_wong_reece(const Vehicle& v, const SoilModel& soil,
-                                                 const PerformanceOptions& o);
+                                                 const PerformanceOptions& o,
+                                                 bool each_only = false);
 
 /// Net drawbar pull [N] with every driven wheel at `slip` and the others towed.
 [[nodiscard]] double drawbar_pull_at_slip_wong_reece(const Vehicle& v, const SoilModel& soil,

@@ -56,7 +56,8 @@ std::string options_line(const Report& r) {
   s << (o.slip ? "every driven element at slip " + format_number(*o.slip)
                : std::string(o.equilibrium == Equilibrium::local
                                  ? "at the operating point (local force equilibrium: each driven "
-                                   "element balances the resistance on it, as in RPAT)"
+                                   "element balances the resistance on it, as in RPAT; where one "
+                                   "cannot alone, all push at one slip)"
                                  : "at the operating point (every driven element at one slip, "
                                    "together balancing every resistance)"))
     << "; multi-pass "
@@ -90,11 +91,15 @@ std::string max_slope_line(const SoilSummary& s, const PerformanceOptions& o) {
   if (!s.max_slope.bounded) {
     return "Maximum climbable slope: above 80 deg (drawbar pull stays positive).";
   }
-  return "Maximum climbable slope: " + format_number(s.max_slope.slope / kDeg) + " deg (" +
-         (o.equilibrium == Equilibrium::local
-              ? "the first driven element to need more than the slip limit "
-              : "the best drawbar pull at or below the slip limit ") +
-         format_number(o.slip_limit) + " falls to zero there).";
+  std::string line = "Maximum climbable slope: " + format_number(s.max_slope.slope / kDeg) +
+                     " deg (the best drawbar pull at or below the slip limit " +
+                     format_number(o.slip_limit) + " falls to zero there)";
+  if (s.max_slope.each_balanced) {
+    line += "; local equilibrium: every driven element balances alone up to " +
+            format_number(*s.max_slope.each_balanced / kDeg) +
+            " deg, above it they push together at one slip";
+  }
+  return line + ".";
 }
 
 // Skid steering on one soil, or nothing for a vehicle that does not skid-steer.

@@ -226,8 +226,12 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   point.emplace_back("slip_needed", op.slip_needed ? json::Value(*op.slip_needed) : nullptr);
   point.emplace_back("reason", op.reason);
   point.emplace_back("common_slip", figure(op.common_slip, !op.common_slip_feasible));
+  point.emplace_back("pushed_together", op.pushed_together);
   o.emplace_back("operating_point", std::move(point));
   o.emplace_back("max_slope", s.max_slope.slope);
+  o.emplace_back("max_slope_each_balanced", s.max_slope.each_balanced
+                                                ? json::Value(*s.max_slope.each_balanced)
+                                                : json::Value(nullptr));
   o.emplace_back("steering", steering_json(r, s));
   if (r.mean_free_path) {
     const auto& m = *r.mean_free_path;

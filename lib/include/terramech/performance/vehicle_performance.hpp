@@ -24,6 +24,10 @@ enum class Equilibrium {
   /// RPAT's local force equilibrium: each driven element balances the resistance acting on it
   /// (its own compaction and bulldozing, its share of the slope and of undriven elements), each
   /// at its own slip. Leading wheels carry all the bulldozing, so this is the harsher answer.
+  /// Where some element cannot balance alone but the common slip balances the vehicle, every
+  /// driven element pushes at the common slip (OperatingPoint::pushed_together), as the
+  /// traverse's wheels do: the maximum slope is then the common one, and
+  /// MaxSlope::each_balanced the slope up to which every element balances alone.
   local,
 };
 
@@ -182,6 +186,11 @@ struct OperatingPoint {
   /// With local equilibrium, whether a common slip would balance the vehicle, and at which.
   bool common_slip_feasible = false;
   double common_slip = 0.0;  ///< [-]
+  /// With local equilibrium: some driven element cannot balance the resistance acting on it,
+  /// so the driven elements push together at the common slip (as the traverse does; the
+  /// figures are then the common equilibrium's). The operating point is feasible when that
+  /// common slip is.
+  bool pushed_together = false;
 };
 
 /// A vehicle evaluated on one soil and slope.
@@ -241,11 +250,19 @@ struct ClosedFormFigures {
 
 /// The margin of the operating point on the slope of `options` [N]: >= 0 exactly when
 /// evaluate_vehicle finds it feasible. `common`: the best total drawbar pull at one slip at or
-/// below the slip limit; `local`: the smallest, over the driven elements, of the best pull at
-/// or below the limit less the resistance the element must carry; -weight when an element is
+/// below the slip limit; `local`: the larger of that and the smallest, over the driven
+/// elements, of the best pull at or below the limit less the resistance the element must carry
+/// (the elements push together where one alone cannot balance); -weight when an element is
 /// immobilised or the vehicle tips over.
 [[nodiscard]] double operating_margin(const Vehicle& vehicle, const SoilModel& soil,
                                       const PerformanceOptions& options);
+
+/// Local equilibrium's own margin [N]: the smallest, over the driven elements, of the best pull
+/// at or below the slip limit less the resistance the element must carry (>= 0 when every
+/// driven element balances what acts on it alone, RPAT's local equilibrium); -weight when an
+/// element is immobilised or the vehicle tips over. The equilibrium of `options` is ignored.
+[[nodiscard]] double each_element_margin(const Vehicle& vehicle, const SoilModel& soil,
+                                         const PerformanceOptions& options);
 
 /// The maximum climbable slope: where the operating margin (the same that decides
 /// feasibility) falls to zero, so every slope below it is feasible and none above.
@@ -254,6 +271,9 @@ struct MaxSlope {
   bool level_ok = false;  ///< a feasible operating point on level ground
   bool bounded = true;    ///< false when drawbar pull stays positive to 80 deg
   int evaluations = 0;
+  /// Local equilibrium: the largest slope on which every driven element balances what acts on
+  /// it alone (RPAT's local maximum slope; above it, up to `slope`, they push together) [rad].
+  std::optional<double> each_balanced;
 };
 [[nodiscard]] MaxSlope max_climbable_slope(const Vehicle& vehicle, const SoilModel& soil,
                                            const PerformanceOptions& options);
