@@ -857,3 +857,38 @@ TEST_CASE("under local equilibrium the drive and the report climb to the same sl
     CHECK(alone.common_steps == 0);
   }
 }
+
+TEST_CASE("a skid turn's step depends on its pose, not on the steps before it") {
+  // The turn shares of one step used to start the next step's solve, and stayed on the wheels
+  // after the turn ended. A step of a steady skid turn now equals the first step of a drive
+  // started at its pose (multi-pass off, so that the ruts behind do not differ).
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const HeightGrid g = dem(300, 300, 0.05, [](double, double) { return 0.0; });
+  for (const WheelModel model : {WheelModel::wong_reece, WheelModel::bekker}) {
+    INFO(wheel_model_name(model));
+    DriveOptions o;
+    o.start_x = 7.5;
+    o.start_y = 7.5;
+    o.duration = 2.0;
+    o.performance.model = model;
+    o.performance.multipass = false;
+    o.performance.speed = 0.05;
+    o.skid_difference = 0.02;
+    const DriveResult turn = simulate_drive(v, g, one_soil(g, s), {s}, o);
+    REQUIRE(turn.status == DriveStatus::arrived);
+    const DriveStep& st = turn.steps.back();
+    DriveOptions again = o;
+    again.start_x = st.x;
+    again.start_y = st.y;
+    again.heading = st.yaw;
+    again.duration = o.dt;
+    const DriveResult fresh = simulate_drive(v, g, one_soil(g, s), {s}, again);
+    REQUIRE(fresh.steps.size() == 1);
+    CHECK(fresh.steps[0].scrub_moment == Approx(st.scrub_moment).epsilon(1e-7));
+    for (std::size_t k = 0; k < st.wheels.size(); ++k) {
+      CHECK(fresh.steps[0].wheels[k].slip == Approx(st.wheels[k].slip).epsilon(1e-7));
+      CHECK(fresh.steps[0].wheels[k].torque == Approx(st.wheels[k].torque).epsilon(1e-7));
+    }
+  }
+}

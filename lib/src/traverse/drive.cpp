@@ -20,6 +20,10 @@
 namespace terramech {
 namespace {
 
+// The most solves of a skid turn's couple and slips within a step; they settle to 1e-9 in a
+// few (docs/traverse.md, "Skid turns").
+constexpr int kTurnPasses = 20;
+
 void check_options(const DriveOptions& o) {
   const auto positive = [](double v) { return v > 0.0 && std::isfinite(v); };
   if (!positive(o.performance.speed)) {
@@ -224,8 +228,6 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   double x = o.start_x, y = o.start_y, yaw = o.heading;
   std::size_t target = 0;  // the waypoint being followed
   double t = 0.0, energy = 0.0, distance = 0.0, horizontal = 0.0, slip_sum = 0.0;
-  // The turn shares of the last skid turn: the first solve of a step starts from them.
-  std::vector<double> turn(body.size(), 0.0);
   for (std::size_t step = 0;; ++step) {
     // Steering: pure pursuit of the current waypoint (detail::pursue), by skid steering or by
     // steered wheels.
@@ -318,18 +320,18 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       result.reason = "a wheel sinks to its limit (immobilised)";
       break;
     }
-    for (std::size_t k = 0; k < body.size(); ++k)
-      contacts[k].turn = turn[k];
     detail::WheelSlips solved = detail::solve_wheels(contacts, wheel_models, o.performance);
-    // A skid turn: the scrub's couple at those slips, then the slips that carry it.
+    // A skid turn: the scrub's couple at those slips, then the slips that carry it, to a fixed
+    // point within the step (the couple depends on the slips through the lateral forces), so
+    // that a step's answer depends on its pose alone, not on the steps before it.
     double scrub = 0.0;
     const bool skid_turn = !(steer && curvature != 0.0) && skid != 0.0 && result.track_width > 0.0;
-    if (skid_turn && !solved.stuck) {
+    for (int pass = 0; skid_turn && !solved.stuck && pass < kTurnPasses; ++pass) {
+      const double before = scrub;
       scrub = detail::skid_couple(contacts, body, velocity, skid / result.track_width, solved.slip,
                                   result.track_width, side_slip);
-      for (std::size_t k = 0; k < body.size(); ++k)
-        turn[k] = contacts[k].turn;
       solved = detail::solve_wheels(contacts, wheel_models, o.performance);
+      if (std::abs(scrub - before) <= 1e-9 * std::max(1.0, std::abs(scrub))) break;
     }
     if (solved.stuck) {
       result.status = DriveStatus::stuck;
