@@ -8,6 +8,7 @@
 #include "common.hpp"
 #include "output_options.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/json.hpp"
@@ -41,7 +42,11 @@ std::string list(const SoilDatabase& db, const std::string& format) {
       all.push_back(soil_json(s));
     return json::dump(std::move(all));
   }
-  if (format == "csv") return soil_list_csv(soils);
+  if (format == "csv") {
+    return csv_context({"terramech soil list: " + std::to_string(soils.size()) + " soils in " +
+                        db.directory().string()}) +
+           soil_list_csv(soils);
+  }
   out << soil_list_table(soils);
   out << soils.size() << " soils in " << db.directory().string() << "\n";
   return out.str();

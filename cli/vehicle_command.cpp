@@ -11,6 +11,7 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_database.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
@@ -132,7 +133,9 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
     }
     out = json::dump(std::move(all));
   } else if (format == "csv") {
-    out = "id,name,mass_kg,body,gravity_m_per_s2,running_gear\n";
+    out = csv_context({"terramech vehicle list: " + std::to_string(files.size()) + " vehicles in " +
+                       dir.string()});
+    out += "id,name,mass_kg,body,gravity_m_per_s2,running_gear\n";
     for (const Vehicle& v : vehicles) {
       out += v.id + "," + csv_field(v.name) + "," + round_trip_number(v.mass) + "," + v.body + "," +
              round_trip_number(v.gravity) + "," + csv_field(running_gear(v)) + "\n";

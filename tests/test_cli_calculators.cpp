@@ -169,5 +169,7 @@ TEST_CASE("curve gives drawbar pull, torque and sinkage against slip for several
   const auto csv = cli({"curve", "--soil", "dry-sand-lll", "--diameter", "0.5", "--width", "0.2",
                         "--load", "500", "--model", "bekker", "--format", "csv"});
   CHECK(csv.status == 0);
-  CHECK(std::count(csv.out.begin(), csv.out.end(), '\n') == 1 + 51);
+  CHECK_THAT(csv.out, Catch::StartsWith("# terramech curve: "));  // # context lines (README)
+  const auto table = csv.out.substr(csv.out.find("\nload_N,") + 1);
+  CHECK(std::count(table.begin(), table.end(), '\n') == 1 + 51);
 }

@@ -70,8 +70,8 @@ TEST_CASE("compare prints text, CSV and an HTML page with the measured points ov
   const auto csv = cli({"compare", "--soil", "ding2011-simulant", "--data", kData, "--model",
                         "bekker", "--format", "csv"});
   REQUIRE(csv.status == 0);
-  CHECK_THAT(csv.out, Contains("bekker drawbar_pull [N]"));
-  CHECK(csv.out.find("wong-reece drawbar_pull") == std::string::npos);
+  CHECK_THAT(csv.out, Contains(",bekker_drawbar_pull_N,"));
+  CHECK(csv.out.find("wong_reece_drawbar_pull") == std::string::npos);
   test_support::TempDir dir;
   const auto page = (dir.path() / "c.html").string();
   const auto html = cli({"compare", "--soil", "ding2011-simulant", "--data", kData, "-o", page});

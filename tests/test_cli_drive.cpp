@@ -61,7 +61,10 @@ TEST_CASE("drive --format json follows the contract, csv has a row per step") {
       kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--start",
                        "4,6", "--distance", "50cm", "--model", "bekker", "--format", "csv"}));
   REQUIRE(csv.status == 0);
-  CHECK(std::count(csv.out.begin(), csv.out.end(), '\n') ==
+  // The # context lines (README, "Formats"), then the header and a row per step.
+  CHECK_THAT(csv.out, Catch::StartsWith("# terramech drive: curiosity on "));
+  const std::string table = csv.out.substr(csv.out.find("\nt_s,") + 1);
+  CHECK(std::count(table.begin(), table.end(), '\n') ==
         static_cast<std::ptrdiff_t>(steps.size()) + 1);
   CHECK_THAT(csv.out, Contains("wheel_axle_3_rut_2_sinkage_m"));
   {
@@ -77,7 +80,7 @@ TEST_CASE("drive --format json follows the contract, csv has a row per step") {
       }
       return out;
     };
-    const std::string& t = csv.out;
+    const std::string& t = table;
     const auto header = cells(t.substr(0, t.find('\n')));
     const std::size_t end = t.rfind('\n', t.size() - 2);
     const auto last = cells(t.substr(end + 1, t.size() - end - 2));

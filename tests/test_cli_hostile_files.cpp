@@ -176,10 +176,10 @@ TEST_CASE("an output through /proc writes the real file atomically and keeps its
   const fs::path fresh = fs::canonical(dir.path()) / "new.csv";
   CHECK(run(kCli, {"soil", "list", "--format", "csv", "-o", "/proc/self/root" + fresh.string()})
             .status == 0);
-  CHECK(slurp(fresh).rfind("id,name,", 0) == 0);
+  CHECK(slurp(fresh).find("\nid,name,") != std::string::npos);  // after the # line
   const auto streamed = run(kCli, {"soil", "list", "--format", "csv", "-o", "/dev/stdout"});
   CHECK(streamed.status == 0);
-  CHECK(streamed.out.rfind("id,name,", 0) == 0);
+  CHECK(streamed.out.find("\nid,name,") != std::string::npos);
 }
 
 TEST_CASE("soil show, list and export never write into the database") {
@@ -248,7 +248,7 @@ TEST_CASE("an output cleans the temporary files that killed writers left beside 
   CHECK(fs::exists(fresh));
   CHECK(fs::exists(locked));
   CHECK(fs::exists(mine));
-  CHECK(slurp(out).rfind("id,name,", 0) == 0);
+  CHECK(slurp(out).find("\nid,name,") != std::string::npos);
 }
 
 TEST_CASE("every write, fsync, close and rename of the writers can fail: nothing is lost") {
@@ -354,7 +354,7 @@ TEST_CASE("soil list reads one state of the directory while another process rena
     INFO(r.err);
     CHECK(r.status == 0);
     if (r.status != 0) break;
-    CHECK(lines(r.out) == 3);  // the header and two soils, never one or three
+    CHECK(lines(r.out) == 4);  // the # line, the header and two soils, never one or three
     ++listed;
   }
   stop = true;

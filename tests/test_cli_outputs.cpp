@@ -126,7 +126,8 @@ TEST_CASE("with -o the format follows the extension and nothing else goes to std
   r = cli({"curve", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load",
            "500", "--model", "bekker", "--body", "mars", "-o", csv.string()});
   REQUIRE(r.status == 0);
-  CHECK_THAT(slurp(csv), StartsWith("load_N,slip,drawbar_pull_N,"));
+  CHECK_THAT(slurp(csv),
+             StartsWith("# terramech curve: ") && Contains("\nload_N,slip,drawbar_pull_N,"));
   const auto mfp = dir.path() / "m.json";
   r = run(kCli, {"mfp", "--vehicle", "curiosity", "--vehicle-dir", kSource + "/vehicles", "-o",
                  mfp.string()});
@@ -355,7 +356,8 @@ TEST_CASE("every element carries one label in every format: wheel axle A rut R, 
   CHECK(wheels == labels);
   const auto csv = run(kCli, with(drive, {"--format", "csv"}));
   REQUIRE(csv.status == 0);
-  const std::string header = csv.out.substr(0, csv.out.find('\n'));
+  const std::size_t start = csv.out.find("\nt_s,") + 1;  // past the # context lines
+  const std::string header = csv.out.substr(start, csv.out.find('\n', start) - start);
   for (const auto& label : labels)
     CHECK_THAT(header, Contains(column(label) + "_torque_N_m"));
   for (const char* format : {"text", "html"}) {
@@ -375,7 +377,7 @@ TEST_CASE("an output's extension picks its format whatever its case") {
               .status == 0);
   CHECK_NOTHROW(parse_json(slurp(json_file)));
   REQUIRE(run(kCli, {"soil", "list", "-o", csv_file.string()}).status == 0);
-  CHECK_THAT(slurp(csv_file), StartsWith("id,name,"));
+  CHECK_THAT(slurp(csv_file), StartsWith("# terramech soil list: ") && Contains("\nid,name,"));
   const auto clash = run(kCli, {"soil", "list", "--format", "json", "-o", csv_file.string()});
   CHECK(clash.status == 2);
   CHECK_THAT(clash.err, Contains("is csv, but --format is json"));

@@ -126,6 +126,7 @@ TEST_CASE("CSV has one header and a consistent column count") {
   std::string line;
   std::vector<std::size_t> columns;
   while (std::getline(in, line)) {
+    if (line.starts_with("# ")) continue;  // the context lines before the table (README)
     columns.push_back(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1);
   }
   // A row per case and one per wheel at each case (2 soils x 4 slopes x (1 + 6)).
@@ -135,7 +136,8 @@ TEST_CASE("CSV has one header and a consistent column count") {
   CHECK(columns.front() == 32);
   // The wheels' rows at each case carry the weight's normal component between them.
   std::istringstream again(r.out);
-  std::getline(again, line);  // header
+  while (std::getline(again, line) && line.starts_with("# ")) {
+  }  // the context lines, then the header
   double weight = 0, slope = 0, sum = 0;
   int wheels = 0;
   const auto check_case = [&] {

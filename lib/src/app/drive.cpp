@@ -6,7 +6,9 @@
 #include "terramech/app/face.hpp"
 #include "terramech/app/run_files.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/traverse/drive_page.hpp"
@@ -162,11 +164,16 @@ Document drive_document(const DriveRun& run, const std::string& format) {
   const DriveResult& r = run.result;
   if (format == "json")
     return document_in(format, drive_json(r, run.vehicle, run.options, run.map), {});
-  return document_in(format, {},
-                     format == "csv"    ? drive_csv(r, run.vehicle)
-                     : format == "html" ? drive_page(r, run.vehicle, run.dem, run.terrain,
-                                                     model_word(run.options.performance.model))
-                                        : drive_text(r, run.vehicle, run.options, run.terrain));
+  return document_in(
+      format, {},
+      format == "csv"
+          ? csv_context({"terramech drive: " + run.vehicle.id + " on " + run.terrain,
+                         "evaluation: " + evaluation_line(run.vehicle, run.options.performance),
+                         std::string("status: ") + drive_status_name(r.status) + ": " + r.reason}) +
+                drive_csv(r, run.vehicle)
+      : format == "html" ? drive_page(r, run.vehicle, run.dem, run.terrain,
+                                      model_word(run.options.performance.model))
+                         : drive_text(r, run.vehicle, run.options, run.terrain));
 }
 
 }  // namespace terramech::app

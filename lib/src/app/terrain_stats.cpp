@@ -8,6 +8,7 @@
 #include "terramech/app/run_files.hpp"
 #include "terramech/app/terrain.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/terrain/feature_csv.hpp"
 #include "terramech/terrain/raster_io.hpp"
@@ -95,9 +96,10 @@ Document terrain_stats(TerrainStatsInputs o, const std::string& format) {
   if (!o.craters_csv.empty()) counted.push_back(count_craters(o.craters_csv));
   if (!o.rocks_csv.empty()) counted.push_back(count_rocks(o.rocks_csv));
   if (format == "json") return document_in(format, terrain_stats_json(o.dem, s, counted), {});
-  return document_in(
-      format, {},
-      format == "csv" ? terrain_stats_csv(s, counted) : terrain_stats_text(o.dem, s, counted));
+  return document_in(format, {},
+                     format == "csv" ? csv_context({"terramech terrain stats: " + o.dem}) +
+                                           terrain_stats_csv(s, counted)
+                                     : terrain_stats_text(o.dem, s, counted));
 }
 
 }  // namespace terramech::app

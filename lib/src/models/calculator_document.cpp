@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "terramech/io/format.hpp"
+#include "terramech/io/roundoff.hpp"
 #include "terramech/io/text_table.hpp"
 
 namespace terramech {
@@ -29,8 +30,7 @@ std::string text_value(const CalculatorFigure& f, const CalculatorPoint& p) {
   for (const CalculatorFigure& g : p.figures) {
     if (!g.absent && g.unit == f.unit) scale = std::max(scale, std::abs(g.value));
   }
-  const double v = std::abs(f.value) < 1e-9 * scale ? 0.0 : f.value;
-  return format_number(v * f.text_scale, 4);
+  return format_number(without_roundoff(f.value, scale) * f.text_scale, 4);
 }
 
 // The unit of a figure as a CSV header suffix ("_N_m", "_deg"; none when dimensionless): SI, and

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/html_page.hpp"
 #include "terramech/io/svg_plot.hpp"
@@ -43,6 +44,7 @@ json::Value curve_json(const WheelCurves& c) {
 
 std::string curve_csv(const WheelCurves& c) {
   std::ostringstream out;
+  out << csv_context({"terramech curve: " + curve_title(c), "model: " + c.model});
   out << "load_N,slip,drawbar_pull_N,torque_N_m,sinkage_m\n";
   for (const WheelCurve& curve : c.curves) {
     for (const auto& r : curve.points) {

@@ -2,7 +2,9 @@
 #include <numbers>
 #include <sstream>
 
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/performance/evaluation_document.hpp"
 #include "terramech/performance/verdict.hpp"
 #include "terramech/report/report.hpp"
 
@@ -26,6 +28,11 @@ constexpr int kVehicleColumns = 17;
 std::string report_csv(const Report& r) {
   constexpr double kDeg = std::numbers::pi / 180.0;
   std::ostringstream o;
+  std::string soils;
+  for (const auto& s : r.soils)
+    soils += (soils.empty() ? "" : ", ") + s.soil.id;
+  o << csv_context({"terramech report: " + r.vehicle.id + " (" + r.vehicle.name + ")",
+                    "soils: " + soils, "evaluation: " + evaluation_line(r.vehicle, r.options)});
   o << "vehicle,soil,slope_deg,weight_N,status,compaction_resistance_N,bulldozing_resistance_N,"
        "gravitational_resistance_N,other_resistance_N,soil_thrust_N,drawbar_pull_N,"
        "drawbar_pull_to_weight,max_drawbar_pull_to_weight,feasible,slip,"

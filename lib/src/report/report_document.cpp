@@ -1,6 +1,7 @@
 #include "report/report_document.hpp"
 
 #include "terramech/io/format.hpp"
+#include "terramech/io/roundoff.hpp"
 #include "terramech/io/text_table.hpp"
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/verdict.hpp"
@@ -24,7 +25,7 @@ std::string or_dash(double v, bool ok) {
 // `v` for the text, round-off below 1e-9 of `scale` (the weight for a force, 1 for a ratio)
 // shown as 0.
 std::string scaled(double v, double scale, bool ok = true) {
-  return or_dash(std::abs(v) < 1e-9 * std::abs(scale) ? 0.0 : v, ok);
+  return or_dash(without_roundoff(v, scale), ok);
 }
 
 std::string vehicle_line(const Vehicle& v) {

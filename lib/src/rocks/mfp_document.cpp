@@ -2,9 +2,11 @@
 
 #include <sstream>
 #include <utility>
+#include <vector>
 
 #include <fmt/format.h>
 
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
 
 namespace terramech {
@@ -91,14 +93,26 @@ json::Value mfp_json(const MfpRun& r) {
   return json::Value(std::move(out));
 }
 
+namespace {
+
+// The first lines of the text, and the CSV's context lines: what was computed, for what.
+std::vector<std::string> mfp_heading(const MfpRun& r) {
+  return {"terramech mfp: mean free path among rocks (" + r.site.name + ", " + mode_name(r.mode) +
+              " density)",
+          "vehicle diagonal " + format_number(r.diagonal) + " m, length " +
+              format_number(r.length) + " m; negotiable rock height " +
+              format_number(r.rock_height) +
+              " m, so rocks of diameter >= " + format_number(r.min_diameter) + " m block it"};
+}
+
+}  // namespace
+
 std::string mfp_text(const MfpRun& r) {
   const MeanFreePath& mfp = r.mfp;
+  const std::vector<std::string> heading = mfp_heading(r);
   std::ostringstream text;
-  text << "terramech mfp: mean free path among rocks (" << r.site.name << ", " << mode_name(r.mode)
-       << " density)\n"
-       << "  vehicle diagonal " << format_number(r.diagonal) << " m, length "
-       << format_number(r.length) << " m; negotiable rock height " << format_number(r.rock_height)
-       << " m, so rocks of diameter >= " << format_number(r.min_diameter) << " m block it\n"
+  text << heading[0] << "\n"
+       << "  " << heading[1] << "\n"
        << "  mean free path   " << format_number(mfp.mean_free_path)
        << " m = " << format_number(mfp.mean_free_path / r.length) << " vehicle lengths (eq. 17)\n"
        << "  Poisson mean     " << format_number(mfp.poisson_mean_distance)
@@ -136,9 +150,9 @@ std::string mfp_text(const MfpRun& r) {
 }
 
 std::string mfp_csv(const MfpRun& r) {
-  std::string csv;
+  std::string csv = csv_context(mfp_heading(r));
   if (r.table) {
-    csv = "min_diameter_m,number_of_rocks,rock_height_m,mean_free_path_m\n";
+    csv += "min_diameter_m,number_of_rocks,rock_height_m,mean_free_path_m\n";
     for (const MfpTableRow& row : *r.table) {
       csv += round_trip_number(row.min_diameter) + "," + round_trip_number(row.number_of_rocks) +
              "," + round_trip_number(row.rock_height) + "," +
@@ -147,7 +161,7 @@ std::string mfp_csv(const MfpRun& r) {
     return csv;
   }
   if (r.scale_sweep) {
-    csv = "scale,diagonal_m,min_diameter_m,mean_free_path_m,mean_free_path_in_lengths\n";
+    csv += "scale,diagonal_m,min_diameter_m,mean_free_path_m,mean_free_path_in_lengths\n";
     for (const auto& p : r.scale_sweep->points) {
       csv += round_trip_number(p.scale) + "," + round_trip_number(p.diagonal) + "," +
              round_trip_number(p.min_diameter) + "," + round_trip_number(p.mean_free_path) + "," +
@@ -155,7 +169,8 @@ std::string mfp_csv(const MfpRun& r) {
     }
     return csv;
   }
-  return "min_diameter_m,rock_height_m,diagonal_m,mean_free_path_m,mean_free_path_in_lengths\n" +
+  return csv +
+         "min_diameter_m,rock_height_m,diagonal_m,mean_free_path_m,mean_free_path_in_lengths\n" +
          round_trip_number(r.min_diameter) + "," + round_trip_number(r.rock_height) + "," +
          round_trip_number(r.diagonal) + "," + round_trip_number(r.mfp.mean_free_path) + "," +
          round_trip_number(r.mfp.mean_free_path / r.length) + "\n";

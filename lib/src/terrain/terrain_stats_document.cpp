@@ -1,12 +1,15 @@
 #include "terramech/terrain/terrain_stats_document.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <sstream>
 
 #include <fmt/format.h>
 
 #include "terramech/io/format.hpp"
+#include "terramech/io/roundoff.hpp"
 
 namespace terramech {
 namespace {
@@ -24,14 +27,22 @@ double z_score(const SizeBin& b) {
 std::string terrain_stats_text(const std::string& dem, const TerrainStatistics& s,
                                const std::vector<CountedFeatures>& counted) {
   const GridGeometry& g = s.geometry;
+  // Heights below round-off of the surface's own scale (its largest height from 0 or its rms)
+  // show as 0: a zero-mean surface has mean 0 m, not -1.511e-17 m. A DEM file holds Float32
+  // heights, whose resolution is Float32's epsilon of that scale: the text shows nothing finer.
+  const double scale = std::max({std::abs(s.min_height), std::abs(s.max_height), s.rms_height});
+  const auto height = [scale](double v) {
+    return format_number(
+        without_roundoff(v, scale, static_cast<double>(std::numeric_limits<float>::epsilon())));
+  };
   std::ostringstream t;
   t << "terramech terrain stats: " << dem << "\n"
     << "  size          " << format_number(g.width()) << " m x " << format_number(g.height())
     << " m (" << g.columns << " x " << g.rows << " cells of " << format_number(g.cell_x) << " m x "
     << format_number(g.cell_y) << " m)\n"
-    << "  heights       " << format_number(s.min_height) << " to " << format_number(s.max_height)
-    << " m, mean " << format_number(s.mean_height) << " m\n"
-    << "  rms height    " << format_number(s.rms_height) << " m (about the mean plane)\n"
+    << "  heights       " << height(s.min_height) << " to " << height(s.max_height) << " m, mean "
+    << height(s.mean_height) << " m\n"
+    << "  rms height    " << height(s.rms_height) << " m (about the mean plane)\n"
     << "  Hurst         " << format_number(s.hurst, 3) << " (variogram over "
     << format_number(s.hurst_lag_min) << " to " << format_number(s.hurst_lag_max)
     << " m; fractal dimension " << format_number(3.0 - s.hurst, 3) << ")\n"

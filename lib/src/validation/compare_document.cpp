@@ -37,8 +37,9 @@ json::Value stats_json(const ErrorStats& s) {
       {"n", s.n}, {"bias", s.bias}, {"rmse", s.rmse}, {"max_abs_error", s.max_abs_error}};
 }
 
+// A CSV cell: the shortest decimal that reads back exactly (README, "Formats"); empty for none.
 std::string cell(std::optional<double> v) {
-  return v ? format_number(*v, 6) : "";
+  return v ? round_trip_number(*v) : "";
 }
 
 std::string stats_table(const std::vector<ModelComparison>& cs) {
@@ -116,23 +117,25 @@ std::string compare_csv(const Soil& soil, const WheelTests& t,
   o << "# terramech compare: soil " << soil.id << ", data " << t.origin << "\n";
   for (const auto& c : t.comments)
     o << "# " << c << "\n";
-  o << "line [-],diameter [m],width [m],load [N],slip [-],measured drawbar_pull [N],measured "
-       "torque [N m],measured sinkage [m]";
+  // SI units in the header, one spelling per unit (README, "Formats"): `name_unit`.
+  o << "line,diameter_m,width_m,load_N,slip,measured_drawbar_pull_N,measured_torque_N_m,"
+       "measured_sinkage_m";
   for (const auto& c : cs) {
-    const std::string m = wheel_model_name(c.model);
-    o << "," << m << " drawbar_pull [N]," << m << " torque [N m]," << m << " sinkage [m]";
+    std::string m = wheel_model_name(c.model);
+    std::replace(m.begin(), m.end(), '-', '_');
+    o << "," << m << "_drawbar_pull_N," << m << "_torque_N_m," << m << "_sinkage_m";
   }
   o << "\n";
   for (std::size_t k = 0; k < t.points.size(); ++k) {
     const auto& p = t.points[k];
-    o << p.line << "," << format_number(p.diameter, 6) << "," << format_number(p.width, 6) << ","
-      << format_number(p.load, 6) << "," << format_number(p.slip, 6);
+    o << p.line << "," << round_trip_number(p.diameter) << "," << round_trip_number(p.width) << ","
+      << round_trip_number(p.load) << "," << round_trip_number(p.slip);
     for (int q = 0; q < 3; ++q)
       o << "," << cell(measured(p, q));
     for (const auto& c : cs) {
       const auto& w = c.predictions[k];
       for (int q = 0; q < 3; ++q) {
-        o << "," << (w.immobilised ? "" : format_number(predicted(w, q), 6));
+        o << "," << (w.immobilised ? "" : round_trip_number(predicted(w, q)));
       }
     }
     o << "\n";

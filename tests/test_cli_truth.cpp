@@ -1,0 +1,129 @@
+// Every output tells the truth (issue 30, "Files and help"): the README's claims (the soil
+// count, the "Formats" section: `#` context lines and SI units in every CSV header, round-off
+// shown as 0) read against the outputs; soil diff's uncertainty in its value's unit;
+// traversability counts as JSON integers; vehicle show and validate; the help texts say what
+// the code does; an unknown option gets a suggestion; a mass in pounds names lbm.
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include "support.hpp"
+
+using Catch::Matchers::Contains;
+using Catch::Matchers::StartsWith;
+using test_support::Json;
+using test_support::parse_json;
+using test_support::run;
+using test_support::slurp;
+using test_support::TempDir;
+
+namespace {
+
+// TERRAMECH_TEST_CLI=<another build> runs the cases against it (to see them fail before a fix).
+const std::string kCli = test_support::cli_under_test();
+const std::string kSource = TERRAMECH_SOURCE_DIR;
+
+// A run with the shipped soils and vehicles (the defaults when neither directory is set).
+test_support::RunResult cli(const std::vector<std::string>& args) {
+  return run(kCli, args);
+}
+
+// The README's "Formats and -o" section.
+std::string formats_section() {
+  const std::string readme = slurp(kSource + "/README.md");
+  const auto begin = readme.find("## Formats and `-o`");
+  REQUIRE(begin != std::string::npos);
+  const auto end = readme.find("\n## ", begin + 1);
+  return readme.substr(begin, end - begin);
+}
+
+// A DEM of `size` with the given rms, written by terrain generate into `dir`.
+std::string site(const TempDir& dir, const std::string& name = "site.tif") {
+  const std::string dem = (dir.path() / name).string();
+  REQUIRE(run(kCli, {"terrain", "generate", "--size", "8m", "--resolution", "10cm", "--rms", "1cm",
+                     "-o", dem})
+              .status == 0);
+  return dem;
+}
+
+}  // namespace
+
+TEST_CASE("README: the soil count is the number of files in soils/") {
+  // README said "30 cited soils" with 31 in soils/.
+  const std::string readme = slurp(kSource + "/README.md");
+  std::smatch m;
+  REQUIRE(std::regex_search(readme, m, std::regex(R"(`soils/`: (\d+) cited soils)")));
+  CHECK(std::stoul(m[1].str()) == test_support::soil_ids_in(kSource + "/soils").size());
+}
+
+TEST_CASE("README Formats: every CSV opens with # context lines, then SI units in its header") {
+  // report, mfp, soil list, vehicle list, drive, curve and terrain stats wrote no # lines; the
+  // compare CSV wrote `diameter [m]` headers and 6-digit numbers.
+  const std::string formats = formats_section();
+  CHECK_THAT(formats, Contains("`#` lines for") && Contains("context"));
+  CHECK_THAT(formats, Contains("round-off as 0"));
+  TempDir dir;
+  const std::string dem = site(dir);
+  const std::vector<std::vector<std::string>> commands = {
+      {"wheel", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load", "300",
+       "--slip", "0.2"},
+      {"track", "--soil", "marssim-sand", "--length", "1 m", "--width", "0.3 m", "--load", "2 kN",
+       "--slip", "0.2"},
+      {"curve", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load", "300"},
+      {"report", "curiosity", "--soil", "marssim-sand", "--slope", "5"},
+      {"mfp", "--diagonal", "2.397", "--min-diameter", "0.3"},
+      {"compare", "--soil", "ding2011-simulant", "--data",
+       kSource + "/tests/data/ding2011-smooth.csv", "--model", "bekker"},
+      {"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--start", "3,4",
+       "--heading", "0", "--distance", "20cm", "--model", "bekker"},
+      {"terrain", "stats", dem},
+      {"soil", "list"},
+      {"vehicle", "list"}};
+  for (auto args : commands) {
+    args.insert(args.end(), {"--format", "csv"});
+    const auto r = cli(args);
+    INFO(args.front() << " " << args[1] << ": " << r.err);
+    REQUIRE(r.status == 0);
+    const std::string title =
+        args.front() == "terrain" || args.front() == "soil" || args.front() == "vehicle"
+            ? "# terramech " + args[0] + " " + args[1]
+            : "# terramech " + args[0];
+    CHECK_THAT(r.out, StartsWith(title));
+    std::istringstream in(r.out);
+    std::string line;
+    while (std::getline(in, line) && line.rfind('#', 0) == 0) {
+    }
+    // The header: names of letters, digits and underscores (the unit after the last one), no
+    // `[unit]` and no spaces.
+    std::istringstream header(line);
+    std::size_t columns = 0;
+    for (std::string column; std::getline(header, column, ',');) {
+      INFO(column);
+      CHECK(std::regex_match(column, std::regex(R"([a-z][A-Za-z0-9_^()+]*)")));
+      ++columns;
+    }
+    // One rectangular table.
+    while (std::getline(in, line)) {
+      if (line.find('"') != std::string::npos) continue;  // a quoted name may hold commas
+      CHECK(static_cast<std::size_t>(std::count(line.begin(), line.end(), ',')) + 1 == columns);
+    }
+  }
+}
+
+TEST_CASE("README Formats: terrain stats shows round-off of a zero-mean surface as 0") {
+  // `mean -1.511e-17 m` for a surface generated with mean 0.
+  TempDir dir;
+  const auto r = run(kCli, {"terrain", "stats", site(dir)});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains(", mean 0 m\n"));
+  CHECK_THAT(r.out, !Contains("e-1"));
+  // The CSV and JSON keep the exact value (text only shows round-off as 0).
+  const auto j = parse_json(run(kCli, {"terrain", "stats", site(dir), "--format", "json"}).out);
+  CHECK(std::abs(j.at("mean_height").get<double>()) < 1e-9);
+}
