@@ -127,3 +127,14 @@ TEST_CASE("README Formats: terrain stats shows round-off of a zero-mean surface 
   const auto j = parse_json(run(kCli, {"terrain", "stats", site(dir), "--format", "json"}).out);
   CHECK(std::abs(j.at("mean_height").get<double>()) < 1e-9);
 }
+
+TEST_CASE("soil diff and soil show give an uncertainty in the unit of its value") {
+  // `+/- 0.08727 (SI)` beside `35 deg`.
+  const auto r = cli({"soil", "diff", "lunar-regolith", "marssim-sand"});
+  REQUIRE(r.status == 0);
+  CHECK_THAT(r.out, Contains("lunar-regolith: +/- 5 deg"));
+  CHECK_THAT(r.out, Contains("+/- 40 kg/m^3"));
+  CHECK_THAT(r.out, !Contains("(SI)"));
+  const auto show = cli({"soil", "show", "lunar-regolith"});
+  CHECK_THAT(show.out, Contains("uncertainty.shear.friction_angle  +/- 5 deg"));
+}

@@ -55,9 +55,12 @@ std::vector<std::pair<std::string, std::string>> soil_rows(const Soil& s) {
   }
   for (const auto& [k, v] : s.assumed)
     rows.emplace_back("assumed." + k, v);
+  // An uncertainty in the unit of its parameter's value (a friction angle's in degrees).
   for (const auto& [k, u] : s.uncertainty) {
+    const SoilField* p = find_soil_field(k);
     rows.emplace_back("uncertainty." + k,
-                      (u.standard_deviation ? "sd " : "+/- ") + format_number(u.value) + " (SI)");
+                      (u.standard_deviation ? "sd " : "+/- ") +
+                          (p != nullptr ? p->text(u.value) : format_number(u.value) + " (SI)"));
   }
   if (!s.notes.empty()) rows.emplace_back("notes", s.notes);
   return rows;
