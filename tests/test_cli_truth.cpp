@@ -138,3 +138,23 @@ TEST_CASE("soil diff and soil show give an uncertainty in the unit of its value"
   const auto show = cli({"soil", "show", "lunar-regolith"});
   CHECK_THAT(show.out, Contains("uncertainty.shear.friction_angle  +/- 5 deg"));
 }
+
+TEST_CASE("terrain traversability writes its counts as JSON integers") {
+  // "go": 555.0 against docs/json.md (a count is an integer).
+  TempDir dir;
+  const std::string dem = site(dir);
+  const auto t =
+      cli({"terrain", "traversability", dem, "--vehicle", "yutu", "--soil", "marssim-sand",
+           "--model", "bekker", "-o", (dir.path() / "t.tif").string(), "--format", "json"});
+  INFO(t.err);
+  REQUIRE(t.status == 0);
+  const auto j = parse_json(t.out);
+  std::int64_t cells = 0;
+  for (const auto& [k, v] : j.at("cells").get_ref<const Json::object_t&>()) {
+    INFO(k);
+    CHECK(v.is_number_integer());
+    cells += v.get<std::int64_t>();
+  }
+  CHECK(cells == 80 * 80);
+  CHECK(j.at("rocks_too_tall").is_number_integer());
+}

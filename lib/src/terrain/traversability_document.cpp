@@ -55,7 +55,7 @@ json::Value traversability_json(const TraversabilityMap& map, const Vehicle& veh
   json::Object counts;
   for (const CellVerdict v :
        {CellVerdict::go, CellVerdict::too_steep, CellVerdict::rock, CellVerdict::soil}) {
-    counts.emplace_back(verdict_word(v), static_cast<double>(map.count(v)));
+    counts.emplace_back(verdict_word(v), map.count(v));  // integers (docs/json.md)
   }
   return json::Object{{"dem", dem},
                       {"map", map_file},
@@ -65,7 +65,7 @@ json::Value traversability_json(const TraversabilityMap& map, const Vehicle& veh
                       {"baseline", map.baseline},
                       {"max_rock_height", map.max_rock_height ? json::Value(*map.max_rock_height)
                                                               : json::Value(nullptr)},
-                      {"rocks_too_tall", static_cast<double>(map.rocks_too_tall)},
+                      {"rocks_too_tall", map.rocks_too_tall},
                       {"soils", std::move(soil_rows)},
                       {"cells", std::move(counts)},
                       {"traversable_fraction", totals.traversable_fraction},
