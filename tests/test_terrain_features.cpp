@@ -7,6 +7,7 @@
 #include <boost/math/quadrature/exp_sinh.hpp>
 #include <boost/math/quadrature/gauss_kronrod.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <numbers>
@@ -266,6 +267,44 @@ TEST_CASE("soil rules: slope, craters and patches, first match wins") {
   CHECK(rocky <= 6400 / 4);
   const SoilMap again = apply_soil_rules(rules, g, {crater}, 3);
   CHECK(again.cells == map.cells);
+}
+
+TEST_CASE("soil-map patches cover the fraction asked exactly, or warn with the cover achieved") {
+  // Patches asked for 20 % covered 13.9 % where earlier rules had taken part of the field's top
+  // fraction, without a word.
+  test_support::TempDir dir;
+  HeightGrid g = flat(80, 0.25);
+  const double tilt = std::tan(20.0 * std::numbers::pi / 180.0);
+  for (std::size_t r = 0; r < 80; ++r)
+    for (std::size_t c = 40; c < 80; ++c)
+      g.at(c, r) = tilt * (g.geometry.x(c) - 10.0);
+  const auto count = [](const SoilMap& map, std::uint16_t v) {
+    return static_cast<std::size_t>(std::count(map.cells.begin(), map.cells.end(), v));
+  };
+  const SoilRules some = read_soil_rules(dir.write("some.yaml",
+                                                   "default: a\n"
+                                                   "rules:\n"
+                                                   "  - soil: steep\n"
+                                                   "    slope_above: 15 deg\n"
+                                                   "  - soil: rocky\n"
+                                                   "    patches: {fraction: 20 %, size: 2 m}\n"));
+  std::vector<std::string> warnings;
+  const SoilMap map = apply_soil_rules(some, g, {}, 3, &warnings);
+  CHECK(count(map, 2) == 1280);  // 20 % of 6400 cells, though the slope rule took half
+  CHECK(warnings.empty());
+  const SoilRules most = read_soil_rules(dir.write("most.yaml",
+                                                   "default: a\n"
+                                                   "rules:\n"
+                                                   "  - soil: steep\n"
+                                                   "    slope_above: 15 deg\n"
+                                                   "  - soil: rocky\n"
+                                                   "    patches: {fraction: 60 %, size: 2 m}\n"));
+  const SoilMap full = apply_soil_rules(most, g, {}, 3, &warnings);
+  const std::size_t left = count(full, 2);
+  CHECK(left + count(full, 1) == 6400);  // every cell the slope rule left
+  REQUIRE(warnings.size() == 1);
+  CHECK_THAT(warnings[0],
+             Catch::Contains("patches of rocky cover") && Catch::Contains("not the 60 % asked"));
 }
 
 TEST_CASE("soil rules are read strictly") {

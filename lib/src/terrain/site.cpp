@@ -31,7 +31,8 @@ Site generate_site(const SiteOptions& o) {
     }
   }
   if (o.soil_rules) {
-    site.soil_map = apply_soil_rules(*o.soil_rules, site.dem, site.craters, o.fbm.seed);
+    site.soil_map =
+        apply_soil_rules(*o.soil_rules, site.dem, site.craters, o.fbm.seed, &site.warnings);
   }
   return site;
 }

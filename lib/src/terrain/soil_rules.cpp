@@ -7,6 +7,7 @@
 #include "io/yaml_fields.hpp"
 #include "terrain/spectral_field.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/id.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/numerics/random.hpp"
@@ -98,7 +99,8 @@ std::vector<std::string> soils_named(const SoilRules& rules) {
 }
 
 SoilMap apply_soil_rules(const SoilRules& rules, const HeightGrid& grid,
-                         const std::vector<Crater>& craters, std::uint64_t seed) {
+                         const std::vector<Crater>& craters, std::uint64_t seed,
+                         std::vector<std::string>* warnings) {
   const GridGeometry& g = grid.geometry;
   SoilMap map;
   map.geometry = g;
@@ -138,14 +140,30 @@ SoilMap apply_soil_rules(const SoilRules& rules, const HeightGrid& grid,
       const std::vector<double> field = detail::spectral_field(
           g.columns, g.rows, g.cell_x, g.cell_y,
           [k](double f2) { return std::exp(-0.5 * k * k * f2); }, random);
-      std::vector<double> sorted = field;
-      const auto q = static_cast<std::size_t>(
-          std::floor((1.0 - *rule.patch_fraction) * static_cast<double>(sorted.size() - 1)));
-      std::nth_element(sorted.begin(), sorted.begin() + static_cast<std::ptrdiff_t>(q),
-                       sorted.end());
-      const double threshold = sorted[q];
+      // The undecided cells where the field is highest, as many as the fraction asks of the
+      // whole map (ties, which a continuous field hardly has, broken by the cell's index).
+      std::vector<std::size_t> free;
       for (std::size_t i = 0; i < g.cells(); ++i) {
-        if (map.cells[i] == kUndecided && field[i] > threshold) map.cells[i] = value;
+        if (map.cells[i] == kUndecided) free.push_back(i);
+      }
+      const auto wanted = static_cast<std::size_t>(
+          std::llround(*rule.patch_fraction * static_cast<double>(g.cells())));
+      const std::size_t taken = std::min(wanted, free.size());
+      if (taken > 0) {
+        std::nth_element(free.begin(), free.begin() + static_cast<std::ptrdiff_t>(taken - 1),
+                         free.end(), [&field](std::size_t a, std::size_t b) {
+                           return field[a] > field[b] || (field[a] == field[b] && a < b);
+                         });
+        for (std::size_t n = 0; n < taken; ++n)
+          map.cells[free[n]] = value;
+      }
+      if (taken < wanted && warnings != nullptr) {
+        const double cells = static_cast<double>(g.cells());
+        warnings->push_back(
+            rules.origin + ":" + std::to_string(rule.line) + ": patches of " + rule.soil +
+            " cover " + format_number(100.0 * static_cast<double>(taken) / cells, 3) +
+            " % of the map, not the " + format_number(100.0 * *rule.patch_fraction, 3) +
+            " % asked: earlier rules took the other cells");
       }
     }
   }

@@ -53,9 +53,13 @@ struct SoilRules {
 
 /// The soil map of `grid`: raster value k means soils_named(rules)[k]. Patch fields use the
 /// `soil` stream of `seed`, one field per patches rule in order; each is a Gaussian field with
-/// spectrum `exp(-(pi size f)^2)` thresholded at its (1 - fraction) quantile: its patches
-/// cover that fraction of the map exactly, of which cells taken by earlier rules stay theirs.
+/// spectrum `exp(-(pi size f)^2)`, and its patches are the cells still undecided where the field
+/// is highest, as many as the fraction [-] of the map's cells (to the nearest cell): they cover
+/// that fraction of the map exactly, and cells taken by earlier rules stay theirs. When fewer
+/// cells than that are left, the patches take them all and `warnings` (when given) gets one
+/// line with the cover achieved.
 [[nodiscard]] SoilMap apply_soil_rules(const SoilRules& rules, const HeightGrid& grid,
-                                       const std::vector<Crater>& craters, std::uint64_t seed);
+                                       const std::vector<Crater>& craters, std::uint64_t seed,
+                                       std::vector<std::string>* warnings = nullptr);
 
 }  // namespace terramech
