@@ -226,6 +226,13 @@ def write_csv(args, columns, result, out):
         out.write(",".join(text(c[k]) for c in table) + "\n")
 
 
+def current_umask():
+    """The process's umask (read by setting it and setting it back)."""
+    mask = os.umask(0o022)
+    os.umask(mask)
+    return mask
+
+
 def main(argv=None):
     args = parse(argv)
     columns = grid(args)
@@ -241,6 +248,11 @@ def main(argv=None):
         with tempfile.NamedTemporaryFile("w", dir=folder, suffix=".csv", delete=False) as f:
             try:
                 write_csv(args, columns, result, f)
+                f.flush()
+                # mkstemp makes the file 0600; an output follows the umask like every other
+                # writer's (the CLI's -o: 0644 under umask 022).
+                os.chmod(f.fileno(), 0o666 & ~current_umask())
+                os.fsync(f.fileno())
             except BaseException:
                 os.unlink(f.name)
                 raise

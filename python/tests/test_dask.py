@@ -92,3 +92,15 @@ def test_bad_arguments_exit_2_with_one_line(tmp_path, args, word):
     assert done.returncode == 2
     assert done.stderr.count("\n") == 1 and word in done.stderr, done.stderr
     assert not (tmp_path / "out.csv").exists()
+
+
+def test_the_csv_follows_the_umask(tmp_path):
+    # The CSV was written by tempfile (mode 0600) and renamed: under umask 022 every other
+    # writer's output is 0644.
+    old = os.umask(0o022)
+    try:
+        done = run(tmp_path, *GRID, "--local", "-o", "local.csv")
+    finally:
+        os.umask(old)
+    assert done.returncode == 0, done.stderr
+    assert (tmp_path / "local.csv").stat().st_mode & 0o777 == 0o644
