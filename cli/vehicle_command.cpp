@@ -3,15 +3,17 @@
 #include <algorithm>
 #include <filesystem>
 #include <iostream>
+#include <numbers>
+#include <optional>
 
 #include <fmt/format.h>
 
 #include "common.hpp"
 #include "output_options.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/json.hpp"
-#include "terramech/io/csv_context.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_database.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
@@ -46,6 +48,187 @@ std::string running_gear(const Vehicle& v) {
   return std::to_string(v.legs->count) + " legs";
 }
 
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+const char* steering_word(SteeringKind k) {
+  switch (k) {
+    case SteeringKind::skid:
+      return "skid";
+    case SteeringKind::ackermann:
+      return "ackermann";
+    case SteeringKind::four_wheel:
+      return "four-wheel";
+  }
+  return "skid";
+}
+
+const char* suspension_word(Chassis::Suspension s) {
+  return s == Chassis::Suspension::rigid ? "rigid" : "rocker-bogie";
+}
+
+json::Value optional_number(const std::optional<double>& v) {
+  return v ? json::Value(*v) : json::Value(nullptr);
+}
+
+json::Value grousers_json(const Grousers& g) {
+  return json::Object{{"count", g.count}, {"height", g.height}};
+}
+
+// `vehicle show --format json`: every field of the file as read, SI units (angles in radians,
+// docs/json.md), null for an optional value the file does not give.
+json::Value vehicle_json(const Vehicle& v) {
+  const char* locomotion = v.wheels ? "wheeled" : v.tracks ? "tracked" : "legged";
+  auto out = json::object(16);
+  out.emplace_back("id", v.id);
+  out.emplace_back("name", v.name);
+  out.emplace_back("source", v.source);
+  out.emplace_back("mass", v.mass);
+  out.emplace_back("body", v.body);
+  out.emplace_back("gravity", v.gravity);
+  out.emplace_back("locomotion", locomotion);
+  if (v.wheels) {
+    const WheelSet& w = *v.wheels;
+    out.emplace_back("wheels", json::Object{{"count", w.count},
+                                            {"diameter", w.diameter},
+                                            {"width", w.width},
+                                            {"driven", w.driven},
+                                            {"per_rut", w.per_rut},
+                                            {"grousers", grousers_json(w.grousers)}});
+  } else if (v.tracks) {
+    const TrackSet& t = *v.tracks;
+    out.emplace_back("tracks", json::Object{{"count", t.count},
+                                            {"contact_length", t.contact_length},
+                                            {"width", t.width},
+                                            {"grousers", grousers_json(t.grousers)}});
+  } else if (v.legs) {
+    const LegSet& l = *v.legs;
+    out.emplace_back("legs", json::Object{{"count", l.count},
+                                          {"in_stance", l.in_stance},
+                                          {"foot_diameter", optional_number(l.foot_diameter)},
+                                          {"foot_length", optional_number(l.foot_length)},
+                                          {"foot_width", optional_number(l.foot_width)},
+                                          {"stride", l.stride}});
+  }
+  const VehicleGeometry& g = v.geometry;
+  out.emplace_back("geometry",
+                   json::Object{{"wheelbase", optional_number(g.wheelbase)},
+                                {"track_width", optional_number(g.track_width)},
+                                {"cg_height", optional_number(g.cg_height)},
+                                {"ground_clearance", optional_number(g.ground_clearance)},
+                                {"length", optional_number(g.length)},
+                                {"width", optional_number(g.width)}});
+  if (v.steering) {
+    out.emplace_back("steering",
+                     json::Object{{"type", steering_word(v.steering->kind)},
+                                  {"max_steer_angle", optional_number(v.steering->max_steer_angle)},
+                                  {"lateral_resistance_coefficient",
+                                   optional_number(v.steering->lateral_resistance_coefficient)}});
+  } else {
+    out.emplace_back("steering", nullptr);
+  }
+  if (v.chassis) {
+    const Chassis& c = *v.chassis;
+    json::Array positions;
+    for (const auto& xy : c.wheel_positions)
+      positions.push_back(json::Array{xy[0], xy[1]});
+    out.emplace_back("chassis", json::Object{{"suspension", suspension_word(c.suspension)},
+                                             {"wheel_positions", std::move(positions)},
+                                             {"rocker_pivot", optional_number(c.rocker_pivot)},
+                                             {"bogie_pivot", optional_number(c.bogie_pivot)},
+                                             {"assumed", c.assumed}});
+  } else {
+    out.emplace_back("chassis", nullptr);
+  }
+  out.emplace_back("wheel_test_data",
+                   v.wheel_test_data ? json::Value(*v.wheel_test_data) : json::Value(nullptr));
+  out.emplace_back("notes", v.notes);
+  return json::Value(std::move(out));
+}
+
+std::string grousers_text(const Grousers& g) {
+  return g.count > 0 ? std::to_string(g.count) + " of " + format_number(g.height) + " m" : "none";
+}
+
+// `vehicle show` as text: every field of the file, one line each.
+std::string vehicle_text(const Vehicle& v) {
+  std::string out = fmt::format(
+      "{}: {}\n  source     {}\n  mass       {} kg on {} (g = {} m/s^2)\n  running    {}\n", v.id,
+      v.name, v.source, format_number(v.mass), v.body, format_number(v.gravity), running_gear(v));
+  if (v.wheels) {
+    const WheelSet& w = *v.wheels;
+    out += fmt::format("  driven     {} of {} wheels\n  per rut    {}\n  grousers   {}\n", w.driven,
+                       w.count, w.per_rut, grousers_text(w.grousers));
+  } else if (v.tracks) {
+    out += fmt::format("  grousers   {}\n", grousers_text(v.tracks->grousers));
+  } else if (v.legs) {
+    const LegSet& l = *v.legs;
+    out += fmt::format("  in stance  {} of {} legs\n  stride     {} m\n", l.in_stance, l.count,
+                       format_number(l.stride));
+    if (l.foot_diameter) out += "  foot       round, " + format_number(*l.foot_diameter) + " m\n";
+    if (l.foot_length && l.foot_width) {
+      out += "  foot       " + format_number(*l.foot_length) + " m x " +
+             format_number(*l.foot_width) + " m\n";
+    }
+  }
+  const auto& g = v.geometry;
+  const std::pair<const char*, std::optional<double>> geometry[] = {
+      {"wheelbase", g.wheelbase},        {"track width", g.track_width}, {"cg height", g.cg_height},
+      {"clearance", g.ground_clearance}, {"length", g.length},           {"width", g.width}};
+  for (const auto& [label, value] : geometry) {
+    if (value) out += fmt::format("  {:<10} {} m\n", label, format_number(*value));
+  }
+  if (v.steering) {
+    const Steering& st = *v.steering;
+    out += std::string("  steering   ") + steering_word(st.kind);
+    if (st.max_steer_angle) {
+      out += ", inner wheel up to " + format_number(*st.max_steer_angle / kDeg) + " deg";
+    }
+    if (st.lateral_resistance_coefficient) {
+      out +=
+          ", lateral resistance coefficient " + format_number(*st.lateral_resistance_coefficient);
+    }
+    out += "\n";
+  } else {
+    out += "  steering   none given\n";
+  }
+  if (v.chassis) {
+    const Chassis& c = *v.chassis;
+    out += std::string("  chassis    ") + suspension_word(c.suspension);
+    if (c.rocker_pivot) out += ", rocker pivot at x = " + format_number(*c.rocker_pivot) + " m";
+    if (c.bogie_pivot) out += ", bogie pivot at x = " + format_number(*c.bogie_pivot) + " m";
+    out += "\n";
+    if (!c.wheel_positions.empty()) {
+      out += "  wheels at  ";
+      for (std::size_t k = 0; k < c.wheel_positions.size(); ++k) {
+        out += (k > 0 ? ", (" : "(") + format_number(c.wheel_positions[k][0]) + ", " +
+               format_number(c.wheel_positions[k][1]) + ")";
+      }
+      out += " m (x forward, y left)\n";
+    }
+    if (!c.assumed.empty()) out += "  assumed    " + c.assumed + "\n";
+  } else if (v.wheels) {
+    out += "  chassis    none given\n";
+  }
+  if (v.wheel_test_data) out += "  test data  " + *v.wheel_test_data + "\n";
+  if (!v.notes.empty()) out += "  notes      " + v.notes + "\n";
+  return out;
+}
+
+// `vehicle validate`: each file's warnings, or its error; the count of invalid ones.
+int validate_files(const std::vector<std::filesystem::path>& files) {
+  int invalid = 0;
+  for (const auto& f : files) {
+    try {
+      for (const std::string& w : read_vehicle_file(f).warnings)
+        std::cout << "warning: " << one_line(w) << "\n";
+    } catch (const InputError& e) {
+      std::cout << e.what() << "\n";
+      ++invalid;
+    }
+  }
+  return invalid;
+}
+
 }  // namespace
 
 CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
@@ -62,8 +245,12 @@ CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
       ->type_name("")
       ->required();
   show->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
-  auto* validate = vehicle->add_subcommand("validate", "Validate every vehicle file");
-  validate->add_option("DIR", o.directory, "Directory path (default: the vehicle directory)")
+  add_output_options(*show, o.format, o.output, {"text", "json"});
+  auto* validate =
+      vehicle->add_subcommand("validate", "Validate one vehicle file, or every one of a directory");
+  validate
+      ->add_option("PATH", o.directory,
+                   "A vehicle file, or a directory of them (default: the vehicle directory)")
       ->type_name("");
   validate->add_option("--vehicle-dir", o.vehicle_dir, "Vehicle directory");
   return vehicle;
@@ -72,21 +259,20 @@ CLI::App* setup_vehicle(CLI::App& app, VehicleCommandOptions& o) {
 int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
   const std::string name = vehicle_app.get_subcommands().front()->get_name();
   if (name == "show") {
+    const std::string format = output_format({o.format, o.output}, {"text", "json"});
     const Vehicle v = find_vehicle(o.id, o.vehicle_dir);
-    fmt::print(
-        "{}: {}\n  source     {}\n  mass       {} kg on {} (g = {} m/s^2)\n"
-        "  running    {}\n",
-        v.id, v.name, v.source, format_number(v.mass), v.body, format_number(v.gravity),
-        running_gear(v));
-    const auto& g = v.geometry;
-    const std::pair<const char*, std::optional<double>> geometry[] = {
-        {"wheelbase", g.wheelbase}, {"track width", g.track_width},
-        {"cg height", g.cg_height}, {"clearance", g.ground_clearance},
-        {"length", g.length},       {"width", g.width}};
-    for (const auto& [label, value] : geometry) {
-      if (value) fmt::print("  {:<10} {} m\n", label, format_number(*value));
+    emit({format, o.output}, format == "json" ? json::dump(vehicle_json(v)) : vehicle_text(v));
+    return 0;
+  }
+  std::error_code ec;
+  if (name == "validate" && !o.directory.empty() &&
+      std::filesystem::is_regular_file(o.directory, ec)) {
+    // One file: its warnings, or its error.
+    if (validate_files({o.directory}) > 0) {
+      std::cout << o.directory << " is invalid\n";
+      return 1;
     }
-    if (!v.notes.empty()) fmt::print("  notes      {}\n", v.notes);
+    std::cout << o.directory << " is valid\n";
     return 0;
   }
   const std::filesystem::path dir = (name == "validate" && !o.directory.empty())
@@ -94,16 +280,7 @@ int run_vehicle(const CLI::App& vehicle_app, const VehicleCommandOptions& o) {
                                         : vehicle_directory(o.vehicle_dir);
   const auto files = vehicle_files(dir);
   if (name == "validate") {
-    int invalid = 0;
-    for (const auto& f : files) {
-      try {
-        for (const std::string& w : read_vehicle_file(f).warnings)
-          std::cout << "warning: " << one_line(w) << "\n";
-      } catch (const InputError& e) {
-        std::cout << e.what() << "\n";
-        ++invalid;
-      }
-    }
+    const int invalid = validate_files(files);
     if (invalid > 0) {
       std::cout << invalid << " of " << files.size() << " vehicles in " << dir.string()
                 << " are invalid\n";

@@ -158,3 +158,56 @@ TEST_CASE("terrain traversability writes its counts as JSON integers") {
   CHECK(cells == 80 * 80);
   CHECK(j.at("rocks_too_tall").is_number_integer());
 }
+
+TEST_CASE("vehicle show has --format text or json and every field, and validate takes a file") {
+  // show had no --format and left out grousers, driven wheels, wheels per rut, chassis and
+  // steering; `vehicle validate FILE` said the file is not a directory.
+  auto r = cli({"vehicle", "show", "curiosity"});
+  REQUIRE(r.status == 0);
+  for (const char* s : {"driven", "per rut", "grousers", "steering", "chassis"})
+    CHECK_THAT(r.out, Contains(s));
+  r = cli({"vehicle", "show", "curiosity", "--format", "json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = parse_json(r.out);
+  CHECK(j.at("id").get<std::string>() == "curiosity");
+  CHECK(j.at("mass").get<double>() == 899.0);
+  const auto& w = j.at("wheels");
+  CHECK(w.at("count").get<int>() == 6);
+  CHECK(w.at("driven").get<int>() == 6);
+  CHECK(w.at("per_rut").get<int>() == 3);
+  CHECK(w.at("grousers").at("count").is_number_integer());
+  CHECK(j.at("steering").is_null());  // the file gives none
+  CHECK(j.at("chassis").at("suspension").get<std::string>() == "rocker-bogie");
+  CHECK_THAT(j.at("chassis").at("assumed").get<std::string>(), Contains("pivots"));
+  TempDir steered;
+  std::string text = slurp(kSource + "/vehicles/curiosity.yaml");
+  text.replace(text.find("chassis:"), 0, "steering: {type: ackermann, max_steer_angle: 30 deg}\n");
+  const auto file = steered.write("steered.yaml", text);
+  r = run(kCli, {"vehicle", "show", file.string(), "--format", "json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto st = parse_json(r.out).at("steering");
+  CHECK(st.at("type").get<std::string>() == "ackermann");
+  CHECK(st.at("max_steer_angle").get<double>() == Approx(30.0 * 3.14159265358979 / 180.0));
+  CHECK_THAT(run(kCli, {"vehicle", "show", file.string()}).out,
+             Contains("  steering   ackermann, inner wheel up to 30 deg"));
+  TempDir dir;
+  const auto out = dir.path() / "c.json";
+  r = cli({"vehicle", "show", "curiosity", "-o", out.string()});
+  REQUIRE(r.status == 0);
+  CHECK(parse_json(slurp(out)) == j);
+  r = cli({"vehicle", "show", "curiosity", "--format", "csv"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("text or json") && Contains("\"csv\""));
+
+  const std::string shipped = kSource + "/vehicles/curiosity.yaml";
+  r = run(kCli, {"vehicle", "validate", shipped});
+  INFO(r.err);
+  CHECK(r.status == 0);
+  CHECK_THAT(r.out, Contains(shipped + " is valid"));
+  const auto bad = dir.write("bad.yaml", "name: x\nmass: -3 kg\n");
+  r = run(kCli, {"vehicle", "validate", bad.string()});
+  CHECK(r.status == 1);
+  CHECK_THAT(r.out, Contains("is invalid"));
+}
