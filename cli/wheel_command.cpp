@@ -3,6 +3,7 @@
 #include <cmath>
 #include <iostream>
 #include <numbers>
+#include <optional>
 
 #include "calculator_output.hpp"
 #include "output_file.hpp"
@@ -18,6 +19,10 @@ namespace terramech::cli {
 CLI::App* setup_wheel(CLI::App& app, WheelOptions& o) {
   auto* cmd = app.add_subcommand(kWheelCommand.name, kWheelCommand.description);
   add_soil_options(*cmd, o.soil);
+  // A measured wheel (--model test-data:FILE) needs no soil: run_wheel requires it otherwise.
+  cmd->get_option("--soil")->required(false)->description(
+      "Soil id (in the soil directory) or path to a soil file; required unless --model "
+      "test-data:FILE (a measured wheel needs no soil)");
   add_quantity_option(*cmd, "--diameter", o.diameter, QuantityKind::length,
                       "Wheel diameter, e.g. 81.3 cm (bare number: m)")
       ->required();
@@ -28,7 +33,8 @@ CLI::App* setup_wheel(CLI::App& app, WheelOptions& o) {
                       "Normal load on the wheel, e.g. 259 N or 58 lbf (bare: N)")
       ->required();
   add_quantity_option(*cmd, "--slip", o.slip, QuantityKind::dimensionless,
-                      "Slip in [0, 1] (0.2, 20 %) or a range start:stop:step");
+                      "Slip in [-1, 1] (0.2, 20 %; negative: braked, not with --model bekker, "
+                      "which takes [0, 1]) or a range start:stop:step");
   add_gravity_options(*cmd, o.gravity);
   add_grouser_options(*cmd, o.grousers);
   add_output_options(*cmd, o.out, calculator_formats());
@@ -45,8 +51,8 @@ namespace {
 
 // `--model test-data:FILE`: the measured curves at the load, slip by slip.
 int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const RigidWheel& wheel,
-                        double load, const SlipSpec& slip, bool slip_given, const Soil& soil,
-                        double g) {
+                        double load, const SlipSpec& slip, bool slip_given,
+                        const std::optional<Soil>& soil, double g) {
   WheelSet ws;
   ws.diameter = wheel.diameter;
   ws.width = wheel.width;
@@ -54,11 +60,11 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
   check_test_data_geometry(data, ws, "given by --diameter, --width and the grouser options");
   CalculatorOutput out;
   out.model = "test-data";
-  out.title =
-      "terramech wheel: measured tests " + data.origin + " on " + soil.id + " (" + soil.name + ")";
+  out.title = "terramech wheel: measured tests " + data.origin +
+              (soil ? " on " + soil->id + " (" + soil->name + ")" : std::string());
   out.slip_range = slip.is_range;
   out.slip_given = slip_given;
-  out.inputs = json::Object{{"soil", soil.id},
+  out.inputs = json::Object{{"soil", soil ? json::Value(soil->id) : json::Value(nullptr)},
                             {"test_data", data.origin},
                             {"diameter", wheel.diameter},
                             {"width", wheel.width},
@@ -102,7 +108,14 @@ int run_test_data_wheel(const WheelOptions& o, const TestDataWheel& data, const 
 
 int run_wheel(const WheelOptions& o) {
   (void)output_format(o.out, calculator_formats());  // a bad -o fails before any work
-  const Soil soil = find_soil(o.soil);
+  const ModelChoice choice = parse_model(o.model);
+  if (o.soil.soil.empty() && !choice.test_data) {
+    throw InputError(
+        "--soil is required (a soil id or file), except with --model test-data:FILE, a measured "
+        "wheel");
+  }
+  const std::optional<Soil> given_soil =
+      o.soil.soil.empty() ? std::nullopt : std::optional<Soil>(find_soil(o.soil));
   const double g = resolve_gravity(o.gravity);
   RigidWheel wheel;
   wheel.diameter = option_in_range("--diameter", o.diameter, QuantityKind::length, 0.0, 100.0);
@@ -110,17 +123,17 @@ int run_wheel(const WheelOptions& o) {
   wheel.grousers = parse_grousers(o.grousers);
   const double load = option_in_range("--load", o.load, QuantityKind::force, 0.0, 1e9);
   const bool slip_given = !o.slip.empty();
-  const ModelChoice choice = parse_model(o.model);
   const bool wong_reece = choice.model == WheelModel::wong_reece;
   const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
   const SlipSpec slip =
       slip_given ? parse_slip(o.slip, choice.model != WheelModel::bekker) : SlipSpec{{0.0}};
-  const SoilModel model = make_soil_model(soil, g);
   const double n1 = option_in_range("--n-slip", o.n_slip, QuantityKind::dimensionless, -1.0, 2.0);
 
   if (choice.test_data) {
-    return run_test_data_wheel(o, *choice.test_data, wheel, load, slip, slip_given, soil, g);
+    return run_test_data_wheel(o, *choice.test_data, wheel, load, slip, slip_given, given_soil, g);
   }
+  const Soil& soil = *given_soil;
+  const SoilModel model = make_soil_model(soil, g);
   CalculatorOutput out;
   out.model = wong_reece ? "wong-reece" : "bekker";
   out.title = std::string("terramech wheel: ") +

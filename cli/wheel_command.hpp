@@ -1,5 +1,6 @@
 #pragma once
-// `terramech wheel`: the closed-form Bekker rigid wheel calculator.
+// `terramech wheel`: the rigid wheel calculator (Wong-Reece stress integrals by default,
+// closed-form Bekker, or measured tests).
 
 #include <CLI/CLI.hpp>
 
@@ -25,7 +26,9 @@ struct WheelOptions {
 
 /// `terramech wheel`, as the top-level help lists it.
 inline constexpr CommandInfo kWheelCommand{
-    "wheel", "Closed-form Bekker rigid wheel: sinkage, resistances, thrust and drawbar pull"};
+    "wheel",
+    "Rigid wheel (Wong-Reece by default, Bekker or measured tests): sinkage, resistances, thrust "
+    "and drawbar pull"};
 
 /// Declares the `wheel` subcommand and its options on `app`; returns it.
 CLI::App* setup_wheel(CLI::App& app, WheelOptions& options);

@@ -211,3 +211,28 @@ TEST_CASE("vehicle show has --format text or json and every field, and validate 
   CHECK(r.status == 1);
   CHECK_THAT(r.out, Contains("is invalid"));
 }
+
+TEST_CASE("the wheel's help says what the code does") {
+  // Titled "Closed-form Bekker rigid wheel" with Wong-Reece the default; --slip said [0, 1]
+  // though -1 to 1 is accepted; --multipass said "the default" but Wong-Reece wheels have no
+  // ruts.
+  auto r = run(kCli, {"--help"});
+  CHECK_THAT(r.out, !Contains("Closed-form Bekker rigid wheel"));
+  CHECK_THAT(r.out, Contains("Wong-Reece by default"));
+  r = run(kCli, {"wheel", "--help"});
+  CHECK_THAT(r.out, Contains("Slip in [-1, 1]"));
+  r = run(kCli, {"report", "--help"});
+  CHECK_THAT(r.out, Contains("wong-reece model has no ruts"));
+  // A measured wheel needs no soil.
+  r = run(kCli, {"wheel", "--model", "test-data:" + kSource + "/tests/data/ding2011-smooth.csv",
+                 "--diameter", "0.3147 m", "--width", "0.165 m", "--load", "80 N", "--slip", "0.2",
+                 "--format", "json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto j = parse_json(r.out);
+  CHECK(j.at("inputs").at("soil").is_null());
+  CHECK(j.at("drawbar_pull").get<double>() > 0.0);
+  r = run(kCli, {"wheel", "--diameter", "0.3 m", "--width", "0.11 m", "--load", "80 N"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("--soil is required"));
+}

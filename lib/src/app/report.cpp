@@ -203,7 +203,9 @@ Fields fields(ReportInputs& o) {
            .kind = FieldKind::flag,
            .target = &o.multipass,
            .help = "Following wheels in the ruts of those ahead: the default, and over a vehicle "
-                   "file's evaluation section that says otherwise",
+                   "file's evaluation section that says otherwise; Bekker and measured (test-data) "
+                   "wheels only: the default wong-reece model has no ruts, every wheel on virgin "
+                   "soil",
            .excludes = {"no_multipass"}},
           {.name = "equilibrium",
            .target = &o.equilibrium,
