@@ -3,11 +3,13 @@
 
 #include <CLI/CLI.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
+#include <vector>
 
 #include "buffered_stdout.hpp"
 #include "compare_command.hpp"
@@ -51,6 +53,68 @@ void set_help_command(const CLI::App& app, int argc, char** argv) {
   }
 }
 
+// What a parse error adds to CLI11's message: for an unknown option, the command's option
+// spelled closest to it (" ; did you mean --format?"), as the YAML loaders suggest key names.
+std::string parse_hint;
+
+// The optimal-string-alignment distance between `a` and `b`: insertions, deletions,
+// substitutions and transpositions of two adjacent characters, each 1 (--fromat is 1 from
+// --format).
+std::size_t edit_distance(std::string_view a, std::string_view b) {
+  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
+  for (std::size_t i = 0; i <= a.size(); ++i)
+    d[i][0] = i;
+  for (std::size_t j = 0; j <= b.size(); ++j)
+    d[0][j] = j;
+  for (std::size_t i = 1; i <= a.size(); ++i) {
+    for (std::size_t j = 1; j <= b.size(); ++j) {
+      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
+      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
+      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
+        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
+      }
+    }
+  }
+  return d[a.size()][b.size()];
+}
+
+// "; did you mean --format?" for the first of the words CLI11 did not expect that is an option
+// within 2 edits (1 for a name of 4 letters or fewer) of an option of the command being parsed
+// (the last command named on the line) or of the commands above it; "" when none is.
+std::string did_you_mean(const CLI::App& app, const std::vector<std::string>& extras) {
+  std::vector<const CLI::App*> commands{&app};
+  for (std::vector<CLI::App*> parsed = app.get_subcommands(); !parsed.empty();) {
+    commands.push_back(parsed.front());
+    parsed = parsed.front()->get_subcommands();
+  }
+  for (const std::string& extra : extras) {
+    if (extra.size() < 2 || extra.front() != '-') continue;
+    const std::string word = extra.substr(0, extra.find('='));
+    const std::size_t letters = word.find_first_not_of('-');
+    if (letters == std::string::npos) continue;
+    std::string best;
+    std::size_t best_distance = word.size() - letters <= 4 ? 1 : 2;
+    for (const CLI::App* command : commands) {
+      for (const CLI::Option* option : command->get_options()) {
+        std::vector<std::string> names;
+        for (const std::string& l : option->get_lnames())
+          names.push_back("--" + l);
+        for (const std::string& s : option->get_snames())
+          names.push_back("-" + s);
+        for (const std::string& name : names) {
+          const std::size_t d = edit_distance(word, name);
+          if (d > 0 && (d < best_distance || (d == best_distance && best.empty()))) {
+            best = name;
+            best_distance = d;
+          }
+        }
+      }
+    }
+    if (!best.empty()) return "; did you mean " + best + "?";
+  }
+  return "";
+}
+
 // Whether the run needs every command's options: the help of all of them (--help-all, for the
 // man page) or the bash completion script.
 bool wants_every_command(int argc, char** argv) {
@@ -88,7 +152,8 @@ int main(int argc, char** argv) {
     std::cerr.rdbuf(real_cerr);
   } catch (const CLI::ParseError& e) {
     std::cerr.rdbuf(real_cerr);
-    std::cerr << "terramech: " << one_line(e.what()) << " (see " << help_command << " --help)\n";
+    std::cerr << "terramech: " << one_line(e.what()) << parse_hint << " (see " << help_command
+              << " --help)\n";
     return 2;
   } catch (const terramech::InputError& e) {
     std::cerr.rdbuf(real_cerr);
@@ -193,6 +258,9 @@ int run(int argc, char** argv) {
     if (dimension_cmd->parsed()) return run_dimension(dimension);
     if (fit_cmd->parsed()) return run_fit(fit);
     return 2;
+  } catch (const CLI::ExtrasError&) {
+    parse_hint = did_you_mean(app, app.remaining(true));
+    throw;
   } catch (const CLI::CallForHelp& e) {
     return app.exit(e);
   } catch (const CLI::CallForAllHelp& e) {

@@ -236,3 +236,21 @@ TEST_CASE("the wheel's help says what the code does") {
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("--soil is required"));
 }
+
+TEST_CASE("an unknown option gets the nearest option, and a mass in lb names lbm") {
+  auto r = cli({"wheel", "--soil", "marssim-sand", "--diameter", "0.5", "--width", "0.4", "--load",
+                "300", "--fromat", "json"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("did you mean --format?"));
+  CHECK_THAT(r.err, Contains("see terramech wheel --help"));
+  r = run(kCli, {"soil", "list", "--formt", "json"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("did you mean --format?"));
+  r = run(kCli, {"soil", "list", "--zzzzzzzz"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, !Contains("did you mean"));
+  r = cli({"report", "curiosity", "--soil", "marssim-sand", "--mass", "2000lb"});
+  CHECK(r.status == 2);
+  CHECK_THAT(r.err, Contains("is a force, expected a mass") && Contains("lbm"));
+  CHECK_THAT(r.err, Contains("\"2000 lbm\""));
+}

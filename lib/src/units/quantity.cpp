@@ -357,8 +357,19 @@ double parse_quantity(std::string_view text, QuantityKind kind, BareNumber bare,
   }
   const Unit unit = parse_unit(unit_text);
   if (!same_dimension(unit.dim, target.dim, sinkage_exponent)) {
+    // `lb` is the pound-force (as in psi): a mass in pounds is `lbm`, which the message names.
+    // Appended piece by piece (GCC 12 sees a false -Wrestrict in chains of operator+).
+    std::string hint;
+    std::string example(trim(std::string_view(s.data(), static_cast<std::size_t>(ptr - s.data()))));
+    if (kind == QuantityKind::mass && (unit_text == "lb" || unit_text == "lbf")) {
+      example.append(" lbm");
+      hint.append("; a pound of mass is lbm (\"").append(example).append("\")");
+    } else if (kind == QuantityKind::force && unit_text == "lbm") {
+      example.append(" lbf");
+      hint.append("; a pound of force is lbf or lb (\"").append(example).append("\")");
+    }
     throw InputError(quoted(s) + " is " + what_unit_is(unit, sinkage_exponent) + ", expected " +
-                     with_article(describe(kind)) + ", e.g. " + quoted(target.example));
+                     with_article(describe(kind)) + ", e.g. " + quoted(target.example) + hint);
   }
   double value = number * unit.scale;
   if (unit.scale_per_n != 1.0) {
