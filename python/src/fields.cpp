@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cmath>
+#include <numbers>
 
 #include "terramech/app/face.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 
 namespace terramech::python {
 namespace {
@@ -13,6 +16,17 @@ bool is_number(const py::handle& value) {
   return !py::isinstance<py::bool_>(value) &&
          (py::isinstance<py::int_>(value) ||
           py::isinstance(value, py::module_::import("numbers").attr("Real")));
+}
+
+// A number for an angle is in radians; one outside [-2 pi, 2 pi] (heading=90) was most likely
+// meant in degrees, and is said so in a UserWarning (it is still taken as radians).
+void warn_if_degrees(const std::string& keyword, double radians) {
+  if (std::abs(radians) <= 2.0 * std::numbers::pi) return;
+  const std::string text = keyword + "=" + number_text(radians) + " is taken in radians (" +
+                           format_number(radians * 180.0 / std::numbers::pi) +
+                           " deg), outside [-2 pi, 2 pi]; an angle in degrees is a string: \"" +
+                           number_text(radians) + " deg\"";
+  if (PyErr_WarnEx(PyExc_UserWarning, text.c_str(), 1) != 0) throw py::error_already_set();
 }
 
 // The text of one value of a field: numbers as the CLI reads them back exactly (SI; an angle
@@ -41,6 +55,7 @@ std::string value_text(const app::Field& field, const std::string& keyword,
                                  : number_text(number_argument(keyword.c_str(), value));
     const bool angle =
         field.kind == app::FieldKind::quantity && field.quantity == QuantityKind::angle;
+    if (angle) warn_if_degrees(keyword, number_argument(keyword.c_str(), value));
     return angle ? text + " rad" : text;  // a bare angle is in degrees
   }
   if (py::isinstance<py::list>(value) || py::isinstance<py::tuple>(value) ||

@@ -213,6 +213,19 @@ def test_an_integer_angle_is_radians_too():
     assert ends[0]["y"] == pytest.approx(5 + 2 * np.sin(1.0), abs=0.01)
 
 
+def test_an_angle_beyond_two_pi_warns_that_it_is_taken_in_radians():
+    # heading=90 meant degrees: 90 rad sent the rover off the map without a word.
+    flat = np.zeros((100, 100))
+    args = dict(soil="marssim-sand", cell_size=0.1, start=(5, 5), distance=0.2, model="bekker")
+    with pytest.warns(UserWarning, match=r"heading=90 is taken in radians \(5157 deg"):
+        terramech.drive("curiosity", flat, heading=90, **args)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")  # no warning inside [-2 pi, 2 pi], nor for a string
+        terramech.drive("curiosity", flat, heading=-6.2, **args)
+        terramech.drive("curiosity", flat, heading="90 deg", **args)
+
+
 def test_paths_that_begin_with_a_dash_are_paths(tmp_path, monkeypatch):
     dem = tmp_path / "-site.tif"
     run_cli("terrain", "generate", "--size", "4", "--resolution", "0.5", "-o", str(dem))
