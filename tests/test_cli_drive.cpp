@@ -189,3 +189,50 @@ TEST_CASE("drive refuses a run whose steps would not fit in memory, before it st
   CHECK(over.status == 2);
   CHECK_THAT(over.err, Contains("at most 200000"));
 }
+
+TEST_CASE("a drive that gets stuck says where, on what and against what, and exits 1") {
+  // Issue 30: "stuck" said neither where, nor which wheel, nor against what, and exited 0 like
+  // "arrived". A 30 deg ramp (ESRI ASCII, 0.1 m cells) that Curiosity cannot climb on MarsSim
+  // sand (its maximum is 26.4 deg with Bekker wheels).
+  test_support::TempDir dir;
+  std::string grid = "ncols 80\nnrows 40\nxllcorner 0\nyllcorner 0\ncellsize 0.1\n";
+  for (int r = 0; r < 40; ++r) {
+    for (int c = 0; c < 80; ++c)
+      grid += std::to_string(std::tan(30.0 * std::numbers::pi / 180.0) * (c + 0.5) * 0.1) + " ";
+    grid += "\n";
+  }
+  const std::string dem = dir.write("ramp.asc", grid).string();
+  const std::string out = (dir.path() / "stuck.json").string();
+  const auto r =
+      run(kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
+                           "--start", "3,2", "--distance", "1m", "--model", "bekker", "-o", out}));
+  INFO(r.err);
+  CHECK(r.status == 1);
+  const Json j = parse_json(test_support::slurp(out));
+  const auto& s = j.at("summary");
+  CHECK(s.at("status").get<std::string>() == "stuck");
+  const std::string reason = s.at("reason").get<std::string>();
+  CHECK_THAT(reason, Contains("at x = 3 m, y = 2 m"));
+  CHECK_THAT(reason, Contains("on marssim-sand"));
+  CHECK_THAT(reason, Contains("pitch 30 deg"));
+  CHECK_THAT(reason, Contains("N back along the ground"));
+  const auto& at = s.at("stopped_at");
+  CHECK(at.at("x").get<double>() == Approx(3.0).epsilon(1e-12));
+  CHECK(at.at("pitch").get<double>() == Approx(30.0 * std::numbers::pi / 180.0).epsilon(1e-3));
+  CHECK(at.at("soil").get<std::string>() == "marssim-sand");
+  // An arrival keeps exit status 0 and has no stop.
+  std::string level = "ncols 80\nnrows 40\nxllcorner 0\nyllcorner 0\ncellsize 0.1\n";
+  for (int r2 = 0; r2 < 40; ++r2) {
+    for (int c = 0; c < 80; ++c)
+      level += "0 ";
+    level += "\n";
+  }
+  const std::string flat_dem = dir.write("flat.asc", level).string();
+  const auto flat = run(kCli, with_data({"drive", "curiosity", "--terrain", flat_dem, "--soil",
+                                         "marssim-sand", "--start", "4,2", "--distance", "10cm",
+                                         "--model", "bekker", "--format", "json"}));
+  INFO(flat.err);
+  REQUIRE(flat.status == 0);
+  const Json f = parse_json(flat.out);
+  CHECK(f.at("summary").at("stopped_at").is_null());
+}

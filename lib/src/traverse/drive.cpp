@@ -219,6 +219,27 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                               ? std::atan(0.5 * result.track_width / *v.geometry.cg_height)
                               : 0.5 * std::numbers::pi;
   result.max_torque.assign(body.size(), 0.0);
+  // A stop that is not an arrival: where, on what, and which wheel, before the reason.
+  const auto stop_at = [&](DriveStatus status, const std::string& why, double x_stop, double y_stop,
+                           double t_stop, double travelled, double pitch_stop, double roll_stop,
+                           int soil, std::optional<std::size_t> wheel) {
+    constexpr double kToDeg = 180.0 / std::numbers::pi;
+    DriveStop s{x_stop, y_stop, t_stop, travelled, pitch_stop, roll_stop, "", ""};
+    if (soil >= 0) s.soil = soil_map.soils[static_cast<std::size_t>(soil)];
+    if (wheel) {
+      const int per_rut = std::max(1, w.per_rut);
+      const int k = static_cast<int>(*wheel);
+      s.wheel = element_label(ElementKind::wheel, k % per_rut, k / per_rut);
+    }
+    result.status = status;
+    result.reason =
+        why + " (at x = " + format_number(x_stop) + " m, y = " + format_number(y_stop) + " m, " +
+        format_number(travelled) + " m from the start, t = " + format_number(t_stop) + " s" +
+        (s.soil.empty() ? "" : ", on " + s.soil) + ", pitch " + format_number(pitch_stop * kToDeg) +
+        " deg, roll " + format_number(roll_stop * kToDeg) + " deg" +
+        (s.wheel.empty() ? "" : ", " + s.wheel) + ")";
+    result.stop = std::move(s);
+  };
 
   const std::optional<detail::SteeredTurn> steer = steered_turn(v, body);
   const detail::SteeredTurn* steering = steer ? &*steer : nullptr;
@@ -245,9 +266,10 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         break;
       }
       if (step >= o.max_steps) {
-        result.status = DriveStatus::stuck;
-        result.reason = "did not reach waypoint " + std::to_string(target + 1) + " in " +
-                        std::to_string(o.max_steps) + " steps";
+        stop_at(DriveStatus::stuck,
+                "did not reach waypoint " + std::to_string(target + 1) + " in " +
+                    std::to_string(o.max_steps) + " steps",
+                x, y, t, distance, 0.0, 0.0, -1, std::nullopt);
         break;
       }
       const detail::Pursuit p = detail::pursue(o.waypoints[target], x, y, yaw, o.performance.speed,
@@ -267,8 +289,11 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     if (!placement.on_map) {
       if (step == 0)
         throw InputError("drive: the rover's wheels are not all on the map at the start");
-      result.status = DriveStatus::left_map;
-      result.reason = "a wheel reached the edge of the map";
+      std::optional<std::size_t> off;
+      for (std::size_t k = 0; k < placed.size() && !off; ++k)
+        if (!placed[k].on_map) off = k;
+      stop_at(DriveStatus::left_map, "a wheel reached the edge of the map", x, y, t, distance, 0.0,
+              0.0, -1, off);
       break;
     }
     // 2. Attitude: the least-squares plane through the axle points, or the rocker-bogie's.
@@ -279,11 +304,14 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     // 3. Loads at that pitch, as the report has them.
     const detail::WheelLoads loads = detail::wheel_loads(v, pitch, roll, body, rb ? &*rb : nullptr);
     if (loads.tipped || std::abs(roll) > tip_roll) {
-      result.status = DriveStatus::tipped_over;
-      result.reason = loads.tipped ? "the pitch " + format_number(pitch * 180 / std::numbers::pi) +
-                                         " deg tips the rover over " +
-                                         (pitch > 0.0 ? "backwards" : "forwards")
-                                   : "the roll exceeds the static lateral tip-over angle";
+      stop_at(DriveStatus::tipped_over,
+              loads.tipped
+                  ? "the pitch " + format_number(pitch * 180 / std::numbers::pi) +
+                        " deg tips the rover over " + (pitch > 0.0 ? "backwards" : "forwards")
+                  : "the roll " + format_number(std::abs(roll) * 180 / std::numbers::pi) +
+                        " deg exceeds the static lateral tip-over angle " +
+                        format_number(tip_roll * 180 / std::numbers::pi) + " deg",
+              x, y, t, distance, pitch, roll, -1, std::nullopt);
       break;
     }
     if (step == 0 && use_passes && o.arrived_in_ruts) {
@@ -316,8 +344,14 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         loads.slots, placed, pitch, soil_map, use_passes ? &passes : nullptr, wheel_models);
     std::vector<detail::DriveContact>& contacts = contact_set.wheels;
     if (contact_set.immobilised) {
-      result.status = DriveStatus::stuck;
-      result.reason = "a wheel sinks to its limit (immobilised)";
+      std::size_t k = 0;
+      while (k + 1 < contacts.size() && !contacts[k].bekker.immobilised)
+        ++k;
+      stop_at(
+          DriveStatus::stuck,
+          "a wheel sinks to its limit (immobilised): " + format_number(contacts[k].bekker.sinkage) +
+              " m under a load of " + format_number(contacts[k].load) + " N",
+          x, y, t, distance, pitch, roll, contacts[k].soil, k);
       break;
     }
     detail::WheelSlips solved = detail::solve_wheels(contacts, wheel_models, o.performance);
@@ -334,8 +368,14 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       if (std::abs(scrub - before) <= 1e-9 * std::max(1.0, std::abs(scrub))) break;
     }
     if (solved.stuck) {
-      result.status = DriveStatus::stuck;
-      result.reason = solved.reason;
+      // Against what: the weight's component along the contacts.
+      double along = 0.0;
+      for (const detail::DriveContact& c : contacts)
+        along += c.slot.on_ground ? c.slope_need : 0.0;
+      stop_at(
+          DriveStatus::stuck,
+          solved.reason + "; the weight pulls " + format_number(along) + " N back along the ground",
+          x, y, t, distance, pitch, roll, contacts.front().soil, std::nullopt);
       break;
     }
     // Across the slope: the weight's component along the body's lateral axis, held by the
@@ -343,8 +383,8 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     const detail::SideHold across =
         detail::hold_across(contacts, solved.slip, pitch, roll, side_slip);
     if (!across.holds) {
-      result.status = DriveStatus::stuck;
-      result.reason = across.reason;
+      stop_at(DriveStatus::stuck, across.reason, x, y, t, distance, pitch, roll,
+              contacts.front().soil, std::nullopt);
       break;
     }
     const double drift = across.drift;

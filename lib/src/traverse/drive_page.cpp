@@ -66,24 +66,34 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
   json::Array warnings;
   for (const auto& w : r.warnings)
     warnings.emplace_back(w);
-  return json::Object{{"vehicle", v.id},
-                      {"model", wheel_model_name(d.performance.model)},
-                      {"evaluation", evaluation_json(v, d.performance)},
-                      {"status", std::string(drive_status_name(r.status))},
-                      {"reason", r.reason},
-                      {"distance", r.distance},
-                      {"horizontal_distance", r.horizontal_distance},
-                      {"duration", r.duration},
-                      {"energy", r.energy},
-                      {"mean_power", r.mean_power},
-                      {"max_torque", std::move(torques)},
-                      {"mean_slip", r.mean_slip},
-                      {"common_steps", r.common_steps},
-                      {"steps", r.steps.size()},
-                      {"track_width", r.track_width},
-                      {"track_width_assumed", r.track_width_assumed},
-                      {"wall_time", r.wall_time},
-                      {"warnings", std::move(warnings)}};
+  return json::Object{
+      {"vehicle", v.id},
+      {"model", wheel_model_name(d.performance.model)},
+      {"evaluation", evaluation_json(v, d.performance)},
+      {"status", std::string(drive_status_name(r.status))},
+      {"reason", r.reason},
+      {"stopped_at", r.stop ? json::Value(json::Object{{"x", r.stop->x},
+                                                       {"y", r.stop->y},
+                                                       {"t", r.stop->t},
+                                                       {"distance", r.stop->distance},
+                                                       {"pitch", r.stop->pitch},
+                                                       {"roll", r.stop->roll},
+                                                       {"soil", r.stop->soil},
+                                                       {"wheel", r.stop->wheel}})
+                            : json::Value(nullptr)},
+      {"distance", r.distance},
+      {"horizontal_distance", r.horizontal_distance},
+      {"duration", r.duration},
+      {"energy", r.energy},
+      {"mean_power", r.mean_power},
+      {"max_torque", std::move(torques)},
+      {"mean_slip", r.mean_slip},
+      {"common_steps", r.common_steps},
+      {"steps", r.steps.size()},
+      {"track_width", r.track_width},
+      {"track_width_assumed", r.track_width_assumed},
+      {"wall_time", r.wall_time},
+      {"warnings", std::move(warnings)}};
 }
 
 }  // namespace

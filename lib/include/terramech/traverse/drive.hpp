@@ -104,9 +104,20 @@ enum class DriveStatus { arrived, stuck, tipped_over, left_map };
 
 [[nodiscard]] const char* drive_status_name(DriveStatus s);
 
+/// Where a drive that did not arrive stopped: the pose it could not go on from.
+struct DriveStop {
+  double x = 0.0, y = 0.0;         ///< body reference [m]
+  double t = 0.0;                  ///< [s]
+  double distance = 0.0;           ///< along the ground from the start [m]
+  double pitch = 0.0, roll = 0.0;  ///< [rad]
+  std::string soil;                ///< the soil under the first wheel
+  std::string wheel;               ///< the wheel that stopped it ("wheel axle 1 rut 1"), or ""
+};
+
 struct DriveResult {
   DriveStatus status = DriveStatus::arrived;
-  std::string reason;  ///< why it stopped, in words
+  std::string reason;             ///< why it stopped, in words; where, when it did not arrive
+  std::optional<DriveStop> stop;  ///< set when it did not arrive
   std::vector<DriveStep> steps;
   double distance = 0.0;             ///< path length of the body reference along the ground [m]
   double horizontal_distance = 0.0;  ///< the same path's plan length [m]
