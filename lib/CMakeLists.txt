@@ -79,6 +79,7 @@ add_library(terramech
   src/models/calculator_document.cpp
   src/io/yaml_edit.cpp
   src/vehicle/vehicle_file.cpp
+  src/vehicle/vehicle_json.cpp
   src/io/yaml_checks.cpp
   src/io/yaml_fields.cpp
   src/io/spec_parameters.cpp

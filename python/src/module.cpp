@@ -21,6 +21,7 @@
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil_json.hpp"
 #include "terramech/soil/soil_schema.hpp"
+#include "terramech/vehicle/vehicle_json.hpp"
 #include "terramech/version.hpp"
 
 namespace py = pybind11;

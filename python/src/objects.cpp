@@ -56,15 +56,6 @@ std::string absolute_path(const std::string& spec) {
   return std::filesystem::absolute(spec).lexically_normal().string();
 }
 
-json::Value optional_json(const std::optional<double>& v) {
-  if (v) return *v;
-  return nullptr;
-}
-
-json::Value grousers_json(const Grousers& g) {
-  return json::Object{{"count", g.count}, {"height", g.height}};
-}
-
 }  // namespace
 
 PySoil load_soil(const py::handle& id_or_path, const py::handle& soil_dir) {
@@ -85,50 +76,6 @@ PyVehicle load_vehicle(const py::handle& id_or_path, const py::handle& vehicle_d
   if (catalog::names_a_file(spec)) spec = absolute_path(spec);
   if (!dir.empty()) dir = absolute_path(dir);
   return PyVehicle{std::move(vehicle), spec, dir};
-}
-
-json::Value vehicle_json(const Vehicle& v) {
-  auto o = json::object();
-  o.emplace_back("id", v.id);
-  o.emplace_back("name", v.name);
-  o.emplace_back("source", v.source);
-  o.emplace_back("body", v.body);
-  o.emplace_back("gravity", v.gravity);
-  o.emplace_back("mass", v.mass);
-  o.emplace_back("locomotion", v.locomotion == Locomotion::wheeled   ? "wheeled"
-                               : v.locomotion == Locomotion::tracked ? "tracked"
-                                                                     : "legged");
-  if (v.wheels) {
-    o.emplace_back("wheels", json::Object{{"count", v.wheels->count},
-                                          {"diameter", v.wheels->diameter},
-                                          {"width", v.wheels->width},
-                                          {"driven", v.wheels->driven},
-                                          {"per_rut", v.wheels->per_rut},
-                                          {"grousers", grousers_json(v.wheels->grousers)}});
-  }
-  if (v.tracks) {
-    o.emplace_back("tracks", json::Object{{"count", v.tracks->count},
-                                          {"contact_length", v.tracks->contact_length},
-                                          {"width", v.tracks->width},
-                                          {"grousers", grousers_json(v.tracks->grousers)}});
-  }
-  if (v.legs) {
-    o.emplace_back("legs", json::Object{{"count", v.legs->count},
-                                        {"in_stance", v.legs->in_stance},
-                                        {"foot_diameter", optional_json(v.legs->foot_diameter)},
-                                        {"foot_length", optional_json(v.legs->foot_length)},
-                                        {"foot_width", optional_json(v.legs->foot_width)},
-                                        {"stride", v.legs->stride}});
-  }
-  const VehicleGeometry& g = v.geometry;
-  o.emplace_back("geometry", json::Object{{"wheelbase", optional_json(g.wheelbase)},
-                                          {"track_width", optional_json(g.track_width)},
-                                          {"cg_height", optional_json(g.cg_height)},
-                                          {"ground_clearance", optional_json(g.ground_clearance)},
-                                          {"length", optional_json(g.length)},
-                                          {"width", optional_json(g.width)}});
-  o.emplace_back("notes", v.notes);
-  return json::Value(std::move(o));
 }
 
 }  // namespace terramech::python

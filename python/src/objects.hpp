@@ -61,7 +61,4 @@ struct PyVehicle {
 /// @throws InputError for an unknown vehicle, a bad file or a bad argument
 [[nodiscard]] PyVehicle load_vehicle(const py::handle& id_or_path, const py::handle& vehicle_dir);
 
-/// Every parameter of `vehicle` in SI units (Vehicle.to_dict()).
-[[nodiscard]] json::Value vehicle_json(const Vehicle& vehicle);
-
 }  // namespace terramech::python

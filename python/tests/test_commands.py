@@ -183,6 +183,16 @@ def test_a_soils_dict_is_the_clis_soil_show_json_for_every_shipped_soil():
         assert terramech.load_soil(soil_id).to_dict() == run_cli("soil", "show", soil_id), soil_id
 
 
+def test_a_vehicles_dict_is_the_clis_vehicle_show_json_for_every_shipped_vehicle():
+    # one writer in the library (vehicle/vehicle_json.hpp) for both faces
+    files = sorted(glob.glob(os.path.join(SOURCE_DIR, "vehicles", "*.yaml")))
+    assert len(files) >= 6
+    for f in files:
+        vehicle_id = os.path.splitext(os.path.basename(f))[0]
+        assert terramech.load_vehicle(vehicle_id).to_dict() == run_cli("vehicle", "show",
+                                                                        vehicle_id), vehicle_id
+
+
 def test_a_site_with_soil_map_rules_has_the_clis_soil_map(tmp_path):
     # the rules of tests/test_cli_terrain_generate.cpp; the CLI's soil map as ESRI ASCII (text)
     rules = tmp_path / "rules.yaml"
