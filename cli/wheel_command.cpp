@@ -174,19 +174,14 @@ int run_wheel(const WheelOptions& o) {
       out.immobilised = out.immobilised || r.immobilised;
       if (r.large_sinkage && !r.immobilised && out.valid) {
         out.valid = false;
-        out.warnings.insert(out.warnings.begin(),
-                            "outside validity: sinkage " + format_number(r.sinkage) +
-                                " m exceeds D/4 (entry angle above 60 deg), where the soil "
-                                "pushed ahead of the rim is no longer small");
+        out.warnings.insert(out.warnings.begin(), wong_reece_large_sinkage_warning(r.sinkage));
       }
       out.points.push_back(
           CalculatorPoint{i, wong_reece_wheel_figures(r, wheel.diameter, wheel.grousers.height)});
     }
     if (out.immobilised) {
       out.valid = false;
-      out.warnings.insert(out.warnings.begin(),
-                          "immobilised: the soil cannot carry the load before the wheel sinks to "
-                          "its axle");
+      out.warnings.insert(out.warnings.begin(), wong_reece_immobilised_warning());
     }
     emit(o.out, render(out, output_format(o.out, calculator_formats())));
     return 0;

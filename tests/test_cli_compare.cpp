@@ -4,6 +4,8 @@
 
 #include <algorithm>
 
+#include <fmt/format.h>
+
 #include "support.hpp"
 
 using Catch::Matchers::Contains;
@@ -109,4 +111,35 @@ TEST_CASE("bad input to compare exits 2 with one line") {
   }
   const auto r = cli({"compare", "--soil", "ding2011-simulant", "--data", bad.string()});
   CHECK_THAT(r.err, Contains("bad.csv:1: column 2: unknown column \"widht\""));
+}
+
+TEST_CASE("compare carries the warnings terramech wheel gives for the same point") {
+  // Issue 28: compare dropped the "bulldozing exceeds the load" warning that wheel gives. On
+  // Wong and Reece's loose sand (soil file), Ding et al.'s 80 N wheel (tests/data) gets a
+  // Bekker bulldozing term larger than its load at every slip; wheel and compare say so alike.
+  const auto r = cli({"compare", "--soil", "loose-sand-wong-reece", "--data", kData, "--model",
+                      "bekker", "--format", "json"});
+  REQUIRE(r.status == 0);
+  const Json j = parse_json(r.out);
+  const Json& points = j.at("points");
+  REQUIRE_FALSE(points.empty());
+  for (const auto& p : points) {
+    const Json& said = p.at("predicted").at("bekker").at("warnings");
+    const auto w = cli({"wheel", "--soil", "loose-sand-wong-reece", "--model", "bekker",
+                        "--diameter", fmt::format("{}", p.at("diameter").get<double>()) + " m",
+                        "--width", fmt::format("{}", p.at("width").get<double>()) + " m", "--load",
+                        fmt::format("{}", p.at("load").get<double>()) + " N", "--slip",
+                        fmt::format("{}", p.at("slip").get<double>()), "--format", "json"});
+    REQUIRE(w.status == 0);
+    CHECK(said == parse_json(w.out).at("warnings"));
+    bool bulldozing = false;
+    for (const auto& text : said)
+      bulldozing = bulldozing ||
+                   text.get<std::string>().find("exceeds the wheel's load") != std::string::npos;
+    CHECK(bulldozing);
+  }
+  const auto text =
+      cli({"compare", "--soil", "loose-sand-wong-reece", "--data", kData, "--model", "bekker"});
+  CHECK_THAT(text.out, Contains("Warning: bekker, lines"));
+  CHECK_THAT(text.out, Contains("exceeds the wheel's load"));
 }

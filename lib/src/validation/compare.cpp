@@ -38,6 +38,7 @@ WheelPrediction predict_wheel(const Soil& soil, WheelModel model, BulldozingOnse
     const auto r = evaluate_wong_reece_wheel(s, p.diameter, p.width, grousers, p.load, p.slip);
     out.immobilised = r.immobilised;
     out.valid = r.valid();
+    out.warnings = warnings(r);
     out.drawbar_pull = r.forces.drawbar_pull;
     out.torque = r.forces.torque;
     out.sinkage = r.sinkage;
@@ -51,10 +52,14 @@ WheelPrediction predict_wheel(const Soil& soil, WheelModel model, BulldozingOnse
                      ", a braked slip (use PerformanceOptions::model = wong_reece)");
   }
   const SoilModel s = make_soil_model(soil, p.gravity);
-  const auto r =
-      evaluate_bekker_wheel(s, {p.diameter, p.width, grousers}, p.load, p.slip, true, bulldozing);
+  const RigidWheel wheel{p.diameter, p.width, grousers};
+  const auto r = evaluate_bekker_wheel(s, wheel, p.load, p.slip, true, bulldozing);
   out.immobilised = r.immobilised;
   out.valid = r.valid();
+  out.warnings = warnings(r, wheel);
+  if (moduli_width_mismatch(s.bekker, p.width)) {
+    out.warnings.push_back(moduli_width_warning(s.bekker, p.width));
+  }
   out.drawbar_pull = r.drawbar_pull;
   out.torque = r.soil_thrust * 0.5 * p.diameter;
   out.sinkage = r.sinkage;

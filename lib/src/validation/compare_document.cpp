@@ -87,6 +87,10 @@ json::Value compare_json(const Soil& soil, const WheelTests& t,
                          w.immobilised ? json::Value(nullptr) : json::Value(predicted(w, q)));
       }
       one.emplace_back("valid", w.valid);
+      json::Array said;
+      for (const std::string& text : w.warnings)
+        said.emplace_back(text);
+      one.emplace_back("warnings", std::move(said));
       pred.emplace_back(wheel_model_name(c.model), std::move(one));
     }
     points.emplace_back(json::Object{{"line", p.line},
@@ -173,6 +177,23 @@ std::string compare_text(const Soil& soil, const WheelTests& t,
     if (c.immobilised > 0) {
       o << "Warning: " << wheel_model_name(c.model) << " is immobilised at " << c.immobilised
         << " points, left out of its statistics\n";
+    }
+    // Each of terramech wheel's warnings once per model, with the lines it applies to.
+    std::vector<std::pair<std::string, std::vector<int>>> said;
+    for (std::size_t k = 0; k < t.points.size(); ++k) {
+      for (const std::string& text : c.predictions[k].warnings) {
+        auto it =
+            std::find_if(said.begin(), said.end(), [&](const auto& s) { return s.first == text; });
+        if (it == said.end()) it = said.insert(said.end(), {text, {}});
+        it->second.push_back(t.points[k].line);
+      }
+    }
+    for (const auto& [text, lines] : said) {
+      o << "Warning: " << wheel_model_name(c.model) << ", line";
+      o << (lines.size() > 1 ? "s " : " ");
+      for (std::size_t j = 0; j < lines.size(); ++j)
+        o << (j ? ", " : "") << lines[j];
+      o << ": " << text << "\n";
     }
   }
   return o.str();

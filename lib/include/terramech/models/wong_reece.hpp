@@ -6,7 +6,10 @@
 #include <cmath>
 #include <numbers>
 #include <optional>
+#include <string>
+#include <vector>
 
+#include "terramech/io/format.hpp"
 #include "terramech/models/pressure_sinkage.hpp"
 #include "terramech/models/thrust.hpp"
 #include "terramech/numerics/quadrature.hpp"
@@ -88,6 +91,26 @@ struct WongReeceResult {
   bool large_sinkage = false;
   [[nodiscard]] bool valid() const { return !immobilised && !large_sinkage; }
 };
+
+/// The warning of an immobilised Wong-Reece wheel.
+[[nodiscard]] inline std::string wong_reece_immobilised_warning() {
+  return "immobilised: the soil cannot carry the load before the wheel sinks to its axle";
+}
+
+/// The warning of a Wong-Reece wheel sinking `sinkage` [m], beyond its validity.
+[[nodiscard]] inline std::string wong_reece_large_sinkage_warning(double sinkage) {
+  return "outside validity: sinkage " + format_number(sinkage) +
+         " m exceeds D/4 (entry angle above 60 deg), where the soil pushed ahead of the rim is "
+         "no longer small";
+}
+
+/// Human-readable warnings for a Wong-Reece wheel result (the `wheel` command's and
+/// `compare`'s), empty when it is valid.
+[[nodiscard]] inline std::vector<std::string> warnings(const WongReeceResult& r) {
+  if (r.immobilised) return {wong_reece_immobilised_warning()};
+  if (r.large_sinkage) return {wong_reece_large_sinkage_warning(r.sinkage)};
+  return {};
+}
 
 /// The project's validity limit of the Wong-Reece wheel: sinkage above `D_eff/4` [m] for an
 /// effective diameter `effective_diameter` [m] (entry angle above 60 deg), where the soil pushed

@@ -20,6 +20,9 @@ struct WheelPrediction {
   double sinkage = 0.0;
   bool immobilised = false;  ///< no figures: the wheel sinks to its axle
   bool valid = true;         ///< within the model's validity
+  /// The warnings `terramech wheel` gives for the same wheel, load and slip (warnings() of
+  /// models/rigid_wheel.hpp and models/wong_reece.hpp, and the Bekker moduli's width).
+  std::vector<std::string> warnings;
 };
 
 /// The prediction of `model` for the point `p` on `soil` under the point's gravity: the same
