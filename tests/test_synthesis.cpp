@@ -717,6 +717,10 @@ objective: {minimize: wheel_volume}
   CHECK(v.evaluation->model == "bekker");
   CHECK(v.evaluation->slip_limit == 0.5);
   CHECK(v.evaluation->multipass == false);
+  // A boolean is written as a YAML boolean, not as the string "false".
+  const std::string written = test_support::slurp(design);
+  CHECK_THAT(written, Contains("multipass: false"));
+  CHECK_THAT(written, !Contains("\"false\"") && !Contains("\"true\""));
   const auto j = test_support::parse_json(synth.out);
   int compared = 0;
   for (const auto& c : j.at("constraints").get_ref<const Json::array_t&>()) {
