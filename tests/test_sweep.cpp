@@ -3,6 +3,8 @@
 // depend on the thread count, and malformed axes fail with one clear line.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <sstream>
 
@@ -34,6 +36,8 @@ std::vector<double> split(const std::string& line) {
   while (std::getline(ss, cell, ',')) {
     if (cell == "true" || cell == "false") {
       out.push_back(cell == "true" ? 1.0 : 0.0);
+    } else if (cell.empty()) {
+      out.push_back(std::nan(""));  // no figure (no operating point, immobilised)
     } else {
       out.push_back(std::stod(cell));
     }
@@ -70,12 +74,23 @@ TEST_CASE("every design of a sweep has the figures of evaluate_metric") {
       for (std::size_t j = 0; j < s.constraints.size(); ++j) {
         const auto& c = s.constraints[j];
         const double expected = evaluate_metric(s, v, c.metric, c.is_max).value;
-        CHECK(cells[axes.size() + j] == Approx(expected).epsilon(1e-12));
+        // In the display unit (degrees for an angle); no cell where the value is a penalty.
+        if (is_penalty(expected)) {
+          CHECK(std::isnan(cells[axes.size() + j]));
+        } else {
+          CHECK(cells[axes.size() + j] ==
+                Approx(to_display(metric(c.metric), expected)).epsilon(1e-12));
+        }
         ok = ok && (c.is_max ? expected <= c.limit : expected >= c.limit);
       }
       const double objective =
           evaluate_metric(s, v, s.objective.metric, s.objective.minimize).value;
-      CHECK(cells[axes.size() + s.constraints.size()] == Approx(objective).epsilon(1e-12));
+      if (is_penalty(objective)) {
+        CHECK(std::isnan(cells[axes.size() + s.constraints.size()]));
+      } else {
+        CHECK(cells[axes.size() + s.constraints.size()] ==
+              Approx(to_display(metric(s.objective.metric), objective)).epsilon(1e-12));
+      }
       CHECK(cells.back() == (ok ? 1.0 : 0.0));
       feasible += ok ? 1 : 0;
       ++count;
@@ -181,7 +196,10 @@ TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") 
   CHECK(j.at("feasible").get<double>() > 0);
   CHECK(j.at("best").at("design").at("wheels.diameter").get<double>() >= 0.3);
   const std::string text = test_support::slurp(csv);
-  CHECK(text.rfind("wheels.diameter,wheels.width,sinkage,", 0) == 0);
+  // Units in the header, as in every CSV; the lunar study's requirements and objective.
+  CHECK(text.rfind("wheels.diameter_m,wheels.width_m,sinkage_m,", 0) == 0);
+  CHECK_THAT(text.substr(0, text.find('\n')),
+             Contains("torque_per_driven_wheel_N_m") && Contains("wheel_volume_m3,feasible"));
   CHECK(std::count(text.begin(), text.end(), '\n') == 201);
   const auto bad = test_support::run(
       TERRAMECH_CLI,
@@ -208,4 +226,79 @@ TEST_CASE("terramech synth --sweep prints JSON and writes every design as CSV") 
   refused({"--sweep", "wheels.width=0.1:0.5/3", "--pareto", "energy_per_metre"},
           "--pareto: not with --sweep");
   refused({"--sweep-output", "x.csv"}, "--sweep-output: needs --sweep");
+}
+
+TEST_CASE("no penalty reaches an output: a design without a figure leaves it empty") {
+  // Issue 30's study: below D ~ 0.2 m there is no operating point on the 20 deg slope, which
+  // the evaluation marks with a penalty value of 1e9 that no output may show.
+  test_support::TempDir dir;
+  (void)dir.write("lunar30.yaml", R"(name: 30 kg lunar micro-rover (concept)
+source: concept numbers
+gravity: moon
+mass: 30 kg
+locomotion: wheeled
+wheels: {count: 4, diameter: 25 cm, width: 10 cm, grousers: {count: 16, height: 8 mm}, per_rut: 2}
+geometry: {wheelbase: 0.6 m, track_width: 0.55 m, cg_height: 0.3 m, ground_clearance: 15 cm, length: 0.8 m, width: 0.7 m}
+)");
+  const auto study = dir.write("size30bek.yaml", R"(id: size30bek
+vehicle: ./lunar30.yaml
+soils: [lunar-regolith]
+slopes: [0 deg, 20 deg]
+model: bekker
+variables:
+  wheels.diameter: {min: 0.1 m, max: 0.4 m}
+  wheels.width: {min: 0.04 m, max: 0.2 m}
+constraints:
+  sinkage: {max: 2 cm}
+  max_slope: {min: 19.8 deg}
+  torque_per_driven_wheel: {max: 3 N m}
+objective: {minimize: wheel_volume}
+)");
+  const std::vector<std::string> dirs = {"--soil-dir", (kSource / "soils").string()};
+  auto synth = [&](std::vector<std::string> args) {
+    args.insert(args.begin(), {"synth", study.string()});
+    args.insert(args.end(), dirs.begin(), dirs.end());
+    return test_support::run(TERRAMECH_CLI, args);
+  };
+  const auto csv = dir.path() / "grid.csv";
+  const auto sweep =
+      synth({"--sweep", "wheels.diameter=0.1m:0.4m/7", "--sweep", "wheels.width=4cm:20cm/5",
+             "--sweep-output", csv.string(), "--format", "json"});
+  REQUIRE(sweep.status == 0);
+  const std::string rows = test_support::slurp(csv);
+  std::istringstream in(rows);
+  std::string line;
+  std::getline(in, line);
+  CHECK(line ==
+        "wheels.diameter_m,wheels.width_m,sinkage_m,max_slope_deg,torque_per_driven_wheel_N_m,"
+        "sinkage_to_diameter,"
+        "wheel_volume_m3,feasible");
+  int without_operating_point = 0;
+  int with_one = 0;
+  double steepest = 0.0;
+  while (std::getline(in, line)) {
+    const auto cells = split(line);
+    REQUIRE(cells.size() == 8);
+    INFO(line);
+    for (const double x : cells)
+      CHECK(!(std::abs(x) >= 1e8));
+    if (std::isnan(cells[4])) {
+      ++without_operating_point;
+      CHECK(cells[7] == 0.0);  // feasible: false, and no torque
+    } else {
+      ++with_one;
+      CHECK(cells[4] < 100.0);
+    }
+    CHECK(cells[3] < 90.0);
+    steepest = std::max(steepest, cells[3]);
+  }
+  CHECK(steepest > 10.0);  // degrees, not radians
+  CHECK(without_operating_point > 0);
+  CHECK(with_one > 0);
+  for (const char* format : {"text", "json", "csv", "markdown"}) {
+    INFO(format);
+    const auto r = synth({"--format", format});
+    CHECK((r.status == 0 || r.status == 1));
+    CHECK_THAT(r.out, !Contains("1000000000") && !Contains("e+09") && !Contains("1e9"));
+  }
 }

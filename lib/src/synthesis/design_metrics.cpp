@@ -222,6 +222,21 @@ double to_display(const Metric& m, double value) {
   return m.kind == QuantityKind::angle ? value * 180.0 / std::numbers::pi : value;
 }
 
+std::string csv_column(const Metric& m) {
+  const std::string_view unit = display_unit(m);
+  std::string column(m.name);
+  if (unit == "-") return column;
+  column += '_';
+  for (const char c : unit) {
+    if (c == ' ' || c == '/') {
+      column += '_';
+    } else if (c != '^') {
+      column += c;
+    }
+  }
+  return column;
+}
+
 const Metric& metric(std::string_view name) {
   if (const Metric* m = find_metric(name)) return *m;
   const std::string close = nearest_metric(name);

@@ -283,8 +283,11 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
               append_round_trip_number(cells, x);
               cells.push_back(',');
             }
-            for (const double x : values) {
-              append_round_trip_number(cells, x);
+            // Angles in degrees, as the header says; a penalty is no figure (an empty cell).
+            for (std::size_t j = 0; j < slots.size(); ++j) {
+              if (!is_penalty(values[j])) {
+                append_round_trip_number(cells, to_display(*slots[j].metric, values[j]));
+              }
               cells.push_back(',');
             }
             row << cells;
@@ -316,11 +319,12 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
   };
 
   if (options.rows) {
+    // Units in the column names, as every CSV gives them.
     for (const auto& a : axes)
-      *options.rows << a.field << ',';
-    for (const auto& c : study.constraints)
-      *options.rows << c.metric << ',';
-    *options.rows << study.objective.metric << ",feasible\n";
+      *options.rows << a.field << (a.field.ends_with(".count") ? "" : "_m") << ',';
+    for (const auto& slot : slots)
+      *options.rows << csv_column(*slot.metric) << ',';
+    *options.rows << "feasible\n";
   }
   const auto start = std::chrono::steady_clock::now();
   std::vector<std::thread> pool;

@@ -45,6 +45,20 @@ std::string with_unit(double v, const std::string& unit) {
   return format_number(v, 5) + (unit == "-" ? "" : " " + unit);
 }
 
+// A figure, or none where the design's value is a penalty (immobilised, no operating point):
+// "-" in text, an empty CSV cell, JSON null.
+std::string figure_text(const std::string& metric_name, double v, const std::string& unit) {
+  return is_penalty(v) ? "-" : with_unit(shown(metric_name, v), unit);
+}
+
+std::string figure_cell(const std::string& metric_name, double v) {
+  return is_penalty(v) ? "" : format_number(shown(metric_name, v), 12);
+}
+
+json::Value figure_json(double v) {
+  return is_penalty(v) ? json::Value(nullptr) : json::Value(v);
+}
+
 // A robust design names its quantile and samples.
 std::string robust_text(const Study& s) {
   if (!s.uncertainty) return "";
@@ -126,12 +140,14 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
   d.push_back(detail::paragraph("Status: " + std::string(status_name(res.status)) +
                                 (res.message.empty() ? "." : ": " + res.message)));
   if (const std::string why = drivers(r); !why.empty()) d.push_back(detail::paragraph(why));
-  Table objective{"Objective",
-                  {"metric", "sense", "value", "unit"},
-                  {{s.objective.metric, s.objective.minimize ? "minimise" : "maximise",
-                    format_number(shown(s.objective.metric, res.objective), 5),
-                    metric_unit(s.objective.metric)}},
-                  {false, false, true, false}};
+  Table objective{
+      "Objective",
+      {"metric", "sense", "value", "unit"},
+      {{s.objective.metric, s.objective.minimize ? "minimise" : "maximise",
+        is_penalty(res.objective) ? "-"
+                                  : format_number(shown(s.objective.metric, res.objective), 5),
+        metric_unit(s.objective.metric)}},
+      {false, false, true, false}};
   d.push_back(detail::table(objective));
   Table design{"Design", {"variable", "value", "unit", "bounds", "note"}, {}, {}};
   design.numeric = {false, true, false, false, false};
@@ -151,8 +167,8 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
     // A slack within solver roundoff of zero is shown as zero.
     const double slack = std::abs(c.slack) <= 1e-8 * c.scale ? 0.0 : c.slack;
     const std::string& m = c.constraint.metric;
-    req.rows.push_back({requirement_label(c.constraint), with_unit(shown(m, c.value), unit),
-                        with_unit(shown(m, slack), unit), c.active ? "yes" : "",
+    req.rows.push_back({requirement_label(c.constraint), figure_text(m, c.value, unit),
+                        figure_text(m, slack, unit), c.active ? "yes" : "",
                         c.satisfied ? "yes" : "NO", worst_case(c)});
   }
   d.push_back(detail::table(req));
@@ -263,7 +279,7 @@ void write_json(std::ostream& out, const SynthesisReport& r) {
   auto objective = json::object(3);
   objective.emplace_back("metric", s.objective.metric);
   objective.emplace_back("sense", s.objective.minimize ? "minimize" : "maximize");
-  objective.emplace_back("value", res.objective);
+  objective.emplace_back("value", figure_json(res.objective));
   o.emplace_back("objective", std::move(objective));
   json::Array constraints;
   for (const auto& c : res.constraints) {
@@ -271,8 +287,8 @@ void write_json(std::ostream& out, const SynthesisReport& r) {
     e.emplace_back("metric", c.constraint.metric);
     e.emplace_back("kind", c.constraint.is_max ? "max" : "min");
     e.emplace_back("limit", c.constraint.limit);
-    e.emplace_back("value", c.value);
-    e.emplace_back("slack", c.slack);
+    e.emplace_back("value", figure_json(c.value));
+    e.emplace_back("slack", figure_json(c.slack));
     e.emplace_back("active", c.active);
     e.emplace_back("satisfied", c.satisfied);
     e.emplace_back("soil", c.soil);
@@ -309,18 +325,16 @@ void write_csv(std::ostream& out, const SynthesisReport& r) {
   const SynthesisResult& res = r.result;
   out << "section,name,value,unit,limit,slack,active,satisfied,soil,slope_deg\n";
   out << "status," << status_name(res.status) << ",,,,,,,,\n";
-  out << "objective," << s.objective.metric << ","
-      << format_number(shown(s.objective.metric, res.objective), 12) << ","
-      << metric_unit(s.objective.metric) << ",,,,,,\n";
+  out << "objective," << s.objective.metric << "," << figure_cell(s.objective.metric, res.objective)
+      << "," << metric_unit(s.objective.metric) << ",,,,,,\n";
   for (const auto& [k, v] : res.design)
     out << "design," << k << "," << format_number(v, 12) << "," << field_unit(k) << ",,,,,,\n";
   for (const auto& c : res.constraints) {
     const std::string& m = c.constraint.metric;
-    out << "requirement," << m << "," << format_number(shown(m, c.value), 12) << ","
-        << metric_unit(m) << "," << format_number(shown(m, c.constraint.limit), 12) << ","
-        << format_number(shown(m, c.slack), 12) << "," << (c.active ? "true" : "false") << ","
-        << (c.satisfied ? "true" : "false") << "," << c.soil << ","
-        << format_number(c.slope / kDeg, 12) << "\n";
+    out << "requirement," << m << "," << figure_cell(m, c.value) << "," << metric_unit(m) << ","
+        << format_number(shown(m, c.constraint.limit), 12) << "," << figure_cell(m, c.slack) << ","
+        << (c.active ? "true" : "false") << "," << (c.satisfied ? "true" : "false") << "," << c.soil
+        << "," << format_number(c.slope / kDeg, 12) << "\n";
   }
   for (const auto& [k, v] : res.sensitivities)
     out << "sensitivity," << k << ","

@@ -105,6 +105,11 @@ struct Metric {
 /// `value` [SI] of `metric` in its display_unit.
 [[nodiscard]] double to_display(const Metric& metric, double value);
 
+/// The metric's CSV column name: its name with its display_unit as a suffix, as every CSV of
+/// the project spells units (`max_slope_deg`, `torque_per_driven_wheel_N_m`,
+/// `energy_per_metre_J_m`, `wheel_volume_m3`); the bare name for a dimensionless metric.
+[[nodiscard]] std::string csv_column(const Metric& metric);
+
 /// What evaluate_design computes for a set of metrics, resolved once per study: the soil
 /// models (each uncertainty sample's too), the slopes, and which evaluations are needed.
 struct DesignPlan {

@@ -133,6 +133,13 @@ void set_design_field(Vehicle& vehicle, DesignField field, double value);
 /// immobilised or that has no operating point (plus the thrust shortfall where there is one).
 inline constexpr double kDesignPenalty = 1e9;
 
+/// Whether `value` is a penalty (kDesignPenalty, with the shortfall on its side) rather than a
+/// figure: no output shows one; a design of such a value has no figure there (an empty CSV
+/// cell, JSON null) and is infeasible.
+[[nodiscard]] inline bool is_penalty(double value) {
+  return value >= kDesignPenalty || value <= -kDesignPenalty;
+}
+
 /// The value (SI) of `field` in `vehicle`.
 /// @throws InputError for an unknown field
 [[nodiscard]] double design_field(const Vehicle& vehicle, const std::string& field);
