@@ -300,6 +300,30 @@ TEST_CASE("the feasible region puts the optimum on its boundary") {
   CHECK(region->slacks[0][20 * nx + 10] == Approx(0.03 - sinkage).epsilon(1e-12));
 }
 
+TEST_CASE(
+    "synth --pareto on a metric the objective already drives the same way says so in one line") {
+  // Smaller wheels sink deeper: minimising wheel_volume already maximises sinkage, so the front
+  // is one design, which is said in a line rather than drawn as a one-point plot.
+  auto run = [&](const std::string& format) {
+    return test_support::run(
+        TERRAMECH_CLI,
+        {"synth", (kSource / "examples" / "studies" / "lunar-wheel-sizing.yaml").string(),
+         "--format", format, "--pareto", "maximize:sinkage", "--points", "3", "--vehicle-dir",
+         (kSource / "vehicles").string(), "--soil-dir", (kSource / "soils").string()});
+  };
+  const auto text = run("text");
+  REQUIRE(text.status == 0);
+  const std::string line =
+      "Pareto front: none; minimising wheel_volume already maximises sinkage, so there is no "
+      "trade-off (one design: wheel_volume = ";
+  CHECK_THAT(text.out, Contains(line));
+  CHECK_THAT(text.out, !Contains("Pareto front: wheel_volume against sinkage"));
+  const auto html = run("html");
+  REQUIRE(html.status == 0);
+  CHECK_THAT(html.out, Contains("Pareto front: none;"));
+  CHECK_THAT(html.out, !Contains("non-dominated designs"));
+}
+
 TEST_CASE("terramech synth writes text, JSON, CSV, Markdown and HTML") {
   const std::string cli = TERRAMECH_CLI;
   auto run = [&](const std::string& format) {

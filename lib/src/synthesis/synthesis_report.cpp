@@ -191,12 +191,22 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
                                      [](const DesignVariable& v) { return !v.integer; })) +
         "."));
   }
-  if (with_plots && (r.region || !r.front.empty())) {
+  if (with_plots && (r.region || r.front.size() > 1)) {
     Block plots;
     plots.kind = Block::Kind::plots;
     d.push_back(plots);
   }
-  if (r.second) {
+  if (r.second && r.front.size() == 1) {
+    // No trade-off: the objective's optimum is already the second metric's best, one line.
+    const ParetoPoint& p = r.front.front();
+    d.push_back(detail::paragraph(
+        "Pareto front: none; " + std::string(s.objective.minimize ? "minimising " : "maximising ") +
+        s.objective.metric + " already " + (r.second->minimize ? "minimises " : "maximises ") +
+        r.second->metric + ", so there is no trade-off (one design: " + s.objective.metric + " = " +
+        with_unit(shown(s.objective.metric, p.objective), metric_unit(s.objective.metric)) + ", " +
+        r.second->metric + " = " +
+        with_unit(shown(r.second->metric, p.second), metric_unit(r.second->metric)) + ")."));
+  } else if (r.second) {
     Table front{"Pareto front: " + s.objective.metric + " against " + r.second->metric,
                 {s.objective.metric + " [" + metric_unit(s.objective.metric) + "]",
                  r.second->metric + " [" + metric_unit(r.second->metric) + "]", "design"},
@@ -238,7 +248,7 @@ std::string plots_html(const SynthesisReport& r) {
     }
     html += io::svg_region(spec);
   }
-  if (r.second && !r.front.empty()) {
+  if (r.second && r.front.size() > 1) {
     io::PlotSpec front{"Pareto front",
                        s.objective.metric + " [" + metric_unit(s.objective.metric) + "]",
                        r.second->metric + " [" + metric_unit(r.second->metric) + "]",
