@@ -148,7 +148,8 @@ TEST_CASE("a rocker-bogie on level ground carries a sixth of the weight on every
   const detail::RockerBogie rb = detail::rocker_bogie(v, body, p.wheels);
   CHECK(rb.attitude.pitch == Approx(0.0).margin(1e-9));
   CHECK(rb.attitude.roll == Approx(0.0).margin(1e-9));
-  const detail::WheelLoads loads = detail::wheel_loads(v, rb.attitude.pitch, rb.attitude.roll, {}, &rb);
+  const detail::WheelLoads loads =
+      detail::wheel_loads(v, rb.attitude.pitch, rb.attitude.roll, {}, &rb);
   const double w = v.mass * v.gravity;
   for (const auto& s : loads.slots)
     CHECK(s.normal_load == Approx(w / 6.0).epsilon(1e-9));
