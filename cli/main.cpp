@@ -27,6 +27,7 @@
 #include "terramech/app/warnings.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/io/nearest.hpp"
 #include "terramech/version.hpp"
 #include "track_command.hpp"
 #include "vehicle_command.hpp"
@@ -57,27 +58,6 @@ void set_help_command(const CLI::App& app, int argc, char** argv) {
 // spelled closest to it (" ; did you mean --format?"), as the YAML loaders suggest key names.
 std::string parse_hint;
 
-// The optimal-string-alignment distance between `a` and `b`: insertions, deletions,
-// substitutions and transpositions of two adjacent characters, each 1 (--fromat is 1 from
-// --format).
-std::size_t edit_distance(std::string_view a, std::string_view b) {
-  std::vector<std::vector<std::size_t>> d(a.size() + 1, std::vector<std::size_t>(b.size() + 1));
-  for (std::size_t i = 0; i <= a.size(); ++i)
-    d[i][0] = i;
-  for (std::size_t j = 0; j <= b.size(); ++j)
-    d[0][j] = j;
-  for (std::size_t i = 1; i <= a.size(); ++i) {
-    for (std::size_t j = 1; j <= b.size(); ++j) {
-      const std::size_t cost = a[i - 1] == b[j - 1] ? 0 : 1;
-      d[i][j] = std::min({d[i - 1][j] + 1, d[i][j - 1] + 1, d[i - 1][j - 1] + cost});
-      if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1]) {
-        d[i][j] = std::min(d[i][j], d[i - 2][j - 2] + 1);
-      }
-    }
-  }
-  return d[a.size()][b.size()];
-}
-
 // "; did you mean --format?" for the first of the words CLI11 did not expect that is an option
 // within 2 edits (1 for a name of 4 letters or fewer) of an option of the command being parsed
 // (the last command named on the line) or of the commands above it; "" when none is.
@@ -92,24 +72,18 @@ std::string did_you_mean(const CLI::App& app, const std::vector<std::string>& ex
     const std::string word = extra.substr(0, extra.find('='));
     const std::size_t letters = word.find_first_not_of('-');
     if (letters == std::string::npos) continue;
-    std::string best;
-    std::size_t best_distance = word.size() - letters <= 4 ? 1 : 2;
+    std::vector<std::string> names;
     for (const CLI::App* command : commands) {
       for (const CLI::Option* option : command->get_options()) {
-        std::vector<std::string> names;
         for (const std::string& l : option->get_lnames())
           names.push_back("--" + l);
         for (const std::string& s : option->get_snames())
           names.push_back("-" + s);
-        for (const std::string& name : names) {
-          const std::size_t d = edit_distance(word, name);
-          if (d > 0 && (d < best_distance || (d == best_distance && best.empty()))) {
-            best = name;
-            best_distance = d;
-          }
-        }
       }
     }
+    // The word itself is no suggestion (an option given where it is not expected).
+    std::erase(names, word);
+    const std::string best = terramech::nearest(word, names, word.size() - letters <= 4 ? 1 : 2);
     if (!best.empty()) return "; did you mean " + best + "?";
   }
   return "";

@@ -26,6 +26,7 @@ add_library(terramech
   src/io/json.cpp
   src/models/lateral_force.cpp
   src/io/message.cpp
+  src/io/nearest.cpp
   src/report/report_build.cpp
   src/rocks/mfp_document.cpp
   src/rocks/rock_site.cpp

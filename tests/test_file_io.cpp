@@ -13,6 +13,7 @@
 #include "terramech/io/id.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/io/nearest.hpp"
 #include "terramech/soil/soil_file.hpp"
 
 using Catch::Matchers::Contains;
@@ -116,4 +117,19 @@ shear: {cohesion: 1 kPa, friction_angle: 28 deg, shear_deformation_modulus: 1 cm
                     Contains("an alias refers to a mapping or list that contains it"));
   const std::string deep = "x: " + std::string(100, '[') + std::string(100, ']') + "\n";
   CHECK_THROWS_WITH(parse_soil(soil + deep, "sand.yaml"), Contains("nested deeper than 64"));
+}
+
+TEST_CASE("suggestions: the optimal-string-alignment distance and the nearest word") {
+  // Textbook cases: kitten -> sitting is 3 (two substitutions and an insertion); a transposition
+  // of neighbours is 1; "ca" -> "abc" is 3 under optimal string alignment (2 under unrestricted
+  // Damerau-Levenshtein: no substring is edited twice).
+  CHECK(edit_distance("kitten", "sitting") == 3);
+  CHECK(edit_distance("--fromat", "--format") == 1);
+  CHECK(edit_distance("ca", "abc") == 3);
+  CHECK(edit_distance("", "abc") == 3);
+  CHECK(edit_distance("same", "same") == 0);
+  const std::vector<std::string> words{"--format", "--output", "--soil"};
+  CHECK(nearest("--fromat", words, 1) == "--format");
+  CHECK(nearest("--sol", words) == "--soil");
+  CHECK(nearest("--xyz", words).empty());
 }

@@ -11,13 +11,14 @@
 #include <string_view>
 #include <vector>
 
+#include "terramech/io/nearest.hpp"
 #include "terramech/units/quantity.hpp"
 
 namespace terramech::detail {
 
-/// The closest of `candidates` to `word` by edit distance, or empty when none is close.
-[[nodiscard]] std::string nearest(std::string_view word,
-                                  const std::vector<std::string>& candidates);
+/// The closest of `candidates` to `word` (terramech/io/nearest.hpp), or empty when none is
+/// close.
+using ::terramech::nearest;
 
 /// Reads the YAML document in `path`; an unreadable file or bad YAML throws InputError naming
 /// the file (and line).
