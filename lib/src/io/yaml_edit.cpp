@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <stdexcept>
 
 #include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
@@ -90,7 +91,7 @@ std::size_t line_end(const std::string& text, int line) {
 }
 
 std::string nested_block(const std::vector<std::string>& path, std::size_t from, int indent,
-                         const std::string& value) {
+                         const std::string& written) {
   std::string out;
   for (std::size_t k = from; k < path.size(); ++k) {
     out.append(static_cast<std::size_t>(indent), ' ');
@@ -98,7 +99,7 @@ std::string nested_block(const std::vector<std::string>& path, std::size_t from,
     out += ':';
     if (k + 1 == path.size()) {
       out += ' ';
-      out += yaml_scalar(value);
+      out += written;
       out += '\n';
     } else {
       out += "\n";
@@ -150,7 +151,12 @@ std::string yaml_scalar(const std::string& value) {
 }
 
 std::string set_yaml_value(const std::string& text, const std::string& dotted_key,
-                           const std::string& value, const std::string& origin) {
+                           const std::string& value, const std::string& origin, bool boolean) {
+  if (boolean && value != "true" && value != "false") {
+    throw std::logic_error("set_yaml_value: a boolean must be true or false, got " + value);
+  }
+  // A boolean is written plain; any other value as a string that reads back the same.
+  const std::string written = boolean ? value : yaml_scalar(value);
   const YAML::Node root = load_yaml_text(text, origin);
   if (!root.IsMap()) throw InputError(origin + ":1: the file must be a mapping of keys");
   const std::vector<std::string> path = split_key(dotted_key);
@@ -175,7 +181,7 @@ std::string set_yaml_value(const std::string& text, const std::string& dotted_ke
       const auto pos = static_cast<std::size_t>(child.Mark().pos);
       const bool flow = parent.Style() == YAML::EmitterStyle::Flow;
       const std::size_t end = scalar_end(text, pos, flow);
-      return text.substr(0, pos) + yaml_scalar(value) + text.substr(end);
+      return text.substr(0, pos) + written + text.substr(end);
     }
     if (found) {
       if (!child.IsMap()) {
@@ -198,7 +204,7 @@ std::string set_yaml_value(const std::string& text, const std::string& dotted_ke
     }
     std::string head = text.substr(0, insert);
     if (!head.empty() && head.back() != '\n') head += '\n';
-    return head + nested_block(path, k, indent, value) + text.substr(insert);
+    return head + nested_block(path, k, indent, written) + text.substr(insert);
   }
   throw InputError(origin + ": " + dotted_key + " has no value to edit; write it in the file");
 }

@@ -10,12 +10,14 @@
 namespace terramech::detail {
 
 /// `text` with the value at `dotted_key` replaced by `value` (written as a YAML scalar,
-/// quoted when it must be), or added when missing (with any missing sections, in block style).
+/// quoted when it must be; with `boolean`, `value` is `true` or `false` and written plain, a
+/// YAML boolean), or added when missing (with any missing sections, in block style).
 /// Under the `assumed` and `uncertainty` sections the parameter name is one key although it
 /// contains dots (`assumed.shear.cohesion`).
 /// @throws InputError when the key names a section, or a value cannot be edited in place
 [[nodiscard]] std::string set_yaml_value(const std::string& text, const std::string& dotted_key,
-                                         const std::string& value, const std::string& origin);
+                                         const std::string& value, const std::string& origin,
+                                         bool boolean = false);
 
 /// `text` with the last key of `dotted_key` (which must exist, as a plain scalar) renamed to
 /// `new_name`, its value and everything else as they were (`uncertainty.<param>.plus_minus` to

@@ -609,15 +609,7 @@ std::string design_vehicle_yaml(const Study& study, const SynthesisResult& resul
       {"other_resistance", number(o.other_resistance_coefficient, "")}};
   for (const auto& [key, value] : evaluation)
     values.emplace_back("evaluation." + key, value);
-  std::string yaml = edit_vehicle_file(study.vehicle_file, id, values);
-  // The editor writes every value as a string scalar, which quotes `true` and `false`; the
-  // file's schema has multipass a boolean, so it is written as one (`multipass: false`).
-  const std::string quoted = std::string("multipass: \"") + (o.multipass ? "true" : "false") + '"';
-  if (const auto at = yaml.find(quoted); at != std::string::npos) {
-    yaml.replace(at, quoted.size(), std::string("multipass: ") + (o.multipass ? "true" : "false"));
-    (void)parse_vehicle(yaml, id + ".yaml", id);
-  }
-  return yaml;
+  return edit_vehicle_file(study.vehicle_file, id, values);
 }
 
 }  // namespace terramech

@@ -390,8 +390,11 @@ std::string edit_vehicle_file(const std::filesystem::path& template_file, const 
   std::string yaml = read_input_file(template_file);
   const std::string origin = template_file.string();
   yaml = detail::set_yaml_value(yaml, "id", id, origin);
-  for (const auto& [key, value] : values)
-    yaml = detail::set_yaml_value(yaml, key, value, origin);
+  for (const auto& [key, value] : values) {
+    // The file's one boolean, written as a YAML boolean (`multipass: false`).
+    const bool boolean = key == "evaluation.multipass" && (value == "true" || value == "false");
+    yaml = detail::set_yaml_value(yaml, key, value, origin, boolean);
+  }
   (void)parse_vehicle(yaml, id + ".yaml", id);
   return yaml;
 }
