@@ -3,6 +3,7 @@
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/performance/verdict.hpp"
 #include "terramech/report/report.hpp"
+#include "terramech/vehicle/vehicle_json.hpp"
 
 namespace terramech {
 namespace {
@@ -70,9 +71,7 @@ json::Value steering_json(const Report& r, const SoilSummary& s) {
   if (!st) return nullptr;
   auto o = json::object(5);
   const bool skid = st->kind == SteeringKind::skid;
-  o.emplace_back("type", skid                                  ? "skid"
-                         : st->kind == SteeringKind::ackermann ? "ackermann"
-                                                               : "four-wheel");
+  o.emplace_back("type", steering_word(st->kind));
   if (skid) {
     o.emplace_back("lateral_resistance_coefficient", *st->lateral_resistance_coefficient);
     o.emplace_back("skid_steering_margin", s.skid ? json::Value(s.skid->margin) : nullptr);
