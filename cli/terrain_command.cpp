@@ -30,6 +30,12 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
   gen->add_option("-o,--output", g.output, "The DEM: .tif (GeoTIFF), .asc or .pgm")->required();
   add_format_option(*gen, g.format);
 
+  auto& i = o.info;
+  auto* info = terrain->add_subcommand(
+      "info", "What a DEM is: size, cells, extent, CRS, nodata cells and heights (as gdalinfo)");
+  add_fields(*info, app::fields(i.inputs));
+  add_output_options(*info, i.format, i.output, app::kTerrainInfoFormats);
+
   auto& s = o.stats;
   auto* stats = terrain->add_subcommand(
       "stats",
@@ -70,12 +76,19 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
 
 int run_terrain(const CLI::App& terrain, const TerrainOptions& o) {
   if (terrain.got_subcommand("generate")) return run_terrain_generate(o.generate);
+  if (terrain.got_subcommand("info")) return run_terrain_info(o.info);
   if (terrain.got_subcommand("stats")) return run_terrain_stats(o.stats);
   if (terrain.got_subcommand("render")) return run_terrain_render(o.render);
   if (terrain.got_subcommand("traversability")) {
     return run_terrain_traversability(o.traversability);
   }
   return 2;
+}
+
+int run_terrain_info(const TerrainInfoOptions& o) {
+  const std::string format = output_format({o.format, o.output}, app::kTerrainInfoFormats);
+  write_output(o.output, app::rendered(app::terrain_info(o.inputs, format)));
+  return 0;
 }
 
 int run_terrain_stats(const TerrainStatsOptions& o) {

@@ -1,5 +1,5 @@
 #pragma once
-// `terramech terrain generate|stats|render|traversability`: synthetic and real terrain
+// `terramech terrain generate|info|stats|render|traversability`: synthetic and real terrain
 // (docs/terrain.md).
 
 #include <CLI/CLI.hpp>
@@ -28,6 +28,13 @@ struct TerrainGenerateOptions {
   Format format = Format::text;
 };
 
+/// `terrain info`: its inputs and where the result goes.
+struct TerrainInfoOptions {
+  app::TerrainInfoInputs inputs;
+  std::string format;  // empty: from -o's extension, else text
+  std::string output;
+};
+
 /// `terrain stats`: its inputs and where the result goes.
 struct TerrainStatsOptions {
   app::TerrainStatsInputs inputs;
@@ -52,6 +59,7 @@ struct TerrainRenderOptions {
 
 struct TerrainOptions {
   TerrainGenerateOptions generate;
+  TerrainInfoOptions info;
   TerrainStatsOptions stats;
   TerrainTraversabilityOptions traversability;
   TerrainRenderOptions render;
@@ -59,8 +67,9 @@ struct TerrainOptions {
 
 /// `terramech terrain`, as the top-level help lists it.
 inline constexpr CommandInfo kTerrainCommand{"terrain",
-                                             "Synthetic and real terrain: generate a site, its "
-                                             "statistics, a rendering, a traversability map"};
+                                             "Synthetic and real terrain: generate a site, what a "
+                                             "DEM is, its statistics, a rendering, a "
+                                             "traversability map"};
 
 /// Declares `terrain` and its subcommands on `app`; returns it.
 CLI::App* setup_terrain(CLI::App& app, TerrainOptions& options);
@@ -71,6 +80,8 @@ int run_terrain(const CLI::App& terrain, const TerrainOptions& options);
 
 /// `terrain generate`.
 int run_terrain_generate(const TerrainGenerateOptions& options);
+/// `terrain info`.
+int run_terrain_info(const TerrainInfoOptions& options);
 /// `terrain stats`.
 int run_terrain_stats(const TerrainStatsOptions& options);
 /// `terrain traversability`.

@@ -11,6 +11,7 @@ add_library(terramech
   src/app/route.cpp
   src/app/run_files.cpp
   src/app/site.cpp
+  src/app/terrain_info.cpp
   src/app/terrain_stats.cpp
   src/app/traversability.cpp
   src/app/warnings.cpp

@@ -71,7 +71,8 @@ if(TERRAMECH_BUILD_CLI)
       test_cli_compare test_cli_terrain test_cli_file_safety test_bad_input test_cli_soil_atomicity
       test_synthesis test_sweep test_cli_terrain_generate test_cli_drive test_cli_test_data
       test_cli_fit test_cli_outputs test_cli_what_if test_cli_startup test_cli_help
-      test_cli_hostile_files test_cli_messages test_one_answer test_cli_truth test_cli_route)
+      test_cli_hostile_files test_cli_messages test_one_answer test_cli_truth test_cli_route
+      test_cli_gis)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main
       terramech_warnings)
@@ -81,6 +82,8 @@ if(TERRAMECH_BUILD_CLI)
     add_dependencies(${name} terramech_cli)
     catch_discover_tests(${name} TEST_PREFIX "${name}: " EXTRA_ARGS --warn NoTests)
   endforeach()
+  # Writes its GeoTIFF inputs and reads the outputs with GDAL directly.
+  target_link_libraries(test_cli_gis PRIVATE GDAL::GDAL)
 endif()
 
 # No two areas of the library include each other.

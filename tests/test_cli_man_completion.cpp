@@ -29,7 +29,7 @@ const std::map<std::string, std::vector<std::string>> kCommands{
      {"list", "show", "add", "set", "rename", "remove", "validate", "import", "export", "diff",
       "recover"}},
     {"vehicle", {"list", "show", "validate"}},
-    {"terrain", {"generate", "stats", "render", "traversability"}},
+    {"terrain", {"generate", "info", "stats", "render", "traversability"}},
 };
 
 // The subcommands that `terramech [PARENT] --help` lists under "Subcommands:".

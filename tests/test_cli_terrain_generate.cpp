@@ -256,8 +256,8 @@ TEST_CASE("bad terrain input is exit 2 with one line, and leaves nothing behind"
   check_bad({"terrain", "stats", p("text.tif")}, "text.tif");
   dir.write("nan.asc",
             "ncols 4\nnrows 4\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-            "1 2 3 4\n1 nan 3 4\n1 2 3 4\n1 2 3 4\n");
-  check_bad({"terrain", "stats", p("nan.asc")}, "nan.asc");
+            "NODATA_value -1\n-1 -1 -1 -1\n-1 -1 -1 -1\n-1 -1 -1 -1\n-1 -1 -1 -1\n");
+  check_bad({"terrain", "stats", p("nan.asc")}, "every one of its 16 cells is nodata");
   dir.write("tiny.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 2\n3 4\n");
   check_bad({"terrain", "stats", p("tiny.asc")}, "at least 4 x 4 cells");
   REQUIRE(cli(with({"-o", out})).status == 0);

@@ -21,7 +21,7 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 HeightGrid plane(std::size_t columns, std::size_t rows, double cell_x, double cell_y,
                  const std::function<double(double, double)>& z) {
   HeightGrid g;
-  g.geometry = {columns, rows, cell_x, cell_y, 10.0, 50.0};
+  g.geometry = {columns, rows, cell_x, cell_y, 10.0, 50.0, {}};
   g.heights.resize(columns * rows);
   for (std::size_t r = 0; r < rows; ++r) {
     for (std::size_t c = 0; c < columns; ++c)
@@ -175,16 +175,16 @@ TEST_CASE("soil colours multiply the hillshade, one Okabe-Ito colour per soil in
 }
 
 TEST_CASE("downsampling brings the longer side within the bound, averaging blocks") {
-  GridGeometry big{8192, 3000, 0.05, 0.05, 0.0, 150.0};
+  GridGeometry big{8192, 3000, 0.05, 0.05, 0.0, 150.0, {}};
   CHECK(downsample_factor(big, 1024) == 8);
   big.columns = 8193;
   CHECK(downsample_factor(big, 1024) == 9);
-  CHECK(downsample_factor(GridGeometry{100, 1025, 1, 1, 0, 0}, 1024) == 2);
-  CHECK(downsample_factor(GridGeometry{1024, 1024, 1, 1, 0, 0}, 1024) == 1);
-  CHECK(downsample_factor(GridGeometry{3, 2, 1, 1, 0, 0}, 1024) == 1);
+  CHECK(downsample_factor(GridGeometry{100, 1025, 1, 1, 0, 0, {}}, 1024) == 2);
+  CHECK(downsample_factor(GridGeometry{1024, 1024, 1, 1, 0, 0, {}}, 1024) == 1);
+  CHECK(downsample_factor(GridGeometry{3, 2, 1, 1, 0, 0, {}}, 1024) == 1);
   CHECK_THROWS_AS(downsample_factor(big, 0), InputError);
   for (const std::size_t n : {1U, 7U, 1024U, 1025U, 3000U, 4097U}) {
-    const GridGeometry g{n, n / 2 + 1, 1, 1, 0, 0};
+    const GridGeometry g{n, n / 2 + 1, 1, 1, 0, 0, {}};
     const std::size_t k = downsample_factor(g, 1024);
     INFO(n);
     CHECK((g.columns + k - 1) / k <= 1024);
@@ -220,4 +220,29 @@ TEST_CASE("downsampling brings the longer side within the bound, averaging block
   CHECK(ds.geometry.rows == 2);
   // The north-west cell of each block.
   CHECK(ds.cells == std::vector<std::uint16_t>{0, 2, 4, 10, 12, 14});
+}
+
+TEST_CASE("a hole is drawn in the nodata colour, its rim shaded as a plateau, and downsampled") {
+  // Issue 32: nodata cells are holes (NaN), drawn in one colour no relief or soil has.
+  HeightGrid g = plane(6, 4, 1.0, 1.0, [](double, double) { return 2.0; });
+  g.at(2, 1) = std::nan("");
+  const std::vector<std::uint8_t> grey = hillshade(g);
+  const int flat = expected_grey(0.0, 0.0);
+  CHECK(grey[g.geometry.index(2, 1)] == 0);
+  for (std::size_t k = 0; k < grey.size(); ++k)  // every other cell, the rim too, is flat
+    if (k != g.geometry.index(2, 1)) CHECK(static_cast<int>(grey[k]) == flat);
+  const std::vector<std::uint8_t> rgb = shaded_rgb(g, nullptr);
+  const std::size_t k = g.geometry.index(2, 1);
+  CHECK(std::vector<std::uint8_t>(rgb.begin() + static_cast<long>(3 * k),
+                                  rgb.begin() + static_cast<long>(3 * k + 3)) ==
+        std::vector<std::uint8_t>{kNodataColour[0], kNodataColour[1], kNodataColour[2]});
+  for (const auto& colour : kSoilPalette)
+    CHECK(colour != kNodataColour);
+  // A 2 x 2 block with one hole is the mean of the other three; a block of holes is a hole.
+  g.at(3, 0) = 5.0;
+  g.at(4, 2) = g.at(5, 2) = g.at(4, 3) = g.at(5, 3) = std::nan("");
+  const HeightGrid d = downsample(g, 2);
+  CHECK(d.at(1, 0) == Approx((2.0 + 5.0 + 2.0) / 3.0).epsilon(1e-15));
+  CHECK(std::isnan(d.at(2, 1)));
+  CHECK(d.at(0, 0) == 2.0);
 }

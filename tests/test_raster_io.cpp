@@ -31,7 +31,7 @@ namespace {
 // A 5 x 3 DEM with non-square cells, a georeferenced origin and heights of every sign.
 HeightGrid sample_dem() {
   HeightGrid g;
-  g.geometry = {5, 3, 0.05, 0.1, 100.0, 200.0};
+  g.geometry = {5, 3, 0.05, 0.1, 100.0, 200.0, {}};
   for (std::size_t i = 0; i < g.geometry.cells(); ++i)
     g.heights.push_back(-1.0 + 0.123456789 * static_cast<double>(i * i) / 3.0);
   return g;
@@ -57,7 +57,7 @@ std::string fnv1a_hex(const std::string& bytes) {
 
 SoilMap sample_soils() {
   SoilMap m;
-  m.geometry = {4, 2, 0.5, 0.5, -10.0, 5.0};
+  m.geometry = {4, 2, 0.5, 0.5, -10.0, 5.0, {}};
   m.soils = {"marssim-sand", "jsc-1a", "bedrock"};
   m.cells = {0, 1, 2, 0, 2, 2, 1, 0};
   return m;
@@ -248,7 +248,7 @@ TEST_CASE("a DEM round-trips through PGM within half a step, with its sidecar") 
 TEST_CASE("a flat DEM writes a PGM with step 0 that reads back exactly") {
   const TempDir dir;
   HeightGrid dem;
-  dem.geometry = {2, 2, 1.0, 1.0, 0.0, 2.0};
+  dem.geometry = {2, 2, 1.0, 1.0, 0.0, 2.0, {}};
   dem.heights = {3.25, 3.25, 3.25, 3.25};
   write_dem(dir.path() / "flat.pgm", dem, "-o");
   CHECK_THAT(slurp(dir.path() / "flat.pgm.yaml"), Contains("height_step: 0 m\n"));
@@ -305,6 +305,69 @@ TEST_CASE("a GeoTIFF without georeferencing has 1 m cells and its corner at (0, 
   CHECK(dem.heights == std::vector<double>(12, 1.5));
 }
 
+// The EPSG code GDAL reads from the CRS of `path`, 0 for none.
+int epsg_code(const fs::path& path) {
+  GDALDatasetH ds = GDALOpen(path.c_str(), GA_ReadOnly);
+  REQUIRE(ds != nullptr);
+  int code = 0;
+  if (OGRSpatialReferenceH srs = GDALGetSpatialRef(ds); srs != nullptr) {
+    if (const char* c = OSRGetAuthorityCode(srs, nullptr); c != nullptr) code = std::atoi(c);
+  }
+  GDALClose(ds);
+  return code;
+}
+
+TEST_CASE("nodata cells are holes (NaN) and a projected CRS is read, named and written back") {
+  // Issue 32: one nodata cell made a DEM unusable, and outputs carried no projection.
+  const TempDir dir;
+  const fs::path in = dir.path() / "utm.tif";
+  const double gt[6] = {500000.0, 2.0, 0.0, 4100000.0, 0.0, -2.0};
+  gdal_tiff(in, 4, 3, gt, 32633);
+  {  // a nodata value, and one cell of it
+    GDALDatasetH ds = GDALOpen(in.c_str(), GA_Update);
+    REQUIRE(ds != nullptr);
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    REQUIRE(GDALSetRasterNoDataValue(band, -32768.0) == CE_None);
+    float hole = -32768.0f;
+    REQUIRE(GDALRasterIO(band, GF_Write, 2, 1, 1, 1, &hole, 1, 1, GDT_Float32, 0, 0) == CE_None);
+    GDALClose(ds);
+  }
+  const HeightGrid dem = read_dem(in);
+  CHECK(dem.geometry.crs.code == "EPSG:32633");
+  CHECK(dem.geometry.crs.name == "WGS 84 / UTM zone 33N");
+  CHECK_THAT(dem.geometry.crs.wkt, Contains("PROJCS[\"WGS 84 / UTM zone 33N\""));
+  CHECK(dem.nodata_count() == 1);
+  CHECK_FALSE(dem.has(2, 1));
+  CHECK(dem.has(1, 1));
+  CHECK(dem.at(1, 1) == 1.5);
+
+  // GeoTIFF: the CRS and the hole (NaN, the band's nodata value) come back.
+  write_dem(dir.path() / "out.tif", dem, "-o");
+  CHECK(epsg_code(dir.path() / "out.tif") == 32633);
+  const HeightGrid back = read_dem(dir.path() / "out.tif");
+  CHECK(back.geometry.crs.code == "EPSG:32633");
+  CHECK(back.nodata_count() == 1);
+  CHECK_FALSE(back.has(2, 1));
+  // ESRI ASCII: a NODATA_value below every height; no CRS (a .asc has none without a .prj).
+  write_dem(dir.path() / "out.asc", dem, "-o");
+  CHECK_THAT(slurp(dir.path() / "out.asc"), Contains("NODATA_value -9999\n"));
+  const HeightGrid text = read_dem(dir.path() / "out.asc");
+  CHECK(text.nodata_count() == 1);
+  CHECK_FALSE(text.has(2, 1));
+  // A PGM has no nodata value: refused, nothing written.
+  CHECK_THAT(check_error([&] { write_dem(dir.path() / "out.pgm", dem, "-o"); }, "out.pgm"),
+             Contains("a PGM has no nodata value, and 1 cell has no height"));
+  CHECK_FALSE(fs::exists(dir.path() / "out.pgm"));
+  // Layers and soil maps on the grid carry its CRS too.
+  write_geotiff_layers(dir.path() / "layers.tif", dem.geometry,
+                       {{"a", std::vector<double>(12, 1.0), false, std::nullopt}}, "-o");
+  CHECK(epsg_code(dir.path() / "layers.tif") == 32633);
+  SoilMap soils{dem.geometry, std::vector<std::uint16_t>(12, 0), {"marssim-sand"}};
+  write_soil_map(dir.path() / "soils.tif", soils, "-o");
+  CHECK(epsg_code(dir.path() / "soils.tif") == 32633);
+  CHECK(read_soil_map(dir.path() / "soils.tif").geometry.crs.code == "EPSG:32633");
+}
+
 TEST_CASE("bad rasters are refused with one line naming the file") {
   const TempDir dir;
   const fs::path good = dir.path() / "good.tif";
@@ -330,18 +393,12 @@ TEST_CASE("bad rasters are refused with one line naming the file") {
     CHECK_THAT(check_error([&] { (void)read_dem(text); }, "notes.tif"),
                Contains("not a raster terramech reads (the formats read are GeoTIFF"));
   }
-  SECTION("NaN cells in an ESRI ASCII grid") {
-    const fs::path nan = dir.write(
-        "nan.asc", "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n1 nan\nnan 4\n");
+  SECTION("an ESRI ASCII grid of nodata only") {
+    const fs::path nan = dir.write("nan.asc",
+                                   "ncols 2\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+                                   "NODATA_value -1\n-1 -1\n-1 -1\n");
     CHECK_THAT(check_error([&] { (void)read_dem(nan); }, "nan.asc"),
-               Contains("2 heights are NaN or infinite, the first at column 1, row 0"));
-  }
-  SECTION("a nodata cell") {
-    const fs::path hole = dir.write("hole.asc",
-                                    "ncols 3\nnrows 2\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
-                                    "NODATA_value -9999\n1 2 3\n4 -9999 6\n");
-    CHECK_THAT(check_error([&] { (void)read_dem(hole); }, "hole.asc"),
-               Contains("1 cell is nodata (-9999), the first at column 1, row 1"));
+               Contains("every one of its 4 cells is nodata"));
   }
   SECTION("rotated, in degrees") {
     const double rotated[6] = {0, 1, 0.2, 10, 0, -1};
@@ -396,9 +453,13 @@ TEST_CASE("bad rasters are refused with one line naming the file") {
         check_error([&] { write_dem(dir.path() / "site.png", sample_dem(), "-o"); }, "site.png"),
         Contains("-o: the file extension must be"));
     HeightGrid bad = sample_dem();
-    bad.heights[7] = std::nan("");
+    bad.heights[7] = std::numeric_limits<double>::infinity();
     CHECK_THAT(check_error([&] { write_dem(dir.path() / "bad.tif", bad, "-o"); }, "bad.tif"),
-               Contains("the first at column 2, row 1"));
+               Contains("1 height is infinite or beyond Float32, the first at column 2, row 1"));
+    HeightGrid holes = sample_dem();
+    std::fill(holes.heights.begin(), holes.heights.end(), std::nan(""));
+    CHECK_THAT(check_error([&] { write_dem(dir.path() / "holes.tif", holes, "-o"); }, "holes.tif"),
+               Contains("every cell is nodata"));
     bad.heights.pop_back();
     CHECK_THAT(check_error([&] { write_dem(dir.path() / "bad.tif", bad, "-o"); }, "bad.tif"),
                Contains("14 heights for 15 cells"));
@@ -545,7 +606,7 @@ TEST_CASE("writes leave exactly the output (and its sidecar), and nothing when t
 
 TEST_CASE("layers become the bands of one GeoTIFF, described by name") {
   const TempDir dir;
-  const GridGeometry g{3, 2, 0.5, 0.25, 1.0, 2.0};
+  const GridGeometry g{3, 2, 0.5, 0.25, 1.0, 2.0, {}};
   const RasterLayer go{"traversable", {1, 1, 0, 1, 0, 0}, true, std::nullopt};
   const RasterLayer cost{"cost", {0.5, 1.25, -1, 2, -1, -1}, false, -1.0};
   const fs::path file = dir.path() / "trav.tif";

@@ -42,7 +42,7 @@ const CostTable& sand_table() {
 template <class F>
 HeightGrid surface(std::size_t columns, std::size_t rows, double cell, F&& z) {
   HeightGrid g;
-  g.geometry = {columns, rows, cell, cell, 0.0, static_cast<double>(rows) * cell};
+  g.geometry = {columns, rows, cell, cell, 0.0, static_cast<double>(rows) * cell, {}};
   g.heights.resize(columns * rows);
   for (std::size_t r = 0; r < rows; ++r)
     for (std::size_t c = 0; c < columns; ++c)

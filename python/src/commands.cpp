@@ -182,12 +182,16 @@ std::optional<HeightGrid> grid_of(const std::string& name, const py::object& ter
   g.geometry.y_max = y0 + static_cast<double>(g.geometry.rows) * cy;
   const double* data = a.data();
   g.heights.assign(data, data + g.geometry.cells());
+  // NaN is a hole (nodata), as in a DEM file (grid.hpp).
   for (std::size_t k = 0; k < g.heights.size(); ++k) {
-    if (!std::isfinite(g.heights[k])) {
-      throw InputError(name + ": heights must be finite; row " +
+    if (std::isinf(g.heights[k])) {
+      throw InputError(name + ": heights must be finite, or NaN for a hole; row " +
                        std::to_string(k / g.geometry.columns) + ", column " +
                        std::to_string(k % g.geometry.columns) + " is " + number_text(g.heights[k]));
     }
+  }
+  if (g.nodata_count() == g.heights.size()) {
+    throw InputError(name + ": every height is NaN (nodata); there is no terrain");
   }
   return g;
 }
@@ -282,6 +286,14 @@ py::object route(const py::object& vehicle, const py::object& terrain, const py:
       without_gil([&] { return app::route_document(app::route(std::move(in)), "json"); }).json);
 }
 
+py::object terrain_info(const py::object& dem, const py::object& cell_size,
+                        const py::object& origin) {
+  app::TerrainInfoInputs in;
+  in.grid = grid_of("dem", dem, cell_size, origin);
+  in.dem = in.grid ? std::string(kArrayName) : path_argument("dem", dem);
+  return json_document([&] { return app::terrain_info(std::move(in), "json"); });
+}
+
 py::object terrain_stats(const py::object& dem, const py::object& cell_size,
                          const py::object& origin, const py::kwargs& kwargs) {
   app::TerrainStatsInputs in;
@@ -324,7 +336,7 @@ py::dict terrain_traversability(const py::object& dem, const py::object& vehicle
   out["traversable"] = traversable;
   out["energy_per_metre_map"] = energy;
   out["verdict"] = verdict;
-  out["verdicts"] = std::vector<std::string>{"go", "too_steep", "rock", "soil"};
+  out["verdicts"] = std::vector<std::string>{"go", "too_steep", "rock", "soil", "nodata"};
   return out;
 }
 

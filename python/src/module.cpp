@@ -151,6 +151,10 @@ PYBIND11_MODULE(_terramech, m) {
         "The least-cost route, as `terramech route --format json` gives it: start and goal "
         "(x, y) [m], via a list of such points; terrain as drive takes it; route's options as "
         "keywords (cost='energy'|'time'|'distance', rocks_csv, speed, model, ...)");
+  m.def("terrain_info", &terrain_info, py::arg("dem"), py::arg("cell_size") = py::none(),
+        py::arg("origin") = py::none(),
+        "What a DEM is (size, cells, extent, CRS, nodata cells, heights), as `terramech terrain "
+        "info --format json` gives it");
   m.def("terrain_stats", &terrain_stats, py::arg("dem"), py::arg("cell_size") = py::none(),
         py::arg("origin") = py::none(),
         "The statistics of a DEM (a file, a height array or a terrain_generate site), as "

@@ -18,6 +18,7 @@ from ._terramech import (  # noqa: F401
     report,
     route,
     terrain_generate,
+    terrain_info,
     terrain_stats,
     terrain_traversability,
 )
@@ -40,6 +41,7 @@ __all__ = [
     "drive",
     "route",
     "terrain_generate",
+    "terrain_info",
     "terrain_stats",
     "terrain_traversability",
     "to_dataframe",

@@ -163,9 +163,12 @@ def test_bad_arguments_raise_one_line_errors_that_name_the_keyword():
     one_line_error(lambda: drive("curiosity", np.zeros(10), cell_size=0.1, soil="marssim-sand",
                                  start=(0.5, 0.5), distance=0.1), "2-D")
     bad = np.zeros((10, 10))
-    bad[3, 4] = np.nan
+    bad[3, 4] = np.inf  # NaN is a hole (nodata); infinity is an error
     one_line_error(lambda: drive("curiosity", bad, cell_size=0.1, soil="marssim-sand",
-                                 start=(0.5, 0.5), distance=0.1), "row 3, column 4")
+                                 start=(0.5, 0.5), distance=0.1), "row 3, column 4", "NaN for a hole")
+    one_line_error(lambda: drive("curiosity", np.full((10, 10), np.nan), cell_size=0.1,
+                                 soil="marssim-sand", start=(0.5, 0.5), distance=0.1),
+                   "every height is NaN")
     one_line_error(lambda: drive("curiosity", site, soil="marssim-sand", start=(1, 1)),
                    "distance, duration", "waypoints")
     one_line_error(lambda: drive("curiosity", site, soil="marssim-sand", start=(1, 1),
@@ -370,6 +373,34 @@ def test_the_version_is_the_clis():
         pytest.skip("TERRAMECH_CLI is not set (ctest sets it)")
     out = subprocess.run([CLI, "--version"], capture_output=True, text=True, check=True).stdout
     assert out.split() == ["terramech", terramech.__version__]
+
+
+def test_nan_in_a_height_array_is_a_hole_as_nodata_is_in_a_file(tmp_path):
+    # Issue 32: holes are no-go, left out of the statistics, and counted by terrain_info.
+    heights = np.tile(0.01 * np.arange(40) * 0.25, (40, 1))
+    heights[18:22, 20:24] = np.nan
+    info = terramech.terrain_info(heights, cell_size=0.25)
+    assert info["nodata_cells"] == 16 and info["crs"] is None
+    assert info["min_height"] == 0.0 and info["max_height"] == pytest.approx(0.0975)
+    stats = terramech.terrain_stats(heights, cell_size=0.25)
+    assert stats["nodata_cells"] == 16
+    assert stats["mean_height"] == pytest.approx(np.nanmean(heights), rel=1e-12)
+    r = terramech.terrain_traversability(heights, "curiosity", soil="marssim-sand",
+                                         cell_size=0.25, model="bekker")
+    nodata = r["verdicts"].index("nodata")
+    assert (r["verdict"][18:22, 20:24] == nodata).all()
+    assert not r["traversable"][18:22, 20:24].any()
+    assert r["cells"]["nodata"] == int((r["verdict"] == nodata).sum()) > 16
+    # A file's nodata reads the same: the CLI's terrain info of the site as written.
+    dem = tmp_path / "site.asc"
+    lines = ["ncols 40", "nrows 40", "xllcorner 0", "yllcorner 0", "cellsize 0.25",
+             "NODATA_value -9999"]
+    lines += [" ".join("-9999" if np.isnan(v) else repr(float(v)) for v in row)
+              for row in heights]
+    dem.write_text("\n".join(lines) + "\n")
+    cli = run_cli("terrain", "info", str(dem))
+    assert without(terramech.terrain_info(dem), "dem") == without(cli, "dem")
+    assert cli["nodata_cells"] == 16
 
 
 def test_traversability_of_an_array_is_the_clis_with_the_map_as_arrays(tmp_path):

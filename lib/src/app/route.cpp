@@ -104,7 +104,7 @@ RouteRun route(RouteInputs o) {
 Document route_document(const RouteRun& run, const std::string& format) {
   if (format == "json") return {format, route_json(run.result, run.map, run.context), {}};
   if (format == "geojson") {
-    return {format, {}, json::dump(route_geojson(run.result, run.context))};
+    return {format, {}, json::dump(route_geojson(run.result, run.map, run.context))};
   }
   if (format == "csv") return {format, {}, route_csv(run.result, run.map, run.context)};
   return {format, {}, route_text(run.result, run.map, run.context)};

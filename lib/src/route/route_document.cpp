@@ -122,7 +122,7 @@ std::string route_csv(const RouteResult& r, const RouteMap& map, const RouteCont
   return out;
 }
 
-json::Value route_geojson(const RouteResult& r, const RouteContext& c) {
+json::Value route_geojson(const RouteResult& r, const RouteMap& map, const RouteContext& c) {
   json::Value coordinates = json::Array{};
   for (const RoutePoint& p : r.path)
     coordinates.push_back(json::Array{p.x, p.y, p.z});
@@ -133,8 +133,19 @@ json::Value route_geojson(const RouteResult& r, const RouteContext& c) {
   feature["type"] = "Feature";
   feature["geometry"] = std::move(geometry);
   feature["properties"] = summary_json(r, c);
-  json::Value out = json::object(2);
+  json::Value out = json::object(3);
   out["type"] = "FeatureCollection";
+  // The DEM's CRS by its authority code, as the 2008 GeoJSON specification names one (RFC 7946
+  // dropped the member; GDAL and QGIS still read it).
+  if (const std::string& code = map.geometry.crs.code; !code.empty()) {
+    const std::size_t colon = code.find(':');
+    json::Value properties = json::object(1);
+    properties["name"] = "urn:ogc:def:crs:" + code.substr(0, colon) + "::" + code.substr(colon + 1);
+    json::Value crs = json::object(2);
+    crs["type"] = "name";
+    crs["properties"] = std::move(properties);
+    out["crs"] = std::move(crs);
+  }
   out["features"] = json::Array{std::move(feature)};
   json::require_finite(out);
   return out;

@@ -146,6 +146,52 @@ double remove_mean_plane(HeightGrid& grid) {
 }
 
 double rms_about_mean_plane(const HeightGrid& grid) {
+  if (const std::size_t holes = grid.nodata_count(); holes > 0) {
+    // With holes: the least-squares plane z = a + b c + d r over the cells with a height, by
+    // its 3 x 3 normal equations (Cramer's rule), about the centre of the grid.
+    const GridGeometry& g = grid.geometry;
+    const double cx = 0.5 * static_cast<double>(g.columns - 1);
+    const double cy = 0.5 * static_cast<double>(g.rows - 1);
+    double n = 0, su = 0, sv = 0, suu = 0, svv = 0, suv = 0, sz = 0, suz = 0, svz = 0;
+    for (std::size_t r = 0; r < g.rows; ++r) {
+      for (std::size_t c = 0; c < g.columns; ++c) {
+        const double z = grid.at(c, r);
+        if (std::isnan(z)) continue;
+        const double u = static_cast<double>(c) - cx, v = static_cast<double>(r) - cy;
+        n += 1;
+        su += u;
+        sv += v;
+        suu += u * u;
+        svv += v * v;
+        suv += u * v;
+        sz += z;
+        suz += u * z;
+        svz += v * z;
+      }
+    }
+    const auto det3 = [](double a, double b, double c, double d, double e, double f, double gg,
+                         double h, double i) {
+      return a * (e * i - f * h) - b * (d * i - f * gg) + c * (d * h - e * gg);
+    };
+    const double det = det3(n, su, sv, su, suu, suv, sv, suv, svv);
+    double a = sz / n, b = 0.0, d = 0.0;
+    if (std::fabs(det) > 1e-12 * std::max(1.0, n * suu * svv)) {
+      a = det3(sz, su, sv, suz, suu, suv, svz, suv, svv) / det;
+      b = det3(n, sz, sv, su, suz, suv, sv, svz, svv) / det;
+      d = det3(n, su, sz, su, suu, suz, sv, suv, svz) / det;
+    }
+    double sum_sq = 0.0;
+    for (std::size_t r = 0; r < g.rows; ++r) {
+      for (std::size_t c = 0; c < g.columns; ++c) {
+        const double z = grid.at(c, r);
+        if (std::isnan(z)) continue;
+        const double e =
+            z - a - b * (static_cast<double>(c) - cx) - d * (static_cast<double>(r) - cy);
+        sum_sq += e * e;
+      }
+    }
+    return std::sqrt(sum_sq / static_cast<double>(g.cells() - holes));
+  }
   const Plane p = fit_plane(grid);
   const double sum_sq =
       sum_squared_residuals(grid.heights.data(), grid.geometry, p, [](double, double) {});

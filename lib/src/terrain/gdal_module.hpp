@@ -20,8 +20,9 @@
 
 namespace terramech::detail {
 
-/// Changes whenever a signature below or the layout of GdalRaster or BandOut changes.
-inline constexpr std::uint32_t kGdalModuleAbi = 1;
+/// Changes whenever a signature below or the layout of GdalRaster or BandOut changes (2: the
+/// geometry's CRS).
+inline constexpr std::uint32_t kGdalModuleAbi = 2;
 
 /// The name of the module's one exported function, which returns its GdalModuleApi.
 inline constexpr const char* kGdalModuleEntry = "terramech_gdal_module_api";

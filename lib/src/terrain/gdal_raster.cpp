@@ -282,6 +282,16 @@ GdalRaster read_raster(const std::filesystem::path& given, bool asc) {
                          " m), not metres; reproject it (gdalwarp -t_srs)");
       }
     }
+    char* wkt = nullptr;
+    if (OSRExportToWkt(srs, &wkt) == OGRERR_NONE && wkt != nullptr) g.crs.wkt = wkt;
+    CPLFree(wkt);
+    if (const char* crs_name = OSRGetName(srs); crs_name != nullptr)
+      g.crs.name = one_line(crs_name);
+    const char* authority = OSRGetAuthorityName(srs, nullptr);
+    const char* code = OSRGetAuthorityCode(srs, nullptr);
+    if (authority != nullptr && code != nullptr) {
+      g.crs.code = one_line(std::string(authority) + ":" + code);
+    }
   }
 
   if (driver == "AAIGrid") check_ascii_size(path, where, g.columns, g.rows);
@@ -336,6 +346,9 @@ std::string geotiff(const GridGeometry& geometry, bool uint16, const std::vector
     GDALDatasetH ds = dataset.get();
     double gt[6] = {geometry.x_min, geometry.cell_x, 0.0, geometry.y_max, 0.0, -geometry.cell_y};
     GDALSetGeoTransform(ds, gt);
+    if (!geometry.crs.wkt.empty() && GDALSetProjection(ds, geometry.crs.wkt.c_str()) != CE_None) {
+      throw InputError(where + ": cannot encode the GeoTIFF's CRS: " + errors.message());
+    }
     for (const auto& [key, value] : metadata)
       GDALSetMetadataItem(ds, key.c_str(), value.c_str(), nullptr);
     for (std::size_t i = 0; i < bands.size(); ++i) {

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "terramech/error.hpp"
@@ -20,9 +21,19 @@ std::vector<std::uint8_t> hillshade(const HeightGrid& grid, double azimuth, doub
     for (std::size_t c = 0; c < g.columns; ++c) {
       const std::size_t w = c > 0 ? c - 1 : 0;               // the column to the west
       const std::size_t e = std::min(g.columns - 1, c + 1);  // to the east
-      const double a = grid.at(w, n), b = grid.at(c, n), cc = grid.at(e, n);
-      const double d = grid.at(w, r), f = grid.at(e, r);
-      const double gg = grid.at(w, s), h = grid.at(c, s), i = grid.at(e, s);
+      const double z = grid.at(c, r);
+      if (std::isnan(z)) {  // a hole: no shade (shaded_rgb colours it)
+        out[g.index(c, r)] = 0;
+        continue;
+      }
+      // A neighbour in a hole counts at the centre's height: the hole's rim shades as a plateau.
+      const auto at = [&](std::size_t cc, std::size_t rr) {
+        const double v = grid.at(cc, rr);
+        return std::isnan(v) ? z : v;
+      };
+      const double a = at(w, n), b = at(c, n), cc = at(e, n);
+      const double d = at(w, r), f = at(e, r);
+      const double gg = at(w, s), h = at(c, s), i = at(e, s);
       const double dzdx = ((cc + 2.0 * f + i) - (a + 2.0 * d + gg)) / (8.0 * g.cell_x);
       const double dzdy = ((a + 2.0 * b + cc) - (gg + 2.0 * h + i)) / (8.0 * g.cell_y);
       const double slope = std::atan(std::hypot(dzdx, dzdy));
@@ -48,6 +59,12 @@ std::vector<std::uint8_t> shaded_rgb(const HeightGrid& grid, const SoilMap* soil
   const std::vector<std::uint8_t> grey = hillshade(grid);
   std::vector<std::uint8_t> rgb(3 * grey.size());
   for (std::size_t k = 0; k < grey.size(); ++k) {
+    if (std::isnan(grid.heights[k])) {  // a hole
+      rgb[3 * k] = kNodataColour[0];
+      rgb[3 * k + 1] = kNodataColour[1];
+      rgb[3 * k + 2] = kNodataColour[2];
+      continue;
+    }
     if (soils == nullptr) {
       rgb[3 * k] = rgb[3 * k + 1] = rgb[3 * k + 2] = grey[k];
       continue;
@@ -89,13 +106,16 @@ HeightGrid downsample(const HeightGrid& grid, std::size_t factor) {
   for (std::size_t r = 0; r < g.rows; ++r) {
     for (std::size_t c = 0; c < g.columns; ++c) {
       const std::size_t k = out.geometry.index(c / factor, r / factor);
+      if (std::isnan(grid.at(c, r))) continue;  // holes: the mean of the rest
       sum[k] += grid.at(c, r);
       ++count[k];
     }
   }
   out.heights.resize(sum.size());
-  for (std::size_t k = 0; k < sum.size(); ++k)
-    out.heights[k] = sum[k] / static_cast<double>(count[k]);
+  for (std::size_t k = 0; k < sum.size(); ++k) {
+    out.heights[k] = count[k] > 0 ? sum[k] / static_cast<double>(count[k])
+                                  : std::numeric_limits<double>::quiet_NaN();
+  }
   return out;
 }
 

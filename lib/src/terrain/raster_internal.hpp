@@ -83,8 +83,8 @@ struct BandOut {
 };
 
 /// The bytes of a DEFLATE-compressed GeoTIFF of `bands` (UInt16 when `uint16`, else Float32),
-/// with the geotransform of `geometry` [m], no CRS, `nodata` on every band and dataset
-/// metadata items `metadata`. `where` starts error messages.
+/// with the geotransform and the CRS (when it has one) of `geometry` [m], `nodata` on every band
+/// and dataset metadata items `metadata`. `where` starts error messages.
 /// @throws InputError when GDAL cannot encode it or the GDAL module cannot be loaded
 [[nodiscard]] std::string encode_geotiff(
     const GridGeometry& geometry, bool uint16, const std::vector<BandOut>& bands,

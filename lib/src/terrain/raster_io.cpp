@@ -142,12 +142,15 @@ bool is_metres(std::string unit) {
 // heights in another unit are refused, not used.
 void check_plausible_heights(const HeightGrid& grid, const std::string& where) {
   const GridGeometry& g = grid.geometry;
-  if (const auto [count, first] =
-          find_bad(grid.heights, [](double v) { return !std::isfinite(v); });
+  if (const auto [count, first] = find_bad(grid.heights, [](double v) { return std::isinf(v); });
       count > 0) {
     throw InputError(where + ": " + std::to_string(count) +
-                     (count == 1 ? " height is" : " heights are") +
-                     " NaN or infinite, the first at " + cell_name(g, first));
+                     (count == 1 ? " height is" : " heights are") + " infinite, the first at " +
+                     cell_name(g, first));
+  }
+  if (grid.nodata_count() == grid.heights.size()) {
+    throw InputError(where + ": every one of its " + std::to_string(g.cells()) +
+                     " cells is nodata; there is no terrain to use");
   }
   const auto [count, first] =
       find_bad(grid.heights, [](double v) { return std::fabs(v) > kMaxPlausibleHeight; });
@@ -258,20 +261,13 @@ HeightGrid read_dem(const std::filesystem::path& path) {
     throw InputError(where + ": the heights are in \"" + one_line(raster.unit) +
                      "\", not metres; convert them (gdal_calc or gdal_translate -scale)");
   }
-  const GridGeometry& g = raster.geometry;
+  // The nodata cells (and NaN heights) are holes: NaN in the grid (grid.hpp).
   if (raster.nodata) {
     const double nodata = *raster.nodata;
-    const auto [count, first] = find_bad(raster.values, [nodata](double v) {
-      return v == nodata || (std::isnan(v) && std::isnan(nodata));
-    });
-    if (count > 0) {
-      throw InputError(where + ": " + std::to_string(count) +
-                       (count == 1 ? " cell is" : " cells are") + " nodata (" +
-                       (std::isfinite(nodata) ? shortest(nodata) : std::string("NaN")) +
-                       "), the first at " + cell_name(g, first) +
-                       "; fill them (gdal_fillnodata) or cut them away (gdal_translate -srcwin)");
-    }
+    for (double& v : raster.values)
+      if (v == nodata) v = std::numeric_limits<double>::quiet_NaN();
   }
+  const GridGeometry& g = raster.geometry;
   HeightGrid grid;
   grid.geometry = g;
   grid.heights = std::move(raster.values);
@@ -292,17 +288,25 @@ void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
                      " heights for " + std::to_string(g.cells()) + " cells");
   }
   constexpr double kMaxFloat = static_cast<double>(std::numeric_limits<float>::max());
-  const auto [count, first] = find_bad(
-      grid.heights, [](double v) { return !std::isfinite(v) || std::fabs(v) > kMaxFloat; });
+  const auto [count, first] =
+      find_bad(grid.heights, [](double v) { return std::isinf(v) || std::fabs(v) > kMaxFloat; });
   if (count > 0) {
     throw InputError(where + ": " + std::to_string(count) +
                      (count == 1 ? " height is" : " heights are") +
-                     " not finite or beyond Float32, the first at " + cell_name(g, first));
+                     " infinite or beyond Float32, the first at " + cell_name(g, first));
+  }
+  const std::size_t holes = grid.nodata_count();
+  if (holes == grid.heights.size()) {
+    throw InputError(where + ": every cell is nodata; there is no terrain to write");
   }
   switch (format) {
     case RasterFormat::geotiff: {
-      const std::string bytes = detail::encode_geotiff(g, false, {{"height", &grid.heights, "m"}},
-                                                       std::nullopt, {}, where);
+      // Holes as NaN, the band's nodata value.
+      const std::optional<double> nodata =
+          holes > 0 ? std::optional<double>(std::numeric_limits<double>::quiet_NaN())
+                    : std::nullopt;
+      const std::string bytes =
+          detail::encode_geotiff(g, false, {{"height", &grid.heights, "m"}}, nodata, {}, where);
       write_file_atomically(path, bytes, option);
       return;
     }
@@ -311,6 +315,11 @@ void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
       write_file_atomically(path, detail::encode_esri_ascii(g, grid.heights), option);
       return;
     case RasterFormat::pgm: {
+      if (holes > 0) {
+        throw InputError(where + ": a PGM has no nodata value, and " + std::to_string(holes) +
+                         (holes == 1 ? " cell has" : " cells have") +
+                         " no height; write a .tif or .asc");
+      }
       const auto [lo, hi] = std::minmax_element(grid.heights.begin(), grid.heights.end());
       const double offset = *lo;
       const double step = (*hi - *lo) / 65535.0;

@@ -37,6 +37,7 @@ io::PlotSeries histogram(const std::string& name, const std::vector<double>& val
                          double width, std::size_t bins) {
   std::vector<double> counts(bins, 0.0);
   for (const double v : values) {
+    if (std::isnan(v)) continue;  // a hole
     const double at = std::floor((v - lo) / width);
     const auto k = static_cast<std::size_t>(std::clamp(at, 0.0, static_cast<double>(bins - 1)));
     counts[k] += 1.0;
@@ -66,7 +67,7 @@ io::PlotSpec slope_plot(const HeightGrid& dem, const TerrainStatistics& s) {
   std::vector<double> degrees;
   degrees.reserve(slopes.size());
   for (const float v : slopes)
-    degrees.push_back(static_cast<double>(v) * kDeg);
+    if (!std::isnan(v)) degrees.push_back(static_cast<double>(v) * kDeg);
   const double top = s.slope_max * kDeg;
   double width = 10.0;
   for (const double w : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0}) {
@@ -263,6 +264,10 @@ std::string render_page(const std::string& dem_name, const HeightGrid& dem,
   stat_row(o, "cells", "cells",
            std::to_string(g.columns) + " x " + std::to_string(g.rows) + " of " +
                format_number(g.cell_x) + " m x " + format_number(g.cell_y) + " m");
+  if (s.nodata_cells > 0) {
+    stat_row(o, "nodata", "nodata (holes, drawn magenta)",
+             std::to_string(s.nodata_cells) + " cells, left out of every statistic");
+  }
   stat_row(o, "heights", "heights",
            format_number(s.min_height) + " to " + format_number(s.max_height) + " m, mean " +
                format_number(s.mean_height) + " m");

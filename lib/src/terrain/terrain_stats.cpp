@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
@@ -32,9 +33,10 @@ double structure_function(const HeightGrid& grid, std::size_t m, bool along_x) {
       const double* row = z + r * g.columns;
       for (std::size_t c = 0; c + m < g.columns; ++c) {
         const double d = row[c + m] - row[c];
+        if (std::isnan(d)) continue;  // a pair with a hole
         sum += d * d;
+        ++count;
       }
-      count += g.columns - m;
     }
   } else {
     for (std::size_t r = 0; r + m < g.rows; ++r) {
@@ -42,12 +44,13 @@ double structure_function(const HeightGrid& grid, std::size_t m, bool along_x) {
       const double* b = a + m * g.columns;
       for (std::size_t c = 0; c < g.columns; ++c) {
         const double d = b[c] - a[c];
+        if (std::isnan(d)) continue;
         sum += d * d;
+        ++count;
       }
-      count += g.columns;
     }
   }
-  return sum / static_cast<double>(count);
+  return count > 0 ? sum / static_cast<double>(count) : 0.0;
 }
 
 double quantile(std::vector<float>& v, double p) {
@@ -82,6 +85,10 @@ std::vector<float> slope_map(const HeightGrid& grid, double baseline) {
       const std::size_t left = c >= kx ? c - kx : 0;
       const std::size_t right = std::min(g.columns - 1, c + kx);
       const double sx = static_cast<double>(right - left) * g.cell_x;
+      if (!grid.has(c, r)) {  // a hole has no slope (its neighbours' differences do not see it)
+        slopes[g.index(c, r)] = std::numeric_limits<float>::quiet_NaN();
+        continue;
+      }
       const double gx = (grid.at(right, r) - grid.at(left, r)) / sx;
       const double gy = (grid.at(c, up) - grid.at(c, down)) / sy;
       slopes[g.index(c, r)] = static_cast<float>(std::atan(std::hypot(gx, gy)));
@@ -109,13 +116,19 @@ TerrainStatistics terrain_statistics(const HeightGrid& grid, double slope_baseli
                      " m");
   }
   s.geometry = g;
-  const auto [lo, hi] = std::minmax_element(grid.heights.begin(), grid.heights.end());
-  s.min_height = *lo;
-  s.max_height = *hi;
+  // Over the cells with a height: the holes (NaN) are left out of every statistic.
+  s.nodata_cells = grid.nodata_count();
+  if (s.nodata_cells == g.cells()) throw InputError("terrain statistics: every cell is nodata");
+  s.min_height = std::numeric_limits<double>::infinity();
+  s.max_height = -std::numeric_limits<double>::infinity();
   double sum = 0.0;
-  for (const double z : grid.heights)
+  for (const double z : grid.heights) {
+    if (std::isnan(z)) continue;
+    s.min_height = std::min(s.min_height, z);
+    s.max_height = std::max(s.max_height, z);
     sum += z;
-  s.mean_height = sum / static_cast<double>(g.cells());
+  }
+  s.mean_height = sum / static_cast<double>(g.cells() - s.nodata_cells);
   s.rms_height = rms_about_mean_plane(grid);
 
   s.hurst_lag_min = 2.0 * std::max(g.cell_x, g.cell_y);
@@ -144,6 +157,10 @@ TerrainStatistics terrain_statistics(const HeightGrid& grid, double slope_baseli
 
   s.slope_baseline = slope_baseline;
   std::vector<float> slopes = slope_map(grid, slope_baseline);
+  std::erase_if(slopes, [](float v) { return std::isnan(v); });  // at and beside the holes
+  if (slopes.empty()) {
+    throw InputError("terrain statistics: no cell has heights over the slope baseline around it");
+  }
   s.slope_max = static_cast<double>(*std::max_element(slopes.begin(), slopes.end()));
   s.slope_p95 = quantile(slopes, 0.95);
   s.slope_p50 = quantile(slopes, 0.50);

@@ -39,8 +39,14 @@ std::string terrain_stats_text(const std::string& dem, const TerrainStatistics& 
   t << "terramech terrain stats: " << dem << "\n"
     << "  size          " << format_number(g.width()) << " m x " << format_number(g.height())
     << " m (" << g.columns << " x " << g.rows << " cells of " << format_number(g.cell_x) << " m x "
-    << format_number(g.cell_y) << " m)\n"
-    << "  heights       " << height(s.min_height) << " to " << height(s.max_height) << " m, mean "
+    << format_number(g.cell_y) << " m)\n";
+  if (s.nodata_cells > 0) {
+    t << "  nodata        " << s.nodata_cells << " cells ("
+      << format_number(100.0 * static_cast<double>(s.nodata_cells) / static_cast<double>(g.cells()),
+                       3)
+      << " %), left out of every statistic\n";
+  }
+  t << "  heights       " << height(s.min_height) << " to " << height(s.max_height) << " m, mean "
     << height(s.mean_height) << " m\n"
     << "  rms height    " << height(s.rms_height) << " m (about the mean plane)\n"
     << "  Hurst         " << format_number(s.hurst, 3) << " (variogram over "
@@ -91,6 +97,7 @@ json::Value terrain_stats_json(const std::string& dem, const TerrainStatistics& 
                    {"y_max", g.y_max},
                    {"width", g.width()},
                    {"height", g.height()},
+                   {"nodata_cells", s.nodata_cells},
                    {"min_height", s.min_height},
                    {"max_height", s.max_height},
                    {"mean_height", s.mean_height},
@@ -129,6 +136,7 @@ std::string terrain_stats_csv(const TerrainStatistics& s,
   add("height", s.geometry.height(), "m");
   add("cell_x", s.geometry.cell_x, "m");
   add("cell_y", s.geometry.cell_y, "m");
+  add("nodata_cells", static_cast<double>(s.nodata_cells), "1");
   add("rms_height", s.rms_height, "m");
   add("hurst", s.hurst, "1");
   add("slope_baseline", s.slope_baseline, "m");

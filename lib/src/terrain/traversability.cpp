@@ -74,7 +74,9 @@ TraversabilityMap traversability_map(const HeightGrid& dem, const SoilMap& soil_
   for (std::size_t i = 0; i < g.cells(); ++i) {
     const SoilLimits& l = map.soils[soil_map.cells[i]];
     const auto slope = static_cast<double>(slopes[i]);
-    if (!l.level_ok) {
+    if (std::isnan(slope)) {
+      map.verdicts[i] = CellVerdict::nodata;  // slope_map: a hole in the cell's stencil
+    } else if (!l.level_ok) {
       map.verdicts[i] = CellVerdict::soil;
     } else if (slope > l.max_slope) {
       map.verdicts[i] = CellVerdict::too_steep;
@@ -90,6 +92,7 @@ TraversabilityMap traversability_map(const HeightGrid& dem, const SoilMap& soil_
       for_each_cell_within(g, k.x, k.y, 0.5 * k.diameter,
                            [&](std::size_t c, std::size_t r, double, double) {
                              const std::size_t i = g.index(c, r);
+                             if (map.verdicts[i] == CellVerdict::nodata) return;
                              map.verdicts[i] = CellVerdict::rock;
                              map.energy_per_metre[i] = 0.0;
                            });

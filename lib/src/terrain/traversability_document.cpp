@@ -23,6 +23,8 @@ std::string verdict_word(CellVerdict v) {
       return "rock";
     case CellVerdict::soil:
       return "soil";
+    case CellVerdict::nodata:
+      return "nodata";
   }
   return "go";
 }
@@ -53,8 +55,8 @@ json::Value traversability_json(const TraversabilityMap& map, const Vehicle& veh
         json::Object{{"soil", l.soil}, {"level_ok", l.level_ok}, {"max_slope", l.max_slope}});
   }
   json::Object counts;
-  for (const CellVerdict v :
-       {CellVerdict::go, CellVerdict::too_steep, CellVerdict::rock, CellVerdict::soil}) {
+  for (const CellVerdict v : {CellVerdict::go, CellVerdict::too_steep, CellVerdict::rock,
+                              CellVerdict::soil, CellVerdict::nodata}) {
     counts.emplace_back(verdict_word(v), map.count(v));  // integers (docs/json.md)
   }
   return json::Object{{"dem", dem},
@@ -99,7 +101,10 @@ std::string traversability_text(const TraversabilityMap& map, const Vehicle& veh
   }
   t << "  go " << format_number(100.0 * static_cast<double>(go) / cells, 3)
     << " % of the cells; too steep " << map.count(CellVerdict::too_steep) << ", rocks "
-    << map.count(CellVerdict::rock) << ", soil " << map.count(CellVerdict::soil) << " cells\n";
+    << map.count(CellVerdict::rock) << ", soil " << map.count(CellVerdict::soil);
+  if (const std::size_t holes = map.count(CellVerdict::nodata); holes > 0)
+    t << ", nodata " << holes;
+  t << " cells\n";
   if (go > 0) {
     t << "  energy per metre over the go cells: mean " << format_number(cost_mean) << " J/m, max "
       << format_number(cost_max) << " J/m\n";

@@ -117,6 +117,8 @@ const char* drive_status_name(DriveStatus s) {
       return "tipped over";
     case DriveStatus::left_map:
       return "left the map";
+    case DriveStatus::nodata:
+      return "reached nodata";
   }
   return "arrived";
 }
@@ -334,6 +336,18 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         if (!placed[k].on_map) off = k;
       stop_at(DriveStatus::left_map, "a wheel reached the edge of the map", x, y, t, distance, 0.0,
               0.0, -1, off);
+      break;
+    }
+    if (!placement.on_data) {
+      if (step == 0) {
+        throw InputError(
+            "drive: a wheel of the rover stands on a hole in the DEM (nodata) at the start");
+      }
+      std::optional<std::size_t> off;
+      for (std::size_t k = 0; k < placed.size() && !off; ++k)
+        if (!placed[k].on_data) off = k;
+      stop_at(DriveStatus::nodata, "a wheel reached a hole in the DEM (a nodata cell)", x, y, t,
+              distance, 0.0, 0.0, -1, off);
       break;
     }
     // 2. Attitude: the least-squares plane through the axle points, or the rocker-bogie's.

@@ -40,6 +40,7 @@ Placement place_wheels(const HeightGrid& dem, const BodyPoints& body, double x, 
     const double wy = y + body[k][0] * s + body[k][1] * c;
     p.wheels[k] = place_wheel(dem, wx, wy, yaw, radius, width);
     p.on_map = p.on_map && p.wheels[k].on_map;
+    p.on_data = p.on_data && p.wheels[k].on_data;
   }
   return p;
 }

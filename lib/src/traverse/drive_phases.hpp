@@ -56,6 +56,7 @@ struct DriveContact {
 struct Placement {
   std::vector<WheelContact> wheels;  ///< place_wheel's, in the order of `body`
   bool on_map = true;                ///< every wheel's footprint lies on the raster
+  bool on_data = true;               ///< no wheel's footprint has a hole (nodata) in the DEM
 };
 
 /// Places the wheels at `body` [m] of a rover whose reference is at (`x`, `y`) [m] heading

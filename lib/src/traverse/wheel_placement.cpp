@@ -85,6 +85,7 @@ WheelContact place_wheel(const HeightGrid& dem, double x, double y, double headi
       fl[static_cast<std::size_t>(j)] = height(x + u * hx - v * hy, y + u * hy + v * hx, inside) +
                                         rim[static_cast<std::size_t>(j)];
       w.on_map = w.on_map && inside;
+      w.on_data = w.on_data && !std::isnan(fl[static_cast<std::size_t>(j)]);
       if (fl[static_cast<std::size_t>(j)] > w.axle_height) {
         w.axle_height = fl[static_cast<std::size_t>(j)];
         best_line = line;
@@ -92,6 +93,7 @@ WheelContact place_wheel(const HeightGrid& dem, double x, double y, double headi
       }
     }
   }
+  if (!w.on_data) return w;  // a hole under the wheel: nothing to rest on
   // Refine the contact along the best line by Brent's method between the best sample's
   // neighbours, to about a micrometre (the profile has kinks where the wheel rests on an edge,
   // which a parabola would miss).

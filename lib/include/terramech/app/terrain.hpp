@@ -43,6 +43,25 @@ struct SiteInputs {
 /// @throws InputError for bad input
 [[nodiscard]] SiteOptions site_options(SiteInputs inputs);
 
+/// The inputs of `terrain info`, as given.
+struct TerrainInfoInputs {
+  std::string dem;  ///< the DEM's path, or the name of `grid`
+  /// The DEM given in memory: used instead of reading `dem`, which only names it.
+  std::optional<HeightGrid> grid;
+};
+
+/// The formats of `terrain info`, the default first.
+inline const std::vector<std::string> kTerrainInfoFormats{"text", "json"};
+
+/// The table of TerrainInfoInputs.
+[[nodiscard]] Fields fields(TerrainInfoInputs& inputs);
+
+/// What the DEM is (as gdalinfo says it): its size and cells, extent [m], CRS (name, authority
+/// code and WKT), the number of nodata cells and the range of the heights [m], as a document
+/// in `format` (one of kTerrainInfoFormats).
+/// @throws InputError for a DEM that cannot be read
+[[nodiscard]] Document terrain_info(TerrainInfoInputs inputs, const std::string& format);
+
 /// The inputs of `terrain stats`, as given.
 struct TerrainStatsInputs {
   std::string dem;  ///< the DEM's path, or the name of `grid`

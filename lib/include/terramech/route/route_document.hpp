@@ -36,8 +36,11 @@ struct RouteContext {
                                     const RouteContext& context);
 
 /// The path as a GeoJSON FeatureCollection of one LineString in the DEM's coordinates [m], with
-/// the summary as its properties (RFC 7946; the DEM's CRS is not carried).
-[[nodiscard]] json::Value route_geojson(const RouteResult& route, const RouteContext& context);
+/// the summary as its properties (RFC 7946), and, when the DEM's CRS has an authority code, a
+/// `crs` member naming it (`urn:ogc:def:crs:EPSG::32633`, the 2008 GeoJSON form GDAL and QGIS
+/// read).
+[[nodiscard]] json::Value route_geojson(const RouteResult& route, const RouteMap& map,
+                                        const RouteContext& context);
 
 /// A planned route as `drive --route` follows it: its points in plan [m] and its planned
 /// energy [J].

@@ -19,15 +19,26 @@ namespace terramech {
 /// The most cells a raster may have (8192 x 8192): read, generated or written.
 inline constexpr std::size_t kMaxGridCells = std::size_t{1} << 26;
 
+/// The coordinate reference system of a raster's coordinates, as its file gave it (GDAL's OSR);
+/// empty for a raster without one (a generated site, a PGM). Outputs on the same grid carry it.
+struct CoordinateSystem {
+  std::string wkt;   ///< the CRS as WKT (GDAL's export), "" for none
+  std::string name;  ///< its name ("WGS 84 / UTM zone 33N"), "" when it has none
+  std::string code;  ///< its authority code ("EPSG:32633"), "" when it has none
+
+  [[nodiscard]] bool empty() const { return wkt.empty(); }
+};
+
 /// Where the cells of a raster are. Cells are `cell_x` by `cell_y` metres; (x_min, y_max) is
 /// the outer corner of cell (0, 0).
 struct GridGeometry {
   std::size_t columns = 0;
   std::size_t rows = 0;
-  double cell_x = 1.0;  ///< cell width [m], > 0
-  double cell_y = 1.0;  ///< cell height [m], > 0
-  double x_min = 0.0;   ///< western edge [m]
-  double y_max = 0.0;   ///< northern edge [m]
+  double cell_x = 1.0;   ///< cell width [m], > 0
+  double cell_y = 1.0;   ///< cell height [m], > 0
+  double x_min = 0.0;    ///< western edge [m]
+  double y_max = 0.0;    ///< northern edge [m]
+  CoordinateSystem crs;  ///< of the coordinates; empty when the raster has none
 
   /// Number of cells.
   [[nodiscard]] std::size_t cells() const { return columns * rows; }
@@ -51,7 +62,8 @@ struct GridGeometry {
 };
 
 /// True when `a` and `b` have the same cells: counts equal, sizes and corner equal to 1e-9
-/// relative (a soil map and its DEM must).
+/// relative (a soil map and its DEM must). The CRS is not compared: a soil map drawn without
+/// one lies on its DEM's cells.
 [[nodiscard]] inline bool same_geometry(const GridGeometry& a, const GridGeometry& b) {
   const auto close = [](double x, double y) {
     return std::abs(x - y) <= 1e-9 * std::max(1.0, std::abs(x));
@@ -85,10 +97,23 @@ void for_each_cell_within(const GridGeometry& g, double x, double y, double radi
   }
 }
 
-/// A digital elevation model: one finite height per cell [m], row-major.
+/// A digital elevation model: one height per cell [m], row-major. A cell the DEM has no height
+/// for (its file's nodata value, or NaN) holds a quiet NaN: a hole, which every user of the grid
+/// treats as such (no slope, no-go, a traverse stops before it; docs/terrain.md, "Nodata").
+/// Every other height is finite.
 struct HeightGrid {
   GridGeometry geometry;
   std::vector<double> heights;
+
+  /// True when cell (column, row) has a height.
+  [[nodiscard]] bool has(std::size_t column, std::size_t row) const {
+    return !std::isnan(heights[geometry.index(column, row)]);
+  }
+  /// The number of cells without a height.
+  [[nodiscard]] std::size_t nodata_count() const {
+    return static_cast<std::size_t>(
+        std::count_if(heights.begin(), heights.end(), [](double z) { return std::isnan(z); }));
+  }
 
   [[nodiscard]] double at(std::size_t column, std::size_t row) const {
     return heights[geometry.index(column, row)];

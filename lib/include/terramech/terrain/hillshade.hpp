@@ -35,7 +35,8 @@ inline constexpr double kDefaultSunAltitude = 45.0 * std::numbers::pi / 180.0;
 /// `a b c / d e f / g h i` (row 0, the top, is north),
 /// `dz/dx = ((c + 2f + i) - (a + 2d + g)) / (8 cell_x)` (x east) and
 /// `dz/dy = ((a + 2b + c) - (g + 2h + i)) / (8 cell_y)` (y north). Beyond the raster's edge
-/// the border cell is replicated. Cells need not be square.
+/// the border cell is replicated. Cells need not be square. A hole (NaN) gets 0; a neighbour
+/// in a hole counts at the centre cell's height.
 /// @param azimuth the sun's azimuth [rad], clockwise from north
 /// @param altitude the sun's altitude above the horizon [rad]
 [[nodiscard]] std::vector<std::uint8_t> hillshade(const HeightGrid& grid,
@@ -55,6 +56,10 @@ inline constexpr std::array<std::array<std::uint8_t, 3>, 7> kSoilPalette{{
     {0xCC, 0x79, 0xA7},  // reddish purple
 }};
 
+/// The colour of a hole (a nodata cell) in every picture: magenta, which neither the soil
+/// palette nor a grey relief has.
+inline constexpr std::array<std::uint8_t, 3> kNodataColour{0xE0, 0x00, 0xE0};
+
 /// The palette colour of soil index `index`.
 [[nodiscard]] inline const std::array<std::uint8_t, 3>& soil_colour(std::size_t index) {
   return kSoilPalette[index % kSoilPalette.size()];
@@ -62,7 +67,7 @@ inline constexpr std::array<std::array<std::uint8_t, 3>, 7> kSoilPalette{{
 
 /// The shaded relief as RGB, 3 bytes per cell, row-major: the grey hillshade `g` (default sun)
 /// in all three channels, or, with a soil map, `round(g * colour / 255)` per channel, the
-/// colour that of the cell's soil (soil_colour).
+/// colour that of the cell's soil (soil_colour); a hole kNodataColour.
 /// @param soils null, or a soil map with the grid's number of columns and rows
 /// @throws InputError when the soil map's size differs from the grid's
 [[nodiscard]] std::vector<std::uint8_t> shaded_rgb(const HeightGrid& grid, const SoilMap* soils);
@@ -75,7 +80,8 @@ inline constexpr std::array<std::array<std::uint8_t, 3>, 7> kSoilPalette{{
 /// The grid shrunk by `factor`: each output cell the mean height of a `factor` x `factor`
 /// block of cells (the blocks of the last column and row may be partial: the mean of the cells
 /// they hold), `ceil(columns / factor)` by `ceil(rows / factor)` cells of `factor` times the
-/// size, with the same north-west corner. A factor of 1 returns the grid unchanged.
+/// size, with the same north-west corner; holes are left out of the mean, and a block of holes
+/// is a hole. A factor of 1 returns the grid unchanged.
 /// @throws InputError for factor 0
 [[nodiscard]] HeightGrid downsample(const HeightGrid& grid, std::size_t factor);
 

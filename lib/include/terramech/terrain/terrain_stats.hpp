@@ -21,10 +21,11 @@ struct LagRoughness {
 
 struct TerrainStatistics {
   GridGeometry geometry;
-  double min_height = 0.0;   ///< [m]
-  double max_height = 0.0;   ///< [m]
-  double mean_height = 0.0;  ///< [m]
-  double rms_height = 0.0;   ///< about the least-squares plane [m]
+  std::size_t nodata_cells = 0;  ///< cells without a height, left out of every statistic
+  double min_height = 0.0;       ///< [m]
+  double max_height = 0.0;       ///< [m]
+  double mean_height = 0.0;      ///< [m]
+  double rms_height = 0.0;       ///< about the least-squares plane [m]
   /// Half the least-squares slope of ln S(L) against ln L over [hurst_lag_min, hurst_lag_max].
   double hurst = 0.0;
   double hurst_lag_min = 0.0;   ///< [m]
@@ -57,7 +58,8 @@ struct TerrainStatistics {
 [[nodiscard]] TerrainStatistics terrain_statistics(const HeightGrid& grid,
                                                    double slope_baseline = 0.0);
 
-/// The steepest slope of every cell [rad] over `baseline` [m], as terrain_statistics measures it.
+/// The steepest slope of every cell [rad] over `baseline` [m], as terrain_statistics measures it;
+/// NaN for a cell whose stencil (itself and the cells `baseline / 2` away) has a hole.
 [[nodiscard]] std::vector<float> slope_map(const HeightGrid& grid, double baseline);
 
 /// Observed against expected counts in one size bin.

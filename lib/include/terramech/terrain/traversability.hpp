@@ -25,6 +25,7 @@ enum class CellVerdict : std::uint8_t {
   too_steep = 1,  ///< slope above the vehicle's maximum on the cell's soil
   rock = 2,       ///< covered by a rock taller than the vehicle negotiates
   soil = 3,       ///< the vehicle has no operating point on this soil even on level ground
+  nodata = 4,     ///< no height at the cell or within the slope baseline around it (a hole)
 };
 
 struct TraversabilityOptions {

@@ -108,7 +108,9 @@ struct DriveStep {
   std::vector<DriveWheel> wheels;
 };
 
-enum class DriveStatus { arrived, stuck, tipped_over, left_map };
+/// How a drive ended: at its goal (its distance, duration or last waypoint), or where it could
+/// not go on: stuck, tipped over, at the edge of the map, or at a hole in the DEM (nodata).
+enum class DriveStatus { arrived, stuck, tipped_over, left_map, nodata };
 
 [[nodiscard]] const char* drive_status_name(DriveStatus s);
 

@@ -24,7 +24,9 @@ struct WheelContact {
   /// The point of the wheel's centre line at the contact's offset along it [m]: where the
   /// wheel runs in a rut and leaves one (the contact itself may lie on a rim).
   double rut_x = 0.0, rut_y = 0.0;
-  bool on_map = true;  ///< the whole footprint lies on the raster
+  bool on_map = true;   ///< the whole footprint lies on the raster
+  bool on_data = true;  ///< every height of the footprint is known (no hole in the DEM under it);
+                        ///< when false the other fields are not meaningful
 };
 
 /// Places a wheel of radius `radius` and width `width` [m] centred (in plan) at (x, y) [m],
