@@ -21,6 +21,7 @@ add_library(terramech
   src/io/format.cpp
   src/io/text_table.cpp
   src/io/base64.cpp
+  src/io/scene_view.cpp
   src/io/id.cpp
   src/io/input_file.cpp
   src/soil/database_journal.cpp
@@ -112,7 +113,23 @@ add_library(terramech
   src/route/route.cpp
   src/route/route_document.cpp
   src/terrain/spectral_field.cpp
+  src/terrain/scene_terrain.cpp
 )
+# three.js and its orbit controls (Debian's libjs-three), inlined into the 3-D views.
+find_file(TERRAMECH_THREE_JS three.min.js PATHS /usr/share/javascript/three NO_DEFAULT_PATH
+  REQUIRED)
+find_file(TERRAMECH_ORBIT_CONTROLS_JS OrbitControls.js
+  PATHS /usr/share/javascript/three/examples/js/controls NO_DEFAULT_PATH REQUIRED)
+set(terramech_embedded ${CMAKE_CURRENT_BINARY_DIR}/generated/embedded_js.cpp)
+add_custom_command(OUTPUT ${terramech_embedded}
+  COMMAND ${CMAKE_COMMAND} -DOUTPUT=${terramech_embedded}
+    "-DNAMES=three_js\;orbit_controls_js"
+    "-DFILES=${TERRAMECH_THREE_JS}\;${TERRAMECH_ORBIT_CONTROLS_JS}"
+    -P ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake
+  DEPENDS ${PROJECT_SOURCE_DIR}/cmake/embed_files.cmake ${TERRAMECH_THREE_JS}
+    ${TERRAMECH_ORBIT_CONTROLS_JS}
+  COMMENT "Embedding three.js for the 3-D views")
+target_sources(terramech PRIVATE ${terramech_embedded})
 add_library(terramech::terramech ALIAS terramech)
 target_compile_features(terramech PUBLIC cxx_std_20)
 set_target_properties(terramech PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON

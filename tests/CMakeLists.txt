@@ -128,6 +128,9 @@ if(TERRAMECH_BUILD_CLI AND NOT TERRAMECH_SANITIZE)
   add_test(NAME terrain_html_in_chromium
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_terrain_html.py
       $<TARGET_FILE:terramech_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  add_test(NAME view3d_in_chromium
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view3d.py
+      $<TARGET_FILE:terramech_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
   set_tests_properties(html_report_in_chromium synth_html_in_chromium terrain_html_in_chromium
-    PROPERTIES TIMEOUT 300)
+    view3d_in_chromium PROPERTIES TIMEOUT 300)
 endif()

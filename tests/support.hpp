@@ -173,6 +173,35 @@ inline Json parse_json(const std::string& text) {
 #ifdef TERRAMECH_SOURCE_DIR
 /// `args` with the repository's vehicle and soil directories (--vehicle-dir, --soil-dir), so a
 /// CLI run reads the shipped data whatever the environment says.
+/// A page with a 3-D view (io/scene_view.hpp) split in two: the page without the view's section
+/// (the inlined three.js holds words such as "nan" and "<script" of its own), and the view's
+/// scene data (the JavaScript object after `var TERRAMECH_SCENE = `, its base64 strings of
+/// heights and colours emptied: their letters may spell anything), empty when there is none.
+struct PageAndScene {
+  std::string page;
+  std::string scene;
+};
+inline PageAndScene split_view3d(const std::string& html) {
+  const auto start = html.find("<section id=\"terramech-view\"");
+  if (start == std::string::npos) return {html, ""};
+  const auto end = html.find("</section>", start);
+  const std::string section = html.substr(start, end - start);
+  const std::string marker = "var TERRAMECH_SCENE = ";
+  const auto data = section.find(marker);
+  std::string scene;
+  if (data != std::string::npos) {
+    const auto from = data + marker.size();
+    scene = section.substr(from, section.find(";\n", from) - from);
+    for (const std::string key : {"heights:\"", "rgb:\""}) {
+      const auto at = scene.find(key);
+      if (at == std::string::npos) continue;
+      const auto open = at + key.size();
+      scene.erase(open, scene.find('"', open) - open);
+    }
+  }
+  return {html.substr(0, start) + html.substr(end + 10), scene};
+}
+
 inline std::vector<std::string> with_data(std::vector<std::string> args) {
   const std::string source = TERRAMECH_SOURCE_DIR;
   for (const std::string& a : {std::string("--vehicle-dir"), source + "/vehicles",

@@ -145,7 +145,15 @@ TEST_CASE("drive --format html: the path over the hillshade and four time plots"
   for (const char* title : {"Speed", "Slip", "Torque per wheel", "Power"}) {
     CHECK_THAT(html, Contains(title));
   }
-  CHECK(html.find("nan") == std::string::npos);
+  const auto [rest, scene] = test_support::split_view3d(html);
+  CHECK(rest.find("nan") == std::string::npos);
+  // The 3-D view: the rover, its poses and the four colourings, every number finite.
+  CHECK_THAT(scene, Contains("rover:{length:"));
+  CHECK_THAT(scene, Contains("poses:{n:"));
+  for (const char* q : {"electrical power", "largest slip", "largest sinkage", "pitch"})
+    CHECK_THAT(scene, Contains(q));
+  CHECK(scene.find("nan") == std::string::npos);
+  CHECK(scene.find("inf") == std::string::npos);
 }
 
 TEST_CASE("drive refuses a run whose steps would not fit in memory, before it starts") {

@@ -162,7 +162,15 @@ TEST_CASE("render -o view.html is one self-contained page: relief, statistics an
   CHECK(count(html, "class=\"bar\"") > 10);
   CHECK(count(html, "class=\"marker\"") > 10);
   // Nothing external, nothing non-finite.
-  const std::string text = without_image(html);
+  // The 3-D view: its scene data holds the mesh and no non-finite number.
+  const auto [page, scene] = test_support::split_view3d(html);
+  REQUIRE_FALSE(scene.empty());
+  CHECK_THAT(scene, Contains("{terrain:{columns:"));
+  for (const char* bad : {"nan", "inf", "NaN", "Infinity"}) {
+    INFO(bad);
+    CHECK(scene.find(bad) == std::string::npos);
+  }
+  const std::string text = without_image(page);
   for (const char* bad : {"<script", "<link", "href=", "src=\"http", "nan", "inf"}) {
     INFO(bad);
     CHECK(text.find(bad) == std::string::npos);

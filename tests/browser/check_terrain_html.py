@@ -51,7 +51,8 @@ def main():
     hurst = "%.3g" % json.loads(run([cli, "terrain", "stats", dem, "--format", "json"]))["hurst"]
 
     page = open(html).read()
-    for external in ("<script", "<link", "href=", 'src="http'):
+    # Its scripts (the 3-D view's, three.js inlined) are in the page: nothing is fetched.
+    for external in ("<script src", "<link", 'href="http', 'src="http'):
         if external in page:
             fail("the page is not self-contained: %r" % external)
     probe = os.path.join(work, "terrain-probe.html")

@@ -221,7 +221,7 @@ Document drive_document(const DriveRun& run, const std::string& format) {
                          "evaluation: " + evaluation_line(run.vehicle, run.options.performance),
                          std::string("status: ") + drive_status_name(r.status) + ": " + r.reason}) +
                 drive_csv(r, run.vehicle)
-      : format == "html" ? drive_page(r, run.vehicle, run.dem, run.terrain,
+      : format == "html" ? drive_page(r, run.vehicle, run.dem, run.map, run.terrain,
                                       model_word(run.options.performance.model))
                          : drive_text(r, run.vehicle, run.options, run.terrain));
 }

@@ -12,10 +12,12 @@
 #include "terramech/io/base64.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/html_page.hpp"
+#include "terramech/io/scene_view.hpp"
 #include "terramech/terrain/craters.hpp"
 #include "terramech/terrain/hillshade.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/rock_field.hpp"
+#include "terramech/terrain/scene_terrain.hpp"
 
 namespace terramech {
 namespace {
@@ -255,6 +257,15 @@ std::string render_page(const std::string& dem_name, const HeightGrid& dem,
         << "</td></tr>\n";
     }
     o << "</table>\n";
+  }
+
+  {
+    io::Scene scene;
+    scene.terrain = scene_terrain(dem, soils);
+    scene.caption = "The site as a shaded mesh" +
+                    std::string(soils != nullptr ? ", coloured by soil" : "") + ", " +
+                    format_number(g.width()) + " m x " + format_number(g.height()) + " m.";
+    o << io::scene_view_html(scene);
   }
 
   o << "<h2>Statistics</h2>\n<table class=\"stats\">\n<caption>As terramech terrain stats "

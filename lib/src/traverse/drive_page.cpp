@@ -12,6 +12,8 @@
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/terrain/hillshade.hpp"
 #include "terramech/terrain/raster_io.hpp"
+#include "terramech/terrain/scene_terrain.hpp"
+#include "terramech/traverse/wheel_placement.hpp"
 
 namespace terramech {
 namespace {
@@ -99,8 +101,62 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
 
 }  // namespace
 
+io::Scene drive_scene(const DriveResult& r, const Vehicle& v, const HeightGrid& dem,
+                      const SoilMap& soils) {
+  const GridGeometry& g = dem.geometry;
+  io::Scene s;
+  s.terrain = scene_terrain(dem, &soils);
+  const double x0 = g.x_min, y0 = g.y_min();
+  const std::size_t n = r.steps.size();
+  const std::size_t keep = std::min(n, io::kScenePoses);
+  std::vector<std::size_t> picked;
+  for (std::size_t i = 0; i < keep; ++i)
+    picked.push_back(keep == 1 ? n - 1 : i * (n - 1) / (keep - 1));
+  const std::size_t wheels = n == 0 ? 0 : r.steps.front().wheels.size();
+  s.tracks.assign(wheels, {});
+  io::SceneQuantity power{"electrical power", "W", {}}, slip{"largest slip", "-", {}},
+      sinkage{"largest sinkage", "m", {}}, pitch{"pitch", "deg", {}};
+  for (const std::size_t i : picked) {
+    const DriveStep& st = r.steps[i];
+    s.poses.push_back({st.t, st.x - x0, st.y - y0, st.z, st.roll, st.pitch, st.yaw});
+    double deepest = 0.0;
+    for (std::size_t k = 0; k < wheels; ++k) {
+      const DriveWheel& w = st.wheels[k];
+      bool inside = true;
+      const double z = terrain_height(dem, w.x, w.y, inside);
+      s.tracks[k].push_back({w.x - x0, w.y - y0, std::isnan(z) ? st.z : z});
+      deepest = std::max(deepest, w.sinkage);
+    }
+    power.values.push_back(st.power);
+    slip.values.push_back(st.slip);
+    sinkage.values.push_back(deepest);
+    pitch.values.push_back(st.pitch * 180.0 / std::numbers::pi);
+  }
+  s.quantities = {std::move(power), std::move(slip), std::move(sinkage), std::move(pitch)};
+  if (v.wheels) {
+    double track = 0.0;
+    bool assumed = false;
+    io::SceneRover rover;
+    rover.wheels = wheel_positions(v, track, assumed);
+    rover.wheel_radius = 0.5 * v.wheels->diameter;
+    rover.wheel_width = v.wheels->width;
+    const double wheelbase = v.geometry.wheelbase.value_or(0.0);
+    rover.length = v.geometry.length.value_or(wheelbase + v.wheels->diameter);
+    rover.width = v.geometry.width.value_or(track + v.wheels->width);
+    rover.height = std::max(0.1, 0.25 * rover.width);
+    rover.clearance = v.geometry.ground_clearance
+                          ? *v.geometry.ground_clearance - rover.wheel_radius
+                          : 0.5 * rover.wheel_radius;
+    s.rover = std::move(rover);
+  }
+  s.caption = "The site (shaded, coloured by soil), the body's path and the wheels' tracks, and " +
+              v.id + " at each step (" + std::to_string(keep) + " of " + std::to_string(n) +
+              " steps).";
+  return s;
+}
+
 std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid& dem,
-                       const std::string& terrain, const std::string& model) {
+                       const SoilMap& soils, const std::string& terrain, const std::string& model) {
   const GridGeometry& g = dem.geometry;
   const std::size_t factor = downsample_factor(g, kImageSide);
   const HeightGrid small = downsample(dem, factor);
@@ -159,6 +215,8 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
   o << "</svg>\n<p>The body's path (blue, start green, end red) and the wheels' tracks (orange) "
     << "over the hillshade; north up, " << format_number(g.width()) << " m x "
     << format_number(g.height()) << " m.</p>\n";
+
+  if (!r.steps.empty()) o << io::scene_view_html(drive_scene(r, v, dem, soils));
 
   std::vector<std::string> wheel_names;
   for (std::size_t k = 0; k < wheels; ++k)

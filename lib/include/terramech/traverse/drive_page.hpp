@@ -6,6 +6,7 @@
 #include <string>
 
 #include "terramech/io/json.hpp"
+#include "terramech/io/scene_view.hpp"
 
 #include "terramech/terrain/grid.hpp"
 #include "terramech/traverse/drive.hpp"
@@ -28,9 +29,19 @@ namespace terramech {
                                      const DriveOptions& options, const std::string& terrain);
 
 /// One self-contained page: the summary, the path (and the wheels' tracks) drawn over the
-/// DEM's hillshade, and plots of speed, slip, torque per wheel and power against time.
+/// DEM's hillshade, a 3-D view of the site with the rover posed at each step (drive_scene),
+/// and plots of speed, slip, torque per wheel and power against time.
 [[nodiscard]] std::string drive_page(const DriveResult& result, const Vehicle& vehicle,
-                                     const HeightGrid& dem, const std::string& terrain,
-                                     const std::string& model);
+                                     const HeightGrid& dem, const SoilMap& soils,
+                                     const std::string& terrain, const std::string& model);
+
+/// The traverse as a 3-D scene (io/scene_view.hpp): the DEM's mesh coloured by the soils, the
+/// body's path and each wheel's track, at most kScenePoses poses (sampled evenly, the last
+/// kept), coloured by the electrical power [W], the largest slip [-], the largest sinkage [m]
+/// or the pitch [deg]; the rover as a box over its wheels (wheel_positions, the wheels'
+/// diameter and width; the body the vehicle's length and width when given, else the wheelbase
+/// plus a wheel and the track plus a wheel width).
+[[nodiscard]] io::Scene drive_scene(const DriveResult& result, const Vehicle& vehicle,
+                                    const HeightGrid& dem, const SoilMap& soils);
 
 }  // namespace terramech
