@@ -892,3 +892,38 @@ TEST_CASE("a skid turn's step depends on its pose, not on the steps before it") 
     }
   }
 }
+
+TEST_CASE("downhill the wheels brake and draw no power: the vehicles do not regenerate") {
+  // A 15 deg descent on MarsSim sand: the slope's pull W sin(15 deg) exceeds Curiosity's
+  // resistance, so the Wong-Reece wheels brake (negative slip, negative mechanical power).
+  // Their power goes to the brakes: the electrical power is the driving wheels' alone, here 0,
+  // where it was negative (an energy gain the vehicle files cannot declare) before.
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const double theta = 15.0 * kDeg;
+  const HeightGrid g = dem(400, 200, 0.05, [&](double x, double) { return -std::tan(theta) * x; });
+  DriveOptions o;
+  o.start_x = 6.0;
+  o.start_y = 5.0;
+  o.distance = 3.0;
+  o.performance.model = WheelModel::wong_reece;
+  o.performance.equilibrium = Equilibrium::local;
+  const DriveResult r = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE(r.status == DriveStatus::arrived);
+  const DriveStep& last = r.steps.back();
+  REQUIRE(last.pitch == Approx(-theta).epsilon(1e-3));
+  double braking = 0.0;
+  for (const DriveWheel& w : last.wheels) {
+    CHECK(w.slip < 0.0);
+    braking += w.power;
+  }
+  CHECK(braking < -10.0);  // the wheels absorb the descent's power
+  for (const DriveStep& st : r.steps) {
+    CHECK(st.power >= 0.0);
+    double driving = 0.0;
+    for (const DriveWheel& w : st.wheels)
+      driving += std::max(0.0, w.power);
+    CHECK(st.power == Approx(driving / o.performance.efficiency).margin(1e-12));
+  }
+  CHECK(r.energy >= 0.0);
+}

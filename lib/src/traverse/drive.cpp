@@ -461,7 +461,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     st.slip = figures.slip;
     for (std::size_t k = 0; k < body.size(); ++k)
       result.max_torque[k] = std::max(result.max_torque[k], st.wheels[k].torque);
-    st.power = figures.mechanical / o.performance.efficiency;
+    st.power = figures.driving / o.performance.efficiency;
     if (scrub > 0.0) {
       // The couple the wheels' pulls carry.
       const double carried =

@@ -540,6 +540,9 @@ StepWheels step_wheels(const std::vector<DriveContact>& cs, const WheelSlips& sl
     }
     if (dw.driven) out.slip = std::max(out.slip, dw.slip);
     out.mechanical += dw.power;
+    // No regeneration (a vehicle file cannot declare it): a braking wheel's motor draws
+    // nothing, and its power goes to the brakes, not back to the others.
+    out.driving += std::max(0.0, dw.power);
     out.wheels.push_back(dw);
   }
   return out;

@@ -298,7 +298,8 @@ struct Advance {
 struct StepWheels {
   std::vector<DriveWheel> wheels;
   double slip = 0.0;        ///< largest over the driven wheels [-]
-  double mechanical = 0.0;  ///< the wheels' mechanical power [W]
+  double mechanical = 0.0;  ///< the wheels' mechanical power [W], braking wheels' negative
+  double driving = 0.0;     ///< the driving wheels' mechanical power [W], braking ones' left out
 };
 
 /// Each wheel's figures at its slip (docs/traverse.md, step 5; docs/models.md, "Operating

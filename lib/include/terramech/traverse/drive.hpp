@@ -84,7 +84,7 @@ struct DriveWheel {
   double torque = 0.0;         ///< [N m]
   double sinkage = 0.0;        ///< [m]
   double contact_angle = 0.0;  ///< [rad]
-  double power = 0.0;          ///< mechanical [W]
+  double power = 0.0;          ///< mechanical [W], < 0 when the wheel brakes
   int soil = 0;                ///< index into the soil map's soils
   int pass = 1;                ///< 1 for a leading wheel, 2, 3, ... in the rut behind it
   bool driven = true;
@@ -96,9 +96,9 @@ struct DriveStep {
   double roll = 0.0, pitch = 0.0, yaw = 0.0;  ///< [rad]; pitch > 0 nose up, roll > 0 left up
   double speed = 0.0;                         ///< ground speed over the step [m/s]
   double slip = 0.0;                          ///< largest over the driven wheels [-]
-  double power = 0.0;                         ///< electrical [W]
-  double energy = 0.0;                        ///< since the start [J]
-  bool common = false;                        ///< the wheels pushed together (no local balance)
+  double power = 0.0;   ///< electrical [W]: the driving wheels' over the efficiency, never < 0
+  double energy = 0.0;  ///< since the start [J]
+  bool common = false;  ///< the wheels pushed together (no local balance)
   /// The slip angle at which the rover slides down a side slope [rad], with the sign of the
   /// roll (it moves towards the low side); 0 on level ground across.
   double drift = 0.0;
