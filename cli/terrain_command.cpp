@@ -4,6 +4,8 @@
 #include <iostream>
 
 #include "output_file.hpp"
+#include "terramech/error.hpp"
+#include "terramech/io/input_file.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/traversability_document.hpp"
 
@@ -50,7 +52,7 @@ CLI::App* setup_terrain(CLI::App& app, TerrainOptions& o) {
   add_fields(*trav, app::fields(t.inputs));
   with_model_check(field_option(*trav, "model"));
   trav->add_option("-o,--output", t.output,
-                   "The map: GeoTIFF, bands traversable, energy_per_metre, verdict")
+                   "The map: .tif (bands traversable, energy_per_metre, verdict), .png or .html")
       ->required();
   add_format_option(*trav, t.format);
 
@@ -99,22 +101,30 @@ int run_terrain_stats(const TerrainStatsOptions& o) {
 }
 
 int run_terrain_traversability(const TerrainTraversabilityOptions& o) {
-  (void)raster_format_for(o.output, "-o");
+  // The map: GeoTIFF layers, a picture or a page (docs/terrain.md, "Traversability").
+  const std::string ext = lower_extension(o.output);
+  if (ext != ".tif" && ext != ".tiff" && ext != ".png" && ext != ".html") {
+    throw InputError(
+        "-o: the map's file must end in .tif or .tiff (its GeoTIFF bands), .png (a "
+        "picture) or .html (a page with its legend), got " +
+        (ext.empty() ? std::string("none") : "\"" + ext + "\"") + " (\"" + o.output + "\")");
+  }
   const app::TraversabilityRun run = app::traversability(o.inputs);
   check_not_input("-o", o.output);
   const TraversabilityMap& map = run.map;
-  constexpr double kNoData = -1.0;
-  std::vector<RasterLayer> layers(3);
-  layers[0] = {"traversable", {}, false, std::nullopt};
-  layers[1] = {"energy_per_metre", {}, false, kNoData};
-  layers[2] = {"verdict", {}, false, std::nullopt};
-  for (std::size_t i = 0; i < map.verdicts.size(); ++i) {
-    const bool go = map.verdicts[i] == CellVerdict::go;
-    layers[0].values.push_back(go ? 1.0 : 0.0);
-    layers[1].values.push_back(go ? map.energy_per_metre[i] : kNoData);
-    layers[2].values.push_back(static_cast<double>(map.verdicts[i]));
+  if (ext == ".png") {
+    write_output_file(
+        "-o", o.output,
+        encode_png_rgb(map.geometry.columns, map.geometry.rows, traversability_rgb(map, run.dem)));
+  } else if (ext == ".html") {
+    write_output_file(
+        "-o", o.output,
+        traversability_page(map, run.dem, run.vehicle, o.inputs.dem,
+                            traversability_text(run.map, run.vehicle, run.options, o.inputs.dem,
+                                                o.output, !o.inputs.rocks_csv.empty())));
+  } else {
+    write_geotiff_layers(o.output, map.geometry, traversability_layers(map), "-o");
   }
-  write_geotiff_layers(o.output, map.geometry, layers, "-o");
   if (o.format == Format::json) {
     std::cout << json::dump(
         traversability_json(run.map, run.vehicle, run.options, o.inputs.dem, o.output));

@@ -8,7 +8,9 @@
 #include <gdal.h>
 #include <ogr_srs_api.h>
 
+#include <array>
 #include <cmath>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -151,8 +153,6 @@ TEST_CASE("a nodata hole is no-go in traversability, and the map carries the DEM
       }
     }
   }
-  const auto info = run(kCli, {"terrain", "info", map});
-  CHECK_THAT(info.out, Contains("EPSG:32633"));
 }
 
 TEST_CASE("a drive that reaches a hole stops before it with that reason and exits 1") {
@@ -201,4 +201,72 @@ TEST_CASE("a route goes around a hole, and its GeoJSON names the DEM's CRS") {
     detour = detour || std::fabs(y - 4100010.0) > 1.0;
   }
   CHECK(detour);
+}
+
+TEST_CASE("traversability draws its map as a PNG or a page with its legend, not as an .asc") {
+  // Issue 32: -o go.png was refused with a list that named .asc and .pgm, which were then
+  // refused too, and terrain render shaded the 0/1 band as heights.
+  test_support::TempDir dir;
+  const std::string dem = (dir.path() / "utm.tif").string();
+  write_site(dem);
+  const std::vector<std::string> args{"terrain",      "traversability", dem,
+                                      "--vehicle",    "curiosity",      "--soil",
+                                      "marssim-sand", "--model",        "bekker"};
+  const auto with_output = [&](const std::string& out, std::vector<std::string> more = {}) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"-o", out});
+    a.insert(a.end(), more.begin(), more.end());
+    return run(kCli, with_data(a));
+  };
+  const std::string png = (dir.path() / "go.png").string();
+  const auto p = with_output(png, {"--format", "json"});
+  INFO(p.err);
+  REQUIRE(p.status == 0);
+  const Json counts = parse_json(p.out).at("cells");
+  // The picture has a pixel a cell; the hole is the nodata colour (E0 00 E0, unshaded), a go
+  // cell of this plane the cost colour of its one energy (the scale's middle, 21 91 8C, times
+  // the plane's hillshade brightened by 0.45 + 0.55 g / 255).
+  GDALDatasetH ds = GDALOpen(png.c_str(), GA_ReadOnly);
+  REQUIRE(ds != nullptr);
+  CHECK(GDALGetRasterXSize(ds) == kColumns);
+  CHECK(GDALGetRasterYSize(ds) == kRows);
+  const auto pixel = [&](int c, int r) {
+    std::array<int, 3> rgb{};
+    for (int b = 0; b < 3; ++b) {
+      unsigned char v = 0;
+      REQUIRE(GDALRasterIO(GDALGetRasterBand(ds, b + 1), GF_Read, c, r, 1, 1, &v, 1, 1, GDT_Byte, 0,
+                           0) == CE_None);
+      rgb[static_cast<std::size_t>(b)] = v;
+    }
+    return rgb;
+  };
+  CHECK(pixel(31, 19) == std::array<int, 3>{0xE0, 0x00, 0xE0});
+  const auto go = pixel(5, 5);
+  CHECK(go[1] > go[0]);  // viridis's middle: green-blue over red
+  CHECK(go[2] > go[0]);
+  GDALClose(ds);
+  // The page: the legend counts every verdict as the JSON does.
+  const std::string html = (dir.path() / "go.html").string();
+  REQUIRE(with_output(html).status == 0);
+  const std::string page = test_support::slurp(html);
+  for (const char* verdict : {"go", "too_steep", "rock", "soil", "nodata"}) {
+    const std::string row = std::string("<tr data-verdict=\"") + verdict + "\">";
+    INFO(verdict);
+    const auto at = page.find(row);
+    REQUIRE(at != std::string::npos);
+    const auto cells = page.find("<td class=\"num\">", at) + 16;
+    CHECK(std::stoi(page.substr(cells)) == counts.at(verdict).get<int>());
+  }
+  CHECK_THAT(page, Contains("class=\"colourbar\""));
+  // A raster format that cannot hold the bands is refused before anything is computed.
+  const auto asc = with_output((dir.path() / "go.asc").string());
+  CHECK(asc.status == 2);
+  CHECK_THAT(asc.err, Contains(".tif or .tiff (its GeoTIFF bands), .png (a picture) or .html"));
+  // The GeoTIFF map is not a DEM: render refuses it in one line.
+  const std::string tif = (dir.path() / "go.tif").string();
+  REQUIRE(with_output(tif).status == 0);
+  const auto render = run(kCli, {"terrain", "render", tif, "-o", (dir.path() / "x.png").string()});
+  CHECK(render.status == 2);
+  CHECK_THAT(render.err, Contains("is a traversability map (band 1 is its \"traversable\" layer)"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "x.png"));
 }

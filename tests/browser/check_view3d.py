@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
-"""Browser test of the 3-D views (issue 32, docs/pictures.md): the `drive` page and the `terrain
-render` page of a generated site load in headless Chromium (WebGL through SwiftShader) without
+"""Browser test of the 3-D views and the traversability map (issue 32, docs/pictures.md): the
+`drive` page and the `terrain render` page of a generated site load in headless Chromium (WebGL through SwiftShader) without
 a console error, their canvas is drawn (not blank), and on the drive page the time slider's
 pose moves the rover from the traverse's first pose to its last, where the drive's JSON puts
 it. A 2048 x 2048 DEM gives a page under 15 MB. The pages are self-contained: three.js is
-inlined, nothing is fetched.
+inlined, nothing is fetched. The `terrain traversability -o map.html` page shows its map at the
+DEM's size with a legend of the five verdicts inside the page.
 Usage: check_view3d.py TERRAMECH_CLI SOURCE_DIR WORK_DIR"""
 import json
 import os
@@ -133,7 +134,44 @@ def main():
         fail("the terrain page of a 2048 x 2048 DEM is %.1f MB, more than 15" % (len(page) / 1e6))
     t = load(chromium, page, work, "terrain")
     print("terrain page (2048 x 2048 DEM):", len(page) // 1000, "kB,", t["drawn"], "pixels drawn")
-    print("2 passed, 0 failed")
+
+    # The traversability page: its map decodes at the DEM's size, its legend lists the five
+    # verdicts and lies inside the page, and nothing errs.
+    html = os.path.join(work, "view3d-map.html")
+    run([cli, "terrain", "traversability", dem, "--vehicle", "curiosity", "--soil",
+         "marssim-sand", "--model", "bekker", "-o", html])
+    page = open(html).read()
+    check_self_contained(page, "the traversability page")
+    probe = ('<script>window.addEventListener("load", function () {'
+             'var b = document.body, img = document.querySelector("img.map"),'
+             ' legend = document.querySelector("table.legend");'
+             'b.setAttribute("data-errors", window.__errors.join(" | "));'
+             'b.setAttribute("data-width", img ? String(img.naturalWidth) : "none");'
+             'b.setAttribute("data-rows", String(legend ? legend.rows.length : 0));'
+             'b.setAttribute("data-inside", legend && legend.getBoundingClientRect().right <='
+             ' document.documentElement.clientWidth ? "yes" : "no");'
+             '});</script>')
+    probed = os.path.join(work, "map-probe.html")
+    with open(probed, "w") as out:
+        out.write(page.replace("<body>", "<body>" + CATCH, 1).replace("</body>", probe + "</body>"))
+    profile = os.path.join(work, "chromium-profile-map")
+    shutil.rmtree(profile, ignore_errors=True)
+    dom = subprocess.run([chromium] + CHROMIUM_FLAGS + ["--user-data-dir=" + profile,
+                                                        "--window-size=1200,900", "--dump-dom",
+                                                        "file://" + probed],
+                         capture_output=True, text=True, timeout=180).stdout
+    body = re.search(r"<body([^>]*)>", dom)
+    m = dict(re.findall(r'data-([a-z]+)="([^"]*)"', body.group(1) if body else ""))
+    if m.get("errors"):
+        fail("the traversability page: console errors: %s" % m["errors"])
+    if m.get("width") != "240":
+        fail("the map image is %s px wide, expected 240 (24 m at 10 cm)" % m.get("width"))
+    if m.get("rows") != "6":
+        fail("the legend has %s rows, expected a header and five verdicts" % m.get("rows"))
+    if m.get("inside") != "yes":
+        fail("the legend runs out of the page")
+    print("traversability page:", len(page) // 1000, "kB, map", m["width"], "px, legend inside")
+    print("3 passed, 0 failed")
 
 
 if __name__ == "__main__":

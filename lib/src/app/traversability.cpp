@@ -60,8 +60,9 @@ Fields fields(TraversabilityInputs& o) {
 TraversabilityRun traversability(TraversabilityInputs o) {
   check(fields(o));
   note_inputs(o);
-  const HeightGrid dem = o.grid ? std::move(*o.grid) : read_dem(o.dem);
   TraversabilityRun run;
+  run.dem = o.grid ? std::move(*o.grid) : read_dem(o.dem);
+  const HeightGrid& dem = run.dem;
   run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
   run.options = options_of(o, run.vehicle);
   const SoilsOnGrid on = soils_on(o.soil, dem.geometry, "terrain traversability");

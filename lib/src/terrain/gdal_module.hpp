@@ -21,8 +21,8 @@
 namespace terramech::detail {
 
 /// Changes whenever a signature below or the layout of GdalRaster or BandOut changes (2: the
-/// geometry's CRS).
-inline constexpr std::uint32_t kGdalModuleAbi = 2;
+/// geometry's CRS; 3: the band's description).
+inline constexpr std::uint32_t kGdalModuleAbi = 3;
 
 /// The name of the module's one exported function, which returns its GdalModuleApi.
 inline constexpr const char* kGdalModuleEntry = "terramech_gdal_module_api";

@@ -320,6 +320,7 @@ GdalRaster read_raster(const std::filesystem::path& given, bool asc) {
   const double offset = GDALGetRasterOffset(band, &has);
   if (has != 0) out.offset = offset;
   if (const char* unit = GDALGetRasterUnitType(band); unit != nullptr) out.unit = unit;
+  if (const char* text = GDALGetDescription(band); text != nullptr) out.description = text;
   if (const char* soils = GDALGetMetadataItem(ds, "TERRAMECH_SOILS", nullptr); soils != nullptr) {
     out.soils = soils;
   }

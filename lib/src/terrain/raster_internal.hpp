@@ -58,6 +58,7 @@ struct GdalRaster {
   double scale = 1.0;
   double offset = 0.0;
   std::string unit;                  ///< band unit type ("m", "" when unset)
+  std::string description;           ///< band 1's description ("height", "verdict", "")
   std::optional<std::string> soils;  ///< the metadata item TERRAMECH_SOILS, when present
 };
 

@@ -261,6 +261,19 @@ HeightGrid read_dem(const std::filesystem::path& path) {
     throw InputError(where + ": the heights are in \"" + one_line(raster.unit) +
                      "\", not metres; convert them (gdal_calc or gdal_translate -scale)");
   }
+  // terramech's own rasters that hold no heights.
+  if (raster.soils) {
+    throw InputError(where +
+                     " is a soil map (it has the TERRAMECH_SOILS table), not a DEM; give it as "
+                     "--soil-map with its DEM");
+  }
+  for (const char* layer : {"traversable", "energy_per_metre", "verdict"}) {
+    if (raster.description == layer) {
+      throw InputError(where + " is a traversability map (band 1 is its \"" + raster.description +
+                       "\" layer), not a DEM; draw it with terrain traversability -o map.png or "
+                       "map.html");
+    }
+  }
   // The nodata cells (and NaN heights) are holes: NaN in the grid (grid.hpp).
   if (raster.nodata) {
     const double nodata = *raster.nodata;

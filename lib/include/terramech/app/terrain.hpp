@@ -104,6 +104,7 @@ struct TraversabilityRun {
   Vehicle vehicle;
   TraversabilityOptions options;
   TraversabilityMap map;
+  HeightGrid dem;  ///< the DEM the map is of (its pictures shade it)
 };
 
 /// The map.

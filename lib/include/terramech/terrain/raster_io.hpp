@@ -51,13 +51,16 @@ inline constexpr double kMaxPlausibleHeight = 1e5;
 ///
 /// A `.pgm` is read with its sidecar; anything else through GDAL. Band scale and offset are
 /// applied. A raster without a geotransform has 1 m cells and its lower-left corner at (0, 0).
-/// A south-up raster is flipped to north-up. Cells need not be square.
+/// A south-up raster is flipped to north-up. Cells need not be square. Nodata cells and NaN
+/// heights are holes, NaN in the grid (grid.hpp); the CRS, when the file has one, is kept in
+/// the geometry.
 /// @throws InputError naming the file when it is missing or not a regular file, not a raster
 ///   GDAL reads (with GDAL's message), a VRT, rotated or sheared, in degrees or in a unit other
-///   than metres, empty, larger than kMaxGridCells cells, or has a NaN, infinite, nodata or
-///   implausible height (|z| above kMaxPlausibleHeight; with their count and the first cell,
-///   `column C, row R`), or when a `.pgm`'s sidecar records another raster than the one beside
-///   it
+///   than metres, empty, larger than kMaxGridCells cells, nothing but nodata, or has an
+///   infinite or implausible height (|z| above kMaxPlausibleHeight; with their count and the
+///   first cell, `column C, row R`), when it is one of terramech's rasters that hold no heights
+///   (a soil map, a traversability map), or when a `.pgm`'s sidecar records another raster
+///   than the one beside it
 [[nodiscard]] HeightGrid read_dem(const std::filesystem::path& path);
 
 /// Writes a digital elevation model in the format of the extension of `path`: GeoTIFF Float32

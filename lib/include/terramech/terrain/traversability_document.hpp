@@ -3,10 +3,14 @@
 /// The documents of a traversability map (docs/json.md, `terrain traversability`): its
 /// summary as JSON and as text, and the totals over its cells they report.
 
+#include <array>
 #include <cstddef>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 #include "terramech/io/json.hpp"
+#include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/traversability.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
@@ -37,5 +41,33 @@ struct TraversabilityTotals {
                                               const TraversabilityOptions& options,
                                               const std::string& dem, const std::string& map_file,
                                               bool rocks_listed);
+
+/// The map as the three bands of its GeoTIFF: `traversable` (1 go, 0 not), `energy_per_metre`
+/// [J/m] (nodata -1 where no-go) and `verdict` (the CellVerdict codes 0 to 4).
+[[nodiscard]] std::vector<RasterLayer> traversability_layers(const TraversabilityMap& map);
+
+/// The colour of a no-go verdict in the map's pictures (Okabe-Ito: too steep vermillion, rock
+/// near-black, soil reddish purple; nodata kNodataColour); go cells take the cost's colour
+/// (cost_colour).
+[[nodiscard]] std::array<std::uint8_t, 3> verdict_colour(CellVerdict verdict);
+
+/// The colour of a cost `u` in [0, 1] (the lowest to the highest energy per metre of the go
+/// cells): viridis at five stops (van der Walt and Smith 2015), linear between them.
+[[nodiscard]] std::array<std::uint8_t, 3> cost_colour(double u);
+
+/// The map as RGB, 3 bytes a cell of `dem` (the map's grid): each cell's colour (verdict_colour,
+/// or cost_colour of its energy per metre) times its hillshade, brightened to 0.45 + 0.55 g/255
+/// so that the colours stay readable; a hole unshaded.
+/// @throws InputError when the DEM's grid is not the map's
+[[nodiscard]] std::vector<std::uint8_t> traversability_rgb(const TraversabilityMap& map,
+                                                           const HeightGrid& dem);
+
+/// One self-contained page: the summary (`summary_text`, traversability_text's), the map drawn
+/// over the hillshade (at most 1024 pixels a side, block means of the cells' colours), its
+/// legend (a swatch, the verdict and its cells per verdict) and the cost's colour bar with its
+/// range [J/m].
+[[nodiscard]] std::string traversability_page(const TraversabilityMap& map, const HeightGrid& dem,
+                                              const Vehicle& vehicle, const std::string& dem_name,
+                                              const std::string& summary_text);
 
 }  // namespace terramech
