@@ -122,7 +122,7 @@ TEST_CASE("dimension --format json: cases, worst case, factors and design values
   CHECK(j.at("factors").at("margin").get<double>() == 0.15);
 }
 
-TEST_CASE("drive --format html: the path over the hillshade and four time plots") {
+TEST_CASE("drive --format html: the map, profiles along the path, and plots per wheel") {
   test_support::TempDir dir;
   const std::string dem = (dir.path() / "site.tif").string();
   REQUIRE(run(kCli, {"terrain", "generate", "--size", "12m", "--resolution", "5cm", "--rms", "2cm",
@@ -141,8 +141,14 @@ TEST_CASE("drive --format html: the path over the hillshade and four time plots"
   std::size_t plots = 0;
   for (std::size_t at = html.find("<svg"); at != std::string::npos; at = html.find("<svg", at + 1))
     ++plots;
-  CHECK(plots == 5);  // the map and four time plots
-  for (const char* title : {"Speed", "Slip", "Torque per wheel", "Power"}) {
+  // The map, elevation and power along the path, speed and power against time, and one slip and
+  // one torque plot for each of Curiosity's six wheels (issue 32: six wheels drawn over each
+  // other were a tangle).
+  CHECK(plots == 1 + 2 + 2 + 6 + 6);
+  CHECK_THAT(html, Contains("<g class=\"scale\">"));  // a scale bar on the map
+  CHECK(html.find("<p class=\"warning\">") < html.find("<table class=\"summary\">"));
+  for (const char* title : {"Elevation", "distance along the path [m]", "Speed",
+                            "Slip: wheel axle 1 rut 1", "Torque: wheel axle 3 rut 2", "Power"}) {
     CHECK_THAT(html, Contains(title));
   }
   const auto [rest, scene] = test_support::split_view3d(html);

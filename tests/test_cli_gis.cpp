@@ -201,6 +201,21 @@ TEST_CASE("a route goes around a hole, and its GeoJSON names the DEM's CRS") {
     detour = detour || std::fabs(y - 4100010.0) > 1.0;
   }
   CHECK(detour);
+  // The route keeps the vehicle's half-width and a cell from the hole, so the drive that
+  // follows it passes the hole and arrives.
+  const std::string plan = (dir.path() / "route.json").string();
+  REQUIRE(run(kCli, with_data({"route", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
+                               "--model", "bekker", "--from", "500005,4100010", "--to",
+                               "500025,4100010", "-o", plan}))
+              .status == 0);
+  const std::string out = (dir.path() / "drive.json").string();
+  const auto d =
+      run(kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
+                           "--model", "bekker", "--route", plan, "-o", out}));
+  INFO(d.err);
+  CHECK(d.status == 0);
+  CHECK(parse_json(test_support::slurp(out)).at("summary").at("status").get<std::string>() ==
+        "arrived");
 }
 
 TEST_CASE("traversability draws its map as a PNG or a page with its legend, not as an .asc") {

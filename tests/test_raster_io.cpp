@@ -334,6 +334,20 @@ TEST_CASE("nodata cells are holes (NaN) and a projected CRS is read, named and w
   }
   const HeightGrid dem = read_dem(in);
   CHECK(dem.geometry.crs.code == "EPSG:32633");
+  {  // A nodata value Float32 cannot hold exactly is matched as GDAL matches it, in Float32.
+    const fs::path odd = dir.path() / "odd.tif";
+    gdal_tiff(odd, 2, 2, gt, 32633);
+    GDALDatasetH ds = GDALOpen(odd.c_str(), GA_Update);
+    REQUIRE(ds != nullptr);
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    REQUIRE(GDALSetRasterNoDataValue(band, -9999.9) == CE_None);
+    float hole = -9999.9f;
+    REQUIRE(GDALRasterIO(band, GF_Write, 0, 0, 1, 1, &hole, 1, 1, GDT_Float32, 0, 0) == CE_None);
+    GDALClose(ds);
+    const HeightGrid holed = read_dem(odd);
+    CHECK(holed.nodata_count() == 1);
+    CHECK_FALSE(holed.has(0, 0));
+  }
   CHECK(dem.geometry.crs.name == "WGS 84 / UTM zone 33N");
   CHECK_THAT(dem.geometry.crs.wkt, Contains("PROJCS[\"WGS 84 / UTM zone 33N\""));
   CHECK(dem.nodata_count() == 1);

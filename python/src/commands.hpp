@@ -48,12 +48,14 @@ namespace py = pybind11;
                                const py::object& cell_size, const py::object& origin,
                                const py::kwargs& options);
 
+/// `terramech terrain info --format json` of `dem` (a path, a height array or a site).
+/// @throws InputError for a bad argument, naming it
+[[nodiscard]] py::object terrain_info(const py::object& dem, const py::object& cell_size,
+                                      const py::object& origin);
+
 /// `terramech terrain stats --format json` of `dem`: a DEM file, a height array (with
 /// `cell_size` and `origin`, as drive) or the dict of terrain_generate.
 /// @throws InputError for a bad argument, naming it
-/// `terramech terrain info --format json` of `dem` (a path, a height array or a site).
-[[nodiscard]] py::object terrain_info(const py::object& dem, const py::object& cell_size,
-                                      const py::object& origin);
 [[nodiscard]] py::object terrain_stats(const py::object& dem, const py::object& cell_size,
                                        const py::object& origin, const py::kwargs& options);
 

@@ -41,6 +41,10 @@ std::vector<std::uint16_t> read_passes(const std::string& path, const GridGeomet
   out.reserve(g.heights.size());
   for (std::size_t k = 0; k < g.heights.size(); ++k) {
     const double v = g.heights[k];
+    if (std::isnan(v)) {
+      throw InputError(spelled("--passes-in") + ": " + path + ": cell " + std::to_string(k) +
+                       " is nodata; a pass map has a whole number of passes in every cell");
+    }
     if (!(v >= 0.0 && v <= 65535.0 && v == std::floor(v))) {
       throw InputError(spelled("--passes-in") + ": " + path + ": cell " + std::to_string(k) +
                        " must be a whole number of passes 0..65535, got " + format_number(v));
@@ -221,7 +225,7 @@ Document drive_document(const DriveRun& run, const std::string& format) {
                          "evaluation: " + evaluation_line(run.vehicle, run.options.performance),
                          std::string("status: ") + drive_status_name(r.status) + ": " + r.reason}) +
                 drive_csv(r, run.vehicle)
-      : format == "html" ? drive_page(r, run.vehicle, run.dem, run.map, run.terrain,
+      : format == "html" ? drive_page(r, run.vehicle, run.dem, run.map, run.options, run.terrain,
                                       model_word(run.options.performance.model))
                          : drive_text(r, run.vehicle, run.options, run.terrain));
 }

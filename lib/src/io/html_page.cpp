@@ -19,7 +19,10 @@ constexpr const char* kStyle =
     "svg{display:block;margin:1em 0}\n"
     ".plots svg{display:inline-block;margin:0.5em 1em 0.5em 0;border:1px solid #eee;"
     "vertical-align:top}\n"
+    ".plots.small svg{width:400px;height:250px}\n"
     "svg.map{max-width:100%;height:auto;border:1px solid #ccc}\n"
+    "img.map{max-width:100%;height:auto;border:1px solid #ccc;image-rendering:pixelated;"
+    "min-width:min(100%,600px)}\n"
     "img.relief{max-width:100%;height:auto;border:1px solid #ccc;image-rendering:pixelated}\n"
     ".swatch{display:inline-block;width:1.2em;height:1.2em;border:1px solid #888}\n"
     "p.warning{color:#a00}\n";

@@ -66,8 +66,8 @@ std::string scene_data(const Scene& s) {
   const SceneTerrain& t = s.terrain;
   std::string d;
   cat(d, "{terrain:{columns:", std::to_string(t.columns), ",rows:", std::to_string(t.rows),
-      ",cellX:", number(t.cell_x), ",cellY:", number(t.cell_y), ",heights:\"",
-      float_base64(t.heights), "\",rgb:\"",
+      ",cellX:", number(t.cell_x), ",cellY:", number(t.cell_y), ",yOffset:", number(t.y_offset),
+      ",heights:\"", float_base64(t.heights), "\",rgb:\"",
       base64(std::string(reinterpret_cast<const char*>(t.rgb.data()), t.rgb.size())), "\"}");
   if (s.rover) {
     const SceneRover& r = *s.rover;
@@ -133,7 +133,7 @@ constexpr std::string_view kViewScript = R"JS(
   holder.appendChild(renderer.domElement);
   var scene = new THREE.Scene();
   scene.background = new THREE.Color(0xffffff);
-  var sizeX = T.columns * T.cellX, sizeY = T.rows * T.cellY;
+  var sizeX = T.columns * T.cellX, sizeY = T.rows * T.cellY + T.yOffset;
   var zMin = Infinity, zMax = -Infinity;
   for (var i = 0; i < heights.length; ++i) {
     zMin = Math.min(zMin, heights[i]);
@@ -146,7 +146,7 @@ constexpr std::string_view kViewScript = R"JS(
     for (var c = 0; c < T.columns; ++c) {
       var k = r * T.columns + c;
       positions[3 * k] = (c + 0.5) * T.cellX;
-      positions[3 * k + 1] = (T.rows - r - 0.5) * T.cellY;
+      positions[3 * k + 1] = T.yOffset + (T.rows - r - 0.5) * T.cellY;
       positions[3 * k + 2] = heights[k];
       for (var ch = 0; ch < 3; ++ch) colours[3 * k + ch] = rgb[3 * k + ch] / 255;
     }
@@ -164,7 +164,9 @@ constexpr std::string_view kViewScript = R"JS(
   ground.setIndex(index);
   scene.add(new THREE.Mesh(ground, new THREE.MeshBasicMaterial({vertexColors: THREE.VertexColors,
                                                                   side: THREE.DoubleSide})));
-  scene.add(new THREE.HemisphereLight(0xffffff, 0x666666, 1.0));
+  var sky = new THREE.HemisphereLight(0xffffff, 0x666666, 1.0);
+  sky.position.set(0, 0, 1);  // z is up here
+  scene.add(sky);
   var sun = new THREE.DirectionalLight(0xffffff, 0.6);
   sun.position.set(-1, 1, 1.4);
   scene.add(sun);

@@ -129,6 +129,13 @@ std::string svg_plot(const PlotSpec& spec) {
     }
   }
   const bool empty = !(x_max >= x_min);
+  if (!empty) {
+    for (const double v : spec.y_span) {
+      if (!std::isfinite(v) || (spec.log_y && !(v > 0.0))) continue;
+      y_min = std::min(y_min, ty(v));
+      y_max = std::max(y_max, ty(v));
+    }
+  }
   if (empty) {
     x_min = 0, x_max = 1, y_min = 0, y_max = 1;
   }

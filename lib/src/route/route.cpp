@@ -339,6 +339,19 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
                            });
     }
   }
+  // Holes dilated as rocks are, by the vehicle's half-width (its configuration space), and a
+  // cell more: a wheel's bilinear heights reach the next cell centre, so a route along a hole's
+  // rim would stop the drive that follows it (docs/routes.md).
+  const double reach = rock_margin + std::max(g.cell_x, g.cell_y);
+  std::vector<std::size_t> holes;
+  for (std::size_t i = 0; i < m.cells.size(); ++i)
+    if (m.cells[i] == NoGo::nodata) holes.push_back(i);
+  for (const std::size_t i : holes) {
+    for_each_cell_within(g, g.x(i % g.columns), g.y(i / g.columns), reach,
+                         [&](std::size_t c, std::size_t r, double, double) {
+                           m.cells[g.index(c, r)] = NoGo::nodata;
+                         });
+  }
   return m;
 }
 

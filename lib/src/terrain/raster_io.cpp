@@ -277,8 +277,13 @@ HeightGrid read_dem(const std::filesystem::path& path) {
   // The nodata cells (and NaN heights) are holes: NaN in the grid (grid.hpp).
   if (raster.nodata) {
     const double nodata = *raster.nodata;
-    for (double& v : raster.values)
-      if (v == nodata) v = std::numeric_limits<double>::quiet_NaN();
+    // As GDAL compares them: a Float32 band holds the nodata value rounded to Float32.
+    const auto as_float = static_cast<float>(nodata);
+    for (double& v : raster.values) {
+      if (v == nodata || static_cast<float>(v) == as_float) {
+        v = std::numeric_limits<double>::quiet_NaN();
+      }
+    }
   }
   const GridGeometry& g = raster.geometry;
   HeightGrid grid;

@@ -21,6 +21,8 @@ io::SceneTerrain scene_terrain(const HeightGrid& dem, const SoilMap* soils) {
   t.rows = g.rows;
   t.cell_x = g.cell_x;
   t.cell_y = g.cell_y;
+  // The blocks keep the DEM's north-west corner; their last row may reach past its south edge.
+  t.y_offset = g.y_min() - dem.geometry.y_min();
   t.rgb = shaded_rgb(small, small_soils ? &*small_soils : nullptr);
   double lowest = std::numeric_limits<double>::infinity();
   for (const double z : small.heights)

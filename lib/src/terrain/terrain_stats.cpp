@@ -50,7 +50,7 @@ double structure_function(const HeightGrid& grid, std::size_t m, bool along_x) {
       }
     }
   }
-  return count > 0 ? sum / static_cast<double>(count) : 0.0;
+  return count > 0 ? sum / static_cast<double>(count) : -1.0;  // -1: no pair without a hole
 }
 
 double quantile(std::vector<float>& v, double p) {
@@ -140,6 +140,7 @@ TerrainStatistics terrain_statistics(const HeightGrid& grid, double slope_baseli
     for (const std::size_t m : lags(along_x ? g.columns : g.rows)) {
       const double lag = static_cast<double>(m) * cell;
       const double sf = structure_function(grid, m, along_x);
+      if (sf < 0.0) continue;  // every pair at this lag has a hole
       s.roughness.push_back({lag, std::sqrt(sf), along_x ? 'x' : 'y'});
       if (lag >= s.hurst_lag_min * (1 - 1e-9) && lag <= s.hurst_lag_max && sf > 0.0) {
         const double u = std::log(lag);

@@ -264,7 +264,10 @@ std::string traversability_page(const TraversabilityMap& map, const HeightGrid& 
       << "</td></tr>\n";
   }
   o << "</table>\n";
-  if (totals.go > 0) {
+  if (totals.go > 0 && !(totals.max_energy_per_metre > lo)) {
+    o << "<h2>Energy per metre of the go cells</h2>\n<p><span class=\"swatch\" style=\"background:"
+      << hex(cost_colour(0.5)) << "\"></span> every go cell: " << format_number(lo) << " J/m</p>\n";
+  } else if (totals.go > 0) {
     // The colour bar of the cost: the five stops as an SVG gradient, its ends labelled.
     o << "<h2>Energy per metre of the go cells</h2>\n<svg class=\"colourbar\" "
       << "xmlns=\"http://www.w3.org/2000/svg\" width=\"520\" height=\"60\" viewBox=\"0 0 520 60\">"

@@ -1,7 +1,9 @@
 #include "terramech/traverse/drive_page.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -156,23 +158,34 @@ io::Scene drive_scene(const DriveResult& r, const Vehicle& v, const HeightGrid& 
 }
 
 std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid& dem,
-                       const SoilMap& soils, const std::string& terrain, const std::string& model) {
+                       const SoilMap& soils, const DriveOptions& options,
+                       const std::string& terrain, const std::string& model) {
+  const std::vector<std::array<double, 2>>& waypoints = options.waypoints;
   const GridGeometry& g = dem.geometry;
   const std::size_t factor = downsample_factor(g, kImageSide);
   const HeightGrid small = downsample(dem, factor);
+  const SoilMap small_soils = downsample(soils, factor);
   const std::string png =
-      encode_png_rgb(small.geometry.columns, small.geometry.rows, shaded_rgb(small, nullptr));
+      encode_png_rgb(small.geometry.columns, small.geometry.rows, shaded_rgb(small, &small_soils));
   const double w = static_cast<double>(small.geometry.columns);
   const double h = static_cast<double>(small.geometry.rows);
   // Map metres to image pixels: x east, y north (up).
-  const auto px = [&](double x) { return (x - g.x_min) / g.width() * w; };
-  const auto py = [&](double y) { return (g.y_max - y) / g.height() * h; };
+  // The image's pixels are blocks of `factor` cells from the DEM's north-west corner.
+  const auto px = [&](double x) { return (x - g.x_min) / small.geometry.cell_x; };
+  const auto py = [&](double y) { return (g.y_max - y) / small.geometry.cell_y; };
+  // Drawn at least 900 px wide, whatever the DEM's size: the strokes scale with it.
+  const double zoom = std::max(1.0, 900.0 / w);
+  const double stroke = 1.0 / zoom;
 
   std::ostringstream o;
   o << io::html_page_start("terramech drive: " + v.id) << "<h1>"
     << io::escape_html("terramech drive: " + v.id) << "</h1>\n"
     << "<p>" << io::escape_html(v.name) << " on " << io::escape_html(terrain) << ", "
     << io::escape_html(model) << " wheels.</p>\n";
+  // The warnings under the heading, where they are read.
+  for (const auto& warning : r.warnings) {
+    o << "<p class=\"warning\">warning: " << io::escape_html(warning) << "</p>\n";
+  }
   o << "<table class=\"summary\">\n";
   const auto row = [&](const std::string& key, const std::string& value) {
     o << "<tr data-quantity=\"" << key << "\"><th>" << io::escape_html(key) << "</th><td>"
@@ -187,51 +200,133 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
   row("mean_slip", format_number(r.mean_slip, 3));
   row("max_torque", per_wheel(v, r.max_torque) + " N m");
   o << "</table>\n";
-  for (const auto& warning : r.warnings) {
-    o << "<p class=\"warning\">warning: " << io::escape_html(warning) << "</p>\n";
-  }
 
   o << "<h2>Path</h2>\n<svg class=\"map\" xmlns=\"http://www.w3.org/2000/svg\" viewBox=\"0 0 " << w
-    << " " << h << "\" width=\"" << w << "\" height=\"" << h << "\">\n"
+    << " " << h << "\" width=\"" << w * zoom << "\" height=\"" << h * zoom << "\">\n"
     << "<image width=\"" << w << "\" height=\"" << h << "\" href=\"data:image/png;base64,"
     << io::base64(png) << "\"/>\n";
   const std::size_t wheels = r.steps.empty() ? 0 : r.steps.front().wheels.size();
   for (std::size_t k = 0; k < wheels; ++k) {
-    o << "<polyline class=\"wheel\" fill=\"none\" stroke=\"#e69f00\" stroke-width=\"1\" points=\"";
+    o << "<polyline class=\"wheel\" fill=\"none\" stroke=\"#e69f00\" stroke-width=\"" << stroke
+      << "\" points=\"";
     for (const DriveStep& st : r.steps)
       o << px(st.wheels[k].x) << "," << py(st.wheels[k].y) << " ";
     o << "\"/>\n";
   }
-  o << "<polyline class=\"path\" fill=\"none\" stroke=\"#0072b2\" stroke-width=\"2\" points=\"";
+  o << "<polyline class=\"path\" fill=\"none\" stroke=\"#0072b2\" stroke-width=\"" << 2 * stroke
+    << "\" points=\"";
   for (const DriveStep& st : r.steps)
     o << px(st.x) << "," << py(st.y) << " ";
   o << "\"/>\n";
-  if (!r.steps.empty()) {
-    o << "<circle class=\"start\" r=\"4\" fill=\"#009e73\" cx=\"" << px(r.steps.front().x)
-      << "\" cy=\"" << py(r.steps.front().y)
-      << "\"/>\n<circle class=\"end\" r=\"4\" fill=\"#d55e00\" cx=\"" << px(r.steps.back().x)
-      << "\" cy=\"" << py(r.steps.back().y) << "\"/>\n";
+  if (options.lookahead && !waypoints.empty()) {
+    // A planned route: its points as one dashed line.
+    o << "<polyline class=\"planned\" fill=\"none\" stroke=\"white\" stroke-width=\""
+      << 1.5 * stroke << "\" stroke-dasharray=\"" << 6 * stroke << " " << 4 * stroke
+      << "\" points=\"";
+    for (const auto& p : waypoints)
+      o << px(p[0]) << "," << py(p[1]) << " ";
+    o << "\"><title>planned route</title></polyline>\n";
   }
-  o << "</svg>\n<p>The body's path (blue, start green, end red) and the wheels' tracks (orange) "
-    << "over the hillshade; north up, " << format_number(g.width()) << " m x "
+  for (std::size_t k = 0; !options.lookahead && k < waypoints.size(); ++k) {
+    o << "<circle class=\"waypoint\" r=\"" << 5 * stroke << "\" fill=\"white\" stroke=\"black\" "
+      << "stroke-width=\"" << stroke << "\" cx=\"" << px(waypoints[k][0]) << "\" cy=\""
+      << py(waypoints[k][1]) << "\"><title>waypoint " << k + 1 << "</title></circle>\n";
+  }
+  if (!r.steps.empty()) {
+    o << "<circle class=\"start\" r=\"" << 5 * stroke << "\" fill=\"#009e73\" cx=\""
+      << px(r.steps.front().x) << "\" cy=\"" << py(r.steps.front().y)
+      << "\"><title>start</title></circle>\n<circle class=\"end\" r=\"" << 5 * stroke
+      << "\" fill=\"#d55e00\" cx=\"" << px(r.steps.back().x) << "\" cy=\"" << py(r.steps.back().y)
+      << "\"><title>end</title></circle>\n";
+  }
+  // A scale bar: the round length (1, 2 or 5 times a power of ten) nearest a fifth of the width.
+  const double target = g.width() / 5.0;
+  const double decade = std::pow(10.0, std::floor(std::log10(target)));
+  double bar = decade;
+  for (const double m : {1.0, 2.0, 5.0, 10.0})
+    if (m * decade <= target) bar = m * decade;
+  const double bar_px = bar / small.geometry.cell_x, x0 = 0.04 * w, y0 = 0.95 * h;
+  o << "<g class=\"scale\"><rect x=\"" << x0 - 4 * stroke << "\" y=\"" << y0 - 16 * stroke
+    << "\" width=\"" << bar_px + 8 * stroke << "\" height=\"" << 22 * stroke
+    << "\" fill=\"white\" opacity=\"0.8\"/><line x1=\"" << x0 << "\" y1=\"" << y0 << "\" x2=\""
+    << x0 + bar_px << "\" y2=\"" << y0 << "\" stroke=\"black\" stroke-width=\"" << 3 * stroke
+    << "\"/><text x=\"" << x0 << "\" y=\"" << y0 - 5 * stroke << "\" font-size=\"" << 12 * stroke
+    << "\">" << format_number(bar) << " m</text></g>\n";
+  o << "</svg>\n<p>The body's path (blue; start green, end red, "
+    << (options.lookahead ? "the planned route dashed white" : "waypoints white") << ") and the "
+    << "wheels' tracks (orange) over the hillshade coloured by soil";
+  for (std::size_t k = 0; k < soils.soils.size(); ++k) {
+    const auto& c = soil_colour(k);
+    char colour[8];
+    std::snprintf(colour, sizeof colour, "#%02X%02X%02X", c[0], c[1], c[2]);
+    o << (k == 0 ? " (" : ", ") << "<span class=\"swatch\" style=\"background:" << colour
+      << "\"></span> " << io::escape_html(soils.soils[k]);
+  }
+  o << (soils.soils.empty() ? "" : ")") << "; north up, " << format_number(g.width()) << " m x "
     << format_number(g.height()) << " m.</p>\n";
 
   if (!r.steps.empty()) o << io::scene_view_html(drive_scene(r, v, dem, soils));
 
-  std::vector<std::string> wheel_names;
-  for (std::size_t k = 0; k < wheels; ++k)
-    wheel_names.push_back(wheel_label(v, k));
+  // Along the path: the distance along the ground from the start at each step.
+  std::vector<double> along;
+  for (std::size_t i = 0; i < r.steps.size(); ++i) {
+    const DriveStep& a = r.steps[i == 0 ? 0 : i - 1];
+    const DriveStep& b = r.steps[i];
+    along.push_back((along.empty() ? 0.0 : along.back()) +
+                    std::sqrt((b.x - a.x) * (b.x - a.x) + (b.y - a.y) * (b.y - a.y) +
+                              (b.z - a.z) * (b.z - a.z)));
+  }
+  const auto profile = [&](const std::string& title, const std::string& y_label,
+                           double (*value)(const DriveStep&)) {
+    io::PlotSpec p;
+    p.title = title;
+    p.x_label = "distance along the path [m]";
+    p.y_label = y_label;
+    p.empty_note = "no data: the drive has no steps";
+    io::PlotSeries s{title, {}};
+    for (std::size_t i = 0; i < r.steps.size(); ++i)
+      s.points.push_back({along[i], value(r.steps[i]), true});
+    p.series.push_back(std::move(s));
+    return io::svg_plot(p);
+  };
+  o << "<h2>Along the path</h2>\n<div class=\"plots\">\n"
+    << profile("Elevation", "height of the body's reference point [m]",
+               [](const DriveStep& st) { return st.z; })
+    << profile("Power", "electrical power [W]", [](const DriveStep& st) { return st.power; })
+    << "</div>\n";
+
+  // Per wheel: one small plot each, on shared axes (small multiples).
+  const auto per_wheel_plots = [&](const std::string& what, const std::string& y_label,
+                                   double (*value)(const DriveStep&, std::size_t)) {
+    double lo = 0.0, hi = 0.0;
+    for (const DriveStep& st : r.steps) {
+      for (std::size_t k = 0; k < wheels; ++k) {
+        lo = std::min(lo, value(st, k));
+        hi = std::max(hi, value(st, k));
+      }
+    }
+    std::string out;
+    for (std::size_t k = 0; k < wheels; ++k) {
+      io::PlotSpec p =
+          time_plot(r, what + ": " + wheel_label(v, k), y_label, {wheel_label(v, k)}, value);
+      p.y_span = {lo, hi};
+      out += io::svg_plot(p);
+    }
+    return out;
+  };
   o << "<h2>Time plots</h2>\n<div class=\"plots\">\n"
     << io::svg_plot(time_plot(
            r, "Speed", "ground speed [m/s]", {"speed"},
            // Rounded to 1 nm/s: a steady speed is a flat line.
            [](const DriveStep& s, std::size_t) { return std::round(s.speed * 1e9) / 1e9; }))
-    << io::svg_plot(time_plot(r, "Slip", "slip [-]", wheel_names,
-                              [](const DriveStep& s, std::size_t k) { return s.wheels[k].slip; }))
-    << io::svg_plot(time_plot(r, "Torque per wheel", "torque [N m]", wheel_names,
-                              [](const DriveStep& s, std::size_t k) { return s.wheels[k].torque; }))
     << io::svg_plot(time_plot(r, "Power", "electrical power [W]", {"power"},
                               [](const DriveStep& s, std::size_t) { return s.power; }))
+    << "</div>\n<h3>Slip per wheel (one scale)</h3>\n<div class=\"plots small\">\n"
+    << per_wheel_plots("Slip", "slip [-]",
+                       [](const DriveStep& s, std::size_t k) { return s.wheels[k].slip; })
+    << "</div>\n<h3>Torque per wheel (one scale)</h3>\n<div class=\"plots small\">\n"
+    << per_wheel_plots("Torque", "torque [N m]",
+                       [](const DriveStep& s, std::size_t k) { return s.wheels[k].torque; })
     << "</div>\n"
     << io::html_page_end();
   return o.str();

@@ -23,8 +23,11 @@ namespace terramech::io {
 struct SceneTerrain {
   std::size_t columns = 0;
   std::size_t rows = 0;
-  double cell_x = 1.0;            ///< [m] between vertices
-  double cell_y = 1.0;            ///< [m]
+  double cell_x = 1.0;  ///< [m] between vertices
+  double cell_y = 1.0;  ///< [m]
+  /// The grid's southern edge above the local origin [m] (<= 0: a downsampled grid's last row
+  /// of blocks may reach beyond the DEM's southern edge, the local origin).
+  double y_offset = 0.0;
   std::vector<float> heights;     ///< row-major [m], every one finite
   std::vector<std::uint8_t> rgb;  ///< 3 bytes a vertex: its colour (the shaded relief)
 };

@@ -32,6 +32,9 @@ struct PlotSpec {
   /// Logarithmic axes, in whole decades: points with a coordinate <= 0 there are not valid.
   bool log_x = false;
   bool log_y = false;
+  /// Values the y axis spans besides the points' (finite ones; on a logarithmic axis positive
+  /// ones): small multiples share one y range by giving each the range of all.
+  std::vector<double> y_span{};
   /// Shown in place of the series when no point is valid.
   std::string empty_note = "no data: no operating point exists";
 };

@@ -29,7 +29,8 @@ struct RouteMap {
 };
 
 /// The route map of `dem` with the soils of `soil_map` (tables[k] for soil_map.soils[k]):
-/// cells without a finite height are nodata; cells within `rock_margin` [m] (the vehicle's
+/// cells without a finite height (holes), and those within `rock_margin` and one cell of one,
+/// are nodata; cells within `rock_margin` [m] (the vehicle's
 /// half-width) of a rock's disc taller than `max_rock_height` [m] are rock; cells whose soil has
 /// no operating point are soil.
 /// @throws InputError when the maps differ in geometry or the tables in number

@@ -69,9 +69,11 @@ inline constexpr double kMaxPlausibleHeight = 1e5;
 /// records the PGM's size and hash (both written out in full before either is renamed, the
 /// sidecar renamed first).
 /// @param option names the path in errors ("-o")
+/// Holes (NaN) are written as the nodata value: NaN in a GeoTIFF, a `NODATA_value` below every
+/// height in an ESRI ASCII grid; a PGM has none.
 /// @throws InputError naming the option and the file when the grid is invalid (size, geometry,
-///   a height that is not finite or outside Float32), the cells are not square for `.asc`, the
-///   extension is unknown, or the file cannot be written
+///   a height that is infinite or outside Float32, nothing but holes, holes in a `.pgm`), the cells
+///   are not square for `.asc`, the extension is unknown, or the file cannot be written
 void write_dem(const std::filesystem::path& path, const HeightGrid& grid,
                const std::string& option);
 

@@ -53,8 +53,10 @@ struct TerrainStatistics {
 /// spectral synthesis is scale-free (docs/terrain.md). Slope at a cell is the steepest,
 /// `atan |grad z|`, with the gradient by central differences over the baseline (one-sided at
 /// the edges).
-/// @throws InputError for a grid with fewer than 4 cells along an axis, or a baseline that is
-///   not positive or longer than max_slope_baseline (the message names both)
+/// Holes (NaN) are left out of every statistic.
+/// @throws InputError for a grid with fewer than 4 cells along an axis, every cell a hole, no
+///   cell with heights over the baseline around it, or a baseline that is not positive or
+///   longer than max_slope_baseline (the message names both)
 [[nodiscard]] TerrainStatistics terrain_statistics(const HeightGrid& grid,
                                                    double slope_baseline = 0.0);
 

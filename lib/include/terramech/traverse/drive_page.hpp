@@ -3,7 +3,9 @@
 /// The documents of a traverse (docs/json.md, `drive`): JSON, CSV, text and the HTML page with
 /// the path over the hillshade and time plots.
 
+#include <array>
 #include <string>
+#include <vector>
 
 #include "terramech/io/json.hpp"
 #include "terramech/io/scene_view.hpp"
@@ -28,12 +30,17 @@ namespace terramech {
 [[nodiscard]] std::string drive_text(const DriveResult& result, const Vehicle& vehicle,
                                      const DriveOptions& options, const std::string& terrain);
 
-/// One self-contained page: the summary, the path (and the wheels' tracks) drawn over the
-/// DEM's hillshade, a 3-D view of the site with the rover posed at each step (drive_scene),
-/// and plots of speed, slip, torque per wheel and power against time.
+/// One self-contained page: the warnings under the heading, the summary, the path (and the
+/// wheels' tracks, the start, the end, and the options' waypoints [m], or the planned route they
+/// come from as a dashed line) drawn at least 900 px wide over
+/// the DEM's hillshade coloured by soil, with a scale bar; a 3-D view of the site with the rover
+/// posed at each step (drive_scene); the elevation and the power against the distance along the
+/// path; speed and power against time, and slip and torque per wheel as small multiples (one
+/// plot a wheel, one y scale for all).
 [[nodiscard]] std::string drive_page(const DriveResult& result, const Vehicle& vehicle,
                                      const HeightGrid& dem, const SoilMap& soils,
-                                     const std::string& terrain, const std::string& model);
+                                     const DriveOptions& options, const std::string& terrain,
+                                     const std::string& model);
 
 /// The traverse as a 3-D scene (io/scene_view.hpp): the DEM's mesh coloured by the soils, the
 /// body's path and each wheel's track, at most kScenePoses poses (sampled evenly, the last

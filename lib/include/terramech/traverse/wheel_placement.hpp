@@ -10,6 +10,7 @@ namespace terramech {
 
 /// The height of the terrain at (x, y) [m], bilinear between cell centres (the border cells
 /// extend to the raster's edge). `inside` is set false outside the raster.
+/// NaN within a cell of a hole (the bilinear heights need the four cell centres around).
 [[nodiscard]] double terrain_height(const HeightGrid& dem, double x, double y, bool& inside);
 
 /// A wheel resting on the terrain.
