@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "support.hpp"
+#include "terramech/io/format.hpp"
 
 using Catch::Matchers::Contains;
 using test_support::Json;
@@ -595,4 +596,37 @@ TEST_CASE("report --uncertainty 200 on the README's soil") {
   CHECK_THAT(r.out,
              Contains("shear.shear_deformation_modulus (uniform, +- 0.0075 m, class default"));
   CHECK_THAT(r.out, Contains("Uncertainty bands, P5 / P50 / P95"));
+}
+
+TEST_CASE("the report's plots: a curve per slope, the asked range, the maximum slope, torque") {
+  // Issue 32: one DP/W-against-slip curve for a report asked at 0-20 deg, not saying its slope;
+  // slope axes to 30 deg; no mark of the maximum slope; no torque plot; warnings at the end.
+  const auto r =
+      report({"curiosity", "--soil", "marssim-sand", "--slope", "0:25:5", "--format", "html"});
+  REQUIRE(r.status == 0);
+  const std::string& html = r.out;
+  for (const char* slope : {"0", "5", "10", "15", "20", "25"}) {
+    INFO(slope);
+    CHECK_THAT(html, Contains(std::string("data-series=\"marssim-sand at ") + slope + " deg\""));
+  }
+  CHECK_THAT(html, Contains("Torque per driven wheel at the operating point"));
+  CHECK_THAT(html, Contains("torque [N m]"));
+  // The maximum slope (21.2 deg on MarsSim sand with Wong-Reece wheels, report's own figure)
+  // lies in the 0-25 deg range: marked as a vertical line of its own.
+  const auto json = parse_json(
+      report({"curiosity", "--soil", "marssim-sand", "--slope", "0", "--format", "json"}).out);
+  const double max_deg = json.at("max_slope").get<double>() * 180.0 / std::numbers::pi;
+  CHECK_THAT(html, Contains("data-series=\"maximum slope on marssim-sand: " +
+                            terramech::format_number(max_deg, 3) + " deg\""));
+  // The slope axis ends at 25 deg, the largest asked: no tick past it (its y ticks are DP/W < 1).
+  const auto plot = html.find("Drawbar pull to weight at the slip limit against slope");
+  REQUIRE(plot != std::string::npos);
+  const std::string svg = html.substr(plot, html.find("</svg>", plot) - plot);
+  CHECK_THAT(svg, Contains(">24</text>"));  // ticks every 2 deg
+  CHECK(svg.find(">26</text>") == std::string::npos);
+  CHECK(svg.find(">30</text>") == std::string::npos);
+  // The warnings come under the heading, before the plots.
+  const auto warning = html.find("<p class=\"warning\">");
+  REQUIRE(warning != std::string::npos);
+  CHECK(warning < html.find("<svg"));
 }

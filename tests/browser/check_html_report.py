@@ -157,11 +157,13 @@ def main():
                     os.path.join(source, "vehicles"), "-o", html], check=True)
     # The window is tall enough for the plots below the comparison table.
     dom, png = render(chromium, html, work, "report", "900,2200")
-    if dom.count("<svg") != 3:
-        fail("expected 3 plots in the rendered DOM, found %d" % dom.count("<svg"))
-    if dom.count('class="series"') < 9:
+    # DP/W against slip and against slope, the torque per wheel and the power against slope.
+    if dom.count("<svg") != 4:
+        fail("expected 4 plots in the rendered DOM, found %d" % dom.count("<svg"))
+    if dom.count('class="series"') < 12:
         fail("expected a series per soil in each plot, found %d" % dom.count('class="series"'))
-    for axis in ("slip [-]", "slope [deg]", "drawbar pull / weight [-]", "electrical power [W]"):
+    for axis in ("slip [-]", "slope [deg]", "drawbar pull / weight [-]", "electrical power [W]",
+                 "torque [N m]"):
         if axis not in dom:
             fail("axis label %r missing" % axis)
     counts = colour_counts(png, SERIES)

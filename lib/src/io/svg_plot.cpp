@@ -15,8 +15,37 @@ using detail::nice_step;
 using detail::num;
 using detail::tick_label;
 
-const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd",
-                                "#ff7f0e", "#8c564b", "#e377c2", "#17becf"};
+// Twelve qualitative colours: Tableau 10 (Stone 2007; matplotlib's default cycle, its first
+// eight in the order the pages have always used), then black and Kelly's (1965) strong yellow.
+// Series beyond twelve repeat them dashed, then dotted.
+const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
+                                "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#000000", "#f3c300"};
+const char* const kDashes[] = {"", "8 4", "2 3"};
+
+// `text` broken at spaces into lines of at most `width` characters (a longer word stands alone).
+std::vector<std::string> wrapped(const std::string& text, std::size_t width) {
+  std::vector<std::string> lines;
+  std::string line, word;
+  const auto put = [&] {
+    if (word.empty()) return;
+    if (!line.empty() && line.size() + 1 + word.size() > width) {
+      lines.push_back(line);
+      line.clear();
+    }
+    line += (line.empty() ? "" : " ") + word;
+    word.clear();
+  };
+  for (const char c : text) {
+    if (c == ' ') {
+      put();
+    } else {
+      word += c;
+    }
+  }
+  put();
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
 
 }  // namespace
 
@@ -192,9 +221,13 @@ std::string svg_plot(const PlotSpec& spec) {
   o << "<text transform=\"translate(18," << num(kTop + ph / 2)
     << ") rotate(-90)\" text-anchor=\"middle\">" << escape_html(spec.y_label) << "</text>\n";
   // Series: bars, markers, or a polyline per run of valid points.
+  double legend_y = kTop + 14;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const auto& s = spec.series[k];
     const char* colour = kColours[k % std::size(kColours)];
+    const char* dash = kDashes[std::min(k / std::size(kColours), std::size(kDashes) - 1)];
+    const std::string dash_attribute =
+        *dash != 0 ? std::string(" stroke-dasharray=\"") + dash + "\"" : std::string();
     const bool bars = s.bar_width > 0.0 && !spec.log_x && !spec.log_y;
     // The band: one polygon per run of points where both edges are valid.
     const std::size_t band = std::min(s.band_low.size(), s.band_high.size());
@@ -217,8 +250,8 @@ std::string svg_plot(const PlotSpec& spec) {
     auto flush = [&] {
       if (!points.empty()) {
         o << "<polyline class=\"series\" data-series=\"" << escape_html(s.name)
-          << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\" points=\"" << points
-          << "\"/>\n";
+          << "\" fill=\"none\" stroke=\"" << colour << "\" stroke-width=\"2\"" << dash_attribute
+          << " points=\"" << points << "\"/>\n";
       }
       points.clear();
     };
@@ -247,13 +280,19 @@ std::string svg_plot(const PlotSpec& spec) {
       points += num(x) + "," + num(y) + " ";
     }
     flush();
-    // Legend entry.
-    const double ly = kTop + 14 + 18 * static_cast<double>(k);
-    o << "<line x1=\"" << num(kLeft + pw - 170) << "\" x2=\"" << num(kLeft + pw - 145) << "\" y1=\""
+    // Legend entry, its name wrapped to the legend's width (about 24 characters).
+    const std::vector<std::string> lines = wrapped(s.name, 24);
+    const double ly = legend_y;
+    o << "<line x1=\"" << num(kLeft + pw - 190) << "\" x2=\"" << num(kLeft + pw - 165) << "\" y1=\""
       << num(ly - 4) << "\" y2=\"" << num(ly - 4) << "\" stroke=\"" << colour
-      << "\" stroke-width=\"2\"/>\n";
-    o << "<text class=\"legend\" x=\"" << num(kLeft + pw - 140) << "\" y=\"" << num(ly) << "\">"
-      << escape_html(s.name) << "</text>\n";
+      << "\" stroke-width=\"2\"" << dash_attribute << "/>\n";
+    o << "<text class=\"legend\" x=\"" << num(kLeft + pw - 160) << "\" y=\"" << num(ly) << "\">";
+    for (std::size_t i = 0; i < lines.size(); ++i) {
+      o << "<tspan x=\"" << num(kLeft + pw - 160) << "\"" << (i > 0 ? " dy=\"14\"" : "") << ">"
+        << escape_html(lines[i]) << "</tspan>";
+    }
+    o << "</text>\n";
+    legend_y += 18 + 14 * static_cast<double>(lines.empty() ? 0 : lines.size() - 1);
   }
   if (empty) {
     o << "<text x=\"" << num(kLeft + pw / 2) << "\" y=\"" << num(kTop + ph / 2)

@@ -75,6 +75,8 @@ Report build_report(const ReportRequest& request) {
       summary.drawbar_pull_vs_slip = std::move(curves.drawbar_pull_vs_slip);
       summary.drawbar_pull_vs_slope = std::move(curves.drawbar_pull_vs_slope);
       summary.power_vs_slope = std::move(curves.power_vs_slope);
+      summary.torque_vs_slope = std::move(curves.torque_vs_slope);
+      summary.drawbar_pull_vs_slip_at = std::move(curves.drawbar_pull_vs_slip_at);
     }
     report.soils.push_back(std::move(summary));
   }
@@ -113,7 +115,20 @@ SoilCurves soil_curves(const Vehicle& vehicle, const SoilModel& model,
     c.drawbar_pull_vs_slip.push_back(
         {slip, drawbar_pull_at_slip(vehicle, model, o, slip) / w, true});
   }
-  double top_deg = 30.0;
+  // Up to five more slopes' DP/W against slip, evenly among the rest.
+  const std::size_t more = std::min<std::size_t>(5, slopes.size() - 1);
+  for (std::size_t m = 1; m <= more; ++m) {
+    const double slope = slopes[m * (slopes.size() - 1) / more];
+    o.slope = slope;
+    std::vector<CurvePoint> curve;
+    for (int k = 0; k <= 50; ++k) {
+      const double slip = 0.02 * k;
+      curve.push_back({slip, drawbar_pull_at_slip(vehicle, model, o, slip) / w, true});
+    }
+    c.drawbar_pull_vs_slip_at.emplace_back(slope, std::move(curve));
+  }
+  // Over the requested slopes (issue 32: a report asked to 20 deg was plotted to 30).
+  double top_deg = 1.0;
   for (const double slope : slopes)
     top_deg = std::max(top_deg, slope / kDeg);
   const int top = static_cast<int>(std::floor(top_deg + 1e-9));
@@ -126,9 +141,10 @@ SoilCurves soil_curves(const Vehicle& vehicle, const SoilModel& model,
     const VehiclePerformance p = evaluate_vehicle(vehicle, model, o);
     // Operating points beyond the slip limit are left out: their power runs away as the
     // slip approaches 1 and would hide the rest of the curve.
-    c.power_vs_slope.push_back(
-        {deg, p.operating_point.electrical_power,
-         p.operating_point.feasible && p.operating_point.slip <= o.slip_limit});
+    const bool valid = p.operating_point.feasible && p.operating_point.slip <= o.slip_limit;
+    c.power_vs_slope.push_back({deg, p.operating_point.electrical_power, valid});
+    const std::optional<double> torque = p.operating_point.torque_per_driven_wheel;
+    c.torque_vs_slope.push_back({deg, torque.value_or(0.0), valid && torque.has_value()});
   }
   return c;
 }

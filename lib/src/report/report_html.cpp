@@ -1,7 +1,9 @@
+#include <algorithm>
 #include <functional>
 #include <sstream>
 
 #include "report/report_document.hpp"
+#include "terramech/io/format.hpp"
 #include "terramech/io/html_page.hpp"
 #include "terramech/io/svg_plot.hpp"
 
@@ -12,8 +14,16 @@ using detail::Block;
 using io::escape_html;
 
 std::string plots_html(const Report& r) {
-  io::PlotSpec vs_slip{
-      "Drawbar pull to weight against slip", "slip [-]", "drawbar pull / weight [-]", {}};
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  // A report asked on several slopes draws DP/W against slip at each (up to six), labelled.
+  const bool several = r.soils.size() == 1 && !r.soils.front().drawbar_pull_vs_slip_at.empty();
+  const double first_slope = r.cases.empty() ? 0.0 : r.cases.front().slope;
+  io::PlotSpec vs_slip{several ? "Drawbar pull to weight against slip, at each slope"
+                               : "Drawbar pull to weight against slip, at " +
+                                     format_number(first_slope * kDeg) + " deg",
+                       "slip [-]",
+                       "drawbar pull / weight [-]",
+                       {}};
   io::PlotSpec vs_slope{"Drawbar pull to weight at the slip limit against slope",
                         "slope [deg]",
                         "drawbar pull / weight [-]",
@@ -22,11 +32,20 @@ std::string plots_html(const Report& r) {
                      "slope [deg]",
                      "electrical power [W]",
                      {}};
+  io::PlotSpec torque{"Torque per driven wheel at the operating point (the largest)",
+                      "slope [deg]",
+                      "torque [N m]",
+                      {}};
+  std::vector<io::PlotSeries> limits;
+  std::string beyond;  // maximum slopes beyond the plotted range
   for (std::size_t k = 0; k < r.soils.size(); ++k) {
     const auto& s = r.soils[k];
-    vs_slip.series.push_back({s.soil.id, s.drawbar_pull_vs_slip});
+    vs_slip.series.push_back(
+        {several ? s.soil.id + " at " + format_number(first_slope * kDeg) + " deg" : s.soil.id,
+         s.drawbar_pull_vs_slip});
     vs_slope.series.push_back({s.soil.id, s.drawbar_pull_vs_slope});
     power.series.push_back({s.soil.id, s.power_vs_slope});
+    torque.series.push_back({s.soil.id, s.torque_vs_slope});
     if (r.uncertainty && r.uncertainty->soils[k].curves) {
       // The P5 to P95 band of each curve, shaded.
       const CurveBands& b = *r.uncertainty->soils[k].curves;
@@ -37,13 +56,35 @@ std::string plots_html(const Report& r) {
       power.series.back().band_low = b.power_vs_slope_low;
       power.series.back().band_high = b.power_vs_slope_high;
     }
+    if (several) {
+      for (const auto& [slope, curve] : s.drawbar_pull_vs_slip_at)
+        vs_slip.series.push_back(
+            {s.soil.id + " at " + format_number(slope * kDeg) + " deg", curve});
+    }
+    // The maximum climbable slope, marked where it lies in the plotted range.
+    const double top = s.drawbar_pull_vs_slope.empty() ? 0.0 : s.drawbar_pull_vs_slope.back().x;
+    const double max_deg = s.max_slope.slope * kDeg;
+    if (s.max_slope.level_ok && max_deg <= top) {
+      double lo = 0.0, hi = 0.0;
+      for (const auto& p : s.drawbar_pull_vs_slope) {
+        lo = std::min(lo, p.y);
+        hi = std::max(hi, p.y);
+      }
+      limits.push_back({"maximum slope on " + s.soil.id + ": " + format_number(max_deg, 3) + " deg",
+                        {{max_deg, lo, true}, {max_deg, hi, true}}});
+    } else if (s.max_slope.level_ok) {
+      beyond += (beyond.empty() ? "" : ", ") + s.soil.id + " " + format_number(max_deg, 3) + " deg";
+    }
   }
+  for (auto& l : limits)
+    vs_slope.series.push_back(std::move(l));
+  if (!beyond.empty()) vs_slope.title += " (maximum slope beyond the range: " + beyond + ")";
   if (r.uncertainty) {
     for (auto* spec : {&vs_slip, &vs_slope, &power})
       spec->title += " (shaded: P5 to P95)";
   }
   return "<div class=\"plots\">\n" + io::svg_plot(vs_slip) + io::svg_plot(vs_slope) +
-         io::svg_plot(power) + "</div>\n";
+         io::svg_plot(torque) + io::svg_plot(power) + "</div>\n";
 }
 
 }  // namespace
@@ -54,7 +95,24 @@ std::string render_html(const Document& doc,
                         const std::function<std::string(const Block&)>& plots) {
   std::ostringstream o;
   o << io::html_page_start(doc.front().text);
+  // The warnings go under the first heading, where they are read (issue 32), not at the end.
+  const auto is_warning = [](const Block& b) {
+    return b.kind == Block::Kind::paragraph && b.text.rfind("Warning", 0) == 0;
+  };
+  bool warned = false;
   for (const Block& b : doc) {
+    if (!warned && b.kind != Block::Kind::heading) {
+      for (const Block& w : doc) {
+        if (!is_warning(w)) continue;
+        std::string text = escape_html(w.text);
+        for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 5)) {
+          text.replace(at, 1, "<br>");
+        }
+        o << "<p class=\"warning\">" << text << "</p>\n";
+      }
+      warned = true;
+    }
+    if (is_warning(b)) continue;
     switch (b.kind) {
       case Block::Kind::heading:
         o << "<h" << b.level << ">" << escape_html(b.text) << "</h" << b.level << ">\n";

@@ -56,6 +56,9 @@ struct SoilSummary {
   /// Operating-point electrical power [W] against slope [deg]; invalid where there is no
   /// operating point or its slip exceeds the slip limit.
   std::vector<CurvePoint> power_vs_slope;
+  std::vector<CurvePoint> torque_vs_slope;  ///< largest torque per driven wheel [N m]
+  /// DP/W against slip at further requested slopes [rad] (SoilCurves).
+  std::vector<std::pair<double, std::vector<CurvePoint>>> drawbar_pull_vs_slip_at;
   /// Skid steering on level ground, for a vehicle whose steering type is skid.
   std::optional<SkidSteering> skid;
   std::string steering_note;  ///< why `skid` is missing for a skid-steered vehicle
