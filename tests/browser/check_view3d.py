@@ -1,9 +1,9 @@
 #!/usr/bin/env python3
 """Browser test of the 3-D views and the traversability map (issue 32, docs/pictures.md): the
-`drive` page and the `terrain render` page of a generated site load in headless Chromium (WebGL through SwiftShader) without
+`drive`, `route` and `terrain render` pages of a generated site load in headless Chromium (WebGL through SwiftShader) without
 a console error, their canvas is drawn (not blank), and on the drive page the time slider's
 pose moves the rover from the traverse's first pose to its last, where the drive's JSON puts
-it. A 2048 x 2048 DEM gives a page under 15 MB. The pages are self-contained: three.js is
+it; on the route page it moves the vehicle along the plan. A 2048 x 2048 DEM gives a page under 15 MB. The pages are self-contained: three.js is
 inlined, nothing is fetched. The `terrain traversability -o map.html` page shows its map at the
 DEM's size with a legend of the five verdicts inside the page.
 Usage: check_view3d.py TERRAMECH_CLI SOURCE_DIR WORK_DIR"""
@@ -122,6 +122,23 @@ def main():
     print("drive page:", len(page) // 1000, "kB,", a["drawn"], "pixels drawn, rover", first, "->",
           last)
 
+    # The route page: the vehicle posed along the plan, from its first point to its last.
+    plan = ["route", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--model",
+            "bekker", "--from", "4,12", "--to", "20,14"]
+    html = os.path.join(work, "view3d-route.html")
+    run([cli] + plan + ["-o", html])
+    path = json.loads(run([cli] + plan + ["--format", "json"]))["path"]
+    page = open(html).read()
+    check_self_contained(page, "the route page")
+    a = load(chromium, page, work, "route")
+    first, last, poses = json.loads(a["poses"].replace("&quot;", '"'))
+    if poses != len(path):
+        fail("the route page has %d poses for the %d points of the path" % (poses, len(path)))
+    for pose, point in ((first, path[0]), (last, path[-1])):
+        if abs(pose[0] - point["x"]) > 1e-3 or abs(pose[1] - point["y"]) > 1e-3:
+            fail("the rover at %r is not at the path's point %r" % (pose, point))
+    print("route page:", len(page) // 1000, "kB,", a["drawn"], "pixels drawn,", poses, "poses")
+
     # The terrain page, of a 2048 x 2048 DEM: under 15 MB, drawn.
     big = os.path.join(work, "view3d-big.tif")
     run([cli, "terrain", "generate", "--size", "102.4 m", "--resolution", "5 cm", "--rms", "20 cm",
@@ -171,7 +188,7 @@ def main():
     if m.get("inside") != "yes":
         fail("the legend runs out of the page")
     print("traversability page:", len(page) // 1000, "kB, map", m["width"], "px, legend inside")
-    print("3 passed, 0 failed")
+    print("4 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -79,8 +79,9 @@ RouteRun route(RouteInputs o) {
   for (const std::string& v : o.via)
     points.push_back(parse_point("--via", v));
   points.push_back(parse_point("--to", o.to));
-  const HeightGrid dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
   RouteRun run;
+  run.dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
+  const HeightGrid& dem = run.dem;
   run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
   CostTableOptions table_options;
   apply_evaluation_inputs(o.evaluation, run.vehicle, table_options.performance);
@@ -107,6 +108,9 @@ Document route_document(const RouteRun& run, const std::string& format) {
     return {format, {}, json::dump(route_geojson(run.result, run.map, run.context))};
   }
   if (format == "csv") return {format, {}, route_csv(run.result, run.map, run.context)};
+  if (format == "html") {
+    return {format, {}, route_page(run.result, run.map, run.context, run.dem)};
+  }
   return {format, {}, route_text(run.result, run.map, run.context)};
 }
 

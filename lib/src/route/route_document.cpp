@@ -2,14 +2,20 @@
 
 #include <cmath>
 #include <numbers>
+#include <sstream>
 
 #include "terramech/error.hpp"
 #include "terramech/io/csv_context.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/io/message.hpp"
+#include "terramech/io/scene_view.hpp"
+#include "terramech/io/svg_plot.hpp"
 #include "terramech/io/text_table.hpp"
 #include "terramech/performance/evaluation_document.hpp"
+#include "terramech/terrain/scene_terrain.hpp"
+#include "terramech/traverse/drive.hpp"
 
 namespace terramech {
 namespace {
@@ -250,6 +256,67 @@ RoutePlan read_route_plan(const std::filesystem::path& path) {
                      std::to_string(plan.points.size()));
   }
   return plan;
+}
+
+// The page: its summary and a 3-D view of the plan.
+std::string route_page(const RouteResult& r, const RouteMap& map, const RouteContext& c,
+                       const HeightGrid& dem) {
+  const GridGeometry& g = dem.geometry;
+  std::ostringstream o;
+  const std::string title = "terramech route: " + c.vehicle.id;
+  o << io::html_page_start(title) << "<h1>" << io::escape_html(title) << "</h1>\n<pre class=\""
+    << "summary\">" << io::escape_html(route_text(r, map, c)) << "</pre>\n";
+  io::Scene s;
+  SoilMap soils{map.geometry, map.soil, {}};
+  for (const CostTable& t : map.tables)
+    soils.soils.push_back(t.soil);
+  s.terrain = scene_terrain(dem, &soils);
+  const double x0 = g.x_min, y0 = g.y_min();
+  io::SceneQuantity cost{"cost so far", cost_unit(r.cost), {}}, pitch{"pitch", "deg", {}},
+      roll{"roll", "deg", {}};
+  const double radius = c.vehicle.wheels ? 0.5 * c.vehicle.wheels->diameter : 0.0;
+  double along = 0.0;
+  for (std::size_t i = 0; i < r.path.size(); ++i) {
+    const RoutePoint& p = r.path[i];
+    if (i > 0) {
+      const RoutePoint& q = r.path[i - 1];
+      along += std::sqrt((p.x - q.x) * (p.x - q.x) + (p.y - q.y) * (p.y - q.y) +
+                         (p.z - q.z) * (p.z - q.z));
+    }
+    // The vehicle's reference point at its axles' height above the path, as the traverse has it.
+    s.poses.push_back({along / c.performance.speed, p.x - x0, p.y - y0, p.z + radius, p.roll,
+                       p.pitch, p.heading});
+    cost.values.push_back(p.cost);
+    pitch.values.push_back(p.pitch * kToDeg);
+    roll.values.push_back(p.roll * kToDeg);
+  }
+  s.quantities = {std::move(cost), std::move(pitch), std::move(roll)};
+  if (c.vehicle.wheels && !r.path.empty()) {
+    double track = 0.0;
+    bool assumed = false;
+    io::SceneRover rover;
+    try {
+      rover.wheels = wheel_positions(c.vehicle, track, assumed);
+    } catch (const InputError&) {
+      rover.wheels.clear();  // a vehicle without the geometry: its body alone
+    }
+    rover.wheel_radius = radius;
+    rover.wheel_width = c.vehicle.wheels->width;
+    const double wheelbase = c.vehicle.geometry.wheelbase.value_or(c.vehicle.wheels->diameter);
+    rover.length = c.vehicle.geometry.length.value_or(wheelbase + c.vehicle.wheels->diameter);
+    rover.width = c.vehicle.geometry.width.value_or(track + c.vehicle.wheels->width);
+    rover.height = std::max(0.1, 0.25 * rover.width);
+    rover.clearance = c.vehicle.geometry.ground_clearance
+                          ? *c.vehicle.geometry.ground_clearance - radius
+                          : 0.5 * radius;
+    s.rover = std::move(rover);
+  }
+  s.caption = r.status == RouteStatus::found
+                  ? "The planned path and " + c.vehicle.id + " posed at each of its " +
+                        std::to_string(r.path.size()) + " points, over the site coloured by soil."
+                  : "No route: " + r.reason + ".";
+  o << io::scene_view_html(s) << io::html_page_end();
+  return o.str();
 }
 
 }  // namespace terramech

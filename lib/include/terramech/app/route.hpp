@@ -32,7 +32,7 @@ struct RouteInputs {
 };
 
 /// The formats of `route`, the default first.
-inline const std::vector<std::string> kRouteFormats{"text", "json", "csv", "geojson"};
+inline const std::vector<std::string> kRouteFormats{"text", "json", "csv", "geojson", "html"};
 
 /// The table of RouteInputs.
 [[nodiscard]] Fields fields(RouteInputs& inputs);
@@ -43,6 +43,7 @@ struct RouteRun {
   RouteMap map;
   RouteResult result;
   RouteContext context;
+  HeightGrid dem;  ///< the DEM planned on (the page draws it)
 };
 
 /// Plans the route.

@@ -57,4 +57,11 @@ struct RoutePlan {
 ///   not `found`, fewer than two points, or a coordinate or energy that is not a finite number
 [[nodiscard]] RoutePlan read_route_plan(const std::filesystem::path& path);
 
+/// One self-contained page: the summary (route_text) and a 3-D view of the site with the path
+/// and the vehicle posed at each of its points (io/scene_view.hpp; the terrain coloured by the
+/// map's soils), coloured by the cost so far, the pitch or the roll; the time at a point is its
+/// distance along the path over the planned speed.
+[[nodiscard]] std::string route_page(const RouteResult& route, const RouteMap& map,
+                                     const RouteContext& context, const HeightGrid& dem);
+
 }  // namespace terramech
