@@ -29,10 +29,18 @@ void check_dem(const terramech::HeightGrid& g) {
   if (g.heights.size() != g.geometry.cells()) std::abort();
   terramech::fuzz::require_finite(g.geometry.cell_x);
   terramech::fuzz::require_finite(g.geometry.cell_y);
+  // A hole (nodata) is NaN (grid.hpp); every other height finite and plausible, and some cell
+  // has one.
+  std::size_t holes = 0;
   for (const double h : g.heights) {
+    if (std::isnan(h)) {
+      ++holes;
+      continue;
+    }
     terramech::fuzz::require_finite(h);
     if (std::fabs(h) > terramech::kMaxPlausibleHeight) std::abort();
   }
+  if (holes == g.heights.size()) std::abort();
 }
 
 }  // namespace
