@@ -13,7 +13,7 @@ terramech::Vehicle six_wheel_rover() {
   v.gravity = terramech::gravity::mars;
   v.mass = 899.0;
   v.locomotion = terramech::Locomotion::wheeled;
-  v.wheels = terramech::WheelSet{6, 0.5, 0.4, 6, {24, 0.0075}, 3};
+  v.wheels = terramech::WheelSet{6, 0.5, 0.4, 6, {24, 0.0075}, 3, {}};
   v.geometry.wheelbase = 2.2;
   v.geometry.cg_height = 1.0;
   return v;

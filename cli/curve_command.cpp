@@ -43,7 +43,8 @@ int run_curve(const CurveOptions& o) {
   const ModelChoice choice = parse_model(o.model);
   const bool wong_reece = choice.model == WheelModel::wong_reece;
   const TestDataWheel* data = choice.test_data.get();
-  if (data) check_test_data_geometry(*data, WheelSet{0, d, b, 0, grousers, 1}, "of the options");
+  if (data)
+    check_test_data_geometry(*data, WheelSet{0, d, b, 0, grousers, 1, {}}, "of the options");
   const BulldozingOnset bulldozing = parse_bulldozing(o.bulldozing);
   const SlipSpec slips = parse_slip(o.slip, choice.model != WheelModel::bekker);
   std::vector<double> loads;

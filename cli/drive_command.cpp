@@ -43,9 +43,9 @@ int run_drive(const DriveCommandOptions& o) {
     write_geotiff_layers(o.passes_out, run.dem.geometry, {layer}, "--passes-out");
   }
   write_output(o.output, out);
-  // A drive that did not arrive answered its question with "no": exit status 1, the document
-  // written all the same (docs/safety.md).
-  return run.result.status == DriveStatus::arrived ? 0 : 1;
+  // A drive that did not arrive answered its question with "no": exit status 4 when stuck, 1
+  // for the other stops, the document written all the same (docs/safety.md).
+  return drive_exit_status(run.result.status);
 }
 
 }  // namespace terramech::cli

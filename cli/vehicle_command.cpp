@@ -64,6 +64,14 @@ std::string vehicle_text(const Vehicle& v) {
     const WheelSet& w = *v.wheels;
     out += fmt::format("  driven     {} of {} wheels\n  per rut    {}\n  grousers   {}\n", w.driven,
                        w.count, w.per_rut, grousers_text(w.grousers));
+    if (w.motor) {
+      out += "  motor      " + format_number(w.motor->stall_torque) + " N m at stall";
+      if (w.motor->no_load_speed) {
+        out += ", falling to 0 at " + format_number(*w.motor->no_load_speed) + " rad/s";
+      }
+      if (w.motor->max_power) out += ", at most " + format_number(*w.motor->max_power) + " W";
+      out += " (at each driven wheel)\n";
+    }
   } else if (v.tracks) {
     out += fmt::format("  grousers   {}\n", grousers_text(v.tracks->grousers));
   } else if (v.legs) {

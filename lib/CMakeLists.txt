@@ -28,6 +28,7 @@ add_library(terramech
   src/soil/directory_lock.cpp
   src/io/json.cpp
   src/models/lateral_force.cpp
+  src/vehicle/motor.cpp
   src/io/message.cpp
   src/io/nearest.cpp
   src/report/report_build.cpp

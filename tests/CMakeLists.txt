@@ -31,6 +31,7 @@ set(TERRAMECH_TESTS
   test_lateral_force
   test_drive
   test_drive_phases
+  test_motor
   test_route
   test_uncertainty
   test_dimensioning

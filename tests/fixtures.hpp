@@ -38,7 +38,7 @@ inline terramech::Vehicle akin_lrv() {
   v.id = "lrv";
   v.gravity = terramech::gravity::moon;
   v.mass = 4 * 259.0 / terramech::gravity::moon;
-  v.wheels = terramech::WheelSet{4, 0.813, 0.229, 4, {}, 2};
+  v.wheels = terramech::WheelSet{4, 0.813, 0.229, 4, {}, 2, {}};
   return v;
 }
 

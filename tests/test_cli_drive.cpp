@@ -204,10 +204,11 @@ TEST_CASE("drive refuses a run whose steps would not fit in memory, before it st
   CHECK_THAT(over.err, Contains("at most 200000"));
 }
 
-TEST_CASE("a drive that gets stuck says where, on what and against what, and exits 1") {
+TEST_CASE("a drive that gets stuck says where, on what and against what, and exits 4") {
   // Issue 30: "stuck" said neither where, nor which wheel, nor against what, and exited 0 like
-  // "arrived". A 30 deg ramp (ESRI ASCII, 0.1 m cells) that Curiosity cannot climb on MarsSim
-  // sand (its maximum is 26.4 deg with Bekker wheels).
+  // "arrived"; issue 31 gave "stuck" an exit status of its own, 4. A 30 deg ramp (ESRI ASCII, 0.1 m
+  // cells) that Curiosity cannot climb on MarsSim sand (its maximum is 26.4 deg with Bekker
+  // wheels).
   test_support::TempDir dir;
   std::string grid = "ncols 80\nnrows 40\nxllcorner 0\nyllcorner 0\ncellsize 0.1\n";
   for (int r = 0; r < 40; ++r) {
@@ -221,10 +222,11 @@ TEST_CASE("a drive that gets stuck says where, on what and against what, and exi
       run(kCli, with_data({"drive", "curiosity", "--terrain", dem, "--soil", "marssim-sand",
                            "--start", "3,2", "--distance", "1m", "--model", "bekker", "-o", out}));
   INFO(r.err);
-  CHECK(r.status == 1);
+  CHECK(r.status == 4);
   const Json j = parse_json(test_support::slurp(out));
   const auto& s = j.at("summary");
   CHECK(s.at("status").get<std::string>() == "stuck");
+  CHECK(s.at("stopped_at").at("against").get<std::string>() == "soil thrust");
   const std::string reason = s.at("reason").get<std::string>();
   CHECK_THAT(reason, Contains("at x = 3 m, y = 2 m"));
   CHECK_THAT(reason, Contains("on marssim-sand"));

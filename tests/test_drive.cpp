@@ -7,6 +7,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "drive_fixtures.hpp"
 #include "terramech/error.hpp"
 #include "terramech/models/lateral_force.hpp"
 #include "terramech/models/slope.hpp"
@@ -18,6 +19,8 @@
 #include "terramech/vehicle/vehicle_file.hpp"
 
 using namespace terramech;
+using test_fixtures::dem;
+using test_fixtures::one_soil;
 
 namespace {
 
@@ -29,29 +32,6 @@ Vehicle curiosity() {
 }
 Soil soil(const std::string& id) {
   return load_soil_file(kSource + "/soils/" + id + ".yaml");
-}
-
-// A DEM of `columns` x `rows` cells of `cell` m; z = f(x, y).
-template <class F>
-HeightGrid dem(std::size_t columns, std::size_t rows, double cell, F&& f) {
-  HeightGrid g;
-  g.geometry.columns = columns;
-  g.geometry.rows = rows;
-  g.geometry.cell_x = g.geometry.cell_y = cell;
-  g.geometry.y_max = static_cast<double>(rows) * cell;
-  g.heights.resize(columns * rows);
-  for (std::size_t r = 0; r < rows; ++r)
-    for (std::size_t c = 0; c < columns; ++c)
-      g.at(c, r) = f(g.geometry.x(c), g.geometry.y(r));
-  return g;
-}
-
-SoilMap one_soil(const HeightGrid& g, const Soil& s) {
-  SoilMap m;
-  m.geometry = g.geometry;
-  m.cells.assign(g.geometry.cells(), 0);
-  m.soils = {s.id};
-  return m;
 }
 
 }  // namespace

@@ -160,7 +160,7 @@ TEST_CASE("step climbing follows the quasi-static formulas") {
   CHECK(step_climbing_height(r, mu, mu) == Approx(2 * mu * mu * r / (1 + mu * mu)));
   CHECK(step_climbing_height(r, 5.0, 5.0) == Approx(r));  // capped at the axle height
   Vehicle v;
-  v.wheels = WheelSet{6, 0.5, 0.4, 6, {}, 3};
+  v.wheels = WheelSet{6, 0.5, 0.4, 6, {}, 3, {}};
   v.geometry.ground_clearance = 0.1;
   CHECK(*max_negotiable_rock_height(v) == 0.1);
   v.geometry.ground_clearance = 0.6;

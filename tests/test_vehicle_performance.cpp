@@ -25,7 +25,7 @@ Vehicle rover(int count = 6, int per_rut = 3, double mass = 900.0) {
   v.body = "mars";
   v.mass = mass;
   v.locomotion = Locomotion::wheeled;
-  v.wheels = WheelSet{count, 0.5, 0.4, count, {24, 0.0075}, per_rut};
+  v.wheels = WheelSet{count, 0.5, 0.4, count, {24, 0.0075}, per_rut, {}};
   return v;
 }
 

@@ -48,7 +48,7 @@ Vehicle loaded_rover(int axles) {
   v.id = "rover";
   v.gravity = gravity::earth;
   v.mass = 1000.0;
-  v.wheels = WheelSet{2 * axles, 0.6, 0.25, 2 * axles, {}, axles};
+  v.wheels = WheelSet{2 * axles, 0.6, 0.25, 2 * axles, {}, axles, {}};
   v.geometry.wheelbase = 2.0;
   v.geometry.cg_height = 0.8;
   return v;
@@ -246,7 +246,7 @@ TEST_CASE("the Wong-Reece vehicle finds its best pull below the slip limit") {
   Vehicle v;
   v.id = "four";
   v.mass = 1020.0;
-  v.wheels = WheelSet{4, 0.6, 0.2, 4, {}, 2};
+  v.wheels = WheelSet{4, 0.6, 0.2, 4, {}, 2, {}};
   const Soil sand = soil("loose-sand-wong-reece");
   const SoilModel model = make_soil_model(sand, v.gravity);
   const WongReeceSoil wr = make_wong_reece_soil(sand, v.gravity);

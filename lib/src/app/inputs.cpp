@@ -89,6 +89,8 @@ std::string quantity_placeholder(QuantityKind kind) {
       return "TORQUE";
     case QuantityKind::power:
       return "POWER";
+    case QuantityKind::angular_speed:
+      return "ANGULAR_SPEED";
     case QuantityKind::energy_per_length:
       return "ENERGY/LENGTH";
     case QuantityKind::force_per_volume:

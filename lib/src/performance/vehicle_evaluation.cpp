@@ -1,6 +1,7 @@
 #include "terramech/performance/vehicle_performance.hpp"
 
 #include <functional>
+#include <limits>
 #include <numbers>
 
 #include "performance/vehicle_closed_form.hpp"
@@ -8,6 +9,7 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/numerics/root.hpp"
+#include "terramech/vehicle/motor.hpp"
 
 // The public vehicle evaluations: options checked once, then the closed form or the
 // Wong-Reece / test-data wheels (two peers: vehicle_closed_form.hpp, vehicle_wong_reece.hpp),
@@ -22,6 +24,37 @@ void check(bool ok, const char* field, const char* allowed, double value) {
     throw InputError(std::string("performance option ") + field + " must be " + allowed + ", got " +
                      format_number(value, 3));
   }
+}
+
+// The motor limits (docs/models.md, "Motor limits"): at the operating point every driven wheel
+// on the ground turns at its angular speed and needs its torque, which its motor must give.
+// The margin becomes the smaller of the soil's and the motor's, (T_m(w) - T) / r_e, the pull
+// the tightest wheel's motor has left [N], so that it is >= 0 exactly when the point is
+// feasible and the maximum slope (the margin's zero) is bounded by the motors as well.
+void apply_motor_limits(const Vehicle& v, VehiclePerformance& p, const PerformanceOptions& o) {
+  OperatingPoint& op = p.operating_point;
+  if (!v.wheels || !v.wheels->motor || o.slip || !op.feasible) return;
+  const MotorEnvelope& motor = *v.wheels->motor;
+  double margin = std::numeric_limits<double>::infinity();
+  const ElementResult* tightest = nullptr;
+  for (ElementResult& e : p.elements) {
+    if (e.kind != ElementKind::wheel || !e.driven || !e.on_ground || !e.has_torque) continue;
+    e.motor_torque = motor_torque_limit(motor, e.angular_speed);
+    const double left = (*e.motor_torque - e.torque) / e.radius;
+    if (left < margin) {
+      margin = left;
+      tightest = &e;
+    }
+  }
+  if (!tightest) return;
+  op.margin = std::min(op.margin, margin);
+  if (margin >= 0.0) return;
+  op.feasible = false;
+  op.motor_limited = true;
+  op.reason = "motor torque: " + element_label(tightest->kind, tightest->axle, tightest->rut) +
+              " needs " + format_number(tightest->torque, 4) + " N m at " +
+              format_number(tightest->angular_speed, 4) + " rad/s, its motor gives " +
+              format_number(*tightest->motor_torque, 4) + " N m";
 }
 
 }  // namespace
@@ -53,8 +86,11 @@ VehiclePerformance evaluate_vehicle(const Vehicle& v, const Soil& soil,
 VehiclePerformance evaluate_vehicle(const Vehicle& v, const SoilModel& soil,
                                     const PerformanceOptions& o) {
   validate(o);
-  return slip_dependent_wheels(v, o) ? detail::evaluate_vehicle_wong_reece(v, soil, o)
-                                     : detail::evaluate_vehicle_closed_form(v, soil, o);
+  VehiclePerformance p = slip_dependent_wheels(v, o)
+                             ? detail::evaluate_vehicle_wong_reece(v, soil, o)
+                             : detail::evaluate_vehicle_closed_form(v, soil, o);
+  apply_motor_limits(v, p, o);
+  return p;
 }
 
 double drawbar_pull_at_slip(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o,
@@ -65,8 +101,14 @@ double drawbar_pull_at_slip(const Vehicle& v, const SoilModel& soil, const Perfo
 
 double operating_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
   validate(o);
-  return slip_dependent_wheels(v, o) ? detail::operating_margin_wong_reece(v, soil, o)
-                                     : detail::operating_margin_closed_form(v, soil, o);
+  const double m = slip_dependent_wheels(v, o) ? detail::operating_margin_wong_reece(v, soil, o)
+                                               : detail::operating_margin_closed_form(v, soil, o);
+  if (!(m >= 0.0) || !v.wheels || !v.wheels->motor) return m;
+  // Where the soil balances, the motors must give the torques of the operating point too.
+  PerformanceOptions quiet = o;
+  quiet.warnings = false;
+  quiet.slip.reset();
+  return evaluate_vehicle(v, soil, quiet).operating_point.margin;
 }
 
 double each_element_margin(const Vehicle& v, const SoilModel& soil, const PerformanceOptions& o) {
@@ -129,7 +171,8 @@ MaxSlope max_climbable_slope(const Vehicle& v, const SoilModel& soil,
           return each_element_margin(v, soil, o);
         },
         evaluations);
-    m.each_balanced = each.level_ok ? each.slope : 0.0;
+    // The motors bound the slope the elements balance alone as they bound the common one.
+    m.each_balanced = each.level_ok ? std::min(each.slope, m.slope) : 0.0;
   }
   m.evaluations = evaluations;
   return m;

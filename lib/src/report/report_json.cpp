@@ -28,7 +28,7 @@ json::Value figure(double v, bool meaningless) {
 
 json::Value element_json(const ElementResult& e, bool immobilised) {
   json::Object o;
-  o.reserve(21);
+  o.reserve(22);
   o.emplace_back("kind", kind_name(e.kind));
   o.emplace_back("axle", e.axle);
   o.emplace_back("rut", e.rut);
@@ -50,6 +50,7 @@ json::Value element_json(const ElementResult& e, bool immobilised) {
   o.emplace_back("required_thrust", figure(e.required_thrust, immobilised || !e.driven));
   o.emplace_back("slip", figure(e.slip, immobilised));
   o.emplace_back("torque", figure(e.torque, immobilised || !e.has_torque));
+  o.emplace_back("motor_torque", e.motor_torque ? json::Value(*e.motor_torque) : nullptr);
   o.emplace_back("valid", !e.large_sinkage && !e.immobilised);
   return json::Value(std::move(o));
 }
@@ -228,6 +229,7 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   point.emplace_back("reason", op.reason);
   point.emplace_back("common_slip", figure(op.common_slip, !op.common_slip_feasible));
   point.emplace_back("pushed_together", op.pushed_together);
+  point.emplace_back("motor_limited", op.motor_limited);
   o.emplace_back("operating_point", std::move(point));
   o.emplace_back("max_slope", s.max_slope.slope);
   o.emplace_back("max_slope_each_balanced", s.max_slope.each_balanced

@@ -224,7 +224,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                            double t_stop, double travelled, double pitch_stop, double roll_stop,
                            int soil, std::optional<std::size_t> wheel) {
     constexpr double kToDeg = 180.0 / std::numbers::pi;
-    DriveStop s{x_stop, y_stop, t_stop, travelled, pitch_stop, roll_stop, "", ""};
+    DriveStop s{x_stop, y_stop, t_stop, travelled, pitch_stop, roll_stop, "", "", ""};
     if (soil >= 0) s.soil = soil_map.soils[static_cast<std::size_t>(soil)];
     if (wheel) {
       const int per_rut = std::max(1, w.per_rut);
@@ -285,6 +285,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                     " steps (" + format_number(path_length.back() - near.along, 3) +
                     " m of it left)",
                 x, y, t, distance, 0.0, 0.0, -1, std::nullopt);
+        result.stop->against = "path";
         break;
       }
       const std::array<double, 2> aim =
@@ -312,6 +313,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
                 "did not reach waypoint " + std::to_string(target + 1) + " in " +
                     std::to_string(o.max_steps) + " steps",
                 x, y, t, distance, 0.0, 0.0, -1, std::nullopt);
+        result.stop->against = "path";
         break;
       }
       const detail::Pursuit p = detail::pursue(o.waypoints[target], x, y, yaw, o.performance.speed,
@@ -401,11 +403,12 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       std::size_t k = 0;
       while (k + 1 < contacts.size() && !contacts[k].bekker.immobilised)
         ++k;
-      stop_at(
-          DriveStatus::stuck,
-          "a wheel sinks to its limit (immobilised): " + format_number(contacts[k].bekker.sinkage) +
-              " m under a load of " + format_number(contacts[k].load) + " N",
-          x, y, t, distance, pitch, roll, contacts[k].soil, k);
+      stop_at(DriveStatus::stuck,
+              "sinkage: a wheel sinks to its limit (immobilised): " +
+                  format_number(contacts[k].bekker.sinkage) + " m under a load of " +
+                  format_number(contacts[k].load) + " N",
+              x, y, t, distance, pitch, roll, contacts[k].soil, k);
+      result.stop->against = "sinkage";
       break;
     }
     detail::WheelSlips solved = detail::solve_wheels(contacts, wheel_models, o.performance);
@@ -426,10 +429,11 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       double along = 0.0;
       for (const detail::DriveContact& c : contacts)
         along += c.slot.on_ground ? c.slope_need : 0.0;
-      stop_at(
-          DriveStatus::stuck,
-          solved.reason + "; the weight pulls " + format_number(along) + " N back along the ground",
-          x, y, t, distance, pitch, roll, contacts.front().soil, std::nullopt);
+      stop_at(DriveStatus::stuck,
+              "soil thrust: " + solved.reason + "; the weight pulls " + format_number(along) +
+                  " N back along the ground",
+              x, y, t, distance, pitch, roll, contacts.front().soil, std::nullopt);
+      result.stop->against = "soil thrust";
       break;
     }
     // Across the slope: the weight's component along the body's lateral axis, held by the
@@ -437,9 +441,26 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     const detail::SideHold across =
         detail::hold_across(contacts, solved.slip, pitch, roll, side_slip);
     if (!across.holds) {
-      stop_at(DriveStatus::stuck, across.reason, x, y, t, distance, pitch, roll,
+      stop_at(DriveStatus::stuck, "side slope: " + across.reason, x, y, t, distance, pitch, roll,
               contacts.front().soil, std::nullopt);
+      result.stop->against = "side slope";
       break;
+    }
+    detail::StepWheels figures = detail::step_wheels(contacts, solved, body, speeds.ground, x, y,
+                                                     yaw, wheel_models, spin_radius);
+    // The motors (docs/traverse.md, step 4c): every driven wheel's torque at its spin within what
+    // its motor gives there, as in the report (docs/models.md, "Motor limits").
+    if (w.motor) {
+      if (const auto k = detail::motor_limited_wheel(figures.wheels, *w.motor)) {
+        const DriveWheel& dw = figures.wheels[*k];
+        stop_at(DriveStatus::stuck,
+                "motor torque: the wheel needs " + format_number(dw.torque, 4) + " N m at " +
+                    format_number(dw.angular_speed, 4) + " rad/s, its motor gives " +
+                    format_number(*dw.motor_torque, 4) + " N m",
+                x, y, t, distance, pitch, roll, dw.soil, *k);
+        result.stop->against = "motor torque";
+        break;
+      }
     }
     const double drift = across.drift;
     // 5. Record the step, then move.
@@ -455,8 +476,6 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     st.drift = drift;
     st.scrub_moment = scrub;
     result.common_steps += solved.common ? 1 : 0;
-    detail::StepWheels figures = detail::step_wheels(contacts, solved, body, speeds.ground, x, y,
-                                                     yaw, wheel_models, spin_radius);
     st.wheels = std::move(figures.wheels);
     st.slip = figures.slip;
     for (std::size_t k = 0; k < body.size(); ++k)

@@ -83,7 +83,8 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
                                                        {"pitch", r.stop->pitch},
                                                        {"roll", r.stop->roll},
                                                        {"soil", r.stop->soil},
-                                                       {"wheel", r.stop->wheel}})
+                                                       {"wheel", r.stop->wheel},
+                                                       {"against", r.stop->against}})
                             : json::Value(nullptr)},
       {"distance", r.distance},
       {"horizontal_distance", r.horizontal_distance},
@@ -340,17 +341,24 @@ json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOption
     for (std::size_t k = 0; k < s.wheels.size(); ++k) {
       const DriveWheel& w = s.wheels[k];
       const auto [axle, rut] = axle_and_rut(v, k);
-      wheels.push_back(json::Object{{"axle", axle},
-                                    {"rut", rut},
-                                    {"label", wheel_label(v, k)},
-                                    {"normal_load", w.normal_load},
-                                    {"drawbar_pull", w.drawbar_pull},
-                                    {"slip", w.slip},
-                                    {"torque", w.torque},
-                                    {"sinkage", w.sinkage},
-                                    {"contact_angle", w.contact_angle},
-                                    {"soil", map.soils[static_cast<std::size_t>(w.soil)]},
-                                    {"pass", w.pass}});
+      json::Object wheel{{"axle", axle},
+                         {"rut", rut},
+                         {"label", wheel_label(v, k)},
+                         {"normal_load", w.normal_load},
+                         {"drawbar_pull", w.drawbar_pull},
+                         {"slip", w.slip},
+                         {"torque", w.torque},
+                         {"sinkage", w.sinkage},
+                         {"contact_angle", w.contact_angle},
+                         {"soil", map.soils[static_cast<std::size_t>(w.soil)]},
+                         {"pass", w.pass}};
+      // What its motor gives at its spin, for a vehicle with `wheels.motor` (null when the
+      // wheel is undriven or off the ground).
+      if (v.wheels && v.wheels->motor) {
+        wheel.emplace_back("motor_torque",
+                           w.motor_torque ? json::Value(*w.motor_torque) : json::Value(nullptr));
+      }
+      wheels.push_back(std::move(wheel));
     }
     steps.push_back(json::Object{{"t", s.t},
                                  {"x", s.x},

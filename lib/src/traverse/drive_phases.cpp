@@ -10,6 +10,7 @@
 #include "terramech/models/slope.hpp"
 #include "terramech/models/thrust.hpp"
 #include "terramech/traverse/absolute_orientation.hpp"
+#include "terramech/vehicle/motor.hpp"
 
 namespace terramech::detail {
 namespace {
@@ -531,12 +532,14 @@ StepWheels step_wheels(const std::vector<DriveContact>& cs, const WheelSlips& sl
       const double spin = dw.slip >= 0.0 ? ground[k] / (spin_radius * (1.0 - dw.slip))
                                          : ground[k] * (1.0 + dw.slip) / spin_radius;
       dw.power = dw.slip < 1.0 ? dw.torque * spin : 0.0;
+      dw.angular_speed = dw.slip < 1.0 ? spin : 0.0;
     } else if (ct.slot.on_ground) {
       const double h = ct.slot.driven ? bekker_thrust(ct, *models.bekker, dw.slip) : 0.0;
       dw.sinkage = ct.bekker.sinkage;
       dw.drawbar_pull = h - ct.bekker.compaction_resistance - ct.bekker.bulldozing_resistance;
       dw.torque = h * spin_radius;
       dw.power = ct.slot.driven && dw.slip < 1.0 ? h * ground[k] / (1.0 - dw.slip) : 0.0;
+      dw.angular_speed = dw.slip < 1.0 ? ground[k] / (spin_radius * (1.0 - dw.slip)) : 0.0;
     }
     if (dw.driven) out.slip = std::max(out.slip, dw.slip);
     out.mechanical += dw.power;
@@ -546,6 +549,23 @@ StepWheels step_wheels(const std::vector<DriveContact>& cs, const WheelSlips& sl
     out.wheels.push_back(dw);
   }
   return out;
+}
+
+std::optional<std::size_t> motor_limited_wheel(std::vector<DriveWheel>& wheels,
+                                               const MotorEnvelope& motor) {
+  std::optional<std::size_t> worst;
+  double most = 0.0;
+  for (std::size_t k = 0; k < wheels.size(); ++k) {
+    DriveWheel& dw = wheels[k];
+    if (!dw.driven || dw.normal_load <= 0.0) continue;
+    dw.motor_torque = motor_torque_limit(motor, dw.angular_speed);
+    const double over = dw.torque - *dw.motor_torque;
+    if (over > most) {
+      most = over;
+      worst = k;
+    }
+  }
+  return worst;
 }
 
 double carried_couple(const std::vector<DriveContact>& cs, const WheelSlips& slips,

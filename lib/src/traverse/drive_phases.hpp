@@ -313,6 +313,11 @@ struct StepWheels {
                                      double x, double y, double yaw, const WheelModels& models,
                                      double spin_radius);
 
+/// The driven wheel on the ground whose torque most exceeds what `motor` gives at its spin, or
+/// none; sets every such wheel's DriveWheel::motor_torque (motor_torque_limit).
+[[nodiscard]] std::optional<std::size_t> motor_limited_wheel(std::vector<DriveWheel>& wheels,
+                                                             const MotorEnvelope& motor);
+
 /// The couple [N m] a skid turn's wheels carry: each driven wheel's turn share plus what it
 /// pulls beyond its need (local equilibrium), times its lateral arm; 0 when they push together
 /// at one slip (a closed-form wheel cannot brake, a test-data wheel not below its slips).

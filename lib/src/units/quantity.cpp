@@ -73,6 +73,7 @@ const std::array kAtoms = {
     Atom{"J", 1.0, dims(1, 2, -2)},
     Atom{"kJ", 1e3, dims(1, 2, -2)},
     Atom{"Wh", 3600.0, dims(1, 2, -2)},
+    Atom{"rpm", std::numbers::pi / 30.0, dims(0, 0, -1, 1)},
     Atom{"%", 0.01, dims(0, 0, 0)},
 };
 
@@ -102,6 +103,7 @@ const std::array kKinds = {
     KindInfo{QuantityKind::speed, "speed", "m/s", "0.05 m/s", dims(0, 1, -1)},
     KindInfo{QuantityKind::torque, "torque", "N m", "120 N m", dims(1, 2, -2)},
     KindInfo{QuantityKind::power, "power", "W", "45 W", dims(1, 2, -3)},
+    KindInfo{QuantityKind::angular_speed, "angular speed", "rad/s", "0.5 rad/s", dims(0, 0, -1, 1)},
     KindInfo{QuantityKind::energy_per_length, "energy per length", "J/m", "120 J/m",
              dims(1, 1, -2)},
     KindInfo{QuantityKind::force_per_volume, "force per volume", "N/m^3", "2.5 lbf/in^3",

@@ -56,6 +56,29 @@ Grousers read_grousers(Fields& parent) {
   return g;
 }
 
+// `motor: {stall_torque, max_power, no_load_speed}`: each driven wheel's motor at its wheel.
+std::optional<MotorEnvelope> read_motor(Fields& parent) {
+  auto section = parent.optional_section("motor");
+  if (!section) return std::nullopt;
+  MotorEnvelope m;
+  m.stall_torque = section->quantity("stall_torque", QuantityKind::torque);
+  section->require(m.stall_torque >= 1e-3 && m.stall_torque <= 1e7, "stall_torque",
+                   "a torque from 1 mN m to 10 MN m", format_number(m.stall_torque) + " N m");
+  m.max_power = section->optional_quantity("max_power", QuantityKind::power);
+  if (m.max_power) {
+    section->require(*m.max_power >= 1e-3 && *m.max_power <= 1e8, "max_power",
+                     "a power from 1 mW to 100 MW", format_number(*m.max_power) + " W");
+  }
+  m.no_load_speed = section->optional_quantity("no_load_speed", QuantityKind::angular_speed);
+  if (m.no_load_speed) {
+    section->require(*m.no_load_speed >= 1e-4 && *m.no_load_speed <= 1e4, "no_load_speed",
+                     "a wheel speed from 0.0001 to 10000 rad/s",
+                     format_number(*m.no_load_speed) + " rad/s");
+  }
+  section->finish();
+  return m;
+}
+
 // `test_data: FILE.csv`, a path relative to the vehicle file's directory.
 WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::string>& test_data) {
   WheelSet w;
@@ -78,6 +101,7 @@ WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::str
               std::to_string(w.driven));
   }
   w.grousers = read_grousers(f);
+  w.motor = read_motor(f);
   if (auto per_rut = f.optional_integer("per_rut")) {
     f.require(*per_rut >= 1 && *per_rut <= w.count && w.count % *per_rut == 0, "per_rut",
               "a divisor of count (" + std::to_string(w.count) + ")", std::to_string(*per_rut));

@@ -13,6 +13,13 @@ json::Value grousers_json(const Grousers& g) {
   return json::Object{{"count", g.count}, {"height", g.height}};
 }
 
+json::Value motor_json(const std::optional<MotorEnvelope>& m) {
+  if (!m) return nullptr;
+  return json::Object{{"stall_torque", m->stall_torque},
+                      {"max_power", optional_number(m->max_power)},
+                      {"no_load_speed", optional_number(m->no_load_speed)}};
+}
+
 }  // namespace
 
 const char* steering_word(SteeringKind k) {
@@ -48,7 +55,8 @@ json::Value vehicle_json(const Vehicle& v) {
                                             {"width", w.width},
                                             {"driven", w.driven},
                                             {"per_rut", w.per_rut},
-                                            {"grousers", grousers_json(w.grousers)}});
+                                            {"grousers", grousers_json(w.grousers)},
+                                            {"motor", motor_json(w.motor)}});
   } else if (v.tracks) {
     const TrackSet& t = *v.tracks;
     out.emplace_back("tracks", json::Object{{"count", t.count},

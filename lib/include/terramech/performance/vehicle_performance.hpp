@@ -140,6 +140,9 @@ struct ElementResult {
   /// The wheel's effective radius, rim plus grousers (effective_radius()) [m]; 0 for tracks
   /// and feet.
   double radius = 0.0;
+  /// The torque its motor gives at `angular_speed` [N m] (motor_torque_limit), for a driven
+  /// wheel of a vehicle with `wheels.motor`; empty otherwise.
+  std::optional<double> motor_torque;
 };
 
 /// The label of an element, the same in every format (text, CSV, HTML, plots, and the JSON's
@@ -197,6 +200,9 @@ struct OperatingPoint {
   /// figures are then the common equilibrium's). The operating point is feasible when that
   /// common slip is.
   bool pushed_together = false;
+  /// The soil balances, but some driven wheel needs more torque than its motor gives at its
+  /// speed (`reason` names it; docs/models.md, "Motor limits").
+  bool motor_limited = false;
 };
 
 /// A vehicle evaluated on one soil and slope.
@@ -259,7 +265,8 @@ struct ClosedFormFigures {
 /// below the slip limit; `local`: the larger of that and the smallest, over the driven
 /// elements, of the best pull at or below the limit less the resistance the element must carry
 /// (the elements push together where one alone cannot balance); -weight when an element is
-/// immobilised or the vehicle tips over.
+/// immobilised or the vehicle tips over. With `wheels.motor`, where that is >= 0, the smaller of
+/// it and the tightest driven wheel's motor margin at the operating point, (T_m - T) / r_e.
 [[nodiscard]] double operating_margin(const Vehicle& vehicle, const SoilModel& soil,
                                       const PerformanceOptions& options);
 

@@ -85,8 +85,13 @@ struct DriveWheel {
   double sinkage = 0.0;        ///< [m]
   double contact_angle = 0.0;  ///< [rad]
   double power = 0.0;          ///< mechanical [W], < 0 when the wheel brakes
-  int soil = 0;                ///< index into the soil map's soils
-  int pass = 1;                ///< 1 for a leading wheel, 2, 3, ... in the rut behind it
+  double angular_speed =
+      0.0;  ///< its spin [rad/s]: v / (r_e (1 - i)) driven, v (1 + i) / r_e braked
+  /// The torque its motor gives at `angular_speed` [N m] (`wheels.motor`; driven wheels on the
+  /// ground only).
+  std::optional<double> motor_torque;
+  int soil = 0;  ///< index into the soil map's soils
+  int pass = 1;  ///< 1 for a leading wheel, 2, 3, ... in the rut behind it
   bool driven = true;
 };
 
@@ -114,6 +119,13 @@ enum class DriveStatus { arrived, stuck, tipped_over, left_map, nodata };
 
 [[nodiscard]] const char* drive_status_name(DriveStatus s);
 
+/// The exit status of a drive that ended with `s` (docs/traverse.md): 0 arrived, 4 stuck (so a
+/// script can tell it from the others), 1 tipped over, left the map or reached nodata. (2 is
+/// bad input and 3 an internal error, for every command.)
+[[nodiscard]] constexpr int drive_exit_status(DriveStatus s) {
+  return s == DriveStatus::arrived ? 0 : s == DriveStatus::stuck ? 4 : 1;
+}
+
 /// Where a drive that did not arrive stopped: the pose it could not go on from.
 struct DriveStop {
   double x = 0.0, y = 0.0;         ///< body reference [m]
@@ -122,6 +134,11 @@ struct DriveStop {
   double pitch = 0.0, roll = 0.0;  ///< [rad]
   std::string soil;                ///< the soil under the first wheel
   std::string wheel;               ///< the wheel that stopped it ("wheel axle 1 rut 1"), or ""
+  /// What a stuck rover is stuck against: "soil thrust" (no slip up to the limit balances the
+  /// load), "motor torque" (the soil balances, a motor cannot give its wheel's torque), "side
+  /// slope" (it slides down across), "sinkage" (a wheel sinks to its limit) or "path" (a route
+  /// or waypoint not reached in the steps allowed); "" for the other stops.
+  std::string against;
 };
 
 struct DriveResult {

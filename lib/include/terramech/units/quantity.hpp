@@ -11,8 +11,9 @@
 /// Units understood (SI prefixes k, M, c, m on m, N, Pa, g, W, J as usual):
 ///   length m, cm, mm, km, in, ft; angle rad, deg (also `°`); pressure Pa, kPa, MPa, psi;
 ///   force N, kN, lbf, lb (pound-force); mass kg, g, t, lbm; time s, min, h; speed m/s, km/h;
-///   power W, kW; energy J, kJ, Wh; `%` (one hundredth). Products are written with a space, `*`
-///   or `·` (`N m`), quotients with `/`, powers with `^` (`m^3`, `m^(n+1)`).
+///   power W, kW; energy J, kJ, Wh; angular speed rad/s, deg/s, rpm; `%` (one hundredth). Products
+///   are written with a space, `*` or `·` (`N m`), quotients with `/`, powers with `^` (`m^3`,
+///   `m^(n+1)`).
 
 #include <optional>
 #include <string>
@@ -33,6 +34,7 @@ enum class QuantityKind {
   speed,               ///< [m/s]
   torque,              ///< [N m]
   power,               ///< [W]
+  angular_speed,       ///< [rad/s]; `rpm` is allowed
   energy_per_length,   ///< [J/m] = [N]
   force_per_volume,    ///< [N/m^3] (Reece's k_2, a unit weight)
   area,                ///< [m^2]

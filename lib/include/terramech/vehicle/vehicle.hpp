@@ -7,6 +7,8 @@
 #include <string>
 #include <vector>
 
+#include "terramech/vehicle/motor.hpp"
+
 namespace terramech {
 
 /// Standard gravity of the bodies a vehicle may be on [m/s^2].
@@ -41,6 +43,8 @@ struct WheelSet {
   int driven = 0;         ///< driven wheels [-], <= count
   Grousers grousers;
   int per_rut = 1;  ///< wheels running in one rut, one behind the other [-]
+  /// Each driven wheel's motor at the wheel (`wheels.motor`); empty: no motor limit.
+  std::optional<MotorEnvelope> motor;
 };
 
 /// The tracks of a tracked vehicle, all alike.
