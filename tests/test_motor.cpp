@@ -220,3 +220,80 @@ TEST_CASE("a drive from flat ground onto a ramp its motors cannot climb stops at
     }
   }
 }
+
+TEST_CASE("optimal traction never needs more power than local or common on the same step") {
+  // Issue 31's property: on the same step (the same pose: no side slope, so every policy moves
+  // the body alike) the optimal slips need no more power than the local or the common ones.
+  // Curiosity over a wavy 8 deg climb with its left wheels on MarsSim sand and its right on
+  // lunar regolith, so the wheels' thrust-slip curves differ and sharing the pull by load
+  // (local) or at one slip (common) is not the least power.
+  const Vehicle v = curiosity();
+  const Soil left = sand();
+  const Soil right = load_soil_file(kSource + "/soils/lunar-regolith.yaml");
+  const HeightGrid g = dem(240, 100, 0.05, [](double x, double) {
+    return 0.1 * std::sin(2.0 * x) + std::tan(8.0 * kDeg) * x;
+  });
+  SoilMap map = one_soil(g, left);
+  map.soils = {left.id, right.id};
+  for (std::size_t r = 0; r < g.geometry.rows; ++r)
+    for (std::size_t c = 0; c < g.geometry.columns; ++c)
+      map.cells[g.geometry.index(c, r)] = g.geometry.y(r) < 2.5 ? 1 : 0;
+  for (const WheelModel model : {WheelModel::bekker, WheelModel::wong_reece}) {
+    INFO(wheel_model_name(model));
+    const auto run = [&](Equilibrium e, bool optimal) {
+      DriveOptions o;
+      o.start_x = 3.0;
+      o.start_y = 2.5;
+      o.distance = 6.0;
+      o.performance.model = model;
+      o.performance.speed = 0.05;
+      o.performance.equilibrium = e;
+      o.optimal_traction = optimal;
+      return simulate_drive(v, g, map, {left, right}, o);
+    };
+    const DriveResult local = run(Equilibrium::local, false);
+    const DriveResult common = run(Equilibrium::common, false);
+    const DriveResult best = run(Equilibrium::local, true);
+    REQUIRE(local.status == DriveStatus::arrived);
+    REQUIRE(common.status == DriveStatus::arrived);
+    REQUIRE(best.status == DriveStatus::arrived);
+    REQUIRE(best.steps.size() == local.steps.size());
+    REQUIRE(best.steps.size() == common.steps.size());
+    for (std::size_t k = 0; k < best.steps.size(); ++k) {
+      const DriveStep& b = best.steps[k];
+      REQUIRE(b.x == Approx(local.steps[k].x).margin(1e-9));
+      CHECK(b.power <= local.steps[k].power * (1.0 + 1e-12));
+      CHECK(b.power <= common.steps[k].power * (1.0 + 1e-12));
+    }
+    INFO("energy: local " << local.energy << " J, common " << common.energy << " J, optimal "
+                          << best.energy << " J");
+    // Measured: the optimum is close to the common slip (Bekker 0.002 %, Wong-Reece 0.25 %
+    // below it) and well below local equilibrium's (22 % and 10 %), which shares the pull by
+    // load whatever each wheel's soil.
+    CHECK(best.energy < common.energy);
+    CHECK(best.energy < 0.95 * local.energy);
+    // Motors just below the common answer's largest torque (local's is larger): both are stuck
+    // against them, optimal traction moves the torque to the wheels with room and arrives.
+    double peak = 0.0;
+    for (const double t : common.max_torque)
+      peak = std::max(peak, t);
+    Vehicle limited = v;
+    limited.wheels->motor = MotorEnvelope{0.97 * peak, std::nullopt, std::nullopt};
+    const auto run_limited = [&](Equilibrium e, bool optimal) {
+      DriveOptions o;
+      o.start_x = 3.0;
+      o.start_y = 2.5;
+      o.distance = 6.0;
+      o.performance.model = model;
+      o.performance.speed = 0.05;
+      o.performance.equilibrium = e;
+      o.optimal_traction = optimal;
+      return simulate_drive(limited, g, map, {left, right}, o);
+    };
+    CHECK(run_limited(Equilibrium::common, false).status == DriveStatus::stuck);
+    CHECK(run_limited(Equilibrium::local, false).status == DriveStatus::stuck);
+    const DriveResult held = run_limited(Equilibrium::local, true);
+    INFO(held.reason);
+    CHECK(held.status == DriveStatus::arrived);
+  }
+}

@@ -112,9 +112,29 @@ DriveOptions options_of(const DriveInputs& o, const Vehicle& v, const RoutePlan*
     d.skid_difference = option_quantity(spelled("--skid"), o.skid, QuantityKind::speed);
   }
   d.dt = option_in_range(spelled("--dt"), o.dt, QuantityKind::time, 0.0, 10.0);
-  apply_evaluation_inputs(o.evaluation, v, d.performance);
+  EvaluationInputs evaluation = o.evaluation;
+  if (evaluation.equilibrium == "optimal") {
+    // The traction policy: the least power at each step, within the equilibria's answers.
+    d.optimal_traction = true;
+    evaluation.equilibrium = "local";
+  }
+  apply_evaluation_inputs(evaluation, v, d.performance);
   d.tabulate_wong_reece = !o.exact_wheels;
   return d;
+}
+
+// The drive's --equilibrium has a third word, the traction policy `optimal`.
+Fields with_optimal_traction(Fields f) {
+  for (Field& field : f) {
+    if (field.name != "equilibrium") continue;
+    field.choices.push_back("optimal");
+    field.help =
+        "common (one slip for every driven element), local (each driven element balances the "
+        "resistance on it, as in RPAT; where one cannot alone, all push at one slip) or optimal "
+        "(at each step the slips that need the least power for the balance within the motors, "
+        "never more than local or common)";
+  }
+  return f;
 }
 
 }  // namespace
@@ -169,7 +189,7 @@ Fields fields(DriveInputs& o) {
                  .help = "Time step (bare: s)",
                  .quantity = QuantityKind::time,
                  .shown_default = "0.1 s"}} +
-         fields(o.evaluation) +
+         with_optimal_traction(fields(o.evaluation)) +
          Fields{{.name = "exact_wheels",
                  .kind = FieldKind::flag,
                  .target = &o.exact_wheels,

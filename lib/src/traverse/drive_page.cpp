@@ -74,6 +74,7 @@ json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOpti
       {"vehicle", v.id},
       {"model", wheel_model_name(d.performance.model)},
       {"evaluation", evaluation_json(v, d.performance)},
+      {"traction", d.optimal_traction ? "optimal" : equilibrium_name(d.performance.equilibrium)},
       {"status", std::string(drive_status_name(r.status))},
       {"reason", r.reason},
       {"stopped_at", r.stop ? json::Value(json::Object{{"x", r.stop->x},
@@ -414,6 +415,11 @@ std::string drive_text(const DriveResult& r, const Vehicle& v, const DriveOption
   std::ostringstream t;
   t << "terramech drive: " << v.id << " on " << terrain << "\n"
     << "  evaluation    " << evaluation_line(v, d.performance) << "\n"
+    << "  traction      "
+    << (d.optimal_traction
+            ? "optimal (the least power at each step)"
+            : std::string(equilibrium_name(d.performance.equilibrium)) + " equilibrium")
+    << "\n"
     << "  status        " << drive_status_name(r.status) << ": " << r.reason << "\n"
     << "  distance      " << format_number(r.distance) << " m along the ground ("
     << format_number(r.horizontal_distance) << " m in plan) in " << format_number(r.duration)

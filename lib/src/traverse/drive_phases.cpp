@@ -568,6 +568,272 @@ std::optional<std::size_t> motor_limited_wheel(std::vector<DriveWheel>& wheels,
   return worst;
 }
 
+namespace {
+
+// One wheel's pull [N] (closed form: its thrust), torque [N m] and driving power [W] at a slip.
+struct WheelAt {
+  double pull = 0.0;
+  double torque = 0.0;
+  double spin = 0.0;
+  double power = 0.0;
+};
+
+WheelAt wheel_at(const DriveContact& c, const WheelModels& m, double slip, double ground,
+                 double r) {
+  WheelAt a;
+  a.spin = slip < 1.0 ? ground / (r * (1.0 - slip)) : 0.0;
+  if (m.slip) {
+    const SlipWheelForces f = m.slip->forces(c.soil, c.load, slip, c.pass);
+    a.pull = f.immobilised ? -c.load : f.drawbar_pull;
+    a.torque = f.torque;
+  } else {
+    a.pull = bekker_thrust(c, *m.bekker, slip);
+    a.torque = a.pull * r;
+  }
+  a.power = std::max(0.0, a.torque * a.spin);
+  return a;
+}
+
+}  // namespace
+
+WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels& models,
+                         const PerformanceOptions& o, const std::vector<double>& ground,
+                         double spin_radius, const MotorEnvelope* motor,
+                         const std::vector<WheelSlips>& candidates) {
+  const auto within_motor = [&](const WheelAt& a) {
+    return !motor || a.torque <= motor_torque_limit(*motor, a.spin);
+  };
+  // The power of a solution, or none when it breaks a motor limit.
+  const auto power_of = [&](const std::vector<double>& slip) -> std::optional<double> {
+    double p = 0.0;
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      const DriveContact& c = cs[k];
+      if (!c.slot.on_ground || (!models.slip && !c.slot.driven)) continue;
+      const WheelAt a = wheel_at(c, models, slip[k], ground[k], spin_radius);
+      if (!within_motor(a)) return std::nullopt;
+      p += a.power;
+    }
+    return p;
+  };
+  // The best candidate.
+  const WheelSlips* best = nullptr;
+  double best_power = std::numeric_limits<double>::infinity();
+  for (const WheelSlips& w : candidates) {
+    if (w.stuck) continue;
+    const auto p = power_of(w.slip);
+    if (p && *p < best_power) {
+      best_power = *p;
+      best = &w;
+    }
+  }
+  // What the wheels must pull together, and each wheel's sampled slips.
+  double required = 0.0;
+  std::vector<std::size_t> wheels;
+  for (std::size_t k = 0; k < cs.size(); ++k) {
+    const DriveContact& c = cs[k];
+    if (!c.slot.on_ground) continue;
+    if (models.slip) {
+      required += c.slope_need;
+      wheels.push_back(k);
+    } else {
+      required += c.own;
+      if (c.slot.driven) wheels.push_back(k);
+    }
+  }
+  constexpr int kSamples = 65;
+  struct Sample {
+    double slip, pull, power;
+  };
+  std::vector<std::vector<Sample>> samples(wheels.size());
+  for (std::size_t j = 0; j < wheels.size(); ++j) {
+    const DriveContact& c = cs[wheels[j]];
+    const double lo = models.slip ? std::max(0.0, c.range[0]) : 0.0;
+    const double hi = models.slip ? std::min(o.slip_limit, c.range[1]) : o.slip_limit;
+    for (int n = 0; n < kSamples && lo < hi; ++n) {
+      const double i = lo + (hi - lo) * n / (kSamples - 1);
+      const WheelAt a = wheel_at(c, models, i, ground[wheels[j]], spin_radius);
+      if (within_motor(a)) samples[j].push_back({i, a.pull, a.power});
+    }
+  }
+  // Each wheel's choice at the multiplier `lambda` [W/N]: the least power less lambda pull.
+  const auto choose = [&](double lambda, std::vector<std::size_t>& pick) {
+    double pull = 0.0;
+    for (std::size_t j = 0; j < wheels.size(); ++j) {
+      std::size_t b = 0;
+      for (std::size_t n = 1; n < samples[j].size(); ++n) {
+        if (samples[j][n].power - lambda * samples[j][n].pull <
+            samples[j][b].power - lambda * samples[j][b].pull) {
+          b = n;
+        }
+      }
+      pick[j] = b;
+      pull += samples[j][b].pull;
+    }
+    return pull;
+  };
+  const bool sampled =
+      !wheels.empty() && std::all_of(samples.begin(), samples.end(),
+                                     [](const std::vector<Sample>& v) { return !v.empty(); });
+  std::vector<std::size_t> lo_pick(wheels.size()), hi_pick(wheels.size());
+  WheelSlips out;
+  bool found = false;
+  if (sampled && choose(0.0, lo_pick) < required) {
+    double lo = 0.0, hi = 1.0;
+    while (choose(hi, hi_pick) < required && hi < 1e12)
+      hi *= 4.0;
+    if (choose(hi, hi_pick) >= required) {
+      for (int n = 0; n < 80; ++n) {
+        const double mid = 0.5 * (lo + hi);
+        (choose(mid, lo_pick) < required ? lo : hi) = mid;
+      }
+      (void)choose(lo, lo_pick);
+      (void)choose(hi, hi_pick);
+      // Between the two choices, the wheels that differ move together to the balance.
+      const auto slips_at = [&](double t) {
+        std::vector<double> slip(cs.size(), 0.0);
+        for (std::size_t j = 0; j < wheels.size(); ++j) {
+          slip[wheels[j]] =
+              (1.0 - t) * samples[j][lo_pick[j]].slip + t * samples[j][hi_pick[j]].slip;
+        }
+        return slip;
+      };
+      const auto excess = [&](double t) {
+        const std::vector<double> slip = slips_at(t);
+        double pull = -required;
+        for (const std::size_t k : wheels)
+          pull += wheel_at(cs[k], models, slip[k], ground[k], spin_radius).pull;
+        return pull;
+      };
+      const double f0 = excess(0.0), f1 = excess(1.0);
+      double t = 1.0;
+      if (f0 >= 0.0) {
+        t = 0.0;
+      } else if (f1 > 0.0) {
+        t = find_root(excess, 0.0, 1.0, f0, f1).value;
+      }
+      out.slip = slips_at(t);
+      found = std::abs(excess(t)) <= 1e-6 * std::max(1.0, std::abs(required));
+    }
+  }
+  // Newton's method on Lagrange's conditions P_k'(i_k) = lambda F_k'(i_k), sum F_k = required,
+  // from the best answer so far (derivatives by central differences): the system is an arrow,
+  // solved in closed form; then the balance met exactly along the last Newton direction.
+  const std::vector<double>* start = found ? &out.slip : best ? &best->slip : nullptr;
+  WheelSlips newton;
+  bool polished = false;
+  if (start && !wheels.empty()) {
+    std::vector<double> slip = *start;
+    std::vector<double> lo_i(wheels.size()), hi_i(wheels.size());
+    for (std::size_t j = 0; j < wheels.size(); ++j) {
+      const DriveContact& c = cs[wheels[j]];
+      lo_i[j] = models.slip ? std::max(0.0, c.range[0]) : 0.0;
+      hi_i[j] = models.slip ? std::min(o.slip_limit, c.range[1]) : o.slip_limit;
+    }
+    constexpr double h = 1e-4;
+    struct Local {
+      double f, f1, f2, p1, p2;
+    };
+    const auto local_at = [&](std::size_t j, double i) {
+      const std::size_t k = wheels[j];
+      const double a = std::max(lo_i[j], i - h), b = std::min(hi_i[j], i + h);
+      const double m = 0.5 * (a + b), d = 0.5 * (b - a);
+      const WheelAt l = wheel_at(cs[k], models, a, ground[k], spin_radius);
+      const WheelAt c = wheel_at(cs[k], models, m, ground[k], spin_radius);
+      const WheelAt u = wheel_at(cs[k], models, b, ground[k], spin_radius);
+      return Local{c.pull, (u.pull - l.pull) / (2.0 * d),
+                   (u.pull - 2.0 * c.pull + l.pull) / (d * d), (u.power - l.power) / (2.0 * d),
+                   (u.power - 2.0 * c.power + l.power) / (d * d)};
+    };
+    std::vector<Local> at(wheels.size());
+    double lambda = 0.0;
+    for (std::size_t j = 0; j < wheels.size(); ++j) {
+      at[j] = local_at(j, slip[wheels[j]]);
+      lambda += at[j].f1 > 0.0 ? at[j].p1 / at[j].f1 / static_cast<double>(wheels.size()) : 0.0;
+    }
+    std::vector<double> direction(wheels.size(), 0.0);
+    bool convex = true;
+    for (int iteration = 0; iteration < 12 && convex; ++iteration) {
+      double pull = -required, top = 0.0, bottom = 0.0;
+      for (std::size_t j = 0; j < wheels.size(); ++j) {
+        const double hess = at[j].p2 - lambda * at[j].f2;
+        if (!(hess > 0.0) || !(at[j].f1 > 0.0)) convex = false;
+        pull += at[j].f;
+        top += at[j].f1 * (at[j].p1 - lambda * at[j].f1) / hess;
+        bottom += at[j].f1 * at[j].f1 / hess;
+      }
+      if (!convex || !(bottom > 0.0)) break;
+      const double dl = (-pull + top) / bottom;
+      double largest = 0.0;
+      for (std::size_t j = 0; j < wheels.size(); ++j) {
+        const double hess = at[j].p2 - lambda * at[j].f2;
+        direction[j] = at[j].f1 / hess;
+        const double step = (-(at[j].p1 - lambda * at[j].f1) + at[j].f1 * dl) / hess;
+        double& i = slip[wheels[j]];
+        const double next = std::clamp(i + std::clamp(step, -0.05, 0.05), lo_i[j], hi_i[j]);
+        largest = std::max(largest, std::abs(next - i));
+        i = next;
+        at[j] = local_at(j, i);
+      }
+      lambda += dl;
+      if (largest < 1e-10) break;
+    }
+    if (convex) {
+      // The balance exactly: along the direction that changes the pull at the least power.
+      const auto along = [&](double t) {
+        std::vector<double> s2 = slip;
+        for (std::size_t j = 0; j < wheels.size(); ++j)
+          s2[wheels[j]] = std::clamp(slip[wheels[j]] + t * direction[j], lo_i[j], hi_i[j]);
+        return s2;
+      };
+      const auto excess = [&](double t) {
+        const std::vector<double> s2 = along(t);
+        double pull = -required;
+        for (const std::size_t k : wheels)
+          pull += wheel_at(cs[k], models, s2[k], ground[k], spin_radius).pull;
+        return pull;
+      };
+      double a = 0.0, fa = excess(a);
+      double b = fa < 0.0 ? 1e-3 : -1e-3, fb = excess(b);
+      for (int n = 0; n < 30 && (fa < 0.0) == (fb < 0.0); ++n) {
+        a = b;
+        fa = fb;
+        b *= 2.0;
+        fb = excess(b);
+      }
+      if ((fa < 0.0) != (fb < 0.0)) {
+        const double t = fa == 0.0 ? a
+                                   : find_root(excess, std::min(a, b), std::max(a, b),
+                                               a < b ? fa : fb, a < b ? fb : fa)
+                                         .value;
+        newton.slip = along(t);
+        polished = std::abs(excess(t)) <= 1e-6 * std::max(1.0, std::abs(required));
+      }
+    }
+  }
+  if (polished) {
+    const auto p = power_of(newton.slip);
+    if (p && *p < best_power && (!found || *p < power_of(out.slip).value_or(best_power))) {
+      newton.need.assign(cs.size(), 0.0);
+      return newton;
+    }
+  }
+  if (found) {
+    const auto p = power_of(out.slip);
+    if (p && *p < best_power) {
+      out.need.assign(cs.size(), 0.0);
+      return out;
+    }
+  }
+  if (best) return *best;
+  WheelSlips stuck;
+  stuck.slip.assign(cs.size(), 0.0);
+  stuck.need.assign(cs.size(), 0.0);
+  stuck.stuck = true;
+  stuck.reason = "no slips up to the limit " + format_number(o.slip_limit) +
+                 " balance the load within the motors";
+  return stuck;
+}
+
 double carried_couple(const std::vector<DriveContact>& cs, const WheelSlips& slips,
                       const std::vector<DriveWheel>& wheels, const BodyPoints& body,
                       const WheelModels& models) {

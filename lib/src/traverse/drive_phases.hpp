@@ -318,6 +318,23 @@ struct StepWheels {
 [[nodiscard]] std::optional<std::size_t> motor_limited_wheel(std::vector<DriveWheel>& wheels,
                                                              const MotorEnvelope& motor);
 
+/// The traction policy `optimal` (docs/traverse.md, "Traction"): the driven wheels' slips, each
+/// from 0 up to the slip limit (and its model's slips), that minimise the step's mechanical
+/// driving power `sum_k T_k(i_k) w_k(i_k)` subject to the balance along the ground (closed form:
+/// `sum_k H_k(i_k)` equal to every resistance the wheels carry; slip wheels: `sum_k DP_k(i_k)`
+/// equal to the weight's component along the contacts) and, with `motor`, `T_k <= T_m(w_k)`.
+/// By Lagrange's condition (equal marginal power per newton on every wheel): each wheel's
+/// (pull, power) on 65 slips, the multiplier bisected to the balance, and the wheels that
+/// change their choice across it interpolated to meet it exactly. `candidates` (the local and
+/// common solutions) are kept when they need less power or the search finds no balance, so
+/// the policy never needs more than either; a candidate that breaks a motor limit is no
+/// candidate. Stuck when neither balances.
+[[nodiscard]] WheelSlips solve_optimal(const std::vector<DriveContact>& cs,
+                                       const WheelModels& models, const PerformanceOptions& o,
+                                       const std::vector<double>& ground, double spin_radius,
+                                       const MotorEnvelope* motor,
+                                       const std::vector<WheelSlips>& candidates);
+
 /// The couple [N m] a skid turn's wheels carry: each driven wheel's turn share plus what it
 /// pulls beyond its need (local equilibrium), times its lateral arm; 0 when they push together
 /// at one slip (a closed-form wheel cannot brake, a test-data wheel not below its slips).

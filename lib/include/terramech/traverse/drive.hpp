@@ -54,6 +54,11 @@ struct DriveOptions {
   std::optional<double> planned_energy;
   double skid_difference = 0.0;  ///< right minus left wheel ground speed [m/s]
   double dt = 0.1;               ///< time step [s]
+  /// The traction policy `optimal` (`drive --equilibrium optimal`; docs/traverse.md,
+  /// "Traction"): at each step the driven wheels' slips that need the least power for the
+  /// balance within the motors, never more than `performance.equilibrium`'s local or common
+  /// answer. False: `performance.equilibrium`'s. Skid-turn steps keep the equilibrium's.
+  bool optimal_traction = false;
   /// The evaluation settings, the same as every command's (performance/evaluation_document.hpp):
   /// the commanded ground speed (`speed` [m/s], > 0), the equilibrium, model, slip limit,
   /// bulldozing, multipass and efficiency.
