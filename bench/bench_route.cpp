@@ -40,7 +40,7 @@ void BM_Route2048(benchmark::State& state) {
   std::size_t expanded = 0;
   for (auto _ : state) {
     const RouteMap routes = route_map(dem, map, {cost_table(v, sand, o)}, {}, 0.3, 1.35);
-    const RouteResult r = plan_route(dem, routes, points, {cost, 16});
+    const RouteResult r = plan_route(dem, routes, points, {cost, 16, std::nullopt});
     expanded = r.expanded;
     benchmark::DoNotOptimize(r.energy);
   }

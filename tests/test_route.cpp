@@ -59,7 +59,7 @@ RouteResult plan(const HeightGrid& dem, std::vector<std::array<double, 2>> point
   const Vehicle v = curiosity();
   const RouteMap map =
       route_map(dem, one_soil(dem.geometry), {sand_table()}, rocks, 0.3, 0.5 * *v.geometry.width);
-  return plan_route(dem, map, points, {cost, 16});
+  return plan_route(dem, map, points, {cost, 16, std::nullopt});
 }
 
 }  // namespace
@@ -126,8 +126,8 @@ TEST_CASE("a plane steeper than the vehicle climbs is crossed by switchbacks nea
   const HeightGrid dem =
       surface(60, 100, 0.5, [&](double, double y) { return std::tan(alpha) * y; });
   const RouteMap map = route_map(dem, one_soil(dem.geometry), {t}, {}, 0.3, 1.35);
-  const RouteResult r =
-      plan_route(dem, map, {{15.25, 5.25}, {15.25, 45.25}}, {RouteCost::energy, connectivity});
+  const RouteResult r = plan_route(dem, map, {{15.25, 5.25}, {15.25, 45.25}},
+                                   {RouteCost::energy, connectivity, std::nullopt});
   REQUIRE(r.status == RouteStatus::found);
   CHECK(r.max_pitch <= pmax);
   for (const RoutePoint& p : r.path)
@@ -205,4 +205,45 @@ TEST_CASE("a route goes around a hill when that is cheaper than over it") {
   // Distance alone goes straight over it.
   const RouteResult shortest = plan(hill, {{5.25, 20.25}, {35.25, 20.25}}, {}, RouteCost::distance);
   CHECK(shortest.length <= free.length);
+}
+
+TEST_CASE("a heading at the goal is met by the last move, or said to be impossible") {
+  // Issue 31: `--heading-at-goal`. The moves' headings are 26.6 and 18.4 deg apart on square
+  // cells with 16 moves (atan(1/2) and 45 deg less it), so the last move comes within half the
+  // wider gap, 13.28 deg; with 8 moves, 45 / 2 deg.
+  const GridGeometry sq{10, 10, 0.5, 0.5, 0.0, 5.0, {}};
+  CHECK(arrival_tolerance(sq, 16) == Approx(0.5 * std::atan(0.5)).epsilon(1e-12));
+  CHECK(arrival_tolerance(sq, 8) == Approx(22.5 * kDeg).epsilon(1e-12));
+  const Vehicle v = curiosity();
+  const HeightGrid flat = surface(80, 60, 0.5, [](double, double) { return 0.0; });
+  const RouteMap map =
+      route_map(flat, one_soil(flat.geometry), {sand_table()}, {}, 0.3, 0.5 * *v.geometry.width);
+  const std::vector<std::array<double, 2>> points{{5.25, 15.25}, {30.25, 15.25}};
+  const RouteResult free = plan_route(flat, map, points, {RouteCost::energy, 16, std::nullopt});
+  REQUIRE(free.status == RouteStatus::found);
+  CHECK(free.path.back().heading == Approx(0.0).margin(1e-12));
+  // Arriving heading north (90 deg) on flat ground: the last move is the one due north, and
+  // the detour costs more than the straight line, which it cannot take.
+  const RouteResult north = plan_route(flat, map, points, {RouteCost::energy, 16, 90.0 * kDeg});
+  REQUIRE(north.status == RouteStatus::found);
+  CHECK(north.path.back().heading == Approx(90.0 * kDeg).epsilon(1e-12));
+  CHECK(north.path.back().x == Approx(30.25).epsilon(1e-12));
+  CHECK(north.path.back().y == Approx(15.25).epsilon(1e-12));
+  CHECK(north.total_cost > free.total_cost);
+  CHECK(north.heading_tolerance == Approx(0.5 * std::atan(0.5)).epsilon(1e-12));
+  // Within the tolerance is enough: asking 80 deg also arrives due north.
+  const RouteResult near = plan_route(flat, map, points, {RouteCost::energy, 16, 80.0 * kDeg});
+  CHECK(near.path.back().heading == Approx(90.0 * kDeg).epsilon(1e-12));
+  // Straight up a plane steeper than the vehicle climbs: the goal is reachable by switchbacks
+  // but not arriving uphill along the gradient, and the reason says so.
+  const CostTable& t = sand_table();
+  const double alpha = t.max_pitch + 1.0 * kDeg;
+  const HeightGrid steep =
+      surface(60, 100, 0.5, [&](double, double y) { return std::tan(alpha) * y; });
+  const RouteMap steep_map = route_map(steep, one_soil(steep.geometry), {t}, {}, 0.3, 1.35);
+  const RouteResult up = plan_route(steep, steep_map, {{15.25, 5.25}, {15.25, 45.25}},
+                                    {RouteCost::energy, 16, 90.0 * kDeg});
+  CHECK(up.status == RouteStatus::no_route);
+  CHECK_THAT(up.reason,
+             Catch::Contains("is reachable, but not along a heading within 13.3 deg of 90 deg"));
 }

@@ -67,7 +67,13 @@ Fields fields(RouteInputs& o) {
                  .kind = FieldKind::path,
                  .target = &o.rocks_csv,
                  .help = "Rocks taller than the negotiable height are no-go (x, y, diameter, "
-                         "height)"}} +
+                         "height)"},
+                {.name = "heading_at_goal",
+                 .kind = FieldKind::quantity,
+                 .target = &o.heading_at_goal,
+                 .help = "Arrive along this heading, counter-clockwise from +x (bare: deg), to "
+                         "within half the widest gap between the moves' headings (13.3 deg)",
+                 .quantity = QuantityKind::angle}} +
          fields(o.evaluation);
 }
 
@@ -97,7 +103,12 @@ RouteRun route(RouteInputs o) {
   for (const Soil& s : on.soils)
     tables.push_back(cost_table(run.vehicle, s, table_options));
   run.map = route_map(dem, on.map, std::move(tables), rocks, max_rock, half_width(run.vehicle));
-  run.result = plan_route(dem, run.map, points, {parse_cost(o.cost), 16});
+  RouteOptions route_options{parse_cost(o.cost), 16, std::nullopt};
+  if (!o.heading_at_goal.empty()) {
+    route_options.heading_at_goal =
+        option_quantity(spelled("--heading-at-goal"), o.heading_at_goal, QuantityKind::angle);
+  }
+  run.result = plan_route(dem, run.map, points, route_options);
   run.context = {run.vehicle, o.terrain, table_options.performance};
   return run;
 }

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <functional>
 #include <limits>
+#include <numbers>
 #include <queue>
 #include <utility>
 
@@ -166,8 +167,12 @@ class Search {
 
   // One leg from cell `from` to cell `to`: the cells in order, or empty with `nearest` the
   // expanded cell closest to the goal.
+  // With `arrive`, the last move's heading must be within `tolerance` of it [rad]: the goal is
+  // then a node of its own, reached from each cell one such move away at that cell's cost plus
+  // the move's, and the goal cell itself is an ordinary cell on the way.
   std::vector<std::size_t> leg(std::size_t from, std::size_t to, std::size_t& expanded,
-                               std::size_t& nearest) {
+                               std::size_t& nearest, std::optional<double> arrive = std::nullopt,
+                               double tolerance = 0.0) {
     const GridGeometry& g = map_.geometry;
     const std::size_t n = g.cells();
     g_.assign(n, kInf);
@@ -183,9 +188,21 @@ class Search {
     open.push({h(from), from});
     nearest = from;
     double nearest_d = kInf;
+    const std::size_t goal_node = n;  // the goal reached along an allowed heading
+    double goal_cost = kInf;
+    std::size_t goal_parent = n;
+    bool arrived = false;
+    const auto allowed = [&](const Move& m) {
+      return std::abs(std::remainder(m.heading - *arrive, 2.0 * std::numbers::pi)) <=
+             tolerance + 1e-12;
+    };
     while (!open.empty()) {
       const std::size_t i = open.top().second;
       open.pop();
+      if (i == goal_node) {
+        arrived = true;
+        break;
+      }
       if (closed_[i]) continue;
       closed_[i] = 1;
       ++expanded;
@@ -194,13 +211,21 @@ class Search {
         nearest_d = d;
         nearest = i;
       }
-      if (i == to) break;
+      if (i == to && !arrive) break;
       const std::size_t c = i % g.columns, r = i / g.columns;
       for (std::size_t k = 0; k < moves_.size(); ++k) {
         const Move& m = moves_[k];
         if (!inside(c, r, m)) continue;
         const std::size_t j = g.index(static_cast<std::size_t>(static_cast<long>(c) + m.dc),
                                       static_cast<std::size_t>(static_cast<long>(r) + m.dr));
+        if (arrive && j == to && allowed(m)) {
+          const MoveCost mc = cost<false>(c, r, m);
+          if (mc.ok && g_[i] + mc.cost < goal_cost) {
+            goal_cost = g_[i] + mc.cost;
+            goal_parent = i;
+            open.push({goal_cost, goal_node});
+          }
+        }
         if (closed_[j]) continue;
         const MoveCost mc = cost<false>(c, r, m);
         if (!mc.ok) continue;
@@ -211,6 +236,20 @@ class Search {
           open.push({gj + h(j), j});
         }
       }
+    }
+    if (arrive) {
+      if (!arrived) return {};
+      std::vector<std::size_t> cells{to};
+      for (std::size_t i = goal_parent;;) {
+        cells.push_back(i);
+        if (i == from) break;
+        const Move& m = moves_[parent_[i]];
+        const long c = static_cast<long>(i % g.columns) - m.dc;
+        const long r = static_cast<long>(i / g.columns) - m.dr;
+        i = g.index(static_cast<std::size_t>(c), static_cast<std::size_t>(r));
+      }
+      std::reverse(cells.begin(), cells.end());
+      return cells;
     }
     if (!closed_[to]) return {};
     std::vector<std::size_t> cells{to};
@@ -224,6 +263,9 @@ class Search {
     std::reverse(cells.begin(), cells.end());
     return cells;
   }
+
+  // Whether the last leg's search reached cell `i` by any heading.
+  bool reached(std::size_t i) const { return closed_[i] != 0; }
 
   // The move from cell a to the neighbouring cell b.
   const Move& move_between(std::size_t a, std::size_t b) const {
@@ -355,6 +397,17 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
   return m;
 }
 
+double arrival_tolerance(const GridGeometry& g, int connectivity) {
+  std::vector<double> headings;
+  for (const Move& m : moves_of(g, connectivity))
+    headings.push_back(m.heading);
+  std::sort(headings.begin(), headings.end());
+  double widest = 2.0 * std::numbers::pi - (headings.back() - headings.front());
+  for (std::size_t k = 1; k < headings.size(); ++k)
+    widest = std::max(widest, headings[k] - headings[k - 1]);
+  return 0.5 * widest;
+}
+
 RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
                        const std::vector<std::array<double, 2>>& points, const RouteOptions& o) {
   const auto started = std::chrono::steady_clock::now();
@@ -370,6 +423,8 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
     cells.push_back(cell_of(g, points[k], k, points.size()));
   RouteResult res;
   res.cost = o.cost;
+  res.heading_at_goal = o.heading_at_goal;
+  if (o.heading_at_goal) res.heading_tolerance = arrival_tolerance(g, o.connectivity);
   const auto finish = [&]() -> RouteResult {
     res.wall_time =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
@@ -385,10 +440,27 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
     return finish();
   }
   Search search(map, o);
+  const double tolerance = arrival_tolerance(g, o.connectivity);
+  if (o.heading_at_goal && !std::isfinite(*o.heading_at_goal)) {
+    throw InputError("route: the heading at the goal must be finite");
+  }
   std::vector<std::size_t> route{cells.front()};
   for (std::size_t k = 1; k < cells.size(); ++k) {
     std::size_t nearest = cells[k - 1];
-    const std::vector<std::size_t> leg = search.leg(cells[k - 1], cells[k], res.expanded, nearest);
+    const bool last = k + 1 == cells.size();
+    const std::vector<std::size_t> leg =
+        search.leg(cells[k - 1], cells[k], res.expanded, nearest,
+                   last ? o.heading_at_goal : std::nullopt, tolerance);
+    if (leg.empty() && last && o.heading_at_goal && search.reached(cells[k])) {
+      res.reason = "the goal ";
+      res.reason += point_text(points[k][0], points[k][1]);
+      res.reason += " is reachable, but not along a heading within ";
+      res.reason += format_number(tolerance * 180.0 / std::numbers::pi, 3);
+      res.reason += " deg of ";
+      res.reason += format_number(*o.heading_at_goal * 180.0 / std::numbers::pi, 4);
+      res.reason += " deg (no-go terrain or a slope too steep that way)";
+      return finish();
+    }
     if (leg.empty()) {
       const double nx = g.x(nearest % g.columns), ny = g.y(nearest / g.columns);
       res.reason = point_name(k, cells.size());

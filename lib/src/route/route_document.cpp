@@ -45,6 +45,9 @@ json::Value summary_json(const RouteResult& r, const RouteContext& c) {
   s["reason"] = r.status == RouteStatus::found ? json::Value(nullptr) : json::Value(r.reason);
   s["nearest"] =
       r.nearest ? json::Value(json::Array{(*r.nearest)[0], (*r.nearest)[1]}) : json::Value(nullptr);
+  s["heading_at_goal"] = r.heading_at_goal ? json::Value(*r.heading_at_goal) : json::Value(nullptr);
+  s["heading_tolerance"] =
+      r.heading_at_goal ? json::Value(r.heading_tolerance) : json::Value(nullptr);
   s["vehicle"] = c.vehicle.id;
   s["terrain"] = c.terrain;
   s["evaluation"] = evaluation_json(c.vehicle, c.performance);
@@ -88,6 +91,11 @@ std::string route_text(const RouteResult& r, const RouteMap& map, const RouteCon
          " J, time " + format_number(r.time) + " s; largest pitch " +
          format_number(r.max_pitch * kToDeg) + " deg, largest roll " +
          format_number(r.max_roll * kToDeg) + " deg\n";
+  if (r.heading_at_goal && !r.path.empty()) {
+    out += "Arrives heading " + format_number(r.path.back().heading * kToDeg) + " deg (asked " +
+           format_number(*r.heading_at_goal * kToDeg) + " deg, the moves allow within " +
+           format_number(r.heading_tolerance * kToDeg, 3) + " deg)\n";
+  }
   out += "Expanded " + std::to_string(r.expanded) + " cells in " + format_number(r.wall_time) +
          " s; " + std::to_string(r.path.size()) + " points\n\n";
   TextTable t;

@@ -28,6 +28,7 @@ struct RouteInputs {
   std::vector<std::string> via;   ///< "X,Y" each, in order
   std::string cost = "energy";    ///< energy, time or distance
   std::string rocks_csv;
+  std::string heading_at_goal;  ///< arrive along this heading (angle; bare: deg); empty: any
   EvaluationInputs evaluation;  ///< the speed, equilibrium, wheel model and multipass
 };
 

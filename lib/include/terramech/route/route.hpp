@@ -42,7 +42,14 @@ struct RouteMap {
 struct RouteOptions {
   RouteCost cost = RouteCost::energy;
   int connectivity = 16;  ///< 8, 16 or 32 moves per cell
+  /// Arrive at the goal along a move whose heading [rad, counter-clockwise from +x] is within
+  /// arrival_tolerance() of this one; empty: any heading.
+  std::optional<double> heading_at_goal;
 };
+
+/// How close to a requested arrival heading the last move comes at most [rad]: half the widest
+/// gap between neighbouring move headings (13.3 deg for 16 moves on square cells, 22.5 deg for 8).
+[[nodiscard]] double arrival_tolerance(const GridGeometry& geometry, int connectivity);
 
 /// One vertex of a route: a cell centre, with the move that arrives there (the first vertex
 /// with the first move).
@@ -66,14 +73,16 @@ struct RouteResult {
   std::string reason;                            ///< why no route: one line
   std::optional<std::array<double, 2>> nearest;  ///< no route: the reachable cell nearest the goal
   std::vector<RoutePoint> path;
-  double total_cost = 0.0;   ///< [J, s or m]
-  double length = 0.0;       ///< along the ground [m]
-  double energy = 0.0;       ///< [J]
-  double time = 0.0;         ///< at the vehicle's speed [s]
-  double max_pitch = 0.0;    ///< largest |pitch| over the cells crossed [rad]
-  double max_roll = 0.0;     ///< largest |roll| over the cells crossed [rad]
-  std::size_t expanded = 0;  ///< cells expanded
-  double wall_time = 0.0;    ///< [s]
+  double total_cost = 0.0;                ///< [J, s or m]
+  double length = 0.0;                    ///< along the ground [m]
+  double energy = 0.0;                    ///< [J]
+  double time = 0.0;                      ///< at the vehicle's speed [s]
+  double max_pitch = 0.0;                 ///< largest |pitch| over the cells crossed [rad]
+  double max_roll = 0.0;                  ///< largest |roll| over the cells crossed [rad]
+  std::optional<double> heading_at_goal;  ///< the arrival heading asked for [rad]
+  double heading_tolerance = 0.0;         ///< arrival_tolerance() when one was asked [rad]
+  std::size_t expanded = 0;               ///< cells expanded
+  double wall_time = 0.0;                 ///< [s]
 };
 
 /// The least-cost route through `points` (from, vias, to: map coordinates [m]) on `map`, whose
