@@ -38,4 +38,14 @@ std::string html_page_end() {
   return "</body>\n</html>\n";
 }
 
+std::string css_colour(const std::array<std::uint8_t, 3>& rgb) {
+  static constexpr char kDigits[] = "0123456789ABCDEF";
+  std::string out = "#";
+  for (const std::uint8_t v : rgb) {
+    out += kDigits[v >> 4];
+    out += kDigits[v & 15];
+  }
+  return out;
+}
+
 }  // namespace terramech::io

@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <cstdio>
 #include <filesystem>
 #include <numbers>
 #include <sstream>
@@ -27,12 +26,6 @@ constexpr double kDeg = 180.0 / std::numbers::pi;
 constexpr std::size_t kPageImageSide = 1024;
 
 using io::escape_html;
-
-std::string hex_colour(const std::array<std::uint8_t, 3>& c) {
-  char buf[8];
-  std::snprintf(buf, sizeof buf, "#%02X%02X%02X", c[0], c[1], c[2]);
-  return buf;
-}
 
 // A histogram of `values` in bins `width` wide from `lo`, as bars at the bin centres.
 io::PlotSeries histogram(const std::string& name, const std::vector<double>& values, double lo,
@@ -248,7 +241,7 @@ std::string render_page(const std::string& dem_name, const HeightGrid& dem,
     o << "<table class=\"legend\">\n<caption>Soils (Okabe-Ito colours times the hillshade)"
       << "</caption>\n<tr><th>colour</th><th>soil</th><th>cells [%]</th></tr>\n";
     for (std::size_t k = 0; k < soils->soils.size(); ++k) {
-      const std::string colour = hex_colour(soil_colour(k));
+      const std::string colour = io::css_colour(soil_colour(k));
       o << "<tr data-soil=\"" << escape_html(soils->soils[k])
         << "\"><td><span class=\"swatch\" style=\"background:" << colour << "\"></span> " << colour
         << "</td><td>" << escape_html(soils->soils[k]) << "</td><td class=\"num\">"

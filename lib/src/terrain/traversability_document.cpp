@@ -189,19 +189,7 @@ std::vector<std::uint8_t> traversability_rgb(const TraversabilityMap& map, const
   return rgb;
 }
 
-namespace {
-
-std::string hex(const std::array<std::uint8_t, 3>& c) {
-  static const char* digits = "0123456789ABCDEF";
-  std::string out = "#";
-  for (const auto v : c) {
-    out += digits[v >> 4];
-    out += digits[v & 15];
-  }
-  return out;
-}
-
-}  // namespace
+namespace {}  // namespace
 
 std::string traversability_page(const TraversabilityMap& map, const HeightGrid& dem,
                                 const Vehicle& vehicle, const std::string& dem_name,
@@ -258,7 +246,7 @@ std::string traversability_page(const TraversabilityMap& map, const HeightGrid& 
   for (const auto& [v, words] : rows) {
     const std::size_t n = map.count(v);
     o << "<tr data-verdict=\"" << verdict_word(v)
-      << "\"><td><span class=\"swatch\" style=\"background:" << hex(verdict_colour(v))
+      << "\"><td><span class=\"swatch\" style=\"background:" << io::css_colour(verdict_colour(v))
       << "\"></span></td><td>" << words << "</td><td class=\"num\">" << n
       << "</td><td class=\"num\">" << format_number(100.0 * static_cast<double>(n) / cells, 3)
       << "</td></tr>\n";
@@ -266,15 +254,16 @@ std::string traversability_page(const TraversabilityMap& map, const HeightGrid& 
   o << "</table>\n";
   if (totals.go > 0 && !(totals.max_energy_per_metre > lo)) {
     o << "<h2>Energy per metre of the go cells</h2>\n<p><span class=\"swatch\" style=\"background:"
-      << hex(cost_colour(0.5)) << "\"></span> every go cell: " << format_number(lo) << " J/m</p>\n";
+      << io::css_colour(cost_colour(0.5)) << "\"></span> every go cell: " << format_number(lo)
+      << " J/m</p>\n";
   } else if (totals.go > 0) {
     // The colour bar of the cost: the five stops as an SVG gradient, its ends labelled.
     o << "<h2>Energy per metre of the go cells</h2>\n<svg class=\"colourbar\" "
       << "xmlns=\"http://www.w3.org/2000/svg\" width=\"520\" height=\"60\" viewBox=\"0 0 520 60\">"
       << "<defs><linearGradient id=\"cost\">";
     for (int k = 0; k <= 4; ++k) {
-      o << "<stop offset=\"" << k * 25 << "%\" stop-color=\"" << hex(cost_colour(k / 4.0))
-        << "\"/>";
+      o << "<stop offset=\"" << k * 25 << "%\" stop-color=\""
+        << io::css_colour(cost_colour(k / 4.0)) << "\"/>";
     }
     o << "</linearGradient></defs><rect x=\"10\" y=\"5\" width=\"500\" height=\"25\" "
       << "fill=\"url(#cost)\" stroke=\"#444\"/><text x=\"10\" y=\"50\" font-size=\"13\">"

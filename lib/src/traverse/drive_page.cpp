@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <cstdio>
 #include <numbers>
 #include <sstream>
 
@@ -258,10 +257,8 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
     << (options.lookahead ? "the planned route dashed white" : "waypoints white") << ") and the "
     << "wheels' tracks (orange) over the hillshade coloured by soil";
   for (std::size_t k = 0; k < soils.soils.size(); ++k) {
-    const auto& c = soil_colour(k);
-    char colour[8];
-    std::snprintf(colour, sizeof colour, "#%02X%02X%02X", c[0], c[1], c[2]);
-    o << (k == 0 ? " (" : ", ") << "<span class=\"swatch\" style=\"background:" << colour
+    o << (k == 0 ? " (" : ", ")
+      << "<span class=\"swatch\" style=\"background:" << io::css_colour(soil_colour(k))
       << "\"></span> " << io::escape_html(soils.soils[k]);
   }
   o << (soils.soils.empty() ? "" : ")") << "; north up, " << format_number(g.width()) << " m x "

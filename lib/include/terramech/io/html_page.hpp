@@ -3,6 +3,8 @@
 // a self-contained document with the house stylesheet, so every page looks alike and a change
 // of style is made once.
 
+#include <array>
+#include <cstdint>
 #include <string>
 
 namespace terramech::io {
@@ -14,5 +16,8 @@ namespace terramech::io {
 
 /// The end of a page begun by html_page_start.
 [[nodiscard]] std::string html_page_end();
+
+/// An 8-bit RGB colour as CSS and SVG write it: `#RRGGBB` (upper-case hex).
+[[nodiscard]] std::string css_colour(const std::array<std::uint8_t, 3>& rgb);
 
 }  // namespace terramech::io
