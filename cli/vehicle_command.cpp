@@ -16,6 +16,7 @@
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_database.hpp"
+#include "terramech/vehicle/provenance.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 #include "terramech/vehicle/vehicle_json.hpp"
 
@@ -52,7 +53,9 @@ std::string running_gear(const Vehicle& v) {
 constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string grousers_text(const Grousers& g) {
-  return g.count > 0 ? std::to_string(g.count) + " of " + format_number(g.height) + " m" : "none";
+  if (g.count == 0) return "none";
+  return std::to_string(g.count) + (g.height > 0.0 ? " of " + format_number(g.height) + " m"
+                                                   : std::string(" of no given height"));
 }
 
 // `vehicle show` as text: every field of the file, one line each.
@@ -125,6 +128,28 @@ std::string vehicle_text(const Vehicle& v) {
   }
   if (v.wheel_test_data) out += "  test data  " + *v.wheel_test_data + "\n";
   if (!v.notes.empty()) out += "  notes      " + v.notes + "\n";
+  if (v.provenance.given) {
+    out += "  provenance where each value comes from\n";
+    for (const ProvenanceEntry& e : v.provenance.entries) {
+      out += "    ";
+      out += e.key;
+      out += ": ";
+      out += provenance_word(e.kind);
+      out += ": ";
+      out += e.text;
+      out += "\n";
+    }
+  } else {
+    out +=
+        "  provenance none given (the file's source is all it says of where its values come "
+        "from)\n";
+  }
+  // The values that no source states, as every report warns of them.
+  for (const std::string& w : provenance_warnings(v)) {
+    out += "warning: ";
+    out += w;
+    out += "\n";
+  }
   return out;
 }
 
@@ -133,8 +158,14 @@ int validate_files(const std::vector<std::filesystem::path>& files) {
   int invalid = 0;
   for (const auto& f : files) {
     try {
-      for (const std::string& w : read_vehicle_file(f).warnings)
+      const LoadedVehicle loaded = read_vehicle_file(f);
+      for (const std::string& w : loaded.warnings)
         std::cout << "warning: " << one_line(w) << "\n";
+      if (!loaded.vehicle.provenance.given) {
+        std::cout << "warning: " << one_line(f.string())
+                  << ": no provenance section, so nothing says which of its values are stated, "
+                     "derived or assumed (docs/vehicles.md, \"Provenance\")\n";
+      }
     } catch (const InputError& e) {
       std::cout << e.what() << "\n";
       ++invalid;

@@ -85,6 +85,7 @@ add_library(terramech
   src/io/yaml_edit.cpp
   src/vehicle/vehicle_file.cpp
   src/vehicle/vehicle_json.cpp
+  src/vehicle/provenance.cpp
   src/io/yaml_checks.cpp
   src/io/yaml_fields.cpp
   src/io/spec_parameters.cpp

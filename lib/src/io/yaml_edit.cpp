@@ -13,7 +13,8 @@ namespace terramech::detail {
 namespace {
 
 // Splits a dotted key into its YAML path: `assumed.<param>` and `uncertainty.<param>.<field>`
-// keep the parameter's own dots.
+// keep the parameter's own dots, and so do a vehicle file's `provenance.<key>` and
+// `provenance.<key>.<kind>`.
 std::vector<std::string> split_key(const std::string& key) {
   std::vector<std::string> parts;
   std::size_t start = 0;
@@ -24,6 +25,16 @@ std::vector<std::string> split_key(const std::string& key) {
   parts.push_back(key.substr(start));
   if (parts.size() > 2 && parts[0] == "assumed") {
     return {"assumed", key.substr(parts[0].size() + 1)};
+  }
+  // `provenance.<key>` and `provenance.<key>.<kind>` (a vehicle file's), the key a dotted one.
+  if (parts.size() > 2 && parts[0] == "provenance") {
+    const std::string& last = parts.back();
+    if (last == "stated" || last == "derived" || last == "assumed") {
+      return {"provenance",
+              key.substr(parts[0].size() + 1, key.size() - parts[0].size() - last.size() - 2),
+              last};
+    }
+    return {"provenance", key.substr(parts[0].size() + 1)};
   }
   if (parts.size() > 3 && parts[0] == "uncertainty") {
     const std::string last = parts.back();

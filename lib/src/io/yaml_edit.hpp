@@ -13,7 +13,8 @@ namespace terramech::detail {
 /// quoted when it must be; with `boolean`, `value` is `true` or `false` and written plain, a
 /// YAML boolean), or added when missing (with any missing sections, in block style).
 /// Under the `assumed` and `uncertainty` sections the parameter name is one key although it
-/// contains dots (`assumed.shear.cohesion`).
+/// contains dots (`assumed.shear.cohesion`), and under `provenance` the dotted key of a value
+/// (`provenance.wheels.width`, `provenance.wheels.width.derived`).
 /// @throws InputError when the key names a section, or a value cannot be edited in place
 [[nodiscard]] std::string set_yaml_value(const std::string& text, const std::string& dotted_key,
                                          const std::string& value, const std::string& origin,

@@ -36,8 +36,10 @@ std::string vehicle_line(const Vehicle& v) {
     const auto& w = *v.wheels;
     s << w.count << " wheels " << format_number(w.diameter) << " m x " << format_number(w.width)
       << " m, " << w.driven << " driven, " << w.per_rut << " per rut";
-    if (w.grousers.count > 0) {
+    if (w.grousers.count > 0 && w.grousers.height > 0.0) {
       s << ", " << w.grousers.count << " grousers of " << format_number(w.grousers.height) << " m";
+    } else if (w.grousers.count > 0) {
+      s << ", " << w.grousers.count << " grousers of no given height (modelled smooth)";
     }
   } else if (v.tracks) {
     const auto& t = *v.tracks;

@@ -664,7 +664,8 @@ std::string design_vehicle_yaml(const Study& study, const SynthesisResult& resul
       {"other_resistance", number(o.other_resistance_coefficient, "")}};
   for (const auto& [key, value] : evaluation)
     values.emplace_back("evaluation." + key, value);
-  return edit_vehicle_file(study.vehicle_file, id, values);
+  return edit_vehicle_file(study.vehicle_file, id, values,
+                           "the design of study " + study.id + " (terramech synth)");
 }
 
 }  // namespace terramech

@@ -1,5 +1,6 @@
 #include "terramech/vehicle/vehicle_file.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
@@ -43,11 +44,19 @@ int count(Fields& f, const std::string& key, int min) {
   return v;
 }
 
-Grousers read_grousers(Fields& parent) {
+// Grousers by count and height, or by count alone when no source gives the height: the
+// height is then left at 0 (the models take the rim as smooth) and its key listed in `unknown`.
+Grousers read_grousers(Fields& parent, std::vector<std::string>& unknown) {
   Grousers g;
   auto section = parent.optional_section("grousers");
   if (!section) return g;
   g.count = count(*section, "count", 0);
+  if (!section->has("height")) {
+    (void)section->optional_quantity("height", QuantityKind::length);
+    section->finish();
+    if (g.count > 0) unknown.push_back(section->dotted("height"));
+    return g;
+  }
   g.height = section->quantity("height", QuantityKind::length);
   section->require(g.height >= 0.0, "height", "zero or positive", format_number(g.height) + " m");
   section->require(g.count > 0 || g.height == 0.0, "count", "positive when height is positive",
@@ -80,7 +89,8 @@ std::optional<MotorEnvelope> read_motor(Fields& parent) {
 }
 
 // `test_data: FILE.csv`, a path relative to the vehicle file's directory.
-WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::string>& test_data) {
+WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::string>& test_data,
+                     std::vector<std::string>& unknown) {
   WheelSet w;
   if (auto file = f.optional_string("test_data")) {
     f.require(!file->empty(), "test_data", "the path of a wheel test data file (CSV)", "\"\"");
@@ -100,7 +110,7 @@ WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::str
     f.require(w.driven <= w.count, "driven", "at most count (" + std::to_string(w.count) + ")",
               std::to_string(w.driven));
   }
-  w.grousers = read_grousers(f);
+  w.grousers = read_grousers(f, unknown);
   w.motor = read_motor(f);
   if (auto per_rut = f.optional_integer("per_rut")) {
     f.require(*per_rut >= 1 && *per_rut <= w.count && w.count % *per_rut == 0, "per_rut",
@@ -111,12 +121,12 @@ WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::str
   return w;
 }
 
-TrackSet read_tracks(Fields f) {
+TrackSet read_tracks(Fields f, std::vector<std::string>& unknown) {
   TrackSet t;
   t.count = count(f, "count", 1);
   t.contact_length = positive_length(f, "contact_length");
   t.width = positive_length(f, "width");
-  t.grousers = read_grousers(f);
+  t.grousers = read_grousers(f, unknown);
   f.finish();
   return t;
 }
@@ -254,6 +264,155 @@ VehicleEvaluation read_evaluation(Fields f, const std::string& origin) {
   return e;
 }
 
+// A value of the file, as a dotted key and its node.
+struct FileValue {
+  std::string key;
+  YAML::Node node;
+};
+
+// Keys of a vehicle file that are not values of the vehicle: its descriptions, the provenance
+// itself, the options it is evaluated with and the chassis's free-text `assumed`.
+bool describes(const std::string& key) {
+  for (const char* k : {"id", "name", "source", "notes", "provenance", "evaluation"}) {
+    if (key == k || key.starts_with(std::string(k) + ".")) return true;
+  }
+  return key == "chassis.assumed";
+}
+
+// Every value of the file (sections recursed; a list, such as the wheel positions, is one
+// value), in the file's order, and the sections passed on the way.
+void file_values(const YAML::Node& map, const std::string& prefix, std::vector<FileValue>& values,
+                 std::vector<std::string>& sections) {
+  for (auto it = map.begin(); it != map.end(); ++it) {
+    if (!it->first.IsScalar()) continue;
+    const std::string key = prefix.empty() ? it->first.Scalar() : prefix + "." + it->first.Scalar();
+    if (describes(key)) continue;
+    if (it->second.IsMap()) {
+      sections.push_back(key);
+      file_values(it->second, key, values, sections);
+    } else {
+      values.push_back({key, it->second});
+    }
+  }
+}
+
+// A number with its unit, a bare number or a list of them: a value that needs a provenance.
+bool is_number(const YAML::Node& node) {
+  if (node.IsSequence()) return true;
+  if (!node.IsScalar() || node.Scalar().empty()) return false;
+  const char c = node.Scalar().front();
+  return (c >= '0' && c <= '9') || c == '-' || c == '+' || c == '.';
+}
+
+std::string trimmed(const std::string& s) {
+  const auto first = s.find_first_not_of(" \t");
+  if (first == std::string::npos) return "";
+  return s.substr(first, s.find_last_not_of(" \t") - first + 1);
+}
+
+// One entry: `{stated: SOURCE}`, `{derived: HOW}` or `{assumed: WHY}`, or the same as one
+// string (`"stated: SOURCE"`).
+ProvenanceEntry read_provenance_entry(const Fields& f, const std::string& key,
+                                      const YAML::Node& node) {
+  const std::string allowed =
+      "one of stated: SOURCE, derived: HOW or assumed: WHY (a mapping of one of the three "
+      "words to its text)";
+  std::string word, text, given;
+  if (node.IsMap() && node.size() == 1 && node.begin()->first.IsScalar() &&
+      node.begin()->second.IsScalar()) {
+    word = node.begin()->first.Scalar();
+    text = node.begin()->second.Scalar();
+    given = "a mapping of \"" + word + "\"";
+  } else if (node.IsScalar()) {
+    const std::string& all = node.Scalar();
+    const auto colon = all.find(':');
+    word = trimmed(all.substr(0, colon));
+    if (colon != std::string::npos) text = all.substr(colon + 1);
+    given = "\"" + all + "\"";
+  } else if (node.IsMap()) {
+    given = "a mapping of " + std::to_string(node.size()) + (node.size() == 1 ? " key" : " keys");
+  } else {
+    given = detail::given(node);
+  }
+  ProvenanceEntry e;
+  e.key = key;
+  if (word == "stated") {
+    e.kind = ProvenanceKind::stated;
+  } else if (word == "derived") {
+    e.kind = ProvenanceKind::derived;
+  } else if (word == "assumed") {
+    e.kind = ProvenanceKind::assumed;
+  } else {
+    f.fail(key, "must be " + allowed + ", got " + given);
+  }
+  e.text = trimmed(text);
+  if (e.text.empty()) {
+    f.fail(key, "must give its " +
+                    std::string(e.kind == ProvenanceKind::stated    ? "source"
+                                : e.kind == ProvenanceKind::derived ? "derivation"
+                                                                    : "reason") +
+                    " after \"" + word + ":\", got nothing");
+  }
+  return e;
+}
+
+// The `provenance:` section: an entry for every number of the file (`root`), and none for a
+// key the file does not have.
+std::vector<ProvenanceEntry> read_provenance(Fields f, const YAML::Node& node,
+                                             const YAML::Node& root, const std::string& origin) {
+  std::vector<FileValue> values;
+  std::vector<std::string> sections;
+  file_values(root, "", values, sections);
+  std::vector<std::string> keys;
+  for (const FileValue& v : values)
+    keys.push_back(v.key);
+  std::vector<ProvenanceEntry> entries;
+  for (auto it = node.begin(); it != node.end(); ++it) {
+    const std::string key = it->first.IsScalar() ? it->first.Scalar() : std::string("?");
+    (void)f.node(key);
+    const auto value = std::find_if(values.begin(), values.end(),
+                                    [&](const FileValue& v) { return v.key == key; });
+    if (value == values.end()) {
+      if (describes(key)) {
+        f.fail(key,
+               "is not a value of the vehicle (id, name, source, notes, evaluation and "
+               "chassis.assumed need no provenance)");
+      }
+      if (std::find(sections.begin(), sections.end(), key) != sections.end()) {
+        std::string inside;
+        for (const std::string& k : keys) {
+          if (!k.starts_with(key + ".")) continue;
+          if (!inside.empty()) inside += ", ";
+          inside += k;
+        }
+        f.fail(key, "names a section; give an entry for each of its values (" + inside + ")");
+      }
+      const std::string near = nearest(key, keys);
+      f.fail(key, "the file has no value " + key +
+                      (near.empty() ? std::string(" (an entry names a key of the file)")
+                                    : " (did you mean \"" + near + "\"?)"));
+    }
+    ProvenanceEntry e = read_provenance_entry(f, key, it->second);
+    if (value->node.IsScalar()) e.value = value->node.Scalar();
+    entries.push_back(std::move(e));
+  }
+  for (const FileValue& v : values) {
+    if (!is_number(v.node)) continue;
+    const bool covered = std::any_of(entries.begin(), entries.end(),
+                                     [&](const ProvenanceEntry& e) { return e.key == v.key; });
+    if (!covered) {
+      const auto mark = v.node.Mark();
+      throw InputError(origin + ":" + std::to_string(mark.line >= 0 ? mark.line + 1 : 1) + ": " +
+                       v.key +
+                       ": has no provenance entry; with a provenance section every number of "
+                       "the file says where it comes from: add \"" +
+                       v.key + ": {stated: SOURCE}\" (or derived: HOW, or assumed: WHY) to it");
+    }
+  }
+  f.finish();
+  return entries;
+}
+
 // How the id of a vehicle is found.
 enum class IdRule {
   strict,     // `id` is required and must equal the expected id (when one is given)
@@ -315,10 +474,10 @@ LoadedVehicle read_vehicle(const YAML::Node& root, const std::string& origin,
   const std::string locomotion = f.string("locomotion");
   if (locomotion == "wheeled") {
     v.locomotion = Locomotion::wheeled;
-    v.wheels = read_wheels(f.section("wheels"), origin, v.wheel_test_data);
+    v.wheels = read_wheels(f.section("wheels"), origin, v.wheel_test_data, v.provenance.unknown);
   } else if (locomotion == "tracked") {
     v.locomotion = Locomotion::tracked;
-    v.tracks = read_tracks(f.section("tracks"));
+    v.tracks = read_tracks(f.section("tracks"), v.provenance.unknown);
   } else if (locomotion == "legged") {
     v.locomotion = Locomotion::legged;
     v.legs = read_legs(f.section("legs"));
@@ -334,6 +493,8 @@ LoadedVehicle read_vehicle(const YAML::Node& root, const std::string& origin,
     v.steering = detail::read_steering(*st, v.locomotion);
   if (auto e = f.optional_section("evaluation")) v.evaluation = read_evaluation(*e, origin);
   if (auto notes = f.optional_string("notes")) v.notes = *notes;
+  v.provenance.given = f.has("provenance");
+  if (v.provenance.given) (void)f.node("provenance");
   // The running gear of the other kinds of locomotion is not allowed beside the chosen one.
   for (const char* other : {"wheels", "tracks", "legs"}) {
     const bool chosen = (v.locomotion == Locomotion::wheeled && std::string(other) == "wheels") ||
@@ -344,6 +505,11 @@ LoadedVehicle read_vehicle(const YAML::Node& root, const std::string& origin,
     }
   }
   f.finish({"wheels", "tracks", "legs"});
+  // Last, when every key is known to be one of the schema's.
+  if (v.provenance.given) {
+    v.provenance.entries =
+        read_provenance(f.section("provenance"), root["provenance"], root, origin);
+  }
   return loaded;
 }
 
@@ -410,14 +576,32 @@ Vehicle load_vehicle_file(const std::filesystem::path& path) {
 }
 
 std::string edit_vehicle_file(const std::filesystem::path& template_file, const std::string& id,
-                              const std::vector<std::pair<std::string, std::string>>& values) {
+                              const std::vector<std::pair<std::string, std::string>>& values,
+                              const std::string& why) {
   std::string yaml = read_input_file(template_file);
   const std::string origin = template_file.string();
   yaml = detail::set_yaml_value(yaml, "id", id, origin);
+  const std::string because = !why.empty()
+                                  ? why
+                                  : "set for vehicle " + id + " in place of the value of " +
+                                        template_file.filename().string();
   for (const auto& [key, value] : values) {
     // The file's one boolean, written as a YAML boolean (`multipass: false`).
     const bool boolean = key == "evaluation.multipass" && (value == "true" || value == "false");
     yaml = detail::set_yaml_value(yaml, key, value, origin, boolean);
+    // A value set here is no longer the template's source's: its provenance says so.
+    if (describes(key)) continue;
+    const YAML::Node provenance = detail::load_yaml_text(yaml, origin)["provenance"];
+    if (!provenance.IsMap()) continue;
+    const YAML::Node entry = provenance[key];
+    if (entry.IsDefined() && entry.IsMap() && entry.size() == 1 &&
+        entry.begin()->first.IsScalar()) {
+      const std::string kind = "provenance." + key + "." + entry.begin()->first.Scalar();
+      yaml = detail::set_yaml_value(yaml, kind, because, origin);
+      yaml = detail::rename_yaml_key(yaml, kind, "assumed", origin);
+    } else {
+      yaml = detail::set_yaml_value(yaml, "provenance." + key, "assumed: " + because, origin);
+    }
   }
   (void)parse_vehicle(yaml, id + ".yaml", id);
   return yaml;

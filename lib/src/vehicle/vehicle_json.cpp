@@ -1,6 +1,10 @@
 #include "terramech/vehicle/vehicle_json.hpp"
 
+#include <algorithm>
 #include <optional>
+#include <string>
+
+#include "terramech/vehicle/provenance.hpp"
 
 namespace terramech {
 namespace {
@@ -9,8 +13,13 @@ json::Value optional_number(const std::optional<double>& v) {
   return v ? json::Value(*v) : json::Value(nullptr);
 }
 
-json::Value grousers_json(const Grousers& g) {
-  return json::Object{{"count", g.count}, {"height", g.height}};
+// The height is null for grousers given by count alone (`unknown` lists `<prefix>.height`).
+json::Value grousers_json(const Grousers& g, const Vehicle& v, const std::string& prefix) {
+  const auto& unknown = v.provenance.unknown;
+  const bool no_height = g.height == 0.0 && std::find(unknown.begin(), unknown.end(),
+                                                      prefix + ".height") != unknown.end();
+  return json::Object{{"count", g.count},
+                      {"height", no_height ? json::Value(nullptr) : json::Value(g.height)}};
 }
 
 json::Value motor_json(const std::optional<MotorEnvelope>& m) {
@@ -50,19 +59,21 @@ json::Value vehicle_json(const Vehicle& v) {
   out.emplace_back("locomotion", locomotion);
   if (v.wheels) {
     const WheelSet& w = *v.wheels;
-    out.emplace_back("wheels", json::Object{{"count", w.count},
-                                            {"diameter", w.diameter},
-                                            {"width", w.width},
-                                            {"driven", w.driven},
-                                            {"per_rut", w.per_rut},
-                                            {"grousers", grousers_json(w.grousers)},
-                                            {"motor", motor_json(w.motor)}});
+    out.emplace_back("wheels",
+                     json::Object{{"count", w.count},
+                                  {"diameter", w.diameter},
+                                  {"width", w.width},
+                                  {"driven", w.driven},
+                                  {"per_rut", w.per_rut},
+                                  {"grousers", grousers_json(w.grousers, v, "wheels.grousers")},
+                                  {"motor", motor_json(w.motor)}});
   } else if (v.tracks) {
     const TrackSet& t = *v.tracks;
-    out.emplace_back("tracks", json::Object{{"count", t.count},
-                                            {"contact_length", t.contact_length},
-                                            {"width", t.width},
-                                            {"grousers", grousers_json(t.grousers)}});
+    out.emplace_back("tracks",
+                     json::Object{{"count", t.count},
+                                  {"contact_length", t.contact_length},
+                                  {"width", t.width},
+                                  {"grousers", grousers_json(t.grousers, v, "tracks.grousers")}});
   } else if (v.legs) {
     const LegSet& l = *v.legs;
     out.emplace_back("legs", json::Object{{"count", l.count},
@@ -101,6 +112,14 @@ json::Value vehicle_json(const Vehicle& v) {
                                              {"assumed", c.assumed}});
   } else {
     out.emplace_back("chassis", nullptr);
+  }
+  if (v.provenance.given) {
+    auto entries = json::object(v.provenance.entries.size());
+    for (const ProvenanceEntry& e : v.provenance.entries)
+      entries.emplace_back(e.key, json::Object{{provenance_word(e.kind), e.text}});
+    out.emplace_back("provenance", json::Value(std::move(entries)));
+  } else {
+    out.emplace_back("provenance", nullptr);
   }
   out.emplace_back("wheel_test_data",
                    v.wheel_test_data ? json::Value(*v.wheel_test_data) : json::Value(nullptr));

@@ -107,7 +107,34 @@ struct Chassis {
   /// rear wheels and the rocker's where the front wheel carries a third of its side.
   std::optional<double> rocker_pivot;
   std::optional<double> bogie_pivot;
-  std::string assumed;  ///< which of these values are assumed, in words
+  /// Which of these values are assumed, in words (the older form of a `provenance:` entry; the
+  /// shipped files use provenance).
+  std::string assumed;
+};
+
+/// Where a value of a vehicle file comes from (docs/vehicles.md, "Provenance").
+enum class ProvenanceKind {
+  stated,   ///< a source gives the number: `stated: SOURCE`
+  derived,  ///< computed from stated numbers: `derived: HOW`
+  assumed,  ///< no source gives it; chosen: `assumed: WHY`
+};
+
+/// One entry of a vehicle file's `provenance:` section.
+struct ProvenanceEntry {
+  std::string key;  ///< dotted key of the value (`wheels.width`, `chassis.bogie_pivot`)
+  ProvenanceKind kind = ProvenanceKind::stated;
+  std::string text;   ///< the source, the derivation or the reason
+  std::string value;  ///< the value as the file writes it (`33 cm`); empty for a list
+};
+
+/// The `provenance:` section of a vehicle file, and the values its sources do not give.
+struct VehicleProvenance {
+  bool given = false;                    ///< the file has a `provenance:` section
+  std::vector<ProvenanceEntry> entries;  ///< in the file's order
+  /// Values the file leaves out though it gives their section, because no source gives them:
+  /// `wheels.grousers.height` for grousers given by their count alone (the models then take
+  /// the wheel as smooth).
+  std::vector<std::string> unknown;
 };
 
 /// How the vehicle is to be evaluated (the `evaluation:` section of its file, which
@@ -145,6 +172,7 @@ struct Vehicle {
   /// file's directory): the wheel model unless another is asked for.
   std::optional<std::string> wheel_test_data;
   std::optional<VehicleEvaluation> evaluation;  ///< `evaluation:`, when the file has one
+  VehicleProvenance provenance;                 ///< where each value comes from
   std::string notes;
 };
 

@@ -39,13 +39,15 @@ struct LoadedVehicle {
 /// The vehicle file `template_file` with `id` and each dotted key of `values` set (values as
 /// YAML scalars, units included: `0.05 m`; a missing key is added, with its section) and all
 /// else of the file kept as written (comments, layout, units): how a derived vehicle, such as
-/// the design of a study, is written. Validated as a vehicle file of id `id` before it is
-/// returned.
+/// the design of a study, is written. In a file with a `provenance:` section each value set
+/// (not the name, notes or evaluation options) gets the entry `assumed: WHY`, `why` or by
+/// default "set for vehicle ID in place of the value of FILE", in place of the template's.
+/// Validated as a vehicle file of id `id` before it is returned.
 /// @throws InputError when the file cannot be read, a key names a section, or the result
 ///   does not validate
 [[nodiscard]] std::string edit_vehicle_file(
     const std::filesystem::path& template_file, const std::string& id,
-    const std::vector<std::pair<std::string, std::string>>& values);
+    const std::vector<std::pair<std::string, std::string>>& values, const std::string& why = "");
 
 /// The gravity [m/s^2] of a named body (`earth`, `mars`, `moon`).
 /// @throws InputError for any other name
