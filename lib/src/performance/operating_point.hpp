@@ -9,6 +9,8 @@
 
 #include "terramech/io/format.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/vehicle/provenance.hpp"
+#include "vehicle/wheel_layout.hpp"
 
 namespace terramech::detail {
 
@@ -89,10 +91,9 @@ inline void finish_operating_point(VehiclePerformance& p, const PerformanceOptio
   }
 }
 
-/// The warnings both wheel models give, each once: tip-over, the load split, cannot climb with
-/// its shortfall, and a forced slip that does not balance.
-inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool transferred,
-                                const PerformanceOptions& o) {
+/// The warnings of add_common_warnings but the vehicle's provenance.
+inline void add_balance_warnings(VehiclePerformance& p, const Vehicle& v, bool transferred,
+                                 const PerformanceOptions& o) {
   const OperatingPoint& op = p.operating_point;
   if (p.tipped) {
     p.warnings.push_back(
@@ -115,7 +116,15 @@ inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool tr
       break;
     }
   }
-  if (v.locomotion == Locomotion::wheeled && v.wheels->per_rut > 1 && !transferred) {
+  const std::optional<RockerSide> rocker = rocker_bogie_side(v);
+  if (rocker && !transferred) {
+    bool lifts = false;
+    const auto n = rocker_bogie_loads(*rocker, 1.0, 0.0, 0.0, std::nullopt, lifts);
+    p.warnings.push_back(
+        "rocker-bogie loads are the lever-arm shares of its pivots, front/middle/rear " +
+        format_number(n[0], 3) + "/" + format_number(n[1], 3) + "/" + format_number(n[2], 3) +
+        " of a side (the vehicle file gives no cg_height for load transfer)");
+  } else if (v.locomotion == Locomotion::wheeled && v.wheels->per_rut > 1 && !transferred) {
     const bool no_base = !v.geometry.wheelbase;
     const bool no_cg = !v.geometry.cg_height;
     p.warnings.push_back(std::string("loads split equally between axles (the vehicle file gives "
@@ -154,6 +163,16 @@ inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool tr
         format_number(op.common_slip, 3) +
         " (as the traverse does); the figures are the common equilibrium's");
   }
+}
+
+/// The warnings both wheel models give, each once: tip-over, the load split, cannot climb with
+/// its shortfall, a forced slip that does not balance, and last the vehicle's values that no
+/// source states (provenance_warnings).
+inline void add_common_warnings(VehiclePerformance& p, const Vehicle& v, bool transferred,
+                                const PerformanceOptions& o) {
+  add_balance_warnings(p, v, transferred, o);
+  for (std::string& w : provenance_warnings(v))
+    p.warnings.push_back(std::move(w));
 }
 
 }  // namespace terramech::detail

@@ -13,6 +13,7 @@
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/traverse/pass_map.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
+#include "terramech/vehicle/provenance.hpp"
 #include "traverse/drive_phases.hpp"
 #include "traverse/side_slip.hpp"
 #include "traverse/slip_wheels.hpp"
@@ -212,9 +213,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         "integrals have no rut memory)");
   }
   const bool rocker = v.chassis && v.chassis->suspension == Chassis::Suspension::rocker_bogie;
-  if (v.chassis && !v.chassis->assumed.empty()) {
-    result.warnings.push_back("chassis values assumed: " + v.chassis->assumed);
-  }
+  // The vehicle's values that no source states (derived, assumed, not given).
+  for (std::string& warning : provenance_warnings(v))
+    result.warnings.push_back(std::move(warning));
   const double tip_roll = v.geometry.cg_height && result.track_width > 0.0
                               ? std::atan(0.5 * result.track_width / *v.geometry.cg_height)
                               : 0.5 * std::numbers::pi;

@@ -12,6 +12,18 @@ RockerSide rocker_side(const Chassis& c, double front, double middle, double rea
   return s;
 }
 
+std::optional<RockerSide> rocker_bogie_side(const Vehicle& v) {
+  if (!v.chassis || v.chassis->suspension != Chassis::Suspension::rocker_bogie || !v.wheels ||
+      v.wheels->per_rut != 3) {
+    return std::nullopt;
+  }
+  const auto& p = v.chassis->wheel_positions;
+  if (p.size() >= 3) return rocker_side(*v.chassis, p[0][0], p[1][0], p[2][0]);
+  if (!v.geometry.wheelbase) return std::nullopt;
+  const double l = *v.geometry.wheelbase;
+  return rocker_side(*v.chassis, 0.5 * l, 0.0, -0.5 * l);
+}
+
 std::array<double, 3> rocker_bogie_loads(const RockerSide& side, double normal, double tan_theta,
                                          double radius, std::optional<double> cg_height,
                                          bool& lifts) {
@@ -43,20 +55,18 @@ void axle_loads(const Vehicle& v, int axles, double normal_total, double along_s
   loads.assign(static_cast<std::size_t>(axles), normal_total / axles);
   transferred = false;
   tipped = false;
-  if (axles < 2 || !v.geometry.wheelbase || !v.geometry.cg_height) return;
-  transferred = true;
-  if (v.chassis && v.chassis->suspension == Chassis::Suspension::rocker_bogie && axles == 3) {
-    // The rocker-bogie's own statics, per side alike.
-    const auto& p = v.chassis->wheel_positions;
-    const double l = *v.geometry.wheelbase;
-    const RockerSide side = p.size() >= 3 ? rocker_side(*v.chassis, p[0][0], p[1][0], p[2][0])
-                                          : rocker_side(*v.chassis, 0.5 * l, 0.0, -0.5 * l);
+  if (const std::optional<RockerSide> side = rocker_bogie_side(v)) {
+    // The rocker-bogie's own statics, per side alike: with a CG height the moment balances
+    // on the slope, without one the lever-arm shares of its pivots.
+    transferred = v.geometry.cg_height.has_value();
     const double tan_theta = normal_total > 0.0 ? along_slope / normal_total : 0.0;
-    const auto n = rocker_bogie_loads(side, normal_total, tan_theta, 0.5 * v.wheels->diameter,
+    const auto n = rocker_bogie_loads(*side, normal_total, tan_theta, 0.5 * v.wheels->diameter,
                                       v.geometry.cg_height, tipped);
     loads.assign(n.begin(), n.end());
     return;
   }
+  if (axles < 2 || !v.geometry.wheelbase || !v.geometry.cg_height) return;
+  transferred = true;
   const double l = *v.geometry.wheelbase;
   const double moment = -along_slope * *v.geometry.cg_height;  // sum N_k x_k must equal this
   // Axle positions x_k = L/2 - L k/(n - 1), forward (uphill) positive.

@@ -33,6 +33,11 @@ struct RockerSide {
 /// where the front wheel carries a third of the side.
 [[nodiscard]] RockerSide rocker_side(const Chassis& c, double front, double middle, double rear);
 
+/// The pivots and wheels of a side of `v` when it is a rocker-bogie (six wheels, three a rut)
+/// whose wheels can be placed: by its `wheel_positions` (the first rut), else at `+-L/2` and 0
+/// from its wheelbase L; nullopt otherwise.
+[[nodiscard]] std::optional<RockerSide> rocker_bogie_side(const Vehicle& v);
+
 /// The normal loads [N] of the front, middle and rear wheels of a side carrying `normal` [N]
 /// on an incline with `tan_theta` [-] (> 0 nose up), wheels of radius `radius` [m], and the CG
 /// `cg_height` [m] above the ground over the rocker pivot. Moment balances of the rocker and
@@ -51,8 +56,10 @@ struct RockerSide {
 
 /// The wheels of `v` carrying `normal_total` [N] with `along_slope` [N] of weight along the
 /// slope: equal axle loads, or with wheelbase and CG height the equal-stiffness distribution
-/// with lift-off of the front axles. `transferred` says which; `tipped` that the vehicle tips
-/// over backwards (the rear axle alone cannot balance the moment).
+/// with lift-off of the front axles. A rocker-bogie (rocker_bogie_side) has its own statics
+/// instead: rocker_bogie_loads, the lever-arm shares of its pivots without a CG height.
+/// `transferred` says that the loads move with the slope (a CG height is known); `tipped` that
+/// the vehicle tips over backwards (the rear axle alone cannot balance the moment).
 [[nodiscard]] std::vector<WheelSlot> wheel_layout(const Vehicle& v, double normal_total,
                                                   double along_slope, bool& transferred,
                                                   bool& tipped);
