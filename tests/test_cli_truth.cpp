@@ -211,10 +211,16 @@ TEST_CASE("vehicle show has --format text or json and every field, and validate 
   CHECK(w.at("grousers").at("count").is_number_integer());
   CHECK(j.at("steering").is_null());  // the file gives none
   CHECK(j.at("chassis").at("suspension").get<std::string>() == "rocker-bogie");
-  CHECK_THAT(j.at("chassis").at("assumed").get<std::string>(), Contains("pivots"));
+  // The pivots' assumption, once the chassis's free text, is in the provenance (issue 34).
+  CHECK(j.at("chassis").at("assumed").get<std::string>().empty());
+  CHECK_THAT(j.at("provenance").at("chassis.bogie_pivot").at("assumed").get<std::string>(),
+             Contains("no source gives it"));
   TempDir steered;
   std::string text = slurp(kSource + "/vehicles/curiosity.yaml");
   text.replace(text.find("chassis:"), 0, "steering: {type: ackermann, max_steer_angle: 30 deg}\n");
+  // A number added to a file with provenance needs its entry.
+  text.replace(text.find("provenance:\n") + 12, 0,
+               "  steering.max_steer_angle: {assumed: a test of steering}\n");
   const auto file = steered.write("steered.yaml", text);
   r = run(kCli, {"vehicle", "show", file.string(), "--format", "json"});
   INFO(r.err);

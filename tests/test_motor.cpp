@@ -71,6 +71,12 @@ TEST_CASE("a vehicle file's wheels.motor is read with its units, and bad ones ar
     const auto at = text.find("  per_rut: 3\n");
     REQUIRE(at != std::string::npos);
     text.insert(at, "  motor: " + motor + "\n");
+    // Curiosity's file has a provenance section, so each number added needs its entry.
+    for (const std::string key : {"stall_torque", "max_power", "no_load_speed"}) {
+      if (motor.find(key + ":") == std::string::npos) continue;
+      text.insert(text.find("provenance:\n") + 12,
+                  "  wheels.motor." + key + ": {assumed: a test}\n");
+    }
     return text;
   };
   const Vehicle v =

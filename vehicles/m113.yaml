@@ -13,4 +13,21 @@ geometry:
   ground_clearance: 40.9 cm
   length: 4.864 m
   width: 2.686 m
+provenance:
+  mass:
+    stated: AFV Database, combat weight 10,400 kg
+  tracks.count:
+    stated: AFV Database, 63 shoes left and 64 right (a track a side)
+  tracks.contact_length:
+    stated: AFV Database, ground contact length 2.67 m
+  tracks.width:
+    stated: AFV Database, T130E1 track 0.38 m wide
+  geometry.track_width:
+    stated: AFV Database, tread 2.16 m
+  geometry.ground_clearance:
+    stated: AFV Database, 0.409 m
+  geometry.length:
+    stated: AFV Database, 4.864 m
+  geometry.width:
+    stated: AFV Database, 2.686 m
 notes: "Secondary source (AFV Database), not a US Army technical manual. Torsion-bar suspension, 5 dual road wheels per side, front drive sprocket, rear idler, no return rollers. Track width is the shoe width; geometry track_width is the tread (centre-to-centre spacing of the tracks). Check (derived): 10,400 kg / (2 x 0.38 m x 2.67 m) = 5.13 t/m^2 = 0.51 kg/cm^2, consistent with the published nominal ground pressure. No grousers are modelled: the shoe grouser height was not found. Later variants are heavier (M113A3 about 12,338 kg, ground clearance 0.434 m, power-projection.com). Centre-of-gravity height not found."

@@ -9,4 +9,15 @@ wheels:
   diameter: 30 cm
   width: 15 cm
   per_rut: 3
+provenance:
+  mass:
+    stated: roverdevkit rovers.yaml (citing Di et al. 2020 and Ding et al. 2022) and Jia Yang via Xinhua (bkzs.com.cn), 135 kg
+  wheels.count:
+    stated: Space.com infographic, a six-wheeled rocker-bogie
+  wheels.diameter:
+    derived: twice roverdevkit's wheel radius of 0.15 m (marked published, citing Di et al. 2020; not checked against the paper)
+  wheels.width:
+    stated: roverdevkit rovers.yaml, 0.15 m (marked published, citing Di et al. 2020; not checked against the paper)
+  wheels.per_rut:
+    derived: six wheels on a rocker-bogie, in two lines of three
 notes: "PROVISIONAL. The wheel diameter and width come only from a GitHub data file (roverdevkit); its cited primary papers (Di et al. 2020, Icarus; Jia et al. 2018, Acta Astronautica) were not retrieved, so the values could not be checked against them. Diameter 30 cm is derived from the 0.15 m radius. The wheels are wire-mesh treads on fixed spokes with grousers, but the grouser count and height were not found (roverdevkit's 18 x 12 mm is marked imputed), so no grousers are modelled. driven is left at the default (all); the retrieved sources say only that the four corner wheels have steering motors, not how many wheels are driven. per_rut 3 follows from the rocker-bogie layout of two lines of three wheels. Yutu (Chang'e-3) is usually given as 140 kg (SASTIND design mass) or 120 kg (NSSDC/Britannica). Overall size 1.5 x 1.0 x 1.0 m (Wikipedia, order of axes not stated), so no geometry is given. Wheelbase, track, ground clearance and CG height not found."
