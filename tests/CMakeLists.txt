@@ -7,6 +7,7 @@ set(TERRAMECH_TESTS
   test_quantity
   test_soil_file
   test_vehicle_file
+  test_provenance
   test_pressure_sinkage
   test_bearing_capacity
   test_bulldozing
@@ -64,6 +65,8 @@ foreach(name IN LISTS TERRAMECH_TESTS)
 endforeach()
 # The traverse's phases are tested through their internal header (lib/src/traverse/).
 target_include_directories(test_drive_phases PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
+# Reads the shipped vehicle files with yaml-cpp directly, apart from the loader.
+target_link_libraries(test_provenance PRIVATE ${TERRAMECH_YAML_CPP_LINK})
 # The raster tests write and inspect files with GDAL directly too.
 target_link_libraries(test_raster_io PRIVATE GDAL::GDAL)
 
@@ -73,7 +76,7 @@ if(TERRAMECH_BUILD_CLI)
       test_synthesis test_sweep test_cli_terrain_generate test_cli_drive test_cli_test_data
       test_cli_fit test_cli_outputs test_cli_what_if test_cli_startup test_cli_help
       test_cli_hostile_files test_cli_messages test_one_answer test_cli_truth test_cli_route
-      test_cli_gis)
+      test_cli_gis test_cli_vehicles)
     add_executable(${name} ${name}.cpp)
     target_link_libraries(${name} PRIVATE terramech::terramech terramech_test_main
       terramech_warnings)

@@ -4,6 +4,7 @@
 // diameters; the energy is the integral of the power; bad starts are refused.
 #include <catch2/catch.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -906,4 +907,32 @@ TEST_CASE("downhill the wheels brake and draw no power: the vehicles do not rege
     CHECK(st.power == Approx(driving / o.performance.efficiency).margin(1e-12));
   }
   CHECK(r.energy >= 0.0);
+}
+
+TEST_CASE("the drive warns of the vehicle's derived and assumed values") {
+  // Issue 34: the vehicle file's provenance says which values no source states; the drive
+  // prints them as warnings, as it did the chassis's free-text assumptions.
+  const Soil s = soil("marssim-sand");
+  const HeightGrid g = dem(200, 200, 0.05, [](double, double) { return 0.0; });
+  DriveOptions o;
+  o.start_x = 5.0;
+  o.start_y = 5.0;
+  o.duration = 0.1;
+  o.performance.model = WheelModel::bekker;
+  const auto says = [](const DriveResult& r, const std::string& text) {
+    return std::any_of(r.warnings.begin(), r.warnings.end(),
+                       [&](const std::string& w) { return w.find(text) != std::string::npos; });
+  };
+  const DriveResult c = simulate_drive(curiosity(), g, one_soil(g, s), {s}, o);
+  REQUIRE(c.status == DriveStatus::arrived);
+  CHECK(says(c, "chassis.rocker_pivot = 0 m is assumed: no source gives"));
+  CHECK(says(c, "chassis.bogie_pivot = -0.55 m is assumed"));
+  CHECK(says(c, "track width assumed: the overall width less a wheel width"));
+  CHECK_FALSE(says(c, "wheels.diameter"));  // stated
+  const Vehicle p = load_vehicle_file(kSource + "/vehicles/perseverance.yaml");
+  const DriveResult r = simulate_drive(p, g, one_soil(g, s), {s}, o);
+  REQUIRE(r.status == DriveStatus::arrived);
+  CHECK(says(r, "chassis.bogie_pivot = -0.505 m is derived: m2020.urdf LEFT_BOGIE"));
+  CHECK(says(r, "wheels.grousers.height is not given"));
+  CHECK_FALSE(says(r, "track width assumed"));  // its wheel positions give it
 }
