@@ -301,5 +301,13 @@ TEST_CASE("optimal traction never needs more power than local or common on the s
     const DriveResult held = run_limited(Equilibrium::local, true);
     INFO(held.reason);
     CHECK(held.status == DriveStatus::arrived);
+    // Motors at half that torque: no slips balance within them, and the optimal drive says
+    // so as the others do, against "motor torque" with the wheel named.
+    limited.wheels->motor->stall_torque = 0.5 * peak;
+    const DriveResult weak = run_limited(Equilibrium::local, true);
+    REQUIRE(weak.status == DriveStatus::stuck);
+    REQUIRE(weak.stop);
+    CHECK(weak.stop->against == "motor torque");
+    CHECK_THAT(weak.stop->wheel, Contains("wheel axle"));
   }
 }

@@ -72,7 +72,8 @@ Fields fields(RouteInputs& o) {
                  .kind = FieldKind::quantity,
                  .target = &o.heading_at_goal,
                  .help = "Arrive along this heading, counter-clockwise from +x (bare: deg), to "
-                         "within half the widest gap between the moves' headings (13.3 deg)",
+                         "within half the widest gap between the moves' headings (13.3 deg on "
+                         "square cells)",
                  .quantity = QuantityKind::angle}} +
          fields(o.evaluation);
 }

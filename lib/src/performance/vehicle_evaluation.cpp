@@ -40,6 +40,7 @@ void apply_motor_limits(const Vehicle& v, VehiclePerformance& p, const Performan
   for (ElementResult& e : p.elements) {
     if (e.kind != ElementKind::wheel || !e.driven || !e.on_ground || !e.has_torque) continue;
     e.motor_torque = motor_torque_limit(motor, e.angular_speed);
+    if (e.torque <= 0.0) continue;  // braking: the brakes hold it
     const double left = (*e.motor_torque - e.torque) / e.radius;
     if (left < margin) {
       margin = left;

@@ -189,8 +189,6 @@ std::vector<std::uint8_t> traversability_rgb(const TraversabilityMap& map, const
   return rgb;
 }
 
-namespace {}  // namespace
-
 std::string traversability_page(const TraversabilityMap& map, const HeightGrid& dem,
                                 const Vehicle& vehicle, const std::string& dem_name,
                                 const std::string& summary_text) {

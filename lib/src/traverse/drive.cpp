@@ -282,7 +282,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       }
       if (step >= o.max_steps) {
         stop_at(DriveStatus::stuck,
-                "did not reach the end of the route in " + std::to_string(o.max_steps) +
+                "path: did not reach the end of the route in " + std::to_string(o.max_steps) +
                     " steps (" + format_number(path_length.back() - near.along, 3) +
                     " m of it left)",
                 x, y, t, distance, 0.0, 0.0, -1, std::nullopt);
@@ -311,7 +311,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       }
       if (step >= o.max_steps) {
         stop_at(DriveStatus::stuck,
-                "did not reach waypoint " + std::to_string(target + 1) + " in " +
+                "path: did not reach waypoint " + std::to_string(target + 1) + " in " +
                     std::to_string(o.max_steps) + " steps",
                 x, y, t, distance, 0.0, 0.0, -1, std::nullopt);
         result.stop->against = "path";

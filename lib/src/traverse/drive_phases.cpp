@@ -581,7 +581,10 @@ struct WheelAt {
 WheelAt wheel_at(const DriveContact& c, const WheelModels& m, double slip, double ground,
                  double r) {
   WheelAt a;
-  a.spin = slip < 1.0 ? ground / (r * (1.0 - slip)) : 0.0;
+  // Driven r w = v / (1 - i), braked r w = v (1 + i), as step_wheels.
+  a.spin = slip >= 1.0   ? 0.0
+           : slip >= 0.0 ? ground / (r * (1.0 - slip))
+                         : ground * (1.0 + slip) / r;
   if (m.slip) {
     const SlipWheelForces f = m.slip->forces(c.soil, c.load, slip, c.pass);
     a.pull = f.immobilised ? -c.load : f.drawbar_pull;
@@ -615,11 +618,13 @@ WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels&
     }
     return p;
   };
-  // The best candidate.
+  // The best candidate; `balanced`, the first that balances the soil whatever its motors.
   const WheelSlips* best = nullptr;
+  const WheelSlips* balanced = nullptr;
   double best_power = std::numeric_limits<double>::infinity();
   for (const WheelSlips& w : candidates) {
     if (w.stuck) continue;
+    if (!balanced) balanced = &w;
     const auto p = power_of(w.slip);
     if (p && *p < best_power) {
       best_power = *p;
@@ -825,6 +830,9 @@ WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels&
     }
   }
   if (best) return *best;
+  // The soil balances but no slips do within the motors: that answer, which the drive's motor
+  // check then stops against "motor torque", naming the wheel.
+  if (balanced) return *balanced;
   WheelSlips stuck;
   stuck.slip.assign(cs.size(), 0.0);
   stuck.need.assign(cs.size(), 0.0);

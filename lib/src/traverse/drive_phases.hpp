@@ -328,7 +328,9 @@ struct StepWheels {
 /// change their choice across it interpolated to meet it exactly. `candidates` (the local and
 /// common solutions) are kept when they need less power or the search finds no balance, so
 /// the policy never needs more than either; a candidate that breaks a motor limit is no
-/// candidate. Stuck when neither balances.
+/// candidate. When no slips balance within the motors but a candidate balances the soil, that
+/// candidate (whose motor check stops the drive against "motor torque"); stuck when none
+/// balances the soil.
 [[nodiscard]] WheelSlips solve_optimal(const std::vector<DriveContact>& cs,
                                        const WheelModels& models, const PerformanceOptions& o,
                                        const std::vector<double>& ground, double spin_radius,
