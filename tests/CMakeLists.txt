@@ -135,6 +135,8 @@ if(TERRAMECH_BUILD_CLI AND NOT TERRAMECH_SANITIZE)
   add_test(NAME view3d_in_chromium
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/browser/check_view3d.py
       $<TARGET_FILE:terramech_cli> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR}/browser)
+  # One at a time: they share the browser/ work directory, and two headless Chromiums at once on
+  # two cores under a parallel ctest once timed out a page (terrain_html_in_chromium).
   set_tests_properties(html_report_in_chromium synth_html_in_chromium terrain_html_in_chromium
-    view3d_in_chromium PROPERTIES TIMEOUT 300)
+    view3d_in_chromium PROPERTIES TIMEOUT 300 RESOURCE_LOCK chromium_browser_dir)
 endif()

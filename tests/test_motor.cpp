@@ -246,7 +246,7 @@ TEST_CASE("optimal traction never needs more power than local or common on the s
       map.cells[g.geometry.index(c, r)] = g.geometry.y(r) < 2.5 ? 1 : 0;
   for (const WheelModel model : {WheelModel::bekker, WheelModel::wong_reece}) {
     INFO(wheel_model_name(model));
-    const auto run = [&](Equilibrium e, bool optimal) {
+    const auto run_vehicle = [&](const Vehicle& vehicle, Equilibrium e, bool optimal) {
       DriveOptions o;
       o.start_x = 3.0;
       o.start_y = 2.5;
@@ -255,8 +255,9 @@ TEST_CASE("optimal traction never needs more power than local or common on the s
       o.performance.speed = 0.05;
       o.performance.equilibrium = e;
       o.optimal_traction = optimal;
-      return simulate_drive(v, g, map, {left, right}, o);
+      return simulate_drive(vehicle, g, map, {left, right}, o);
     };
+    const auto run = [&](Equilibrium e, bool optimal) { return run_vehicle(v, e, optimal); };
     const DriveResult local = run(Equilibrium::local, false);
     const DriveResult common = run(Equilibrium::common, false);
     const DriveResult best = run(Equilibrium::local, true);
@@ -286,15 +287,7 @@ TEST_CASE("optimal traction never needs more power than local or common on the s
     Vehicle limited = v;
     limited.wheels->motor = MotorEnvelope{0.97 * peak, std::nullopt, std::nullopt};
     const auto run_limited = [&](Equilibrium e, bool optimal) {
-      DriveOptions o;
-      o.start_x = 3.0;
-      o.start_y = 2.5;
-      o.distance = 6.0;
-      o.performance.model = model;
-      o.performance.speed = 0.05;
-      o.performance.equilibrium = e;
-      o.optimal_traction = optimal;
-      return simulate_drive(limited, g, map, {left, right}, o);
+      return run_vehicle(limited, e, optimal);
     };
     CHECK(run_limited(Equilibrium::common, false).status == DriveStatus::stuck);
     CHECK(run_limited(Equilibrium::local, false).status == DriveStatus::stuck);

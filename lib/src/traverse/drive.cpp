@@ -426,13 +426,13 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       if (std::abs(scrub - before) <= 1e-9 * std::max(1.0, std::abs(scrub))) break;
     }
     if (o.optimal_traction && scrub == 0.0) {
-      // The least power for the balance, never more than either equilibrium's (step 4d).
-      PerformanceOptions each = o.performance, together = o.performance;
-      each.equilibrium = Equilibrium::local;
-      together.equilibrium = Equilibrium::common;
+      // The least power for the balance, never more than either equilibrium's (step 4d): the
+      // slips just solved are one candidate, the other equilibrium's the second.
+      PerformanceOptions other = o.performance;
+      other.equilibrium = o.performance.equilibrium == Equilibrium::local ? Equilibrium::common
+                                                                          : Equilibrium::local;
       const std::vector<detail::WheelSlips> candidates{
-          detail::solve_wheels(contacts, wheel_models, each),
-          detail::solve_wheels(contacts, wheel_models, together)};
+          solved, detail::solve_wheels(contacts, wheel_models, other)};
       solved = detail::solve_optimal(contacts, wheel_models, o.performance, speeds.ground,
                                      spin_radius, w.motor ? &*w.motor : nullptr, candidates);
     }
