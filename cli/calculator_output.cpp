@@ -18,13 +18,14 @@ std::string slip_text(const SlipSpec& spec, bool given) {
 }
 
 const std::vector<std::string>& calculator_formats() {
-  static const std::vector<std::string> formats{"text", "json", "csv"};
+  static const std::vector<std::string> formats{"text", "json", "csv", "html"};
   return formats;
 }
 
 std::string render(const CalculatorOutput& out, const std::string& format) {
   if (format == "json") return json::dump(calculator_json(out));
   if (format == "csv") return calculator_csv(out);
+  if (format == "html") return calculator_html(out);
   return calculator_text(out);
 }
 

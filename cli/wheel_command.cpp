@@ -186,6 +186,11 @@ int run_wheel(const WheelOptions& o) {
       }
       out.points.push_back(
           CalculatorPoint{i, wong_reece_wheel_figures(r, wheel.diameter, wheel.grousers.height)});
+      if (!r.immobilised) {
+        out.stresses.push_back({i, r.angles,
+                                wong_reece_rim_stresses(wr, wheel.diameter, wheel.width,
+                                                        wheel.grousers, i, r.angles.theta_1)});
+      }
     }
     if (out.immobilised) {
       out.valid = false;

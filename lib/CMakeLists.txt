@@ -45,6 +45,7 @@ add_library(terramech
   src/numerics/sampling.cpp
   src/io/html_page.cpp
   src/io/svg_plot.cpp
+  src/io/palette.cpp
   src/io/svg_region.cpp
   src/terrain/raster_io.cpp
   src/terrain/gdal_loader.cpp

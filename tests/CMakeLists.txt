@@ -44,6 +44,7 @@ set(TERRAMECH_TESTS
   test_json
   test_catalog
   test_docs_examples
+  test_plots
 )
 # A test name that begins with '-' reads as a Catch2 option under ctest (a case named "-o x" ran
 # every test and wrote its report to a file named "x"); one with ';' is split by

@@ -173,3 +173,46 @@ TEST_CASE("curve gives drawbar pull, torque and sinkage against slip for several
   const auto table = csv.out.substr(csv.out.find("\nload_N,") + 1);
   CHECK(std::count(table.begin(), table.end(), '\n') == 1 + 51);
 }
+
+TEST_CASE("wheel --format html draws the Wong-Reece stresses around the rim at each slip") {
+  const std::vector<std::string> wheel = {"wheel", "--soil",  "marssim-sand", "--diameter",
+                                          "0.5 m", "--width", "0.4 m",        "--load",
+                                          "500 N", "--slip",  "0:0.6:0.1"};
+  auto html_args = wheel;
+  html_args.insert(html_args.end(), {"--format", "html"});
+  const auto r = cli(html_args);
+  REQUIRE(r.status == 0);
+  CHECK(r.err.empty());
+  const std::string& h = r.out;
+  CHECK_THAT(h, Contains("<!DOCTYPE html>") && Contains("Stresses around the rim") &&
+                    Contains("Normal stress around the rim") &&
+                    Contains("Shear stress around the rim") &&
+                    Contains("Drawbar pull against slip"));
+  // Three slip plots and the two stress plots; seven slips, three marks a curve in each.
+  const auto count = [&](const std::string& needle) {
+    std::size_t n = 0;
+    for (auto at = h.find(needle); at != std::string::npos; at = h.find(needle, at + 1))
+      ++n;
+    return n;
+  };
+  CHECK(count("<svg") == 5);
+  CHECK(count("class=\"mark\"") == 2 * 7 * 3);
+  CHECK(count("data-series=\"slip 0.3\"") >= 2);
+  // The page's figures are the JSON's: the drawbar pull at slip 0.3, as the table shows it.
+  auto json_args = wheel;
+  json_args.insert(json_args.end(), {"--format", "json"});
+  const auto j = parse_json(cli(json_args).out);
+  const double dp = j.at("points").at(3).at("drawbar_pull").get<double>();
+  char cell[64];
+  std::snprintf(cell, sizeof cell, "%.4g", dp);
+  CHECK_THAT(h, Contains(std::string("<td class=\"num\">") + cell + "</td>"));
+  // The warnings stand under the title, before the figures.
+  CHECK(h.find("class=\"warning\"") < h.find("<table"));
+
+  // A Bekker wheel has no stresses around the rim; -o wheel.html picks the format.
+  const auto b = cli({"wheel", "--soil", "marssim-sand", "--diameter", "0.5 m", "--width", "0.4 m",
+                      "--load", "500 N", "--slip", "0.2", "--model", "bekker", "--format", "html"});
+  REQUIRE(b.status == 0);
+  CHECK(b.out.find("Stresses around the rim") == std::string::npos);
+  CHECK_THAT(b.out, Contains("data-figure=\"drawbar_pull\""));
+}

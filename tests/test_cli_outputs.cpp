@@ -164,7 +164,7 @@ TEST_CASE("an unknown -o extension, or one that contradicts --format, is exit 2 
   }
   const auto r = cli(with(kWheel, {"--format", "xml"}));
   CHECK(r.status == 2);
-  CHECK_THAT(r.err, Contains("must be text, json or csv, got \"xml\""));
+  CHECK_THAT(r.err, Contains("must be text, json, csv or html, got \"xml\""));
   CHECK_THAT(r.err, Contains("see terramech wheel --help"));
 }
 

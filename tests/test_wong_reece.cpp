@@ -2,6 +2,7 @@
 // braked branch, continuity at zero slip, and the closed-form limit.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
 #include <numbers>
 
@@ -167,4 +168,62 @@ TEST_CASE("a wheel the soil cannot carry is immobilised") {
   const auto soil = make_wong_reece_soil(dry_sand(), gravity::earth);
   const auto r = evaluate_wong_reece_wheel(soil, 0.1, 0.02, {}, 5000.0, 0.2);
   CHECK(r.immobilised);
+}
+
+TEST_CASE("the stresses around the rim are the integrands of the forces") {
+  // Trapezoidal sums of the drawn stresses (4001 angles a side) give back the load, drawbar
+  // pull and torque of evaluate_wong_reece_wheel: the page draws what the model integrates.
+  // The sums' error is the trapezoidal rule's at the (cos t - cos theta_1)^n end, about
+  // h^(1+n) with h = theta_1/4000: at most 5e-5 of the load here (the clay, n = 0.11).
+  struct Case {
+    Soil soil;
+    double diameter, width, load;
+    Grousers grousers;
+  };
+  const std::vector<Case> cases = {{compact_sand(), 2 * 24.7 * 0.0254, 6 * 0.0254, 4448.0, {}},
+                                   {loose_sand(), 2 * 24.7 * 0.0254, 6 * 0.0254, 4448.0, {}},
+                                   {clay(), 0.5, 0.2, 1500.0, {}},
+                                   {dry_sand(), 0.5, 0.2, 300.0, {20, 0.01}}};
+  for (const auto& c : cases) {
+    const auto soil = make_wong_reece_soil(c.soil, gravity::earth);
+    for (const double slip : {-0.3, 0.0, 0.2, 0.6}) {
+      INFO("n " << soil.n0 << " slip " << slip << " grousers " << c.grousers.count);
+      const auto r = evaluate_wong_reece_wheel(soil, c.diameter, c.width, c.grousers, c.load, slip);
+      REQUIRE(r.converged);
+      const int per_side = 4001;
+      const auto s = wong_reece_rim_stresses(soil, c.diameter, c.width, c.grousers, slip,
+                                             r.angles.theta_1, per_side);
+      REQUIRE(s.size() == static_cast<std::size_t>(2 * per_side - 1));
+      CHECK(s.front().angle == r.angles.theta_2);
+      CHECK(s.back().angle == r.angles.theta_1);
+      CHECK(s[per_side - 1].angle == Approx(r.angles.theta_m).epsilon(1e-14));
+      // Zero at both ends, largest at theta_m.
+      CHECK(s.front().normal == 0.0);
+      CHECK(s.back().normal == 0.0);
+      double largest = 0.0;
+      for (std::size_t k = 1; k < s.size(); ++k) {
+        REQUIRE(s[k].angle > s[k - 1].angle);
+        largest = std::max(largest, s[k].normal);
+      }
+      CHECK(s[per_side - 1].normal == largest);
+      double w = 0.0, dp = 0.0, t = 0.0;
+      for (std::size_t k = 1; k < s.size(); ++k) {
+        const double h = 0.5 * (s[k].angle - s[k - 1].angle);
+        const auto f = [&](const RimStress& p) {
+          return std::array<double, 3>{p.normal * std::cos(p.angle) + p.shear * std::sin(p.angle),
+                                       p.shear * std::cos(p.angle) - p.normal * std::sin(p.angle),
+                                       p.shear};
+        };
+        const auto a = f(s[k - 1]), b = f(s[k]);
+        w += h * (a[0] + b[0]);
+        dp += h * (a[1] + b[1]);
+        t += h * (a[2] + b[2]);
+      }
+      const double radius = effective_radius(c.diameter, c.grousers.height);
+      const double rb = radius * c.width;
+      CHECK(std::abs(rb * w - c.load) < 1e-4 * c.load);
+      CHECK(std::abs(rb * dp - r.forces.drawbar_pull) < 1e-4 * c.load);
+      CHECK(std::abs(radius * rb * t - r.forces.torque) < 1e-4 * c.load * radius);
+    }
+  }
 }

@@ -3,7 +3,9 @@
 report, its DOM must hold the three plots with data, and a screenshot must show the plotted
 series in their colours. Usage: check_html_report.py TERRAMECH_CLI SOURCE_DIR WORK_DIR [synth]; with `synth`, the
 same for the HTML of `terramech synth`."""
+import html as html_lib
 import os
+import re
 import shutil
 import struct
 import subprocess
@@ -95,6 +97,71 @@ def render(chromium, html, work, name, window):
     return dom, png
 
 
+# Measures every plot once the page has loaded (only the copy the browser loads has it): each
+# text of an svg.plot (title, tick labels, axis labels, legend) must lie inside the figure, no
+# legend entry may reach into the data's frame, and no two texts may overlap. The problems, one
+# per line, go into the body's data-layout attribute; data-plots counts the plots measured.
+LAYOUT_PROBE = ('<script>window.addEventListener("load", function () {'
+                'var problems = [], plots = document.querySelectorAll("svg.plot");'
+                'function inside(a, b) { return a.left >= b.left - 1 && a.right <= b.right + 1 &&'
+                ' a.top >= b.top - 1 && a.bottom <= b.bottom + 1; }'
+                'function meet(a, b) { return a.left < b.right - 1 && b.left < a.right - 1 &&'
+                ' a.top < b.bottom - 1 && b.top < a.bottom - 1; }'
+                'plots.forEach(function (svg, i) {'
+                ' var box = svg.getBoundingClientRect(), frame = svg.querySelector("rect.frame");'
+                ' var f = frame ? frame.getBoundingClientRect() : null;'
+                ' var title = (svg.querySelector("text.title") || {}).textContent || ("plot " + i);'
+                ' var texts = Array.prototype.slice.call(svg.querySelectorAll("text"));'
+                ' var boxes = texts.map(function (t) { return t.getBoundingClientRect(); });'
+                ' texts.forEach(function (t, k) {'
+                '  var b = boxes[k], what = title + ": " + JSON.stringify(t.textContent);'
+                '  if (b.width == 0) return;'
+                '  if (!inside(b, box)) problems.push(what + " runs out of the figure");'
+                '  if (t.classList.contains("legend") && f && meet(b, f))'
+                '   problems.push(what + " (legend) reaches into the data");'
+                '  for (var m = 0; m < k; ++m) if (boxes[m].width > 0 && meet(b, boxes[m]))'
+                '   problems.push(what + " overlaps " + JSON.stringify(texts[m].textContent));'
+                ' });'
+                '});'
+                'document.body.setAttribute("data-plots", String(plots.length));'
+                'document.body.setAttribute("data-layout", problems.join("\\n"));'
+                '});</script>')
+
+
+def probe(chromium, page, work, name, before="", after=""):
+    """Loads the text `page` with `before` inserted after <body> and `after` before </body>
+    (scripts that report into the body's data- attributes) in a 1200 x 900 window with a fresh
+    profile: the body's data- attributes of the rendered DOM, as a dict."""
+    probed = os.path.join(work, name + "-probe.html")
+    with open(probed, "w") as out:
+        out.write(page.replace("<body>", "<body>" + before, 1).replace("</body>", after + "</body>"))
+    profile = os.path.join(work, "chromium-profile-" + name)
+    shutil.rmtree(profile, ignore_errors=True)
+    dom = subprocess.run([chromium] + CHROMIUM_FLAGS + ["--user-data-dir=" + profile,
+                                                        "--window-size=1200,900", "--dump-dom",
+                                                        "file://" + probed],
+                         capture_output=True, text=True, timeout=180).stdout
+    body = re.search(r"<body([^>]*)>", dom)
+    return dict(re.findall(r'data-([a-z]+)="([^"]*)"', body.group(1) if body else ""))
+
+
+def check_layout(chromium, html, work, name, least):
+    """Loads `html` with LAYOUT_PROBE and fails on any layout problem, or when fewer than
+    `least` plots were measured."""
+    with open(html) as f:
+        attributes = probe(chromium, f.read(), work, name + "-layout", after=LAYOUT_PROBE)
+    if "plots" not in attributes:
+        fail("%s: the layout probe did not run" % name)
+    plots = int(attributes["plots"])
+    if plots < least:
+        fail("%s: %d plots measured, expected at least %d" % (name, plots, least))
+    problems = html_lib.unescape(attributes.get("layout", ""))
+    if problems:
+        fail("%s: plot layout:\n  %s" % (name, problems.replace("\n", "\n  ")))
+    print("%s: %d plots, every text inside its figure, legends outside the data, no overlaps"
+          % (name, plots))
+
+
 def check_synth(cli, source, work, chromium):
     """The synthesis HTML: the feasible region with its boundaries and optimum, and the
     Pareto front, drawn in a real browser."""
@@ -172,7 +239,43 @@ def main():
         # Each series is drawn in three plots as a 2 px line hundreds of pixels long.
         if n < 600:
             fail("the %s series is not drawn (%d pixels)" % (name, n))
-    print("1 passed, 0 failed")
+    check_layout(chromium, html, work, "report", 4)
+
+    # Fourteen soils at three slopes: legends longer than the frame is tall (42 entries in the
+    # slip plot), colours used again dashed after twelve; every entry stays inside its figure.
+    many = os.path.join(work, "report-many.html")
+    soils = ["marssim-sand", "lunar-regolith", "dry-sand-lll", "hit-lss1", "lete-sand",
+             "toyoura-sand-ishigami", "compact-sand-wong-reece", "loose-sand-wong-reece",
+             "sandy-loam-lll-15", "sandy-loam-lll-22", "sandy-loam-michigan-11",
+             "sandy-loam-michigan-23", "sandy-loam-hanamoto-26", "sandy-loam-hanamoto-32"]
+    args = [cli, "report", "curiosity", "--slope", "0:20:10"]
+    for soil in soils:
+        args += ["--soil", soil]
+    subprocess.run(args + ["--soil-dir", os.path.join(source, "soils"), "--vehicle-dir",
+                           os.path.join(source, "vehicles"), "-o", many], check=True)
+    check_layout(chromium, many, work, "report-many", 4)
+
+    # The wheel page: the Wong-Reece stresses around the rim at seven slips, each curve with its
+    # three marked angles.
+    wheel = os.path.join(work, "wheel.html")
+    subprocess.run([cli, "wheel", "--soil", "marssim-sand", "--diameter", "0.5 m", "--width",
+                    "0.4 m", "--load", "500 N", "--slip", "0:0.6:0.1", "--soil-dir",
+                    os.path.join(source, "soils"), "-o", wheel], check=True)
+    dom, png = render(chromium, wheel, work, "wheel", "1200,3000")
+    for needle in ("Normal stress around the rim", "Shear stress around the rim",
+                   "Drawbar pull against slip"):
+        if needle not in dom:
+            fail("the wheel page has no %r" % needle)
+    if dom.count('class="mark"') != 42:
+        fail("expected 42 marked angles (7 slips, 3 each, 2 plots), found %d"
+             % dom.count('class="mark"'))
+    counts = colour_counts(png, SERIES)
+    print("wheel page series pixels:", counts)
+    for name, n in counts.items():
+        if n < 300:
+            fail("the %s stress curve is not drawn (%d pixels)" % (name, n))
+    check_layout(chromium, wheel, work, "wheel", 5)
+    print("3 passed, 0 failed")
 
 
 if __name__ == "__main__":

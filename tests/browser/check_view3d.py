@@ -5,7 +5,8 @@ a console error, their canvas is drawn (not blank), and on the drive page the ti
 pose moves the rover from the traverse's first pose to its last, where the drive's JSON puts
 it; on the route page it moves the vehicle along the plan. A 2048 x 2048 DEM gives a page under 15 MB. The pages are self-contained: three.js is
 inlined, nothing is fetched. The `terrain traversability -o map.html` page shows its map at the
-DEM's size with a legend of the five verdicts inside the page.
+DEM's size with a legend of the five verdicts inside the page. The drive page's plots keep every
+text inside its figure, their legends outside the data, and no two texts overlapping.
 Usage: check_view3d.py TERRAMECH_CLI SOURCE_DIR WORK_DIR"""
 import json
 import os
@@ -14,7 +15,7 @@ import shutil
 import subprocess
 import sys
 
-from check_html_report import CHROMIUM_FLAGS, fail
+from check_html_report import CHROMIUM_FLAGS, check_layout, fail, probe
 
 # WebGL without a GPU: ANGLE on SwiftShader, Chromium's software renderer.
 WEBGL_FLAGS = ["--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
@@ -121,6 +122,8 @@ def main():
         fail("the rover's last pose %r is not the drive's end %r" % (last, end))
     print("drive page:", len(page) // 1000, "kB,", a["drawn"], "pixels drawn, rover", first, "->",
           last)
+    # Its plots: the two profiles, speed and power, and six wheels' slip and torque.
+    check_layout(chromium, html, work, "drive", 16)
 
     # The route page: the vehicle posed along the plan, from its first point to its last.
     plan = ["route", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--model",
@@ -159,26 +162,16 @@ def main():
          "marssim-sand", "--model", "bekker", "-o", html])
     page = open(html).read()
     check_self_contained(page, "the traversability page")
-    probe = ('<script>window.addEventListener("load", function () {'
-             'var b = document.body, img = document.querySelector("img.map"),'
-             ' legend = document.querySelector("table.legend");'
-             'b.setAttribute("data-errors", window.__errors.join(" | "));'
-             'b.setAttribute("data-width", img ? String(img.naturalWidth) : "none");'
-             'b.setAttribute("data-rows", String(legend ? legend.rows.length : 0));'
-             'b.setAttribute("data-inside", legend && legend.getBoundingClientRect().right <='
-             ' document.documentElement.clientWidth ? "yes" : "no");'
-             '});</script>')
-    probed = os.path.join(work, "map-probe.html")
-    with open(probed, "w") as out:
-        out.write(page.replace("<body>", "<body>" + CATCH, 1).replace("</body>", probe + "</body>"))
-    profile = os.path.join(work, "chromium-profile-map")
-    shutil.rmtree(profile, ignore_errors=True)
-    dom = subprocess.run([chromium] + CHROMIUM_FLAGS + ["--user-data-dir=" + profile,
-                                                        "--window-size=1200,900", "--dump-dom",
-                                                        "file://" + probed],
-                         capture_output=True, text=True, timeout=180).stdout
-    body = re.search(r"<body([^>]*)>", dom)
-    m = dict(re.findall(r'data-([a-z]+)="([^"]*)"', body.group(1) if body else ""))
+    map_probe = ('<script>window.addEventListener("load", function () {'
+                 'var b = document.body, img = document.querySelector("img.map"),'
+                 ' legend = document.querySelector("table.legend");'
+                 'b.setAttribute("data-errors", window.__errors.join(" | "));'
+                 'b.setAttribute("data-width", img ? String(img.naturalWidth) : "none");'
+                 'b.setAttribute("data-rows", String(legend ? legend.rows.length : 0));'
+                 'b.setAttribute("data-inside", legend && legend.getBoundingClientRect().right <='
+                 ' document.documentElement.clientWidth ? "yes" : "no");'
+                 '});</script>')
+    m = probe(chromium, page, work, "map", before=CATCH, after=map_probe)
     if m.get("errors"):
         fail("the traversability page: console errors: %s" % m["errors"])
     if m.get("width") != "240":
@@ -188,7 +181,7 @@ def main():
     if m.get("inside") != "yes":
         fail("the legend runs out of the page")
     print("traversability page:", len(page) // 1000, "kB, map", m["width"], "px, legend inside")
-    print("4 passed, 0 failed")
+    print("5 passed, 0 failed")
 
 
 if __name__ == "__main__":

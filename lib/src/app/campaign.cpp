@@ -991,6 +991,7 @@ std::string campaign_page(const Campaign& c, const std::vector<CampaignRow>& row
                       .y_label = "tasks [-]",
                       .series = {bars},
                       .y_span = {0.0},
+                      .legend = false,  // the title names the one series
                       .empty_note = "no task of this design reached its goal"};
     p += io::svg_plot(spec);
   }

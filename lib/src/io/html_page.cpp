@@ -25,7 +25,8 @@ constexpr const char* kStyle =
     "min-width:min(100%,600px)}\n"
     "img.relief{max-width:100%;height:auto;border:1px solid #ccc;image-rendering:pixelated}\n"
     ".swatch{display:inline-block;width:1.2em;height:1.2em;border:1px solid #888}\n"
-    "p.warning{color:#a00}\n";
+    "p.warning{color:#a00}\n"
+    "div.scroll{overflow-x:auto}\n";
 
 }  // namespace
 

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "terramech/io/base64.hpp"
+#include "terramech/io/palette.hpp"
 #include "terramech/io/svg_plot.hpp"
 
 namespace terramech::io {
@@ -110,6 +111,14 @@ std::string scene_data(const Scene& s) {
     cat(d, "{name:", js_string(s.quantities[q].name), ",unit:", js_string(s.quantities[q].unit),
         ",values:", numbers(s.quantities[q].values), "}");
   }
+  // The colour scale of the path and tracks: the maps' viridis (io/palette.hpp), so the page
+  // and the C++ pictures draw one scale.
+  d += "],scale:[";
+  for (std::size_t k = 0; k < kViridisStops.size(); ++k) {
+    if (k > 0) d += ',';
+    cat(d, "[", number(kViridisStops[k][0]), ",", number(kViridisStops[k][1]), ",",
+        number(kViridisStops[k][2]), "]");
+  }
   d += "]}";
   return d;
 }
@@ -171,9 +180,8 @@ constexpr std::string_view kViewScript = R"JS(
   sun.position.set(-1, 1, 1.4);
   scene.add(sun);
 
-  // The colour scale of the path: viridis at five stops.
-  var stops = [[0.267, 0.005, 0.329], [0.229, 0.322, 0.546], [0.128, 0.567, 0.551],
-               [0.369, 0.789, 0.383], [0.993, 0.906, 0.144]];
+  // The colour scale of the path: viridis, its stops from the C++ (io/palette.hpp).
+  var stops = S.scale;
   function scale(u) {
     u = Math.max(0, Math.min(1, u)) * (stops.length - 1);
     var i = Math.min(stops.length - 2, Math.floor(u)), f = u - i;

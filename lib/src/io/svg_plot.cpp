@@ -7,6 +7,7 @@
 
 #include "io/svg_axes.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/io/palette.hpp"
 
 namespace terramech::io {
 namespace {
@@ -15,11 +16,6 @@ using detail::nice_step;
 using detail::num;
 using detail::tick_label;
 
-// Twelve qualitative colours: Tableau 10 (Stone 2007; matplotlib's default cycle, its first
-// eight in the order the pages have always used), then black and Kelly's (1965) strong yellow.
-// Series beyond twelve repeat them dashed, then dotted.
-const char* const kColours[] = {"#1f77b4", "#d62728", "#2ca02c", "#9467bd", "#ff7f0e", "#8c564b",
-                                "#e377c2", "#17becf", "#bcbd22", "#7f7f7f", "#000000", "#f3c300"};
 const char* const kDashes[] = {"", "8 4", "2 3"};
 
 // `text` broken at spaces into lines of at most `width` characters (a longer word stands alone).
@@ -127,8 +123,12 @@ Axis linear_axis(double lo, double hi, int target, bool round) {
 }  // namespace
 
 std::string svg_plot(const PlotSpec& spec) {
-  constexpr double kWidth = 640, kHeight = 400;
-  constexpr double kLeft = 80, kRight = 20, kTop = 40, kBottom = 60;
+  // The frame is 540 x 300 px, right of the tick labels. A legend (the series with a name) stands
+  // in a column to the right of the frame, outside the data, and the figure grows down to hold
+  // every entry.
+  constexpr double kRight = 20, kBottom = 60, kFrameWidth = 540;
+  constexpr double kFrameHeight = 300;
+  constexpr std::size_t kLegendCharacters = 24;
   const auto valid = [&](const CurvePoint& p) {
     return p.valid && std::isfinite(p.x) && std::isfinite(p.y) && (!spec.log_x || p.x > 0.0) &&
            (!spec.log_y || p.y > 0.0);
@@ -147,7 +147,7 @@ std::string svg_plot(const PlotSpec& spec) {
       y_max = std::max(y_max, ty(p.y));
       if (bars) y_min = std::min(y_min, 0.0);
     }
-    for (const auto* band : {&s.band_low, &s.band_high}) {
+    for (const auto* band : {&s.band_low, &s.band_high, &s.marks}) {
       for (const auto& p : *band) {
         if (!valid(p)) continue;
         x_min = std::min(x_min, tx(p.x));
@@ -175,57 +175,94 @@ std::string svg_plot(const PlotSpec& spec) {
   }
   const Axis xa = spec.log_x ? log_axis(x_min, x_max) : linear_axis(x_min, x_max, 8, false);
   const Axis ya = spec.log_y ? log_axis(y_min, y_max) : linear_axis(y_min, y_max, 6, true);
-  const double pw = kWidth - kLeft - kRight;
-  const double ph = kHeight - kTop - kBottom;
+  // The left margin holds the widest tick label (about 7.2 px a character) and, left of it, the
+  // y axis's title: at least 80 px.
+  std::size_t tick_characters = 0;
+  for (const auto& label : ya.labels)
+    tick_characters = std::max(tick_characters, label.size());
+  const double frame_left = std::max(80.0, 36.0 + 7.2 * static_cast<double>(tick_characters));
+  const double y_title_x = frame_left - 16.0 - 7.2 * static_cast<double>(tick_characters);
+  // The legend's entries, each name wrapped to 24 characters (a longer word stands alone), and
+  // the column they need: a 25 px line sample, 5 px, then the text at about 7.2 px a character
+  // of 12 px sans-serif (DejaVu Sans averages 6.6 over lower-case letters and digits).
+  std::vector<std::vector<std::string>> legend_lines;
+  double legend_height = 0.0;
+  std::size_t legend_characters = 0;
+  for (const auto& s : spec.series) {
+    legend_lines.push_back(!spec.legend || s.name.empty() ? std::vector<std::string>{}
+                                                          : wrapped(s.name, kLegendCharacters));
+    for (const auto& line : legend_lines.back())
+      legend_characters = std::max(legend_characters, line.size());
+    if (!legend_lines.back().empty())
+      legend_height += 18.0 + 14.0 * static_cast<double>(legend_lines.back().size() - 1);
+  }
+  const double legend_column =
+      legend_characters > 0 ? 30.0 + 7.2 * static_cast<double>(legend_characters) + 15.0 : 0.0;
+  const double width = frame_left + kFrameWidth + kRight + legend_column;
+  // The title (15 px, about 8.5 px a character) wrapped to the figure's width; each line after
+  // the first moves the frame down.
+  const std::vector<std::string> title_lines =
+      wrapped(spec.title, static_cast<std::size_t>((width - 20.0) / 8.5));
+  const double top =
+      40.0 + 18.0 * static_cast<double>(title_lines.empty() ? 0 : title_lines.size() - 1);
+  const double height = std::max(top + kFrameHeight + kBottom, top + 14.0 + legend_height);
+  const double pw = kFrameWidth;
+  const double ph = kFrameHeight;
   // Screen coordinates of plotting units.
-  auto sx = [&](double x) { return kLeft + (x - xa.lo) / (xa.hi - xa.lo) * pw; };
-  auto sy = [&](double y) { return kTop + (ya.hi - y) / (ya.hi - ya.lo) * ph; };
+  auto sx = [&](double x) { return frame_left + (x - xa.lo) / (xa.hi - xa.lo) * pw; };
+  auto sy = [&](double y) { return top + (ya.hi - y) / (ya.hi - ya.lo) * ph; };
 
   std::ostringstream o;
-  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" << kWidth
-    << "\" height=\"" << kHeight << "\" viewBox=\"0 0 " << kWidth << " " << kHeight
+  o << "<svg xmlns=\"http://www.w3.org/2000/svg\" class=\"plot\" width=\"" << num(width)
+    << "\" height=\"" << num(height) << "\" viewBox=\"0 0 " << num(width) << " " << num(height)
     << "\" font-family=\"sans-serif\" font-size=\"12\">\n";
-  o << "<rect x=\"0\" y=\"0\" width=\"" << kWidth << "\" height=\"" << kHeight
+  o << "<rect x=\"0\" y=\"0\" width=\"" << num(width) << "\" height=\"" << num(height)
     << "\" fill=\"white\"/>\n";
-  o << "<text x=\"" << kWidth / 2 << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">"
-    << escape_html(spec.title) << "</text>\n";
+  o << "<text class=\"title\" x=\"" << num(width / 2)
+    << "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">";
+  for (std::size_t i = 0; i < title_lines.size(); ++i) {
+    o << "<tspan x=\"" << num(width / 2) << "\"" << (i > 0 ? " dy=\"18\"" : "") << ">"
+      << escape_html(title_lines[i]) << "</tspan>";
+  }
+  o << "</text>\n";
   // Grid and ticks.
   for (const double y : ya.minor) {
-    o << "<line x1=\"" << num(kLeft) << "\" x2=\"" << num(kLeft + pw) << "\" y1=\"" << num(sy(y))
-      << "\" y2=\"" << num(sy(y)) << "\" stroke=\"#f0f0f0\"/>\n";
+    o << "<line x1=\"" << num(frame_left) << "\" x2=\"" << num(frame_left + pw) << "\" y1=\""
+      << num(sy(y)) << "\" y2=\"" << num(sy(y)) << "\" stroke=\"#f0f0f0\"/>\n";
   }
   for (const double x : xa.minor) {
-    o << "<line x1=\"" << num(sx(x)) << "\" x2=\"" << num(sx(x)) << "\" y1=\"" << num(kTop)
-      << "\" y2=\"" << num(kTop + ph) << "\" stroke=\"#f0f0f0\"/>\n";
+    o << "<line x1=\"" << num(sx(x)) << "\" x2=\"" << num(sx(x)) << "\" y1=\"" << num(top)
+      << "\" y2=\"" << num(top + ph) << "\" stroke=\"#f0f0f0\"/>\n";
   }
   const double y_span = ya.hi - ya.lo;
   for (std::size_t k = 0; k < ya.ticks.size(); ++k) {
     const double y = ya.ticks[k];
     const bool zero = !ya.log && std::abs(y) < 1e-12 * y_span;
-    o << "<line x1=\"" << num(kLeft) << "\" x2=\"" << num(kLeft + pw) << "\" y1=\"" << num(sy(y))
-      << "\" y2=\"" << num(sy(y)) << "\" stroke=\"" << (zero ? "#888" : "#ddd") << "\"/>\n";
-    o << "<text x=\"" << num(kLeft - 6) << "\" y=\"" << num(sy(y) + 4) << "\" text-anchor=\"end\">"
-      << ya.labels[k] << "</text>\n";
+    o << "<line x1=\"" << num(frame_left) << "\" x2=\"" << num(frame_left + pw) << "\" y1=\""
+      << num(sy(y)) << "\" y2=\"" << num(sy(y)) << "\" stroke=\"" << (zero ? "#888" : "#ddd")
+      << "\"/>\n";
+    o << "<text x=\"" << num(frame_left - 6) << "\" y=\"" << num(sy(y) + 4)
+      << "\" text-anchor=\"end\">" << ya.labels[k] << "</text>\n";
   }
   for (std::size_t k = 0; k < xa.ticks.size(); ++k) {
     const double x = xa.ticks[k];
-    o << "<line x1=\"" << num(sx(x)) << "\" x2=\"" << num(sx(x)) << "\" y1=\"" << num(kTop)
-      << "\" y2=\"" << num(kTop + ph) << "\" stroke=\"#ddd\"/>\n";
-    o << "<text x=\"" << num(sx(x)) << "\" y=\"" << num(kTop + ph + 18)
+    o << "<line x1=\"" << num(sx(x)) << "\" x2=\"" << num(sx(x)) << "\" y1=\"" << num(top)
+      << "\" y2=\"" << num(top + ph) << "\" stroke=\"#ddd\"/>\n";
+    o << "<text x=\"" << num(sx(x)) << "\" y=\"" << num(top + ph + 18)
       << "\" text-anchor=\"middle\">" << xa.labels[k] << "</text>\n";
   }
-  o << "<rect x=\"" << num(kLeft) << "\" y=\"" << num(kTop) << "\" width=\"" << num(pw)
-    << "\" height=\"" << num(ph) << "\" fill=\"none\" stroke=\"black\"/>\n";
-  o << "<text x=\"" << num(kLeft + pw / 2) << "\" y=\"" << num(kHeight - 14)
+  o << "<rect class=\"frame\" x=\"" << num(frame_left) << "\" y=\"" << num(top) << "\" width=\""
+    << num(pw) << "\" height=\"" << num(ph) << "\" fill=\"none\" stroke=\"black\"/>\n";
+  o << "<text x=\"" << num(frame_left + pw / 2) << "\" y=\"" << num(top + ph + kBottom - 14)
     << "\" text-anchor=\"middle\">" << escape_html(spec.x_label) << "</text>\n";
-  o << "<text transform=\"translate(18," << num(kTop + ph / 2)
+  o << "<text transform=\"translate(" << num(y_title_x) << "," << num(top + ph / 2)
     << ") rotate(-90)\" text-anchor=\"middle\">" << escape_html(spec.y_label) << "</text>\n";
   // Series: bars, markers, or a polyline per run of valid points.
-  double legend_y = kTop + 14;
+  double legend_y = top + 14;
   for (std::size_t k = 0; k < spec.series.size(); ++k) {
     const auto& s = spec.series[k];
-    const char* colour = kColours[k % std::size(kColours)];
-    const char* dash = kDashes[std::min(k / std::size(kColours), std::size(kDashes) - 1)];
+    const char* colour = kSeriesColours[k % kSeriesColours.size()];
+    const char* dash = kDashes[std::min(k / kSeriesColours.size(), std::size(kDashes) - 1)];
     const std::string dash_attribute =
         *dash != 0 ? std::string(" stroke-dasharray=\"") + dash + "\"" : std::string();
     const bool bars = s.bar_width > 0.0 && !spec.log_x && !spec.log_y;
@@ -280,22 +317,31 @@ std::string svg_plot(const PlotSpec& spec) {
       points += num(x) + "," + num(y) + " ";
     }
     flush();
-    // Legend entry, its name wrapped to the legend's width (about 24 characters).
-    const std::vector<std::string> lines = wrapped(s.name, 24);
+    // Marked points: open circles in the series' colour, over its line.
+    for (const auto& p : s.marks) {
+      if (!valid(p)) continue;
+      o << "<circle class=\"mark\" data-series=\"" << escape_html(s.name) << "\" cx=\""
+        << num(sx(tx(p.x))) << "\" cy=\"" << num(sy(ty(p.y))) << "\" r=\"5\" fill=\"white\" "
+        << "stroke=\"" << colour << "\" stroke-width=\"2\"/>\n";
+    }
+    // Legend entry, right of the frame, its name wrapped to the column's width.
+    const std::vector<std::string>& lines = legend_lines[k];
+    if (lines.empty()) continue;
+    const double lx = frame_left + pw + kRight;
     const double ly = legend_y;
-    o << "<line x1=\"" << num(kLeft + pw - 190) << "\" x2=\"" << num(kLeft + pw - 165) << "\" y1=\""
-      << num(ly - 4) << "\" y2=\"" << num(ly - 4) << "\" stroke=\"" << colour
-      << "\" stroke-width=\"2\"" << dash_attribute << "/>\n";
-    o << "<text class=\"legend\" x=\"" << num(kLeft + pw - 160) << "\" y=\"" << num(ly) << "\">";
+    o << "<line x1=\"" << num(lx) << "\" x2=\"" << num(lx + 25) << "\" y1=\"" << num(ly - 4)
+      << "\" y2=\"" << num(ly - 4) << "\" stroke=\"" << colour << "\" stroke-width=\"2\""
+      << dash_attribute << "/>\n";
+    o << "<text class=\"legend\" x=\"" << num(lx + 30) << "\" y=\"" << num(ly) << "\">";
     for (std::size_t i = 0; i < lines.size(); ++i) {
-      o << "<tspan x=\"" << num(kLeft + pw - 160) << "\"" << (i > 0 ? " dy=\"14\"" : "") << ">"
+      o << "<tspan x=\"" << num(lx + 30) << "\"" << (i > 0 ? " dy=\"14\"" : "") << ">"
         << escape_html(lines[i]) << "</tspan>";
     }
     o << "</text>\n";
-    legend_y += 18 + 14 * static_cast<double>(lines.empty() ? 0 : lines.size() - 1);
+    legend_y += 18 + 14 * static_cast<double>(lines.size() - 1);
   }
   if (empty) {
-    o << "<text x=\"" << num(kLeft + pw / 2) << "\" y=\"" << num(kTop + ph / 2)
+    o << "<text x=\"" << num(frame_left + pw / 2) << "\" y=\"" << num(top + ph / 2)
       << "\" text-anchor=\"middle\">" << escape_html(spec.empty_note) << "</text>\n";
   }
   o << "</svg>\n";

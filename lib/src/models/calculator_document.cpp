@@ -4,9 +4,12 @@
 #include <cmath>
 #include <numbers>
 #include <sstream>
+#include <utility>
 
 #include "terramech/io/format.hpp"
+#include "terramech/io/html_page.hpp"
 #include "terramech/io/roundoff.hpp"
+#include "terramech/io/svg_plot.hpp"
 #include "terramech/io/text_table.hpp"
 #include "terramech/soil/soil_schema.hpp"
 #include "terramech/vehicle/vehicle.hpp"
@@ -187,6 +190,130 @@ std::string calculator_text(const CalculatorOutput& out) {
       s << "  warning: " << w << "\n";
   }
   return s.str();
+}
+
+namespace {
+
+// The slips whose stresses the page draws: all, or kMaxStressCurves evenly spread.
+std::vector<std::size_t> drawn_stresses(std::size_t n) {
+  std::vector<std::size_t> out;
+  if (n <= kMaxStressCurves) {
+    for (std::size_t k = 0; k < n; ++k)
+      out.push_back(k);
+    return out;
+  }
+  for (std::size_t k = 0; k < kMaxStressCurves; ++k)
+    out.push_back((k * (n - 1) + (kMaxStressCurves - 1) / 2) / (kMaxStressCurves - 1));
+  return out;
+}
+
+// The figure with key `key` at point `p`, if the model gives it.
+const CalculatorFigure* figure(const CalculatorPoint& p, const std::string& key) {
+  for (const CalculatorFigure& f : p.figures) {
+    if (f.key == key && !f.absent) return &f;
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string calculator_html(const CalculatorOutput& out) {
+  using io::escape_html;
+  std::ostringstream o;
+  o << io::html_page_start(out.title) << "<h1>" << escape_html(out.title) << "</h1>\n";
+  for (const auto& w : out.warnings)
+    o << "<p class=\"warning\">warning: " << escape_html(w) << "</p>\n";
+  o << "<p>status: " << status(out) << "</p>\n<pre>";
+  for (const auto& line : out.input_lines)
+    o << escape_html(line) << "\n";
+  o << "</pre>\n";
+  if (out.immobilised) {
+    o << "<p>Immobilised: no figures are given.</p>\n" << io::html_page_end();
+    return o.str();
+  }
+  const CalculatorPoint& first = out.points.front();
+  o << "<table class=\"figures\">\n";
+  for (const CalculatorFigure& f : first.figures) {
+    if (out.slip_range && f.per_slip) continue;
+    o << "<tr data-figure=\"" << f.key << "\"><th>" << escape_html(f.label)
+      << "</th><td class=\"num\">" << text_value(f, first) << "</td><td>"
+      << escape_html(f.text_scale != 1.0 ? "deg" : f.unit) << "</td></tr>\n";
+  }
+  o << "</table>\n";
+  if (out.slip_range) {
+    o << "<div class=\"scroll\"><table class=\"points\">\n<tr><th>slip [-]</th>";
+    for (const CalculatorFigure& f : first.figures) {
+      if (f.per_slip) o << "<th>" << escape_html(f.label + " [" + f.unit + "]") << "</th>";
+    }
+    o << "</tr>\n";
+    for (const CalculatorPoint& p : out.points) {
+      o << "<tr><td class=\"num\">" << format_number(p.slip, 4) << "</td>";
+      for (const CalculatorFigure& f : p.figures) {
+        if (f.per_slip) o << "<td class=\"num\">" << text_value(f, p) << "</td>";
+      }
+      o << "</tr>\n";
+    }
+    o << "</table></div>\n<div class=\"plots\">\n";
+    const std::pair<const char*, const char*> plots[] = {
+        {"drawbar_pull", "Drawbar pull against slip"},
+        {"torque", "Torque against slip"},
+        {"sinkage", "Sinkage against slip"}};
+    for (const auto& [key, title] : plots) {
+      const CalculatorFigure* f0 = figure(first, key);
+      if (f0 == nullptr) continue;
+      io::PlotSpec spec{title, "slip [-]", f0->label + " [" + f0->unit + "]", {}};
+      spec.legend = false;
+      io::PlotSeries series{f0->label, {}};
+      for (const CalculatorPoint& p : out.points) {
+        const CalculatorFigure* f = figure(p, key);
+        series.points.push_back({p.slip, f != nullptr ? f->value : 0.0, f != nullptr});
+      }
+      spec.series.push_back(std::move(series));
+      o << io::svg_plot(spec);
+    }
+    o << "</div>\n";
+  }
+  if (!out.stresses.empty()) {
+    const std::vector<std::size_t> drawn = drawn_stresses(out.stresses.size());
+    o << "<h2>Stresses around the rim</h2>\n<p>Against the angle from the downward vertical, "
+         "positive ahead of the axle. Circles mark the exit angle theta_2, the angle of the "
+         "largest normal stress theta_m and the entry angle theta_1 (Wong and Reece 1967).";
+    if (drawn.size() < out.stresses.size()) {
+      o << " " << drawn.size() << " of the " << out.stresses.size()
+        << " slips are drawn, evenly spread.";
+    }
+    o << "</p>\n<div class=\"plots\">\n";
+    io::PlotSpec normal{
+        "Normal stress around the rim", "angle theta [deg]", "normal stress sigma [kPa]", {}};
+    io::PlotSpec shear{
+        "Shear stress around the rim", "angle theta [deg]", "shear stress tau [kPa]", {}};
+    constexpr double kDeg = 180.0 / std::numbers::pi;
+    for (const std::size_t k : drawn) {
+      const CalculatorStresses& c = out.stresses[k];
+      if (c.stresses.empty()) continue;
+      io::PlotSeries n{"slip " + format_number(c.slip, 4), {}};
+      io::PlotSeries t = n;
+      for (const RimStress& r : c.stresses) {
+        n.points.push_back({r.angle * kDeg, r.normal / 1e3, true});
+        t.points.push_back({r.angle * kDeg, r.shear / 1e3, true});
+      }
+      // The marked angles are points of the curve: theta_2 first, theta_1 last, theta_m the
+      // point at that angle (where the two sides meet).
+      const auto at_theta_m = std::min_element(
+          c.stresses.begin(), c.stresses.end(), [&](const RimStress& a, const RimStress& b) {
+            return std::abs(a.angle - c.angles.theta_m) < std::abs(b.angle - c.angles.theta_m);
+          });
+      for (const RimStress* r : {&c.stresses.front(), &*at_theta_m, &c.stresses.back()}) {
+        n.marks.push_back({r->angle * kDeg, r->normal / 1e3, true});
+        t.marks.push_back({r->angle * kDeg, r->shear / 1e3, true});
+      }
+      normal.series.push_back(std::move(n));
+      shear.series.push_back(std::move(t));
+    }
+    o << io::svg_plot(normal) << io::svg_plot(shear) << "</div>\n";
+  }
+  o << io::html_page_end();
+  return o.str();
 }
 
 std::string calculator_csv(const CalculatorOutput& out) {

@@ -272,4 +272,31 @@ WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diamete
   return r;
 }
 
+std::vector<RimStress> wong_reece_rim_stresses(const WongReeceSoil& s, double diameter,
+                                               double width, const Grousers& grousers, double slip,
+                                               double theta_1, int per_side) {
+  const double radius = effective_radius(diameter, grousers.height);
+  const Setup u = setup(s, radius, width, slip, theta_1, grouser_gain(grousers.height, width));
+  const double t1 = u.a.theta_1, tm = u.a.theta_m, t2 = u.a.theta_2;
+  const int n = std::max(per_side, 2) - 1;  // intervals on each side
+  std::vector<RimStress> out;
+  out.reserve(static_cast<std::size_t>(2 * n + 1));
+  const auto put = [&](double t, double d) {
+    const double sigma = sigma_at(u, d);
+    out.push_back({t, sigma, tau_at(s, u, t, sigma)});
+  };
+  // Behind theta_m: the angle t maps to the distance d before theta_1 as in the integrals.
+  for (int k = 0; k < n && tm > t2; ++k) {
+    const double f = static_cast<double>(k) / static_cast<double>(n);
+    const double t = t2 + f * (tm - t2);
+    put(t, (t1 - tm) * (t - t2) / (tm - t2));
+  }
+  for (int k = 0; k <= n; ++k) {
+    const double f = static_cast<double>(k) / static_cast<double>(n);
+    const double d = (1.0 - f) * (t1 - tm);  // theta_m to theta_1
+    put(t1 - d, d);
+  }
+  return out;
+}
+
 }  // namespace terramech

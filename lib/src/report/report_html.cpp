@@ -96,19 +96,54 @@ std::string render_html(const Document& doc,
   std::ostringstream o;
   o << io::html_page_start(doc.front().text);
   // The warnings go under the first heading, where they are read (issue 32), not at the end.
+  // Each keeps the heading of its section (a soil's), since it no longer stands there; a line
+  // that every section gives (the vehicle's) is written once, before the sections' own.
   const auto is_warning = [](const Block& b) {
     return b.kind == Block::Kind::paragraph && b.text.rfind("Warning", 0) == 0;
   };
+  struct Group {
+    std::string heading;
+    std::vector<std::string> lines;
+  };
+  std::vector<Group> groups;
+  std::string heading;
+  for (const Block& b : doc) {
+    if (b.kind == Block::Kind::heading) heading = b.text;
+    if (!is_warning(b)) continue;
+    if (groups.empty() || groups.back().heading != heading) groups.push_back({heading, {}});
+    std::size_t from = 0;
+    for (std::size_t at = b.text.find('\n'); from <= b.text.size(); at = b.text.find('\n', from)) {
+      const std::size_t end = at == std::string::npos ? b.text.size() : at;
+      if (end > from) groups.back().lines.push_back(b.text.substr(from, end - from));
+      if (at == std::string::npos) break;
+      from = at + 1;
+    }
+  }
+  std::vector<std::string> common;
+  if (groups.size() > 1) {
+    for (const std::string& line : groups.front().lines) {
+      const bool everywhere = std::all_of(groups.begin(), groups.end(), [&](const Group& g) {
+        return std::find(g.lines.begin(), g.lines.end(), line) != g.lines.end();
+      });
+      if (everywhere && std::find(common.begin(), common.end(), line) == common.end())
+        common.push_back(line);
+    }
+  }
   bool warned = false;
   for (const Block& b : doc) {
     if (!warned && b.kind != Block::Kind::heading) {
-      for (const Block& w : doc) {
-        if (!is_warning(w)) continue;
-        std::string text = escape_html(w.text);
-        for (auto at = text.find('\n'); at != std::string::npos; at = text.find('\n', at + 5)) {
-          text.replace(at, 1, "<br>");
+      for (const std::string& line : common)
+        o << "<p class=\"warning\">" << escape_html(line) << "</p>\n";
+      for (const Group& g : groups) {
+        std::string text;
+        for (const std::string& line : g.lines) {
+          if (std::find(common.begin(), common.end(), line) != common.end()) continue;
+          text += (text.empty() ? "" : "<br>") + escape_html(line);
         }
-        o << "<p class=\"warning\">" << text << "</p>\n";
+        if (text.empty()) continue;
+        o << "<p class=\"warning\">"
+          << (groups.size() > 1 ? "<b>" + escape_html(g.heading) + "</b><br>" : std::string())
+          << text << "</p>\n";
       }
       warned = true;
     }

@@ -9,6 +9,7 @@
 #include "terramech/io/base64.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/io/html_page.hpp"
+#include "terramech/io/palette.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
@@ -150,20 +151,7 @@ std::array<std::uint8_t, 3> verdict_colour(CellVerdict v) {
 }
 
 std::array<std::uint8_t, 3> cost_colour(double u) {
-  constexpr double kStops[5][3] = {{0.267, 0.005, 0.329},
-                                   {0.229, 0.322, 0.546},
-                                   {0.128, 0.567, 0.551},
-                                   {0.369, 0.789, 0.383},
-                                   {0.993, 0.906, 0.144}};
-  const double t = std::clamp(std::isnan(u) ? 0.5 : u, 0.0, 1.0) * 4.0;
-  const auto i = static_cast<std::size_t>(std::min(3.0, std::floor(t)));
-  const double f = t - static_cast<double>(i);
-  std::array<std::uint8_t, 3> out{};
-  for (std::size_t c = 0; c < 3; ++c) {
-    const double v = kStops[i][c] + f * (kStops[i + 1][c] - kStops[i][c]);
-    out[c] = static_cast<std::uint8_t>(std::lround(255.0 * v));
-  }
-  return out;
+  return io::viridis(u);
 }
 
 std::vector<std::uint8_t> traversability_rgb(const TraversabilityMap& map, const HeightGrid& dem) {

@@ -29,6 +29,7 @@ io::PlotSpec time_plot(const std::vector<DriveStep>& steps, const std::string& t
   p.x_label = "time [s]";
   p.y_label = y_label;
   p.empty_note = "no data: the drive has no steps";
+  p.legend = names.size() > 1;  // one series: the title names it
   for (std::size_t k = 0; k < names.size(); ++k) {
     io::PlotSeries s;
     s.name = names[k];
@@ -301,6 +302,7 @@ std::string drive_page(const DriveResult& r, const Vehicle& v, const HeightGrid&
     p.x_label = "distance along the path [m]";
     p.y_label = y_label;
     p.empty_note = "no data: the drive has no steps";
+    p.legend = false;  // the title names the one series
     io::PlotSeries s{title, {}};
     for (std::size_t i = 0; i < steps.size(); ++i)
       s.points.push_back({along[i], value(steps[i]), true});

@@ -33,6 +33,13 @@ struct CalculatorPoint {
   std::vector<CalculatorFigure> figures;
 };
 
+/// A Wong-Reece wheel's stresses around the rim at one slip (the HTML page draws them).
+struct CalculatorStresses {
+  double slip = 0.0;  ///< [-]
+  WongReeceAngles angles;
+  std::vector<RimStress> stresses;  ///< wong_reece_rim_stresses
+};
+
 /// Everything a calculator prints.
 struct CalculatorOutput {
   std::string model;                     ///< "bekker"
@@ -45,6 +52,8 @@ struct CalculatorOutput {
   bool valid = true;
   bool immobilised = false;
   std::vector<std::string> warnings;
+  /// Wong-Reece wheels: the stresses around the rim at each slip with a valid result.
+  std::vector<CalculatorStresses> stresses;
 };
 
 /// The figures of the closed-form Bekker wheel of diameter `diameter` [m] with grousers of
@@ -82,6 +91,17 @@ struct CalculatorOutput {
 
 /// The readable text table (angles in degrees).
 [[nodiscard]] std::string calculator_text(const CalculatorOutput& out);
+
+/// The most slips whose rim stresses the HTML page draws (one qualitative colour each); with
+/// more, it draws this many, evenly spread from the first to the last, and says so.
+inline constexpr std::size_t kMaxStressCurves = 12;
+
+/// One self-contained page: the title, the warnings under it, the inputs, the figures (a table
+/// per slip over a range, and drawbar pull, torque and sinkage against slip); for a Wong-Reece
+/// wheel the normal and shear stress around the rim against the angle from the vertical [deg],
+/// one curve per slip (at most kMaxStressCurves), with the exit, maximum-stress and entry angles
+/// marked [kPa].
+[[nodiscard]] std::string calculator_html(const CalculatorOutput& out);
 
 /// One rectangular CSV table: `#` lines with the title, inputs, status and warnings, a header
 /// with each figure's key and SI unit, and a row per slip; every number round-trips (the shortest

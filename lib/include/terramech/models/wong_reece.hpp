@@ -148,4 +148,24 @@ struct WongReeceResult {
                                                         double load, double slip,
                                                         bool reference = false);
 
+/// The stresses at one angle on the rim.
+struct RimStress {
+  double angle = 0.0;   ///< theta from the downward vertical, positive ahead of it [rad]
+  double normal = 0.0;  ///< sigma [Pa]
+  double shear = 0.0;   ///< tau [Pa], positive where it drives the wheel forward
+};
+
+/// The normal and shear stress around the rim of the wheel that evaluate_wong_reece_wheel
+/// solves (diameter `diameter` [m], width `width` [m], `grousers`, slip `slip` [-]) at its entry
+/// angle `theta_1` [rad]: `per_side` >= 2 angles evenly spaced on each side of theta_m, from
+/// the exit theta_2 to the entry theta_1 (theta_m once), so 2 per_side - 1 in all (per_side
+/// when theta_m is at theta_2), in increasing angle. These are the integrands of wong_reece_forces:
+/// sigma ahead of theta_m is `k r^n (cos theta - cos theta_1)^n`, behind it sigma at the angle
+/// mapped linearly from [theta_2, theta_m] onto [theta_1, theta_m] (Wong and Reece 1967), and tau
+/// is Janosi-Hanamoto on the shear displacement (docs/models.md section 9).
+[[nodiscard]] std::vector<RimStress> wong_reece_rim_stresses(const WongReeceSoil& s,
+                                                             double diameter, double width,
+                                                             const Grousers& grousers, double slip,
+                                                             double theta_1, int per_side = 61);
+
 }  // namespace terramech

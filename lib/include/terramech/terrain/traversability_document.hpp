@@ -52,7 +52,7 @@ struct TraversabilityTotals {
 [[nodiscard]] std::array<std::uint8_t, 3> verdict_colour(CellVerdict verdict);
 
 /// The colour of a cost `u` in [0, 1] (the lowest to the highest energy per metre of the go
-/// cells): viridis at five stops (van der Walt and Smith 2015), linear between them.
+/// cells): io::viridis, the scale of every map and of the 3-D view.
 [[nodiscard]] std::array<std::uint8_t, 3> cost_colour(double u);
 
 /// The map as RGB, 3 bytes a cell of `dem` (the map's grid): each cell's colour (verdict_colour,
