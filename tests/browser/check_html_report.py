@@ -145,11 +145,26 @@ def probe(chromium, page, work, name, before="", after=""):
     return dict(re.findall(r'data-([a-z]+)="([^"]*)"', body.group(1) if body else ""))
 
 
-def check_layout(chromium, html, work, name, least):
+# Catches errors from the start of the page into window.__errors (script errors and
+# console.error); only the copy the browser loads has it.
+CATCH = ('<script>window.__errors = [];'
+         'window.addEventListener("error", function (e) { window.__errors.push(String(e.message)); });'
+         'var __error = console.error; console.error = function () {'
+         ' window.__errors.push(Array.prototype.join.call(arguments, " ")); };</script>')
+ERRORS = ('<script>window.addEventListener("load", function () {'
+          'document.body.setAttribute("data-errors", window.__errors.join(" | ")); });</script>')
+
+
+def check_layout(chromium, html, work, name, least, errors=True):
     """Loads `html` with LAYOUT_PROBE and fails on any layout problem, or when fewer than
-    `least` plots were measured."""
+    `least` plots were measured; with `errors`, on any console error too (a page with a 3-D
+    view has its errors checked where WebGL is on)."""
     with open(html) as f:
-        attributes = probe(chromium, f.read(), work, name + "-layout", after=LAYOUT_PROBE)
+        attributes = probe(chromium, f.read(), work, name + "-layout",
+                           before=CATCH if errors else "",
+                           after=LAYOUT_PROBE + (ERRORS if errors else ""))
+    if errors and attributes.get("errors"):
+        fail("%s: console errors: %s" % (name, html_lib.unescape(attributes["errors"])))
     if "plots" not in attributes:
         fail("%s: the layout probe did not run" % name)
     plots = int(attributes["plots"])
@@ -158,8 +173,8 @@ def check_layout(chromium, html, work, name, least):
     problems = html_lib.unescape(attributes.get("layout", ""))
     if problems:
         fail("%s: plot layout:\n  %s" % (name, problems.replace("\n", "\n  ")))
-    print("%s: %d plots, every text inside its figure, legends outside the data, no overlaps"
-          % (name, plots))
+    print("%s: %d plots, every text inside its figure, legends outside the data, no overlaps%s"
+          % (name, plots, ", no console error" if errors else ""))
 
 
 def check_synth(cli, source, work, chromium):
@@ -198,6 +213,7 @@ def check_synth(cli, source, work, chromium):
     counts = colour_counts(png, {"feasible": (0xc7, 0xe9, 0xc0), "red": (0xd6, 0x27, 0x28),
                                  "blue": (0x1f, 0x77, 0xb4)})
     print("pixels in the screenshot:", counts)
+    check_layout(chromium, html, work, "synth", 1)
     if counts["feasible"] < 5000:
         fail("the feasible region is not drawn (%d pixels)" % counts["feasible"])
     # The sinkage boundary (red) is a 2 px line about 250 px long; anti-aliasing leaves about
@@ -275,7 +291,19 @@ def main():
         if n < 300:
             fail("the %s stress curve is not drawn (%d pixels)" % (name, n))
     check_layout(chromium, wheel, work, "wheel", 5)
-    print("3 passed, 0 failed")
+
+    # The other plot pages: compare (measured wheels against both models) and curve.
+    for name, args, least in (
+            ("compare", ["compare", "--soil", "ding2011-simulant", "--data",
+                         os.path.join(source, "tests", "data", "ding2011-smooth.csv"),
+                         "--model", "all"], 3),
+            ("curve", ["curve", "--soil", "marssim-sand", "--diameter", "0.5 m", "--width",
+                       "0.4 m", "--load", "300 N", "--load", "500 N"], 3)):
+        page = os.path.join(work, name + ".html")
+        subprocess.run([cli] + args + ["--soil-dir", os.path.join(source, "soils"), "-o", page],
+                       check=True)
+        check_layout(chromium, page, work, name, least)
+    print("5 passed, 0 failed")
 
 
 if __name__ == "__main__":

@@ -11,7 +11,7 @@ import shutil
 import subprocess
 import sys
 
-from check_html_report import CHROMIUM_FLAGS, colour_counts, fail
+from check_html_report import CHROMIUM_FLAGS, check_layout, colour_counts, fail
 
 # Reports the relief's decoded width into the DOM once the page has loaded. Only the copy the
 # browser loads has it: the page itself has no script.
@@ -93,6 +93,8 @@ def main():
     print("pixels in the screenshot:", counts, "naturalWidth", width.group(1), "Hurst", hurst)
     if counts["blue"] < 5000:
         fail("the histograms are not drawn (%d blue pixels)" % counts["blue"])
+    # Its 3-D view's errors are checked with WebGL on (check_view3d.py).
+    check_layout(chromium, html, work, "terrain", len(PLOTS), errors=False)
     print("1 passed, 0 failed")
 
 

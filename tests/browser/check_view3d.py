@@ -15,15 +15,10 @@ import shutil
 import subprocess
 import sys
 
-from check_html_report import CHROMIUM_FLAGS, check_layout, fail, probe
+from check_html_report import CATCH, CHROMIUM_FLAGS, check_layout, fail, probe
 
 # WebGL without a GPU: ANGLE on SwiftShader, Chromium's software renderer.
 WEBGL_FLAGS = ["--use-gl=angle", "--use-angle=swiftshader", "--enable-unsafe-swiftshader"]
-# Catches errors from the start of the page; only the copy the browser loads has it.
-CATCH = ('<script>window.__errors = [];'
-         'window.addEventListener("error", function (e) { window.__errors.push(String(e.message)); });'
-         'var __error = console.error; console.error = function () {'
-         ' window.__errors.push(Array.prototype.join.call(arguments, " ")); };</script>')
 # Reports into the DOM once the page has loaded: the errors, the drawn pixels, and the rover's
 # position at the first pose and at the slider's last.
 PROBE = ('<script>window.addEventListener("load", function () {'
@@ -123,7 +118,7 @@ def main():
     print("drive page:", len(page) // 1000, "kB,", a["drawn"], "pixels drawn, rover", first, "->",
           last)
     # Its plots: the two profiles, speed and power, and six wheels' slip and torque.
-    check_layout(chromium, html, work, "drive", 16)
+    check_layout(chromium, html, work, "drive", 16, errors=False)
 
     # The route page: the vehicle posed along the plan, from its first point to its last.
     plan = ["route", "curiosity", "--terrain", dem, "--soil", "marssim-sand", "--model",
