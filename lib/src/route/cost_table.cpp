@@ -101,7 +101,10 @@ SlopeAttitude attitude_on_slope(double alpha, double psi) {
 }
 
 double CostTable::roll_limit_tan(double tan_pitch) const {
-  const double tip = std::tan(max_roll);
+  return roll_limit_tan(tan_pitch, std::tan(max_roll));
+}
+
+double CostTable::roll_limit_tan(double tan_pitch, double tip) const {
   if (up_side_tan.empty()) return tip;
   const double side =
       tan_pitch >= 0.0 ? interpolate(up_tan, up_side_tan, tan_pitch) : down_side_tan;

@@ -74,7 +74,7 @@ std::vector<Move> moves_of(const GridGeometry& g, int connectivity) {
 
 // The limits of a table as the search checks them, without trigonometry.
 struct Limits {
-  double tan_up = 0.0, tan_down = 0.0;
+  double tan_up = 0.0, tan_down = 0.0, tan_roll = 0.0;
   bool ok = false;
 };
 
@@ -96,6 +96,7 @@ class Search {
       l.ok = t.level_ok;
       l.tan_up = std::tan(t.max_pitch);
       l.tan_down = std::tan(t.max_descent);
+      l.tan_roll = std::tan(t.max_roll);
       limits_.push_back(l);
       if (t.level_ok) min_cost_ = std::min(min_cost_, t.min_cost_per_metre(o.cost));
     }
@@ -130,7 +131,8 @@ class Search {
         mc.why = NoGo::too_steep_down;
         return mc;
       }
-      const double roll_tan = map_.tables[s].roll_limit_tan(t);  // tan(roll) = q / sqrt(1 + t^2)
+      // tan(roll) = q / sqrt(1 + t^2)
+      const double roll_tan = map_.tables[s].roll_limit_tan(t, l.tan_roll);
       if (q * q > roll_tan * roll_tan * (1.0 + t * t)) {
         mc.why = NoGo::roll;
         return mc;
@@ -179,7 +181,10 @@ class Search {
     closed_.assign(n, 0);
     const double xg = g.x(to % g.columns), yg = g.y(to / g.columns);
     const auto h = [&](std::size_t i) {
-      return min_cost_ * std::hypot(g.x(i % g.columns) - xg, g.y(i / g.columns) - yg);
+      // 0 without a positive cost per metre (energy, where braking downhill can cost nothing).
+      return min_cost_ > 0.0
+                 ? min_cost_ * std::hypot(g.x(i % g.columns) - xg, g.y(i / g.columns) - yg)
+                 : 0.0;
     };
     using Entry = std::pair<double, std::size_t>;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;

@@ -89,6 +89,9 @@ struct CostTable {
   /// tan of the roll limit at a pitch of tangent `tan_pitch`: the tip-over roll's, or less
   /// where the side hold at that pitch's slip is less [-].
   [[nodiscard]] double roll_limit_tan(double tan_pitch) const;
+  /// The same with `tan_max_roll` = tan(max_roll) given, for a caller that asks it of many
+  /// pitches (the route search: one tan per table instead of one per piece of a move).
+  [[nodiscard]] double roll_limit_tan(double tan_pitch, double tan_max_roll) const;
   /// Whether a pitch `pitch` [rad] and roll `roll` [rad] are possible, and if not why.
   [[nodiscard]] NoGo verdict(double pitch, double roll) const;
   /// The energy per metre along the ground [J/m] at `pitch` [rad] within the limits.
