@@ -25,11 +25,15 @@ int run_campaign(const CampaignOptions& o) {
           std::filesystem::weakly_canonical(o.inputs.csv)) {
     throw InputError("-o and --csv name the same file, " + one_line(o.output));
   }
+  app::CampaignInputs inputs = o.inputs;
+  inputs.task_page = format == "html" && !inputs.only.empty();  // docs/campaigns.md
   ProgressLine bar("campaign", "tasks");
   const app::CampaignRun run = app::campaign(
-      o.inputs, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
+      inputs, [&bar](std::size_t done, std::size_t total) { bar.update(done, total); });
   bar.erase();
-  emit({format, o.output}, app::rendered(app::campaign_document(run.campaign, run.rows, format)));
+  emit(
+      {format, o.output},
+      app::rendered(run.page ? *run.page : app::campaign_document(run.campaign, run.rows, format)));
   return 0;
 }
 

@@ -15,6 +15,7 @@
 #include "support.hpp"
 #include "terramech/app/campaign.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/format.hpp"
 
 using namespace terramech;
 using test_support::TempDir;
@@ -220,6 +221,16 @@ TEST_CASE("a campaign's rows are the same from one thread, two, and a task run a
   made[4].distance = 0.0;
   CHECK(app::summarize(c, made)[0].worst == 4);
   CHECK_THROWS_WITH(app::run_campaign_task(c, 6), Catch::Contains("0 to 5"));
+  // A task's own page is the drive page of the drive its row came from: the same energy and
+  // distance, the 3-D view of its site.
+  const std::string page = app::campaign_task_page(c, 3).text;
+  CHECK(page.find("<title>terramech drive: perseverance") != std::string::npos);
+  CHECK(page.find("<tr data-quantity=\"energy\"><th>energy</th><td>" +
+                  format_number(one[3].energy) + " J</td>") != std::string::npos);
+  CHECK(page.find("<tr data-quantity=\"distance\"><th>distance</th><td>" +
+                  format_number(one[3].distance) + " m along the ground") != std::string::npos);
+  CHECK(page.find("terramech-view") != std::string::npos);
+  CHECK_THROWS_WITH(app::campaign_task_page(c, 6), Catch::Contains("0 to 5"));
 }
 
 TEST_CASE("the rows file reads back to the same rows and the same summary") {
@@ -285,6 +296,18 @@ TEST_CASE("terramech campaign --only, --csv and --resume after a kill give the s
   for (int k = 0; k <= 6 && std::getline(lines, line); ++k)
     if (k == 6) row5 = line + "\n";
   CHECK(test_support::slurp(only) == app::campaign_csv_header() + row5);
+  // Task K's page in HTML: its drive or route page, nothing else written; with --csv refused.
+  const auto page = dir.path() / "task5.html";
+  REQUIRE(test_support::run(cli, {"campaign", file.string(), "--only", "5", "-o", page.string()})
+              .status == 0);
+  const std::string html = test_support::slurp(page);
+  CHECK((html.find("<title>terramech drive:") != std::string::npos ||
+         html.find("<title>terramech route:") != std::string::npos));
+  const auto paged = test_support::run(cli, {"campaign", file.string(), "--only", "5", "--format",
+                                             "html", "--csv", (dir.path() / "no.csv").string()});
+  CHECK(paged.status == 2);
+  CHECK_THAT(paged.err, Catch::Contains("writes the task's page, not its row"));
+  CHECK_FALSE(std::filesystem::exists(dir.path() / "no.csv"));
   // Killed after two rows, then resumed: the same file.
   const auto part = dir.path() / "part.csv";
   const pid_t pid = test_support::spawn(

@@ -426,6 +426,12 @@ std::string campaign_row(const py::object& file, std::size_t task, const py::obj
   return without_gil([&] { return app::campaign_csv_line(app::run_campaign_task(c, task)); });
 }
 
+std::string campaign_task_page(const py::object& file, std::size_t task,
+                               const py::object& vehicle_dir, const py::object& soil_dir) {
+  const app::Campaign c = campaign_of(file, vehicle_dir, soil_dir);
+  return without_gil([&] { return app::campaign_task_page(c, task).text; });
+}
+
 std::vector<std::size_t> campaign_open_csv(const py::object& file, const py::object& csv,
                                            bool resume, const py::object& vehicle_dir,
                                            const py::object& soil_dir) {

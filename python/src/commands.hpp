@@ -87,6 +87,11 @@ namespace py = pybind11;
 [[nodiscard]] std::string campaign_row(const py::object& file, std::size_t task,
                                        const py::object& vehicle_dir, const py::object& soil_dir);
 
+/// Task `task`'s own page (HTML text): its drive page, or its route's (app::campaign_task_page).
+[[nodiscard]] std::string campaign_task_page(const py::object& file, std::size_t task,
+                                             const py::object& vehicle_dir,
+                                             const py::object& soil_dir);
+
 /// Opens a campaign's rows file as `terramech campaign --csv` does (a new file, or with
 /// `resume` the complete rows kept and checked); returns the tasks already there.
 [[nodiscard]] std::vector<std::size_t> campaign_open_csv(const py::object& file,

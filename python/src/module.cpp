@@ -174,6 +174,9 @@ PYBIND11_MODULE(_terramech, m) {
   m.def("_campaign_row", &campaign_row, py::arg("file"), py::arg("task"),
         py::arg("vehicle_dir") = py::none(), py::arg("soil_dir") = py::none(),
         "One task of a campaign, run alone: its CSV line, the same bytes as in a whole run");
+  m.def("_campaign_task_page", &campaign_task_page, py::arg("file"), py::arg("task"),
+        py::arg("vehicle_dir") = py::none(), py::arg("soil_dir") = py::none(),
+        "One task of a campaign, run alone: its drive page (or its route's), HTML");
   m.def(
       "_campaign_csv_header", [] { return app::campaign_csv_header(); },
       "The header line of a campaign's rows CSV");

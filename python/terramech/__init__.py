@@ -22,7 +22,7 @@ from ._terramech import (  # noqa: F401
     terrain_stats,
     terrain_traversability,
 )
-from .campaign import campaign  # noqa: F401
+from .campaign import campaign, campaign_task_page  # noqa: F401
 from ._signatures import load_soil, load_vehicle, synth, track, wheel  # noqa: F401
 
 from .dataframe import to_dataframe  # noqa: E402,F401  (pandas is imported when it is called)
@@ -42,6 +42,7 @@ __all__ = [
     "drive",
     "route",
     "campaign",
+    "campaign_task_page",
     "terrain_generate",
     "terrain_info",
     "terrain_stats",

@@ -37,6 +37,14 @@ def campaign(file, *, threads=None, only=None, csv=None, resume=False, scheduler
                     vehicle_dir, soil_dir)
 
 
+def campaign_task_page(file, task, *, vehicle_dir=None, soil_dir=None):
+    """Task `task`'s own page, as `terramech campaign FILE --only K -o task.html` writes it: the
+    HTML of its drive (the site in 3-D, the path, the per-wheel plots), or of its route when the
+    task plans a route only or finds none. The summary's `worst_task` is the one to open."""
+    return _terramech._campaign_task_page(os.fspath(file), task, vehicle_dir=vehicle_dir,
+                                          soil_dir=soil_dir)
+
+
 def _row(file, task, vehicle_dir, soil_dir):
     # On a worker: the module is imported there, as on the client.
     from terramech import _terramech as core

@@ -67,3 +67,16 @@ def test_two_dask_workers_write_the_rows_of_the_threads_and_of_the_cli(tmp_path)
                              capture_output=True, text=True, timeout=300)
         assert cli.returncode == 0, cli.stderr
         assert (tmp_path / "cli.csv").read_bytes() == (tmp_path / "threads.csv").read_bytes()
+
+
+def test_a_task_page_is_the_cli_s_and_its_drive_is_the_row_s(tmp_path):
+    path = write_campaign(tmp_path)
+    page = terramech.campaign_task_page(path, 3)
+    assert page.startswith("<!DOCTYPE html>")
+    assert "<title>terramech drive: perseverance" in page
+    row = terramech.campaign(path, only=3)
+    assert row["tasks"] == 1
+    if CLI:
+        out = tmp_path / "task3.html"
+        subprocess.run([CLI, "campaign", str(path), "--only", "3", "-o", str(out)], check=True)
+        assert out.read_text() == page

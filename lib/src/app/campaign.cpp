@@ -354,7 +354,11 @@ Site campaign_site(const Campaign& c, std::size_t site) {
   return generate_site(site_options(inputs));
 }
 
-CampaignRow run_campaign_task(const Campaign& c, std::size_t k, const Site& site) {
+namespace {
+
+// Task k on `site`; with `page`, the task's own page too (its drive page, or its route's when
+// it drives no route).
+CampaignRow run_task(const Campaign& c, std::size_t k, const Site& site, Document* page) {
   const std::size_t designs = c.vehicles.size() * c.soils.size();
   if (k >= task_count(c)) {
     throw InputError(c.origin + ": task " + std::to_string(k) + " is not one of the " +
@@ -393,6 +397,8 @@ CampaignRow run_campaign_task(const Campaign& c, std::size_t k, const Site& site
     r.rocks = site.rocks;
     r.evaluation = c.evaluation;
     RouteRun run = route(std::move(r));
+    if (page != nullptr && (run.result.status != RouteStatus::found || !task.drive))
+      *page = route_document(run, "html");
     row.vehicle = run.vehicle.id;
     row.soil = run.map.tables.empty() ? soil : run.map.tables.front().soil;
     const RouteResult& res = run.result;
@@ -428,6 +434,7 @@ CampaignRow run_campaign_task(const Campaign& c, std::size_t k, const Site& site
     d.dem = site.dem;
   }
   const DriveRun run = drive(std::move(d));
+  if (page != nullptr) *page = drive_document(run, "html");
   (void)take_warnings();
   const DriveResult& r = run.result;
   row.vehicle = run.vehicle.id;
@@ -449,6 +456,20 @@ CampaignRow run_campaign_task(const Campaign& c, std::size_t k, const Site& site
     }
   }
   return row;
+}
+
+}  // namespace
+
+CampaignRow run_campaign_task(const Campaign& c, std::size_t k, const Site& site) {
+  return run_task(c, k, site, nullptr);
+}
+
+Document campaign_task_page(const Campaign& c, std::size_t k) {
+  Document page;
+  const Site site =
+      k < task_count(c) ? campaign_site(c, k / (c.vehicles.size() * c.soils.size())) : Site{};
+  (void)run_task(c, k, site, &page);  // throws the range error for a task that is not one
+  return page;
 }
 
 CampaignRow run_campaign_task(const Campaign& c, std::size_t k) {
@@ -869,7 +890,7 @@ std::string campaign_text(const Campaign& c, const std::vector<CampaignRow>& row
     out += (first ? "" : ", ") + d.vehicle + " on " + d.soil + " task " + std::to_string(d.worst);
     first = false;
   }
-  out += " (re-run one with --only K).\n";
+  out += " (re-run one with --only K; -o task.html gives its drive or route page).\n";
   return out;
 }
 
@@ -924,12 +945,17 @@ std::string campaign_page(const Campaign& c, const std::vector<CampaignRow>& row
          interval_text(s) + "</td><td>" + quantile_text(s.energy, 1e-3) + "</td><td>" +
          (s.max_torque ? format_number(s.max_torque->p95) : "-") + "</td><td>" +
          io::escape_html(failures_text(s)) + "</td><td>" +
-         (s.tasks == 0 ? std::string("-") : std::to_string(s.worst)) + "</td></tr>\n";
+         (s.tasks == 0 ? std::string("-")
+                       : "<span class=\"worst\" title=\"--only " + std::to_string(s.worst) +
+                             " -o task.html\">" + std::to_string(s.worst) + "</span>") +
+         "</td></tr>\n";
   }
   p += "</table>\n<p>Statistics over the tasks that reached their goal; the interval is Wilson's "
-       "score interval at 95 %. Re-run a task alone with <code>--only K</code>, or drive it "
-       "with <code>terramech drive</code> on the site <code>terrain generate</code> makes with "
-       "its site seed.</p>\n";
+       "score interval at 95 %. Re-run a task alone with <code>--only K</code>; <code>terramech "
+       "campaign " +
+       io::escape_html(c.origin) +
+       " --only K -o task.html</code> opens it as its drive page (the site in 3-D, the path and "
+       "the per-wheel plots).</p>\n";
   // Success rates as horizontal bars with their intervals as whiskers, one row per design.
   const std::size_t n = designs.size();
   const int row_h = 30, left = 260, width = 420;
@@ -1057,6 +1083,17 @@ CampaignRun campaign(CampaignInputs o,
         whole_number_option("only", o.only, 0, std::numeric_limits<std::uint32_t>::max()));
   }
   if (!o.csv.empty()) check_not_input("--csv", o.csv);
+  if (o.task_page) {
+    if (!only) {
+      throw InputError(spelled("--only") + " names the task whose page the HTML is: give it");
+    }
+    if (!o.csv.empty()) {
+      throw InputError(spelled("--only") + " in HTML writes the task's page, not its row: give " +
+                       spelled("--csv") + " without HTML, or the page without " + spelled("--csv"));
+    }
+    run.page = campaign_task_page(c, *only);
+    return run;
+  }
   std::optional<CampaignCsv> csv;
   if (!o.csv.empty()) csv.emplace(c, o.csv, o.resume);
   if (csv) run.rows = csv->existing();

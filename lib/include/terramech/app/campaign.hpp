@@ -108,6 +108,12 @@ struct CampaignRow {
 /// The same, generating the site.
 [[nodiscard]] CampaignRow run_campaign_task(const Campaign& campaign, std::size_t task);
 
+/// Task `task`'s own page (HTML): its drive page (drive_document: the site in 3-D, the path,
+/// the time and per-wheel plots), or its route's page (route_document) when the task plans a
+/// route only or finds none. The page a summary's worst task opens as.
+/// @throws InputError as run_campaign_task
+[[nodiscard]] Document campaign_task_page(const Campaign& campaign, std::size_t task);
+
 /// Runs the tasks `tasks` (indices, in order) on `threads` threads (0: the hardware's), each
 /// site generated once per thread that needs it; calls `done` with each row in task order as
 /// soon as it and every earlier one are ready.
@@ -186,6 +192,9 @@ struct CampaignInputs {
   std::string only;     ///< one task alone (its index); empty: all
   std::string csv;      ///< the rows file, written as rows arrive; empty: none
   bool resume = false;  ///< continue the rows file from the rows already in it
+  /// With `only`: the task's own page (campaign_task_page) instead of a summary; no rows file.
+  /// `campaign --only K` in HTML (docs/campaigns.md).
+  bool task_page = false;
 };
 
 /// The table of CampaignInputs.
@@ -195,6 +204,7 @@ struct CampaignInputs {
 struct CampaignRun {
   Campaign campaign;
   std::vector<CampaignRow> rows;
+  std::optional<Document> page;  ///< CampaignInputs::task_page: the task's page (no rows)
 };
 
 /// Runs the campaign: the tasks not already in the rows file (all, or `only`), each row
