@@ -2,6 +2,7 @@
 #include "output_options.hpp"
 
 #include "output_file.hpp"
+#include "progress_line.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/json.hpp"
 #include "terramech/traverse/dimensioning.hpp"
@@ -42,7 +43,10 @@ int run_dimension(const DimensionOptions& o) {
   d.distance = 1.0;  // replaced per case
   PerformanceOptions& p = d.performance;
   app::apply_evaluation_inputs(o.evaluation, vehicle, p);
+  ProgressLine bar("dimension", "steps");
+  d.on_step = [&bar](double) { bar.tick(); };
   const Dimensioning result = dimension(vehicle, soil, cases, factors, d);
+  bar.erase();
   write_output(o.output, format == "json"
                              ? json::dump(dimension_json(result, vehicle, soil, p)) + "\n"
                              : dimension_text(result, vehicle, soil, p));

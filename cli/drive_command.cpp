@@ -3,6 +3,7 @@
 #include "common.hpp"
 #include "output_file.hpp"
 #include "output_options.hpp"
+#include "progress_line.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/terrain/raster_io.hpp"
@@ -33,7 +34,11 @@ int run_drive(const DriveCommandOptions& o) {
       throw InputError("--passes-out: " + o.passes_out + ": must end in .tif or .tiff (GeoTIFF)");
     }
   }
-  const app::DriveRun run = app::drive(o.inputs);
+  ProgressLine bar("drive", "steps");
+  app::DriveInputs inputs = o.inputs;
+  inputs.on_step = [&bar](double) { bar.tick(); };
+  const app::DriveRun run = app::drive(std::move(inputs));
+  bar.erase();
   if (!o.output.empty()) check_not_input("-o", o.output);
   if (!o.passes_out.empty()) check_not_input("--passes-out", o.passes_out);
   const std::string out = app::rendered(app::drive_document(run, format));

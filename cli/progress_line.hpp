@@ -1,8 +1,8 @@
 #pragma once
 // A progress line on standard error for any run over about a second (synth, Pareto, sweep,
-// report --uncertainty, fit), on a terminal only: a bar when the total is known, the count and
-// the time otherwise. Redrawn at most ten times a second and erased when the run ends, so the
-// output and any error line stay clean.
+// report --uncertainty, fit, campaign, drive, dimension), on a terminal only: a bar when the total
+// is known, the count and the time otherwise. Redrawn at most ten times a second and erased when
+// the run ends, so the output and any error line stay clean.
 
 #include <chrono>
 #include <cstddef>

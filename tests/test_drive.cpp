@@ -121,6 +121,27 @@ TEST_CASE("on flat ground with equal wheel speeds the rover drives straight") {
   CHECK(r.distance == Approx(6.0).margin(o.performance.speed * o.dt));
 }
 
+TEST_CASE("the progress callback hears every step's time and changes nothing") {
+  const Vehicle v = curiosity();
+  const Soil s = soil("marssim-sand");
+  const HeightGrid g = dem(300, 200, 0.05, [](double x, double) { return 0.05 * x; });
+  DriveOptions o;
+  o.start_x = 4.0;
+  o.start_y = 5.0;
+  o.distance = 3.0;
+  o.performance.model = WheelModel::bekker;
+  const DriveResult quiet = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  std::vector<double> heard;
+  o.on_step = [&heard](double t) { heard.push_back(t); };
+  const DriveResult told = simulate_drive(v, g, one_soil(g, s), {s}, o);
+  REQUIRE(heard.size() == told.steps.size());
+  for (std::size_t k = 0; k < heard.size(); ++k)
+    CHECK(heard[k] == told.steps[k].t);
+  REQUIRE(told.steps.size() == quiet.steps.size());
+  CHECK(told.energy == quiet.energy);
+  CHECK(told.steps.back().x == quiet.steps.back().x);
+}
+
 TEST_CASE("a skid-steer speed difference turns the rover at (v_R - v_L) / B") {
   const Vehicle v = curiosity();
   const Soil s = soil("marssim-sand");

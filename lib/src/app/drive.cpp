@@ -273,6 +273,7 @@ DriveRun drive(DriveInputs o) {
     plan = read_route_plan(o.route);
   }
   run.options = options_of(o, run.vehicle, plan ? &*plan : nullptr);
+  run.options.on_step = o.on_step;
   run.dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
   if (!o.passes_in.empty()) run.options.prior_passes = read_passes(o.passes_in, run.dem.geometry);
   SoilsOnGrid on = soils_on(o.soil, run.dem.geometry, "drive");

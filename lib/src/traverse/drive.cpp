@@ -547,6 +547,7 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
     st.energy = energy;
     slip_sum += st.slip;
     result.steps.push_back(std::move(st));
+    if (o.on_step) o.on_step(t);
     x = next.x;
     y = next.y;
     yaw = next.yaw;

@@ -3,6 +3,7 @@
 /// `drive`: a quasi-static rover traverse over a DEM (docs/traverse.md), from the vehicle, the
 /// DEM, a soil or a soil map, and the stop (a distance, a duration or waypoints).
 
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -43,6 +44,8 @@ struct DriveInputs {
   /// The steps the documents list: all, none, every:N or every:DISTANCE (StepSelection); the
   /// simulation and the summary are the same whichever.
   std::string steps = "all";
+  /// Called after each simulated step with the time so far [s] (DriveOptions::on_step).
+  std::function<void(double)> on_step{};
 };
 
 /// `steps` read as a selection (`all`, `none`, `every:N` with N a whole number >= 1, or
