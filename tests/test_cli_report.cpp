@@ -630,3 +630,32 @@ TEST_CASE("the report's plots: a curve per slope, the asked range, the maximum s
   REQUIRE(warning != std::string::npos);
   CHECK(warning < html.find("<svg"));
 }
+
+TEST_CASE("the report page writes the vehicle's warnings once and each soil's under its name") {
+  // Issue 32: the warnings stand under the title, away from their soil's section. A line every
+  // soil's section gives (Curiosity's assumed pivots) is written once; a line only some give
+  // (cannot climb 20 deg: lunar regolith and dry sand, not MarsSim sand, whose maximum slope is
+  // 21.2 deg) stays under those soils' names, never shown as if every soil had it.
+  const auto r = report({"curiosity", "--soil", "marssim-sand", "--soil", "lunar-regolith",
+                         "--soil", "dry-sand-lll", "--slope", "0:20:10", "--format", "html"});
+  REQUIRE(r.status == 0);
+  const std::string& html = r.out;
+  const auto count = [&](const std::string& needle) {
+    std::size_t n = 0;
+    for (auto at = html.find(needle); at != std::string::npos; at = html.find(needle, at + 1))
+      ++n;
+    return n;
+  };
+  CHECK(count("chassis.rocker_pivot = 0 m is assumed") == 1);
+  std::size_t climbs = 0;
+  for (auto at = html.find("<p class=\"warning\">"); at != std::string::npos;
+       at = html.find("<p class=\"warning\">", at + 1)) {
+    const std::string p = html.substr(at, html.find("</p>", at) - at);
+    if (p.find("cannot climb") == std::string::npos) continue;
+    ++climbs;
+    // Under a soil's name, and not MarsSim sand's.
+    CHECK_THAT(p, Contains("<b>On "));
+    CHECK(p.find("<b>On marssim-sand") == std::string::npos);
+  }
+  CHECK(climbs == 2);
+}

@@ -138,6 +138,7 @@ TEST_CASE("the progress callback hears every step's time and changes nothing") {
   for (std::size_t k = 0; k < heard.size(); ++k)
     CHECK(heard[k] == told.steps[k].t);
   REQUIRE(told.steps.size() == quiet.steps.size());
+  REQUIRE_FALSE(told.steps.empty());
   CHECK(told.energy == quiet.energy);
   CHECK(told.steps.back().x == quiet.steps.back().x);
 }

@@ -221,9 +221,9 @@ TEST_CASE("the stresses around the rim are the integrands of the forces") {
       }
       const double radius = effective_radius(c.diameter, c.grousers.height);
       const double rb = radius * c.width;
-      CHECK(std::abs(rb * w - c.load) < 1e-4 * c.load);
-      CHECK(std::abs(rb * dp - r.forces.drawbar_pull) < 1e-4 * c.load);
-      CHECK(std::abs(radius * rb * t - r.forces.torque) < 1e-4 * c.load * radius);
+      CHECK(std::abs(rb * w - c.load) < 5e-5 * c.load);
+      CHECK(std::abs(rb * dp - r.forces.drawbar_pull) < 5e-5 * c.load);
+      CHECK(std::abs(radius * rb * t - r.forces.torque) < 5e-5 * c.load * radius);
     }
   }
 }

@@ -4,6 +4,7 @@ Dask workers are the same bytes, and the CLI's are too."""
 import importlib.util
 import json
 import os
+import re
 import subprocess
 import sys
 
@@ -74,8 +75,13 @@ def test_a_task_page_is_the_cli_s_and_its_drive_is_the_row_s(tmp_path):
     page = terramech.campaign_task_page(path, 3)
     assert page.startswith("<!DOCTYPE html>")
     assert "<title>terramech drive: perseverance" in page
-    row = terramech.campaign(path, only=3)
-    assert row["tasks"] == 1
+    summary = terramech.campaign(path, only=3)
+    assert summary["tasks"] == 1
+    # The page's drive is the row's: its energy cell is the row's energy (4 digits, as written).
+    energy = summary["by_design"][1]["energy"]["p50"]
+    cell = re.search(r'<tr data-quantity="energy"><th>energy</th><td>([^ ]+) J</td>', page)
+    assert cell is not None
+    assert float(cell.group(1)) == pytest.approx(energy, rel=5e-4)
     if CLI:
         out = tmp_path / "task3.html"
         subprocess.run([CLI, "campaign", str(path), "--only", "3", "-o", str(out)], check=True)

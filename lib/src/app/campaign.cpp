@@ -954,8 +954,9 @@ std::string campaign_page(const Campaign& c, const std::vector<CampaignRow>& row
        "score interval at 95 %. Re-run a task alone with <code>--only K</code>; <code>terramech "
        "campaign " +
        io::escape_html(c.origin) +
-       " --only K -o task.html</code> opens it as its drive page (the site in 3-D, the path and "
-       "the per-wheel plots).</p>\n";
+       " --only K -o task.html</code> opens it as its own page: its drive page (the site in 3-D, "
+       "the path and the per-wheel plots), or its route's when it plans a route only or finds "
+       "none.</p>\n";
   // Success rates as horizontal bars with their intervals as whiskers, one row per design.
   const std::size_t n = designs.size();
   const int row_h = 30, left = 260, width = 420;

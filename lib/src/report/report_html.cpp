@@ -97,7 +97,8 @@ std::string render_html(const Document& doc,
   o << io::html_page_start(doc.front().text);
   // The warnings go under the first heading, where they are read (issue 32), not at the end.
   // Each keeps the heading of its section (a soil's), since it no longer stands there; a line
-  // that every section gives (the vehicle's) is written once, before the sections' own.
+  // that every soil's section gives (the vehicle's) is written once, before the sections' own.
+  // The soils' sections are the level-2 headings "On SOIL: ..." (report_document.cpp).
   const auto is_warning = [](const Block& b) {
     return b.kind == Block::Kind::paragraph && b.text.rfind("Warning", 0) == 0;
   };
@@ -107,8 +108,13 @@ std::string render_html(const Document& doc,
   };
   std::vector<Group> groups;
   std::string heading;
+  const auto soil_section = [](const std::string& h) { return h.rfind("On ", 0) == 0; };
+  std::size_t soil_sections = 0;
   for (const Block& b : doc) {
-    if (b.kind == Block::Kind::heading) heading = b.text;
+    if (b.kind == Block::Kind::heading) {
+      heading = b.text;
+      if (soil_section(b.text)) ++soil_sections;
+    }
     if (!is_warning(b)) continue;
     if (groups.empty() || groups.back().heading != heading) groups.push_back({heading, {}});
     std::size_t from = 0;
@@ -120,10 +126,15 @@ std::string render_html(const Document& doc,
     }
   }
   std::vector<std::string> common;
-  if (groups.size() > 1) {
-    for (const std::string& line : groups.front().lines) {
+  const auto soil_groups = static_cast<std::size_t>(std::count_if(
+      groups.begin(), groups.end(), [&](const Group& g) { return soil_section(g.heading); }));
+  if (soil_sections > 1 && soil_groups == soil_sections) {
+    const auto first = std::find_if(groups.begin(), groups.end(),
+                                    [&](const Group& g) { return soil_section(g.heading); });
+    for (const std::string& line : first->lines) {
       const bool everywhere = std::all_of(groups.begin(), groups.end(), [&](const Group& g) {
-        return std::find(g.lines.begin(), g.lines.end(), line) != g.lines.end();
+        return !soil_section(g.heading) ||
+               std::find(g.lines.begin(), g.lines.end(), line) != g.lines.end();
       });
       if (everywhere && std::find(common.begin(), common.end(), line) == common.end())
         common.push_back(line);

@@ -44,7 +44,7 @@ struct DriveInputs {
   /// The steps the documents list: all, none, every:N or every:DISTANCE (StepSelection); the
   /// simulation and the summary are the same whichever.
   std::string steps = "all";
-  /// Called after each simulated step with the time so far [s] (DriveOptions::on_step).
+  /// Called after each simulated step with that step's time [s] (DriveOptions::on_step).
   std::function<void(double)> on_step{};
 };
 

@@ -1,8 +1,9 @@
 #pragma once
 /// @file palette.hpp
-/// The colours of every picture terramech draws, in one place: the qualitative series colours
-/// of the plots and the sequential viridis scale of the maps and the 3-D view (written into the
-/// 3-D view's page, so its script and the C++ maps draw the same scale).
+/// The colours shared by terramech's pictures, in one place: the qualitative series colours of
+/// the plots and the sequential viridis scale of the maps and the 3-D view (written into the
+/// 3-D view's page, so its script and the C++ maps draw the same scale). Colours with one user
+/// stay with it (the map's verdicts, the feasible region's fill).
 
 #include <array>
 #include <cstdint>

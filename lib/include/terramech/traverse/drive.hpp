@@ -64,8 +64,8 @@ struct DriveOptions {
   /// the commanded ground speed (`speed` [m/s], > 0), the equilibrium, model, slip limit,
   /// bulldozing, multipass and efficiency.
   PerformanceOptions performance;
-  /// Called after each step with the simulated time so far [s] (a progress line); it does not
-  /// change the drive.
+  /// Called after each step with that step's time [s] (DriveStep::t; a progress line); it does
+  /// not change the drive.
   std::function<void(double)> on_step{};
   /// The most steps a drive may take: every step is kept in DriveResult::steps (about 0.7 kB
   /// each for six wheels) and the CLI writes them all (about 10 kB each at the peak while the
