@@ -62,6 +62,14 @@ inline std::string cli_under_test() {
 }
 #endif
 
+/// How many times `needle` occurs in `text`, overlapping ones counted.
+inline std::size_t count(const std::string& text, const std::string& needle) {
+  std::size_t n = 0;
+  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
+    ++n;
+  return n;
+}
+
 inline std::string slurp(const std::filesystem::path& p) {
   std::ifstream in(p, std::ios::binary);
   std::ostringstream text;

@@ -189,12 +189,7 @@ TEST_CASE("wheel --format html draws the Wong-Reece stresses around the rim at e
                     Contains("Shear stress around the rim") &&
                     Contains("Drawbar pull against slip"));
   // Three slip plots and the two stress plots; seven slips, three marks a curve in each.
-  const auto count = [&](const std::string& needle) {
-    std::size_t n = 0;
-    for (auto at = h.find(needle); at != std::string::npos; at = h.find(needle, at + 1))
-      ++n;
-    return n;
-  };
+  const auto count = [&](const std::string& needle) { return test_support::count(h, needle); };
   CHECK(count("<svg") == 5);
   CHECK(count("class=\"mark\"") == 2 * 7 * 3);
   CHECK(count("data-series=\"slip 0.3\"") >= 2);

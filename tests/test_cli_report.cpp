@@ -640,12 +640,7 @@ TEST_CASE("the report page writes the vehicle's warnings once and each soil's un
                          "--soil", "dry-sand-lll", "--slope", "0:20:10", "--format", "html"});
   REQUIRE(r.status == 0);
   const std::string& html = r.out;
-  const auto count = [&](const std::string& needle) {
-    std::size_t n = 0;
-    for (auto at = html.find(needle); at != std::string::npos; at = html.find(needle, at + 1))
-      ++n;
-    return n;
-  };
+  const auto count = [&](const std::string& needle) { return test_support::count(html, needle); };
   CHECK(count("chassis.rocker_pivot = 0 m is assumed") == 1);
   std::size_t climbs = 0;
   for (auto at = html.find("<p class=\"warning\">"); at != std::string::npos;

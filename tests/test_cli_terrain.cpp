@@ -17,6 +17,7 @@
 
 using Catch::Matchers::Contains;
 using Catch::Matchers::StartsWith;
+using test_support::count;
 using test_support::parse_json;
 using test_support::run;
 using test_support::slurp;
@@ -69,13 +70,6 @@ std::uint32_t big_endian(const std::string& s, std::size_t at) {
   for (std::size_t k = 0; k < 4; ++k)
     v = (v << 8) | static_cast<unsigned char>(s[at + k]);
   return v;
-}
-
-std::size_t count(const std::string& text, const std::string& needle) {
-  std::size_t n = 0;
-  for (auto at = text.find(needle); at != std::string::npos; at = text.find(needle, at + 1))
-    ++n;
-  return n;
 }
 
 // The page without its embedded image (whose base64 may hold any letters).

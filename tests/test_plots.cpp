@@ -6,6 +6,7 @@
 #include <regex>
 #include <string>
 
+#include "support.hpp"
 #include "terramech/io/html_page.hpp"
 #include "terramech/io/palette.hpp"
 #include "terramech/io/scene_view.hpp"
@@ -13,6 +14,7 @@
 #include "terramech/terrain/traversability_document.hpp"
 
 using namespace terramech;
+using test_support::count;
 
 namespace {
 
@@ -22,13 +24,6 @@ double attribute(const std::string& svg, const std::string& element, const std::
   const std::regex re("<" + element + "[^>]*\\s" + name + "=\"([-0-9.e]+)\"");
   REQUIRE(std::regex_search(svg, m, re));
   return std::stod(m[1].str());
-}
-
-std::size_t count(const std::string& s, const std::string& needle) {
-  std::size_t n = 0;
-  for (auto at = s.find(needle); at != std::string::npos; at = s.find(needle, at + 1))
-    ++n;
-  return n;
 }
 
 io::PlotSpec spec_with(std::size_t series, const std::string& name) {

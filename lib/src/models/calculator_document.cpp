@@ -236,8 +236,8 @@ std::string calculator_html(const CalculatorOutput& out) {
   for (const CalculatorFigure& f : first.figures) {
     if (out.slip_range && f.per_slip) continue;
     o << "<tr data-figure=\"" << f.key << "\"><th>" << escape_html(f.label)
-      << "</th><td class=\"num\">" << text_value(f, first) << "</td><td>"
-      << escape_html(f.text_scale != 1.0 ? "deg" : f.unit) << "</td></tr>\n";
+      << "</th><td class=\"num\">" << text_value(f, first) << "</td><td>" << escape_html(f.unit)
+      << "</td></tr>\n";
   }
   o << "</table>\n";
   if (out.slip_range) {
