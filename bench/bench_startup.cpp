@@ -6,16 +6,22 @@
 // program. Report only: the guard that keeps the start-up small without timing is
 // tests/test_cli_startup.cpp (the shared libraries loaded).
 //
+// Then `terrain stats` of a 4 x 4 ESRI ASCII grid, whole process (issue "Speed": at most
+// 15 ms), in the plain form the library reads itself and, for comparison, with its rows wrapped
+// (a form only GDAL reads, so the process loads GDAL).
+//
 //   terramech_startup_bench [--runs N]     (default 200 runs of each)
 
 #include <fcntl.h>
 #include <spawn.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
+#include <fstream>
 #include <string>
 #include <vector>
 
@@ -87,6 +93,38 @@ int main(int argc, char** argv) {
     t_cxx.push_back(c);
     t_help.push_back(b);
   }
+  // The grids, in a directory of their own.
+  char dir_template[] = "/tmp/terramech-startup-XXXXXX";
+  const char* dir = mkdtemp(dir_template);
+  if (dir == nullptr) {
+    std::perror("mkdtemp");
+    return 1;
+  }
+  const std::string head = "ncols 4\nnrows 4\nxllcorner 0\nyllcorner 0\ncellsize 1\n";
+  const std::string plain = std::string(dir) + "/plain.asc";
+  const std::string wrapped = std::string(dir) + "/wrapped.asc";
+  std::ofstream(plain) << head << "1 2 3 4\n2 3 4 5\n3 4 5 6\n4 5 6 7\n";
+  std::ofstream(wrapped) << head << "1 2 3 4 2 3 4 5\n3 4 5 6 4 5 6 7\n";
+  const std::vector<std::string> stats_plain{TERRAMECH_CLI, "terrain", "stats", plain};
+  const std::vector<std::string> stats_gdal{TERRAMECH_CLI, "terrain", "stats", wrapped};
+  std::vector<double> t_plain;
+  std::vector<double> t_gdal;
+  const long stats_runs = std::max(1L, runs / 4);
+  for (long k = -2; k < stats_runs; ++k) {  // the first two warm the page cache
+    const double a = run_once(stats_plain);
+    const double b = run_once(stats_gdal);
+    if (a < 0.0 || b < 0.0) {
+      std::fprintf(stderr, "terramech terrain stats failed\n");
+      return 1;
+    }
+    if (k < 0) continue;
+    t_plain.push_back(a);
+    t_gdal.push_back(b);
+  }
+  std::remove(plain.c_str());
+  std::remove(wrapped.c_str());
+  rmdir(dir);
+
   const double m_empty = median(t_empty);
   const double m_cxx = median(t_cxx);
   const double m_help = median(t_help);
@@ -100,5 +138,10 @@ int main(int argc, char** argv) {
   std::printf("  ratio to the empty program                 %8.2f\n", m_help / m_empty);
   std::printf("  ratio to the empty C++ program             %8.2f      (target: at most 2)\n",
               m_help / m_cxx);
+  std::printf("terrain stats of a 4 x 4 ESRI ASCII grid, median of %ld interleaved runs each\n",
+              stats_runs);
+  std::printf("  plain form (read without GDAL)             %8.3f ms   (target: at most 15 ms)\n",
+              1e3 * median(t_plain));
+  std::printf("  rows wrapped (read through GDAL)           %8.3f ms\n", 1e3 * median(t_gdal));
   return 0;
 }

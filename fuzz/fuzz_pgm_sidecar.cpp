@@ -1,5 +1,6 @@
-// libFuzzer target: the PGM raster reader with its YAML sidecar (DEM and soil map). The input
-// is the sidecar text, a NUL byte, then the PGM bytes (a sidecar never holds a NUL).
+// libFuzzer target: the PGM raster reader with its YAML sidecar (DEM and soil map), and the
+// ESRI ASCII reader that does without GDAL (on the raster bytes). The input is the sidecar
+// text, a NUL byte, then the raster bytes (a sidecar never holds a NUL).
 #include "fuzz_support.hpp"
 #include "terrain/raster_internal.hpp"
 
@@ -28,5 +29,16 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     (void)detail::parse_soil_sidecar(sidecar, "fuzz.asc.yaml", detail::raster_identity(pgm),
                                      "fuzz.asc");
   });
+  if (const auto asc = detail::decode_plain_esri_ascii(pgm)) {
+    const GridGeometry& g = asc->geometry;
+    if (g.cells() == 0 || g.cells() > kMaxGridCells || asc->values.size() != g.cells())
+      std::abort();
+    if (!(g.cell_x > 0.0) || g.cell_x != g.cell_y) std::abort();
+    fuzz::require_finite(g.cell_x);
+    fuzz::require_finite(g.x_min);
+    fuzz::require_finite(g.y_max);
+    for (const double v : asc->values)
+      fuzz::require_finite(v);
+  }
   return 0;
 }

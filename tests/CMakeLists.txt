@@ -70,6 +70,8 @@ target_include_directories(test_drive_phases PRIVATE ${PROJECT_SOURCE_DIR}/lib/s
 target_link_libraries(test_provenance PRIVATE ${TERRAMECH_YAML_CPP_LINK})
 # The raster tests write and inspect files with GDAL directly too.
 target_link_libraries(test_raster_io PRIVATE GDAL::GDAL)
+# ... and test the ESRI ASCII reader that does without GDAL through its internal header.
+target_include_directories(test_raster_io PRIVATE ${PROJECT_SOURCE_DIR}/lib/src)
 
 if(TERRAMECH_BUILD_CLI)
   foreach(name IN ITEMS test_cli_calculators test_cli_errors test_cli_report test_cli_soil test_cli_mfp

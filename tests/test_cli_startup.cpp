@@ -70,12 +70,22 @@ std::string joined(const std::vector<std::string>& objects) {
   return out;
 }
 
-// A 4 x 4 ESRI ASCII grid (the smallest terrain stats takes), which is read through GDAL.
+// A 4 x 4 ESRI ASCII grid (the smallest terrain stats takes) in its plain form, which the
+// library reads without GDAL.
 std::string small_asc(const TempDir& dir) {
   return dir
       .write("site.asc",
              "ncols 4\nnrows 4\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
              "1 2 3 4\n2 3 4 5\n3 4 5 6\n4 5 6 7\n")
+      .string();
+}
+
+// The same grid with its rows wrapped two to a line, a form only GDAL reads.
+std::string wrapped_asc(const TempDir& dir) {
+  return dir
+      .write("site.asc",
+             "ncols 4\nnrows 4\nxllcorner 0\nyllcorner 0\ncellsize 1\n"
+             "1 2 3 4 2 3 4 5\n3 4 5 6 4 5 6 7\n")
       .string();
 }
 
@@ -103,17 +113,30 @@ TEST_CASE("a calculator loads no GDAL either") {
 
 TEST_CASE("reading a raster loads the GDAL module and GDAL on first use") {
   TempDir dir;
-  const Mapped m = mapped_objects({"terrain", "stats", small_asc(dir)});
+  const Mapped m = mapped_objects({"terrain", "stats", wrapped_asc(dir)});
   INFO("mapped: " << joined(m.objects) << "\nstderr: " << m.result.err);
   REQUIRE(m.result.status == 0);
   CHECK(any_contains(m.objects, "terramech_gdal.so"));
   CHECK(any_contains(m.objects, "libgdal.so"));
 }
 
+TEST_CASE("a plain ESRI ASCII grid is read without loading GDAL, to the same statistics") {
+  TempDir dir;  // both grids are site.asc in it, so that the documents name the same file
+  const Mapped m = mapped_objects({"terrain", "stats", small_asc(dir), "--format", "json"});
+  INFO("mapped: " << joined(m.objects) << "\nstderr: " << m.result.err);
+  REQUIRE(m.result.status == 0);
+  CHECK(m.objects.size() <= kMaxHelpObjects);
+  CHECK_FALSE(any_contains(m.objects, "gdal"));
+  const auto through_gdal = run(test_support::cli_under_test(),
+                                {"terrain", "stats", wrapped_asc(dir), "--format", "json"});
+  REQUIRE(through_gdal.status == 0);
+  CHECK(m.result.out == through_gdal.out);
+}
+
 TEST_CASE("a GDAL module that is not there is one error line naming the path looked for") {
   TempDir dir;
   const std::string missing = (dir.path() / "nowhere" / "terramech_gdal.so").string();
-  const auto r = run(test_support::cli_under_test(), {"terrain", "stats", small_asc(dir)},
+  const auto r = run(test_support::cli_under_test(), {"terrain", "stats", wrapped_asc(dir)},
                      {"TERRAMECH_GDAL_MODULE=" + missing});
   CHECK(r.status == 2);
   CHECK(r.out.empty());
@@ -147,7 +170,7 @@ TEST_CASE("a shared library that is not the GDAL module is refused by name") {
     WARN("no " << other << " on this system: not checked");
     return;
   }
-  const auto r = run(test_support::cli_under_test(), {"terrain", "stats", small_asc(dir)},
+  const auto r = run(test_support::cli_under_test(), {"terrain", "stats", wrapped_asc(dir)},
                      {"TERRAMECH_GDAL_MODULE=" + other});
   CHECK(r.status == 2);
   CHECK_THAT(r.err, Contains("the GDAL module " + other + " is not a terramech GDAL module"));

@@ -14,9 +14,11 @@
 #include <cstdint>
 #include <cstdio>
 #include <filesystem>
+#include <random>
 #include <set>
 
 #include "support.hpp"
+#include "terrain/raster_internal.hpp"
 #include "terramech/error.hpp"
 #include "terramech/terrain/raster_io.hpp"
 
@@ -292,6 +294,213 @@ TEST_CASE("a hand-written ESRI ASCII grid reads with its known values and geomet
   CHECK(dem.heights == std::vector<double>{1, 2, 3, 4, 5, 6.25});
   CHECK(dem.at(2, 1) == 6.25);
   CHECK(listing(dir.path()) == std::set<std::string>{"known.asc"});  // no .aux.xml
+}
+
+namespace {
+
+// What GDAL's AAIGrid driver reads from an ESRI ASCII grid in Float64, opened here directly
+// (not through the library): the geotransform, band 1 and its nodata value.
+struct GdalAscii {
+  bool opened = false;
+  double gt[6] = {0, 0, 0, 0, 0, 0};
+  std::vector<double> values;
+  std::optional<double> nodata;
+  int columns = 0;
+  int rows = 0;
+};
+
+GdalAscii gdal_ascii(const fs::path& path) {
+  GDALAllRegister();
+  GdalAscii out;
+  const char* const drivers[] = {"AAIGrid", nullptr};
+  const char* const options[] = {"DATATYPE=Float64", nullptr};
+  CPLPushErrorHandler(CPLQuietErrorHandler);
+  GDALDatasetH ds =
+      GDALOpenEx(path.c_str(), GDAL_OF_RASTER | GDAL_OF_READONLY, drivers, options, nullptr);
+  // (a header that claims more than a million cells is not read here)
+  if (ds != nullptr &&
+      static_cast<double>(GDALGetRasterXSize(ds)) * GDALGetRasterYSize(ds) <= 1e6) {
+    out.columns = GDALGetRasterXSize(ds);
+    out.rows = GDALGetRasterYSize(ds);
+    out.values.resize(static_cast<std::size_t>(out.columns) * static_cast<std::size_t>(out.rows));
+    GDALRasterBandH band = GDALGetRasterBand(ds, 1);
+    out.opened = GDALGetGeoTransform(ds, out.gt) == CE_None &&
+                 GDALRasterIO(band, GF_Read, 0, 0, out.columns, out.rows, out.values.data(),
+                              out.columns, out.rows, GDT_Float64, 0, 0) == CE_None;
+    int has = 0;
+    const double nodata = GDALGetRasterNoDataValue(band, &has);
+    if (has != 0) out.nodata = nodata;
+    GDALClose(ds);
+  }
+  CPLPopErrorHandler();
+  return out;
+}
+
+// Checks that the grid read without GDAL is, to the bit, what GDAL reads.
+void check_as_gdal_reads(const detail::GdalRaster& mine, const GdalAscii& gdal) {
+  REQUIRE(gdal.opened);
+  const GridGeometry& g = mine.geometry;
+  CHECK(g.columns == static_cast<std::size_t>(gdal.columns));
+  CHECK(g.rows == static_cast<std::size_t>(gdal.rows));
+  CHECK(g.x_min == gdal.gt[0]);
+  CHECK(g.cell_x == gdal.gt[1]);
+  CHECK(gdal.gt[2] == 0.0);
+  CHECK(g.y_max == gdal.gt[3]);
+  CHECK(gdal.gt[4] == 0.0);
+  CHECK(g.cell_y == -gdal.gt[5]);
+  CHECK(mine.values == gdal.values);
+  CHECK(mine.nodata == gdal.nodata);
+  CHECK(mine.scale == 1.0);
+  CHECK(mine.offset == 0.0);
+  CHECK(mine.unit.empty());
+  CHECK(mine.description.empty());
+  CHECK_FALSE(mine.soils.has_value());
+  CHECK(g.crs.empty());
+}
+
+}  // namespace
+
+TEST_CASE("a plain ESRI ASCII grid is read without GDAL exactly as GDAL reads it") {
+  // 400 grids of 1 to 9 cells a side, in every variation of the plain form: keys in any case,
+  // corner or centre, with and without NODATA_value, numbers as integers, decimals and
+  // exponents, blanks and tabs, LF or CRLF, a leading blank on rows (GDAL writes one), blank
+  // lines at the end, and no final line end.
+  std::mt19937_64 rng(20261225);
+  const auto uniform = [&](double lo, double hi) {
+    return std::uniform_real_distribution<double>(lo, hi)(rng);
+  };
+  const auto pick = [&](std::size_t n) {
+    return std::uniform_int_distribution<std::size_t>(0, n - 1)(rng);
+  };
+  const TempDir dir;
+  for (int k = 0; k < 400; ++k) {
+    const std::size_t columns = 1 + pick(9);
+    const std::size_t rows = 1 + pick(9);
+    const std::string eol = pick(2) == 0 ? "\n" : "\r\n";
+    const std::string gap = std::vector<std::string>{" ", "  ", "\t", " \t "}[pick(4)];
+    const auto key = [&](std::string name) {
+      if (pick(3) == 0) {
+        for (char& c : name)
+          c = static_cast<char>(std::toupper(static_cast<unsigned char>(c)));
+      }
+      return name;
+    };
+    const auto number = [&](double v) {
+      char text[64];
+      switch (pick(4)) {
+        case 0:
+          std::snprintf(text, sizeof text, "%.0f", v);
+          break;
+        case 1:
+          std::snprintf(text, sizeof text, "%.3f", v);
+          break;
+        case 2:
+          std::snprintf(text, sizeof text, "%.6e", v);
+          break;
+        default:
+          std::snprintf(text, sizeof text, "%.17g", v);
+          break;
+      }
+      return std::string(text);
+    };
+    const bool centre = pick(2) == 0;
+    const std::string cell =
+        std::vector<std::string>{"1", "0.1", "0.37", "2.500000", "30", "1e-1", "5E2"}[pick(7)];
+    std::string text = key("ncols") + gap + std::to_string(columns) + eol + key("nrows") + gap +
+                       std::to_string(rows) + eol;
+    text += key(centre ? "xllcenter" : "xllcorner") + gap + number(uniform(-1e6, 1e6)) + eol;
+    text += key(centre ? "yllcenter" : "yllcorner") + gap + number(uniform(-1e6, 1e6)) + eol;
+    text += key("cellsize") + gap + cell + eol;
+    const bool nodata = pick(2) == 0;
+    if (nodata) text += key("NODATA_value") + gap + "-9999" + eol;
+    for (std::size_t r = 0; r < rows; ++r) {
+      if (pick(4) == 0) text += ' ';
+      for (std::size_t c = 0; c < columns; ++c) {
+        if (c > 0) text += gap;
+        text += nodata && pick(8) == 0 ? "-9999" : number(uniform(-5000.0, 5000.0));
+      }
+      if (pick(4) == 0) text += gap;
+      if (r + 1 < rows || pick(4) != 0) text += eol;
+    }
+    if (text.back() == '\n' && pick(4) == 0) text += eol + eol;
+    INFO("grid " << k << ":\n" << text);
+    const auto mine = detail::decode_plain_esri_ascii(text);
+    REQUIRE(mine.has_value());
+    const fs::path file = dir.write("g" + std::to_string(k) + ".asc", text);
+    check_as_gdal_reads(*mine, gdal_ascii(file));
+    // The library's reader takes this path: the same grid as through the GDAL module.
+    const detail::GdalRaster read = detail::read_raster_band(file);
+    const detail::GdalRaster through_gdal = detail::read_gdal_raster(file);
+    CHECK(read.values == through_gdal.values);
+    CHECK(read.nodata == through_gdal.nodata);
+    CHECK(read.geometry.x_min == through_gdal.geometry.x_min);
+    CHECK(read.geometry.y_max == through_gdal.geometry.y_max);
+  }
+}
+
+TEST_CASE("an ESRI ASCII grid in any other form is left to GDAL, which reads it or says why") {
+  const std::string head = "ncols 2\nnrows 2\nxllcorner 1\nyllcorner 2\ncellsize 0.5\n";
+  const TempDir dir;
+  struct Case {
+    std::string name;
+    std::string text;
+    bool gdal_reads;
+  };
+  const std::vector<Case> cases = {
+      {"rows wrapped", head + "1 2 3\n4\n", true},
+      {"one line of data", head + "1 2 3 4\n", true},
+      {"dx and dy", "ncols 2\nnrows 2\nxllcorner 1\nyllcorner 2\ndx 0.5\ndy 0.25\n1 2\n3 4\n",
+       true},
+      {"keys in another order",
+       "nrows 2\nncols 2\nxllcorner 1\nyllcorner 2\ncellsize 0.5\n1 2\n3 4\n", true},
+      {"a plus sign", head + "+1 2\n3 4\n", true},
+      {"a BOM", "\xEF\xBB\xBF" + head + "1 2\n3 4\n", false},
+      {"a value short", head + "1 2\n3\n", true},
+      {"a value over", head + "1 2\n3 4\n5\n", true},
+      {"a word", head + "1 2\n3 x\n", true},
+      {"corner and centre mixed",
+       "ncols 2\nnrows 2\nxllcorner 1\nyllcenter 2\ncellsize 0.5\n1 2\n3 4\n", true},
+      {"a count not whole",
+       "ncols 2.0\nnrows 2\nxllcorner 1\nyllcorner 2\ncellsize 0.5\n1 2\n3 4\n", true},
+      {"no cells", "ncols 0\nnrows 2\nxllcorner 1\nyllcorner 2\ncellsize 0.5\n", false},
+      {"a cell size of 0", "ncols 2\nnrows 2\nxllcorner 1\nyllcorner 2\ncellsize 0\n1 2\n3 4\n",
+       true},
+      {"nan", head + "nan 2\n3 4\n", true},
+      {"a huge count", "ncols 100000\nnrows 100000\nxllcorner 1\nyllcorner 2\ncellsize 1\n1\n",
+       false},
+      {"empty", "", false},
+  };
+  for (const Case& c : cases) {
+    INFO(c.name);
+    CHECK_FALSE(detail::decode_plain_esri_ascii(c.text).has_value());
+    const fs::path file = dir.write("odd.asc", c.text);
+    // GDAL decides: what it reads, read_dem gives; what it refuses is one line naming the file.
+    if (!gdal_ascii(file).opened) {
+      check_error([&] { (void)read_dem(file); }, "odd.asc");
+      continue;
+    }
+    CHECK(c.gdal_reads);
+    try {
+      const HeightGrid dem = read_dem(file);
+      CHECK(dem.geometry.columns == 2);
+    } catch (const InputError& e) {
+      CHECK(std::string(e.what()).find('\n') == std::string::npos);  // refused by a check after
+    }
+  }
+  // A plain grid with a projection file beside it goes to GDAL, which reads the CRS from it.
+  const fs::path plain = dir.write("site.asc", head + "1 2\n3 4\n");
+  CHECK(detail::decode_plain_esri_ascii(slurp(plain)).has_value());
+  CHECK(read_dem(plain).geometry.crs.empty());
+  OGRSpatialReferenceH srs = OSRNewSpatialReference(nullptr);
+  REQUIRE(OSRImportFromEPSG(srs, 32611) == OGRERR_NONE);
+  char* wkt = nullptr;
+  REQUIRE(OSRExportToWkt(srs, &wkt) == OGRERR_NONE);
+  dir.write("site.prj", wkt);
+  CPLFree(wkt);
+  OSRDestroySpatialReference(srs);
+  const HeightGrid projected = read_dem(plain);
+  CHECK_THAT(projected.geometry.crs.name, Contains("UTM zone 11N"));
+  CHECK(projected.heights == std::vector<double>{1, 2, 3, 4});
 }
 
 TEST_CASE("a GeoTIFF without georeferencing has 1 m cells and its corner at (0, 0)") {

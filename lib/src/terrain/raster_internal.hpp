@@ -147,4 +147,20 @@ void check_soil_cells(const GridGeometry& geometry, const std::vector<double>& c
 [[nodiscard]] std::string encode_esri_ascii(const GridGeometry& geometry,
                                             const std::vector<double>& values);
 
+/// An ESRI ASCII grid in its plain form, decoded without GDAL, exactly as GDAL's AAIGrid driver
+/// reads it in Float64 (tests/test_raster_io.cpp compares the two): the header `ncols`,
+/// `nrows`, `xllcorner` and `yllcorner` (or `xllcenter` and `yllcenter`), `cellsize` and an
+/// optional `NODATA_value`, in that order, one per line, keys in any case; then `nrows` lines of
+/// `ncols` finite decimal numbers each (std::from_chars), separated by spaces or tabs, with LF
+/// or CRLF line ends. Empty for anything else (another key, a missing or odd value, a count
+/// that differs, trailing text, a value that is not finite): the caller gives such a file to
+/// GDAL, which reads it or says why not. Never throws.
+[[nodiscard]] std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text);
+
+/// Band 1 of `path` as read_gdal_raster gives it, without loading GDAL when it can: a `.asc`
+/// without a `.prj` beside it (the CRS is GDAL's to read), of at most 64 MiB, in the plain form
+/// decode_plain_esri_ascii reads. Every other file goes to read_gdal_raster.
+/// @throws InputError as read_gdal_raster does, or naming the file when it cannot be read
+[[nodiscard]] GdalRaster read_raster_band(const std::filesystem::path& path);
+
 }  // namespace terramech::detail

@@ -1,5 +1,6 @@
 // Raster files of the terrain layer: the public entry points, their checks and the atomic
-// writes. The formats themselves are in gdal_raster.cpp, pgm.cpp and esri_ascii.cpp.
+// writes. The formats themselves are in gdal_raster.cpp, pgm.cpp and esri_ascii.cpp
+// (a plain ESRI ASCII grid is read there without GDAL).
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/io/format.hpp"
 
@@ -256,7 +257,7 @@ HeightGrid read_dem(const std::filesystem::path& path) {
     check_plausible_heights(grid, where);
     return grid;
   }
-  detail::GdalRaster raster = detail::read_gdal_raster(path);
+  detail::GdalRaster raster = detail::read_raster_band(path);
   if (!is_metres(raster.unit)) {
     throw InputError(where + ": the heights are in \"" + one_line(raster.unit) +
                      "\", not metres; convert them (gdal_calc or gdal_translate -scale)");
@@ -362,7 +363,7 @@ SoilMap read_soil_map(const std::filesystem::path& path) {
     const PgmPair pair = read_pgm_pair(path);
     return detail::decode_pgm_soil_map(pair.pgm, where, pair.sidecar, pair.sidecar_origin);
   }
-  const detail::GdalRaster raster = detail::read_gdal_raster(path);
+  const detail::GdalRaster raster = detail::read_raster_band(path);
   SoilMap map;
   map.geometry = raster.geometry;
   const std::filesystem::path sidecar = raster_sidecar_path(path);
