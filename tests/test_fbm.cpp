@@ -198,7 +198,7 @@ TEST_CASE("the variogram estimate of H rises with H and is near it for mid-range
     for (int seed = 1; seed <= kSeeds; ++seed) {
       FbmOptions o = small(hurst, static_cast<std::uint64_t>(seed));
       o.size_x = o.size_y = 64.0;
-      mean += terrain_statistics(generate_fbm(o)).hurst / kSeeds;
+      mean += terrain_statistics(generate_fbm(o)).hurst.value() / kSeeds;
     }
     CHECK(mean > previous + 0.1);
     previous = mean;

@@ -23,6 +23,7 @@
 #include "terramech/terrain/terrain_stats.hpp"
 
 using namespace terramech;
+using Catch::Matchers::Contains;
 using Catch::Matchers::WithinAbs;
 using Catch::Matchers::WithinRel;
 
@@ -204,12 +205,39 @@ TEST_CASE("statistics of planes and ramps are exact") {
   // Slopes are kept in single precision.
   CHECK_THAT(s.slope_p50, WithinRel(10.0 * std::numbers::pi / 180.0, 1e-6));
   CHECK_THAT(s.slope_max, WithinRel(10.0 * std::numbers::pi / 180.0, 1e-6));
-  CHECK_THAT(s.hurst, WithinRel(1.0, 1e-9));  // S(L) = (tilt L)^2 along x, 0 along y
+  REQUIRE(s.hurst.has_value());
+  CHECK_THAT(*s.hurst, WithinRel(1.0, 1e-9));  // S(L) = (tilt L)^2 along x, 0 along y
+  CHECK(s.hurst_missing.empty());
   for (const LagRoughness& r : s.roughness) {
     CHECK_THAT(r.rms_difference, WithinAbs(r.axis == 'x' ? tilt * r.lag : 0.0, 1e-9));
   }
   CHECK_THROWS_AS(terrain_statistics(g, 20.0), InputError);  // baseline longer than 16 m
   CHECK_THROWS_AS(terrain_statistics(flat(3, 1.0)), InputError);
+}
+
+TEST_CASE("a grid too small or too flat for the variogram has no Hurst exponent, and says why") {
+  // The fit takes lags from two cells to an eighth of the shorter side: 16 cells a side hold
+  // only the lag of two cells, 15 none; 24 cells hold two (2 and 3 cells).
+  HeightGrid ramp = flat(24, 0.5);
+  for (std::size_t r = 0; r < 24; ++r)
+    for (std::size_t c = 0; c < 24; ++c)
+      ramp.at(c, r) = 0.1 * static_cast<double>(c);
+  const TerrainStatistics enough = terrain_statistics(ramp);
+  REQUIRE(enough.hurst.has_value());
+  CHECK_THAT(*enough.hurst, WithinRel(1.0, 1e-9));  // a ramp: S(L) grows as L^2
+  for (const std::size_t n : {std::size_t{4}, std::size_t{15}, std::size_t{16}}) {
+    HeightGrid g = flat(n, 0.5);
+    for (std::size_t r = 0; r < n; ++r)
+      for (std::size_t c = 0; c < n; ++c)
+        g.at(c, r) = 0.1 * static_cast<double>(c);
+    const TerrainStatistics s = terrain_statistics(g);
+    INFO(n << " cells a side");
+    CHECK_FALSE(s.hurst.has_value());
+    CHECK_THAT(s.hurst_missing, Contains(n == 16 ? "only one lag" : "too small"));
+  }
+  const TerrainStatistics level = terrain_statistics(flat(64, 0.5));
+  CHECK_FALSE(level.hurst.has_value());
+  CHECK_THAT(level.hurst_missing, Contains("flat"));
 }
 
 TEST_CASE("size bins count observed against expected") {

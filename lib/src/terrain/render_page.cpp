@@ -103,10 +103,10 @@ io::PlotSpec variogram_plot(const TerrainStatistics& s) {
   }
   p.series.push_back(std::move(x));
   p.series.push_back(std::move(y));
-  if (n >= 2) {
+  if (n >= 2 && s.hurst) {
     const double u0 = su / n, v0 = sv / n;
-    const auto at = [&](double lag) { return std::exp(v0 + s.hurst * (std::log(lag) - u0)); };
-    io::PlotSeries fit{"fit H = " + format_number(s.hurst, 3) + " (" +
+    const auto at = [&](double lag) { return std::exp(v0 + *s.hurst * (std::log(lag) - u0)); };
+    io::PlotSeries fit{"fit H = " + format_number(*s.hurst, 3) + " (" +
                            format_number(s.hurst_lag_min) + " to " +
                            format_number(s.hurst_lag_max) + " m)",
                        {}};
@@ -277,10 +277,14 @@ std::string render_page(const std::string& dem_name, const HeightGrid& dem,
                format_number(s.mean_height) + " m");
   stat_row(o, "rms_height", "rms height (about the mean plane)",
            format_number(s.rms_height) + " m");
-  stat_row(o, "hurst", "Hurst exponent H", format_number(s.hurst, 3));
-  stat_row(o, "hurst_lags", "Hurst fit (variogram) over lags",
-           format_number(s.hurst_lag_min) + " to " + format_number(s.hurst_lag_max) + " m");
-  stat_row(o, "fractal_dimension", "fractal dimension 3 - H", format_number(3.0 - s.hurst, 3));
+  if (s.hurst) {
+    stat_row(o, "hurst", "Hurst exponent H", format_number(*s.hurst, 3));
+    stat_row(o, "hurst_lags", "Hurst fit (variogram) over lags",
+             format_number(s.hurst_lag_min) + " to " + format_number(s.hurst_lag_max) + " m");
+    stat_row(o, "fractal_dimension", "fractal dimension 3 - H", format_number(3.0 - *s.hurst, 3));
+  } else {
+    stat_row(o, "hurst", "Hurst exponent H", "not estimated: " + s.hurst_missing);
+  }
   const std::string over = " over " + format_number(s.slope_baseline) + " m";
   stat_row(o, "slope_p50", "slope P50" + over, format_number(s.slope_p50 * kDeg, 3) + " deg");
   stat_row(o, "slope_p95", "slope P95" + over, format_number(s.slope_p95 * kDeg, 3) + " deg");

@@ -154,7 +154,18 @@ TerrainStatistics terrain_statistics(const HeightGrid& grid, double slope_baseli
     }
   }
   const double den = n * sxx - sx * sx;
-  s.hurst = n >= 2 && den > 0.0 ? 0.5 * (n * sxy - sx * sy) / den : 0.0;
+  if (n >= 2 && den > 0.0) {
+    s.hurst = 0.5 * (n * sxy - sx * sy) / den;
+  } else if (s.hurst_lag_max < s.hurst_lag_min * (1 - 1e-9)) {
+    s.hurst_missing =
+        "the grid is too small: no lag lies between two cells and an eighth of its "
+        "shorter side";
+  } else {
+    s.hurst_missing = n == 0 ? "no lag between two cells and an eighth of the shorter side has "
+                               "height differences (a flat grid?)"
+                             : "only one lag lies between two cells and an eighth of the shorter "
+                               "side";
+  }
 
   s.slope_baseline = slope_baseline;
   std::vector<float> slopes = slope_map(grid, slope_baseline);

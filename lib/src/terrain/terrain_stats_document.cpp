@@ -49,9 +49,12 @@ std::string terrain_stats_text(const std::string& dem, const TerrainStatistics& 
   t << "  heights       " << height(s.min_height) << " to " << height(s.max_height) << " m, mean "
     << height(s.mean_height) << " m\n"
     << "  rms height    " << height(s.rms_height) << " m (about the mean plane)\n"
-    << "  Hurst         " << format_number(s.hurst, 3) << " (variogram over "
-    << format_number(s.hurst_lag_min) << " to " << format_number(s.hurst_lag_max)
-    << " m; fractal dimension " << format_number(3.0 - s.hurst, 3) << ")\n"
+    << "  Hurst         "
+    << (s.hurst ? format_number(*s.hurst, 3) + " (variogram over " +
+                      format_number(s.hurst_lag_min) + " to " + format_number(s.hurst_lag_max) +
+                      " m; fractal dimension " + format_number(3.0 - *s.hurst, 3) + ")"
+                : "not estimated: " + s.hurst_missing)
+    << "\n"
     << "  slope over " << format_number(s.slope_baseline) << " m: P50 "
     << format_number(s.slope_p50 * kDeg, 3) << " deg, P95 " << format_number(s.slope_p95 * kDeg, 3)
     << " deg, max " << format_number(s.slope_max * kDeg, 3) << " deg"
@@ -102,7 +105,8 @@ json::Value terrain_stats_json(const std::string& dem, const TerrainStatistics& 
                    {"max_height", s.max_height},
                    {"mean_height", s.mean_height},
                    {"rms_height", s.rms_height},
-                   {"hurst", s.hurst},
+                   {"hurst", s.hurst ? json::Value(*s.hurst) : json::Value(nullptr)},
+                   {"hurst_missing", s.hurst ? json::Value(nullptr) : json::Value(s.hurst_missing)},
                    {"hurst_lag_min", s.hurst_lag_min},
                    {"hurst_lag_max", s.hurst_lag_max},
                    {"slope_baseline", s.slope_baseline},
@@ -138,7 +142,7 @@ std::string terrain_stats_csv(const TerrainStatistics& s,
   add("cell_y", s.geometry.cell_y, "m");
   add("nodata_cells", static_cast<double>(s.nodata_cells), "1");
   add("rms_height", s.rms_height, "m");
-  add("hurst", s.hurst, "1");
+  if (s.hurst) add("hurst", *s.hurst, "1");  // no row when it is not estimated
   add("slope_baseline", s.slope_baseline, "m");
   add("slope_p50", s.slope_p50 * kDeg, "deg");
   add("slope_p95", s.slope_p95 * kDeg, "deg");

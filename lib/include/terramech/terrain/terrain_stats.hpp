@@ -6,6 +6,8 @@
 /// differences at lags, and crater and rock counts per size bin against their laws.
 
 #include <cstdint>
+#include <optional>
+#include <string>
 #include <vector>
 
 #include "terramech/terrain/grid.hpp"
@@ -26,8 +28,12 @@ struct TerrainStatistics {
   double max_height = 0.0;       ///< [m]
   double mean_height = 0.0;      ///< [m]
   double rms_height = 0.0;       ///< about the least-squares plane [m]
-  /// Half the least-squares slope of ln S(L) against ln L over [hurst_lag_min, hurst_lag_max].
-  double hurst = 0.0;
+  /// Half the least-squares slope of ln S(L) against ln L over [hurst_lag_min, hurst_lag_max];
+  /// empty when fewer than two lags in that range have height differences (a grid under 24
+  /// cells a side, whose range is empty or holds one lag, or a flat one): see hurst_missing.
+  std::optional<double> hurst;
+  /// Why `hurst` is empty, one phrase ("" when it has a value).
+  std::string hurst_missing;
   double hurst_lag_min = 0.0;   ///< [m]
   double hurst_lag_max = 0.0;   ///< [m]
   double slope_baseline = 0.0;  ///< the distance slopes are measured over [m]
