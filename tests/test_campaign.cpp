@@ -190,6 +190,58 @@ TEST_CASE(
   CHECK(ss[0].interval[0] == 0.0);
 }
 
+TEST_CASE("sites with soil-map rules: one soil everywhere gives the soils list's rows") {
+  // 16 m sites of 6 cm RMS: Curiosity crosses every one on MarsSim sand (its maximum slope is
+  // over 20 deg). The same sites under a map whose rules put WES heavy clay on every slope
+  // above 0 deg (Curiosity's maximum slope on it: 2.7 deg, `report`) stop it on every one.
+  const TempDir dir;
+  dir.write("one.yaml", "default: marssim-sand\n");
+  dir.write("clay.yaml",
+            "default: marssim-sand\nrules:\n  - soil: heavy-clay-wes-25\n    slope_above: 0 deg\n");
+  const auto text = [](const std::string& soils, const std::string& map) {
+    return "id: m\nsites: {count: 3, seed: 3, size: 16 m, resolution: 10 cm, rms: 6 cm, hurst: "
+           "0.8" +
+           map + "}\nvehicles: [curiosity]\n" + soils +
+           "task: {route: {from: [4 m, 4 m], to: [12 m, 12 m]}, drive: true}\n";
+  };
+  const auto load = [&](const std::string& t) {
+    return app::campaign_from_text(t, "m.yaml", dir.path());
+  };
+  const app::Campaign listed = load(text("soils: [marssim-sand]\n", ""));
+  const app::Campaign one = load(text("", ", soil_map: one.yaml"));
+  const app::Campaign clay = load(text("", ", soil_map: clay.yaml"));
+  CHECK(app::task_count(one) == 3);  // one design per vehicle: the map gives the soils
+  REQUIRE(one.soils == std::vector<std::string>{"map:one.yaml"});
+  const std::vector<app::CampaignRow> a = run_all(listed, 2);
+  std::vector<app::CampaignRow> b = run_all(one, 2);
+  REQUIRE(b.size() == 3);
+  for (app::CampaignRow& r : b) {
+    CHECK(r.soil == "map:one.yaml");
+    CHECK(r.status == "arrived");
+    r.soil = "marssim-sand";
+  }
+  CHECK(csv_of(a) == csv_of(b));
+  const std::vector<app::CampaignRow> c = run_all(clay, 2);
+  const std::vector<app::DesignSummary> cs = app::summarize(clay, c);
+  REQUIRE(cs.size() == 1);
+  CHECK(cs[0].soil == "map:clay.yaml");
+  CHECK(cs[0].successes == 0);
+  for (const app::CampaignRow& r : c) {
+    INFO("task " << r.task << ": " << r.status << ", " << r.reason << ": " << r.detail);
+    CHECK(r.status == "no route");
+    CHECK((r.reason == "too steep" || r.reason == "side slope"));
+  }
+  // The map and a list of soils are two answers to one question: refused, at the line.
+  CHECK_THAT(error_of(text("soils: [marssim-sand]\n",
+                           ", soil_map: " + (dir.path() / "one.yaml").string())),
+             Catch::Contains("test.yaml:4") && Catch::Contains("soils") &&
+                 Catch::Contains("sites.soil_map"));
+  // A rules file that names a soil not in the database, at the sites' line.
+  dir.write("bad.yaml", "default: no-such-soil\n");
+  CHECK_THAT(error_of(text("", ", soil_map: " + (dir.path() / "bad.yaml").string())),
+             Catch::Contains("test.yaml:2") && Catch::Contains("no-such-soil"));
+}
+
 TEST_CASE("a campaign's rows are the same from one thread, two, and a task run alone") {
   const app::Campaign c =
       campaign_of(campaign_text("two", "10 cm", 0.8, 3, "[curiosity, perseverance]"));

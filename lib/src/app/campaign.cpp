@@ -130,14 +130,15 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
                 "a whole number 0 to 2^64 - 1", "\"" + *seed + "\"");
       c.seed = v;
     }
-    if (s.has("soil_map") || s.has("soil-map")) {
-      s.fail(s.has("soil_map") ? "soil_map" : "soil-map",
-             "soil-map rules are not taken by campaigns yet; name the soils under `soils`");
+    for (const char* key : {"soil_map", "soil-map"}) {
+      if (!s.has(key)) continue;
+      const std::filesystem::path rules(s.string(key));
+      c.soil_map = (rules.is_relative() && !base.empty() ? base / rules : rules).string();
+      c.site.soil_rules = c.soil_map;
     }
     c.site.soil_dir = soil_dir;
     fill(s, root["sites"], fields(c.site), {"count", "seed", "soil_map", "soil-map"});
     std::vector<std::string> known = keys_of(fields(c.site));
-    std::erase(known, "soil_map");
     std::erase(known, "soil_dir");
     s.finish(known);
     try {
@@ -156,8 +157,17 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
       f.fail("vehicles", e.what());
     }
   }
-  c.soils = names(f, "soils");
+  if (!c.soil_map.empty()) {
+    // The sites' maps give the soils: one design per vehicle.
+    if (f.has("soils")) {
+      f.fail("soils", "sites.soil_map gives every site its soils; leave out one of the two");
+    }
+    c.soils = {"map:" + std::filesystem::path(c.soil_map).filename().string()};
+  } else {
+    c.soils = names(f, "soils");
+  }
   for (std::string& s : c.soils) {
+    if (!c.soil_map.empty()) break;
     try {
       (void)find_soil(s, soil_dir, base);
       // A relative path from the file's folder, as the vehicles'.
@@ -378,7 +388,12 @@ CampaignRow run_task(const Campaign& c, std::size_t k, const Site& site, Documen
   d.vehicle = vehicle;
   d.vehicle_dir = c.vehicle_dir;
   d.terrain = terrain;
-  d.soil.soil = soil;
+  if (c.soil_map.empty()) {
+    d.soil.soil = soil;
+  } else {
+    if (!site.soil_map) throw std::logic_error("a campaign site without its soil map");
+    d.soil.map = site.soil_map;
+  }
   d.soil.soil_dir = c.soil_dir;
   d.dt = task.dt;
   d.evaluation = c.evaluation;
@@ -400,7 +415,7 @@ CampaignRow run_task(const Campaign& c, std::size_t k, const Site& site, Documen
     if (page != nullptr && (run.result.status != RouteStatus::found || !task.drive))
       *page = route_document(run, "html");
     row.vehicle = run.vehicle.id;
-    row.soil = run.map.tables.empty() ? soil : run.map.tables.front().soil;
+    row.soil = run.map.tables.empty() || !c.soil_map.empty() ? soil : run.map.tables.front().soil;
     const RouteResult& res = run.result;
     if (res.status != RouteStatus::found) {
       row.status = "no route";
@@ -438,7 +453,7 @@ CampaignRow run_task(const Campaign& c, std::size_t k, const Site& site, Documen
   (void)take_warnings();
   const DriveResult& r = run.result;
   row.vehicle = run.vehicle.id;
-  row.soil = run.map.soils.empty() ? soil : run.map.soils.front();
+  row.soil = run.map.soils.empty() || !c.soil_map.empty() ? soil : run.map.soils.front();
   row.status = drive_status_name(r.status);
   if (r.status != DriveStatus::arrived) {
     row.reason = r.stop && !r.stop->against.empty() ? r.stop->against : row.status;

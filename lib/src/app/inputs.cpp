@@ -394,11 +394,21 @@ Fields fields(SoilOrMapInputs& o, std::string_view map_help) {
 
 SoilsOnGrid soils_on(const SoilOrMapInputs& o, const GridGeometry& grid,
                      const std::string& command) {
+  SoilsOnGrid out;
+  if (o.map) {
+    if (!o.soil.empty() || !o.soil_map.empty()) {
+      throw InputError(command + ": a soil map in memory takes the place of " + spelled("soil") +
+                       " and " + spelled("soil_map") + "; give none of them");
+    }
+    out.map = *o.map;
+    for (const std::string& id : out.map.soils)
+      out.soils.push_back(find_soil(id, o.soil_dir));
+    return out;
+  }
   if (o.soil.empty() == o.soil_map.empty()) {
     throw InputError(command + ": give " + spelled("soil") + " S or " + spelled("soil_map") +
                      " MAP");
   }
-  SoilsOnGrid out;
   if (!o.soil_map.empty()) {
     note_input(o.soil_map);
     out.map = read_soil_map(o.soil_map);

@@ -49,7 +49,11 @@ struct Campaign {
   std::size_t sites = 1;              ///< how many sites
   std::uint64_t seed = 1;             ///< the campaign's seed
   std::vector<std::string> vehicles;  ///< ids or paths (resolved from the file's folder)
-  std::vector<std::string> soils;     ///< ids or paths
+  std::vector<std::string> soils;     ///< ids or paths; with soil_map, its one name "map:FILE"
+  /// `sites.soil_map`: the soil-map rules file (terrain generate's), resolved from the file's
+  /// folder; each site gets its own map from them, and it takes the place of `soils`. Empty for
+  /// none.
+  std::string soil_map;
   std::string vehicle_dir, soil_dir;  ///< as the commands' options
   CampaignTask task;
   EvaluationInputs evaluation;  ///< `settings`: speed, equilibrium, model, ...

@@ -165,11 +165,13 @@ void apply_wheel_model_options(const WheelModelOptions& options, const Vehicle& 
                                PerformanceOptions& p);
 
 /// The soil of a run over a DEM, as given: one soil everywhere, or a soil map of the DEM's grid
-/// (its soils by id in the soil directory).
+/// (its soils by id in the soil directory): a file, or one in memory (a generated site's, as a
+/// campaign gives it).
 struct SoilOrMapInputs {
   std::string soil;
   std::string soil_map;
   std::string soil_dir;
+  std::optional<SoilMap> map;  ///< in memory, instead of `soil` and `soil_map` (library only)
 };
 
 /// `soil` and `soil_map` (which exclude each other) and `soil_dir`; `map_help` is the soil map's
@@ -187,8 +189,8 @@ struct SoilsOnGrid {
   std::vector<Soil> soils;
 };
 /// @param command the command, which the message for neither or both given names
-/// @throws InputError unless exactly one of soil and soil_map is given, or for a file or id that
-///   cannot be read
+/// @throws InputError unless exactly one of soil, soil_map and map is given, or for a file or id
+///   that cannot be read
 [[nodiscard]] SoilsOnGrid soils_on(const SoilOrMapInputs& given, const GridGeometry& grid,
                                    const std::string& command);
 
