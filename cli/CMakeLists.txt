@@ -34,6 +34,15 @@ target_compile_definitions(terramech_cli PRIVATE
   TERRAMECH_PROJECT_VEHICLE_DIR="${PROJECT_SOURCE_DIR}/vehicles"
   TERRAMECH_INSTALLED_SOIL_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/soils"
   TERRAMECH_INSTALLED_VEHICLE_DIR="${CMAKE_INSTALL_FULL_DATADIR}/terramech/vehicles")
+# The interpreter `campaign --workers` and `--scheduler` run Dask with: the build's, where the
+# Python package and its dependencies are (TERRAMECH_PYTHON overrides it at run time).
+if(Python3_EXECUTABLE)
+  set(terramech_cli_python "${Python3_EXECUTABLE}")
+else()
+  set(terramech_cli_python "python3")
+endif()
+set_property(SOURCE campaign_command.cpp APPEND PROPERTY COMPILE_DEFINITIONS
+  TERRAMECH_PYTHON_EXECUTABLE="${terramech_cli_python}")
 if(TERRAMECH_INSTALL)
   install(TARGETS terramech_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 endif()

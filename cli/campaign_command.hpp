@@ -14,8 +14,10 @@ namespace terramech::cli {
 /// `campaign`'s inputs (terramech/app/campaign.hpp), and where its summary goes.
 struct CampaignOptions {
   app::CampaignInputs inputs;
-  std::string format;  // empty: from -o's extension, else text
-  std::string output;  // -o; empty: standard output
+  std::string scheduler;  // --scheduler: a Dask scheduler's address; empty: none
+  std::string workers;    // --workers: a Dask LocalCluster of this many processes; empty: none
+  std::string format;     // empty: from -o's extension, else text
+  std::string output;     // -o; empty: standard output
 };
 
 /// `terramech campaign`, as the top-level help lists it.

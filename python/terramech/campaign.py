@@ -59,16 +59,22 @@ def _on_dask(file, only, csv, resume, scheduler, workers, vehicle_dir, soil_dir)
     if only is not None and not 0 <= only < total:
         raise ValueError(f"campaign: only must be a task of the campaign, 0 to {total - 1}, "
                          f"got {only}")
-    # New, or resumed from its complete rows (each checked to be this campaign's), as the
-    # CLI's --csv: the same library call.
-    done = set(_terramech._campaign_open_csv(file, csv, bool(resume), vehicle_dir, soil_dir))
-    tasks = [only] if only is not None else [k for k in range(total) if k not in done]
     cluster = None
     if scheduler is None:
         cluster = LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
                                dashboard_address=None)
-    client = Client(scheduler if scheduler is not None else cluster)
     try:
+        client = Client(scheduler if scheduler is not None else cluster)
+    except BaseException:
+        if cluster is not None:
+            cluster.close()
+        raise
+    try:
+        # Once the cluster answers (a scheduler that cannot be reached leaves no rows file):
+        # new, or resumed from its complete rows (each checked to be this campaign's), as the
+        # CLI's --csv: the same library call.
+        done = set(_terramech._campaign_open_csv(file, csv, bool(resume), vehicle_dir, soil_dir))
+        tasks = [only] if only is not None else [k for k in range(total) if k not in done]
         futures = client.map(_row, [file] * len(tasks), tasks, [vehicle_dir] * len(tasks),
                              [soil_dir] * len(tasks), pure=False)
         # In task order, each appended as soon as it and every earlier one are in.

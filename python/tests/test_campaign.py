@@ -68,6 +68,50 @@ def test_two_dask_workers_write_the_rows_of_the_threads_and_of_the_cli(tmp_path)
                              capture_output=True, text=True, timeout=300)
         assert cli.returncode == 0, cli.stderr
         assert (tmp_path / "cli.csv").read_bytes() == (tmp_path / "threads.csv").read_bytes()
+        # The CLI on Dask: the same rows and the same summary, through this package's runner.
+        on_dask = subprocess.run([CLI, "campaign", str(path), "--workers", "2", "--csv",
+                                  str(tmp_path / "cli-dask.csv"), "--format", "json"],
+                                 capture_output=True, text=True, env=env, cwd=tmp_path,
+                                 timeout=300)
+        assert on_dask.returncode == 0, on_dask.stderr
+        assert (tmp_path / "cli-dask.csv").read_bytes() == (tmp_path / "threads.csv").read_bytes()
+        assert json.loads(on_dask.stdout) == local
+
+
+@pytest.mark.skipif(not CLI, reason="the CLI is not built")
+def test_the_cli_on_dask_refuses_what_it_cannot_do_in_one_line(tmp_path):
+    path = write_campaign(tmp_path)
+    env = dict(os.environ, TMPDIR=str(tmp_path), DASK_TEMPORARY_DIRECTORY=str(tmp_path),
+               DASK_CONFIG=str(tmp_path / "dask-config"),
+               DASK_DISTRIBUTED__COMM__TIMEOUTS__CONNECT="2s")
+
+    def refused(*args, match):
+        done = subprocess.run([CLI, "campaign", str(path), *args], capture_output=True,
+                              text=True, env=env, cwd=tmp_path, timeout=120)
+        assert done.returncode == 2, done.stderr
+        assert done.stdout == ""
+        assert done.stderr.startswith("terramech: ") and done.stderr.count("\n") == 1
+        assert re.search(match, done.stderr), done.stderr
+
+    refused("--workers", "2", match="give --csv")
+    refused("--workers", "2", "--scheduler", "tcp://127.0.0.1:9", "--csv", "r.csv",
+            match="give one of them")
+    refused("--workers", "2", "--threads", "2", "--csv", "r.csv", match="--threads")
+    refused("--workers", "0", "--csv", "r.csv", match="workers")
+    (tmp_path / "old.csv").write_text("task\n")
+    refused("--workers", "2", "--csv", "old.csv", match="exists; give --resume")
+    assert (tmp_path / "old.csv").read_text() == "task\n"  # left as it was
+    if importlib.util.find_spec("distributed") is not None:
+        # A scheduler nobody runs: one line, and no rows file left behind.
+        refused("--scheduler", "tcp://127.0.0.1:9", "--csv", "none.csv", match="connect")
+        assert not (tmp_path / "none.csv").exists()
+    # An interpreter that is not there: one line naming it and how to give another.
+    missing = subprocess.run([CLI, "campaign", str(path), "--workers", "2", "--csv", "x.csv"],
+                             capture_output=True, text=True, cwd=tmp_path, timeout=120,
+                             env=dict(env, TERRAMECH_PYTHON=str(tmp_path / "no-python")))
+    assert missing.returncode == 2
+    assert "no-python" in missing.stderr and "TERRAMECH_PYTHON" in missing.stderr
+    assert not (tmp_path / "x.csv").exists()
 
 
 def test_a_task_page_is_the_cli_s_and_its_drive_is_the_row_s(tmp_path):

@@ -586,14 +586,19 @@ std::vector<std::size_t> campaign_tasks(const Campaign& c, std::optional<std::si
   return out;
 }
 
-CampaignCsv::CampaignCsv(const Campaign& c, std::filesystem::path path, bool resume)
-    : path_(std::move(path)) {
+void check_campaign_csv(const std::filesystem::path& path, bool resume) {
   std::error_code ec;
-  const bool exists = std::filesystem::exists(path_, ec);
-  if (exists && !resume) {
-    throw InputError(spelled("--csv") + ": " + path_.string() + " exists; give " +
+  if (!resume && std::filesystem::exists(path, ec)) {
+    throw InputError(spelled("--csv") + ": " + path.string() + " exists; give " +
                      spelled("--resume") + " to continue the campaign in it, or name another file");
   }
+}
+
+CampaignCsv::CampaignCsv(const Campaign& c, std::filesystem::path path, bool resume)
+    : path_(std::move(path)) {
+  check_campaign_csv(path_, resume);
+  std::error_code ec;
+  const bool exists = std::filesystem::exists(path_, ec);
   if (!exists) {
     std::ofstream out(path_, std::ios::binary | std::ios::trunc);
     out << campaign_csv_header();

@@ -131,6 +131,12 @@ void run_campaign(const Campaign& campaign, const std::vector<std::size_t>& task
                                                       std::optional<std::size_t> only,
                                                       const std::vector<CampaignRow>& done);
 
+/// Throws unless `path` may be a campaign's new rows file, or `resume` continues it: an existing
+/// file without `resume` is refused (CampaignCsv checks it first; a runner elsewhere, such as
+/// the CLI's Dask one, checks it before it starts).
+/// @throws InputError naming the file and `--resume`
+void check_campaign_csv(const std::filesystem::path& path, bool resume);
+
 /// The rows file of a campaign (`--csv`), written a line at a time as the rows arrive, so that
 /// an interrupted campaign loses at most the line being written and resumes from the rest.
 class CampaignCsv {
