@@ -1,10 +1,15 @@
 #include "drive_command.hpp"
 
+#include <iostream>
+#include <memory>
+#include <string_view>
+
 #include "common.hpp"
 #include "output_file.hpp"
 #include "output_options.hpp"
 #include "progress_line.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/atomic_file.hpp"
 #include "terramech/io/input_file.hpp"
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/traverse/pass_map.hpp"
@@ -41,14 +46,21 @@ int run_drive(const DriveCommandOptions& o) {
   bar.erase();
   if (!o.output.empty()) check_not_input("-o", o.output);
   if (!o.passes_out.empty()) check_not_input("--passes-out", o.passes_out);
-  const std::string out = app::rendered(app::drive_document(run, format));
+  // The document streamed into -o's temporary file (renamed into place once complete) or to
+  // standard output: a drive's JSON is 3 kB a step, never held whole.
+  std::unique_ptr<AtomicFile> file;
+  if (!o.output.empty()) file = open_output_file("-o", o.output);
+  std::ostream& out = file ? file->stream() : std::cout;
+  app::write_drive_document(run, format, [&out](std::string_view part) {
+    out.write(part.data(), static_cast<std::streamsize>(part.size()));
+  });
   if (!o.passes_out.empty()) {
     RasterLayer layer{"passes", {}, true, std::nullopt};
     for (const std::uint16_t n : pass_counts(run.result.passes))
       layer.values.push_back(n);
     write_geotiff_layers(o.passes_out, run.dem.geometry, {layer}, "--passes-out");
   }
-  write_output(o.output, out);
+  if (file) file->commit();
   // A drive that did not arrive answered its question with "no": exit status 4 when stuck, 1
   // for the other stops, the document written all the same (docs/safety.md).
   return drive_exit_status(run.result.status);

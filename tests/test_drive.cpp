@@ -10,12 +10,14 @@
 
 #include "drive_fixtures.hpp"
 #include "terramech/error.hpp"
+#include "terramech/io/json.hpp"
 #include "terramech/models/lateral_force.hpp"
 #include "terramech/models/slope.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/soil/soil_file.hpp"
 #include "terramech/traverse/drive.hpp"
+#include "terramech/traverse/drive_page.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
@@ -994,5 +996,64 @@ TEST_CASE("a route whose end lies inside the rover's sharpest turn ends once it 
       CHECK(r.stop->against == "path");
       CHECK_THAT(r.reason, Catch::Contains("turns too wide to reach the end of the route"));
     }
+  }
+}
+
+TEST_CASE("the drive's JSON written in pieces is json::dump of its JSON value, byte for byte") {
+  // Curiosity as shipped and with wheel motors (a motor_torque per wheel) on two soils, with
+  // every step selection, and again with one value made NaN.
+  const Soil sand = soil("marssim-sand");
+  const Soil regolith = soil("lunar-regolith");
+  const HeightGrid g = dem(240, 120, 0.05, [](double x, double y) {
+    return 0.03 * std::sin(1.7 * x) + 0.02 * std::cos(2.3 * y) + 0.02 * x;
+  });
+  SoilMap map = one_soil(g, sand);
+  map.soils.push_back(regolith.id);
+  for (std::size_t r = 0; r < g.geometry.rows; ++r)
+    for (std::size_t c = g.geometry.columns / 2; c < g.geometry.columns; ++c)
+      map.cells[g.geometry.index(c, r)] = 1;
+  for (const bool motor : {false, true}) {
+    Vehicle v = curiosity();
+    if (motor) v.wheels->motor = MotorEnvelope{300.0, 150.0, std::nullopt};
+    const char* id = motor ? "curiosity with motors" : "curiosity";
+    DriveOptions o;
+    o.start_x = 3.0;
+    o.start_y = 3.0;
+    o.distance = 6.0;
+    o.performance.model = WheelModel::bekker;
+    DriveResult r = simulate_drive(v, g, map, {sand, regolith}, o);
+    REQUIRE(r.steps.size() > 40);
+    INFO(id << ": " << r.steps.size() << " steps");
+    std::vector<StepSelection> selections(4);
+    selections[1].kind = StepSelection::Kind::none;
+    selections[1].text = "none";
+    selections[2].kind = StepSelection::Kind::every_count;
+    selections[2].count = 7;
+    selections[2].text = "every:7";
+    selections[3].kind = StepSelection::Kind::every_distance;
+    selections[3].distance = 1.0;
+    selections[3].text = "every:1 m";
+    for (const StepSelection& s : selections) {
+      INFO("steps " << s.text);
+      const std::string tree = json::dump(drive_json(r, v, o, map, s));
+      std::string pieces;
+      std::size_t largest = 0;
+      write_drive_json(r, v, o, map, s, [&](std::string_view part) {
+        pieces += part;
+        largest = std::max(largest, part.size());
+      });
+      CHECK(pieces == tree);
+      CHECK(drive_json_text(r, v, o, map, s) == tree);
+      CHECK(largest < (std::size_t{1} << 16) + 8192);  // 64 kB and at most one step more
+    }
+    CHECK_THAT(drive_json_text(r, v, o, map), Catch::Contains("\"soil\": \"lunar-regolith\""));
+    CHECK(motor == (drive_json_text(r, v, o, map).find("\"motor_torque\": ") != std::string::npos));
+    // A NaN anywhere: refused as json::dump refuses it, with nothing handed over.
+    r.steps[r.steps.size() / 2].wheels[1].torque = std::nan("");
+    CHECK_THROWS_AS(json::dump(drive_json(r, v, o, map)), InputError);
+    bool handed = false;
+    CHECK_THROWS_AS(write_drive_json(r, v, o, map, {}, [&](std::string_view) { handed = true; }),
+                    InputError);
+    CHECK_FALSE(handed);
   }
 }

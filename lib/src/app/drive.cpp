@@ -295,6 +295,15 @@ DriveRun drive(DriveInputs o) {
   return run;
 }
 
+void write_drive_document(const DriveRun& run, const std::string& format,
+                          const std::function<void(std::string_view)>& sink) {
+  if (format == "json") {
+    write_drive_json(run.result, run.vehicle, run.options, run.map, run.steps, sink);
+    return;
+  }
+  sink(rendered(drive_document(run, format)));
+}
+
 Document drive_document(const DriveRun& run, const std::string& format) {
   const DriveResult& r = run.result;
   if (format == "json")

@@ -3,8 +3,10 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <numbers>
 #include <sstream>
+#include <string_view>
 
 #include "terramech/io/base64.hpp"
 #include "terramech/io/format.hpp"
@@ -438,6 +440,195 @@ json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOption
                       {"steps_selection", selection.text},
                       {"steps_written", written},
                       {"steps", std::move(steps)}};
+}
+
+namespace {
+
+// A writer of JSON laid out as json::dump lays it out (two spaces a level, `"key": value`), for
+// the drive's steps.
+class StepWriter {
+ public:
+  StepWriter(std::string& out, const std::function<void(std::string_view)>& sink)
+      : out_(out), sink_(sink) {}
+
+  // Hands the text so far to the sink once it holds more than 64 kB (so that the whole document
+  // is never in memory at once).
+  void flush_if_full() {
+    if (out_.size() < (std::size_t{1} << 16)) return;
+    sink_(out_);
+    out_.clear();
+  }
+
+  void open(char bracket) {
+    out_.push_back(bracket);
+    ++depth_;
+    first_ = true;
+  }
+  void close(char bracket) {
+    --depth_;
+    if (!first_) newline();  // an empty array or object stays `[]` or `{}`
+    out_.push_back(bracket);
+    first_ = false;
+  }
+  // The start of the next item of an array.
+  void item() {
+    if (!first_) out_.push_back(',');
+    newline();
+    first_ = false;
+  }
+  // The start of the next member of an object: `"key": `.
+  void key(const char* name) {
+    item();
+    out_.push_back('"');
+    out_.append(name);
+    out_.append("\": ");
+  }
+  void number(double x) {  // finite: write_drive_json checks every number first
+    char buffer[64];
+    char* end = nlohmann::detail::to_chars(buffer, buffer + sizeof buffer, x);
+    out_.append(buffer, static_cast<std::size_t>(end - buffer));
+  }
+  void integer(long long v) { out_.append(std::to_string(v)); }
+  void boolean(bool v) { out_.append(v ? "true" : "false"); }
+  void null() { out_.append("null"); }
+  // A string: printable ASCII without quote or backslash as it is, anything else as
+  // nlohmann/json escapes it.
+  void string(const std::string& text) {
+    const bool plain = std::all_of(text.begin(), text.end(), [](char c) {
+      return c >= 0x20 && c < 0x7f && c != '"' && c != '\\';
+    });
+    if (plain) {
+      out_.push_back('"');
+      out_.append(text);
+      out_.push_back('"');
+    } else {
+      out_.append(json::Value(text).dump(-1, ' ', false, json::Value::error_handler_t::replace));
+    }
+  }
+  // Continues an object already written `depth` levels deep, after its members so far.
+  void continue_object(int depth) {
+    depth_ = depth;
+    first_ = false;
+  }
+
+ private:
+  void newline() {
+    out_.push_back('\n');
+    out_.append(static_cast<std::size_t>(2 * depth_), ' ');
+  }
+  std::string& out_;
+  const std::function<void(std::string_view)>& sink_;
+  int depth_ = 0;
+  bool first_ = true;
+};
+
+}  // namespace
+
+void write_drive_json(const DriveResult& r, const Vehicle& v, const DriveOptions& d,
+                      const SoilMap& map, const StepSelection& selection,
+                      const std::function<void(std::string_view)>& sink) {
+  const std::vector<std::size_t> written = written_steps(r, selection);
+  // The members before the steps through the JSON value: `{ ... "steps_written": N` without the
+  // closing line.
+  std::string out = json::dump(json::Object{{"summary", summary_json(r, v, d)},
+                                            {"steps_selection", selection.text},
+                                            {"steps_written", written.size()}});
+  out.resize(out.size() - 3);  // "\n}\n"
+  const bool motor = v.wheels && v.wheels->motor;
+  const std::size_t wheels = r.steps.empty() ? 0 : r.steps.front().wheels.size();
+  // Each wheel's axle, rut and label, once.
+  std::vector<std::pair<int, int>> place(wheels);
+  std::vector<std::string> labels(wheels);
+  for (std::size_t k = 0; k < wheels; ++k) {
+    place[k] = axle_and_rut(v, k);
+    labels[k] = wheel_label(v, k);
+  }
+  // Every number is checked before a byte goes to the sink, so that a non-finite one throws
+  // with nothing handed over.
+  for (const std::size_t i : written) {
+    const DriveStep& s = r.steps[i];
+    for (const double x : {s.t, s.x, s.y, s.z, s.roll, s.pitch, s.yaw, s.speed, s.slip, s.power,
+                           s.energy, s.drift, s.scrub_moment})
+      terramech::require_finite(x);
+    for (const DriveWheel& wh : s.wheels) {
+      for (const double x : {wh.normal_load, wh.drawbar_pull, wh.slip, wh.torque, wh.sinkage,
+                             wh.contact_angle, wh.motor_torque.value_or(0.0)})
+        terramech::require_finite(x);
+    }
+  }
+  out.reserve((std::size_t{1} << 16) + 4096 + wheels * 512);
+  StepWriter w(out, sink);
+  w.continue_object(1);
+  w.key("steps");
+  w.open('[');
+  for (const std::size_t i : written) {
+    const DriveStep& s = r.steps[i];
+    w.flush_if_full();
+    w.item();
+    w.open('{');
+    const std::pair<const char*, double> figures[] = {
+        {"t", s.t},       {"x", s.x},         {"y", s.y},          {"z", s.z},
+        {"roll", s.roll}, {"pitch", s.pitch}, {"yaw", s.yaw},      {"speed", s.speed},
+        {"slip", s.slip}, {"power", s.power}, {"energy", s.energy}};
+    for (const auto& [name, value] : figures) {
+      w.key(name);
+      w.number(value);
+    }
+    w.key("common");
+    w.boolean(s.common);
+    w.key("drift");
+    w.number(s.drift);
+    w.key("scrub_moment");
+    w.number(s.scrub_moment);
+    w.key("wheels");
+    w.open('[');
+    for (std::size_t k = 0; k < s.wheels.size(); ++k) {
+      const DriveWheel& wh = s.wheels[k];
+      w.item();
+      w.open('{');
+      w.key("axle");
+      w.integer(place[k].first);
+      w.key("rut");
+      w.integer(place[k].second);
+      w.key("label");
+      w.string(labels[k]);
+      const std::pair<const char*, double> forces[] = {{"normal_load", wh.normal_load},
+                                                       {"drawbar_pull", wh.drawbar_pull},
+                                                       {"slip", wh.slip},
+                                                       {"torque", wh.torque},
+                                                       {"sinkage", wh.sinkage},
+                                                       {"contact_angle", wh.contact_angle}};
+      for (const auto& [name, value] : forces) {
+        w.key(name);
+        w.number(value);
+      }
+      w.key("soil");
+      w.string(map.soils[static_cast<std::size_t>(wh.soil)]);
+      w.key("pass");
+      w.integer(wh.pass);
+      if (motor) {
+        w.key("motor_torque");
+        if (wh.motor_torque) {
+          w.number(*wh.motor_torque);
+        } else {
+          w.null();
+        }
+      }
+      w.close('}');
+    }
+    w.close(']');
+    w.close('}');
+  }
+  w.close(']');
+  out.append("\n}\n");
+  sink(out);
+}
+
+std::string drive_json_text(const DriveResult& r, const Vehicle& v, const DriveOptions& d,
+                            const SoilMap& map, const StepSelection& selection) {
+  std::string text;
+  write_drive_json(r, v, d, map, selection, [&text](std::string_view part) { text += part; });
+  return text;
 }
 
 std::string drive_csv(const DriveResult& r, const Vehicle& vehicle,

@@ -6,6 +6,7 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "terramech/app/document.hpp"
@@ -76,5 +77,12 @@ struct DriveRun {
 
 /// The traverse as a document in `format` (one of kDriveFormats).
 [[nodiscard]] Document drive_document(const DriveRun& run, const std::string& format);
+
+/// The bytes of rendered(drive_document(run, format)) handed to `sink`, the JSON in pieces of
+/// about 64 kB without its tree (write_drive_json): for a face that writes the document out
+/// rather than reads it.
+/// @throws InputError as drive_document does, before anything is handed to the sink
+void write_drive_document(const DriveRun& run, const std::string& format,
+                          const std::function<void(std::string_view)>& sink);
 
 }  // namespace terramech::app

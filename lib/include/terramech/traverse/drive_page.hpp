@@ -4,7 +4,9 @@
 /// the path over the hillshade and time plots.
 
 #include <array>
+#include <functional>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "terramech/io/json.hpp"
@@ -44,6 +46,24 @@ struct StepSelection {
 [[nodiscard]] json::Value drive_json(const DriveResult& result, const Vehicle& vehicle,
                                      const DriveOptions& options, const SoilMap& map,
                                      const StepSelection& selection = {});
+
+/// The bytes json::dump(drive_json(...)) gives, handed to `sink` in pieces of about 64 kB as
+/// they are written, without the JSON tree (the steps are 3 kB each; a 90 m drive has 45 MB of
+/// them): the summary through the JSON value, the steps by a writer of their own, which writes
+/// numbers with nlohmann/json's own shortest-round-trip routine and strings as nlohmann/json
+/// escapes them. tests/test_drive.cpp compares the two byte for byte.
+/// @throws InputError for a non-finite number, as json::dump does, before anything is handed to
+///   the sink
+void write_drive_json(const DriveResult& result, const Vehicle& vehicle,
+                      const DriveOptions& options, const SoilMap& map,
+                      const StepSelection& selection,
+                      const std::function<void(std::string_view)>& sink);
+
+/// The bytes of write_drive_json, in one string.
+/// @throws InputError for a non-finite number
+[[nodiscard]] std::string drive_json_text(const DriveResult& result, const Vehicle& vehicle,
+                                          const DriveOptions& options, const SoilMap& map,
+                                          const StepSelection& selection = {});
 
 /// One row per step (`t_s,x_m,...`, then `wheel_axle_A_rut_R_normal_load_N,...` for each
 /// wheel, its prefix element_column's), of the steps `selection` lists.
