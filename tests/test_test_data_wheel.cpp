@@ -84,6 +84,56 @@ TEST_CASE("pchip: monotone data stay monotone, a peak is not overshot, nodes are
   CHECK(line(0.25) == Approx(2.5).epsilon(1e-15));
 }
 
+TEST_CASE("pchip: the shared Hermite weights give hermite() to the bit") {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-3.0, 3.0);
+  for (int k = 0; k < 20000; ++k) {
+    const double x0 = u(rng), x1 = x0 + 0.01 + std::fabs(u(rng));
+    const double t = k % 50 == 0 ? x0 : x0 + (x1 - x0) * (0.5 + u(rng) / 6.0);
+    const double y0 = u(rng), y1 = u(rng), m0 = u(rng), m1 = u(rng);
+    const PchipCurve c({x0, x1}, {y0, y1});
+    const HermiteWeights w = hermite_weights(t, x0, x1);
+    REQUIRE(c.on_interval(0, w) == c.on_interval(0, t));
+    const double by_weights = w.y0 * y0 + w.m0 * m0 + w.y1 * y1 + w.m1 * m1;
+    if (t != x0) REQUIRE(by_weights == hermite(t, x0, x1, y0, y1, m0, m1));
+  }
+}
+
+TEST_CASE("test data: a slip located once, and the towed values kept, are the look-ups") {
+  // Every look-up path of a point against the plain one, to the bit, over the loads and slips
+  // of the shipped generated Curiosity tests (shared slips) and Ding et al. 2011 (not shared),
+  // inside, at and beyond the tested loads and slips.
+  for (const char* file :
+       {"/examples/test-data/curiosity-wheel-generated.csv", "/tests/data/ding2011-smooth.csv"}) {
+    const auto w = load_test_data_wheel(kSource + file);
+    const WheelTable& t = w->table;
+    INFO(file);
+    for (const WheelQuantity q :
+         {WheelQuantity::drawbar_pull, WheelQuantity::torque, WheelQuantity::sinkage}) {
+      if (!t.has(q)) continue;
+      const std::vector<double> loads = t.loads(q);
+      for (double load = 0.5 * loads.front(); load <= 1.5 * loads.back();
+           load += 0.037 * loads.back()) {
+        for (const double l : {load, loads.front(), loads.back()}) {
+          const WheelTableValue zero = t.at(q, l, 0.0);
+          const WheelTableValue kept = t.at_zero_slip(q, l);
+          REQUIRE(zero.in_range == kept.in_range);
+          if (zero.in_range) {
+            REQUIRE(zero.value == kept.value);
+            REQUIRE(zero.load_extrapolated == kept.load_extrapolated);
+          }
+          for (double slip = -0.2; slip <= 1.0; slip += 0.013) {
+            const WheelTableValue plain = t.at(q, l, slip);
+            const WheelTableValue located = t.at(q, l, t.locate(slip));
+            REQUIRE(plain.in_range == located.in_range);
+            if (plain.in_range) REQUIRE(plain.value == located.value);
+          }
+        }
+      }
+    }
+  }
+}
+
 TEST_CASE("test data: at every measured point of Ding et al. 2011 the measured values") {
   const auto w = load_test_data_wheel(kSource + "/tests/data/ding2011-smooth.csv");
   const auto tests = load_wheel_tests(kSource + "/tests/data/ding2011-smooth.csv");

@@ -69,28 +69,29 @@ std::shared_ptr<const TestDataWheel> load_test_data_wheel(const std::filesystem:
 TestDataPoint evaluate_test_data_wheel(const TestDataWheel& w, double load, double slip, int pass) {
   TestDataPoint out;
   const WheelTable& t = w.table;
-  const WheelTableValue dp = t.at(WheelQuantity::drawbar_pull, load, slip, pass);
+  const WheelTable::SlipPoint at_slip = t.locate(slip);  // one search for the three quantities
+  const WheelTableValue dp = t.at(WheelQuantity::drawbar_pull, load, at_slip, pass);
   if (!dp.in_range) return out;
   out.drawbar_pull = dp.value;
   out.load_extrapolated = dp.load_extrapolated;
-  const WheelTableValue towed = t.at(WheelQuantity::drawbar_pull, load, 0.0, pass);
+  const WheelTableValue towed = t.at_zero_slip(WheelQuantity::drawbar_pull, load, pass);
   out.towed_resistance = towed.in_range ? -towed.value : 0.0;
   out.resistance = out.towed_resistance;
   if (t.has(WheelQuantity::sinkage)) {
-    const WheelTableValue z = t.at(WheelQuantity::sinkage, load, slip, pass);
+    const WheelTableValue z = t.at(WheelQuantity::sinkage, load, at_slip, pass);
     if (!z.in_range) return out;
     out.sinkage = z.value;
     out.sinkage_measured = true;
     // The resistance grows with the rut the wheel digs (chosen against Ding et al. 2011's
     // measured torques, docs/models.md).
-    const WheelTableValue z0 = t.at(WheelQuantity::sinkage, load, 0.0, pass);
+    const WheelTableValue z0 = t.at_zero_slip(WheelQuantity::sinkage, load, pass);
     if (towed.in_range && z0.in_range && z0.value > 0.0 && z.value >= 0.0) {
       out.resistance = out.towed_resistance * z.value / z0.value;
       out.resistance_from_sinkage = true;
     }
   }
   if (t.has(WheelQuantity::torque)) {
-    const WheelTableValue tq = t.at(WheelQuantity::torque, load, slip, pass);
+    const WheelTableValue tq = t.at(WheelQuantity::torque, load, at_slip, pass);
     if (!tq.in_range) return out;
     out.torque = tq.value;
   } else {

@@ -68,7 +68,7 @@ WheelTable::WheelTable(const std::vector<WheelTableSample>& samples, const std::
           x.push_back(p->slip);
           y.push_back(p->value);
         }
-        pc.loads.push_back({g.load, PchipCurve(std::move(x), std::move(y))});
+        pc.loads.push_back({g.load, PchipCurve(std::move(x), std::move(y)), std::nullopt});
       }
       passes_[q].push_back(std::move(pc));
     }
@@ -84,6 +84,25 @@ WheelTable::WheelTable(const std::vector<WheelTableSample>& samples, const std::
     }
   }
   if (!shared) shared_slips_.clear();
+  // Each curve at zero slip, as at() evaluates it there.
+  const bool zero_shared =
+      !shared_slips_.empty() && shared_slips_.front() <= 0.0 && shared_slips_.back() >= 0.0;
+  for (auto& quantity : passes_) {
+    for (PassCurves& pc : quantity) {
+      for (LoadCurve& lc : pc.loads) {
+        if (!lc.curve.covers(0.0)) continue;
+        if (!shared_slips_.empty() && !zero_shared) continue;
+        lc.at_zero = zero_shared ? lc.curve.on_interval(shared_interval(0.0), 0.0) : lc.curve(0.0);
+      }
+    }
+  }
+}
+
+std::size_t WheelTable::shared_interval(double slip) const {
+  return static_cast<std::size_t>(
+             std::upper_bound(shared_slips_.begin(), shared_slips_.end() - 1, slip) -
+             shared_slips_.begin()) -
+         1;
 }
 
 const WheelTable::PassCurves* WheelTable::curves(WheelQuantity q, int pass) const {
@@ -121,28 +140,14 @@ double interior_slope(double h0, double h1, double d0, double d1) {
 
 }  // namespace
 
-WheelTableValue WheelTable::at(WheelQuantity q, double load, double slip, int pass) const {
+template <class Covers, class Value>
+WheelTableValue WheelTable::across_loads(const std::vector<LoadCurve>& c, WheelQuantity q,
+                                         double load, Covers covers, Value value) {
   WheelTableValue out;
-  const PassCurves* p = curves(q, pass);
-  if (!p) return out;
-  const auto& c = p->loads;
   const std::size_t n = c.size();
-  // With shared slips, the interval is found once for every curve below.
-  std::size_t k = 0;
-  const bool shared = !shared_slips_.empty();
-  if (shared) {
-    if (!(slip >= shared_slips_.front() && slip <= shared_slips_.back())) return out;
-    k = static_cast<std::size_t>(
-            std::upper_bound(shared_slips_.begin(), shared_slips_.end() - 1, slip) -
-            shared_slips_.begin()) -
-        1;
-  }
-  const auto value = [&](const LoadCurve& lc) {
-    return shared ? lc.curve.on_interval(k, slip) : lc.curve(slip);
-  };
   if (load <= c.front().load || load >= c.back().load || n == 1) {
     const LoadCurve& near = load <= c.front().load ? c.front() : c.back();
-    if (!near.curve.covers(slip)) return out;
+    if (!covers(near)) return out;
     const double ratio = load / near.load;
     out.in_range = true;
     out.load_extrapolated = std::abs(ratio - 1.0) > 1e-12;
@@ -153,23 +158,66 @@ WheelTableValue WheelTable::at(WheelQuantity q, double load, double slip, int pa
   const auto it = std::upper_bound(c.begin(), c.end(), load,
                                    [](double l, const LoadCurve& lc) { return l < lc.load; });
   const auto j = static_cast<std::size_t>(std::distance(c.begin(), it)) - 1;
-  if (!c[j].curve.covers(slip) || !c[j + 1].curve.covers(slip)) return out;
+  if (!covers(c[j]) || !covers(c[j + 1])) return out;
   const double x0 = c[j].load, x1 = c[j + 1].load;
   const double y0 = value(c[j]), y1 = value(c[j + 1]);
   const double d = (y1 - y0) / (x1 - x0);
   double m0 = d, m1 = d;  // secants at the ends of the tabulated loads, and where a neighbour
                           // does not reach this slip
-  if (j > 0 && c[j - 1].curve.covers(slip)) {
+  if (j > 0 && covers(c[j - 1])) {
     const double xl = c[j - 1].load;
     m0 = interior_slope(x0 - xl, x1 - x0, (y0 - value(c[j - 1])) / (x0 - xl), d);
   }
-  if (j + 2 < n && c[j + 2].curve.covers(slip)) {
+  if (j + 2 < n && covers(c[j + 2])) {
     const double xr = c[j + 2].load;
     m1 = interior_slope(x1 - x0, xr - x1, d, (value(c[j + 2]) - y1) / (xr - x1));
   }
   out.in_range = true;
   out.value = hermite(load, x0, x1, y0, y1, m0, m1);
   return out;
+}
+
+WheelTable::SlipPoint WheelTable::locate(double slip) const {
+  SlipPoint point;
+  point.slip = slip;
+  if (shared_slips_.empty()) return point;
+  point.shared = true;
+  if (!(slip >= shared_slips_.front() && slip <= shared_slips_.back())) {
+    point.outside = true;
+    return point;
+  }
+  // With shared slips, the interval and the Hermite weights serve every curve.
+  point.interval = shared_interval(slip);
+  point.weights =
+      hermite_weights(slip, shared_slips_[point.interval], shared_slips_[point.interval + 1]);
+  return point;
+}
+
+WheelTableValue WheelTable::at(WheelQuantity q, double load, double slip, int pass) const {
+  return at(q, load, locate(slip), pass);
+}
+
+WheelTableValue WheelTable::at(WheelQuantity q, double load, const SlipPoint& point,
+                               int pass) const {
+  const PassCurves* p = curves(q, pass);
+  if (!p || point.outside) return {};
+  const double slip = point.slip;
+  const auto covers = [slip](const LoadCurve& lc) { return lc.curve.covers(slip); };
+  if (!point.shared) {
+    return across_loads(p->loads, q, load, covers,
+                        [slip](const LoadCurve& lc) { return lc.curve(slip); });
+  }
+  return across_loads(p->loads, q, load, covers, [&point](const LoadCurve& lc) {
+    return lc.curve.on_interval(point.interval, point.weights);
+  });
+}
+
+WheelTableValue WheelTable::at_zero_slip(WheelQuantity q, double load, int pass) const {
+  const PassCurves* p = curves(q, pass);
+  if (!p) return {};
+  return across_loads(
+      p->loads, q, load, [](const LoadCurve& lc) { return lc.at_zero.has_value(); },
+      [](const LoadCurve& lc) { return *lc.at_zero; });
 }
 
 std::array<double, 2> WheelTable::slip_range(WheelQuantity q, double load, int pass) const {

@@ -60,6 +60,25 @@ class WheelTable {
   /// in proportion to the load, sinkage by (W / W_0)^(2/3) (`load_extrapolated`).
   [[nodiscard]] WheelTableValue at(WheelQuantity q, double load, double slip, int pass = 1) const;
 
+  /// A slip located on the table's curves once, for several look-ups at it.
+  struct SlipPoint {
+    double slip = 0.0;
+    bool shared = false;   ///< on the slips every curve shares (`interval` and `weights` set)
+    bool outside = false;  ///< shared, and outside them: no curve covers it
+    std::size_t interval = 0;
+    HermiteWeights weights;
+  };
+  /// `slip` [-] located for at(q, load, point, pass).
+  [[nodiscard]] SlipPoint locate(double slip) const;
+  /// at(q, load, point.slip, pass), to the bit, without locating the slip again.
+  [[nodiscard]] WheelTableValue at(WheelQuantity q, double load, const SlipPoint& point,
+                                   int pass = 1) const;
+
+  /// at(q, load, 0, pass), to the bit, from each curve's value at zero slip kept when the table
+  /// was built: the towed wheel's figures (the test-data model's resistance) without a search
+  /// in slip.
+  [[nodiscard]] WheelTableValue at_zero_slip(WheelQuantity q, double load, int pass = 1) const;
+
   /// The slips [-] at which `q` is defined at `load` for `pass`: the overlap of the slip
   /// ranges of the curves it interpolates between. lo > hi when there is none.
   [[nodiscard]] std::array<double, 2> slip_range(WheelQuantity q, double load, int pass = 1) const;
@@ -71,6 +90,7 @@ class WheelTable {
   struct LoadCurve {
     double load = 0.0;
     PchipCurve curve;
+    std::optional<double> at_zero;  // the curve at slip 0, as at() evaluates it; empty off it
   };
   struct PassCurves {
     int pass = 1;
@@ -78,6 +98,13 @@ class WheelTable {
   };
   static std::size_t index(WheelQuantity q) { return static_cast<std::size_t>(q); }
   [[nodiscard]] const PassCurves* curves(WheelQuantity q, int pass) const;
+  // The value across the curves' loads (PCHIP between them, scaled beyond), from each curve's
+  // `covers` and `value`: the look-up of at() and at_zero_slip().
+  template <class Covers, class Value>
+  static WheelTableValue across_loads(const std::vector<LoadCurve>& curves, WheelQuantity q,
+                                      double load, Covers covers, Value value);
+  // The interval of shared_slips_ holding `slip` (shared_slips_ not empty, slip within it).
+  [[nodiscard]] std::size_t shared_interval(double slip) const;
 
   std::array<std::vector<PassCurves>, kWheelQuantities> passes_;  // by increasing pass
   // The slips when every curve has the same ones (a test matrix, a computed table): one search

@@ -31,6 +31,22 @@ namespace terramech {
          (s3 - s2) * h * m1;
 }
 
+/// The weights of hermite() at `t` in [x0, x1], the interval's width folded into the slopes'
+/// weights: for curves sharing the interval (a table's curves over one slip grid) the weights
+/// are computed once and each value is four products and three sums, the same operations in
+/// the same order as hermite()'s, so the same double.
+struct HermiteWeights {
+  double y0 = 0.0, m0 = 0.0, y1 = 0.0, m1 = 0.0;
+  bool at_left = false;  ///< t == x0: the value is y0 itself (as on_interval gives it)
+};
+
+[[nodiscard]] inline HermiteWeights hermite_weights(double t, double x0, double x1) {
+  const double h = x1 - x0;
+  const double s = (t - x0) / h;
+  const double s2 = s * s, s3 = s2 * s;
+  return {2 * s3 - 3 * s2 + 1, (s3 - 2 * s2 + s) * h, -2 * s3 + 3 * s2, (s3 - s2) * h, t == x0};
+}
+
 /// A PCHIP curve through fixed nodes.
 class PchipCurve {
  public:
@@ -48,6 +64,11 @@ class PchipCurve {
   [[nodiscard]] double on_interval(std::size_t k, double t) const {
     if (t == x_[k]) return y_[k];
     return hermite(t, x_[k], x_[k + 1], y_[k], y_[k + 1], m_[k], m_[k + 1]);
+  }
+  /// on_interval(k, t) from hermite_weights(t, x[k], x[k + 1]), to the bit.
+  [[nodiscard]] double on_interval(std::size_t k, const HermiteWeights& w) const {
+    if (w.at_left) return y_[k];
+    return w.y0 * y_[k] + w.m0 * m_[k] + w.y1 * y_[k + 1] + w.m1 * m_[k + 1];
   }
 
   [[nodiscard]] double front() const { return x_.front(); }
