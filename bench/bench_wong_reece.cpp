@@ -19,11 +19,15 @@ terramech::WongReeceSoil sand() {
 void BM_WongReecePoint(benchmark::State& state) {
   const auto soil = sand();
   double slip = 0.0;
+  double evaluations = 0.0;
   for (auto _ : state) {
     auto r = terramech::evaluate_wong_reece_wheel(soil, 0.5, 0.2, {}, 1000.0, slip);
     benchmark::DoNotOptimize(r);
+    evaluations += r.iterations;
     slip = slip < 0.9 ? slip + 0.01 : 0.0;
   }
+  // The stress integrals evaluated per point (the entry-angle solve's and the final one).
+  state.counters["integrals"] = benchmark::Counter(evaluations, benchmark::Counter::kAvgIterations);
 }
 BENCHMARK(BM_WongReecePoint);
 

@@ -1,6 +1,8 @@
 #include "terramech/models/wong_reece.hpp"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 
 namespace terramech {
 namespace {
@@ -41,16 +43,26 @@ Setup setup(const WongReeceSoil& s, double radius, double width, double slip, do
   return u;
 }
 
+// cos(theta_1 - d) - cos(theta_1) for a small d (at most 1e-3) without cancellation and
+// without a trigonometric call: sin(theta_1) sin(d) - cos(theta_1) (1 - cos(d)), the sine and
+// versine by their Taylor series to d^5 and d^6 (the next terms are below 1e-40 relative).
+// The second term is at most half the first (d <= theta_1 - theta_m <= theta_1).
+double small_gap(const Setup& u, double d) {
+  const double d2 = d * d;
+  const double sin_d = d * (1.0 - d2 / 6.0 * (1.0 - d2 / 20.0));
+  const double versine = 0.5 * d2 * (1.0 - d2 / 12.0 * (1.0 - d2 / 30.0));
+  return u.sin1 * sin_d - u.cos1 * versine;
+}
+
 // Normal stress at distance `d` = theta_1 - theta_e before the entry angle, from
-// cos(theta_e) - cos(theta_1): directly from `cos_e` when d is not small, else as
-// 2 sin((theta_1 + theta_e)/2) sin(d/2), which does not cancel.
+// cos(theta_e) - cos(theta_1): directly from `cos_e` when d is not small, else small_gap.
 double sigma_at(const Setup& u, double d, double cos_e) {
-  const double gap =
-      d > 1e-3 ? cos_e - u.cos1 : 2.0 * std::sin(u.a.theta_1 - 0.5 * d) * std::sin(0.5 * d);
+  const double gap = d > 1e-3 ? cos_e - u.cos1 : small_gap(u, d);
   return gap > 0.0 ? u.k_rn * std::pow(gap, u.n) : 0.0;
 }
 
 double sigma_at(const Setup& u, double d) {
+  if (!(d > 1e-3)) return sigma_at(u, d, 0.0);  // cos_e unused
   return sigma_at(u, d, std::cos(u.a.theta_1 - d));
 }
 
@@ -241,28 +253,75 @@ WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diamete
   r.load = load;
   const double radius = effective_radius(diameter, grousers.height);
   const GrouserGain gain = grouser_gain(grousers.height, width);
+  // The evaluated entry angle whose vertical force is nearest the load, kept with its forces:
+  // the root's forces are those of the last bracket's better end, not one integral more.
+  double best_theta = 0.0;
+  WongReeceForces best;
+  double best_miss = std::numeric_limits<double>::infinity();
   auto forces = [&](double theta_1) {
     ++r.iterations;
-    return reference ? wong_reece_forces_reference(s, radius, width, slip, theta_1, 1e-13, gain)
-                     : wong_reece_forces(s, radius, width, slip, theta_1, gain);
+    const WongReeceForces f =
+        reference ? wong_reece_forces_reference(s, radius, width, slip, theta_1, 1e-13, gain)
+                  : wong_reece_forces(s, radius, width, slip, theta_1, gain);
+    if (std::abs(f.vertical - load) < best_miss) {
+      best_miss = std::abs(f.vertical - load);
+      best_theta = theta_1;
+      best = f;
+    }
+    return f;
   };
   auto residual = [&](double theta_1) { return forces(theta_1).vertical - load; };
   constexpr double kLow = 1e-9;
   constexpr double kHigh = 0.5 * std::numbers::pi;
-  const double f_low = -load;  // W = 0 with no contact
-  const double f_high = residual(kHigh);
-  if (!(f_high > 0.0)) {
+  // The bracket, narrowed before the solve: the vertical force grows about as theta_1^(2n + 1)
+  // (Bekker's static sinkage, docs/models.md), so a guess scaled by that power law from one
+  // evaluated angle, then by the power through the last two, brackets the root in two or three
+  // integrals instead of the solve's halving down from [0, pi/2].
+  double lo = kLow, f_lo = -load;  // W = 0 with no contact
+  double hi = kHigh, f_hi = std::numeric_limits<double>::quiet_NaN();
+  {
+    double power = 2.0 * (s.n0 + s.n1 * std::abs(slip)) + 1.0;
+    double t = 0.35, w_t = 0.0;
+    double t_prev = 0.0, w_prev = 0.0;
+    for (int k = 0; k < 4; ++k) {
+      const double f = residual(t);
+      if (f > 0.0) {
+        hi = t;
+        f_hi = f;
+      } else {
+        lo = t;
+        f_lo = f;
+      }
+      if (lo > kLow && !std::isnan(f_hi)) break;  // bracketed
+      w_t = f + load;
+      if (!(w_t > 0.0)) break;
+      if (k > 0 && w_prev > 0.0 && w_t != w_prev) {
+        const double p = std::log(w_t / w_prev) / std::log(t / t_prev);
+        if (std::isfinite(p) && p > 0.5) power = p;
+      }
+      t_prev = t;
+      w_prev = w_t;
+      // The next guess, a little beyond the power law's so that it brackets, inside (lo, hi).
+      const double next = t * std::pow(load / w_t, 1.0 / power) * (f > 0.0 ? 0.98 : 1.02);
+      t = std::clamp(next, lo + 0.01 * (hi - lo), hi - 0.01 * (hi - lo));
+    }
+  }
+  if (std::isnan(f_hi)) {
+    f_hi = residual(kHigh);
+    hi = kHigh;
+  }
+  if (!(f_hi > 0.0)) {
     r.immobilised = true;
     r.large_sinkage = true;
     r.sinkage = radius;
     r.angles = wong_reece_angles(s, kHigh, slip);
     return r;
   }
-  const auto root = find_root(residual, kLow, kHigh, f_low, f_high, 40, 200);
+  const auto root = find_root(residual, lo, hi, f_lo, f_hi, 40, 200);
   r.converged = root.converged;
-  const double theta_1 = root.value;
+  const double theta_1 = root.converged ? best_theta : root.value;
   r.angles = wong_reece_angles(s, theta_1, slip);
-  r.forces = forces(theta_1);
+  r.forces = root.converged ? best : forces(theta_1);
   r.sinkage = radius * (1.0 - std::cos(theta_1));
   r.vertical_force_residual = std::abs(r.forces.vertical - load) / load;
   r.large_sinkage = wong_reece_large_sinkage(r.sinkage, 2.0 * radius);
