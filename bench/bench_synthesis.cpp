@@ -63,11 +63,14 @@ void run_sweep(benchmark::State& state, const terramech::Study& study,
 }
 
 // The lunar study without its torque requirement (which needs the operating point) is all
-// closed form: 1000 x 1000 designs on two slopes, on one thread and on two.
+// closed form: 1000 x 1000 designs on two slopes, on one thread and on two. The loader adds
+// `operating_margin >= 0` to a study that reads an operating-point figure (study.cpp); without
+// the torque it reads none, so that constraint goes too.
 void BM_ForwardSweepLunar(benchmark::State& state) {
   auto study = lunar_study();
-  std::erase_if(study.constraints,
-                [](const auto& c) { return c.metric == "torque_per_driven_wheel"; });
+  std::erase_if(study.constraints, [](const auto& c) {
+    return c.metric == "torque_per_driven_wheel" || c.metric == "operating_margin";
+  });
   run_sweep(state, study, {{"wheels.diameter", 0.3, 1.2, 1000}, {"wheels.width", 0.1, 0.5, 1000}},
             static_cast<int>(state.range(0)));
 }
