@@ -175,6 +175,9 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
   const auto started = std::chrono::steady_clock::now();
   check_options(o);
   check_soil_map(dem.geometry, soil_map, soils.size());
+  // Once for the DEM: a wheel's footprint is checked cell by cell for holes only on a DEM that
+  // has any.
+  const bool dem_has_holes = dem.nodata_count() > 0;
   DriveResult result;
   const std::vector<std::array<double, 2>> body =
       wheel_positions(v, result.track_width, result.track_width_assumed);
@@ -357,7 +360,8 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
         body, o.performance.speed, skid, curvature, steering, result.track_width);
     const detail::BodyPoints& velocity = speeds.velocity;
     // 1. Wheel placement.
-    const detail::Placement placement = detail::place_wheels(dem, body, x, y, yaw, radius, w.width);
+    const detail::Placement placement =
+        detail::place_wheels(dem, body, x, y, yaw, radius, w.width, dem_has_holes);
     const std::vector<WheelContact>& placed = placement.wheels;
     if (!placement.on_map) {
       if (step == 0)

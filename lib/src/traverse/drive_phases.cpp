@@ -32,14 +32,14 @@ std::string short_of(double limit, double shortfall) {
 }  // namespace
 
 Placement place_wheels(const HeightGrid& dem, const BodyPoints& body, double x, double y,
-                       double yaw, double radius, double width) {
+                       double yaw, double radius, double width, bool dem_has_holes) {
   const double c = std::cos(yaw), s = std::sin(yaw);
   Placement p;
   p.wheels.resize(body.size());
   for (std::size_t k = 0; k < body.size(); ++k) {
     const double wx = x + body[k][0] * c - body[k][1] * s;
     const double wy = y + body[k][0] * s + body[k][1] * c;
-    p.wheels[k] = place_wheel(dem, wx, wy, yaw, radius, width);
+    p.wheels[k] = place_wheel(dem, wx, wy, yaw, radius, width, dem_has_holes);
     p.on_map = p.on_map && p.wheels[k].on_map;
     p.on_data = p.on_data && p.wheels[k].on_data;
   }

@@ -61,9 +61,10 @@ struct Placement {
 
 /// Places the wheels at `body` [m] of a rover whose reference is at (`x`, `y`) [m] heading
 /// `yaw` [rad], wheels of radius `radius` [m] and width `width` [m], on `dem` (place_wheel:
-/// RPAT eqs. 5-6).
+/// RPAT eqs. 5-6). `dem_has_holes`: whether `dem` has a nodata cell (place_wheel).
 [[nodiscard]] Placement place_wheels(const HeightGrid& dem, const BodyPoints& body, double x,
-                                     double y, double yaw, double radius, double width);
+                                     double y, double yaw, double radius, double width,
+                                     bool dem_has_holes = true);
 
 /// The body's attitude: `pitch` [rad] > 0 nose up, `roll` [rad] > 0 left side up, and the
 /// height `z` [m] of the reference (mid-wheelbase) point.

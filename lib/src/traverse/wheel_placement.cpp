@@ -59,7 +59,7 @@ double terrain_height(const HeightGrid& dem, double x, double y, bool& inside) {
 }
 
 WheelContact place_wheel(const HeightGrid& dem, double x, double y, double heading, double radius,
-                         double width) {
+                         double width, bool dem_has_holes) {
   constexpr int kSamples = 13;
   const Sampler height(dem);
   const double hx = std::cos(heading);
@@ -94,13 +94,15 @@ WheelContact place_wheel(const HeightGrid& dem, double x, double y, double headi
     }
   }
   // Every cell under the wheel (its footprint's circumscribed disc, and a cell more: the
-  // bilinear heights reach to the next cell centre) must have a height.
-  for_each_cell_within(
-      dem.geometry, x, y,
-      std::hypot(radius, 0.5 * width) + std::max(dem.geometry.cell_x, dem.geometry.cell_y),
-      [&](std::size_t c, std::size_t r, double, double) {
-        if (!dem.has(c, r)) w.on_data = false;
-      });
+  // bilinear heights reach to the next cell centre) must have a height: on a DEM with holes.
+  if (dem_has_holes) {
+    for_each_cell_within(
+        dem.geometry, x, y,
+        std::hypot(radius, 0.5 * width) + std::max(dem.geometry.cell_x, dem.geometry.cell_y),
+        [&](std::size_t c, std::size_t r, double, double) {
+          if (!dem.has(c, r)) w.on_data = false;
+        });
+  }
   if (!w.on_data) return w;  // a hole under the wheel: nothing to rest on
   // Refine the contact along the best line by Brent's method between the best sample's
   // neighbours, to about a micrometre (the profile has kinks where the wheel rests on an edge,

@@ -37,7 +37,9 @@ struct WheelContact {
 /// method between its neighbours (to about a micrometre), `contact_angle = asin(u / r)`, and
 /// `cross_angle` from the terrain at both rims at that offset. On a uniform slope of
 /// inclination theta along the heading the contact angle is theta.
+/// `dem_has_holes`: whether any cell of `dem` is nodata; only then is every cell under the
+/// wheel checked for one (a drive tells it once for its DEM; the default checks).
 [[nodiscard]] WheelContact place_wheel(const HeightGrid& dem, double x, double y, double heading,
-                                       double radius, double width);
+                                       double radius, double width, bool dem_has_holes = true);
 
 }  // namespace terramech
