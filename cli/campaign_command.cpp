@@ -35,6 +35,8 @@ namespace {
 // exit status 2. Arguments: file, csv, resume (1 or 0), only, scheduler, workers, vehicle_dir,
 // soil_dir (empty: not given).
 constexpr const char* kDaskRunner = R"py(import sys
+if sys.path and sys.path[0] == "":
+    del sys.path[0]  # the current directory (a source checkout's terramech/) is not the package
 def fail(text):
     sys.stderr.write("terramech: campaign on Dask: " + " ".join(str(text).split()) + "\n")
     sys.exit(2)
@@ -146,10 +148,14 @@ int run_on_dask(const CampaignOptions& o, const std::string& format) {
   const char* python = std::getenv("TERRAMECH_PYTHON");
   const std::string interpreter =
       python != nullptr && *python != '\0' ? python : TERRAMECH_PYTHON_EXECUTABLE;
-  const int status =
-      spawn_and_wait({interpreter, "-c", kDaskRunner, in.file, in.csv, in.resume ? "1" : "0",
-                      in.only, o.scheduler, o.workers, in.vehicle_dir, in.soil_dir},
-                     runner_environment());
+  // Absolute paths: a worker on another machine reads the files at the same paths.
+  const auto absolute = [](const std::string& path) {
+    return path.empty() ? path : std::filesystem::absolute(path).string();
+  };
+  const int status = spawn_and_wait(
+      {interpreter, "-c", kDaskRunner, absolute(in.file), absolute(in.csv), in.resume ? "1" : "0",
+       in.only, o.scheduler, o.workers, absolute(in.vehicle_dir), absolute(in.soil_dir)},
+      runner_environment());
   if (status != 0) return status;  // the runner has said why, on one line
   emit({format, o.output},
        app::rendered(app::campaign_document(c, app::read_campaign_csv(in.csv), format)));

@@ -236,6 +236,10 @@ TEST_CASE("sites with soil-map rules: one soil everywhere gives the soils list's
                            ", soil_map: " + (dir.path() / "one.yaml").string())),
              Catch::Contains("test.yaml:4") && Catch::Contains("soils") &&
                  Catch::Contains("sites.soil_map"));
+  // The key spelt both ways: refused, not the second taken.
+  CHECK_THAT(error_of(text("", ", soil_map: " + (dir.path() / "one.yaml").string() +
+                                   ", soil-map: " + (dir.path() / "clay.yaml").string())),
+             Catch::Contains("test.yaml:2") && Catch::Contains("give it once"));
   // A rules file that names a soil not in the database, at the sites' line.
   dir.write("bad.yaml", "default: no-such-soil\n");
   CHECK_THAT(error_of(text("", ", soil_map: " + (dir.path() / "bad.yaml").string())),

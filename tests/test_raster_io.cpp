@@ -465,24 +465,38 @@ TEST_CASE("an ESRI ASCII grid in any other form is left to GDAL, which reads it 
       {"no cells", "ncols 0\nnrows 2\nxllcorner 1\nyllcorner 2\ncellsize 0.5\n", false},
       {"a cell size of 0", "ncols 2\nnrows 2\nxllcorner 1\nyllcorner 2\ncellsize 0\n1 2\n3 4\n",
        true},
-      {"nan", head + "nan 2\n3 4\n", true},
+      {"nan", head + "nan 2\n3 4\n", false},
       {"a huge count", "ncols 100000\nnrows 100000\nxllcorner 1\nyllcorner 2\ncellsize 1\n1\n",
        false},
       {"empty", "", false},
+      {"a token of 600 characters", head + "1." + std::string(598, '0') + " 2\n3 4\n", false},
+      {"a global grid",
+       "ncols 360\nnrows 1\nxllcorner -180\nyllcorner 0\ncellsize 1\n" +
+           [] {
+             std::string row;
+             for (int k = 0; k < 360; ++k) {
+               if (k > 0) row.push_back(' ');
+               row.append(std::to_string(k));
+             }
+             row.push_back('\n');
+             return row;
+           }(),
+       true},
   };
   for (const Case& c : cases) {
     INFO(c.name);
     CHECK_FALSE(detail::decode_plain_esri_ascii(c.text).has_value());
     const fs::path file = dir.write("odd.asc", c.text);
     // GDAL decides: what it reads, read_dem gives; what it refuses is one line naming the file.
-    if (!gdal_ascii(file).opened) {
+    const bool opened = gdal_ascii(file).opened;
+    CHECK(opened == c.gdal_reads);
+    if (!opened) {
       check_error([&] { (void)read_dem(file); }, "odd.asc");
       continue;
     }
-    CHECK(c.gdal_reads);
     try {
       const HeightGrid dem = read_dem(file);
-      CHECK(dem.geometry.columns == 2);
+      CHECK(dem.heights.size() == dem.geometry.cells());
     } catch (const InputError& e) {
       CHECK(std::string(e.what()).find('\n') == std::string::npos);  // refused by a check after
     }

@@ -99,10 +99,11 @@ TEST_CASE("pchip: the shared Hermite weights give hermite() to the bit") {
   }
 }
 
-TEST_CASE("test data: a slip located once, and the towed values kept, are the look-ups") {
-  // Every look-up path of a point against the plain one, to the bit, over the loads and slips
-  // of the shipped generated Curiosity tests (shared slips) and Ding et al. 2011 (not shared),
-  // inside, at and beyond the tested loads and slips.
+TEST_CASE("test data: the towed values kept per curve are the look-up at zero slip") {
+  // at_zero_slip against at(q, load, 0), to the bit, over the loads of the shipped generated
+  // Curiosity tests (shared slips) and Ding et al. 2011 (not shared), inside, at and beyond the
+  // tested loads. (The slip located once, at(q, load, locate(slip)), is what at(q, load, slip)
+  // runs; its Hermite weights are checked against hermite() above.)
   for (const char* file :
        {"/examples/test-data/curiosity-wheel-generated.csv", "/tests/data/ding2011-smooth.csv"}) {
     const auto w = load_test_data_wheel(kSource + file);
@@ -121,12 +122,6 @@ TEST_CASE("test data: a slip located once, and the towed values kept, are the lo
           if (zero.in_range) {
             REQUIRE(zero.value == kept.value);
             REQUIRE(zero.load_extrapolated == kept.load_extrapolated);
-          }
-          for (double slip = -0.2; slip <= 1.0; slip += 0.013) {
-            const WheelTableValue plain = t.at(q, l, slip);
-            const WheelTableValue located = t.at(q, l, t.locate(slip));
-            REQUIRE(plain.in_range == located.in_range);
-            if (plain.in_range) REQUIRE(plain.value == located.value);
           }
         }
       }

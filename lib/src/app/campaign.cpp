@@ -117,6 +117,7 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
   c.soil_dir = soil_dir;
   c.id = f.string("id");
   SiteOptions site_model;  // the site model's options, checked once (the seed aside)
+  std::string map_name;    // sites.soil_map as the file gives it
   {
     detail::Fields s = f.section("sites");
     const int count = s.integer("count");
@@ -130,9 +131,13 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
                 "a whole number 0 to 2^64 - 1", "\"" + *seed + "\"");
       c.seed = v;
     }
+    if (s.has("soil_map") && s.has("soil-map")) {
+      s.fail("soil-map", "is sites.soil_map spelt again; give it once");
+    }
     for (const char* key : {"soil_map", "soil-map"}) {
       if (!s.has(key)) continue;
-      const std::filesystem::path rules(s.string(key));
+      map_name = s.string(key);
+      const std::filesystem::path rules(map_name);
       c.soil_map = (rules.is_relative() && !base.empty() ? base / rules : rules).string();
       c.site.soil_rules = c.soil_map;
     }
@@ -162,7 +167,7 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
     if (f.has("soils")) {
       f.fail("soils", "sites.soil_map gives every site its soils; leave out one of the two");
     }
-    c.soils = {"map:" + std::filesystem::path(c.soil_map).filename().string()};
+    c.soils = {"map:" + map_name};  // as the file gives it
   } else {
     c.soils = names(f, "soils");
   }

@@ -45,7 +45,8 @@ Setup setup(const WongReeceSoil& s, double radius, double width, double slip, do
 
 // cos(theta_1 - d) - cos(theta_1) for a small d (at most 1e-3) without cancellation and
 // without a trigonometric call: sin(theta_1) sin(d) - cos(theta_1) (1 - cos(d)), the sine and
-// versine by their Taylor series to d^5 and d^6 (the next terms are below 1e-40 relative).
+// versine by their Taylor series to d^5 and d^6 (the next terms are below 2e-22 relative at
+// d = 1e-3).
 // The second term is at most half the first (d <= theta_1 - theta_m <= theta_1).
 double small_gap(const Setup& u, double d) {
   const double d2 = d * d;
@@ -285,6 +286,7 @@ WongReeceResult evaluate_wong_reece_wheel(const WongReeceSoil& s, double diamete
     double t_prev = 0.0, w_prev = 0.0;
     for (int k = 0; k < 4; ++k) {
       const double f = residual(t);
+      if (!std::isfinite(f)) break;  // the solve from the bracket so far decides
       if (f > 0.0) {
         hi = t;
         f_hi = f;

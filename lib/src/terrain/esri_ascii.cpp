@@ -53,6 +53,8 @@ class Lines {
  public:
   explicit Lines(std::string_view text) : text_(text) {}
   [[nodiscard]] bool done() const { return pos_ >= text_.size(); }
+  // The offset of the next line [bytes].
+  [[nodiscard]] std::size_t offset() const { return pos_; }
   // The next line without its LF (and a CR before it); empty at the end.
   std::string_view next() {
     if (done()) return {};
@@ -93,6 +95,7 @@ bool split(std::string_view line, std::size_t most, std::vector<std::string_view
 // `token` as a whole finite number (std::from_chars: no sign '+', no "inf" or "nan" accepted
 // as finite).
 std::optional<double> number(std::string_view token) {
+  if (token.size() >= 498) return std::nullopt;  // GDAL's AAIGrid refuses such a token
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
   if (ec != std::errc{} || ptr != token.data() + token.size() || !std::isfinite(v)) {
@@ -146,18 +149,24 @@ std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text) {
   const auto x0 = number(x->second);
   const auto y0 = number(y->second);
   const auto cell = number(cellsize->second);
-  if (!columns || !rows || !x0 || !y0 || !cell || !(*cell > 0.0) || *columns > kMaxGridCells ||
-      *rows > kMaxGridCells || *columns * *rows > kMaxGridCells) {
+  // GDAL's AAIGrid refuses more than 10^7 columns or rows.
+  constexpr std::size_t kMaxSide = 10'000'000;
+  if (!columns || !rows || !x0 || !y0 || !cell || !(*cell > 0.0) || *columns > kMaxSide ||
+      *rows > kMaxSide || *columns * *rows > kMaxGridCells) {
     return std::nullopt;
   }
   GdalRaster out;
+  std::size_t data_start = lines.offset();
   std::string_view line = lines.next();
   if (const auto nodata = header_line(line, {"nodata_value"})) {
     const auto value = number(nodata->second);
     if (!value) return std::nullopt;
     out.nodata = *value;
+    data_start = lines.offset();
     line = lines.next();
   }
+  // GDAL looks for the header and the start of the data in the first 1024 bytes.
+  if (data_start > 1000) return std::nullopt;
   // Each cell's value takes at least two bytes: a count the text cannot hold is not read.
   if (*columns * *rows > text.size() / 2 + 1) return std::nullopt;
   GridGeometry& g = out.geometry;
@@ -170,9 +179,12 @@ std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text) {
   g.x_min = centre ? *x0 - 0.5 * *cell : *x0;
   g.y_max = (centre ? *y0 - 0.5 * *cell : *y0) + static_cast<double>(g.rows) * *cell;
   if (!std::isfinite(g.x_min) || !std::isfinite(g.y_max)) return std::nullopt;
-  out.values.reserve(g.cells());
+  // A global grid (whole degrees of longitude from -180): GDAL corrects its cell size to
+  // 360 / ncols, so it is left to GDAL.
+  if (g.columns % 360 == 0 && std::fabs(g.x_min + 180.0) < 1e-6) return std::nullopt;
+  out.values.reserve(g.cells());  // at most text.size() / 2 + 1 (above)
   std::vector<std::string_view> tokens;
-  tokens.reserve(g.columns);
+  tokens.reserve(std::min(g.columns, line.size() / 2 + 1));
   for (std::size_t row = 0; row < g.rows; ++row, line = lines.next()) {
     if (!split(line, g.columns, tokens) || tokens.size() != g.columns) return std::nullopt;
     for (const std::string_view token : tokens) {

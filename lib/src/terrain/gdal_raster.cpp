@@ -131,6 +131,8 @@ class ThreadConfig {
     set("GDAL_HTTP_MAX_RETRY", "0");
     set("GDAL_PAM_ENABLED", "NO");
     set("GDAL_VRT_ENABLE_PYTHON", "NO");
+    // An ESRI ASCII grid in Float64 whatever the environment says (the plain reader's type).
+    set("AAIGRID_DATATYPE", "Float64");
   }
   ~ThreadConfig() {
     for (auto it = saved_.rbegin(); it != saved_.rend(); ++it) {

@@ -153,8 +153,10 @@ void check_soil_cells(const GridGeometry& geometry, const std::vector<double>& c
 /// optional `NODATA_value`, in that order, one per line, keys in any case; then `nrows` lines of
 /// `ncols` finite decimal numbers each (std::from_chars), separated by spaces or tabs, with LF
 /// or CRLF line ends. Empty for anything else (another key, a missing or odd value, a count
-/// that differs, trailing text, a value that is not finite): the caller gives such a file to
-/// GDAL, which reads it or says why not. Never throws.
+/// that differs, trailing text, a value that is not finite), and for what GDAL treats apart
+/// (more than 10^7 columns or rows, the data starting past the first 1000 bytes, a token of 498
+/// characters or more, a global grid whose cell size GDAL corrects): the caller gives such a
+/// file to GDAL, which reads it or says why not. Never throws.
 [[nodiscard]] std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text);
 
 /// Band 1 of `path` as read_gdal_raster gives it, without loading GDAL when it can: a `.asc`

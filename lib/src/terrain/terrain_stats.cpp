@@ -162,7 +162,7 @@ TerrainStatistics terrain_statistics(const HeightGrid& grid, double slope_baseli
         "shorter side";
   } else {
     s.hurst_missing = n == 0 ? "no lag between two cells and an eighth of the shorter side has "
-                               "height differences (a flat grid?)"
+                               "height differences (a flat grid, or holes at every pair)"
                              : "only one lag lies between two cells and an eighth of the shorter "
                                "side";
   }

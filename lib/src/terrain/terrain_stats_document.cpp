@@ -107,8 +107,9 @@ json::Value terrain_stats_json(const std::string& dem, const TerrainStatistics& 
                    {"rms_height", s.rms_height},
                    {"hurst", s.hurst ? json::Value(*s.hurst) : json::Value(nullptr)},
                    {"hurst_missing", s.hurst ? json::Value(nullptr) : json::Value(s.hurst_missing)},
-                   {"hurst_lag_min", s.hurst_lag_min},
-                   {"hurst_lag_max", s.hurst_lag_max},
+                   // The fit's lag range; null with no estimate (it may be empty, min > max).
+                   {"hurst_lag_min", s.hurst ? json::Value(s.hurst_lag_min) : json::Value(nullptr)},
+                   {"hurst_lag_max", s.hurst ? json::Value(s.hurst_lag_max) : json::Value(nullptr)},
                    {"slope_baseline", s.slope_baseline},
                    {"slope_p50", s.slope_p50},
                    {"slope_p95", s.slope_p95},

@@ -535,7 +535,9 @@ void write_drive_json(const DriveResult& r, const Vehicle& v, const DriveOptions
                                             {"steps_written", written.size()}});
   out.resize(out.size() - 3);  // "\n}\n"
   const bool motor = v.wheels && v.wheels->motor;
-  const std::size_t wheels = r.steps.empty() ? 0 : r.steps.front().wheels.size();
+  std::size_t wheels = 0;  // the most any step has (every step of a simulation has them all)
+  for (const std::size_t i : written)
+    wheels = std::max(wheels, r.steps[i].wheels.size());
   // Each wheel's axle, rut and label, once.
   std::vector<std::pair<int, int>> place(wheels);
   std::vector<std::string> labels(wheels);

@@ -68,7 +68,8 @@ class WheelTable {
     std::size_t interval = 0;
     HermiteWeights weights;
   };
-  /// `slip` [-] located for at(q, load, point, pass).
+  /// `slip` [-] located for at(q, load, point, pass) on this table (a point located on another
+  /// table is not valid here).
   [[nodiscard]] SlipPoint locate(double slip) const;
   /// at(q, load, point.slip, pass), to the bit, without locating the slip again.
   [[nodiscard]] WheelTableValue at(WheelQuantity q, double load, const SlipPoint& point,
