@@ -120,21 +120,7 @@ std::vector<std::string> runner_environment() {
 // tasks run by the Python package's runner into the rows file, then the summary of that file.
 int run_on_dask(const CampaignOptions& o, const std::string& format) {
   const app::CampaignInputs& in = o.inputs;
-  if (!o.scheduler.empty() && !o.workers.empty()) {
-    throw InputError(app::spelled("--scheduler") + " names a running cluster and " +
-                     app::spelled("--workers") + " starts one: give one of them");
-  }
-  if (!in.threads.empty()) {
-    throw InputError(app::spelled("--threads") + " is the in-process runner's: leave it out with " +
-                     app::spelled(o.workers.empty() ? "--scheduler" : "--workers"));
-  }
-  if (in.csv.empty()) {
-    throw InputError("a campaign on Dask writes its rows to a file: give " + app::spelled("--csv"));
-  }
-  if (in.resume && !in.only.empty()) {
-    throw InputError(app::spelled("--only") + " runs one task into a rows file of its own; " +
-                     app::spelled("--resume") + " continues a whole campaign's: give one of them");
-  }
+  app::check_campaign_on_dask(in, !o.scheduler.empty(), !o.workers.empty());
   if (format == "html" && !in.only.empty()) {
     throw InputError(app::spelled("--only") +
                      " in HTML writes the task's page, in this process: leave "

@@ -183,6 +183,19 @@ PYBIND11_MODULE(_terramech, m) {
   m.def("_campaign_open_csv", &campaign_open_csv, py::arg("file"), py::arg("csv"),
         py::arg("resume"), py::arg("vehicle_dir") = py::none(), py::arg("soil_dir") = py::none(),
         "Opens a campaign's rows CSV as the CLI's --csv does; the tasks already in it");
+  m.def(
+      "_campaign_check_dask",
+      [](bool threads, bool csv, bool resume, bool only, bool scheduler, bool workers) {
+        terramech::app::CampaignInputs in;
+        if (threads) in.threads = "given";
+        if (csv) in.csv = "given";
+        in.resume = resume;
+        if (only) in.only = "given";
+        terramech::app::check_campaign_on_dask(in, scheduler, workers);
+      },
+      py::arg("threads"), py::arg("csv"), py::arg("resume"), py::arg("only"), py::arg("scheduler"),
+      py::arg("workers"),
+      "The library's checks of a campaign on Dask, each argument whether it was given");
   m.def("_campaign_summary", &campaign_summary, py::arg("file"), py::arg("rows_csv"),
         py::arg("vehicle_dir") = py::none(), py::arg("soil_dir") = py::none(),
         "The JSON summary of a campaign's rows CSV");

@@ -25,14 +25,11 @@ def campaign(file, *, threads=None, only=None, csv=None, resume=False, scheduler
         options = {"threads": threads, "only": only, "csv": csv, "resume": resume or None,
                    "vehicle_dir": vehicle_dir, "soil_dir": soil_dir}
         return _terramech._campaign(file, **{k: v for k, v in options.items() if v is not None})
-    if threads is not None:
-        raise ValueError("campaign: threads is the in-process runner's; give it without "
-                         "scheduler and workers")
-    if csv is None:
-        raise ValueError("campaign: a Dask campaign writes its rows to csv: give csv=")
-    if resume and only is not None:
-        raise ValueError("campaign: only runs one task into a rows file of its own; resume "
-                         "continues a whole campaign's: give one of them")
+    # The library's checks, the CLI's too (ValueError, in this face's words).
+    _terramech._campaign_check_dask(threads=threads is not None, csv=csv is not None,
+                                    resume=bool(resume), only=only is not None,
+                                    scheduler=scheduler is not None,
+                                    workers=workers is not None)
     return _on_dask(os.fspath(file), only, os.fspath(csv), resume, scheduler, workers,
                     vehicle_dir, soil_dir)
 

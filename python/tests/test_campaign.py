@@ -130,3 +130,16 @@ def test_a_task_page_is_the_cli_s_and_its_drive_is_the_row_s(tmp_path):
         out = tmp_path / "task3.html"
         subprocess.run([CLI, "campaign", str(path), "--only", "3", "-o", str(out)], check=True)
         assert out.read_text() == page
+
+
+def test_a_dask_campaign_is_checked_by_the_library_before_anything_starts(tmp_path):
+    path = write_campaign(tmp_path)
+    with pytest.raises(ValueError, match="give csv"):
+        terramech.campaign(path, workers=2)
+    with pytest.raises(ValueError, match="scheduler names a running cluster"):
+        terramech.campaign(path, workers=2, scheduler="tcp://127.0.0.1:9", csv=tmp_path / "r.csv")
+    with pytest.raises(ValueError, match="threads is the in-process runner's"):
+        terramech.campaign(path, workers=2, threads=2, csv=tmp_path / "r.csv")
+    with pytest.raises(ValueError, match="only runs one task"):
+        terramech.campaign(path, workers=2, only=1, resume=True, csv=tmp_path / "r.csv")
+    assert not (tmp_path / "r.csv").exists()

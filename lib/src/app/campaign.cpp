@@ -1087,6 +1087,24 @@ Fields fields(CampaignInputs& o) {
            .help = "Continue the --csv file of an interrupted campaign from its complete rows"}};
 }
 
+void check_campaign_on_dask(const CampaignInputs& o, bool scheduler, bool workers) {
+  if (scheduler && workers) {
+    throw InputError(spelled("scheduler") + " names a running cluster and " + spelled("workers") +
+                     " starts one: give one of them");
+  }
+  if (!o.threads.empty()) {
+    throw InputError(spelled("threads") + " is the in-process runner's: leave it out with " +
+                     spelled(scheduler ? "scheduler" : "workers"));
+  }
+  if (o.csv.empty()) {
+    throw InputError("a campaign on Dask writes its rows to a file: give " + spelled("csv"));
+  }
+  if (o.resume && !o.only.empty()) {
+    throw InputError(spelled("only") + " runs one task into a rows file of its own; " +
+                     spelled("resume") + " continues a whole campaign's: give one of them");
+  }
+}
+
 CampaignRun campaign(CampaignInputs o,
                      const std::function<void(std::size_t, std::size_t)>& progress) {
   check(fields(o));

@@ -207,6 +207,12 @@ struct CampaignInputs {
   bool task_page = false;
 };
 
+/// The checks of a campaign run on Dask (the Python package's runner, from either face), before
+/// anything is started: a scheduler to use or workers to start, not both; not `threads` (the
+/// in-process runner's); `csv` given (the rows go there); not `only` with `resume`.
+/// @throws InputError naming the options in the face's words
+void check_campaign_on_dask(const CampaignInputs& inputs, bool scheduler, bool workers);
+
 /// The table of CampaignInputs.
 [[nodiscard]] Fields fields(CampaignInputs& inputs);
 
