@@ -326,12 +326,12 @@ TEST_CASE("cells within the wheels' reach and a cell of the map's edge are nodat
   for (std::size_t c = 0; c < g.columns; ++c) {
     const double from_edge = std::min(g.x(c), 20.0 - g.x(c));
     INFO("column " << c << ", centre " << g.x(c) << " m from x = 0");
-    CHECK((map.cells[g.index(c, 20)] == NoGo::nodata) == (from_edge < 2.5));
+    CHECK((map.cells[g.index(c, 20)].verdict == NoGo::nodata) == (from_edge < 2.5));
   }
   // Without an edge margin the rock margin serves: 1 m and a cell.
   const RouteMap narrow = route_map(flat, one_soil(flat.geometry), {sand_table()}, {}, 0.3, 1.0);
-  CHECK(narrow.cells[g.index(2, 20)] == NoGo::nodata);  // centre 1.25 m in
-  CHECK(narrow.cells[g.index(3, 20)] == NoGo::go);      // 1.75 m in
+  CHECK(narrow.cells[g.index(2, 20)].verdict == NoGo::nodata);  // centre 1.25 m in
+  CHECK(narrow.cells[g.index(3, 20)].verdict == NoGo::go);      // 1.75 m in
   const RouteResult edge =
       plan_route(flat, map, {{1.25, 10.25}, {10.25, 10.25}}, {RouteCost::energy, 16, std::nullopt});
   CHECK(edge.status == RouteStatus::no_route);

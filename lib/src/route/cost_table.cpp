@@ -15,19 +15,6 @@ namespace {
 
 constexpr double kSteepest = 80.0 * std::numbers::pi / 180.0;  // max_climbable_slope's bound
 
-// Linear interpolation of `values` over nodes uniform in `nodes` (from 0), clamped at the ends.
-double interpolate(const std::vector<double>& nodes, const std::vector<double>& values, double t) {
-  if (values.empty()) return 0.0;
-  if (values.size() == 1 || t <= 0.0) return values.front();
-  const double step = nodes[1] - nodes[0];
-  const double u = t / step;
-  const auto last = values.size() - 1;
-  if (u >= static_cast<double>(last)) return values.back();
-  const auto k = static_cast<std::size_t>(u);
-  const double f = u - static_cast<double>(k);
-  return values[k] + f * (values[k + 1] - values[k]);
-}
-
 // The resistance the ground and the rest oppose to motion, R = R_c + R_b + R_other [N].
 double motion_resistance(const PerformanceTotals& t) {
   return t.compaction_resistance + t.bulldozing_resistance + t.other_resistance;
@@ -104,13 +91,6 @@ double CostTable::roll_limit_tan(double tan_pitch) const {
   return roll_limit_tan(tan_pitch, std::tan(max_roll));
 }
 
-double CostTable::roll_limit_tan(double tan_pitch, double tip) const {
-  if (up_side_tan.empty()) return tip;
-  const double side =
-      tan_pitch >= 0.0 ? interpolate(up_tan, up_side_tan, tan_pitch) : down_side_tan;
-  return std::min(tip, side);
-}
-
 NoGo CostTable::verdict(double pitch, double roll) const {
   if (!level_ok) return NoGo::soil;
   if (std::abs(std::tan(roll)) > roll_limit_tan(std::tan(pitch))) return NoGo::roll;
@@ -119,25 +99,8 @@ NoGo CostTable::verdict(double pitch, double roll) const {
   return NoGo::go;
 }
 
-double CostTable::energy_at_tan(double tan_pitch) const {
-  return tan_pitch >= 0.0 ? interpolate(up_tan, up_energy, tan_pitch)
-                          : interpolate(down_tan, down_energy, -tan_pitch);
-}
-
 double CostTable::energy_per_metre(double pitch) const {
   return energy_at_tan(std::tan(pitch));
-}
-
-double CostTable::cost_per_metre(RouteCost cost, double tan_pitch) const {
-  switch (cost) {
-    case RouteCost::time:
-      return 1.0 / speed;
-    case RouteCost::distance:
-      return 1.0;
-    case RouteCost::energy:
-      break;
-  }
-  return energy_at_tan(tan_pitch);
 }
 
 double CostTable::min_cost_per_metre(RouteCost cost) const {

@@ -1,13 +1,15 @@
 #include "terramech/route/route.hpp"
 
 #include <algorithm>
+#include <array>
+#include <bit>
 #include <chrono>
 #include <cmath>
+#include <cstddef>
 #include <cstdlib>
 #include <functional>
 #include <limits>
 #include <numbers>
-#include <queue>
 #include <utility>
 
 #include "terramech/error.hpp"
@@ -22,6 +24,62 @@ constexpr std::uint8_t kNoMove = 0xFF;
 // One piece of a move: the cell it crosses, relative to the move's start.
 struct Piece {
   long dc = 0, dr = 0;
+};
+
+// A monotone priority queue of (key, node) entries: a radix heap (Ahuja, Mehlhorn, Orlin and
+// Tarjan, "Faster algorithms for the shortest path problem", J. ACM 37(2), 1990) over keys >= 0
+// taken as their IEEE 754 bit patterns, which order as the keys do. Entries pop in the order of
+// (key, node), as std::priority_queue with std::greater pops pairs, provided that no key pushed
+// is below the last popped: a key that is (by rounding, in A* with a consistent heuristic) is
+// raised to it. Dijkstra's and A*'s queues are monotone, and pushes and pops cost O(1)
+// amortised over the 64 bits instead of a binary heap's O(log n).
+class RadixHeap {
+ public:
+  bool empty() const { return size_ == 0; }
+
+  void push(double key, std::size_t node) {
+    std::uint64_t k = std::bit_cast<std::uint64_t>(key);
+    if (k < last_) k = last_;
+    buckets_[bucket(k)].push_back({k, node});
+    ++size_;
+  }
+
+  // The node of the least (key, node), removed.
+  std::size_t pop() {
+    if (buckets_[0].empty()) {
+      std::size_t b = 1;
+      while (buckets_[b].empty())
+        ++b;
+      std::vector<Item>& from = buckets_[b];
+      last_ = std::min_element(from.begin(), from.end(), [](const Item& x, const Item& y) {
+                return x.key < y.key;
+              })->key;
+      for (const Item& it : from)
+        buckets_[bucket(it.key)].push_back(it);
+      from.clear();
+    }
+    std::vector<Item>& zero = buckets_[0];  // all at key last_: the least node first
+    const auto least = std::min_element(
+        zero.begin(), zero.end(), [](const Item& x, const Item& y) { return x.node < y.node; });
+    const std::size_t node = least->node;
+    *least = zero.back();
+    zero.pop_back();
+    --size_;
+    return node;
+  }
+
+ private:
+  struct Item {
+    std::uint64_t key = 0;
+    std::size_t node = 0;
+  };
+  // Bucket b > 0 holds keys whose highest bit differing from last_ is bit b - 1.
+  std::size_t bucket(std::uint64_t k) const {
+    return k == last_ ? 0 : static_cast<std::size_t>(64 - std::countl_zero(k ^ last_));
+  }
+  std::array<std::vector<Item>, 65> buckets_;
+  std::uint64_t last_ = 0;
+  std::size_t size_ = 0;
 };
 
 // A move of the search: a cell offset, its horizontal length and unit heading in map
@@ -72,10 +130,15 @@ std::vector<Move> moves_of(const GridGeometry& g, int connectivity) {
   return out;
 }
 
-// The limits of a table as the search checks them, without trigonometry.
+// A table as the search reads it: its limits without trigonometry, and its curves by the sign
+// of tan(pitch) (0 downhill, 1 uphill), read as CostTable reads them but chosen without a branch
+// on the sign, which is a coin toss on rough ground.
 struct Limits {
   double tan_up = 0.0, tan_down = 0.0, tan_roll = 0.0;
   bool ok = false;
+  bool side_hold = false;             // the side hold tabulated (else the tip-over roll)
+  std::array<double, 2> down_side{};  // the downhill side hold, as a two-node constant curve
+  detail::UniformCurve energy[2], side[2];
 };
 
 // What one move costs and how it goes, piece by piece.
@@ -91,37 +154,55 @@ class Search {
  public:
   Search(const RouteMap& map, const RouteOptions& o)
       : map_(map), o_(o), moves_(moves_of(map.geometry, o.connectivity)) {
-    for (const CostTable& t : map.tables) {
-      Limits l;
+    limits_.resize(map.tables.size());  // not resized again: the curves point into it
+    for (std::size_t s = 0; s < map.tables.size(); ++s) {
+      const CostTable& t = map.tables[s];
+      Limits& l = limits_[s];
       l.ok = t.level_ok;
       l.tan_up = std::tan(t.max_pitch);
       l.tan_down = std::tan(t.max_descent);
       l.tan_roll = std::tan(t.max_roll);
-      limits_.push_back(l);
+      l.side_hold = !t.up_side_tan.empty();
+      l.down_side = {t.down_side_tan, t.down_side_tan};
+      l.energy[0] = detail::UniformCurve(t.down_tan, t.down_energy);
+      l.energy[1] = detail::UniformCurve(t.up_tan, t.up_energy);
+      l.side[1] = detail::UniformCurve(t.up_tan, t.up_side_tan);
+      l.side[0].values = l.down_side.data();  // the same value at both nodes: d + f (d - d)
+      l.side[0].last = 1;
+      l.side[0].inv_step = 1.0;
       if (t.level_ok) min_cost_ = std::min(min_cost_, t.min_cost_per_metre(o.cost));
     }
     if (!std::isfinite(min_cost_)) min_cost_ = 0.0;
+    const auto columns = static_cast<std::ptrdiff_t>(map.geometry.columns);
+    for (const Move& m : moves_) {
+      offsets_.emplace_back();
+      for (const Piece& p : m.pieces)
+        offsets_.back().push_back(p.dr * columns + p.dc);
+      step_.push_back(m.dr * columns + m.dc);
+      reach_ = std::max({reach_, static_cast<std::size_t>(std::labs(m.dc)),
+                         static_cast<std::size_t>(std::labs(m.dr))});
+    }
   }
 
-  // The cost of `move` from cell (c, r); `detail` also fills the figures of the path.
+  // The cost of move `k` from cell `i`; `detail` also fills the figures of the path. Every
+  // piece lies on the map when the move's end does.
   template <bool detail>
-  MoveCost cost(std::size_t c, std::size_t r, const Move& move) const {
+  MoveCost cost(std::size_t i, std::size_t k) const {
     MoveCost mc;
-    const GridGeometry& g = map_.geometry;
+    const Move& move = moves_[k];
     const double piece = move.length / static_cast<double>(move.pieces.size());
-    for (const Piece& p : move.pieces) {
-      const auto cc = static_cast<std::size_t>(static_cast<long>(c) + p.dc);
-      const auto rr = static_cast<std::size_t>(static_cast<long>(r) + p.dr);
-      const std::size_t i = g.index(cc, rr);
-      if (map_.cells[i] != NoGo::go) {
-        mc.why = map_.cells[i];
+    for (const std::ptrdiff_t offset : offsets_[k]) {
+      const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + offset);
+      const RouteCell& cell = map_.cells[j];
+      if (cell.verdict != NoGo::go) {
+        mc.why = cell.verdict;
         return mc;
       }
-      const double gx = static_cast<double>(map_.gradient_x[i]);
-      const double gy = static_cast<double>(map_.gradient_y[i]);
+      const double gx = static_cast<double>(cell.gradient_x);
+      const double gy = static_cast<double>(cell.gradient_y);
       const double t = gx * move.ux + gy * move.uy;   // tan(pitch)
       const double q = -gx * move.uy + gy * move.ux;  // rise to the left per metre
-      const std::uint16_t s = map_.soil[i];
+      const std::uint16_t s = cell.soil;
       const Limits& l = limits_[s];
       if (t > l.tan_up) {
         mc.why = NoGo::too_steep_up;
@@ -131,17 +212,24 @@ class Search {
         mc.why = NoGo::too_steep_down;
         return mc;
       }
-      // tan(roll) = q / sqrt(1 + t^2)
-      const double roll_tan = map_.tables[s].roll_limit_tan(t, l.tan_roll);
+      // tan(roll) = q / sqrt(1 + t^2), against CostTable::roll_limit_tan
+      const CostTable& table = map_.tables[s];
+      const std::size_t w = t >= 0.0 ? 1 : 0;
+      const double a = std::abs(t);
+      double roll_tan = l.tan_roll;
+      if (l.side_hold) {
+        const double hold = l.side[w].at(a);
+        roll_tan = hold < roll_tan ? hold : roll_tan;
+      }
       if (q * q > roll_tan * roll_tan * (1.0 + t * t)) {
         mc.why = NoGo::roll;
         return mc;
       }
-      const CostTable& table = map_.tables[s];
       const double along = piece * std::sqrt(1.0 + t * t);  // [m] along the ground
-      mc.cost += table.cost_per_metre(o_.cost, t) * along;
+      const double energy = l.energy[w].at(a);              // CostTable::energy_at_tan
+      mc.cost += (o_.cost == RouteCost::energy ? energy : table.cost_per_metre(o_.cost, t)) * along;
       if constexpr (detail) {
-        mc.energy += table.energy_at_tan(t) * along;
+        mc.energy += energy * along;
         mc.length += along;
         mc.time += along / table.speed;
         mc.mean_tan += t * piece;
@@ -167,7 +255,7 @@ class Search {
   }
 
   // One leg from cell `from` to cell `to`: the cells in order, or empty with `nearest` the
-  // expanded cell closest to the goal.
+  // reached cell closest to the goal (the lowest index among equally close ones).
   // With `arrive`, the last move's heading must be within `tolerance` of it [rad]: the goal is
   // then a node of its own, reached from each cell one such move away at that cell's cost plus
   // the move's, and the goal cell itself is an ordinary cell on the way.
@@ -178,20 +266,15 @@ class Search {
     const std::size_t n = g.cells();
     g_.assign(n, kInf);
     parent_.assign(n, kNoMove);
-    closed_.assign(n, 0);
     const double xg = g.x(to % g.columns), yg = g.y(to / g.columns);
-    const auto h = [&](std::size_t i) {
-      // 0 without a positive cost per metre (energy, where braking downhill can cost nothing).
-      return min_cost_ > 0.0
-                 ? min_cost_ * std::hypot(g.x(i % g.columns) - xg, g.y(i / g.columns) - yg)
-                 : 0.0;
+    const auto distance = [&](std::size_t i) {
+      return std::hypot(g.x(i % g.columns) - xg, g.y(i / g.columns) - yg);
     };
-    using Entry = std::pair<double, std::size_t>;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<>> open;
+    // 0 without a positive cost per metre (energy, where braking downhill can cost nothing).
+    const auto h = [&](std::size_t i) { return min_cost_ > 0.0 ? min_cost_ * distance(i) : 0.0; };
+    RadixHeap open;
     g_[from] = 0.0;
-    open.push({h(from), from});
-    nearest = from;
-    double nearest_d = kInf;
+    open.push(h(from), from);
     const std::size_t goal_node = n;  // the goal reached along an allowed heading
     double goal_cost = kInf;
     std::size_t goal_parent = n;
@@ -201,43 +284,41 @@ class Search {
              tolerance + 1e-12;
     };
     while (!open.empty()) {
-      const std::size_t i = open.top().second;
-      open.pop();
+      const std::size_t i = open.pop();
       if (i == goal_node) {
         arrived = true;
         break;
       }
-      if (closed_[i]) continue;
-      closed_[i] = 1;
+      if (std::signbit(g_[i])) continue;  // closed
+      const double gi = g_[i];
+      g_[i] = -gi;
       ++expanded;
-      const double d = std::hypot(g.x(i % g.columns) - xg, g.y(i / g.columns) - yg);
-      if (d < nearest_d) {
-        nearest_d = d;
-        nearest = i;
-      }
       if (i == to && !arrive) break;
       const std::size_t c = i % g.columns, r = i / g.columns;
+      // Far enough from the edge that every move stays on the map.
+      const bool interior =
+          c >= reach_ && r >= reach_ && c + reach_ < g.columns && r + reach_ < g.rows;
       for (std::size_t k = 0; k < moves_.size(); ++k) {
         const Move& m = moves_[k];
-        if (!inside(c, r, m)) continue;
-        const std::size_t j = g.index(static_cast<std::size_t>(static_cast<long>(c) + m.dc),
-                                      static_cast<std::size_t>(static_cast<long>(r) + m.dr));
+        if (!interior && !inside(c, r, m)) continue;
+        const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step_[k]);
         if (arrive && j == to && allowed(m)) {
-          const MoveCost mc = cost<false>(c, r, m);
-          if (mc.ok && g_[i] + mc.cost < goal_cost) {
-            goal_cost = g_[i] + mc.cost;
+          const MoveCost mc = cost<false>(i, k);
+          if (mc.ok && gi + mc.cost < goal_cost) {
+            goal_cost = gi + mc.cost;
             goal_parent = i;
-            open.push({goal_cost, goal_node});
+            open.push(goal_cost, goal_node);
           }
         }
-        if (closed_[j]) continue;
-        const MoveCost mc = cost<false>(c, r, m);
+        const double gj_now = g_[j];
+        if (std::signbit(gj_now)) continue;  // closed
+        const MoveCost mc = cost<false>(i, k);
         if (!mc.ok) continue;
-        const double gj = g_[i] + mc.cost;
-        if (gj < g_[j]) {
+        const double gj = gi + mc.cost;
+        if (gj < gj_now) {
           g_[j] = gj;
           parent_[j] = static_cast<std::uint8_t>(k);
-          open.push({gj + h(j), j});
+          open.push(gj + h(j), j);
         }
       }
     }
@@ -247,21 +328,26 @@ class Search {
       for (std::size_t i = goal_parent;;) {
         cells.push_back(i);
         if (i == from) break;
-        const Move& m = moves_[parent_[i]];
-        const long c = static_cast<long>(i % g.columns) - m.dc;
-        const long r = static_cast<long>(i / g.columns) - m.dr;
-        i = g.index(static_cast<std::size_t>(c), static_cast<std::size_t>(r));
+        i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - step_[parent_[i]]);
       }
       std::reverse(cells.begin(), cells.end());
       return cells;
     }
-    if (!closed_[to]) return {};
+    if (!reached(to)) {
+      double nearest_d = kInf;
+      for (std::size_t i = 0; i < n; ++i) {
+        if (!reached(i)) continue;
+        const double d = distance(i);
+        if (d < nearest_d) {
+          nearest_d = d;
+          nearest = i;
+        }
+      }
+      return {};
+    }
     std::vector<std::size_t> cells{to};
     for (std::size_t i = to; i != from;) {
-      const Move& m = moves_[parent_[i]];
-      const long c = static_cast<long>(i % g.columns) - m.dc;
-      const long r = static_cast<long>(i / g.columns) - m.dr;
-      i = g.index(static_cast<std::size_t>(c), static_cast<std::size_t>(r));
+      i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - step_[parent_[i]]);
       cells.push_back(i);
     }
     std::reverse(cells.begin(), cells.end());
@@ -269,22 +355,21 @@ class Search {
   }
 
   // Whether the last leg's search reached cell `i` by any heading.
-  bool reached(std::size_t i) const { return closed_[i] != 0; }
+  bool reached(std::size_t i) const { return std::signbit(g_[i]); }
 
   // After a leg that found no way: the moves from a reached cell to one the search did not
   // reach, counted by why each is no-go (indexed by NoGo; moves off the map are not counted).
   std::array<std::size_t, 7> blocking() const {
     std::array<std::size_t, 7> counts{};
     const GridGeometry& g = map_.geometry;
-    for (std::size_t i = 0; i < closed_.size(); ++i) {
-      if (!closed_[i]) continue;
+    for (std::size_t i = 0; i < g_.size(); ++i) {
+      if (!reached(i)) continue;
       const std::size_t c = i % g.columns, r = i / g.columns;
-      for (const Move& m : moves_) {
-        if (!inside(c, r, m)) continue;
-        const std::size_t j = g.index(static_cast<std::size_t>(static_cast<long>(c) + m.dc),
-                                      static_cast<std::size_t>(static_cast<long>(r) + m.dr));
-        if (closed_[j]) continue;
-        const MoveCost mc = cost<false>(c, r, m);
+      for (std::size_t k = 0; k < moves_.size(); ++k) {
+        if (!inside(c, r, moves_[k])) continue;
+        const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step_[k]);
+        if (reached(j)) continue;
+        const MoveCost mc = cost<false>(i, k);
         if (!mc.ok) ++counts[static_cast<std::size_t>(mc.why)];
       }
     }
@@ -292,24 +377,28 @@ class Search {
   }
 
   // The move from cell a to the neighbouring cell b.
-  const Move& move_between(std::size_t a, std::size_t b) const {
+  std::size_t move_between(std::size_t a, std::size_t b) const {
     const GridGeometry& g = map_.geometry;
     const long dc = static_cast<long>(b % g.columns) - static_cast<long>(a % g.columns);
     const long dr = static_cast<long>(b / g.columns) - static_cast<long>(a / g.columns);
-    for (const Move& m : moves_)
-      if (m.dc == dc && m.dr == dr) return m;
+    for (std::size_t k = 0; k < moves_.size(); ++k)
+      if (moves_[k].dc == dc && moves_[k].dr == dr) return k;
     throw InputError("route: cells that are not neighbours");  // cannot happen
   }
+
+  const Move& move(std::size_t k) const { return moves_[k]; }
 
  private:
   const RouteMap& map_;
   RouteOptions o_;
   std::vector<Move> moves_;
+  std::vector<std::vector<std::ptrdiff_t>> offsets_;  // each move's pieces, as index offsets
+  std::vector<std::ptrdiff_t> step_;                  // each move, as an index offset
+  std::size_t reach_ = 0;                             // the longest move along an axis [cells]
   std::vector<Limits> limits_;
   double min_cost_ = kInf;
-  std::vector<double> g_;
+  std::vector<double> g_;  // the cost so far; negated (sign bit set) once a cell is closed
   std::vector<std::uint8_t> parent_;
-  std::vector<std::uint8_t> closed_;
 };
 
 std::string point_text(double x, double y) {
@@ -360,10 +449,9 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
   RouteMap m;
   m.geometry = g;
   m.tables = std::move(tables);
-  m.soil = soil_map.cells;
-  m.cells.assign(g.cells(), NoGo::go);
-  m.gradient_x.assign(g.cells(), 0.0F);
-  m.gradient_y.assign(g.cells(), 0.0F);
+  m.cells.resize(g.cells());
+  for (std::size_t i = 0; i < m.cells.size(); ++i)
+    m.cells[i].soil = soil_map.cells[i];
   const auto finite = [&](std::size_t c, std::size_t r) { return std::isfinite(dem.at(c, r)); };
   // A derivative by central differences, one-sided at an edge or beside a nodata cell.
   const auto derivative = [](bool lo_ok, double lo, bool hi_ok, double hi, double mid,
@@ -377,20 +465,21 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
     for (std::size_t c = 0; c < g.columns; ++c) {
       const std::size_t i = g.index(c, r);
       if (!finite(c, r)) {
-        m.cells[i] = NoGo::nodata;
+        m.cells[i].verdict = NoGo::nodata;
         continue;
       }
-      if (m.soil[i] >= m.tables.size()) {
+      RouteCell& cell = m.cells[i];
+      if (cell.soil >= m.tables.size()) {
         throw InputError("the soil map's cell " + std::to_string(i) + " names soil " +
-                         std::to_string(m.soil[i]) + " of " + std::to_string(m.tables.size()));
+                         std::to_string(cell.soil) + " of " + std::to_string(m.tables.size()));
       }
-      if (!m.tables[m.soil[i]].level_ok) m.cells[i] = NoGo::soil;
+      if (!m.tables[cell.soil].level_ok) cell.verdict = NoGo::soil;
       const double z = dem.at(c, r);
       const bool w = c > 0 && finite(c - 1, r), e = c + 1 < g.columns && finite(c + 1, r);
       const bool nn = r > 0 && finite(c, r - 1), s = r + 1 < g.rows && finite(c, r + 1);
-      m.gradient_x[i] = static_cast<float>(
+      cell.gradient_x = static_cast<float>(
           derivative(w, w ? dem.at(c - 1, r) : 0.0, e, e ? dem.at(c + 1, r) : 0.0, z, g.cell_x));
-      m.gradient_y[i] = static_cast<float>(
+      cell.gradient_y = static_cast<float>(
           derivative(s, s ? dem.at(c, r + 1) : 0.0, nn, nn ? dem.at(c, r - 1) : 0.0, z, g.cell_y));
     }
   }
@@ -401,7 +490,7 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
       for_each_cell_within(g, k.x, k.y, 0.5 * k.diameter + rock_margin,
                            [&](std::size_t c, std::size_t r, double, double) {
                              const std::size_t i = g.index(c, r);
-                             if (m.cells[i] == NoGo::go) m.cells[i] = NoGo::rock;
+                             if (m.cells[i].verdict == NoGo::go) m.cells[i].verdict = NoGo::rock;
                            });
     }
   }
@@ -411,11 +500,11 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
   const double reach = rock_margin + std::max(g.cell_x, g.cell_y);
   std::vector<std::size_t> holes;
   for (std::size_t i = 0; i < m.cells.size(); ++i)
-    if (m.cells[i] == NoGo::nodata) holes.push_back(i);
+    if (m.cells[i].verdict == NoGo::nodata) holes.push_back(i);
   for (const std::size_t i : holes) {
     for_each_cell_within(g, g.x(i % g.columns), g.y(i / g.columns), reach,
                          [&](std::size_t c, std::size_t r, double, double) {
-                           m.cells[g.index(c, r)] = NoGo::nodata;
+                           m.cells[g.index(c, r)].verdict = NoGo::nodata;
                          });
   }
   // Beyond the map's edge there is no height either: cells within the wheels' reach and a cell
@@ -428,7 +517,7 @@ RouteMap route_map(const HeightGrid& dem, const SoilMap& soil_map, std::vector<C
       const double dc =
           std::min(static_cast<double>(c) + 0.5, static_cast<double>(g.columns - c) - 0.5) *
           g.cell_x;
-      if (std::min(dr, dc) < edge) m.cells[g.index(c, r)] = NoGo::nodata;
+      if (std::min(dr, dc) < edge) m.cells[g.index(c, r)].verdict = NoGo::nodata;
     }
   }
   return m;
@@ -472,7 +561,7 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
                      format_number(o.snap));
   }
   for (std::size_t k = 0; k < cells.size() && o.snap > 0.0; ++k) {
-    if (map.cells[cells[k]] == NoGo::go) continue;
+    if (map.cells[cells[k]].verdict == NoGo::go) continue;
     std::size_t best = cells[k];
     double best_d = kInf;
     for_each_cell_within(
@@ -480,7 +569,7 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
         [&](std::size_t c, std::size_t r, double dx, double dy) {
           const std::size_t i = g.index(c, r);
           const double d = dx * dx + dy * dy;
-          if (map.cells[i] == NoGo::go && (d < best_d || (d == best_d && i < best))) {
+          if (map.cells[i].verdict == NoGo::go && (d < best_d || (d == best_d && i < best))) {
             best = i;
             best_d = d;
           }
@@ -492,13 +581,14 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
     }
   }
   for (std::size_t k = 0; k < cells.size(); ++k) {
-    if (map.cells[cells[k]] == NoGo::go) continue;
+    const NoGo verdict = map.cells[cells[k]].verdict;
+    if (verdict == NoGo::go) continue;
     res.reason = point_name(k, cells.size());
     res.reason += " ";
     res.reason += point_text(points[k][0], points[k][1]);
     res.reason += " is in a no-go cell: ";
-    res.reason += no_go_reason(map.cells[cells[k]]);
-    res.blocked_by = map.cells[cells[k]];
+    res.reason += no_go_reason(verdict);
+    res.blocked_by = verdict;
     return finish();
   }
   Search search(map, o);
@@ -566,12 +656,13 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
     p.x = g.x(i % g.columns);
     p.y = g.y(i / g.columns);
     p.z = dem.heights[i];
-    p.soil = map.soil[i];
+    p.soil = map.cells[i].soil;
     if (route.size() > 1) {
       const std::size_t a = k == 0 ? route[0] : route[k - 1];
       const std::size_t b = k == 0 ? route[1] : route[k];
-      const auto& m = search.move_between(a, b);
-      const MoveCost mc = search.cost<true>(a % g.columns, a / g.columns, m);
+      const std::size_t k_move = search.move_between(a, b);
+      const Move& m = search.move(k_move);
+      const MoveCost mc = search.cost<true>(a, k_move);
       p.heading = std::atan2(m.uy, m.ux);
       p.pitch = std::atan(mc.mean_tan);
       p.roll = std::asin(mc.mean_lateral / std::sqrt(1.0 + mc.mean_tan * mc.mean_tan +

@@ -293,7 +293,10 @@ std::string route_page(const RouteResult& r, const RouteMap& map, const RouteCon
   o << io::html_page_start(title) << "<h1>" << io::escape_html(title) << "</h1>\n<pre class=\""
     << "summary\">" << io::escape_html(route_text(r, map, c)) << "</pre>\n";
   io::Scene s;
-  SoilMap soils{map.geometry, map.soil, {}};
+  SoilMap soils{map.geometry, {}, {}};
+  soils.cells.reserve(map.cells.size());
+  for (const RouteCell& cell : map.cells)
+    soils.cells.push_back(cell.soil);
   for (const CostTable& t : map.tables)
     soils.soils.push_back(t.soil);
   s.terrain = scene_terrain(dem, &soils);

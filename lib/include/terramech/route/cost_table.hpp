@@ -5,6 +5,7 @@
 /// the pitch from the same evaluation `report` uses (evaluate_vehicle, max_climbable_slope), with
 /// the no-go limits and their reasons.
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -65,6 +66,40 @@ struct CostTableOptions {
                                    ///< 90 deg when the vehicle file lacks the CG height
 };
 
+namespace detail {
+
+/// A tabulated curve read as the cost table and the route search read it: linear between
+/// nodes uniform from 0 (`nodes[k] = k h`), clamped at the ends, at `u = t (1 / h)`. The
+/// search keeps one per curve, so that a piece of a move costs no division; inline for it.
+/// A view: the vectors must outlive it.
+struct UniformCurve {
+  const double* values = nullptr;
+  std::size_t last = 0;   ///< index of the last node; 0: a constant (or no values: 0)
+  double inv_step = 0.0;  ///< 1 / h [1 / unit of t]
+  double constant = 0.0;  ///< the value when last == 0
+
+  UniformCurve() = default;
+  UniformCurve(const std::vector<double>& nodes, const std::vector<double>& v)
+      : values(v.data()),
+        last(v.size() >= 2 && nodes.size() >= 2 ? v.size() - 1 : 0),
+        inv_step(last > 0 ? 1.0 / (nodes[1] - nodes[0]) : 0.0),
+        constant(v.empty() ? 0.0 : v.front()) {}
+
+  /// The value at `t` >= 0 (the front's below 0).
+  [[nodiscard]] double at(double t) const {
+    if (last == 0) return constant;
+    const double end = static_cast<double>(last);
+    double u = t * inv_step;
+    u = u > 0.0 ? (u < end ? u : end) : 0.0;
+    std::size_t k = static_cast<std::size_t>(u);
+    k = k < last ? k : last - 1;
+    const double f = u - static_cast<double>(k);
+    return values[k] + f * (values[k + 1] - values[k]);
+  }
+};
+
+}  // namespace detail
+
 /// The directional cost of a vehicle on one soil. The nodes are uniform in tan(pitch), from 0
 /// to just inside the maximum uphill and from 0 to the downhill limit, and the energy is linear
 /// in tan(pitch) between them. Energies per metre along the ground [J/m].
@@ -106,6 +141,32 @@ struct CostTable {
   /// every move's cost per horizontal metre, for the planner's heuristic.
   [[nodiscard]] double min_cost_per_metre(RouteCost cost) const;
 };
+
+// Inline, as the route search calls them for every piece of every move.
+
+inline double CostTable::roll_limit_tan(double tan_pitch, double tan_max_roll) const {
+  if (up_side_tan.empty()) return tan_max_roll;
+  const double side =
+      tan_pitch >= 0.0 ? detail::UniformCurve(up_tan, up_side_tan).at(tan_pitch) : down_side_tan;
+  return side < tan_max_roll ? side : tan_max_roll;
+}
+
+inline double CostTable::energy_at_tan(double tan_pitch) const {
+  return tan_pitch >= 0.0 ? detail::UniformCurve(up_tan, up_energy).at(tan_pitch)
+                          : detail::UniformCurve(down_tan, down_energy).at(-tan_pitch);
+}
+
+inline double CostTable::cost_per_metre(RouteCost cost, double tan_pitch) const {
+  switch (cost) {
+    case RouteCost::time:
+      return 1.0 / speed;
+    case RouteCost::distance:
+      return 1.0;
+    case RouteCost::energy:
+      break;
+  }
+  return energy_at_tan(tan_pitch);
+}
 
 /// The table of `vehicle` on `soil`: uphill, the operating point of evaluate_vehicle at each
 /// node (the report's energy per metre) up to max_climbable_slope; downhill, with

@@ -17,16 +17,22 @@
 
 namespace terramech {
 
+/// One cell of a route map: what the search reads for every piece of a move that crosses it,
+/// together in 12 bytes (one cache line holds five cells; the search is bound by memory).
+struct RouteCell {
+  float gradient_x = 0.0F;  ///< dz/dx by central differences [-]
+  float gradient_y = 0.0F;  ///< dz/dy (y north) [-]
+  std::uint16_t soil = 0;   ///< index into RouteMap::tables
+  NoGo verdict = NoGo::go;  ///< go, rock, nodata or soil
+};
+
 /// What the planner searches: per cell the height gradient, the soil and the cell's own no-go
 /// (rock, nodata, soil); the soils' cost tables.
 struct RouteMap {
   GridGeometry geometry;
-  std::vector<float> gradient_x;    ///< dz/dx by central differences [-]
-  std::vector<float> gradient_y;    ///< dz/dy (y north) [-]
-  std::vector<std::uint16_t> soil;  ///< index into `tables`
-  std::vector<NoGo> cells;          ///< go, rock, nodata or soil
-  std::vector<CostTable> tables;    ///< by soil-map index
-  std::size_t rocks_too_tall = 0;   ///< rocks above the negotiable height
+  std::vector<RouteCell> cells;    ///< row-major, as the DEM's
+  std::vector<CostTable> tables;   ///< by soil-map index
+  std::size_t rocks_too_tall = 0;  ///< rocks above the negotiable height
 };
 
 /// The route map of `dem` with the soils of `soil_map` (tables[k] for soil_map.soils[k]):
