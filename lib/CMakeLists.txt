@@ -69,6 +69,7 @@ add_library(terramech
   src/models/wheel_table.cpp
   src/models/test_data_wheel.cpp
   src/numerics/pchip.cpp
+  src/numerics/large_allocator.cpp
   src/units/quantity.cpp
   src/soil/soil_database.cpp
   src/performance/maneuverability.cpp

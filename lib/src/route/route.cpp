@@ -10,6 +10,7 @@
 #include <functional>
 #include <limits>
 #include <numbers>
+#include <type_traits>
 #include <utility>
 
 #include "terramech/error.hpp"
@@ -130,15 +131,19 @@ std::vector<Move> moves_of(const GridGeometry& g, int connectivity) {
   return out;
 }
 
-// A table as the search reads it: its limits without trigonometry, and its curves by the sign
-// of tan(pitch) (0 downhill, 1 uphill), read as CostTable reads them but chosen without a branch
-// on the sign, which is a coin toss on rough ground.
+// A table as the search reads it: its limits without trigonometry, and by the sign of
+// tan(pitch) (0 downhill, 1 uphill) its curves on their common nodes, located once a piece and
+// chosen without a branch on the sign, a coin toss on rough ground. The values are
+// CostTable's (energy_at_tan, cost_per_metre, roll_limit_tan), bit for bit: the same
+// detail::UniformCurve arithmetic on the same nodes, with constants tabulated as curves.
 struct Limits {
   double tan_up = 0.0, tan_down = 0.0, tan_roll = 0.0;
   bool ok = false;
-  bool side_hold = false;             // the side hold tabulated (else the tip-over roll)
-  std::array<double, 2> down_side{};  // the downhill side hold, as a two-node constant curve
-  detail::UniformCurve energy[2], side[2];
+  struct Curves {
+    double inv_step = 0.0;
+    std::size_t last = 0;
+    std::vector<double> cost, energy, hold;  // per metre [J/m, s/m or -], [J/m]; tan(roll)
+  } by_sign[2];
 };
 
 // What one move costs and how it goes, piece by piece.
@@ -150,35 +155,59 @@ struct MoveCost {
   double max_pitch = 0.0, max_roll = 0.0;     // [rad]
 };
 
+// What the search needs of a move: whether it goes, why not, and its cost.
+struct Step {
+  bool ok = false;
+  NoGo why = NoGo::go;
+  double cost = 0.0;
+};
+
 class Search {
  public:
   Search(const RouteMap& map, const RouteOptions& o)
       : map_(map), o_(o), moves_(moves_of(map.geometry, o.connectivity)) {
-    limits_.resize(map.tables.size());  // not resized again: the curves point into it
-    for (std::size_t s = 0; s < map.tables.size(); ++s) {
-      const CostTable& t = map.tables[s];
-      Limits& l = limits_[s];
+    for (const CostTable& t : map.tables) {
+      Limits l;
       l.ok = t.level_ok;
       l.tan_up = std::tan(t.max_pitch);
       l.tan_down = std::tan(t.max_descent);
       l.tan_roll = std::tan(t.max_roll);
-      l.side_hold = !t.up_side_tan.empty();
-      l.down_side = {t.down_side_tan, t.down_side_tan};
-      l.energy[0] = detail::UniformCurve(t.down_tan, t.down_energy);
-      l.energy[1] = detail::UniformCurve(t.up_tan, t.up_energy);
-      l.side[1] = detail::UniformCurve(t.up_tan, t.up_side_tan);
-      l.side[0].values = l.down_side.data();  // the same value at both nodes: d + f (d - d)
-      l.side[0].last = 1;
-      l.side[0].inv_step = 1.0;
-      if (t.level_ok) min_cost_ = std::min(min_cost_, t.min_cost_per_metre(o.cost));
+      if (t.level_ok) {
+        min_cost_ = std::min(min_cost_, t.min_cost_per_metre(o.cost));
+        for (const std::size_t w : {std::size_t{0}, std::size_t{1}}) {
+          const std::vector<double>& nodes = w == 1 ? t.up_tan : t.down_tan;
+          Limits::Curves& c = l.by_sign[w];
+          c.energy = w == 1 ? t.up_energy : t.down_energy;
+          const detail::UniformCurve curve(nodes, c.energy);  // >= 2 nodes on a level-ok table
+          c.inv_step = curve.inv_step;
+          c.last = curve.last;
+          // Time and distance cost the same per metre at any pitch: v + f (v - v) = v.
+          c.cost = o.cost == RouteCost::energy
+                       ? c.energy
+                       : std::vector<double>(c.energy.size(), t.cost_per_metre(o.cost, 0.0));
+          // The roll limit, min(tip-over, side hold): the hold on the uphill nodes, a constant
+          // downhill; the tip-over roll alone without a hold.
+          if (t.up_side_tan.empty()) {
+            c.hold.assign(c.energy.size(), l.tan_roll);
+          } else if (w == 1) {
+            c.hold = t.up_side_tan;
+          } else {
+            c.hold.assign(c.energy.size(), t.down_side_tan);
+          }
+        }
+      }
+      limits_.push_back(std::move(l));
     }
     if (!std::isfinite(min_cost_)) min_cost_ = 0.0;
     const auto columns = static_cast<std::ptrdiff_t>(map.geometry.columns);
+    for (long dr = -2; dr <= 2; ++dr)
+      if (dr != 0) prefetch_.push_back(dr * columns);
     for (const Move& m : moves_) {
       offsets_.emplace_back();
       for (const Piece& p : m.pieces)
         offsets_.back().push_back(p.dr * columns + p.dc);
       step_.push_back(m.dr * columns + m.dc);
+      floor_.push_back(min_cost_ * m.length * (1.0 - 1e-12));
       reach_ = std::max({reach_, static_cast<std::size_t>(std::labs(m.dc)),
                          static_cast<std::size_t>(std::labs(m.dr))});
     }
@@ -187,8 +216,8 @@ class Search {
   // The cost of move `k` from cell `i`; `detail` also fills the figures of the path. Every
   // piece lies on the map when the move's end does.
   template <bool detail>
-  MoveCost cost(std::size_t i, std::size_t k) const {
-    MoveCost mc;
+  std::conditional_t<detail, MoveCost, Step> cost(std::size_t i, std::size_t k) const {
+    std::conditional_t<detail, MoveCost, Step> mc;
     const Move& move = moves_[k];
     const double piece = move.length / static_cast<double>(move.pieces.size());
     for (const std::ptrdiff_t offset : offsets_[k]) {
@@ -213,23 +242,20 @@ class Search {
         return mc;
       }
       // tan(roll) = q / sqrt(1 + t^2), against CostTable::roll_limit_tan
-      const CostTable& table = map_.tables[s];
-      const std::size_t w = t >= 0.0 ? 1 : 0;
-      const double a = std::abs(t);
-      double roll_tan = l.tan_roll;
-      if (l.side_hold) {
-        const double hold = l.side[w].at(a);
-        roll_tan = hold < roll_tan ? hold : roll_tan;
-      }
+      const Limits::Curves& curves = l.by_sign[t >= 0.0 ? 1 : 0];
+      const detail::UniformCurve::Place at =
+          detail::UniformCurve::locate(std::abs(t), curves.inv_step, curves.last);
+      const double hold = detail::UniformCurve::value(curves.hold.data(), at);
+      const double roll_tan = hold < l.tan_roll ? hold : l.tan_roll;
       if (q * q > roll_tan * roll_tan * (1.0 + t * t)) {
         mc.why = NoGo::roll;
         return mc;
       }
       const double along = piece * std::sqrt(1.0 + t * t);  // [m] along the ground
-      const double energy = l.energy[w].at(a);              // CostTable::energy_at_tan
-      mc.cost += (o_.cost == RouteCost::energy ? energy : table.cost_per_metre(o_.cost, t)) * along;
+      mc.cost += detail::UniformCurve::value(curves.cost.data(), at) * along;
       if constexpr (detail) {
-        mc.energy += energy * along;
+        const CostTable& table = map_.tables[s];
+        mc.energy += detail::UniformCurve::value(curves.energy.data(), at) * along;
         mc.length += along;
         mc.time += along / table.speed;
         mc.mean_tan += t * piece;
@@ -267,14 +293,18 @@ class Search {
     g_.assign(n, kInf);
     parent_.assign(n, kNoMove);
     const double xg = g.x(to % g.columns), yg = g.y(to / g.columns);
-    const auto distance = [&](std::size_t i) {
-      return std::hypot(g.x(i % g.columns) - xg, g.y(i / g.columns) - yg);
+    // The straight distance from cell (c, r) to the goal [m].
+    const auto distance = [&](std::size_t c, std::size_t r) {
+      const double dx = g.x(c) - xg, dy = g.y(r) - yg;
+      return std::sqrt(dx * dx + dy * dy);
     };
-    // 0 without a positive cost per metre (energy, where braking downhill can cost nothing).
-    const auto h = [&](std::size_t i) { return min_cost_ > 0.0 ? min_cost_ * distance(i) : 0.0; };
+    // 0 without a positive cost per metre.
+    const auto h = [&](std::size_t c, std::size_t r) {
+      return min_cost_ > 0.0 ? min_cost_ * distance(c, r) : 0.0;
+    };
     RadixHeap open;
     g_[from] = 0.0;
-    open.push(h(from), from);
+    open.push(h(from % g.columns, from / g.columns), from);
     const std::size_t goal_node = n;  // the goal reached along an allowed heading
     double goal_cost = kInf;
     std::size_t goal_parent = n;
@@ -289,6 +319,12 @@ class Search {
         arrived = true;
         break;
       }
+#if defined(__GNUC__)
+      for (const std::ptrdiff_t o : prefetch_) {
+        __builtin_prefetch(g_.data() + static_cast<std::ptrdiff_t>(i) + o);
+        __builtin_prefetch(map_.cells.data() + static_cast<std::ptrdiff_t>(i) + o);
+      }
+#endif
       if (std::signbit(g_[i])) continue;  // closed
       const double gi = g_[i];
       g_[i] = -gi;
@@ -303,7 +339,7 @@ class Search {
         if (!interior && !inside(c, r, m)) continue;
         const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step_[k]);
         if (arrive && j == to && allowed(m)) {
-          const MoveCost mc = cost<false>(i, k);
+          const Step mc = cost<false>(i, k);
           if (mc.ok && gi + mc.cost < goal_cost) {
             goal_cost = gi + mc.cost;
             goal_parent = i;
@@ -311,14 +347,17 @@ class Search {
           }
         }
         const double gj_now = g_[j];
-        if (std::signbit(gj_now)) continue;  // closed
-        const MoveCost mc = cost<false>(i, k);
+        if (std::signbit(gj_now)) continue;      // closed
+        if (gi + floor_[k] >= gj_now) continue;  // cannot improve: saves the cost's reads
+        const Step mc = cost<false>(i, k);
         if (!mc.ok) continue;
         const double gj = gi + mc.cost;
         if (gj < gj_now) {
           g_[j] = gj;
           parent_[j] = static_cast<std::uint8_t>(k);
-          open.push(gj + h(j), j);
+          open.push(gj + h(static_cast<std::size_t>(static_cast<long>(c) + m.dc),
+                           static_cast<std::size_t>(static_cast<long>(r) + m.dr)),
+                    j);
         }
       }
     }
@@ -337,7 +376,7 @@ class Search {
       double nearest_d = kInf;
       for (std::size_t i = 0; i < n; ++i) {
         if (!reached(i)) continue;
-        const double d = distance(i);
+        const double d = distance(i % g.columns, i / g.columns);
         if (d < nearest_d) {
           nearest_d = d;
           nearest = i;
@@ -355,7 +394,9 @@ class Search {
   }
 
   // Whether the last leg's search reached cell `i` by any heading.
-  bool reached(std::size_t i) const { return std::signbit(g_[i]); }
+  bool reached(std::size_t i) const {
+    return std::signbit(g_[i]);
+  }
 
   // After a leg that found no way: the moves from a reached cell to one the search did not
   // reach, counted by why each is no-go (indexed by NoGo; moves off the map are not counted).
@@ -369,7 +410,7 @@ class Search {
         if (!inside(c, r, moves_[k])) continue;
         const auto j = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) + step_[k]);
         if (reached(j)) continue;
-        const MoveCost mc = cost<false>(i, k);
+        const Step mc = cost<false>(i, k);
         if (!mc.ok) ++counts[static_cast<std::size_t>(mc.why)];
       }
     }
@@ -386,7 +427,9 @@ class Search {
     throw InputError("route: cells that are not neighbours");  // cannot happen
   }
 
-  const Move& move(std::size_t k) const { return moves_[k]; }
+  const Move& move(std::size_t k) const {
+    return moves_[k];
+  }
 
  private:
   const RouteMap& map_;
@@ -394,11 +437,14 @@ class Search {
   std::vector<Move> moves_;
   std::vector<std::vector<std::ptrdiff_t>> offsets_;  // each move's pieces, as index offsets
   std::vector<std::ptrdiff_t> step_;                  // each move, as an index offset
-  std::size_t reach_ = 0;                             // the longest move along an axis [cells]
+  std::vector<std::ptrdiff_t> prefetch_;
+  std::vector<double> floor_;  // each move's least cost, a hair under [J, s or m]
+  std::size_t reach_ = 0;      // the longest move along an axis [cells]
   std::vector<Limits> limits_;
   double min_cost_ = kInf;
-  std::vector<double> g_;  // the cost so far; negated (sign bit set) once a cell is closed
-  std::vector<std::uint8_t> parent_;
+  // The cost so far, negated (sign bit set) once a cell is closed; the move that reached it.
+  std::vector<double, detail::LargeAllocator<double>> g_;
+  std::vector<std::uint8_t, detail::LargeAllocator<std::uint8_t>> parent_;
 };
 
 std::string point_text(double x, double y) {

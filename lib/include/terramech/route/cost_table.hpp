@@ -85,16 +85,29 @@ struct UniformCurve {
         inv_step(last > 0 ? 1.0 / (nodes[1] - nodes[0]) : 0.0),
         constant(v.empty() ? 0.0 : v.front()) {}
 
-  /// The value at `t` >= 0 (the front's below 0).
-  [[nodiscard]] double at(double t) const {
-    if (last == 0) return constant;
+  /// Where `t` lies on nodes of reciprocal step `inv_step`, the last `last` >= 1: the node k
+  /// before it (k < last) and the fraction `f` in [0, 1] of the step past it.
+  struct Place {
+    std::size_t k = 0;
+    double f = 0.0;
+  };
+  [[nodiscard]] static Place locate(double t, double inv_step, std::size_t last) {
     const double end = static_cast<double>(last);
     double u = t * inv_step;
     u = u > 0.0 ? (u < end ? u : end) : 0.0;
     std::size_t k = static_cast<std::size_t>(u);
     k = k < last ? k : last - 1;
-    const double f = u - static_cast<double>(k);
-    return values[k] + f * (values[k + 1] - values[k]);
+    return {k, u - static_cast<double>(k)};
+  }
+  /// The value of `v` there.
+  [[nodiscard]] static double value(const double* v, Place p) {
+    return v[p.k] + p.f * (v[p.k + 1] - v[p.k]);
+  }
+
+  /// The value at `t` >= 0 (the front's below 0).
+  [[nodiscard]] double at(double t) const {
+    if (last == 0) return constant;
+    return value(values, locate(t, inv_step, last));
   }
 };
 

@@ -11,6 +11,7 @@
 #include <utility>
 #include <vector>
 
+#include "terramech/numerics/large_allocator.hpp"
 #include "terramech/route/cost_table.hpp"
 #include "terramech/terrain/grid.hpp"
 #include "terramech/terrain/rock_field.hpp"
@@ -30,7 +31,8 @@ struct RouteCell {
 /// (rock, nodata, soil); the soils' cost tables.
 struct RouteMap {
   GridGeometry geometry;
-  std::vector<RouteCell> cells;    ///< row-major, as the DEM's
+  /// Row-major, as the DEM's (in huge pages where the system has them).
+  std::vector<RouteCell, detail::LargeAllocator<RouteCell>> cells;
   std::vector<CostTable> tables;   ///< by soil-map index
   std::size_t rocks_too_tall = 0;  ///< rocks above the negotiable height
 };
