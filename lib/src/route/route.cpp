@@ -292,6 +292,7 @@ class Search {
     const std::size_t n = g.cells();
     g_.assign(n, kInf);
     parent_.assign(n, kNoMove);
+    closed_.assign((n + 63) / 64, 0);
     const double xg = g.x(to % g.columns), yg = g.y(to / g.columns);
     // The straight distance from cell (c, r) to the goal [m].
     const auto distance = [&](std::size_t c, std::size_t r) {
@@ -319,15 +320,15 @@ class Search {
         arrived = true;
         break;
       }
+      if (closed(i)) continue;  // a stale entry
 #if defined(__GNUC__)
       for (const std::ptrdiff_t o : prefetch_) {
         __builtin_prefetch(g_.data() + static_cast<std::ptrdiff_t>(i) + o);
         __builtin_prefetch(map_.cells.data() + static_cast<std::ptrdiff_t>(i) + o);
       }
 #endif
-      if (std::signbit(g_[i])) continue;  // closed
+      close(i);
       const double gi = g_[i];
-      g_[i] = -gi;
       ++expanded;
       if (i == to && !arrive) break;
       const std::size_t c = i % g.columns, r = i / g.columns;
@@ -346,8 +347,8 @@ class Search {
             open.push(goal_cost, goal_node);
           }
         }
+        if (closed(j)) continue;
         const double gj_now = g_[j];
-        if (std::signbit(gj_now)) continue;      // closed
         if (gi + floor_[k] >= gj_now) continue;  // cannot improve: saves the cost's reads
         const Step mc = cost<false>(i, k);
         if (!mc.ok) continue;
@@ -395,7 +396,7 @@ class Search {
 
   // Whether the last leg's search reached cell `i` by any heading.
   bool reached(std::size_t i) const {
-    return std::signbit(g_[i]);
+    return closed(i);
   }
 
   // After a leg that found no way: the moves from a reached cell to one the search did not
@@ -442,7 +443,17 @@ class Search {
   std::size_t reach_ = 0;      // the longest move along an axis [cells]
   std::vector<Limits> limits_;
   double min_cost_ = kInf;
-  // The cost so far, negated (sign bit set) once a cell is closed; the move that reached it.
+  // Whether cell i is closed (expanded), from a bit map that a cache holds (0.5 MiB for 2048 x
+  // 2048 cells), so that stale entries and closed neighbours cost no read of g_.
+  bool closed(std::size_t i) const {
+    return ((closed_[i >> 6] >> (i & 63)) & 1U) != 0;
+  }
+  void close(std::size_t i) {
+    closed_[i >> 6] |= std::uint64_t{1} << (i & 63);
+  }
+
+  std::vector<std::uint64_t> closed_;
+  // The cost so far; the move that reached it.
   std::vector<double, detail::LargeAllocator<double>> g_;
   std::vector<std::uint8_t, detail::LargeAllocator<std::uint8_t>> parent_;
 };
