@@ -304,3 +304,68 @@ TEST_CASE("optimal traction never needs more power than local or common on the s
     CHECK_THAT(weak.stop->wheel, Contains("wheel axle"));
   }
 }
+
+TEST_CASE("optimal traction in a skid turn carries the couple at no more power than local") {
+  // Issue 31's property in a skid turn (docs/traverse.md, "Traction"): local equilibrium is the
+  // only policy that carries the turning couple (a common slip carries none), so optimal
+  // traction is held to it, each side pulling what local equilibrium has that side pull. Level
+  // ground, so every policy moves the body alike; Curiosity's wheels on stripes of MarsSim sand
+  // and lunar regolith 1 m wide across its path, so that the wheels of a side stand on
+  // different soils and sharing a side's pull by load is not the least power.
+  const Vehicle v = curiosity();
+  const Soil sand_soil = sand();
+  const Soil regolith = load_soil_file(kSource + "/soils/lunar-regolith.yaml");
+  const HeightGrid g = dem(300, 300, 0.05, [](double, double) { return 0.0; });
+  SoilMap map = one_soil(g, sand_soil);
+  map.soils = {sand_soil.id, regolith.id};
+  for (std::size_t r = 0; r < g.geometry.rows; ++r)
+    for (std::size_t c = 0; c < g.geometry.columns; ++c)
+      map.cells[g.geometry.index(c, r)] =
+          static_cast<int>(std::floor(g.geometry.x(c))) % 2 == 0 ? 0 : 1;
+  for (const WheelModel model : {WheelModel::wong_reece, WheelModel::bekker}) {
+    INFO(wheel_model_name(model));
+    const auto run = [&](bool optimal) {
+      DriveOptions o;
+      o.start_x = 7.5;
+      o.start_y = 7.5;
+      o.duration = 4.0;
+      o.performance.model = model;
+      o.performance.speed = 0.05;
+      o.performance.equilibrium = Equilibrium::local;
+      o.skid_difference = 0.02;
+      o.optimal_traction = optimal;
+      return simulate_drive(v, g, map, {sand_soil, regolith}, o);
+    };
+    const DriveResult local = run(false);
+    const DriveResult best = run(true);
+    REQUIRE(local.status == DriveStatus::arrived);
+    REQUIRE(best.status == DriveStatus::arrived);
+    REQUIRE(best.steps.size() == local.steps.size());
+    double gained = 0.0;
+    for (std::size_t k = 0; k < best.steps.size(); ++k) {
+      const DriveStep& b = best.steps[k];
+      const DriveStep& l = local.steps[k];
+      REQUIRE(b.x == Approx(l.x).margin(1e-9));
+      REQUIRE(b.yaw == Approx(l.yaw).margin(1e-12));
+      REQUIRE(b.scrub_moment > 0.0);
+      CHECK(b.power <= l.power * (1.0 + 1e-12));
+      gained = std::max(gained, 1.0 - b.power / l.power);
+      // Each side pulls what local equilibrium has it pull: the couple of the pulls about the
+      // centre line is local's.
+      double couple_b = 0.0, couple_l = 0.0;
+      for (std::size_t w = 0; w < b.wheels.size(); ++w) {
+        const double by =
+            -(b.wheels[w].x - b.x) * std::sin(b.yaw) + (b.wheels[w].y - b.y) * std::cos(b.yaw);
+        couple_b += b.wheels[w].drawbar_pull * -by;
+        couple_l += l.wheels[w].drawbar_pull * -by;
+      }
+      CHECK(couple_b == Approx(couple_l).epsilon(1e-5).margin(1e-6 * b.scrub_moment));
+    }
+    INFO("energy: local " << local.energy << " J, optimal " << best.energy
+                          << " J; largest gain on a step " << gained);
+    CHECK(best.turn_shortfall == local.turn_shortfall);
+    // Measured: Wong-Reece 178.02 J local, 174.85 J optimal (1.8 % less, 1.8 % on the best
+    // step); Bekker none (the closed-form wheel cannot brake, so its inner side has no choice).
+    if (model == WheelModel::wong_reece) CHECK(best.energy < 0.99 * local.energy);
+  }
+}

@@ -602,7 +602,8 @@ WheelAt wheel_at(const DriveContact& c, const WheelModels& m, double slip, doubl
 WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels& models,
                          const PerformanceOptions& o, const std::vector<double>& ground,
                          double spin_radius, const MotorEnvelope* motor,
-                         const std::vector<WheelSlips>& candidates) {
+                         const std::vector<WheelSlips>& candidates,
+                         const std::vector<std::size_t>& groups) {
   const auto within_motor = [&](const WheelAt& a) {
     return !motor || a.torque <= motor_torque_limit(*motor, a.spin);
   };
@@ -631,108 +632,149 @@ WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels&
       best = &w;
     }
   }
-  // What the wheels must pull together, and each wheel's sampled slips.
-  double required = 0.0;
-  std::vector<std::size_t> wheels;
-  for (std::size_t k = 0; k < cs.size(); ++k) {
-    const DriveContact& c = cs[k];
-    if (!c.slot.on_ground) continue;
-    if (models.slip) {
-      required += c.slope_need;
-      wheels.push_back(k);
-    } else {
-      required += c.own;
-      if (c.slot.driven) wheels.push_back(k);
+  // The balances: one for all the wheels, what they must pull together; with `groups`, one a
+  // group, the sum of its wheels' local needs (own, undriven share and turn share), so that
+  // each side of a skid turn pulls what local equilibrium has it pull and the couple is carried.
+  struct Group {
+    std::vector<std::size_t> wheels;
+    double required = 0.0;
+  };
+  std::vector<Group> balances;
+  std::vector<double> need(cs.size(), 0.0);
+  if (groups.empty()) {
+    Group all;
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      const DriveContact& c = cs[k];
+      if (!c.slot.on_ground) continue;
+      if (models.slip) {
+        all.required += c.slope_need;
+        all.wheels.push_back(k);
+      } else {
+        all.required += c.own;
+        if (c.slot.driven) all.wheels.push_back(k);
+      }
+    }
+    balances.push_back(std::move(all));
+  } else {
+    double driven_load = 0.0, undriven = 0.0;
+    for (const DriveContact& c : cs) {
+      if (!c.slot.on_ground) continue;
+      if (models.slip || c.slot.driven) {
+        driven_load += c.load;
+      } else {
+        undriven += c.own;
+      }
+    }
+    for (std::size_t k = 0; k < cs.size(); ++k) {
+      const DriveContact& c = cs[k];
+      if (!c.slot.on_ground || (!models.slip && !c.slot.driven)) continue;
+      need[k] =
+          models.slip ? c.slope_need + c.turn : c.own + undriven * c.load / driven_load + c.turn;
+      if (groups[k] >= balances.size()) balances.resize(groups[k] + 1);
+      balances[groups[k]].wheels.push_back(k);
+      balances[groups[k]].required += need[k];
     }
   }
+  // Each wheel's sampled slips.
   constexpr int kSamples = 65;
   struct Sample {
     double slip, pull, power;
   };
-  std::vector<std::vector<Sample>> samples(wheels.size());
-  for (std::size_t j = 0; j < wheels.size(); ++j) {
-    const DriveContact& c = cs[wheels[j]];
-    const double lo = models.slip ? std::max(0.0, c.range[0]) : 0.0;
-    const double hi = models.slip ? std::min(o.slip_limit, c.range[1]) : o.slip_limit;
-    for (int n = 0; n < kSamples && lo < hi; ++n) {
-      const double i = lo + (hi - lo) * n / (kSamples - 1);
-      const WheelAt a = wheel_at(c, models, i, ground[wheels[j]], spin_radius);
-      if (within_motor(a)) samples[j].push_back({i, a.pull, a.power});
+  std::vector<std::vector<Sample>> samples(cs.size());
+  // From slip 0 (and in a turn from the model's lowest, so that the inner side may brake as
+  // local equilibrium has it brake) up to the slip limit.
+  const auto slip_range = [&](std::size_t k) {
+    const DriveContact& c = cs[k];
+    const double lowest = groups.empty() ? std::max(0.0, c.range[0]) : c.range[0];
+    return std::array<double, 2>{models.slip ? lowest : 0.0,
+                                 models.slip ? std::min(o.slip_limit, c.range[1]) : o.slip_limit};
+  };
+  for (const Group& group : balances) {
+    for (const std::size_t k : group.wheels) {
+      const auto [lo, hi] = slip_range(k);
+      for (int n = 0; n < kSamples && lo < hi; ++n) {
+        const double i = lo + (hi - lo) * n / (kSamples - 1);
+        const WheelAt a = wheel_at(cs[k], models, i, ground[k], spin_radius);
+        if (within_motor(a)) samples[k].push_back({i, a.pull, a.power});
+      }
     }
   }
-  // Each wheel's choice at the multiplier `lambda` [W/N]: the least power less lambda pull.
-  const auto choose = [&](double lambda, std::vector<std::size_t>& pick) {
-    double pull = 0.0;
-    for (std::size_t j = 0; j < wheels.size(); ++j) {
-      std::size_t b = 0;
-      for (std::size_t n = 1; n < samples[j].size(); ++n) {
-        if (samples[j][n].power - lambda * samples[j][n].pull <
-            samples[j][b].power - lambda * samples[j][b].pull) {
-          b = n;
+  // One balance's least power, by Lagrange's condition on the samples (the multiplier
+  // bisected to the balance, the wheels that change their choice across it interpolated to
+  // meet it exactly): writes the group's slips into `slip`, and whether it balances.
+  const auto sampled_optimum = [&](const Group& group, std::vector<double>& slip) {
+    const std::vector<std::size_t>& wheels = group.wheels;
+    const double required = group.required;
+    // Each wheel's choice at the multiplier `lambda` [W/N]: the least power less lambda pull.
+    const auto choose = [&](double lambda, std::vector<std::size_t>& pick) {
+      double pull = 0.0;
+      for (std::size_t j = 0; j < wheels.size(); ++j) {
+        const std::vector<Sample>& v = samples[wheels[j]];
+        std::size_t b = 0;
+        for (std::size_t n = 1; n < v.size(); ++n) {
+          if (v[n].power - lambda * v[n].pull < v[b].power - lambda * v[b].pull) b = n;
         }
+        pick[j] = b;
+        pull += v[b].pull;
       }
-      pick[j] = b;
-      pull += samples[j][b].pull;
-    }
-    return pull;
-  };
-  const bool sampled =
-      !wheels.empty() && std::all_of(samples.begin(), samples.end(),
-                                     [](const std::vector<Sample>& v) { return !v.empty(); });
-  std::vector<std::size_t> lo_pick(wheels.size()), hi_pick(wheels.size());
-  WheelSlips out;
-  bool found = false;
-  if (sampled && choose(0.0, lo_pick) < required) {
+      return pull;
+    };
+    const bool sampled = !wheels.empty() && std::all_of(wheels.begin(), wheels.end(), [&](auto k) {
+      return !samples[k].empty();
+    });
+    std::vector<std::size_t> lo_pick(wheels.size()), hi_pick(wheels.size());
+    if (!sampled || choose(0.0, lo_pick) >= required) return false;
     double lo = 0.0, hi = 1.0;
     while (choose(hi, hi_pick) < required && hi < 1e12)
       hi *= 4.0;
-    if (choose(hi, hi_pick) >= required) {
-      for (int n = 0; n < 80; ++n) {
-        const double mid = 0.5 * (lo + hi);
-        (choose(mid, lo_pick) < required ? lo : hi) = mid;
-      }
-      (void)choose(lo, lo_pick);
-      (void)choose(hi, hi_pick);
-      // Between the two choices, the wheels that differ move together to the balance.
-      const auto slips_at = [&](double t) {
-        std::vector<double> slip(cs.size(), 0.0);
-        for (std::size_t j = 0; j < wheels.size(); ++j) {
-          slip[wheels[j]] =
-              (1.0 - t) * samples[j][lo_pick[j]].slip + t * samples[j][hi_pick[j]].slip;
-        }
-        return slip;
-      };
-      const auto excess = [&](double t) {
-        const std::vector<double> slip = slips_at(t);
-        double pull = -required;
-        for (const std::size_t k : wheels)
-          pull += wheel_at(cs[k], models, slip[k], ground[k], spin_radius).pull;
-        return pull;
-      };
-      const double f0 = excess(0.0), f1 = excess(1.0);
-      double t = 1.0;
-      if (f0 >= 0.0) {
-        t = 0.0;
-      } else if (f1 > 0.0) {
-        t = find_root(excess, 0.0, 1.0, f0, f1).value;
-      }
-      out.slip = slips_at(t);
-      found = std::abs(excess(t)) <= 1e-6 * std::max(1.0, std::abs(required));
+    if (choose(hi, hi_pick) < required) return false;
+    for (int n = 0; n < 80; ++n) {
+      const double mid = 0.5 * (lo + hi);
+      (choose(mid, lo_pick) < required ? lo : hi) = mid;
     }
-  }
+    (void)choose(lo, lo_pick);
+    (void)choose(hi, hi_pick);
+    // Between the two choices, the wheels that differ move together to the balance.
+    const auto slips_at = [&](double t) {
+      for (std::size_t j = 0; j < wheels.size(); ++j) {
+        const std::vector<Sample>& v = samples[wheels[j]];
+        slip[wheels[j]] = (1.0 - t) * v[lo_pick[j]].slip + t * v[hi_pick[j]].slip;
+      }
+    };
+    const auto excess = [&](double t) {
+      slips_at(t);
+      double pull = -required;
+      for (const std::size_t k : wheels)
+        pull += wheel_at(cs[k], models, slip[k], ground[k], spin_radius).pull;
+      return pull;
+    };
+    const double f0 = excess(0.0), f1 = excess(1.0);
+    double t = 1.0;
+    if (f0 >= 0.0) {
+      t = 0.0;
+    } else if (f1 > 0.0) {
+      t = find_root(excess, 0.0, 1.0, f0, f1).value;
+    }
+    return std::abs(excess(t)) <= 1e-6 * std::max(1.0, std::abs(required));
+  };
+  WheelSlips out;
+  out.slip.assign(cs.size(), 0.0);
+  bool found = !balances.empty();
+  for (const Group& group : balances)
+    found = sampled_optimum(group, out.slip) && found;
   // Newton's method on Lagrange's conditions P_k'(i_k) = lambda F_k'(i_k), sum F_k = required,
-  // from the best answer so far (derivatives by central differences): the system is an arrow,
-  // solved in closed form; then the balance met exactly along the last Newton direction.
-  const std::vector<double>* start = found ? &out.slip : best ? &best->slip : nullptr;
-  WheelSlips newton;
-  bool polished = false;
-  if (start && !wheels.empty()) {
-    std::vector<double> slip = *start;
+  // a balance at a time from the best answer so far (derivatives by central differences): the
+  // system is an arrow, solved in closed form; then the balance met exactly along the last
+  // Newton direction.
+  const auto polish = [&](const Group& group, std::vector<double>& slip) {
+    const std::vector<std::size_t>& wheels = group.wheels;
+    const double required = group.required;
+    if (wheels.empty()) return false;
     std::vector<double> lo_i(wheels.size()), hi_i(wheels.size());
     for (std::size_t j = 0; j < wheels.size(); ++j) {
-      const DriveContact& c = cs[wheels[j]];
-      lo_i[j] = models.slip ? std::max(0.0, c.range[0]) : 0.0;
-      hi_i[j] = models.slip ? std::min(o.slip_limit, c.range[1]) : o.slip_limit;
+      const auto [lo, hi] = slip_range(wheels[j]);
+      lo_i[j] = lo;
+      hi_i[j] = hi;
     }
     constexpr double h = 1e-4;
     struct Local {
@@ -782,50 +824,55 @@ WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels&
       lambda += dl;
       if (largest < 1e-10) break;
     }
-    if (convex) {
-      // The balance exactly: along the direction that changes the pull at the least power.
-      const auto along = [&](double t) {
-        std::vector<double> s2 = slip;
-        for (std::size_t j = 0; j < wheels.size(); ++j)
-          s2[wheels[j]] = std::clamp(slip[wheels[j]] + t * direction[j], lo_i[j], hi_i[j]);
-        return s2;
-      };
-      const auto excess = [&](double t) {
-        const std::vector<double> s2 = along(t);
-        double pull = -required;
-        for (const std::size_t k : wheels)
-          pull += wheel_at(cs[k], models, s2[k], ground[k], spin_radius).pull;
-        return pull;
-      };
-      double a = 0.0, fa = excess(a);
-      double b = fa < 0.0 ? 1e-3 : -1e-3, fb = excess(b);
-      for (int n = 0; n < 30 && (fa < 0.0) == (fb < 0.0); ++n) {
-        a = b;
-        fa = fb;
-        b *= 2.0;
-        fb = excess(b);
-      }
-      if ((fa < 0.0) != (fb < 0.0)) {
-        const double t = fa == 0.0 ? a
-                                   : find_root(excess, std::min(a, b), std::max(a, b),
-                                               a < b ? fa : fb, a < b ? fb : fa)
-                                         .value;
-        newton.slip = along(t);
-        polished = std::abs(excess(t)) <= 1e-6 * std::max(1.0, std::abs(required));
-      }
+    if (!convex) return false;
+    // The balance exactly: along the direction that changes the pull at the least power.
+    const std::vector<double> from = slip;
+    const auto along = [&](double t) {
+      for (std::size_t j = 0; j < wheels.size(); ++j)
+        slip[wheels[j]] = std::clamp(from[wheels[j]] + t * direction[j], lo_i[j], hi_i[j]);
+    };
+    const auto excess = [&](double t) {
+      along(t);
+      double pull = -required;
+      for (const std::size_t k : wheels)
+        pull += wheel_at(cs[k], models, slip[k], ground[k], spin_radius).pull;
+      return pull;
+    };
+    double a = 0.0, fa = excess(a);
+    double b = fa < 0.0 ? 1e-3 : -1e-3, fb = excess(b);
+    for (int n = 0; n < 30 && (fa < 0.0) == (fb < 0.0); ++n) {
+      a = b;
+      fa = fb;
+      b *= 2.0;
+      fb = excess(b);
     }
+    if ((fa < 0.0) == (fb < 0.0)) return false;
+    const double t = fa == 0.0 ? a
+                               : find_root(excess, std::min(a, b), std::max(a, b), a < b ? fa : fb,
+                                           a < b ? fb : fa)
+                                     .value;
+    return std::abs(excess(t)) <= 1e-6 * std::max(1.0, std::abs(required));
+  };
+  const std::vector<double>* start = found ? &out.slip : best ? &best->slip : nullptr;
+  WheelSlips newton;
+  bool polished = false;
+  if (start) {
+    newton.slip = *start;
+    polished = !balances.empty();
+    for (const Group& group : balances)
+      polished = polish(group, newton.slip) && polished;
   }
   if (polished) {
     const auto p = power_of(newton.slip);
     if (p && *p < best_power && (!found || *p < power_of(out.slip).value_or(best_power))) {
-      newton.need.assign(cs.size(), 0.0);
+      newton.need = need;
       return newton;
     }
   }
   if (found) {
     const auto p = power_of(out.slip);
     if (p && *p < best_power) {
-      out.need.assign(cs.size(), 0.0);
+      out.need = need;
       return out;
     }
   }

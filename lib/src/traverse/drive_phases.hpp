@@ -332,11 +332,18 @@ struct StepWheels {
 /// candidate. When no slips balance within the motors but a candidate balances the soil, that
 /// candidate (whose motor check stops the drive against "motor torque"); stuck when none
 /// balances the soil.
+/// With `groups` (a group number per contact), one balance a group instead: its wheels pull
+/// the sum of their local-equilibrium needs (closed form: own, undriven share and turn share;
+/// slip wheels: slope share and turn share), each group's multiplier its own. A skid turn's
+/// sides are the groups, so that the turning couple is carried as local equilibrium carries it
+/// (equal pulls about each side's line) at the least power; the solution's `need` are those
+/// needs. The candidates must carry it too.
 [[nodiscard]] WheelSlips solve_optimal(const std::vector<DriveContact>& cs,
                                        const WheelModels& models, const PerformanceOptions& o,
                                        const std::vector<double>& ground, double spin_radius,
                                        const MotorEnvelope* motor,
-                                       const std::vector<WheelSlips>& candidates);
+                                       const std::vector<WheelSlips>& candidates,
+                                       const std::vector<std::size_t>& groups = {});
 
 /// The couple [N m] a skid turn's wheels carry: each driven wheel's turn share plus what it
 /// pulls beyond its need (local equilibrium), times its lateral arm; 0 when they push together
