@@ -364,8 +364,9 @@ TEST_CASE("optimal traction in a skid turn carries the couple at no more power t
     INFO("energy: local " << local.energy << " J, optimal " << best.energy
                           << " J; largest gain on a step " << gained);
     CHECK(best.turn_shortfall == local.turn_shortfall);
-    // Measured: Wong-Reece 178.02 J local, 174.85 J optimal (1.8 % less, 1.8 % on the best
-    // step); Bekker none (the closed-form wheel cannot brake, so its inner side has no choice).
-    if (model == WheelModel::wong_reece) CHECK(best.energy < 0.99 * local.energy);
+    // Measured: Wong-Reece 178.02 J local, 174.85 J optimal (1.8 % less); Bekker 124.45 and
+    // 122.41 J (1.6 % less: its inner side, which cannot brake, keeps local's slip 0 and pulls
+    // more than its need, as local does; the outer side is optimised).
+    CHECK(best.energy < 0.99 * local.energy);
   }
 }

@@ -182,6 +182,18 @@ TEST_CASE("a wall of rocks is passed through its gap, and without one there is n
   CHECK_THAT(none.reason, Catch::Contains("enclosed") && Catch::Contains("nearest reachable"));
   REQUIRE(none.nearest);
   CHECK((*none.nearest)[0] < 20.0);
+  // The nearest reachable point is the same with an arrival heading asked: the reached cell
+  // nearest the goal, at the wall (its rocks, 0.3 m in radius, dilated by the half-width), not
+  // the start.
+  const Vehicle v = curiosity();
+  const RouteMap closed_map = route_map(flat, one_soil(flat.geometry), {sand_table()}, closed, 0.3,
+                                        0.5 * *v.geometry.width);
+  const RouteResult heading =
+      plan_route(flat, closed_map, {{5.25, 10.25}, {35.25, 10.25}}, {RouteCost::energy, 16, 0.0});
+  CHECK(heading.status == RouteStatus::no_route);
+  REQUIRE(heading.nearest);
+  CHECK(*heading.nearest == *none.nearest);
+  CHECK((*heading.nearest)[0] > 17.0);
   const RouteResult on_rock = plan(flat, {{5.25, 10.25}, {20.0, 10.25}}, closed);
   CHECK(on_rock.status == RouteStatus::no_route);
   CHECK_THAT(on_rock.reason, Catch::Contains("goal") && Catch::Contains("rock"));

@@ -173,12 +173,27 @@ class Search {
       l.tan_down = std::tan(t.max_descent);
       l.tan_roll = std::tan(t.max_roll);
       if (t.level_ok) {
+        // A table made by hand (CostTable is a plain struct) must have cost_table()'s shape.
+        const auto nodes_ok = [](const std::vector<double>& at, const std::vector<double>& v) {
+          return at.size() >= 2 && v.size() == at.size() && at[1] > at[0];
+        };
+        if (!nodes_ok(t.up_tan, t.up_energy) || !nodes_ok(t.down_tan, t.down_energy) ||
+            !(t.up_side_tan.empty() || t.up_side_tan.size() == t.up_tan.size())) {
+          throw InputError("route: the cost table of soil \"" + t.soil +
+                           "\" needs 2 or more uphill and downhill nodes, rising, with a value "
+                           "at each (and a side hold at each uphill node, or none)");
+        }
         min_cost_ = std::min(min_cost_, t.min_cost_per_metre(o.cost));
+        for (const double v : t.up_energy)
+          largest_cost_ = std::max(largest_cost_, std::abs(v));
+        for (const double v : t.down_energy)
+          largest_cost_ = std::max(largest_cost_, std::abs(v));
+        largest_cost_ = std::max(largest_cost_, std::abs(t.cost_per_metre(o.cost, 0.0)));
         for (const std::size_t w : {std::size_t{0}, std::size_t{1}}) {
           const std::vector<double>& nodes = w == 1 ? t.up_tan : t.down_tan;
           Limits::Curves& c = l.by_sign[w];
           c.energy = w == 1 ? t.up_energy : t.down_energy;
-          const detail::UniformCurve curve(nodes, c.energy);  // >= 2 nodes on a level-ok table
+          const detail::UniformCurve curve(nodes, c.energy);
           c.inv_step = curve.inv_step;
           c.last = curve.last;
           // Time and distance cost the same per metre at any pitch: v + f (v - v) = v.
@@ -207,7 +222,9 @@ class Search {
       for (const Piece& p : m.pieces)
         offsets_.back().push_back(p.dr * columns + p.dc);
       step_.push_back(m.dr * columns + m.dc);
-      floor_.push_back(min_cost_ * m.length * (1.0 - 1e-12));
+      // Less the interpolation's rounding, which can dip below the least node by an ulp of
+      // the largest: then a skipped move could not have improved its end.
+      floor_.push_back(std::max(0.0, min_cost_ * (1.0 - 1e-12) - 1e-12 * largest_cost_) * m.length);
       reach_ = std::max({reach_, static_cast<std::size_t>(std::labs(m.dc)),
                          static_cast<std::size_t>(std::labs(m.dr))});
     }
@@ -321,12 +338,6 @@ class Search {
         break;
       }
       if (closed(i)) continue;  // a stale entry
-#if defined(__GNUC__)
-      for (const std::ptrdiff_t o : prefetch_) {
-        __builtin_prefetch(g_.data() + static_cast<std::ptrdiff_t>(i) + o);
-        __builtin_prefetch(map_.cells.data() + static_cast<std::ptrdiff_t>(i) + o);
-      }
-#endif
       close(i);
       const double gi = g_[i];
       ++expanded;
@@ -335,6 +346,14 @@ class Search {
       // Far enough from the edge that every move stays on the map.
       const bool interior =
           c >= reach_ && r >= reach_ && c + reach_ < g.columns && r + reach_ < g.rows;
+#if defined(__GNUC__)
+      // The rows the moves reach, fetched while the first is read (within the map: interior).
+      for (std::size_t k = 0; interior && k < prefetch_.size(); ++k) {
+        const auto at = static_cast<std::ptrdiff_t>(i) + prefetch_[k];
+        __builtin_prefetch(g_.data() + at);
+        __builtin_prefetch(map_.cells.data() + at);
+      }
+#endif
       for (std::size_t k = 0; k < moves_.size(); ++k) {
         const Move& m = moves_[k];
         if (!interior && !inside(c, r, m)) continue;
@@ -362,18 +381,8 @@ class Search {
         }
       }
     }
-    if (arrive) {
-      if (!arrived) return {};
-      std::vector<std::size_t> cells{to};
-      for (std::size_t i = goal_parent;;) {
-        cells.push_back(i);
-        if (i == from) break;
-        i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - step_[parent_[i]]);
-      }
-      std::reverse(cells.begin(), cells.end());
-      return cells;
-    }
-    if (!reached(to)) {
+    // No way: the reached cell nearest the goal, the lowest index among equally near ones.
+    const auto no_way = [&]() -> std::vector<std::size_t> {
       double nearest_d = kInf;
       for (std::size_t i = 0; i < n; ++i) {
         if (!reached(i)) continue;
@@ -384,7 +393,19 @@ class Search {
         }
       }
       return {};
+    };
+    if (arrive) {
+      if (!arrived) return no_way();
+      std::vector<std::size_t> cells{to};
+      for (std::size_t i = goal_parent;;) {
+        cells.push_back(i);
+        if (i == from) break;
+        i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - step_[parent_[i]]);
+      }
+      std::reverse(cells.begin(), cells.end());
+      return cells;
     }
+    if (!reached(to)) return no_way();
     std::vector<std::size_t> cells{to};
     for (std::size_t i = to; i != from;) {
       i = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(i) - step_[parent_[i]]);
@@ -440,6 +461,7 @@ class Search {
   std::vector<std::ptrdiff_t> step_;                  // each move, as an index offset
   std::vector<std::ptrdiff_t> prefetch_;
   std::vector<double> floor_;  // each move's least cost, a hair under [J, s or m]
+  double largest_cost_ = 0.0;  // the largest cost per metre of any table's nodes
   std::size_t reach_ = 0;      // the longest move along an axis [cells]
   std::vector<Limits> limits_;
   double min_cost_ = kInf;

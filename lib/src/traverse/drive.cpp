@@ -468,15 +468,19 @@ DriveResult simulate_drive(const Vehicle& v, const HeightGrid& dem, const SoilMa
       solved = detail::solve_optimal(contacts, wheel_models, o.performance, speeds.ground,
                                      spin_radius, w.motor ? &*w.motor : nullptr, candidates);
     } else if (o.optimal_traction && !solved.stuck && !solved.common) {
-      // A skid turn carried by local equilibrium: each side pulls what local equilibrium has it
-      // pull, the couple with it, at the least power for the side (left, right and any wheels on
-      // the centre line); local's slips are the candidate (a common slip carries no couple), and
-      // the couple stays the one at local's slips.
-      std::vector<std::size_t> sides(body.size());
-      for (std::size_t k = 0; k < body.size(); ++k)
-        sides[k] = body[k][1] > 0.0 ? 0 : body[k][1] < 0.0 ? 1 : 2;
+      // A skid turn carried by local equilibrium: each line of wheels (those at one lateral
+      // offset) pulls what local equilibrium has it pull, so that the pulls' couple is local's,
+      // at the least power for the line; local's slips are the candidate (a common slip carries
+      // no couple), and the couple stays the one at local's slips.
+      std::vector<double> offsets;
+      std::vector<std::size_t> lines(body.size());
+      for (std::size_t k = 0; k < body.size(); ++k) {
+        const auto at = std::find(offsets.begin(), offsets.end(), body[k][1]);
+        lines[k] = static_cast<std::size_t>(at - offsets.begin());
+        if (at == offsets.end()) offsets.push_back(body[k][1]);
+      }
       solved = detail::solve_optimal(contacts, wheel_models, o.performance, speeds.ground,
-                                     spin_radius, w.motor ? &*w.motor : nullptr, {solved}, sides);
+                                     spin_radius, w.motor ? &*w.motor : nullptr, {solved}, lines);
     }
     if (solved.stuck) {
       // Against what: the weight's component along the contacts.

@@ -759,9 +759,24 @@ WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels&
   };
   WheelSlips out;
   out.slip.assign(cs.size(), 0.0);
+  // A group with no wheel on the ground (a line of wheels in the air) has nothing to balance.
+  std::erase_if(balances, [](const Group& group) { return group.wheels.empty(); });
   bool found = !balances.empty();
-  for (const Group& group : balances)
-    found = sampled_optimum(group, out.slip) && found;
+  // With groups, a group whose least power already pulls more than it needs (a closed-form
+  // inner side, which cannot brake) keeps the best candidate's slips, as local equilibrium
+  // does; the others are still optimised.
+  std::vector<bool> kept(balances.size(), false);
+  for (std::size_t n = 0; n < balances.size(); ++n) {
+    if (sampled_optimum(balances[n], out.slip)) continue;
+    if (!groups.empty() && best) {
+      for (const std::size_t k : balances[n].wheels)
+        out.slip[k] = best->slip[k];
+      kept[n] = true;
+    } else {
+      found = false;
+    }
+  }
+  if (std::all_of(kept.begin(), kept.end(), [](bool b) { return b; })) found = false;
   // Newton's method on Lagrange's conditions P_k'(i_k) = lambda F_k'(i_k), sum F_k = required,
   // a balance at a time from the best answer so far (derivatives by central differences): the
   // system is an arrow, solved in closed form; then the balance met exactly along the last
@@ -859,8 +874,8 @@ WheelSlips solve_optimal(const std::vector<DriveContact>& cs, const WheelModels&
   if (start) {
     newton.slip = *start;
     polished = !balances.empty();
-    for (const Group& group : balances)
-      polished = polish(group, newton.slip) && polished;
+    for (std::size_t n = 0; n < balances.size(); ++n)
+      if (!(found && kept[n])) polished = polish(balances[n], newton.slip) && polished;
   }
   if (polished) {
     const auto p = power_of(newton.slip);

@@ -335,9 +335,10 @@ struct StepWheels {
 /// With `groups` (a group number per contact), one balance a group instead: its wheels pull
 /// the sum of their local-equilibrium needs (closed form: own, undriven share and turn share;
 /// slip wheels: slope share and turn share), each group's multiplier its own. A skid turn's
-/// sides are the groups, so that the turning couple is carried as local equilibrium carries it
-/// (equal pulls about each side's line) at the least power; the solution's `need` are those
-/// needs. The candidates must carry it too.
+/// lines of wheels (one lateral offset each) are the groups, so that the pulls' couple is local
+/// equilibrium's at the least power; the solution's `need` are those needs. The candidates must
+/// carry it too. A group whose least power already pulls more than its needs (a closed-form
+/// inner side, which cannot brake) keeps the best candidate's slips.
 [[nodiscard]] WheelSlips solve_optimal(const std::vector<DriveContact>& cs,
                                        const WheelModels& models, const PerformanceOptions& o,
                                        const std::vector<double>& ground, double spin_radius,

@@ -23,6 +23,8 @@ struct LargeAllocator {
   LargeAllocator() = default;
   template <class U>
   explicit LargeAllocator(const LargeAllocator<U>& /*other*/) noexcept {}
+  static_assert(alignof(T) <= __STDCPP_DEFAULT_NEW_ALIGNMENT__,
+                "large_allocate aligns as operator new does, or to 2 MiB");
   [[nodiscard]] T* allocate(std::size_t n) {
     if (n > static_cast<std::size_t>(-1) / sizeof(T)) throw std::bad_array_new_length();
     return static_cast<T*>(large_allocate(n * sizeof(T)));

@@ -99,9 +99,9 @@ struct UniformCurve {
     k = k < last ? k : last - 1;
     return {k, u - static_cast<double>(k)};
   }
-  /// The value of `v` there.
+  /// The value of `v` there (exactly a node's value at f = 0 or 1).
   [[nodiscard]] static double value(const double* v, Place p) {
-    return v[p.k] + p.f * (v[p.k + 1] - v[p.k]);
+    return (1.0 - p.f) * v[p.k] + p.f * v[p.k + 1];
   }
 
   /// The value at `t` >= 0 (the front's below 0).
