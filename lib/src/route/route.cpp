@@ -138,7 +138,6 @@ std::vector<Move> moves_of(const GridGeometry& g, int connectivity) {
 // detail::UniformCurve arithmetic on the same nodes, with constants tabulated as curves.
 struct Limits {
   double tan_up = 0.0, tan_down = 0.0, tan_roll = 0.0;
-  bool ok = false;
   struct Curves {
     double inv_step = 0.0;
     std::size_t last = 0;
@@ -168,7 +167,6 @@ class Search {
       : map_(map), o_(o), moves_(moves_of(map.geometry, o.connectivity)) {
     for (const CostTable& t : map.tables) {
       Limits l;
-      l.ok = t.level_ok;
       l.tan_up = std::tan(t.max_pitch);
       l.tan_down = std::tan(t.max_descent);
       l.tan_roll = std::tan(t.max_roll);

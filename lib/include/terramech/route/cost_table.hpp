@@ -155,7 +155,8 @@ struct CostTable {
   [[nodiscard]] double min_cost_per_metre(RouteCost cost) const;
 };
 
-// Inline, as the route search calls them for every piece of every move.
+// The table's curves through detail::UniformCurve, the arithmetic the route search uses on
+// its own copy of them (route.cpp), so that both give the same values.
 
 inline double CostTable::roll_limit_tan(double tan_pitch, double tan_max_roll) const {
   if (up_side_tan.empty()) return tan_max_roll;
