@@ -27,6 +27,9 @@ add_executable(terramech_cli
   terrain_render.cpp
 )
 set_target_properties(terramech_cli PROPERTIES OUTPUT_NAME terramech CXX_EXTENSIONS OFF)
+if(TERRAMECH_UNITY_BUILD)
+  set_target_properties(terramech_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+endif()
 target_link_libraries(terramech_cli PRIVATE terramech::terramech CLI11::CLI11 fmt::fmt-header-only
   terramech_warnings)
 target_compile_definitions(terramech_cli PRIVATE

@@ -16,6 +16,7 @@
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/soil/soil_database.hpp"
+#include "terramech/units/angle.hpp"
 #include "terramech/vehicle/provenance.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 #include "terramech/vehicle/vehicle_json.hpp"
@@ -49,8 +50,6 @@ std::string running_gear(const Vehicle& v) {
   }
   return std::to_string(v.legs->count) + " legs";
 }
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string grousers_text(const Grousers& g) {
   if (g.count == 0) return "none";
@@ -98,7 +97,8 @@ std::string vehicle_text(const Vehicle& v) {
     const Steering& st = *v.steering;
     out += std::string("  steering   ") + steering_word(st.kind);
     if (st.max_steer_angle) {
-      out += ", inner wheel up to " + format_number(*st.max_steer_angle / kDeg) + " deg";
+      out += ", inner wheel up to " +
+             format_number(*st.max_steer_angle / units::kRadiansPerDegree) + " deg";
     }
     if (st.lateral_resistance_coefficient) {
       out +=

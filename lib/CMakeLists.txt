@@ -136,6 +136,14 @@ add_custom_command(OUTPUT ${terramech_embedded}
   COMMENT "Embedding three.js for the 3-D views")
 target_sources(terramech PRIVATE ${terramech_embedded})
 add_library(terramech::terramech ALIAS terramech)
+if(TERRAMECH_UNITY_BUILD)
+  set_target_properties(terramech PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 16)
+  # GCC 12 at -O3 reports false -Warray-bounds (the first emplace_back into nlohmann's
+  # ordered_map) and -Wfree-nonheap-object (a std::vector's delete) once these two are inlined
+  # beside their batch's neighbours; they compile on their own, where it does not.
+  set_source_files_properties(src/models/curve_document.cpp src/validation/fit.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+endif()
 target_compile_features(terramech PUBLIC cxx_std_20)
 set_target_properties(terramech PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON
   EXPORT_NAME terramech)

@@ -101,6 +101,16 @@ add_test(NAME library_layering
 add_test(NAME soil_schema_one_table
   COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -P
     ${CMAKE_CURRENT_SOURCE_DIR}/check_soil_schema.cmake)
+# No two files of the library or of the tool define one name in their anonymous namespaces, as
+# their unity batches (TERRAMECH_UNITY_BUILD) would join them.
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME unity_names_unique
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_unity_names.py
+      ${PROJECT_SOURCE_DIR})
+  add_test(NAME unity_names_self_test
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_unity_names.py --self-test)
+endif()
 
 # The man page and the bash completion the build writes beside the tool (not without help2man,
 # when the man page is skipped: cli/CMakeLists.txt).

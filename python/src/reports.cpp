@@ -27,6 +27,7 @@
 #include "terramech/synthesis/study.hpp"
 #include "terramech/synthesis/synthesis.hpp"
 #include "terramech/synthesis/synthesis_report.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech::python {
 
@@ -92,7 +93,6 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
     a.soils.push_back(resolve_soil(soil, soil_dir));
   }
   if (a.soils.empty()) throw InputError("soil: give at least one soil");
-  constexpr double kDeg = std::numbers::pi / 180.0;
   auto add_slope = [&a](const py::handle& s) {
     if (py::isinstance<py::bool_>(s) ||
         py::isinstance(s, py::module_::import("numpy").attr("bool_"))) {
@@ -104,7 +104,7 @@ ReportArguments report_arguments(const py::object& vehicle, const py::object& so
     } catch (const py::cast_error&) {
       throw InputError("slope: must be a number or a list of numbers [rad]");
     }
-    if (!(x >= 0.0 && x <= 80.0 * kDeg)) {
+    if (!(x >= 0.0 && x <= 80.0 * units::kRadiansPerDegree)) {
       throw InputError("slope: must be in [0, 1.396] rad (0 to 80 deg, uphill), got " +
                        number_text(x));
     }

@@ -40,8 +40,8 @@ std::string logical(std::string key) {
 
 // Sets the inputs of `table` from the keys of mapping `node` (read through `f`), except those
 // in `skip`; a key the table lacks is left for f.finish() to report with the nearest name.
-void fill(detail::Fields& f, const YAML::Node& node, const Fields& table,
-          const std::vector<std::string>& skip) {
+void fill_fields(detail::Fields& f, const YAML::Node& node, const Fields& table,
+                 const std::vector<std::string>& skip) {
   if (!node.IsMap()) return;
   for (const auto& item : node) {
     const std::string key = item.first.as<std::string>();
@@ -142,7 +142,7 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
       c.site.soil_rules = c.soil_map;
     }
     c.site.soil_dir = soil_dir;
-    fill(s, root["sites"], fields(c.site), {"count", "seed", "soil_map", "soil-map"});
+    fill_fields(s, root["sites"], fields(c.site), {"count", "seed", "soil_map", "soil-map"});
     std::vector<std::string> known = keys_of(fields(c.site));
     std::erase(known, "soil_dir");
     s.finish(known);
@@ -286,7 +286,7 @@ Campaign campaign_from(const YAML::Node& root, const std::string& origin,
   }
   if (root["settings"]) {
     detail::Fields s = f.section("settings");
-    fill(s, root["settings"], fields(c.evaluation), {});
+    fill_fields(s, root["settings"], fields(c.evaluation), {});
     s.finish(keys_of(fields(c.evaluation)));
   }
   f.finish();
@@ -868,7 +868,7 @@ std::string what_line(const Campaign& c, std::size_t tasks) {
 }
 
 // "5 m,5 m" as "(5 m, 5 m)".
-std::string point_text(const std::string& p) {
+std::string campaign_point_text(const std::string& p) {
   const std::size_t comma = p.find(',');
   return comma == std::string::npos ? p
                                     : "(" + p.substr(0, comma) + ", " + p.substr(comma + 1) + ")";
@@ -878,13 +878,14 @@ std::string task_line(const Campaign& c) {
   const CampaignTask& t = c.task;
   std::string s = "task: ";
   if (t.route) {
-    s += "route (least " + t.cost + ") from " + point_text(t.from) + " to " + point_text(t.to);
+    s += "route (least " + t.cost + ") from " + campaign_point_text(t.from) + " to " +
+         campaign_point_text(t.to);
     for (const std::string& v : t.via)
-      s += " via " + point_text(v);
+      s += " via " + campaign_point_text(v);
     s += " (a point in a no-go cell moved up to " + t.snap + ")";
     s += t.drive ? ", then a drive along it" : ", not driven";
   } else {
-    s += "drive from " + point_text(t.from) + " for " + t.distance +
+    s += "drive from " + campaign_point_text(t.from) + " for " + t.distance +
          (t.heading.empty() ? "" : " heading " + t.heading);
   }
   return s;

@@ -57,7 +57,7 @@ std::vector<std::uint16_t> read_passes(const std::string& path, const GridGeomet
   return out;
 }
 
-DriveOptions options_of(const DriveInputs& o, const Vehicle& v, const RoutePlan* plan_in) {
+DriveOptions drive_options(const DriveInputs& o, const Vehicle& v, const RoutePlan* plan_in) {
   DriveOptions d;
   const int stops =
       !o.distance.empty() + !o.duration.empty() + !o.waypoints.empty() + !o.route.empty();
@@ -272,7 +272,7 @@ DriveRun drive(DriveInputs o) {
   } else if (!o.route.empty()) {
     plan = read_route_plan(o.route);
   }
-  run.options = options_of(o, run.vehicle, plan ? &*plan : nullptr);
+  run.options = drive_options(o, run.vehicle, plan ? &*plan : nullptr);
   run.options.on_step = o.on_step;
   run.dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
   if (!o.passes_in.empty()) run.options.prior_passes = read_passes(o.passes_in, run.dem.geometry);

@@ -23,10 +23,10 @@
 namespace terramech::app {
 namespace {
 
-const std::array<QuantityKind, 3> kKinds = {QuantityKind::force, QuantityKind::torque,
-                                            QuantityKind::length};
+const std::array<QuantityKind, 3> kQuantityKinds = {QuantityKind::force, QuantityKind::torque,
+                                                    QuantityKind::length};
 
-std::string trim(const std::string& s) {
+std::string trimmed_key(const std::string& s) {
   const auto a = s.find_first_not_of(" \t");
   if (a == std::string::npos) return "";
   return s.substr(a, s.find_last_not_of(" \t") - a + 1);
@@ -37,7 +37,7 @@ std::vector<std::string> parse_keys(const std::string& text) {
   std::istringstream in(text);
   std::string key;
   while (std::getline(in, key, ',')) {
-    key = trim(key);
+    key = trimmed_key(key);
     if (key.empty()) {
       throw InputError(spelled("--params") + ": an empty key in \"" + one_line(text) +
                        "\" (give KEY,KEY,..., e.g. shear.friction_angle,bekker.k_phi)");
@@ -177,7 +177,8 @@ FitRun fit(FitInputs o, const std::string& output,
   }
   for (const auto& [name, value] : parse_assignments(o.errors)) {
     const std::size_t q = quantity_index(name);
-    opts.errors[q] = option_in_range(spelled("--error") + " " + name, value, kKinds[q], 0.0, 1e9);
+    opts.errors[q] =
+        option_in_range(spelled("--error") + " " + name, value, kQuantityKinds[q], 0.0, 1e9);
   }
   const std::filesystem::path soil_path = find_soil_path(o.soil);
   note_input(o.data);

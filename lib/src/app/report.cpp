@@ -12,6 +12,7 @@
 #include "terramech/io/json.hpp"
 #include "terramech/io/message.hpp"
 #include "terramech/rocks/rock_site.hpp"
+#include "terramech/units/angle.hpp"
 #include "terramech/vehicle/vehicle_file.hpp"
 
 namespace terramech::app {
@@ -271,10 +272,9 @@ ReportRequest make_report_request(const ReportInputs& given, Vehicle vehicle,
     for (const auto& s : o.soils)
       request.soils.push_back(find_soil(s, o.soil_dir));
   }
-  constexpr double kDeg = std::numbers::pi / 180.0;
   request.slopes = parse_values(spelled("--slope"), o.slope, QuantityKind::angle, 100000);
   for (const double s : request.slopes) {
-    if (!(s >= 0.0 && s <= 80.0 * kDeg)) {
+    if (!(s >= 0.0 && s <= 80.0 * units::kRadiansPerDegree)) {
       throw InputError(spelled("--slope") + ": must be in [0, 80] deg (uphill), got \"" + o.slope +
                        "\"");
     }

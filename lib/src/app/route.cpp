@@ -18,7 +18,7 @@ namespace terramech::app {
 namespace {
 
 // "X,Y" in metres (units allowed on each) of option `option`.
-std::array<double, 2> parse_point(const std::string& option, const std::string& text) {
+std::array<double, 2> parse_route_point(const std::string& option, const std::string& text) {
   const std::size_t comma = text.find(',');
   if (comma == std::string::npos || text.find(',', comma + 1) != std::string::npos) {
     throw InputError(spelled(option) +
@@ -107,10 +107,10 @@ RouteRun route(RouteInputs o) {
   check(fields(o));
   if (!o.dem) note_input(o.terrain);
   if (!o.rocks_csv.empty()) note_input(o.rocks_csv);
-  std::vector<std::array<double, 2>> points{parse_point("--from", o.from)};
+  std::vector<std::array<double, 2>> points{parse_route_point("--from", o.from)};
   for (const std::string& v : o.via)
-    points.push_back(parse_point("--via", v));
-  points.push_back(parse_point("--to", o.to));
+    points.push_back(parse_route_point("--via", v));
+  points.push_back(parse_route_point("--to", o.to));
   RouteRun run;
   run.dem = o.dem ? std::move(*o.dem) : read_dem(o.terrain);
   const HeightGrid& dem = run.dem;

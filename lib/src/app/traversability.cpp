@@ -12,7 +12,7 @@
 namespace terramech::app {
 namespace {
 
-TraversabilityOptions options_of(const TraversabilityInputs& o, const Vehicle& v) {
+TraversabilityOptions traversability_options(const TraversabilityInputs& o, const Vehicle& v) {
   TraversabilityOptions t;
   apply_evaluation_inputs(o.evaluation, v, t.performance);
   if (!o.baseline.empty()) {
@@ -64,7 +64,7 @@ TraversabilityRun traversability(TraversabilityInputs o) {
   run.dem = o.grid ? std::move(*o.grid) : read_dem(o.dem);
   const HeightGrid& dem = run.dem;
   run.vehicle = find_vehicle(o.vehicle, o.vehicle_dir);
-  run.options = options_of(o, run.vehicle);
+  run.options = traversability_options(o, run.vehicle);
   const SoilsOnGrid on = soils_on(o.soil, dem.geometry, "terrain traversability");
   std::vector<Rock> rocks;
   if (!o.rocks_csv.empty()) {

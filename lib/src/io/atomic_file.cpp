@@ -12,13 +12,15 @@
 #include <cstring>
 #include <streambuf>
 
+#include "io/directory_sync.hpp"
 #include "io/failpoint.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/message.hpp"
 
 namespace terramech {
 namespace fs = std::filesystem;
-namespace {
+// Not in the anonymous namespace: AtomicFile::Impl, a class with linkage, holds one.
+namespace detail {
 
 // A stream buffer over a file descriptor that remembers the first write error.
 class FdBuffer : public std::streambuf {
@@ -70,6 +72,9 @@ void fsync_directory(const fs::path& dir) {
     ::close(fd);
   }
 }
+
+}  // namespace detail
+namespace {
 
 bool starts_with(const std::string& s, const char* head) {
   return s.rfind(head, 0) == 0;
@@ -140,7 +145,7 @@ struct AtomicFile::Impl {
   fs::path target;     // the file replaced (a link's target), or the device written into
   fs::path temporary;  // empty when writing into a device
   int fd = -1;
-  std::unique_ptr<FdBuffer> buffer;
+  std::unique_ptr<detail::FdBuffer> buffer;
   std::unique_ptr<std::ostream> out;
   bool committed = false;
 
@@ -219,7 +224,7 @@ AtomicFile::AtomicFile(const fs::path& path, std::string option) : impl_(std::ma
       m.fail(std::strerror(e));
     }
   }
-  m.buffer = std::make_unique<FdBuffer>(m.fd);
+  m.buffer = std::make_unique<detail::FdBuffer>(m.fd);
   m.out = std::make_unique<std::ostream>(m.buffer.get());
 }
 
@@ -256,7 +261,7 @@ void AtomicFile::commit() {
       m.discard();
       m.fail(std::strerror(error));
     }
-    fsync_directory(m.target.parent_path());
+    detail::fsync_directory(m.target.parent_path());
   }
   m.committed = true;
 }

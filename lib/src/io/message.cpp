@@ -90,4 +90,11 @@ std::string one_line(std::string_view text) {
   return out;
 }
 
+std::string quoted_line(std::string_view text) {
+  std::string out = "\"";
+  out += one_line(text);
+  out += '"';
+  return out;
+}
+
 }  // namespace terramech

@@ -20,7 +20,7 @@ std::string_view orbit_controls_js();
 namespace {
 
 // `v` as JavaScript: 7 significant digits (single precision, what WebGL draws with).
-std::string number(double v) {
+std::string js_number(double v) {
   return std::isfinite(v) ? fmt::format("{:.7g}", v) : std::string("0");
 }
 
@@ -28,7 +28,7 @@ std::string numbers(const std::vector<double>& values) {
   std::string out = "[";
   for (std::size_t i = 0; i < values.size(); ++i) {
     if (i > 0) out += ',';
-    out += number(values[i]);
+    out += js_number(values[i]);
   }
   out += ']';
   return out;
@@ -67,18 +67,18 @@ std::string scene_data(const Scene& s) {
   const SceneTerrain& t = s.terrain;
   std::string d;
   cat(d, "{terrain:{columns:", std::to_string(t.columns), ",rows:", std::to_string(t.rows),
-      ",cellX:", number(t.cell_x), ",cellY:", number(t.cell_y), ",yOffset:", number(t.y_offset),
-      ",heights:\"", float_base64(t.heights), "\",rgb:\"",
+      ",cellX:", js_number(t.cell_x), ",cellY:", js_number(t.cell_y),
+      ",yOffset:", js_number(t.y_offset), ",heights:\"", float_base64(t.heights), "\",rgb:\"",
       base64(std::string(reinterpret_cast<const char*>(t.rgb.data()), t.rgb.size())), "\"}");
   if (s.rover) {
     const SceneRover& r = *s.rover;
-    cat(d, ",rover:{length:", number(r.length), ",width:", number(r.width),
-        ",height:", number(r.height), ",clearance:", number(r.clearance),
-        ",wheelRadius:", number(r.wheel_radius), ",wheelWidth:", number(r.wheel_width),
+    cat(d, ",rover:{length:", js_number(r.length), ",width:", js_number(r.width),
+        ",height:", js_number(r.height), ",clearance:", js_number(r.clearance),
+        ",wheelRadius:", js_number(r.wheel_radius), ",wheelWidth:", js_number(r.wheel_width),
         ",wheels:[");
     for (std::size_t k = 0; k < r.wheels.size(); ++k) {
       if (k > 0) d += ',';
-      cat(d, "[", number(r.wheels[k][0]), ",", number(r.wheels[k][1]), "]");
+      cat(d, "[", js_number(r.wheels[k][0]), ",", js_number(r.wheels[k][1]), "]");
     }
     d += "]}";
   }
@@ -116,8 +116,8 @@ std::string scene_data(const Scene& s) {
   d += "],scale:[";
   for (std::size_t k = 0; k < kViridisStops.size(); ++k) {
     if (k > 0) d += ',';
-    cat(d, "[", number(kViridisStops[k][0]), ",", number(kViridisStops[k][1]), ",",
-        number(kViridisStops[k][2]), "]");
+    cat(d, "[", js_number(kViridisStops[k][0]), ",", js_number(kViridisStops[k][1]), ",",
+        js_number(kViridisStops[k][2]), "]");
   }
   d += "]}";
   return d;

@@ -13,13 +13,13 @@
 namespace terramech {
 namespace {
 
-struct Column {
+struct TestColumn {
   std::string_view name;
   QuantityKind kind;
   bool required;
 };
 
-constexpr std::array<Column, 11> kColumns{{
+constexpr std::array<TestColumn, 11> kTestColumns{{
     {"diameter", QuantityKind::length, true},
     {"width", QuantityKind::length, true},
     {"load", QuantityKind::force, true},
@@ -33,19 +33,19 @@ constexpr std::array<Column, 11> kColumns{{
     {"sinkage", QuantityKind::length, false},
 }};
 
-std::string trim(std::string_view s) {
+std::string trim_cell(std::string_view s) {
   const auto a = s.find_first_not_of(" \t\r");
   if (a == std::string_view::npos) return "";
   const auto b = s.find_last_not_of(" \t\r");
   return std::string(s.substr(a, b - a + 1));
 }
 
-std::vector<std::string> split(const std::string& line) {
+std::vector<std::string> split_cells(const std::string& line) {
   std::vector<std::string> out;
   std::string cell;
   std::istringstream in(line);
   while (std::getline(in, cell, ','))
-    out.push_back(trim(cell));
+    out.push_back(trim_cell(cell));
   if (!line.empty() && line.back() == ',') out.emplace_back();
   return out;
 }
@@ -66,13 +66,13 @@ struct HeaderCell {
 HeaderCell parse_header_cell(const std::string& cell, const std::string& where) {
   const auto open = cell.find('[');
   const auto close = cell.rfind(']');
-  const std::string name = trim(cell.substr(0, open));
+  const std::string name = trim_cell(cell.substr(0, open));
   std::string allowed;
-  for (const auto& c : kColumns)
+  for (const auto& c : kTestColumns)
     allowed += (allowed.empty() ? "" : ", ") + std::string(c.name);
-  const auto it = std::find_if(kColumns.begin(), kColumns.end(),
-                               [&](const Column& c) { return c.name == name; });
-  if (it == kColumns.end()) {
+  const auto it = std::find_if(kTestColumns.begin(), kTestColumns.end(),
+                               [&](const TestColumn& c) { return c.name == name; });
+  if (it == kTestColumns.end()) {
     throw InputError(where + ": unknown column \"" + name + "\" (allowed: " + allowed + ")");
   }
   if (open == std::string::npos || close == std::string::npos || close < open) {
@@ -81,8 +81,8 @@ HeaderCell parse_header_cell(const std::string& cell, const std::string& where) 
         (it->kind == QuantityKind::dimensionless ? std::string("-") : unit_of_example(it->kind)) +
         "]\"");
   }
-  return {static_cast<std::size_t>(it - kColumns.begin()),
-          trim(cell.substr(open + 1, close - open - 1))};
+  return {static_cast<std::size_t>(it - kTestColumns.begin()),
+          trim_cell(cell.substr(open + 1, close - open - 1))};
 }
 
 // The value of `cell` in the unit `unit` of its column, in SI.
@@ -127,29 +127,29 @@ WheelTests parse_wheel_tests(std::string_view text, const std::string& origin) {
   while (std::getline(in, line)) {
     ++number;
     const std::string where_line = origin + ":" + std::to_string(number);
-    const std::string t = trim(line);
+    const std::string t = trim_cell(line);
     if (t.empty()) continue;
     if (t.front() == '#') {
-      tests.comments.push_back(trim(std::string_view(t).substr(1)));
+      tests.comments.push_back(trim_cell(std::string_view(t).substr(1)));
       continue;
     }
-    const auto cells = split(t);
+    const auto cells = split_cells(t);
     if (header.empty()) {
-      std::vector<bool> seen(kColumns.size(), false);
+      std::vector<bool> seen(kTestColumns.size(), false);
       for (std::size_t c = 0; c < cells.size(); ++c) {
         const auto h =
             parse_header_cell(cells[c], where_line + ": column " + std::to_string(c + 1));
         if (seen[h.column]) {
-          throw InputError(where_line + ": column \"" + std::string(kColumns[h.column].name) +
+          throw InputError(where_line + ": column \"" + std::string(kTestColumns[h.column].name) +
                            "\" appears twice");
         }
         seen[h.column] = true;
         header.push_back(h);
       }
-      for (std::size_t k = 0; k < kColumns.size(); ++k) {
-        if (kColumns[k].required && !seen[k]) {
+      for (std::size_t k = 0; k < kTestColumns.size(); ++k) {
+        if (kTestColumns[k].required && !seen[k]) {
           throw InputError(where_line + ": missing required column \"" +
-                           std::string(kColumns[k].name) +
+                           std::string(kTestColumns[k].name) +
                            "\" (required: diameter, width, load, slip)");
         }
       }
@@ -167,7 +167,7 @@ WheelTests parse_wheel_tests(std::string_view text, const std::string& origin) {
     WheelTestPoint p;
     p.line = number;
     for (std::size_t c = 0; c < cells.size(); ++c) {
-      const Column& col = kColumns[header[c].column];
+      const TestColumn& col = kTestColumns[header[c].column];
       const std::string where = where_line + ": " + std::string(col.name);
       if (cells[c].empty()) {
         if (col.required) throw InputError(where + ": required, got an empty cell");

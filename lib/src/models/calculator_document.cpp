@@ -12,6 +12,7 @@
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/io/text_table.hpp"
 #include "terramech/soil/soil_schema.hpp"
+#include "terramech/units/angle.hpp"
 #include "terramech/vehicle/vehicle.hpp"
 
 namespace terramech {
@@ -208,7 +209,7 @@ std::vector<std::size_t> drawn_stresses(std::size_t n) {
 }
 
 // The figure with key `key` at point `p`, if the model gives it.
-const CalculatorFigure* figure(const CalculatorPoint& p, const std::string& key) {
+const CalculatorFigure* find_figure(const CalculatorPoint& p, const std::string& key) {
   for (const CalculatorFigure& f : p.figures) {
     if (f.key == key && !f.absent) return &f;
   }
@@ -259,13 +260,13 @@ std::string calculator_html(const CalculatorOutput& out) {
         {"torque", "Torque against slip"},
         {"sinkage", "Sinkage against slip"}};
     for (const auto& [key, title] : plots) {
-      const CalculatorFigure* f0 = figure(first, key);
+      const CalculatorFigure* f0 = find_figure(first, key);
       if (f0 == nullptr) continue;
       io::PlotSpec spec{title, "slip [-]", f0->label + " [" + f0->unit + "]", {}};
       spec.legend = false;
       io::PlotSeries series{f0->label, {}};
       for (const CalculatorPoint& p : out.points) {
-        const CalculatorFigure* f = figure(p, key);
+        const CalculatorFigure* f = find_figure(p, key);
         series.points.push_back({p.slip, f != nullptr ? f->value : 0.0, f != nullptr});
       }
       spec.series.push_back(std::move(series));
@@ -287,15 +288,14 @@ std::string calculator_html(const CalculatorOutput& out) {
         "Normal stress around the rim", "angle theta [deg]", "normal stress sigma [kPa]", {}};
     io::PlotSpec shear{
         "Shear stress around the rim", "angle theta [deg]", "shear stress tau [kPa]", {}};
-    constexpr double kDeg = 180.0 / std::numbers::pi;
     for (const std::size_t k : drawn) {
       const CalculatorStresses& c = out.stresses[k];
       if (c.stresses.empty()) continue;
       io::PlotSeries n{"slip " + format_number(c.slip, 4), {}};
       io::PlotSeries t = n;
       for (const RimStress& r : c.stresses) {
-        n.points.push_back({r.angle * kDeg, r.normal / 1e3, true});
-        t.points.push_back({r.angle * kDeg, r.shear / 1e3, true});
+        n.points.push_back({r.angle * units::kDegreesPerRadian, r.normal / 1e3, true});
+        t.points.push_back({r.angle * units::kDegreesPerRadian, r.shear / 1e3, true});
       }
       // The marked angles are points of the curve: theta_2 first, theta_1 last, theta_m the
       // point at that angle (where the two sides meet).
@@ -304,8 +304,8 @@ std::string calculator_html(const CalculatorOutput& out) {
             return std::abs(a.angle - c.angles.theta_m) < std::abs(b.angle - c.angles.theta_m);
           });
       for (const RimStress* r : {&c.stresses.front(), &*at_theta_m, &c.stresses.back()}) {
-        n.marks.push_back({r->angle * kDeg, r->normal / 1e3, true});
-        t.marks.push_back({r->angle * kDeg, r->shear / 1e3, true});
+        n.marks.push_back({r->angle * units::kDegreesPerRadian, r->normal / 1e3, true});
+        t.marks.push_back({r->angle * units::kDegreesPerRadian, r->shear / 1e3, true});
       }
       normal.series.push_back(std::move(n));
       shear.series.push_back(std::move(t));

@@ -7,11 +7,10 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/numerics/root.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 double signed_saturation(double tau_max, double j, double k) {
   const double t = tau_max * (1.0 - std::exp(-std::abs(j) / k));
@@ -23,8 +22,8 @@ double signed_saturation(double tau_max, double j, double k) {
 LateralForceSoil ishigami_2007_soil() {
   LateralForceSoil s;
   s.cohesion = 800.0;
-  s.phi = 37.2 * kDeg;
-  s.destructive_angle = 26.4 * kDeg;
+  s.phi = 37.2 * units::kRadiansPerDegree;
+  s.destructive_angle = 26.4 * units::kRadiansPerDegree;
   s.k_c = 1.37e3;
   s.k_phi = 8.14e5;
   s.n = 1.0;
@@ -107,7 +106,7 @@ LateralForces lateral_forces(const LateralForceSoil& s, double radius, double wi
   }
   if (!(std::abs(beta) < 0.5 * std::numbers::pi)) {
     throw InputError("slip-angle wheel: slip angle must be in (-90, 90) deg, got " +
-                     format_number(beta / kDeg) + " deg");
+                     format_number(beta / units::kRadiansPerDegree) + " deg");
   }
   const auto residual = [&](double t) {
     return lateral_forces_at(s, radius, width, slip, beta, t, tolerance).vertical - load;

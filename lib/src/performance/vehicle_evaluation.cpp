@@ -9,6 +9,7 @@
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
 #include "terramech/numerics/root.hpp"
+#include "terramech/units/angle.hpp"
 #include "terramech/vehicle/motor.hpp"
 
 // The public vehicle evaluations: options checked once, then the closed form or the
@@ -16,8 +17,6 @@
 // and the maximum slope over either.
 namespace terramech {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 void check(bool ok, const char* field, const char* allowed, double value) {
   if (!ok) {
@@ -67,7 +66,7 @@ bool slip_dependent_wheels(const Vehicle& v, const PerformanceOptions& o) {
 
 void validate(const PerformanceOptions& o) {
   check(o.slope >= 0.0 && o.slope < 0.5 * std::numbers::pi, "slope", "in [0, 90) deg",
-        o.slope / kDeg);
+        o.slope / units::kRadiansPerDegree);
   if (o.slip) check(*o.slip >= 0.0 && *o.slip <= 1.0, "slip", "in [0, 1]", *o.slip);
   check(o.slip_limit > 0.0 && o.slip_limit < 1.0, "slip_limit", "in (0, 1)", o.slip_limit);
   check(o.efficiency >= 1e-3 && o.efficiency <= 1.0, "efficiency", "in [0.001, 1]", o.efficiency);
@@ -132,8 +131,8 @@ MaxSlope largest_slope(const std::function<double(double)>& margin, int& evaluat
   double f_lo = counted(lo);
   if (!(f_lo >= 0.0)) return m;
   m.level_ok = true;
-  constexpr double kStep = 1.0 * kDeg;
-  constexpr double kTop = 80.0 * kDeg;
+  constexpr double kStep = 1.0 * units::kRadiansPerDegree;
+  constexpr double kTop = 80.0 * units::kRadiansPerDegree;
   for (int degrees = 1; degrees <= 80; ++degrees) {
     const double hi = degrees * kStep;
     const double f_hi = counted(hi);

@@ -229,7 +229,7 @@ double peak_from(const Setting& st) {
 }
 
 // The operating margin on this setting (operating_margin's definition).
-double margin_of(const Setting& st, const PerformanceOptions& o, bool each_only = false) {
+double setting_margin(const Setting& st, const PerformanceOptions& o, bool each_only = false) {
   bool any = false;
   for (const auto& w : st.l.wheels)
     any = any || driven_on_ground(w);
@@ -256,7 +256,8 @@ double margin_of(const Setting& st, const PerformanceOptions& o, bool each_only 
   return each_only || margin >= 0.0 ? margin : std::max(margin, together());
 }
 
-void fill(ElementResult& e, const WongReeceResult& r, double slip, double radius, double speed) {
+void fill_element(ElementResult& e, const WongReeceResult& r, double slip, double radius,
+                  double speed) {
   e.slip = slip;
   e.sinkage = r.sinkage;
   e.entry_angle = r.angles.theta_1;
@@ -328,7 +329,7 @@ void add_test_data_warnings(VehiclePerformance& p, const Setting& st, const Perf
 
 double operating_margin_wong_reece(const Vehicle& v, const SoilModel& soil,
                                    const PerformanceOptions& o, bool each_only) {
-  return margin_of(setting(v, soil, o), o, each_only);
+  return setting_margin(setting(v, soil, o), o, each_only);
 }
 
 VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel& soil,
@@ -359,7 +360,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   const Balance common = balance_of(f, PullShape::peaked, range, std::nullopt, root);
   // The margin (margin_of), whose common-equilibrium form is this peak, computed once.
   const bool any_driven = std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground);
-  const double margin = o.equilibrium == Equilibrium::local ? margin_of(st, o)
+  const double margin = o.equilibrium == Equilibrium::local ? setting_margin(st, o)
                         : (l.tipped || !any_driven)         ? -st.weight
                                                             : common.best;
   op.margin = margin;
@@ -395,7 +396,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
     e.gravitational_resistance = w.r_g;
     e.other_resistance = w.r_o;
     const auto r = w.slot.driven ? at(st.src, w, slips[k]) : st.towed[k];
-    fill(e, r, w.slot.driven ? slips[k] : 0.0, radius, o.speed);
+    fill_element(e, r, w.slot.driven ? slips[k] : 0.0, radius, o.speed);
     if (!e.on_ground) e.large_sinkage = false;
     apply_clearance(v, e);
     if (e.driven && e.on_ground) {

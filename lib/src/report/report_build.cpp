@@ -5,6 +5,7 @@
 #include "terramech/error.hpp"
 #include "terramech/models/soil_model.hpp"
 #include "terramech/report/report.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 
@@ -105,7 +106,6 @@ Report build_report(const ReportRequest& request) {
 
 SoilCurves soil_curves(const Vehicle& vehicle, const SoilModel& model,
                        const PerformanceOptions& options, const std::vector<double>& slopes) {
-  constexpr double kDeg = std::numbers::pi / 180.0;
   SoilCurves c;
   const double w = weight(vehicle);
   PerformanceOptions o = options;
@@ -130,11 +130,11 @@ SoilCurves soil_curves(const Vehicle& vehicle, const SoilModel& model,
   // Over the requested slopes (issue 32: a report asked to 20 deg was plotted to 30).
   double top_deg = 1.0;
   for (const double slope : slopes)
-    top_deg = std::max(top_deg, slope / kDeg);
+    top_deg = std::max(top_deg, slope / units::kRadiansPerDegree);
   const int top = static_cast<int>(std::floor(top_deg + 1e-9));
   for (int step = 0; step <= top; ++step) {
     const double deg = step;
-    o.slope = deg * kDeg;
+    o.slope = deg * units::kRadiansPerDegree;
     o.slip.reset();
     c.drawbar_pull_vs_slope.push_back(
         {deg, drawbar_pull_at_slip(vehicle, model, o, o.slip_limit) / w, true});

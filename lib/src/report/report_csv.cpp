@@ -7,6 +7,7 @@
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/performance/verdict.hpp"
 #include "terramech/report/report.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
@@ -26,7 +27,6 @@ constexpr int kVehicleColumns = 17;
 }  // namespace
 
 std::string report_csv(const Report& r) {
-  constexpr double kDeg = std::numbers::pi / 180.0;
   std::ostringstream o;
   std::string soils;
   for (const auto& s : r.soils)
@@ -45,30 +45,30 @@ std::string report_csv(const Report& r) {
     const auto& t = p.totals;
     const auto& op = p.operating_point;
     const bool ok = !p.immobilised;
-    const bool f = (op.feasible || op.forced) && !p.immobilised;
+    const bool f = has_operating_figures(p);
     const bool power = f && !op.power_unbounded;
     const std::string status(status_name(terramech::status(p)));
-    o << r.vehicle.id << ',' << r.soils[c.soil].soil.id << ',' << cell(c.slope / kDeg) << ','
-      << cell(p.weight) << ',' << status << ',' << cell(t.compaction_resistance, ok) << ','
-      << cell(t.bulldozing_resistance, ok) << ',' << cell(t.gravitational_resistance) << ','
-      << cell(t.other_resistance) << ',' << cell(t.soil_thrust, ok) << ','
-      << cell(t.drawbar_pull, ok) << ',' << cell(t.drawbar_pull_to_weight, ok) << ','
-      << cell(t.max_drawbar_pull_to_weight, ok) << ',' << (op.feasible ? "true" : "false") << ','
-      << cell(op.slip, f) << ','
+    o << r.vehicle.id << ',' << r.soils[c.soil].soil.id << ','
+      << cell(c.slope / units::kRadiansPerDegree) << ',' << cell(p.weight) << ',' << status << ','
+      << cell(t.compaction_resistance, ok) << ',' << cell(t.bulldozing_resistance, ok) << ','
+      << cell(t.gravitational_resistance) << ',' << cell(t.other_resistance) << ','
+      << cell(t.soil_thrust, ok) << ',' << cell(t.drawbar_pull, ok) << ','
+      << cell(t.drawbar_pull_to_weight, ok) << ',' << cell(t.max_drawbar_pull_to_weight, ok) << ','
+      << (op.feasible ? "true" : "false") << ',' << cell(op.slip, f) << ','
       << cell(op.torque_per_driven_wheel.value_or(0), f && op.torque_per_driven_wheel) << ','
       << cell(op.mechanical_power, power) << ',' << cell(op.electrical_power, power) << ','
       << cell(op.energy_per_metre, power) << ',' << cell(op.shortfall, ok && !op.forced) << ','
-      << cell(r.soils[c.soil].max_slope.slope / kDeg) << ',' << (p.valid ? "true" : "false")
-      << ",vehicle" << std::string(9, ',') << '\n';
+      << cell(r.soils[c.soil].max_slope.slope / units::kRadiansPerDegree) << ','
+      << (p.valid ? "true" : "false") << ",vehicle" << std::string(9, ',') << '\n';
     // Each element's row at this case: the case's first five columns, then its own.
     for (const auto& e : p.elements) {
-      o << r.vehicle.id << ',' << r.soils[c.soil].soil.id << ',' << cell(c.slope / kDeg) << ','
-        << cell(p.weight) << ',' << status << std::string(kVehicleColumns + 1, ',')
-        << element_name(e) << ',' << (e.driven ? "true" : "false") << ',' << cell(e.normal_load)
-        << ',' << cell(e.sinkage, ok) << ',' << cell(e.compaction_resistance, ok) << ','
-        << cell(e.bulldozing_resistance, ok) << ',' << cell(e.max_soil_thrust, ok) << ','
-        << cell(e.soil_thrust, ok) << ',' << cell(e.slip, ok) << ','
-        << cell(e.torque, ok && e.has_torque) << '\n';
+      o << r.vehicle.id << ',' << r.soils[c.soil].soil.id << ','
+        << cell(c.slope / units::kRadiansPerDegree) << ',' << cell(p.weight) << ',' << status
+        << std::string(kVehicleColumns + 1, ',') << element_name(e) << ','
+        << (e.driven ? "true" : "false") << ',' << cell(e.normal_load) << ',' << cell(e.sinkage, ok)
+        << ',' << cell(e.compaction_resistance, ok) << ',' << cell(e.bulldozing_resistance, ok)
+        << ',' << cell(e.max_soil_thrust, ok) << ',' << cell(e.soil_thrust, ok) << ','
+        << cell(e.slip, ok) << ',' << cell(e.torque, ok && e.has_torque) << '\n';
     }
   }
   return o.str();

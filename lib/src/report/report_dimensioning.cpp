@@ -18,7 +18,7 @@ ReportDimensioning dimension_report(const Report& report, const DimensioningFact
       x = {b.torque.q[2], b.mean_torque.q[2], b.electrical_power.q[2], b.energy_per_metre.q[2],
            b.slip.q[2]};
       if (!b.torque.q[2] && !op.torque_per_driven_wheel && b.slip.q[2]) x[0] = x[1] = 0.0;
-    } else if ((op.feasible || op.forced) && !p.immobilised && !op.power_unbounded) {
+    } else if (has_operating_figures(p) && !op.power_unbounded) {
       const bool torque = op.torque_per_driven_wheel.has_value();
       x = {torque ? *op.torque_per_driven_wheel : 0.0, torque ? mean_driven_torque(p) : 0.0,
            op.electrical_power, op.energy_per_metre, op.slip};

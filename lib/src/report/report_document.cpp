@@ -6,6 +6,7 @@
 #include "terramech/models/test_data_wheel.hpp"
 #include "terramech/performance/verdict.hpp"
 #include "terramech/soil/soil_schema.hpp"
+#include "terramech/units/angle.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -15,8 +16,6 @@
 
 namespace terramech::detail {
 namespace {
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string or_dash(double v, bool ok) {
   return ok ? format_number(v) : "-";
@@ -87,12 +86,13 @@ std::string max_slope_line(const SoilSummary& s, const PerformanceOptions& o) {
   if (!s.max_slope.bounded) {
     return "Maximum climbable slope: above 80 deg (drawbar pull stays positive).";
   }
-  std::string line = "Maximum climbable slope: " + format_number(s.max_slope.slope / kDeg) +
-                     " deg (the best drawbar pull at or below the slip limit " +
-                     format_number(o.slip_limit) + " falls to zero there)";
+  std::string line =
+      "Maximum climbable slope: " + format_number(s.max_slope.slope / units::kRadiansPerDegree) +
+      " deg (the best drawbar pull at or below the slip limit " + format_number(o.slip_limit) +
+      " falls to zero there)";
   if (s.max_slope.each_balanced) {
     line += "; local equilibrium: every driven element balances alone up to " +
-            format_number(*s.max_slope.each_balanced / kDeg) +
+            format_number(*s.max_slope.each_balanced / units::kRadiansPerDegree) +
             " deg, above it they push together at one slip";
   }
   return line + ".";
@@ -148,14 +148,9 @@ std::string status_text(const VehiclePerformance& p) {
   return out;
 }
 
-// Operating figures are shown for a feasible operating point and for a forced slip.
-bool has_figures(const VehiclePerformance& p) {
-  return (p.operating_point.feasible || p.operating_point.forced) && !p.immobilised;
-}
-
 // Power and energy: a number, "unbounded" at slip 1, or a dash.
 std::string power_cell(double v, const VehiclePerformance& p) {
-  if (!has_figures(p)) return "-";
+  if (!has_operating_figures(p)) return "-";
   return p.operating_point.power_unbounded ? "unbounded" : format_number(v);
 }
 
@@ -183,7 +178,7 @@ Table totals_table(const VehiclePerformance& p) {
 
 Table operating_table(const VehiclePerformance& p) {
   const auto& op = p.operating_point;
-  const bool ok = has_figures(p);
+  const bool ok = has_operating_figures(p);
   Table tab;
   tab.caption = op.forced ? "At the forced slip (not an operating point)" : "Operating point";
   tab.header = {"figure", "value", "unit"};
@@ -236,9 +231,9 @@ Table slope_table(const Report& r, std::size_t soil) {
     if (c.soil != soil) continue;
     const auto& p = c.performance;
     const auto& op = p.operating_point;
-    const bool ok = has_figures(p);
+    const bool ok = has_operating_figures(p);
     tab.rows.push_back(
-        {format_number(c.slope / kDeg),
+        {format_number(c.slope / units::kRadiansPerDegree),
          or_dash(p.totals.max_drawbar_pull_to_weight, !p.immobilised), or_dash(op.slip, ok),
          or_dash(op.torque_per_driven_wheel.value_or(0), ok && op.torque_per_driven_wheel),
          power_cell(op.electrical_power, p), power_cell(op.energy_per_metre, p), status_text(p)});
@@ -271,7 +266,7 @@ Table comparison_table(const Report& r) {
       const auto& p = c.performance;
       const auto& op = p.operating_point;
       const bool ok = !p.immobilised;
-      const bool feasible = has_figures(p);
+      const bool feasible = has_operating_figures(p);
       switch (row) {
         case 0:
           cells.push_back(or_dash(p.totals.compaction_resistance, ok));
@@ -299,7 +294,8 @@ Table comparison_table(const Report& r) {
           cells.push_back(power_cell(op.energy_per_metre, p));
           break;
         case 8:
-          cells.push_back(format_number(r.soils[c.soil].max_slope.slope / kDeg));
+          cells.push_back(
+              format_number(r.soils[c.soil].max_slope.slope / units::kRadiansPerDegree));
           break;
         default:
           cells.push_back(status_text(p));
@@ -346,7 +342,8 @@ std::string sampling_text(const ReportUncertainty& u, const SoilBands& b) {
             parameter_text(p.key, p.uncertainty.value) + basis + ", on [" +
             parameter_text(p.key, p.lower) + ", " + parameter_text(p.key, p.upper) + "])";
   }
-  text += ". Maximum climbable slope P5 / P50 / P95: " + band_cell(b.max_slope, kDeg) +
+  text += ". Maximum climbable slope P5 / P50 / P95: " +
+          band_cell(b.max_slope, units::kRadiansPerDegree) +
           " deg. Quantiles by linear interpolation (Hyndman and Fan type 7); a sample without "
           "a figure (no operating point) counts as its worst, and a dash is a quantile that "
           "reaches such samples.";
@@ -362,17 +359,19 @@ Table uncertainty_table(const Report& r, std::size_t soil) {
   tab.numeric = {true, true, true, true, true, true, true};
   for (std::size_t c = 0; c < b.cases.size(); ++c) {
     const CaseBands& k = b.cases[c];
-    tab.rows.push_back({format_number(r.cases[soil * r.slopes + c].slope / kDeg),
-                        band_cell(k.drawbar_pull_to_weight), band_cell(k.slip), band_cell(k.torque),
-                        band_cell(k.electrical_power), band_cell(k.energy_per_metre),
-                        format_number(100.0 * k.cannot_climb()) + " %"});
+    tab.rows.push_back(
+        {format_number(r.cases[soil * r.slopes + c].slope / units::kRadiansPerDegree),
+         band_cell(k.drawbar_pull_to_weight), band_cell(k.slip), band_cell(k.torque),
+         band_cell(k.electrical_power), band_cell(k.energy_per_metre),
+         format_number(100.0 * k.cannot_climb()) + " %"});
   }
   return tab;
 }
 
 std::string case_name(const Report& r, std::size_t i) {
   const ReportCase& c = r.cases[i];
-  return r.soils[c.soil].soil.id + " at " + format_number(c.slope / kDeg) + " deg";
+  return r.soils[c.soil].soil.id + " at " + format_number(c.slope / units::kRadiansPerDegree) +
+         " deg";
 }
 
 void dimensioning_blocks(const Report& r, Document& d) {
@@ -443,7 +442,8 @@ std::string warnings_text(const Report& r, std::size_t soil) {
     for (const auto& w : c.performance.warnings) {
       const auto it =
           std::find_if(counts.begin(), counts.end(), [&](const auto& p) { return p.first == w; });
-      if (it->second < cases) lines.push_back("at " + format_number(c.slope / kDeg) + " deg: " + w);
+      if (it->second < cases)
+        lines.push_back("at " + format_number(c.slope / units::kRadiansPerDegree) + " deg: " + w);
     }
   }
   std::string out;
@@ -477,7 +477,7 @@ Document report_document(const Report& r, bool with_plots) {
     const bool four = r.vehicle.steering->kind == SteeringKind::four_wheel;
     d.push_back(paragraph(
         std::string("Steering: ") + (four ? "four-wheel" : "Ackermann") + ", inner wheel up to " +
-        format_number(*r.vehicle.steering->max_steer_angle / kDeg) + " deg: " +
+        format_number(*r.vehicle.steering->max_steer_angle / units::kRadiansPerDegree) + " deg: " +
         (r.steered_turning_radius ? "turning radius " + format_number(*r.steered_turning_radius) +
                                         " m to the centre line."
                                   : "turning radius not computed (" + r.steering_note + ").")));
@@ -497,8 +497,9 @@ Document report_document(const Report& r, bool with_plots) {
   }
   const bool one_slope = r.cases.size() == r.soils.size();
   if (r.soils.size() > 1 && one_slope) {
-    d.push_back(
-        heading(2, "Soils compared at " + format_number(r.cases.front().slope / kDeg) + " deg"));
+    d.push_back(heading(2, "Soils compared at " +
+                               format_number(r.cases.front().slope / units::kRadiansPerDegree) +
+                               " deg"));
     d.push_back(table(comparison_table(r)));
   }
   if (with_plots) {
@@ -520,7 +521,8 @@ Document report_document(const Report& r, bool with_plots) {
       for (const auto& k : r.cases) {
         if (k.soil == s) c = &k;
       }
-      d.push_back(paragraph("Slope " + format_number(c->slope / kDeg) + " deg."));
+      d.push_back(
+          paragraph("Slope " + format_number(c->slope / units::kRadiansPerDegree) + " deg."));
       d.push_back(table(totals_table(c->performance)));
       d.push_back(table(operating_table(c->performance)));
       d.push_back(table(elements_table(c->performance)));
@@ -529,7 +531,8 @@ Document report_document(const Report& r, bool with_plots) {
       for (const auto& c : r.cases) {
         if (c.soil == s) {
           d.push_back(table(elements_table(
-              c.performance, "Elements at " + format_number(c.slope / kDeg) + " deg")));
+              c.performance,
+              "Elements at " + format_number(c.slope / units::kRadiansPerDegree) + " deg")));
         }
       }
     }

@@ -6,6 +6,7 @@
 #include "terramech/io/format.hpp"
 #include "terramech/io/html_page.hpp"
 #include "terramech/io/svg_plot.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
@@ -14,13 +15,12 @@ using detail::Block;
 using io::escape_html;
 
 std::string plots_html(const Report& r) {
-  constexpr double kDeg = 180.0 / 3.14159265358979323846;
   // A report asked on several slopes draws DP/W against slip at each (up to six), labelled.
   const bool several = r.soils.size() == 1 && !r.soils.front().drawbar_pull_vs_slip_at.empty();
   const double first_slope = r.cases.empty() ? 0.0 : r.cases.front().slope;
   io::PlotSpec vs_slip{several ? "Drawbar pull to weight against slip, at each slope"
                                : "Drawbar pull to weight against slip, at " +
-                                     format_number(first_slope * kDeg) + " deg",
+                                     format_number(first_slope * units::kDegreesPerRadian) + " deg",
                        "slip [-]",
                        "drawbar pull / weight [-]",
                        {}};
@@ -41,7 +41,9 @@ std::string plots_html(const Report& r) {
   for (std::size_t k = 0; k < r.soils.size(); ++k) {
     const auto& s = r.soils[k];
     vs_slip.series.push_back(
-        {several ? s.soil.id + " at " + format_number(first_slope * kDeg) + " deg" : s.soil.id,
+        {several
+             ? s.soil.id + " at " + format_number(first_slope * units::kDegreesPerRadian) + " deg"
+             : s.soil.id,
          s.drawbar_pull_vs_slip});
     vs_slope.series.push_back({s.soil.id, s.drawbar_pull_vs_slope});
     power.series.push_back({s.soil.id, s.power_vs_slope});
@@ -59,11 +61,11 @@ std::string plots_html(const Report& r) {
     if (several) {
       for (const auto& [slope, curve] : s.drawbar_pull_vs_slip_at)
         vs_slip.series.push_back(
-            {s.soil.id + " at " + format_number(slope * kDeg) + " deg", curve});
+            {s.soil.id + " at " + format_number(slope * units::kDegreesPerRadian) + " deg", curve});
     }
     // The maximum climbable slope, marked where it lies in the plotted range.
     const double top = s.drawbar_pull_vs_slope.empty() ? 0.0 : s.drawbar_pull_vs_slope.back().x;
-    const double max_deg = s.max_slope.slope * kDeg;
+    const double max_deg = s.max_slope.slope * units::kDegreesPerRadian;
     if (s.max_slope.level_ok && max_deg <= top) {
       double lo = 0.0, hi = 0.0;
       for (const auto& p : s.drawbar_pull_vs_slope) {

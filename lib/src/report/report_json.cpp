@@ -209,7 +209,7 @@ json::Value case_json(const Report& r, const ReportCase& c) {
   const OperatingPoint& op = p.operating_point;
   // Figures exist for a feasible operating point and at a forced slip; power is unbounded (null)
   // with a driven wheel at slip 1.
-  const bool no_op = !(op.feasible || op.forced) || imm;
+  const bool no_op = !has_operating_figures(p);
   const bool no_power = no_op || op.power_unbounded;
   json::Value torque = nullptr;
   if (!no_op && op.torque_per_driven_wheel) torque = *op.torque_per_driven_wheel;

@@ -18,20 +18,15 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
 // Samples per block: the unit of work of a thread.
-constexpr std::size_t kBlock = 16;
+constexpr std::size_t kSampleBlock = 16;
 
 // The figures of one case of one sample, in the column order of `case_columns`.
 constexpr std::size_t kCaseColumns = 6;
 
-// Operating figures exist for a feasible operating point and at a forced slip (as the report).
-bool has_figures(const VehiclePerformance& p) {
-  return (p.operating_point.feasible || p.operating_point.forced) && !p.immobilised;
-}
-
 // A sample's figures with the convention of Band: missing is the worst, +-infinity.
 void case_columns(const VehiclePerformance& p, double* out) {
   const auto& op = p.operating_point;
-  const bool ok = has_figures(p);
+  const bool ok = has_operating_figures(p);
   const bool power = ok && !op.power_unbounded;
   out[0] = p.immobilised ? -kInf : p.totals.max_drawbar_pull_to_weight;
   out[1] = ok ? op.slip : kInf;
@@ -206,18 +201,18 @@ SoilBands soil_bands(const Vehicle& vehicle, const Soil& soil, const std::vector
         *at++ = p.valid ? p.y : kInf;
     }
   };
-  const std::size_t blocks = (n + kBlock - 1) / kBlock;
+  const std::size_t blocks = (n + kSampleBlock - 1) / kSampleBlock;
   unsigned threads = request.threads != 0 ? request.threads : std::thread::hardware_concurrency();
   threads = static_cast<unsigned>(std::clamp<std::size_t>(threads, 1, blocks));
   std::size_t done = 0;
   std::mutex progress_mutex;
   for_blocks(blocks, threads, [&](std::size_t b) {
-    const std::size_t end = std::min(n, (b + 1) * kBlock);
-    for (std::size_t k = b * kBlock; k < end; ++k)
+    const std::size_t end = std::min(n, (b + 1) * kSampleBlock);
+    for (std::size_t k = b * kSampleBlock; k < end; ++k)
       run_sample(k);
     if (request.progress) {
       const std::lock_guard lock(progress_mutex);
-      done += end - b * kBlock;
+      done += end - b * kSampleBlock;
       request.progress(done, n);
     }
   });

@@ -8,7 +8,7 @@
 namespace terramech {
 namespace {
 
-constexpr std::string_view kAllowed =
+constexpr std::string_view kAllowedRocks =
     "allowed: vl1, vl2, lunar, golombek:k=0.1, number:L=6.84,s=8.30, area:K=0.176,q=2.73";
 
 // The seed's Fig. 5 diameters [m].
@@ -37,13 +37,13 @@ RockSite parse_rock_site(std::string_view spec) {
   const std::string_view rest = colon == std::string_view::npos ? "" : spec.substr(colon + 1);
   site.heights = viking_height_law(2);
   if (kind == "golombek") {
-    site.area_law =
-        golombek_law(detail::spec_parameters(rest, {"k"}, spec, "RockSite spec", kAllowed).at("k"));
+    site.area_law = golombek_law(
+        detail::spec_parameters(rest, {"k"}, spec, "RockSite spec", kAllowedRocks).at("k"));
   } else if (kind == "number" || kind == "area") {
     const bool number = kind == "number";
     const std::string_view ck = number ? "L" : "K";
     const std::string_view ek = number ? "s" : "q";
-    const auto p = detail::spec_parameters(rest, {ck, ek}, spec, "RockSite spec", kAllowed);
+    const auto p = detail::spec_parameters(rest, {ck, ek}, spec, "RockSite spec", kAllowedRocks);
     const double c = p.find(ck)->second;
     const double e = p.find(ek)->second;
     if (!(c > 0.0) || !(e > 0.0) || (!number && !(c < 1.0))) {
@@ -60,7 +60,7 @@ RockSite parse_rock_site(std::string_view spec) {
     (number ? site.number_law : site.area_law) = law;
   } else {
     throw InputError("RockSite spec: unknown rock distribution \"" + std::string(spec) + "\" (" +
-                     std::string(kAllowed) + ")");
+                     std::string(kAllowedRocks) + ")");
   }
   return site;
 }

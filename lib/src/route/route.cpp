@@ -19,7 +19,7 @@
 namespace terramech {
 namespace {
 
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
 constexpr std::uint8_t kNoMove = 0xFF;
 
 // One piece of a move: the cell it crosses, relative to the move's start.
@@ -305,7 +305,7 @@ class Search {
                                double tolerance = 0.0) {
     const GridGeometry& g = map_.geometry;
     const std::size_t n = g.cells();
-    g_.assign(n, kInf);
+    g_.assign(n, kInfinity);
     parent_.assign(n, kNoMove);
     closed_.assign((n + 63) / 64, 0);
     const double xg = g.x(to % g.columns), yg = g.y(to / g.columns);
@@ -322,7 +322,7 @@ class Search {
     g_[from] = 0.0;
     open.push(h(from % g.columns, from / g.columns), from);
     const std::size_t goal_node = n;  // the goal reached along an allowed heading
-    double goal_cost = kInf;
+    double goal_cost = kInfinity;
     std::size_t goal_parent = n;
     bool arrived = false;
     const auto allowed = [&](const Move& m) {
@@ -381,7 +381,7 @@ class Search {
     }
     // No way: the reached cell nearest the goal, the lowest index among equally near ones.
     const auto no_way = [&]() -> std::vector<std::size_t> {
-      double nearest_d = kInf;
+      double nearest_d = kInfinity;
       for (std::size_t i = 0; i < n; ++i) {
         if (!reached(i)) continue;
         const double d = distance(i % g.columns, i / g.columns);
@@ -462,7 +462,7 @@ class Search {
   double largest_cost_ = 0.0;  // the largest cost per metre of any table's nodes
   std::size_t reach_ = 0;      // the longest move along an axis [cells]
   std::vector<Limits> limits_;
-  double min_cost_ = kInf;
+  double min_cost_ = kInfinity;
   // Whether cell i is closed (expanded), from a bit map that a cache holds (0.5 MiB for 2048 x
   // 2048 cells), so that stale entries and closed neighbours cost no read of g_.
   bool closed(std::size_t i) const {
@@ -640,7 +640,7 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
   for (std::size_t k = 0; k < cells.size() && o.snap > 0.0; ++k) {
     if (map.cells[cells[k]].verdict == NoGo::go) continue;
     std::size_t best = cells[k];
-    double best_d = kInf;
+    double best_d = kInfinity;
     for_each_cell_within(
         g, points[k][0], points[k][1], o.snap,
         [&](std::size_t c, std::size_t r, double dx, double dy) {
@@ -651,7 +651,7 @@ RouteResult plan_route(const HeightGrid& dem, const RouteMap& map,
             best_d = d;
           }
         });
-    if (best_d < kInf) {
+    if (best_d < kInfinity) {
       cells[k] = best;
       res.moved.emplace_back(point_name(k, cells.size()),
                              std::array<double, 2>{g.x(best % g.columns), g.y(best / g.columns)});

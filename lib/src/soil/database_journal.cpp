@@ -1,4 +1,5 @@
 #include "soil/database_journal.hpp"
+#include "io/directory_sync.hpp"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -24,15 +25,7 @@ namespace {
 
 const char* const kJournal = ".terramech.journal";
 
-void fsync_directory(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
-}
-
-bool present(const fs::path& p) {
+bool exists_on_disk(const fs::path& p) {
   struct stat st {};
   return ::lstat(p.c_str(), &st) == 0;
 }
@@ -42,7 +35,7 @@ bool present(const fs::path& p) {
 void perform(const JournalStep& step, bool follow) {
   switch (step.kind) {
     case JournalStep::Kind::backup:
-      if (present(step.to) || !present(step.from)) return;
+      if (exists_on_disk(step.to) || !exists_on_disk(step.from)) return;
       {
         std::error_code ec;
         fs::create_directories(step.to.parent_path(), ec);
@@ -65,19 +58,19 @@ void perform(const JournalStep& step, bool follow) {
       }
       return;
     case JournalStep::Kind::move:
-      if (!present(step.from)) return;  // done before a crash
+      if (!exists_on_disk(step.from)) return;  // done before a crash
       if (fault("journal-move") || ::rename(step.from.c_str(), step.to.c_str()) != 0) {
         throw InputError(one_line(step.to.string()) +
                          ": cannot replace the file: " + std::strerror(errno));
       }
       return;
     case JournalStep::Kind::remove:
-      if (present(step.from)) ::unlink(step.from.c_str());
+      if (exists_on_disk(step.from)) ::unlink(step.from.c_str());
       return;
   }
 }
 
-const char* kind_name(JournalStep::Kind k) {
+const char* step_kind_name(JournalStep::Kind k) {
   switch (k) {
     case JournalStep::Kind::backup:
       return "backup";
@@ -108,7 +101,7 @@ std::string encode(const fs::path& dir, const std::vector<JournalStep>& steps) {
   std::string out;
   for (const auto& s : steps) {
     for (const std::string& field :
-         {std::string(kind_name(s.kind)), field_of(s.from), field_of(s.to)}) {
+         {std::string(step_kind_name(s.kind)), field_of(s.from), field_of(s.to)}) {
       out += field;
       out += '\0';
     }
@@ -315,7 +308,7 @@ void commit_journal(const fs::path& dir, const std::vector<JournalStep>& steps) 
 }
 
 bool has_journal(const fs::path& dir) {
-  return present(dir / kJournal);
+  return exists_on_disk(dir / kJournal);
 }
 
 bool has_stale_files(const fs::path& dir) {

@@ -11,6 +11,7 @@
 #include <set>
 #include <thread>
 
+#include "io/directory_sync.hpp"
 #include "io/yaml_edit.hpp"
 #include "io/yaml_fields.hpp"
 #include "soil/database_journal.hpp"
@@ -37,14 +38,6 @@ struct Edit {
 std::string timestamp() {
   const auto now = std::chrono::system_clock::now().time_since_epoch();
   return std::to_string(std::chrono::duration_cast<std::chrono::nanoseconds>(now).count());
-}
-
-void fsync_directory(const fs::path& dir) {
-  const int fd = ::open(dir.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
-  if (fd >= 0) {
-    ::fsync(fd);
-    ::close(fd);
-  }
 }
 
 // The canonical column order of the CSV: the soil's text fields, then the parameters of every
@@ -283,7 +276,7 @@ void SoilDatabase::remove(const std::string& id) {
   (void)text(id);  // unknown id: error
   backup(id);
   fs::remove(file_of(id));
-  fsync_directory(directory_);
+  detail::fsync_directory(directory_);
 }
 
 std::string SoilDatabase::export_csv() const {

@@ -8,12 +8,12 @@
 #include <stdexcept>
 
 #include "terramech/io/format.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kUnbounded = std::numeric_limits<double>::infinity();
 
 // A member, or nullptr for an empty optional one.
 template <class T>
@@ -60,7 +60,7 @@ constexpr ParameterRange open(double lo, double hi) {
   return {lo, hi, true, true};
 }
 constexpr ParameterRange non_negative() {
-  return {0.0, kInf, false, true};
+  return {0.0, kUnbounded, false, true};
 }
 constexpr ParameterRange limits(double lo, double hi) {
   return {lo, hi, false, false, true};
@@ -115,8 +115,8 @@ const std::vector<SoilField>& table() {
       // Terzaghi's bearing-capacity factors, which the bulldozing term needs, are tabulated to
       // 50 deg; no published soil of the database comes near it (docs/soils.md).
       {K::shear_friction_angle, "shear.friction_angle", "phi", Q::angle, "rad", "deg",
-       closed(0.0, 50.0 * kDeg), linear(0.0, 50.0 * kDeg), true, true,
-       "internal friction angle phi", in<&Soil::shear, &ShearStrength::friction_angle>,
+       closed(0.0, 50.0 * units::kRadiansPerDegree), linear(0.0, 50.0 * units::kRadiansPerDegree),
+       true, true, "internal friction angle phi", in<&Soil::shear, &ShearStrength::friction_angle>,
        make_in<&Soil::shear, &ShearStrength::friction_angle>},
       {K::shear_deformation_modulus, "shear.shear_deformation_modulus", "K", Q::length, "m", "m",
        limits(1e-6, 10.0), logarithmic(1e-4, 0.2), true, true, "shear deformation modulus K",
@@ -262,7 +262,7 @@ std::string_view SoilField::text_unit() const {
 }
 
 double SoilField::text_value(double v) const {
-  return kind == QuantityKind::angle ? v / kDeg : v;
+  return kind == QuantityKind::angle ? v / units::kRadiansPerDegree : v;
 }
 
 std::string SoilField::text(double v, int digits) const {

@@ -30,7 +30,7 @@ std::string range_text(const StudyRange& r, double (*display)(double), std::stri
   return text;
 }
 
-std::string value_text(double v, double (*display)(double), std::string_view unit) {
+std::string display_value_text(double v, double (*display)(double), std::string_view unit) {
   std::string text = format_number(display(v));
   if (!unit.empty() && unit != "-") text += " " + std::string(unit);
   return text;
@@ -365,7 +365,7 @@ Study study_from(const YAML::Node& root, const std::string& origin,
     for (const char* key : {"min", "max"}) {
       const double x = std::string_view(key) == "min" ? v.min : v.max;
       bounds.require(range.contains(x), key, range_text(range, as_si, unit),
-                     value_text(x, as_si, unit));
+                     display_value_text(x, as_si, unit));
     }
     bounds.require(v.max > v.min, "max", "above min (" + format_number(v.min) + ")",
                    format_number(v.max));
@@ -404,7 +404,7 @@ Study study_from(const YAML::Node& root, const std::string& origin,
       const auto display = known->kind == QuantityKind::angle ? as_degrees : as_si;
       c.require(range.contains(dc.limit), has_max ? "max" : "min",
                 range_text(range, display, display_unit(*known)),
-                value_text(dc.limit, display, display_unit(*known)));
+                display_value_text(dc.limit, display, display_unit(*known)));
       c.finish({"min", "max"});
       s.constraints.push_back(dc);
     }

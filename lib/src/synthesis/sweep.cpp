@@ -45,7 +45,7 @@ struct Best {
   std::vector<double> constraint_values;
 };
 
-constexpr std::size_t kBlock = 1024;
+constexpr std::size_t kSweepBlock = 1024;
 constexpr std::size_t kMaxDesigns = 1'000'000'000;
 constexpr std::size_t kMaxRows = 10'000'000;
 
@@ -196,7 +196,7 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
   const int threads = options.threads > 0
                           ? options.threads
                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
-  const std::size_t blocks = (designs + kBlock - 1) / kBlock;
+  const std::size_t blocks = (designs + kSweepBlock - 1) / kSweepBlock;
   // Rows are written in grid order as soon as every earlier block is done, so that only the
   // blocks finished out of order are held in memory.
   std::vector<std::string> row_blocks(options.rows ? blocks : 0);
@@ -237,8 +237,8 @@ SweepResult sweep_study(const Study& study, const std::vector<SweepAxis>& axes,
       while (!failed.load(std::memory_order_relaxed)) {
         const std::size_t block = next_block.fetch_add(1);
         if (block >= blocks) break;
-        const std::size_t first = block * kBlock;
-        const std::size_t last = std::min(designs, first + kBlock);
+        const std::size_t first = block * kSweepBlock;
+        const std::size_t last = std::min(designs, first + kSweepBlock);
         if (options.rows) row.str("");
         for (std::size_t index = first; index < last; ++index) {
           grid_point(axes, index, coords);

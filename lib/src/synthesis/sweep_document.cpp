@@ -11,7 +11,7 @@ namespace terramech {
 namespace {
 
 // As the study states it: angles in degrees.
-std::string with_unit(double value, const std::string& name) {
+std::string metric_with_unit(double value, const std::string& name) {
   const Metric& m = terramech::metric(name);
   const std::string unit(display_unit(m));
   return format_number(to_display(m, value), 5) + (unit == "-" ? "" : " " + unit);
@@ -84,8 +84,8 @@ std::string sweep_text(const Study& study, const SweepResult& r) {
     << " %)\n";
   if (r.has_best) {
     t << "  best       " << (study.objective.minimize ? "minimum " : "maximum ")
-      << study.objective.metric << " = " << with_unit(r.best_objective, study.objective.metric)
-      << " at";
+      << study.objective.metric << " = "
+      << metric_with_unit(r.best_objective, study.objective.metric) << " at";
     for (const auto& [k, v] : r.best_design)
       t << " " << k << " = " << format_number(v, 6);
     t << "\n";
@@ -95,7 +95,8 @@ std::string sweep_text(const Study& study, const SweepResult& r) {
   t << "  requirement (worst over soils and slopes)   designs failing it\n";
   for (std::size_t j = 0; j < r.failing.size(); ++j) {
     const auto& c = study.constraints[j];
-    std::string label = c.metric + (c.is_max ? " <= " : " >= ") + with_unit(c.limit, c.metric);
+    std::string label =
+        c.metric + (c.is_max ? " <= " : " >= ") + metric_with_unit(c.limit, c.metric);
     label.resize(std::max<std::size_t>(label.size(), 44), ' ');
     t << "    " << label << r.failing[j] << "\n";
   }

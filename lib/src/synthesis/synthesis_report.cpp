@@ -13,6 +13,7 @@
 #include "terramech/io/svg_region.hpp"
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/synthesis/sweep.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
@@ -20,8 +21,6 @@ namespace {
 using detail::Block;
 using detail::Document;
 using detail::Table;
-
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 std::string field_unit(const std::string& field) {
   return field == "wheels.count" ? "-" : "m";
@@ -77,7 +76,7 @@ std::string requirement_label(const DesignConstraint& c) {
 std::string worst_case(const ConstraintResult& c) {
   if (c.soil.empty()) return "-";
   if (metric(c.constraint.metric).scope != MetricScope::slope) return c.soil;
-  return c.soil + ", " + format_number(c.slope / kDeg, 4) + " deg";
+  return c.soil + ", " + format_number(c.slope / units::kRadiansPerDegree, 4) + " deg";
 }
 
 // Which requirements drive the design, in words.
@@ -123,7 +122,8 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
     soils += (soils.empty() ? "" : ", ") + soil.id;
   std::string slopes;
   for (const double a : s.slopes)
-    slopes += (slopes.empty() ? "" : ", ") + format_number(a / kDeg, 4) + " deg";
+    slopes +=
+        (slopes.empty() ? "" : ", ") + format_number(a / units::kRadiansPerDegree, 4) + " deg";
   d.push_back(detail::paragraph(
       "Template vehicle " + s.vehicle.id + "; soils " + soils + "; slopes " + slopes + "; " +
       (!s.vehicle.wheels                           ? "closed-form Bekker model"
@@ -232,7 +232,7 @@ Document synthesis_document(const SynthesisReport& r, bool with_plots) {
   return d;
 }
 
-std::string plots_html(const SynthesisReport& r) {
+std::string synthesis_plots_html(const SynthesisReport& r) {
   std::string html = "<div class=\"plots\">\n";
   const Study& s = *r.study;
   if (r.region) {
@@ -351,7 +351,7 @@ void write_csv(std::ostream& out, const SynthesisReport& r) {
     out << "requirement," << m << "," << figure_cell(m, c.value) << "," << metric_unit(m) << ","
         << format_number(shown(m, c.constraint.limit), 12) << "," << figure_cell(m, c.slack) << ","
         << (c.active ? "true" : "false") << "," << (c.satisfied ? "true" : "false") << "," << c.soil
-        << "," << format_number(c.slope / kDeg, 12) << "\n";
+        << "," << format_number(c.slope / units::kRadiansPerDegree, 12) << "\n";
   }
   for (const auto& [k, v] : res.sensitivities)
     out << "sensitivity," << k << ","
@@ -432,7 +432,7 @@ void write_synthesis_report(std::ostream& out, const SynthesisReport& r,
     out << detail::render_markdown(synthesis_document(r, false));
   } else if (format == "html") {
     out << detail::render_html(synthesis_document(r, true),
-                               [&](const Block&) { return plots_html(r); });
+                               [&](const Block&) { return synthesis_plots_html(r); });
   } else {
     throw InputError("synthesis report format: must be text, json, csv, markdown or html, got \"" +
                      format + "\"");

@@ -11,7 +11,7 @@
 namespace terramech {
 namespace {
 
-constexpr std::string_view kAllowed = "allowed: none, moon, sfd:c=0.0794,b=2";
+constexpr std::string_view kAllowedCraters = "allowed: none, moon, sfd:c=0.0794,b=2";
 constexpr double kEjectaReach = 2.0;  // the ejecta blanket ends at 2 R
 
 // Pike's fits are in kilometres: X_km = a D_km^1.01.
@@ -30,10 +30,10 @@ CraterLaw parse_crater_law(std::string_view spec) {
   const std::size_t colon = spec.find(':');
   if (spec.substr(0, colon) != "sfd" || colon == std::string_view::npos) {
     throw InputError("CraterLaw spec: unknown crater law \"" + std::string(spec) + "\" (" +
-                     std::string(kAllowed) + ")");
+                     std::string(kAllowedCraters) + ")");
   }
-  const auto p =
-      detail::spec_parameters(spec.substr(colon + 1), {"c", "b"}, spec, "CraterLaw spec", kAllowed);
+  const auto p = detail::spec_parameters(spec.substr(colon + 1), {"c", "b"}, spec, "CraterLaw spec",
+                                         kAllowedCraters);
   const double c = p.at("c");
   const double b = p.at("b");
   if (!(c > 0.0) || !(b > 0.0) || b > 10.0) {

@@ -76,7 +76,7 @@ bool is_blank(char c) {
 
 // The tokens of `line` separated by blanks, into `out` (cleared); false when more than
 // `most`.
-bool split(std::string_view line, std::size_t most, std::vector<std::string_view>& out) {
+bool split_tokens(std::string_view line, std::size_t most, std::vector<std::string_view>& out) {
   out.clear();
   std::size_t i = 0;
   while (i < line.size()) {
@@ -94,7 +94,7 @@ bool split(std::string_view line, std::size_t most, std::vector<std::string_view
 
 // `token` as a whole finite number (std::from_chars: no sign '+', no "inf" or "nan" accepted
 // as finite).
-std::optional<double> number(std::string_view token) {
+std::optional<double> parse_number(std::string_view token) {
   if (token.size() >= 498) return std::nullopt;  // GDAL's AAIGrid refuses such a token
   double v = 0.0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
@@ -104,7 +104,7 @@ std::optional<double> number(std::string_view token) {
   return v;
 }
 
-std::optional<std::size_t> count(std::string_view token) {
+std::optional<std::size_t> count_token(std::string_view token) {
   std::size_t v = 0;
   const auto [ptr, ec] = std::from_chars(token.data(), token.data() + token.size(), v);
   if (ec != std::errc{} || ptr != token.data() + token.size() || v == 0) return std::nullopt;
@@ -123,7 +123,8 @@ bool same_key(std::string_view token, std::string_view key) {
 std::optional<std::pair<std::size_t, std::string_view>> header_line(
     std::string_view line, std::initializer_list<std::string_view> keys) {
   std::vector<std::string_view> tokens;
-  if (line.empty() || is_blank(line.front()) || !split(line, 2, tokens) || tokens.size() != 2) {
+  if (line.empty() || is_blank(line.front()) || !split_tokens(line, 2, tokens) ||
+      tokens.size() != 2) {
     return std::nullopt;
   }
   std::size_t which = 0;
@@ -144,11 +145,11 @@ std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text) {
   const auto y = header_line(lines.next(), {"yllcorner", "yllcenter"});
   const auto cellsize = header_line(lines.next(), {"cellsize"});
   if (!ncols || !nrows || !x || !y || !cellsize || x->first != y->first) return std::nullopt;
-  const auto columns = count(ncols->second);
-  const auto rows = count(nrows->second);
-  const auto x0 = number(x->second);
-  const auto y0 = number(y->second);
-  const auto cell = number(cellsize->second);
+  const auto columns = count_token(ncols->second);
+  const auto rows = count_token(nrows->second);
+  const auto x0 = parse_number(x->second);
+  const auto y0 = parse_number(y->second);
+  const auto cell = parse_number(cellsize->second);
   // GDAL's AAIGrid refuses more than 10^7 columns or rows.
   constexpr std::size_t kMaxSide = 10'000'000;
   if (!columns || !rows || !x0 || !y0 || !cell || !(*cell > 0.0) || *columns > kMaxSide ||
@@ -159,7 +160,7 @@ std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text) {
   std::size_t data_start = lines.offset();
   std::string_view line = lines.next();
   if (const auto nodata = header_line(line, {"nodata_value"})) {
-    const auto value = number(nodata->second);
+    const auto value = parse_number(nodata->second);
     if (!value) return std::nullopt;
     out.nodata = *value;
     data_start = lines.offset();
@@ -186,16 +187,16 @@ std::optional<GdalRaster> decode_plain_esri_ascii(std::string_view text) {
   std::vector<std::string_view> tokens;
   tokens.reserve(std::min(g.columns, line.size() / 2 + 1));
   for (std::size_t row = 0; row < g.rows; ++row, line = lines.next()) {
-    if (!split(line, g.columns, tokens) || tokens.size() != g.columns) return std::nullopt;
+    if (!split_tokens(line, g.columns, tokens) || tokens.size() != g.columns) return std::nullopt;
     for (const std::string_view token : tokens) {
-      const auto v = number(token);
+      const auto v = parse_number(token);
       if (!v) return std::nullopt;
       out.values.push_back(*v);
     }
   }
   // Nothing but blank lines after the last row.
   for (;; line = lines.next()) {
-    if (!split(line, 0, tokens)) return std::nullopt;
+    if (!split_tokens(line, 0, tokens)) return std::nullopt;
     if (lines.done()) return out;
   }
 }

@@ -32,16 +32,16 @@ std::string row(double a, double b, double c, double d) {
          "\n";
 }
 
-struct Table {
+struct FeatureTable {
   FeatureProvenance provenance;
   std::vector<std::array<double, 4>> rows;
 };
 
 // The `#` lines, the header and the rows of a feature list.
-Table read_table(const std::filesystem::path& path, const char* header) {
+FeatureTable read_table(const std::filesystem::path& path, const char* header) {
   const std::string text = read_input_file(path);
   const std::string file = path.string();
-  Table t;
+  FeatureTable t;
   std::istringstream in(text);
   std::string line;
   int number = 0;
@@ -130,7 +130,7 @@ std::string rocks_csv(const std::vector<Rock>& rocks, const FeatureProvenance& p
 }
 
 CraterList read_craters_csv(const std::filesystem::path& path) {
-  const Table t = read_table(path, kCraterHeader);
+  const FeatureTable t = read_table(path, kCraterHeader);
   CraterList list;
   list.provenance = t.provenance;
   for (const auto& v : t.rows) {
@@ -140,7 +140,7 @@ CraterList read_craters_csv(const std::filesystem::path& path) {
 }
 
 RockList read_rocks_csv(const std::filesystem::path& path) {
-  const Table t = read_table(path, kRockHeader);
+  const FeatureTable t = read_table(path, kRockHeader);
   RockList list;
   list.provenance = t.provenance;
   for (const auto& v : t.rows)

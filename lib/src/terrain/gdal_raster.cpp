@@ -402,7 +402,7 @@ std::string png_rgb(std::size_t width, std::size_t height, const std::vector<std
 // Runs `body`, turning its exceptions into a status and a message: none crosses the module's
 // boundary.
 template <typename Body>
-GdalStatus guarded(std::string& error, Body&& body) {
+GdalStatus guarded_gdal(std::string& error, Body&& body) {
   try {
     body();
     return GdalStatus::ok;
@@ -423,18 +423,19 @@ const GdalModuleApi kApi{
     sizeof(GdalRaster),
     sizeof(BandOut),
     [](const std::filesystem::path& path, bool asc, GdalRaster& out, std::string& error) {
-      return guarded(error, [&] { out = read_raster(path, asc); });
+      return guarded_gdal(error, [&] { out = read_raster(path, asc); });
     },
     [](const GridGeometry& geometry, bool uint16, const std::vector<BandOut>& bands,
        std::optional<double> nodata,
        const std::vector<std::pair<std::string, std::string>>& metadata, const std::string& where,
        std::string& bytes, std::string& error) {
-      return guarded(error,
-                     [&] { bytes = geotiff(geometry, uint16, bands, nodata, metadata, where); });
+      return guarded_gdal(
+          error, [&] { bytes = geotiff(geometry, uint16, bands, nodata, metadata, where); });
     },
     [](std::size_t width, std::size_t height, const std::vector<std::uint8_t>& rgb,
-       std::string& bytes,
-       std::string& error) { return guarded(error, [&] { bytes = png_rgb(width, height, rgb); }); },
+       std::string& bytes, std::string& error) {
+      return guarded_gdal(error, [&] { bytes = png_rgb(width, height, rgb); });
+    },
 };
 
 }  // namespace

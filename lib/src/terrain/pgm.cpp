@@ -79,7 +79,7 @@ std::string shortest_or_text(double metres) {
 }
 
 // The geometry keys of a PGM sidecar.
-GridGeometry read_geometry(Fields& f, std::size_t columns, std::size_t rows) {
+GridGeometry read_grid_geometry(Fields& f, std::size_t columns, std::size_t rows) {
   GridGeometry g;
   g.columns = columns;
   g.rows = rows;
@@ -152,14 +152,6 @@ std::vector<std::string> read_soils(Fields& f) {
   return soils;
 }
 
-// `text` on one line, in double quotes.
-std::string in_quotes(const std::string& text) {
-  std::string out = "\"";
-  out += one_line(text);
-  out += '"';
-  return out;
-}
-
 std::string hex64(std::uint64_t v) {
   char text[17];
   std::snprintf(text, sizeof text, "%016llx", static_cast<unsigned long long>(v));
@@ -197,11 +189,11 @@ void check_identity(Fields& f, const RasterIdentity& raster, const std::string& 
   const auto [bytes_end, bytes_ec] =
       std::from_chars(bytes->data(), bytes->data() + bytes->size(), recorded.bytes);
   f.require(bytes_ec == std::errc{} && bytes_end == bytes->data() + bytes->size(), "raster_bytes",
-            "a whole number of bytes", in_quotes(*bytes));
+            "a whole number of bytes", quoted_line(*bytes));
   const auto [hash_end, hash_ec] =
       std::from_chars(hash->data(), hash->data() + hash->size(), recorded.fnv1a, 16);
   f.require(hash->size() == 16 && hash_ec == std::errc{} && hash_end == hash->data() + 16,
-            "raster_fnv1a", "16 hexadecimal digits", in_quotes(*hash));
+            "raster_fnv1a", "16 hexadecimal digits", quoted_line(*hash));
   if (recorded.bytes != raster.bytes || recorded.fnv1a != raster.fnv1a) {
     f.fail("raster_fnv1a",
            "the sidecar was written with a raster of " + std::to_string(recorded.bytes) +
@@ -336,7 +328,7 @@ HeightGrid decode_pgm_dem(std::string_view pgm, const std::string& pgm_origin,
   const PgmImage image = decode_pgm(pgm, pgm_origin);
   check_identity(f, raster_identity(pgm), pgm_origin);
   HeightGrid grid;
-  grid.geometry = read_geometry(f, image.columns, image.rows);
+  grid.geometry = read_grid_geometry(f, image.columns, image.rows);
   const double offset = f.quantity("height_offset", QuantityKind::length);
   f.require(std::isfinite(offset) && std::fabs(offset) <= kMaxHeight, "height_offset",
             "a length from -1e7 m to 1e7 m", shortest_or_text(offset));
@@ -369,7 +361,7 @@ SoilMap decode_pgm_soil_map(std::string_view pgm, const std::string& pgm_origin,
   const PgmImage image = decode_pgm(pgm, pgm_origin);
   check_identity(f, raster_identity(pgm), pgm_origin);
   SoilMap map;
-  map.geometry = read_geometry(f, image.columns, image.rows);
+  map.geometry = read_grid_geometry(f, image.columns, image.rows);
   map.soils = read_soils(f);
   f.finish();
   const std::vector<double> cells(image.values.begin(), image.values.end());

@@ -17,11 +17,11 @@
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/rock_field.hpp"
 #include "terramech/terrain/scene_terrain.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
 
-constexpr double kDeg = 180.0 / std::numbers::pi;
 // The longer side of the relief on the HTML page [pixels].
 constexpr std::size_t kPageImageSide = 1024;
 
@@ -62,8 +62,8 @@ io::PlotSpec slope_plot(const HeightGrid& dem, const TerrainStatistics& s) {
   std::vector<double> degrees;
   degrees.reserve(slopes.size());
   for (const float v : slopes)
-    if (!std::isnan(v)) degrees.push_back(static_cast<double>(v) * kDeg);
-  const double top = s.slope_max * kDeg;
+    if (!std::isnan(v)) degrees.push_back(static_cast<double>(v) * units::kDegreesPerRadian);
+  const double top = s.slope_max * units::kDegreesPerRadian;
   double width = 10.0;
   for (const double w : {0.1, 0.2, 0.5, 1.0, 2.0, 5.0}) {
     if (top / w <= 45.0) {
@@ -286,9 +286,12 @@ std::string render_page(const std::string& dem_name, const HeightGrid& dem,
     stat_row(o, "hurst", "Hurst exponent H", "not estimated: " + s.hurst_missing);
   }
   const std::string over = " over " + format_number(s.slope_baseline) + " m";
-  stat_row(o, "slope_p50", "slope P50" + over, format_number(s.slope_p50 * kDeg, 3) + " deg");
-  stat_row(o, "slope_p95", "slope P95" + over, format_number(s.slope_p95 * kDeg, 3) + " deg");
-  stat_row(o, "slope_max", "slope max" + over, format_number(s.slope_max * kDeg, 3) + " deg");
+  stat_row(o, "slope_p50", "slope P50" + over,
+           format_number(s.slope_p50 * units::kDegreesPerRadian, 3) + " deg");
+  stat_row(o, "slope_p95", "slope P95" + over,
+           format_number(s.slope_p95 * units::kDegreesPerRadian, 3) + " deg");
+  stat_row(o, "slope_max", "slope max" + over,
+           format_number(s.slope_max * units::kDegreesPerRadian, 3) + " deg");
   for (const PageFeatures& f : features)
     stat_row(o, f.name, f.name, f.row);
   o << "</table>\n";

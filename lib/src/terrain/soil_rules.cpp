@@ -18,19 +18,11 @@ namespace {
 
 const std::string kSoilIdRule = "a soil id ([a-z0-9][a-z0-9-_.]*, at most 100 characters)";
 
-// `text` on one line, in double quotes.
-std::string in_quotes(const std::string& text) {
-  std::string out = "\"";
-  out += one_line(text);
-  out += '"';
-  return out;
-}
-
 SoilRule read_rule(detail::Fields f) {
   SoilRule r;
   r.line = f.line_of("soil");
   r.soil = f.string("soil");
-  f.require(is_valid_id(r.soil), "soil", kSoilIdRule, in_quotes(r.soil));
+  f.require(is_valid_id(r.soil), "soil", kSoilIdRule, quoted_line(r.soil));
   int conditions = 0;
   if (f.has("slope_above")) {
     r.slope_above = f.quantity("slope_above", QuantityKind::angle);
@@ -70,7 +62,8 @@ SoilRules read_soil_rules(const std::filesystem::path& path) {
   SoilRules rules;
   rules.origin = path.string();
   rules.default_soil = f.string("default");
-  f.require(is_valid_id(rules.default_soil), "default", kSoilIdRule, in_quotes(rules.default_soil));
+  f.require(is_valid_id(rules.default_soil), "default", kSoilIdRule,
+            quoted_line(rules.default_soil));
   if (const auto b = f.optional_quantity("slope_baseline", QuantityKind::length)) {
     f.require(*b > 0.0, "slope_baseline", "a positive length", std::to_string(*b) + " m");
     rules.slope_baseline = *b;

@@ -10,11 +10,10 @@
 
 #include "terramech/io/format.hpp"
 #include "terramech/io/roundoff.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 // (observed - expected) / sqrt(expected): the bin's Poisson z-score.
 double z_score(const SizeBin& b) {
@@ -56,8 +55,9 @@ std::string terrain_stats_text(const std::string& dem, const TerrainStatistics& 
                 : "not estimated: " + s.hurst_missing)
     << "\n"
     << "  slope over " << format_number(s.slope_baseline) << " m: P50 "
-    << format_number(s.slope_p50 * kDeg, 3) << " deg, P95 " << format_number(s.slope_p95 * kDeg, 3)
-    << " deg, max " << format_number(s.slope_max * kDeg, 3) << " deg"
+    << format_number(s.slope_p50 * units::kDegreesPerRadian, 3) << " deg, P95 "
+    << format_number(s.slope_p95 * units::kDegreesPerRadian, 3) << " deg, max "
+    << format_number(s.slope_max * units::kDegreesPerRadian, 3) << " deg"
     << (s.slope_baseline_shortened
             ? " (the default baseline, 1 m or two cells, shortened to half the DEM's shorter side)"
             : "")
@@ -145,9 +145,9 @@ std::string terrain_stats_csv(const TerrainStatistics& s,
   add("rms_height", s.rms_height, "m");
   if (s.hurst) add("hurst", *s.hurst, "1");  // no row when it is not estimated
   add("slope_baseline", s.slope_baseline, "m");
-  add("slope_p50", s.slope_p50 * kDeg, "deg");
-  add("slope_p95", s.slope_p95 * kDeg, "deg");
-  add("slope_max", s.slope_max * kDeg, "deg");
+  add("slope_p50", s.slope_p50 * units::kDegreesPerRadian, "deg");
+  add("slope_p95", s.slope_p95 * units::kDegreesPerRadian, "deg");
+  add("slope_max", s.slope_max * units::kDegreesPerRadian, "deg");
   for (const auto& r : s.roughness) {
     add(std::string("roughness_") + r.axis + "_" + json::number(r.lag) + "m", r.rms_difference,
         "m");

@@ -14,11 +14,10 @@
 #include "terramech/performance/evaluation_document.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
 #include "terramech/terrain/hillshade.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
-
-constexpr double kDeg = 180.0 / std::numbers::pi;
 
 std::string verdict_word(CellVerdict v) {
   switch (v) {
@@ -97,8 +96,9 @@ std::string traversability_text(const TraversabilityMap& map, const Vehicle& veh
     << wheel_model_name(effective_model(vehicle, options.performance)) << " model)\n";
   for (const SoilLimits& l : map.soils) {
     t << "  " << l.soil << ": "
-      << (l.level_ok ? "maximum slope " + format_number(l.max_slope * kDeg, 3) + " deg"
-                     : std::string("cannot move on level ground"))
+      << (l.level_ok
+              ? "maximum slope " + format_number(l.max_slope * units::kDegreesPerRadian, 3) + " deg"
+              : std::string("cannot move on level ground"))
       << "\n";
   }
   if (map.max_rock_height) {

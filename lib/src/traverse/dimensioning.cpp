@@ -9,11 +9,11 @@
 #include "io/yaml_fields.hpp"
 #include "terramech/error.hpp"
 #include "terramech/io/format.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kCell = 0.02;  // [m]
 
 // The case's DEM: x along the drive, the rover starting at x = 1 + its half length.
@@ -100,8 +100,9 @@ DimensioningCase read_case(detail::Fields f) {
   DimensioningCase c;
   c.name = f.string("name");
   if (const auto s = f.optional_quantity("slope", QuantityKind::angle)) {
-    f.require(*s >= 0.0 && *s < 60.0 * kDeg, "slope", "an uphill angle in [0, 60) deg",
-              format_number(*s / kDeg) + " deg");
+    f.require(*s >= 0.0 && *s < 60.0 * units::kRadiansPerDegree, "slope",
+              "an uphill angle in [0, 60) deg",
+              format_number(*s / units::kRadiansPerDegree) + " deg");
     c.slope = *s;
   }
   if (f.has("step")) {
@@ -113,7 +114,8 @@ DimensioningCase read_case(detail::Fields f) {
     c.step_height = f.quantity("step_height", QuantityKind::length);
     f.require(c.step_height > 0.0 && c.step_height < 10.0, "step_height", "a height in (0, 10) m",
               format_number(c.step_height) + " m");
-    f.require(c.slope == 0.0, "slope", "0 with a step", format_number(c.slope / kDeg) + " deg");
+    f.require(c.slope == 0.0, "slope", "0 with a step",
+              format_number(c.slope / units::kRadiansPerDegree) + " deg");
   }
   if (const auto d = f.optional_quantity("distance", QuantityKind::length)) {
     f.require(*d > 0.0 && *d <= 1000.0, "distance", "a length in (0, 1000] m",
@@ -130,8 +132,8 @@ std::vector<DimensioningCase> rpat_cases(const Vehicle& v) {
   const double h = v.wheels ? 0.3 * v.wheels->diameter : 0.0;
   using Step = DimensioningCase::Step;
   return {{"level", 0.0, Step::none, 0.0, 0.0},
-          {"slope 15 deg", 15.0 * kDeg, Step::none, 0.0, 0.0},
-          {"slope 21 deg", 21.0 * kDeg, Step::none, 0.0, 0.0},
+          {"slope 15 deg", 15.0 * units::kRadiansPerDegree, Step::none, 0.0, 0.0},
+          {"slope 21 deg", 21.0 * units::kRadiansPerDegree, Step::none, 0.0, 0.0},
           {"two-side step", 0.0, Step::two_side, h, 0.0},
           {"one-side step", 0.0, Step::one_side, h, 0.0}};
 }

@@ -12,7 +12,7 @@ namespace {
 
 const auto& kFigures = kDimensioningFigures;
 
-std::array<double, 5> figures_of(const CaseFigures& c) {
+std::array<double, 5> figure_array(const CaseFigures& c) {
   return {c.max_torque, c.mean_torque, c.mean_power, c.specific_energy, c.slip};
 }
 
@@ -25,7 +25,7 @@ json::Value dimension_json(const Dimensioning& d, const Vehicle& v, const Soil& 
     json::Object o{{"name", c.test.name},
                    {"status", std::string(drive_status_name(c.status))},
                    {"reason", c.reason}};
-    const auto x = figures_of(c);
+    const auto x = figure_array(c);
     for (std::size_t k = 0; k < 5; ++k)
       o.emplace_back(kFigures[k], x[k]);
     cases.emplace_back(std::move(o));

@@ -17,6 +17,7 @@
 #include "terramech/terrain/raster_io.hpp"
 #include "terramech/terrain/scene_terrain.hpp"
 #include "terramech/traverse/wheel_placement.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech {
 namespace {
@@ -42,8 +43,6 @@ io::PlotSpec time_plot(const std::vector<DriveStep>& steps, const std::string& t
   return p;
 }
 
-constexpr double kDeg = std::numbers::pi / 180.0;
-
 // Wheel k of the traverse's wheels (the report's order: rut by rut from the left, front axle
 // first, docs/traverse.md) as its axle and rut, both from 0.
 std::pair<int, int> axle_and_rut(const Vehicle& v, std::size_t k) {
@@ -65,7 +64,7 @@ std::string per_wheel(const Vehicle& v, const std::vector<double>& values) {
   return out;
 }
 
-json::Value summary_json(const DriveResult& r, const Vehicle& v, const DriveOptions& d) {
+json::Value drive_summary_json(const DriveResult& r, const Vehicle& v, const DriveOptions& d) {
   json::Array torques;
   for (const double t : r.max_torque)
     torques.emplace_back(t);
@@ -436,7 +435,7 @@ json::Value drive_json(const DriveResult& r, const Vehicle& v, const DriveOption
                                  {"wheels", std::move(wheels)}});
   }
   const std::size_t written = steps.size();
-  return json::Object{{"summary", summary_json(r, v, d)},
+  return json::Object{{"summary", drive_summary_json(r, v, d)},
                       {"steps_selection", selection.text},
                       {"steps_written", written},
                       {"steps", std::move(steps)}};
@@ -530,7 +529,7 @@ void write_drive_json(const DriveResult& r, const Vehicle& v, const DriveOptions
   const std::vector<std::size_t> written = written_steps(r, selection);
   // The members before the steps through the JSON value: `{ ... "steps_written": N` without the
   // closing line.
-  std::string out = json::dump(json::Object{{"summary", summary_json(r, v, d)},
+  std::string out = json::dump(json::Object{{"summary", drive_summary_json(r, v, d)},
                                             {"steps_selection", selection.text},
                                             {"steps_written", written.size()}});
   out.resize(out.size() - 3);  // "\n}\n"
@@ -649,8 +648,9 @@ std::string drive_csv(const DriveResult& r, const Vehicle& vehicle,
   for (const std::size_t i : written_steps(r, selection)) {
     const DriveStep& s = r.steps[i];
     std::string line;
-    for (const double v : {s.t, s.x, s.y, s.z, s.roll / kDeg, s.pitch / kDeg, s.yaw / kDeg, s.speed,
-                           s.slip, s.power, s.energy}) {
+    for (const double v :
+         {s.t, s.x, s.y, s.z, s.roll / units::kRadiansPerDegree, s.pitch / units::kRadiansPerDegree,
+          s.yaw / units::kRadiansPerDegree, s.speed, s.slip, s.power, s.energy}) {
       if (!line.empty()) line.push_back(',');
       line.append(json::number(v));
     }
@@ -694,9 +694,10 @@ std::string drive_text(const DriveResult& r, const Vehicle& v, const DriveOption
   if (!r.steps.empty()) {
     const DriveStep& last = r.steps.back();
     t << "  final pose    x " << format_number(last.x) << " m, y " << format_number(last.y)
-      << " m, z " << format_number(last.z) << " m, pitch " << format_number(last.pitch / kDeg, 3)
-      << " deg, roll " << format_number(last.roll / kDeg, 3) << " deg, yaw "
-      << format_number(last.yaw / kDeg, 3) << " deg\n";
+      << " m, z " << format_number(last.z) << " m, pitch "
+      << format_number(last.pitch / units::kRadiansPerDegree, 3) << " deg, roll "
+      << format_number(last.roll / units::kRadiansPerDegree, 3) << " deg, yaw "
+      << format_number(last.yaw / units::kRadiansPerDegree, 3) << " deg\n";
   }
   if (r.common_steps > 0) {
     t << "  " << r.common_steps

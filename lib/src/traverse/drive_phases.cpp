@@ -24,7 +24,7 @@ SlipRange up_to_limit(double lo, double limit) {
 
 // Why no slip balances: the stuck reason of docs/traverse.md, step 4 (`limit` [-], `shortfall`
 // [N]).
-std::string short_of(double limit, double shortfall) {
+std::string shortfall_text(double limit, double shortfall) {
   return "no slip up to the limit " + format_number(limit) + " balances the load (short of " +
          format_number(shortfall) + " N)";
 }
@@ -259,7 +259,7 @@ WheelSlips solve_bekker(const std::vector<DriveContact>& cs, const SoilModels& m
   const Balance common = balance_of(net, PullShape::rising, range);
   if (!common.feasible || driven_load <= 0.0) {
     s.stuck = true;
-    s.reason = short_of(range.limit, -common.best);
+    s.reason = shortfall_text(range.limit, -common.best);
     return s;
   }
   for (std::size_t k = 0; k < cs.size(); ++k) {
@@ -316,7 +316,7 @@ WheelSlips solve_slip_wheels(const SlipWheels& wheels, const std::vector<DriveCo
   const Balance common = balance(net, common_range);
   if (!common.feasible) {
     s.stuck = true;
-    s.reason = short_of(std::min(o.slip_limit, common_range[1]), common.shortfall);
+    s.reason = shortfall_text(std::min(o.slip_limit, common_range[1]), common.shortfall);
     return s;
   }
   for (std::size_t k = 0; k < cs.size(); ++k) {

@@ -21,7 +21,7 @@ std::optional<std::size_t> pass_cell(const GridGeometry& g, double x, double y) 
 namespace {
 
 // The cell as stored, or as the earlier traverses left it.
-PassMap::Cell cell(const PassMap& m, std::size_t c) {
+PassMap::Cell cell_at(const PassMap& m, std::size_t c) {
   if (const auto it = m.touched.find(c); it != m.touched.end()) return it->second;
   PassMap::Cell fresh;
   if (m.prior && (*m.prior)[c] > 0) {
@@ -49,7 +49,7 @@ PassMap make_pass_map(const GridGeometry& geometry, std::vector<std::uint16_t> p
 int pass_number(const PassMap& map, double x, double y, std::uint32_t wheel) {
   const auto c = pass_cell(map.geometry, x, y);
   if (!c) return 1;
-  const PassMap::Cell k = cell(map, *c);
+  const PassMap::Cell k = cell_at(map, *c);
   return 1 + k.passes - (k.last == wheel ? 1 : 0);
 }
 
@@ -57,7 +57,7 @@ double pass_rut_depth(const PassMap& map, double x, double y, std::uint32_t whee
                       double own_sinkage) {
   const auto c = pass_cell(map.geometry, x, y);
   if (!c) return 0.0;
-  const PassMap::Cell k = cell(map, *c);
+  const PassMap::Cell k = cell_at(map, *c);
   const float d = k.last == wheel ? k.before_last : k.rut_depth;
   return std::isnan(d) ? own_sinkage : static_cast<double>(d);
 }
@@ -72,7 +72,7 @@ void mark_pass(PassMap& map, double x, double y, double yaw, double width, doubl
     const auto c = pass_cell(g, x + k * step * lx, y + k * step * ly);
     if (!c) continue;
     auto it = map.touched.find(*c);
-    if (it == map.touched.end()) it = map.touched.emplace(*c, cell(map, *c)).first;
+    if (it == map.touched.end()) it = map.touched.emplace(*c, cell_at(map, *c)).first;
     PassMap::Cell& m = it->second;
     const bool virgin = m.passes == 0;
     if (m.last != wheel) {

@@ -5,11 +5,11 @@
 #include <numbers>
 
 #include "terramech/models/slope.hpp"
+#include "terramech/units/angle.hpp"
 
 namespace terramech::detail {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kZeroPlus = 1e-9;  // [rad]: the lateral shear there is 1e-9 of its size at 1 rad
 
 // The cell [k, k + 1] of `nodes` holding x, and the fraction of the way across it (clamped).
@@ -28,7 +28,7 @@ const std::vector<double>& SideSlip::angles() {
     std::vector<double> out;
     for (const double d :
          {0.0, 0.25, 0.5, 1.0, 2.0, 3.0, 5.0, 7.0, 10.0, 14.0, 18.0, 23.0, 30.0, 40.0})
-      out.push_back(d * kDeg);
+      out.push_back(d * units::kRadiansPerDegree);
     return out;
   }();
   return a;

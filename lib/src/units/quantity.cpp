@@ -134,7 +134,7 @@ std::string quoted(std::string_view s) {
   return "\"" + std::string(s) + "\"";
 }
 
-std::string_view trim(std::string_view s) {
+std::string_view trim_blanks(std::string_view s) {
   const auto first = s.find_first_not_of(" \t");
   if (first == std::string_view::npos) return {};
   const auto last = s.find_last_not_of(" \t");
@@ -322,7 +322,7 @@ std::string example_for(QuantityKind kind) {
 double parse_quantity(std::string_view text, QuantityKind kind, BareNumber bare,
                       std::optional<double> sinkage_exponent) {
   const KindInfo& target = info(kind);
-  const std::string_view s = trim(text);
+  const std::string_view s = trim_blanks(text);
   if (s.empty()) {
     throw InputError("empty value; expected " + with_article(describe(kind)) + ", e.g. " +
                      quoted(target.example));
@@ -341,7 +341,7 @@ double parse_quantity(std::string_view text, QuantityKind kind, BareNumber bare,
                      with_article(describe(kind)));
   }
   const std::string_view unit_text =
-      trim(std::string_view(ptr, static_cast<std::size_t>(end - ptr)));
+      trim_blanks(std::string_view(ptr, static_cast<std::size_t>(end - ptr)));
   const bool needs_n =
       kind == QuantityKind::cohesive_modulus || kind == QuantityKind::frictional_modulus;
   if (needs_n && !sinkage_exponent) {
@@ -362,7 +362,8 @@ double parse_quantity(std::string_view text, QuantityKind kind, BareNumber bare,
     // `lb` is the pound-force (as in psi): a mass in pounds is `lbm`, which the message names.
     // Appended piece by piece (GCC 12 sees a false -Wrestrict in chains of operator+).
     std::string hint;
-    std::string example(trim(std::string_view(s.data(), static_cast<std::size_t>(ptr - s.data()))));
+    std::string example(
+        trim_blanks(std::string_view(s.data(), static_cast<std::size_t>(ptr - s.data()))));
     if (kind == QuantityKind::mass && (unit_text == "lb" || unit_text == "lbf")) {
       example.append(" lbm");
       hint.append("; a pound of mass is lbm (\"").append(example).append("\")");

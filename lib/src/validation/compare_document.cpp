@@ -12,24 +12,10 @@
 #include "terramech/io/html_page.hpp"
 #include "terramech/io/svg_plot.hpp"
 #include "terramech/performance/vehicle_performance.hpp"
+#include "terramech/validation/fit.hpp"
 
 namespace terramech {
 namespace {
-
-const char* kQuantities[] = {"drawbar_pull", "torque", "sinkage"};
-const char* kUnits[] = {"N", "N m", "m"};
-
-const ErrorStats& stats_of(const ModelComparison& c, int q) {
-  return q == 0 ? c.drawbar_pull : q == 1 ? c.torque : c.sinkage;
-}
-
-std::optional<double> measured(const WheelTestPoint& p, int q) {
-  return q == 0 ? p.drawbar_pull : q == 1 ? p.torque : p.sinkage;
-}
-
-double predicted(const WheelPrediction& w, int q) {
-  return q == 0 ? w.drawbar_pull : q == 1 ? w.torque : w.sinkage;
-}
 
 json::Value stats_json(const ErrorStats& s) {
   if (s.n == 0) return nullptr;
@@ -38,7 +24,7 @@ json::Value stats_json(const ErrorStats& s) {
 }
 
 // A CSV cell: the shortest decimal that reads back exactly (README, "Formats"); empty for none.
-std::string cell(std::optional<double> v) {
+std::string optional_cell(std::optional<double> v) {
   return v ? round_trip_number(*v) : "";
 }
 
@@ -46,11 +32,11 @@ std::string stats_table(const std::vector<ModelComparison>& cs) {
   std::ostringstream o;
   o << "  model       quantity      unit     n        bias        rmse   max |error|\n";
   for (const auto& c : cs) {
-    for (int q = 0; q < 3; ++q) {
-      const auto& s = stats_of(c, q);
+    for (std::size_t q = 0; q < kFitQuantities.size(); ++q) {
+      const auto& s = error_stats(c, q);
       if (s.n == 0) continue;
       o << fmt::format("  {:<11} {:<13} {:<5} {:4} {:>11} {:>11} {:>13}\n",
-                       wheel_model_name(c.model), kQuantities[q], kUnits[q], s.n,
+                       wheel_model_name(c.model), kFitQuantities[q], kFitQuantityUnits[q], s.n,
                        format_number(s.bias), format_number(s.rmse),
                        format_number(s.max_abs_error));
     }
@@ -74,17 +60,17 @@ json::Value compare_json(const Soil& soil, const WheelTests& t,
   for (std::size_t k = 0; k < t.points.size(); ++k) {
     const auto& p = t.points[k];
     json::Object m;
-    for (int q = 0; q < 3; ++q) {
-      const auto v = measured(p, q);
-      m.emplace_back(kQuantities[q], v ? json::Value(*v) : nullptr);
+    for (std::size_t q = 0; q < kFitQuantities.size(); ++q) {
+      const auto v = measured_quantity(p, q);
+      m.emplace_back(kFitQuantities[q], v ? json::Value(*v) : nullptr);
     }
     json::Object pred;
     for (const auto& c : cs) {
       const auto& w = c.predictions[k];
       json::Object one;
-      for (int q = 0; q < 3; ++q) {
-        one.emplace_back(kQuantities[q],
-                         w.immobilised ? json::Value(nullptr) : json::Value(predicted(w, q)));
+      for (std::size_t q = 0; q < kFitQuantities.size(); ++q) {
+        one.emplace_back(kFitQuantities[q], w.immobilised ? json::Value(nullptr)
+                                                          : json::Value(predicted_quantity(w, q)));
       }
       one.emplace_back("valid", w.valid);
       json::Array said;
@@ -134,12 +120,12 @@ std::string compare_csv(const Soil& soil, const WheelTests& t,
     const auto& p = t.points[k];
     o << p.line << "," << round_trip_number(p.diameter) << "," << round_trip_number(p.width) << ","
       << round_trip_number(p.load) << "," << round_trip_number(p.slip);
-    for (int q = 0; q < 3; ++q)
-      o << "," << cell(measured(p, q));
+    for (std::size_t q = 0; q < kFitQuantities.size(); ++q)
+      o << "," << optional_cell(measured_quantity(p, q));
     for (const auto& c : cs) {
       const auto& w = c.predictions[k];
-      for (int q = 0; q < 3; ++q) {
-        o << "," << (w.immobilised ? "" : round_trip_number(predicted(w, q)));
+      for (std::size_t q = 0; q < kFitQuantities.size(); ++q) {
+        o << "," << (w.immobilised ? "" : round_trip_number(predicted_quantity(w, q)));
       }
     }
     o << "\n";
@@ -161,14 +147,15 @@ std::string compare_text(const Soil& soil, const WheelTests& t,
   o << "\n";
   for (std::size_t k = 0; k < t.points.size(); ++k) {
     const auto& p = t.points[k];
-    for (int q = 0; q < 3; ++q) {
-      const auto m = measured(p, q);
+    for (std::size_t q = 0; q < kFitQuantities.size(); ++q) {
+      const auto m = measured_quantity(p, q);
       if (!m) continue;
       o << fmt::format("  {:4} {:>9} {:>9}   {:<13} {:>8}", p.line, format_number(p.slip),
-                       format_number(p.load), kQuantities[q], format_number(*m));
+                       format_number(p.load), kFitQuantities[q], format_number(*m));
       for (const auto& c : cs) {
         const auto& w = c.predictions[k];
-        o << "  " << (w.immobilised ? std::string("immobilised") : format_number(predicted(w, q)));
+        o << "  "
+          << (w.immobilised ? std::string("immobilised") : format_number(predicted_quantity(w, q)));
       }
       o << "\n";
     }
@@ -217,15 +204,17 @@ std::string compare_html(const Soil& soil, const WheelTests& t,
     double lo = 0.0;
     for (const auto k : indices)
       lo = std::min(lo, t.points[k].slip);
-    for (int q = 0; q < 3; ++q) {
+    for (std::size_t q = 0; q < kFitQuantities.size(); ++q) {
       io::PlotSpec spec;
-      spec.title = std::string(kQuantities[q]) + ": D " + format_number(first.diameter) + " m, b " +
-                   format_number(first.width) + " m, load " + format_number(first.load) + " N";
+      spec.title = std::string(kFitQuantities[q]) + ": D " + format_number(first.diameter) +
+                   " m, b " + format_number(first.width) + " m, load " + format_number(first.load) +
+                   " N";
       spec.x_label = "slip [-]";
-      spec.y_label = std::string(kQuantities[q]) + " [" + kUnits[q] + "]";
+      spec.y_label = fmt::format("{} [{}]", kFitQuantities[q], kFitQuantityUnits[q]);
       io::PlotSeries meas{"measured", {}, true};
       for (const auto k : indices) {
-        if (const auto m = measured(t.points[k], q)) meas.points.push_back({t.points[k].slip, *m});
+        if (const auto m = measured_quantity(t.points[k], q))
+          meas.points.push_back({t.points[k].slip, *m});
       }
       if (meas.points.empty()) continue;
       spec.series.push_back(meas);
@@ -236,7 +225,7 @@ std::string compare_html(const Soil& soil, const WheelTests& t,
           WheelTestPoint p = first;
           p.slip = start + (1.0 - start) * s / 50.0;
           const auto w = predict_wheel(soil, c.model, bulldozing, p);
-          line.points.push_back({p.slip, predicted(w, q), !w.immobilised});
+          line.points.push_back({p.slip, predicted_quantity(w, q), !w.immobilised});
         }
         spec.series.push_back(line);
       }

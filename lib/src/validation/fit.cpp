@@ -29,14 +29,6 @@ constexpr double kSingular = 1e-6;
 // A scaled parameter this close to 0 or 1 is at its bound.
 constexpr double kAtBound = 1e-6;
 
-std::optional<double> measured(const WheelTestPoint& p, std::size_t q) {
-  return q == 0 ? p.drawbar_pull : q == 1 ? p.torque : p.sinkage;
-}
-
-double predicted(const WheelPrediction& w, std::size_t q) {
-  return q == 0 ? w.drawbar_pull : q == 1 ? w.torque : w.sinkage;
-}
-
 struct Residuals {
   std::vector<double> r;
   std::vector<bool> immobilised;  // per residual
@@ -49,7 +41,7 @@ struct Residuals {
   }
 };
 
-struct Problem {
+struct FitProblem {
   const Soil& start;
   const WheelTests& tests;
   const FitOptions& options;
@@ -69,36 +61,36 @@ double from_scale(const SoilParameter& p, double u) {
 }
 
 // The SI value of parameter k at scaled coordinate t in [0, 1].
-double value_at(const Problem& pr, std::size_t k, double t) {
+double value_at(const FitProblem& pr, std::size_t k, double t) {
   const double x = from_scale(*pr.params[k], pr.u_lo[k] + t * (pr.u_hi[k] - pr.u_lo[k]));
   return std::clamp(x, pr.params[k]->lower, pr.params[k]->upper);
 }
 
-double scaled(const Problem& pr, std::size_t k, double x) {
+double scaled_parameter(const FitProblem& pr, std::size_t k, double x) {
   return std::clamp((to_scale(*pr.params[k], x) - pr.u_lo[k]) / (pr.u_hi[k] - pr.u_lo[k]), 0.0,
                     1.0);
 }
 
-Soil soil_at(const Problem& pr, const std::vector<double>& t) {
+Soil soil_at(const FitProblem& pr, const std::vector<double>& t) {
   Soil s = pr.start;
   for (std::size_t k = 0; k < pr.params.size(); ++k)
     set_soil_parameter(s, pr.params[k]->key, value_at(pr, k, t[k]));
   return s;
 }
 
-Residuals residuals(Problem& pr, const Soil& soil) {
+Residuals residuals(FitProblem& pr, const Soil& soil) {
   Residuals out;
   ++pr.evaluations;
   for (const auto& p : pr.tests.points) {
     const WheelPrediction w = predict_wheel(soil, pr.options.model, pr.options.bulldozing, p);
     bool lost = w.immobilised;
     for (std::size_t q = 0; q < 3; ++q)
-      lost = lost || !std::isfinite(predicted(w, q));
+      lost = lost || !std::isfinite(predicted_quantity(w, q));
     if (lost) ++out.immobilised_points;
     for (std::size_t q = 0; q < 3; ++q) {
-      const auto m = measured(p, q);
+      const auto m = measured_quantity(p, q);
       if (!m) continue;
-      out.r.push_back(lost ? kImmobilisedResidual : (predicted(w, q) - *m) / pr.errors[q]);
+      out.r.push_back(lost ? kImmobilisedResidual : (predicted_quantity(w, q) - *m) / pr.errors[q]);
       out.immobilised.push_back(lost);
     }
   }
@@ -106,7 +98,7 @@ Residuals residuals(Problem& pr, const Soil& soil) {
 }
 
 double objective(unsigned n, const double* t, double* /*grad*/, void* data) {
-  auto& pr = *static_cast<Problem*>(data);
+  auto& pr = *static_cast<FitProblem*>(data);
   try {
     return residuals(pr, soil_at(pr, std::vector<double>(t, t + n))).chi_square();
   } catch (...) {
@@ -116,7 +108,7 @@ double objective(unsigned n, const double* t, double* /*grad*/, void* data) {
 }
 
 // One bounded local search from `t`; returns the point reached and its chi-square.
-std::pair<std::vector<double>, double> local_search(Problem& pr, std::vector<double> t,
+std::pair<std::vector<double>, double> local_search(FitProblem& pr, std::vector<double> t,
                                                     double initial_step) {
   const auto n = static_cast<unsigned>(t.size());
   // BOBYQA needs two or more variables; one is searched by Subplex.
@@ -141,7 +133,7 @@ std::pair<std::vector<double>, double> local_search(Problem& pr, std::vector<dou
 
 // Point k >= 1 of the Halton sequence in [0, 1]^n (bases 2, 3, 5, ...): deterministic starts
 // that fill the box.
-std::vector<double> halton(int k, std::size_t n) {
+std::vector<double> halton_start(int k, std::size_t n) {
   static constexpr int kPrimes[] = {2, 3, 5, 7, 11, 13, 17, 19, 23, 29, 31, 37, 41, 43, 47};
   std::vector<double> t(n);
   for (std::size_t d = 0; d < n; ++d) {
@@ -158,7 +150,7 @@ std::vector<double> halton(int k, std::size_t n) {
 
 // Jacobian of the scaled residuals in the scaled parameters at `t`, the rows of points
 // immobilised at `t` left out.
-Eigen::MatrixXd jacobian(Problem& pr, const std::vector<double>& t, const Residuals& at) {
+Eigen::MatrixXd jacobian(FitProblem& pr, const std::vector<double>& t, const Residuals& at) {
   const std::size_t p = t.size();
   std::vector<std::size_t> rows;
   for (std::size_t i = 0; i < at.r.size(); ++i) {
@@ -191,7 +183,7 @@ std::string joined(const std::vector<std::string>& words) {
 }
 
 // Standard errors and correlations from s^2 (J^T J)^-1, or the warnings that say why not.
-void covariance(Problem& pr, const std::vector<double>& t, const Residuals& at, SoilFit& fit) {
+void covariance(FitProblem& pr, const std::vector<double>& t, const Residuals& at, SoilFit& fit) {
   const std::size_t p = t.size();
   const int m = fit.residuals;
   if (m <= static_cast<int>(p)) {
@@ -262,13 +254,13 @@ void covariance(Problem& pr, const std::vector<double>& t, const Residuals& at, 
 }
 
 // The refit of the points `points` of the file from the scaled point `t`: one local search.
-std::vector<double> refit(Problem& pr, const std::vector<std::size_t>& points,
+std::vector<double> refit(FitProblem& pr, const std::vector<std::size_t>& points,
                           const std::vector<double>& t) {
   WheelTests subset = pr.tests;
   subset.points.clear();
   for (const std::size_t i : points)
     subset.points.push_back(pr.tests.points[i]);
-  Problem q{pr.start, subset, pr.options, pr.params, pr.u_lo, pr.u_hi, pr.errors, 0, nullptr};
+  FitProblem q{pr.start, subset, pr.options, pr.params, pr.u_lo, pr.u_hi, pr.errors, 0, nullptr};
   std::vector<double> end = local_search(q, t, 0.05).first;
   pr.evaluations += q.evaluations;
   return end;
@@ -276,7 +268,7 @@ std::vector<double> refit(Problem& pr, const std::vector<std::size_t>& points,
 
 // Standard errors and correlations from refitted parameter sets (SI): `factor` times their
 // scatter matrix about their mean ((g - 1)/g for the jackknife, 1/(B - 1) for the bootstrap).
-void from_refits(Problem& pr, const std::vector<std::vector<double>>& sets, double factor,
+void from_refits(FitProblem& pr, const std::vector<std::vector<double>>& sets, double factor,
                  SoilFit& fit) {
   const std::size_t p = pr.params.size();
   std::vector<double> mean(p, 0.0);
@@ -307,7 +299,7 @@ void from_refits(Problem& pr, const std::vector<std::vector<double>>& sets, doub
 }
 
 // The SI parameter values at the scaled point `t`.
-std::vector<double> values_at(const Problem& pr, const std::vector<double>& t) {
+std::vector<double> values_at(const FitProblem& pr, const std::vector<double>& t) {
   std::vector<double> x(t.size());
   for (std::size_t k = 0; k < t.size(); ++k)
     x[k] = value_at(pr, k, t[k]);
@@ -315,7 +307,7 @@ std::vector<double> values_at(const Problem& pr, const std::vector<double>& t) {
 }
 
 // Leave-one-slip-out jackknife errors: the points of each tested slip left out in turn.
-void jackknife(Problem& pr, const std::vector<double>& t, SoilFit& fit) {
+void jackknife(FitProblem& pr, const std::vector<double>& t, SoilFit& fit) {
   std::vector<double> slips;
   for (const auto& p : pr.tests.points) {
     if (std::none_of(slips.begin(), slips.end(),
@@ -344,7 +336,7 @@ void jackknife(Problem& pr, const std::vector<double>& t, SoilFit& fit) {
 
 // Bootstrap errors: the tested points resampled with replacement (case resampling), each
 // resample refitted from the optimum.
-void bootstrap(Problem& pr, const std::vector<double>& t, SoilFit& fit) {
+void bootstrap(FitProblem& pr, const std::vector<double>& t, SoilFit& fit) {
   const std::size_t n = pr.tests.points.size();
   const int samples = std::max(2, pr.options.bootstrap_samples);
   std::mt19937_64 engine(pr.options.seed);
@@ -415,7 +407,7 @@ std::array<double, 3> default_measurement_errors(const WheelTests& tests) {
   for (std::size_t q = 0; q < 3; ++q) {
     std::vector<double> v;
     for (const auto& p : tests.points) {
-      if (const auto m = measured(p, q)) v.push_back(*m);
+      if (const auto m = measured_quantity(p, q)) v.push_back(*m);
     }
     if (v.empty()) continue;
     double mean = 0.0;
@@ -439,7 +431,7 @@ std::array<double, 3> default_measurement_errors(const WheelTests& tests) {
 
 SoilFit fit_soil(const Soil& start, const WheelTests& tests, const FitOptions& options) {
   if (options.keys.empty()) throw InputError("no parameter to fit: name at least one key");
-  Problem pr{start, tests, options, {}, {}, {}, {}, 0, nullptr};
+  FitProblem pr{start, tests, options, {}, {}, {}, {}, 0, nullptr};
   SoilFit fit;
   const auto defaults = default_measurement_errors(tests);
   for (std::size_t q = 0; q < 3; ++q) {
@@ -475,7 +467,7 @@ SoilFit fit_soil(const Soil& start, const WheelTests& tests, const FitOptions& o
   const std::size_t p = pr.params.size();
   std::vector<double> t0(p);
   for (std::size_t k = 0; k < p; ++k)
-    t0[k] = scaled(pr, k, fit.parameters[k].start);
+    t0[k] = scaled_parameter(pr, k, fit.parameters[k].start);
   // Braked slips with the Bekker model, and any other bad point, fail here, before the search.
   try {
     (void)residuals(pr, start);
@@ -485,7 +477,7 @@ SoilFit fit_soil(const Soil& start, const WheelTests& tests, const FitOptions& o
   std::vector<std::pair<std::vector<double>, double>> ends;
   const int starts = std::max(1, options.starts);
   for (int s = 0; s < starts; ++s) {
-    ends.push_back(local_search(pr, s == 0 ? t0 : halton(s, p), 0.1));
+    ends.push_back(local_search(pr, s == 0 ? t0 : halton_start(s, p), 0.1));
     if (options.progress) options.progress(s + 1, starts + 1);
   }
   auto best = *std::min_element(ends.begin(), ends.end(),
@@ -528,8 +520,9 @@ SoilFit fit_soil(const Soil& start, const WheelTests& tests, const FitOptions& o
   // The errors are the measurement's when every measured quantity's was given.
   fit.errors_from_measurement = true;
   for (std::size_t q = 0; q < 3; ++q) {
-    const bool measured_here = std::any_of(tests.points.begin(), tests.points.end(),
-                                           [&](const WheelTestPoint& x) { return measured(x, q); });
+    const bool measured_here =
+        std::any_of(tests.points.begin(), tests.points.end(),
+                    [&](const WheelTestPoint& x) { return measured_quantity(x, q); });
     if (measured_here && !fit.errors_given[q]) fit.errors_from_measurement = false;
   }
   if (fit.errors_from_measurement && dof > 0) {

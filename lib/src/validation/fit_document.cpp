@@ -13,8 +13,6 @@
 namespace terramech {
 namespace {
 
-const char* const kUnits[] = {"N", "N m", "m"};
-
 // The SI unit of `kind` after a space, as describe() names it; nothing for a pure number.
 std::string unit_of(QuantityKind kind) {
   const std::string d = describe(kind);
@@ -23,20 +21,17 @@ std::string unit_of(QuantityKind kind) {
 }
 
 // A value for the text output: angles in degrees, everything else SI.
-std::string shown(const std::string& key, double v) {
+std::string shown_value(const std::string& key, double v) {
   const QuantityKind kind = find_soil_parameter(key)->kind;
   if (kind == QuantityKind::angle) return format_number(v * 180.0 / std::numbers::pi) + " deg";
   return format_number(v) + unit_of(kind);
 }
 
-const ErrorStats& stats_of(const ModelComparison& c, std::size_t q) {
-  return q == 0 ? c.drawbar_pull : q == 1 ? c.torque : c.sinkage;
-}
-
 json::Value rmse_json(const ModelComparison& c) {
   json::Object o;
   for (std::size_t q = 0; q < 3; ++q) {
-    if (stats_of(c, q).n > 0) o.emplace_back(std::string(kFitQuantities[q]), stats_of(c, q).rmse);
+    if (error_stats(c, q).n > 0)
+      o.emplace_back(std::string(kFitQuantities[q]), error_stats(c, q).rmse);
   }
   return o;
 }
@@ -69,7 +64,7 @@ json::Value fit_json(const FitRun& r) {
   }
   json::Object errors;
   for (std::size_t q = 0; q < 3; ++q) {
-    if (stats_of(r.before, q).n == 0) continue;
+    if (error_stats(r.before, q).n == 0) continue;
     errors.emplace_back(std::string(kFitQuantities[q]),
                         json::Object{{"value", f.errors[q]}, {"given", f.errors_given[q]}});
   }
@@ -110,9 +105,9 @@ std::string fit_text(const FitRun& r) {
     << r.tests.origin << "\n";
   o << "  measurement errors:";
   for (std::size_t q = 0; q < 3; ++q) {
-    if (stats_of(r.before, q).n == 0) continue;
-    o << " " << kFitQuantities[q] << " " << format_number(f.errors[q]) << " " << kUnits[q]
-      << (f.errors_given[q] ? " (given)" : " (spread of the data)") << ";";
+    if (error_stats(r.before, q).n == 0) continue;
+    o << " " << kFitQuantities[q] << " " << format_number(f.errors[q]) << " "
+      << kFitQuantityUnits[q] << (f.errors_given[q] ? " (given)" : " (spread of the data)") << ";";
   }
   o << "\n  " << f.residuals << " measured values, chi-square " << format_number(f.chi_square)
     << ", reduced chi-square s^2 " << format_number(f.residual_variance) << "; "
@@ -142,9 +137,9 @@ std::string fit_text(const FitRun& r) {
                    "standard error");
   for (const auto& p : f.parameters) {
     const std::string se =
-        p.standard_error ? shown(p.key, *p.standard_error) : std::string("not identifiable");
-    o << fmt::format("  {:<{}}  {:>22}  {:>22}  {:>22}{}\n", p.key, w, shown(p.key, p.start),
-                     shown(p.key, p.value), se, p.at_bound ? "  (at a bound)" : "");
+        p.standard_error ? shown_value(p.key, *p.standard_error) : std::string("not identifiable");
+    o << fmt::format("  {:<{}}  {:>22}  {:>22}  {:>22}{}\n", p.key, w, shown_value(p.key, p.start),
+                     shown_value(p.key, p.value), se, p.at_bound ? "  (at a bound)" : "");
   }
   if (!f.correlation.empty() && f.parameters.size() > 1) {
     o << "\nCorrelations\n";
@@ -158,11 +153,11 @@ std::string fit_text(const FitRun& r) {
   o << "\nRoot mean square error, predicted minus measured\n"
     << "  quantity      unit     n      before       after\n";
   for (std::size_t q = 0; q < 3; ++q) {
-    const auto& b = stats_of(r.before, q);
-    const auto& a = stats_of(r.after, q);
+    const auto& b = error_stats(r.before, q);
+    const auto& a = error_stats(r.after, q);
     if (b.n == 0 && a.n == 0) continue;
-    o << fmt::format("  {:<13} {:<5} {:4} {:>11} {:>11}\n", kFitQuantities[q], kUnits[q], a.n,
-                     format_number(b.rmse), format_number(a.rmse));
+    o << fmt::format("  {:<13} {:<5} {:4} {:>11} {:>11}\n", kFitQuantities[q], kFitQuantityUnits[q],
+                     a.n, format_number(b.rmse), format_number(a.rmse));
   }
   o << "\nidentifiable: " << (f.identifiable ? "yes" : "no") << "\n";
   for (const auto& warning : f.warnings)

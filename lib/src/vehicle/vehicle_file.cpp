@@ -37,7 +37,7 @@ std::optional<double> optional_positive_length(Fields& f, const std::string& key
   return positive_length(f, key);
 }
 
-int count(Fields& f, const std::string& key, int min) {
+int count_field(Fields& f, const std::string& key, int min) {
   const int v = f.integer(key);
   f.require(v >= min && v <= 1000, key, "a whole number from " + std::to_string(min) + " to 1000",
             std::to_string(v));
@@ -50,7 +50,7 @@ Grousers read_grousers(Fields& parent, std::vector<std::string>& unknown) {
   Grousers g;
   auto section = parent.optional_section("grousers");
   if (!section) return g;
-  g.count = count(*section, "count", 0);
+  g.count = count_field(*section, "count", 0);
   if (!section->has("height")) {
     (void)section->optional_quantity("height", QuantityKind::length);
     section->finish();
@@ -99,14 +99,14 @@ WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::str
                     .lexically_normal()
                     .string();
   }
-  w.count = count(f, "count", 1);
+  w.count = count_field(f, "count", 1);
   w.diameter = positive_length(f, "diameter");
   w.width = positive_length(f, "width");
   const YAML::Node driven = f.node("driven");
   if (!driven.IsDefined() || driven.IsNull() || (driven.IsScalar() && driven.Scalar() == "all")) {
     w.driven = w.count;
   } else {
-    w.driven = count(f, "driven", 0);
+    w.driven = count_field(f, "driven", 0);
     f.require(w.driven <= w.count, "driven", "at most count (" + std::to_string(w.count) + ")",
               std::to_string(w.driven));
   }
@@ -123,7 +123,7 @@ WheelSet read_wheels(Fields f, const std::string& origin, std::optional<std::str
 
 TrackSet read_tracks(Fields f, std::vector<std::string>& unknown) {
   TrackSet t;
-  t.count = count(f, "count", 1);
+  t.count = count_field(f, "count", 1);
   t.contact_length = positive_length(f, "contact_length");
   t.width = positive_length(f, "width");
   t.grousers = read_grousers(f, unknown);
@@ -133,8 +133,8 @@ TrackSet read_tracks(Fields f, std::vector<std::string>& unknown) {
 
 LegSet read_legs(Fields f) {
   LegSet l;
-  l.count = count(f, "count", 1);
-  l.in_stance = count(f, "in_stance", 1);
+  l.count = count_field(f, "count", 1);
+  l.in_stance = count_field(f, "in_stance", 1);
   f.require(l.in_stance <= l.count, "in_stance", "at most count (" + std::to_string(l.count) + ")",
             std::to_string(l.in_stance));
   Fields foot = f.section("foot");
@@ -151,7 +151,7 @@ LegSet read_legs(Fields f) {
   return l;
 }
 
-VehicleGeometry read_geometry(Fields f) {
+VehicleGeometry read_vehicle_geometry(Fields f) {
   VehicleGeometry g;
   g.wheelbase = optional_positive_length(f, "wheelbase");
   g.track_width = optional_positive_length(f, "track_width");
@@ -484,7 +484,7 @@ LoadedVehicle read_vehicle(const YAML::Node& root, const std::string& origin,
   } else {
     f.fail("locomotion", "must be wheeled, tracked or legged, got \"" + locomotion + "\"");
   }
-  if (auto g = f.optional_section("geometry")) v.geometry = read_geometry(*g);
+  if (auto g = f.optional_section("geometry")) v.geometry = read_vehicle_geometry(*g);
   if (f.has("chassis")) {
     if (!v.wheels) f.fail("chassis", "goes with locomotion wheeled only");
     v.chassis = read_chassis(f.section("chassis"), *v.wheels);

@@ -11,6 +11,9 @@ namespace terramech {
 /// `text` with everything that could break or style a terminal line escaped.
 [[nodiscard]] std::string one_line(std::string_view text);
 
+/// `text` on one line (one_line()) in double quotes.
+[[nodiscard]] std::string quoted_line(std::string_view text);
+
 /// Byte offset of the first byte of `text` that is not part of valid UTF-8, or npos.
 [[nodiscard]] std::size_t invalid_utf8_at(std::string_view text);
 

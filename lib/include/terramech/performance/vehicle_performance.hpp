@@ -218,6 +218,12 @@ struct VehiclePerformance {
   std::vector<std::string> warnings;
 };
 
+/// True where `p` has operating figures (slip, torque, power, energy): at a feasible operating
+/// point or a forced slip, with no element immobilised. Every report format shows them by it.
+[[nodiscard]] inline bool has_operating_figures(const VehiclePerformance& p) {
+  return (p.operating_point.feasible || p.operating_point.forced) && !p.immobilised;
+}
+
 /// Evaluates `vehicle` on a soil whose model was made for the vehicle's gravity
 /// (make_soil_model(soil, vehicle.gravity)).
 /// @throws InputError when the options are invalid

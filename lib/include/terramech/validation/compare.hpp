@@ -3,6 +3,7 @@
 /// The wheel models against measured single-wheel tests: each model's prediction at every
 /// measured point, and per quantity the number of points, bias, rmse and largest error.
 
+#include <cstddef>
 #include <optional>
 #include <vector>
 
@@ -52,6 +53,23 @@ struct ModelComparison {
   std::vector<WheelPrediction> predictions;  ///< one per test point, in file order
   int immobilised = 0;                       ///< points left out of the statistics: no prediction
 };
+
+/// Quantity `q` of a measured point, in the order of kFitQuantities (validation/fit.hpp): 0 the
+/// drawbar pull [N], 1 the torque [N m], 2 the sinkage [m]; empty where it was not measured.
+[[nodiscard]] inline std::optional<double> measured_quantity(const WheelTestPoint& p,
+                                                             std::size_t q) {
+  return q == 0 ? p.drawbar_pull : q == 1 ? p.torque : p.sinkage;
+}
+
+/// Quantity `q` of a prediction, in the order of measured_quantity().
+[[nodiscard]] inline double predicted_quantity(const WheelPrediction& w, std::size_t q) {
+  return q == 0 ? w.drawbar_pull : q == 1 ? w.torque : w.sinkage;
+}
+
+/// The errors of quantity `q`, in the order of measured_quantity().
+[[nodiscard]] inline const ErrorStats& error_stats(const ModelComparison& c, std::size_t q) {
+  return q == 0 ? c.drawbar_pull : q == 1 ? c.torque : c.sinkage;
+}
 
 /// Every model of `models` on every point of `tests`.
 [[nodiscard]] std::vector<ModelComparison> compare_models(const Soil& soil, const WheelTests& tests,

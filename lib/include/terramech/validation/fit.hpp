@@ -25,6 +25,9 @@ namespace terramech {
 inline constexpr std::array<std::string_view, 3> kFitQuantities = {"drawbar_pull", "torque",
                                                                    "sinkage"};
 
+/// The SI unit of each measured quantity, in the order of kFitQuantities.
+inline constexpr std::array<std::string_view, 3> kFitQuantityUnits = {"N", "N m", "m"};
+
 /// How the standard errors and correlations of a fit are estimated (docs/fit.md, "Standard
 /// errors").
 enum class FitErrorMethod {
