@@ -15,8 +15,10 @@ option(TERRAMECH_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSani
 option(TERRAMECH_INSTALL "Generate the install target" ${TERRAMECH_IS_TOP_LEVEL})
 # The library and the tool compiled in batches of source files (CMake's unity build): a clean
 # build parses the headers and compiles their inline code once a batch instead of once a file.
-# The sanitize and fuzz presets build file by file, so that every file is checked on its own.
-option(TERRAMECH_UNITY_BUILD "Compile the library and the tool in unity batches" ON)
+# The sanitize, fuzz and tidy presets build file by file, so that every file is checked on its
+# own. Off by default when terramech is a subproject of another build.
+option(TERRAMECH_UNITY_BUILD "Compile the library and the tool in unity batches"
+  ${TERRAMECH_IS_TOP_LEVEL})
 option(TERRAMECH_FUZZ "Build the libFuzzer targets in fuzz/ (clang only; the fuzz preset)" OFF)
 option(TERRAMECH_BUILD_PYTHON
   "Build the Python module when Python with NumPy and pybind11 are found (not for fuzzing)" ON)

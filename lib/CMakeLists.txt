@@ -143,6 +143,27 @@ if(TERRAMECH_UNITY_BUILD)
   # beside their batch's neighbours; they compile on their own, where it does not.
   set_source_files_properties(src/models/curve_document.cpp src/validation/fit.cpp
     PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
+  # The numerical kernels compile on their own, as before: inside a batch GCC inlines less into
+  # them (its inlining budget is per translation unit), which cost the Bekker drive and the
+  # wheel-count sweep 2 to 3 % in bench/. The batches are the documents, files, tables and
+  # commands around them, where the compile time is.
+  set_source_files_properties(
+    src/numerics/pchip.cpp src/numerics/sampling.cpp
+    src/models/lateral_force.cpp src/models/test_data_wheel.cpp src/models/wheel_table.cpp
+    src/models/wong_reece.cpp
+    src/performance/maneuverability.cpp src/performance/vehicle_evaluation.cpp
+    src/performance/vehicle_mfp.cpp src/performance/vehicle_performance.cpp
+    src/performance/vehicle_wong_reece.cpp src/performance/verdict.cpp
+    src/traverse/absolute_orientation.cpp src/traverse/dimensioning.cpp src/traverse/drive.cpp
+    src/traverse/drive_phases.cpp src/traverse/pass_map.cpp src/traverse/side_slip.cpp
+    src/traverse/slip_wheels.cpp src/traverse/wheel_placement.cpp
+    src/route/cost_table.cpp src/route/route.cpp
+    src/synthesis/design_metrics.cpp src/synthesis/sweep.cpp src/synthesis/synthesis.cpp
+    src/terrain/craters.cpp src/terrain/fbm.cpp src/terrain/hillshade.cpp
+    src/terrain/rock_field.cpp src/terrain/spectral_field.cpp src/terrain/terrain_stats.cpp
+    src/terrain/traversability.cpp
+    src/rocks/rocks.cpp src/vehicle/motor.cpp
+    PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 target_compile_features(terramech PUBLIC cxx_std_20)
 set_target_properties(terramech PROPERTIES CXX_EXTENSIONS OFF POSITION_INDEPENDENT_CODE ON

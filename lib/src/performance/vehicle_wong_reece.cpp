@@ -358,7 +358,7 @@ VehiclePerformance evaluate_vehicle_wong_reece(const Vehicle& v, const SoilModel
   const SlipRange range{st.lo, st.limit, st.hi};
   const BracketRoot root = peaked_root;
   const Balance common = balance_of(f, PullShape::peaked, range, std::nullopt, root);
-  // The margin (margin_of), whose common-equilibrium form is this peak, computed once.
+  // The margin (setting_margin), whose common-equilibrium form is this peak, computed once.
   const bool any_driven = std::any_of(l.wheels.begin(), l.wheels.end(), driven_on_ground);
   const double margin = o.equilibrium == Equilibrium::local ? setting_margin(st, o)
                         : (l.tipped || !any_driven)         ? -st.weight

@@ -30,15 +30,15 @@ RockMoments exponential_moments(double c, double q, double d0) {
           e * (d0 * d0 / q + 2.0 * d0 / (q * q) + 2.0 / (q * q * q))};
 }
 
-using Table = std::vector<std::pair<double, double>>;
+using RockTable = std::vector<std::pair<double, double>>;
 
 // Exponent of segment i of a power table: N = N_i (D / D_i)^-b.
-double segment_exponent(const Table& t, std::size_t i) {
+double segment_exponent(const RockTable& t, std::size_t i) {
   return std::log(t[i].second / t[i + 1].second) / std::log(t[i + 1].first / t[i].first);
 }
 
 // The segment a diameter falls in; the first and last extend to 0 and infinity.
-std::size_t segment_of(const Table& t, double d) {
+std::size_t segment_of(const RockTable& t, double d) {
   std::size_t i = 0;
   while (i + 2 < t.size() && d >= t[i + 1].first)
     ++i;
@@ -46,7 +46,7 @@ std::size_t segment_of(const Table& t, double d) {
 }
 
 // Int_{lo}^{inf} D^k n(D) dD for a power table, lo > 0.
-double power_table_moment(const Table& t, int k, double lo) {
+double power_table_moment(const RockTable& t, int k, double lo) {
   double sum = 0.0;
   for (std::size_t i = segment_of(t, lo); i + 1 < t.size(); ++i) {
     const double b = segment_exponent(t, i);

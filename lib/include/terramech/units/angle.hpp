@@ -1,7 +1,9 @@
 #pragma once
 /// @file angle.hpp
-/// The two factors between degrees and radians, defined once. Inside terramech every angle is in
-/// radians; degrees appear only where a value is read or written.
+/// The two factors between degrees and radians. Inside terramech every angle is in radians;
+/// degrees appear only where a value is read or written. (Some code still writes
+/// `180.0 / std::numbers::pi` inside its expressions; the factor instead could change the last
+/// bit of a result, so it is left as it is.)
 
 #include <numbers>
 
